@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+project(fovx VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Release or Debug)" FORCE)
+endif()
+
+option(FOVX_WERROR "Treat compiler warnings as errors" OFF)
+option(FOVX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FOVX_BUILD_TESTS "Build the test suite" ON)
+
+# Warnings and sanitizers apply to our own targets only, never to the Debian libraries.
+add_library(fovx_options INTERFACE)
+target_compile_options(fovx_options INTERFACE -Wall -Wextra -Wpedantic)
+if(FOVX_WERROR)
+  target_compile_options(fovx_options INTERFACE -Werror)
+endif()
+if(FOVX_SANITIZE)
+  target_compile_options(fovx_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(fovx_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(octomap REQUIRED)
+find_package(GeographicLib REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(src)
+
+if(FOVX_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

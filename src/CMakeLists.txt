@@ -1,0 +1,30 @@
+# The library: one folder per pipeline module. The CLI is a thin layer on top of it.
+add_library(fovx
+  core/invalid_argument.cpp
+  core/require.cpp
+  geometry/rotation.cpp
+  geometry/printed_forms.cpp
+  geometry/rigid_transform.cpp
+  geometry/pose_extrapolation.cpp
+  geometry/motion_compensation.cpp
+  geometry/local_frame.cpp
+  conformance/json_io.cpp
+  conformance/geometry_evaluators.cpp
+  conformance/registry.cpp
+  conformance/vector_runner.cpp
+  trace/spec_index.cpp
+  trace/coverage.cpp
+)
+target_include_directories(fovx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(fovx SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(fovx
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
+  PRIVATE fovx_options)
+
+add_executable(fovx_cli
+  cli/main.cpp
+  cli/demo_command.cpp
+)
+set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
+target_compile_definitions(fovx_cli PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fovx_cli PRIVATE fovx fovx_options CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs)

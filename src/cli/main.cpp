@@ -1,0 +1,96 @@
+// fovx command line: a thin layer over the library. Exit codes: 0 success, 1 checks failed,
+// 2 bad usage or bad input (with a one-line message on stderr).
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+
+#include "cli/demo_command.hpp"
+#include "conformance/registry.hpp"
+#include "conformance/vector_runner.hpp"
+#include "core/invalid_argument.hpp"
+#include "trace/coverage.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run_eval(const std::string& id, bool list) {
+  using namespace fovx::conformance;
+  if (list) {
+    for (const Evaluator& e : all_evaluators()) std::cout << e.id << "\n";
+    return 0;
+  }
+  const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+  const nlohmann::json inputs = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (inputs.is_discarded()) {
+    std::cerr << "fovx eval: stdin is not one valid JSON object\n";
+    return 2;
+  }
+  try {
+    std::cout << evaluate(id, inputs).dump() << "\n";
+    return 0;
+  } catch (const ProtocolError& e) {
+    std::cerr << "fovx eval " << id << ": " << e.what() << "\n";
+  } catch (const fovx::InvalidArgument& e) {
+    std::cerr << "fovx eval " << id << ": rejected: " << e.what() << "\n";
+  }
+  return 2;
+}
+
+int run_conform(const std::vector<std::string>& files) {
+  std::vector<fs::path> paths(files.begin(), files.end());
+  const auto counts = fovx::conformance::run_vector_files(paths, std::cout);
+  return counts.failed == 0 ? 0 : 1;
+}
+
+int run_trace(const std::string& root) {
+  const auto report = fovx::trace::coverage_of(root);
+  fovx::trace::print_coverage(report, std::cout);
+  return report.problems.empty() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"fovx: reference implementation of Krause (2016), camera-extended field of view of a laser scanner"};
+  app.require_subcommand(1);
+
+  std::string demo_out = "fovx-demo";
+  auto* demo = app.add_subcommand("demo", "Run the pipeline as far as it exists on the built-in default scenario");
+  demo->add_option("--out", demo_out, "Directory for the pictures and data it writes")->capture_default_str();
+
+  std::string eval_id;
+  bool eval_list = false;
+  auto* eval = app.add_subcommand("eval", "Evaluate one spec entry: JSON inputs on stdin, JSON outputs on stdout");
+  eval->add_option("id", eval_id, "Spec ID, e.g. EQ-2.4");
+  eval->add_flag("--list", eval_list, "List the spec IDs that can be evaluated");
+
+  std::vector<std::string> vector_files;
+  auto* conform = app.add_subcommand("conform", "Run conformance vector files (.jsonl) or directories of them");
+  conform->add_option("files", vector_files, "Vector files or directories")->required();
+
+  std::string trace_root = FOVX_SOURCE_DIR;
+  auto* trace = app.add_subcommand("trace", "Print the spec coverage table; fails when traceability is broken");
+  trace->add_option("--root", trace_root, "Project root holding spec/, src/, tests/, fixtures/")->capture_default_str();
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*demo) return fovx::cli::run_demo(demo_out, std::cout);
+    if (*eval) {
+      if (eval_id.empty() && !eval_list) {
+        std::cerr << "fovx eval: give a spec ID (or --list)\n";
+        return 2;
+      }
+      return run_eval(eval_id, eval_list);
+    }
+    if (*conform) return run_conform(vector_files);
+    if (*trace) return run_trace(trace_root);
+  } catch (const std::exception& e) {
+    std::cerr << "fovx: " << e.what() << "\n";
+    return 2;
+  }
+  return 2;
+}

@@ -1,0 +1,28 @@
+#include "conformance/registry.hpp"
+
+#include <algorithm>
+
+namespace fovx::conformance {
+
+const std::vector<Evaluator>& all_evaluators() {
+  static const std::vector<Evaluator> table = [] {
+    std::vector<Evaluator> all = geometry_evaluators();
+    std::sort(all.begin(), all.end(), [](const Evaluator& a, const Evaluator& b) { return a.id < b.id; });
+    return all;
+  }();
+  return table;
+}
+
+nlohmann::json evaluate(std::string_view id, const nlohmann::json& inputs) {
+  const auto& table = all_evaluators();
+  const auto it = std::find_if(table.begin(), table.end(), [&](const Evaluator& e) { return e.id == id; });
+  if (it == table.end()) {
+    throw ProtocolError("unknown spec ID '" + std::string(id) + "' (`fovx eval --list` shows the known ones)");
+  }
+  Inputs in(inputs);
+  nlohmann::json out = it->evaluate(in);
+  in.finish();
+  return out;
+}
+
+}  // namespace fovx::conformance

@@ -1,0 +1,69 @@
+#include "core/require.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "core/invalid_argument.hpp"
+
+namespace fovx {
+namespace {
+
+[[noreturn]] void fail(std::string_view argument, const std::string& reason) {
+  throw InvalidArgument(std::string(argument), reason);
+}
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+void require_finite(double value, std::string_view argument) {
+  if (!std::isfinite(value)) fail(argument, "must be finite (got " + number_text(value) + ")");
+}
+
+void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument) {
+  for (Eigen::Index r = 0; r < value.rows(); ++r) {
+    for (Eigen::Index c = 0; c < value.cols(); ++c) {
+      if (!std::isfinite(value(r, c))) {
+        fail(argument, "element (" + std::to_string(r) + "," + std::to_string(c) + ") must be finite (got " +
+                           number_text(value(r, c)) + ")");
+      }
+    }
+  }
+}
+
+void require_in_range(double value, double lo, double hi, std::string_view argument) {
+  require_finite(value, argument);
+  if (value < lo || value > hi) {
+    fail(argument, "must lie in [" + number_text(lo) + ", " + number_text(hi) + "] (got " + number_text(value) + ")");
+  }
+}
+
+void require_non_negative(double value, std::string_view argument) {
+  require_finite(value, argument);
+  if (value < 0.0) fail(argument, "must be >= 0 (got " + number_text(value) + ")");
+}
+
+void require_rotation(const Eigen::Matrix3d& R, std::string_view argument) {
+  require_finite(R, argument);
+  const double orthonormality_error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (orthonormality_error > kRotationTolerance) {
+    fail(argument, "is not orthonormal (max|R^T R - I| = " + number_text(orthonormality_error) + ")");
+  }
+  if (R.determinant() < 0.0) fail(argument, "is a reflection (det = -1), not a rotation");
+}
+
+void require_rigid_transform(const Eigen::Matrix4d& T, std::string_view argument) {
+  require_finite(T, argument);
+  const Eigen::RowVector4d last_row = T.row(3);
+  if (last_row != Eigen::RowVector4d(0, 0, 0, 1)) fail(argument, "last row must be exactly (0 0 0 1)");
+  require_rotation(T.topLeftCorner<3, 3>(), argument);
+}
+
+}  // namespace fovx

@@ -1,0 +1,23 @@
+#pragma once
+// Input checks shared by every module. Each throws fovx::InvalidArgument naming the argument,
+// so that no NaN or out-of-domain value travels silently into a result.
+
+#include <Eigen/Core>
+#include <string_view>
+
+namespace fovx {
+
+void require_finite(double value, std::string_view argument);
+void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument);
+void require_in_range(double value, double lo, double hi, std::string_view argument);
+void require_non_negative(double value, std::string_view argument);
+
+/// Tolerance on max|RᵀR − I| for a matrix to count as a rotation (spec/conventions.md).
+inline constexpr double kRotationTolerance = 1e-8;
+
+/// Requires a proper rotation: finite, orthonormal within kRotationTolerance, det = +1.
+void require_rotation(const Eigen::Matrix3d& R, std::string_view argument);
+/// Requires a rigid homogeneous transform: rotation block, finite translation, last row (0 0 0 1).
+void require_rigid_transform(const Eigen::Matrix4d& T, std::string_view argument);
+
+}  // namespace fovx

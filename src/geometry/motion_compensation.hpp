@@ -1,0 +1,34 @@
+#pragma once
+// spec: EQ-2.20 (spec/2.3-sensors.md, used here because it is pure geometry)
+// Each laser point is moved into o with the carrier pose at its own measurement time.
+
+#include <vector>
+
+#include "geometry/pose_extrapolation.hpp"
+
+namespace fovx {
+
+/// One laser measurement in l with the time it was taken.
+struct TimedLaserPoint {
+  double t_s = 0.0;
+  Vec3 p_l_m = Vec3::Zero();
+};
+
+/// The carrier's navigation history and the static mount of the laser on the carrier.
+struct LaserPlatform {
+  std::vector<NavigationSolution> navigation;  ///< strictly increasing t_nav_s
+  Mat4 T_b_from_l = Mat4::Identity();
+};
+
+/// p_o,i = T_o_from_b(t_i)·T_b_from_l·p_l,i, with T_o_from_b(t_i) extrapolated by EQ-2.13 from the
+/// latest solution valid at or before t_i (ERR-2.8 for the printed factor order).
+/// spec: EQ-2.20
+std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
+                                              const LaserPlatform& platform);
+
+/// The uncompensated reference of Fig. 2.6: every point moved with the single pose at t_reference_s.
+/// spec: EQ-2.20
+std::vector<Vec3> points_o_single_pose(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform,
+                                       double t_reference_s);
+
+}  // namespace fovx

@@ -1,0 +1,23 @@
+include(Catch)
+
+add_executable(fovx_tests
+  test_main.cpp
+  geometry/rotation_test.cpp
+  geometry/printed_forms_test.cpp
+  geometry/rigid_transform_test.cpp
+  geometry/pose_extrapolation_test.cpp
+  geometry/motion_compensation_test.cpp
+  geometry/local_frame_test.cpp
+  conformance/vector_runner_test.cpp
+  trace/coverage_test.cpp
+)
+target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch)
+target_include_directories(fovx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(fovx_tests)
+
+add_test(NAME traceability COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR})
+add_test(NAME conformance_vectors COMMAND fovx_cli conform ${PROJECT_SOURCE_DIR}/fixtures/vectors)
+add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:fovx_cli>
+                                    ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME demo_runs COMMAND fovx_cli demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo)

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The CLI's bad-input behaviour: every case must exit non-zero with a one-line message naming the problem.
+set -u
+fovx="$1"
+data="$2"
+failures=0
+
+expect_failure() {  # expect_failure DESCRIPTION EXPECTED_TEXT STDIN ARGS...
+  local description="$1" expected="$2" input="$3"
+  shift 3
+  local stderr status
+  stderr=$(printf '%s' "$input" | "$fovx" "$@" 2>&1 >/dev/null)
+  status=$?
+  if [ "$status" -eq 0 ]; then
+    echo "FAIL: $description: exited 0"; failures=$((failures + 1)); return
+  fi
+  if [ "$(printf '%s\n' "$stderr" | wc -l)" -ne 1 ] || [[ "$stderr" != *"$expected"* ]]; then
+    echo "FAIL: $description: expected one line containing '$expected', got: $stderr"; failures=$((failures + 1)); return
+  fi
+  echo "ok: $description: $stderr"
+}
+
+angles='{"phi_rad": 0, "theta_rad": 0, "psi_rad": 0}'
+expect_failure "unknown ID" "unknown spec ID 'EQ-9.99'" "$angles" eval EQ-9.99
+expect_failure "missing input" "missing input 'psi_rad'" '{"phi_rad": 0, "theta_rad": 0}' eval EQ-2.4
+expect_failure "extra input" "unexpected input 'chi_rad'" '{"phi_rad": 0, "theta_rad": 0, "psi_rad": 0, "chi_rad": 0}' eval EQ-2.4
+expect_failure "malformed JSON" "not one valid JSON object" '{"phi_rad": 0,' eval EQ-2.4
+expect_failure "NaN angle" "argument 'theta_rad'" '{"phi_rad": 0, "theta_rad": "NaN", "psi_rad": 0}' eval EQ-2.4
+expect_failure "latitude beyond 90" "argument 'lat_deg'" '{"lat0_deg": 0, "lon0_deg": 0, "h0_m": 0, "lat_deg": 91, "lon_deg": 0, "h_m": 0}' eval ALG-ned-from-geodetic
+expect_failure "matrix of wrong shape" "must be a 3x3 array" '{"R_b_from_s": [[1, 0], [0, 1]]}' eval ALG-euler-from-rotation
+
+output=$("$fovx" eval EQ-2.4 <<<"$angles")
+if [ "$output" != '{"R_b_from_s":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]],"R_printed":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]}' ]; then
+  echo "FAIL: eval EQ-2.4 at zero angles printed: $output"; failures=$((failures + 1))
+fi
+
+report=$("$fovx" conform "$data/vectors-bad/mixed.jsonl")
+status=$?
+if [ "$status" -eq 0 ] || [[ "$report" != *"mixed.jsonl:4: malformed vector"* ]] || [[ "$(tail -n 1 <<<"$report")" != "1 passed, 6 failed" ]]; then
+  echo "FAIL: conform on a bad file: status $status, report: $report"; failures=$((failures + 1))
+fi
+
+echo "$((9 - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,60 @@
+// The conformance runner itself: it must pass good vectors, and report bad ones with file and line.
+#include <catch2/catch.hpp>
+#include <sstream>
+
+#include "conformance/registry.hpp"
+#include "conformance/vector_runner.hpp"
+#include "core/invalid_argument.hpp"
+
+using namespace fovx::conformance;
+
+namespace {
+
+const std::filesystem::path kData = FOVX_TEST_DATA_DIR;
+
+}  // namespace
+
+TEST_CASE("good vectors pass and the last line counts them", "[conformance]") {
+  std::ostringstream out;
+  const ConformanceCounts counts = run_vector_files({kData / "vectors-good"}, out);
+  INFO(out.str());
+  CHECK(counts.passed == 3);
+  CHECK(counts.failed == 0);
+  CHECK(out.str().ends_with("\n3 passed, 0 failed\n"));
+}
+
+TEST_CASE("wrong, malformed and header-less vectors fail with file and line", "[conformance]") {
+  std::ostringstream out;
+  const ConformanceCounts counts = run_vector_files({kData / "vectors-bad" / "mixed.jsonl"}, out);
+  const std::string report = out.str();
+  INFO(report);
+  CHECK(counts.passed == 1);
+  CHECK(counts.failed == 6);
+  CHECK(report.find("mixed.jsonl:3: FAIL EQ-2.5: out.T_b_from_s[0][3]") != std::string::npos);
+  CHECK(report.find("mixed.jsonl:4: malformed vector") != std::string::npos);
+  CHECK(report.find("mixed.jsonl:5: malformed vector: 'tol' must say 'why'") != std::string::npos);
+  CHECK(report.find("mixed.jsonl:6: FAIL unknown spec ID 'EQ-9.99'") != std::string::npos);
+  CHECK(report.find("mixed.jsonl:7: FAIL EQ-2.4: expected rejection of argument 'phi_rad'") != std::string::npos);
+  CHECK(report.find("mixed.jsonl:8: FAIL unexpected input 'extra'") != std::string::npos);
+  std::ostringstream no_header;
+  CHECK(run_vector_files({kData / "vectors-bad" / "no_header.jsonl"}, no_header).failed == 1);
+  CHECK(no_header.str().find("no_header.jsonl:1: malformed vector: the first line must be") != std::string::npos);
+}
+
+TEST_CASE("evaluate rejects unknown IDs, missing and extra inputs, and names rejected values", "[conformance]") {
+  const nlohmann::json angles = {{"phi_rad", 0.0}, {"theta_rad", 0.0}, {"psi_rad", 0.0}};
+  CHECK_THROWS_AS(evaluate("EQ-0.0", angles), ProtocolError);
+  CHECK_THROWS_WITH(evaluate("EQ-2.4", {{"phi_rad", 0.0}}), "missing input 'theta_rad'");
+  nlohmann::json extra = angles;
+  extra["chi_rad"] = 1.0;
+  CHECK_THROWS_WITH(evaluate("EQ-2.4", extra), "unexpected input 'chi_rad'");
+  nlohmann::json nan = angles;
+  nan["psi_rad"] = "NaN";
+  try {
+    evaluate("EQ-2.4", nan);
+    FAIL("no exception");
+  } catch (const fovx::InvalidArgument& e) {
+    CHECK(e.argument() == "psi_rad");
+  }
+  CHECK(evaluate("EQ-2.4", angles)["R_b_from_s"] == nlohmann::json({{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}));
+}

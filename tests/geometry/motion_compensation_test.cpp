@@ -1,0 +1,105 @@
+// spec: EQ-2.20
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include "core/invalid_argument.hpp"
+#include "geometry/motion_compensation.hpp"
+#include "support/geometry_generators.hpp"
+
+using namespace fovx;
+using fovx::test::max_abs_difference;
+
+namespace {
+
+NavigationSolution moving_north_at(double t_nav_s, double north_m, double speed_m_s) {
+  NavigationSolution nav;
+  nav.t_nav_s = t_nav_s;
+  nav.t_o_b_m = Vec3(north_m, 0, 0);
+  nav.v_o_b_m_s = Vec3(speed_m_s, 0, 0);
+  return nav;
+}
+
+std::string rejected_argument(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform) {
+  try {
+    points_o_motion_compensated(points, platform);
+  } catch (const InvalidArgument& e) {
+    return e.argument();
+  }
+  return "(nothing rejected)";
+}
+
+}  // namespace
+
+TEST_CASE("a scanner approaching a wall at 1 m/s, by hand", "[EQ-2.20][analytic]") {
+  LaserPlatform platform;
+  platform.navigation = {moving_north_at(0.0, 0.0, 1.0)};
+  // The wall is at north = 5 m: seen at 5, 4 and 3 m at t = 0, 1, 2 s.
+  const std::vector<TimedLaserPoint> points{{0.0, Vec3(5, 0, 0)}, {1.0, Vec3(4, 0, 0)}, {2.0, Vec3(3, 1, 0)}};
+  const auto compensated = points_o_motion_compensated(points, platform);
+  CHECK(max_abs_difference(compensated[0], Vec3(5, 0, 0)) == 0.0);
+  CHECK(max_abs_difference(compensated[1], Vec3(5, 0, 0)) == 0.0);
+  CHECK(max_abs_difference(compensated[2], Vec3(5, 1, 0)) == 0.0);
+  // Fig. 2.6's uncompensated cloud: every point with the pose at t = 2 s (2 m further north).
+  const auto single = points_o_single_pose(points, platform, 2.0);
+  CHECK(max_abs_difference(single[0], Vec3(7, 0, 0)) == 0.0);
+  CHECK(max_abs_difference(single[2], Vec3(5, 1, 0)) == 0.0);
+}
+
+TEST_CASE("each point uses the latest navigation solution valid at its time", "[EQ-2.20][analytic]") {
+  LaserPlatform platform;
+  platform.navigation = {moving_north_at(0.0, 0.0, 0.0), moving_north_at(1.0, 10.0, 0.0)};
+  const std::vector<TimedLaserPoint> points{{0.5, Vec3::Zero()}, {1.0, Vec3::Zero()}, {1.5, Vec3::Zero()}};
+  const auto p = points_o_motion_compensated(points, platform);
+  CHECK(p[0].x() == 0.0);
+  CHECK(p[1].x() == 10.0);
+  CHECK(p[2].x() == 10.0);
+}
+
+TEST_CASE("bad navigation histories and points are rejected by name", "[EQ-2.20][analytic]") {
+  LaserPlatform platform;
+  const std::vector<TimedLaserPoint> points{{0.5, Vec3::Zero()}};
+  CHECK(rejected_argument(points, platform) == "navigation");
+  platform.navigation = {moving_north_at(1.0, 0, 0), moving_north_at(1.0, 0, 0)};
+  CHECK(rejected_argument(points, platform) == "navigation[1].t_nav_s");
+  platform.navigation = {moving_north_at(1.0, 0, 0)};
+  CHECK(rejected_argument(points, platform) == "points[0].t_s");
+  CHECK(rejected_argument({{2.0, Vec3(NAN, 0, 0)}}, platform) == "points[0].p_l_m");
+}
+
+TEST_CASE("motion compensation of a moving scanner's scan of a static wall reproduces the wall", "[EQ-2.20][property]") {
+  rc::prop("every compensated point lies on the wall plane", [] {
+    const Vec3 p0 = *fovx::test::vec3_in(-5, 5), v = *fovx::test::vec3_in(-15, 15), a = *fovx::test::vec3_in(-3, 3);
+    const EulerAngles e0{*fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-3, 3)};
+    const EulerRates rates{*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)};
+    auto truth = [&](double t) {
+      NavigationSolution nav;
+      nav.t_nav_s = t;
+      nav.t_o_b_m = p0 + v * t + 0.5 * a * t * t;
+      nav.v_o_b_m_s = v + a * t;
+      nav.a_o_b_m_s2 = a;
+      nav.euler = {e0.phi_rad + rates.phi_rad_s * t, e0.theta_rad + rates.theta_rad_s * t, e0.psi_rad + rates.psi_rad_s * t};
+      nav.euler_rates = rates;
+      return nav;
+    };
+    LaserPlatform platform;
+    platform.T_b_from_l = homogeneous_transform(*fovx::test::any_rotation(), *fovx::test::vec3_in(-0.5, 0.5));
+    for (int k = 0; k < 4; ++k) platform.navigation.push_back(truth(0.01 * k));
+    // A wall: unit normal n, offset d (n·p = d), far enough that the scanner stays on one side.
+    const Vec3 n = (*fovx::test::vec3_in(-1, 1) + Vec3(0, 0, 1e-3)).normalized();
+    const double d = 40.0 + n.dot(p0);
+    std::vector<TimedLaserPoint> points;
+    for (int i = 0; i < 200; ++i) {
+      const double t = 0.001 + 0.03 * i / 200.0;
+      const NavigationSolution pose = truth(t);
+      const Mat4 T_o_from_l = compose(transform_o_from_b(PoseAtTime{pose.t_o_b_m, pose.euler}), platform.T_b_from_l);
+      const double phi = -2.3 + 4.6 * i / 200.0;
+      const Vec3 direction_l(std::sin(phi), 0.0, std::cos(phi));
+      const Vec3 origin_o = T_o_from_l.topRightCorner<3, 1>();
+      const double along = n.dot(T_o_from_l.topLeftCorner<3, 3>() * direction_l);
+      if (along < 0.05) continue;
+      points.push_back({t, (d - n.dot(origin_o)) / along * direction_l});
+    }
+    RC_PRE(!points.empty());
+    for (const Vec3& p : points_o_motion_compensated(points, platform)) RC_ASSERT(std::abs(n.dot(p) - d) < 1e-8);
+  });
+}

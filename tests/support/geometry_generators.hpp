@@ -1,0 +1,53 @@
+#pragma once
+// Shared test helpers: closeness of Eigen objects and rapidcheck generators for geometric inputs.
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <rapidcheck.h>
+
+#include "geometry/rigid_transform.hpp"
+#include "geometry/rotation.hpp"
+
+namespace fovx::test {
+
+inline constexpr double kPi = std::numbers::pi;
+
+template <typename A, typename B>
+double max_abs_difference(const A& a, const B& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
+
+/// A double uniformly in [lo, hi], from rapidcheck's integer generator so that shrinking works.
+inline rc::Gen<double> uniform(double lo, double hi) {
+  return rc::gen::map(rc::gen::inRange<int>(0, 1000001), [lo, hi](int k) { return lo + (hi - lo) * k / 1e6; });
+}
+
+inline rc::Gen<Vec3> vec3_in(double lo, double hi) {
+  return rc::gen::apply([](double x, double y, double z) { return Vec3(x, y, z); }, uniform(lo, hi), uniform(lo, hi),
+                        uniform(lo, hi));
+}
+
+/// Euler angles over the whole domain: Φ, Ψ in [−π, π], Θ in [−π/2, π/2].
+inline rc::Gen<EulerAngles> any_euler() {
+  return rc::gen::apply([](double phi, double theta, double psi) { return EulerAngles{phi, theta, psi}; },
+                        uniform(-kPi, kPi), uniform(-kPi / 2, kPi / 2), uniform(-kPi, kPi));
+}
+
+/// A rotation drawn from a random unit quaternion (independent of the Euler code under test).
+inline rc::Gen<Mat3> any_rotation() {
+  return rc::gen::map(rc::gen::apply([](double w, double x, double y, double z) { return Eigen::Vector4d(w, x, y, z); },
+                                     uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)),
+                      [](Eigen::Vector4d q) {
+                        if (q.norm() < 1e-3) q = Eigen::Vector4d(1, 0, 0, 0);
+                        q.normalize();
+                        return Eigen::Quaterniond(q(0), q(1), q(2), q(3)).toRotationMatrix();
+                      });
+}
+
+inline rc::Gen<Mat4> any_rigid_transform() {
+  return rc::gen::apply([](const Mat3& R, const Vec3& t) { return homogeneous_transform(R, t); }, any_rotation(),
+                        vec3_in(-100, 100));
+}
+
+}  // namespace fovx::test

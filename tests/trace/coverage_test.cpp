@@ -1,0 +1,80 @@
+// The traceability check on a small synthetic project: it must see complete IDs as complete and
+// report every kind of gap.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "trace/coverage.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+}
+
+const std::string kHeader = "{\"header\": {\"source\": \"test\"}}\n";
+
+std::string vector_lines(const std::string& id, int count) {
+  std::string lines;
+  for (int i = 0; i < count; ++i) lines += "{\"id\": \"" + id + "\", \"in\": {}, \"out\": {}, \"tol\": {\"abs\": 0, \"why\": \"t\"}}\n";
+  return lines;
+}
+
+// A project in which EQ-9.1 is complete, EQ-9.2 lacks its property test and has two vectors only,
+// EQ-9.3 is planned, and section 9.9 is planned as a whole.
+fs::path synthetic_project() {
+  const fs::path root = fs::temp_directory_path() / "fovx_trace_test";
+  fs::remove_all(root);
+  write(root / "spec/9.1-demo.md", "# 9.1\n### EQ-9.1 complete\nsee ERR-9.1\n### EQ-9.2 partial\n### EQ-9.3 later\nStatus: planned\n");
+  write(root / "spec/9.9-later.md", "# 9.9\nStatus: planned\n### EQ-9.9 all later\n");
+  write(root / "spec/errata.md", "## ERR-9.1 something\n");
+  write(root / "src/m/f.hpp", "/// spec: EQ-9.1\nint f();\n/// spec: EQ-9.2\nint g();\n");
+  write(root / "tests/t.cpp",
+        "TEST_CASE(\"a\", \"[EQ-9.1][analytic]\")\nTEST_CASE(\"b\", \"[EQ-9.1][property][ERR-9.1]\")\n"
+        "TEST_CASE(\"c\", \"[EQ-9.2][analytic]\")\n");
+  write(root / "fixtures/vectors/a.jsonl", kHeader + vector_lines("EQ-9.1", 3) + vector_lines("EQ-9.2", 2));
+  return root;
+}
+
+bool has_problem(const fovx::trace::CoverageReport& r, const std::string& text) {
+  for (const auto& p : r.problems) {
+    if (p.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("traceability: complete, partial and planned IDs", "[trace]") {
+  const fs::path root = synthetic_project();
+  const auto report = fovx::trace::coverage_of(root);
+  std::ostringstream table;
+  fovx::trace::print_coverage(report, table);
+  INFO(table.str());
+  REQUIRE(report.sections.size() == 2);
+  CHECK(report.sections[0].ids == 3);
+  CHECK(report.sections[0].planned == 1);
+  CHECK(report.sections[0].with_function == 2);
+  CHECK(report.sections[0].with_property == 1);
+  CHECK(report.sections[0].with_vectors == 1);
+  CHECK(report.sections[1].planned == 1);
+  CHECK(report.problems.size() == 1);
+  CHECK(has_problem(report, "EQ-9.2 lacks [property] test, conformance vectors (2 < 3)"));
+  CHECK(table.str().find("planned") != std::string::npos);
+}
+
+TEST_CASE("traceability: unknown IDs and unpinned errata are problems", "[trace]") {
+  const fs::path root = synthetic_project();
+  write(root / "src/m/g.hpp", "/// spec: EQ-9.7\n");
+  write(root / "tests/u.cpp", "TEST_CASE(\"d\", \"[EQ-9.8][analytic]\")\n");
+  write(root / "spec/errata.md", "## ERR-9.1 something\n## ERR-9.2 unpinned\n");
+  write(root / "spec/9.9-later.md", "Status: planned\n### EQ-9.9 all later\ncites ERR-9.5\n");
+  const auto report = fovx::trace::coverage_of(root);
+  CHECK(has_problem(report, "code cites EQ-9.7, which the spec does not define"));
+  CHECK(has_problem(report, "a test cites EQ-9.8, which the spec does not define"));
+  CHECK(has_problem(report, "ERR-9.2 has no test that pins it"));
+  CHECK(has_problem(report, "cites ERR-9.5, which spec/errata.md does not define"));
+}
