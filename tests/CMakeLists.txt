@@ -13,7 +13,8 @@ add_executable(fovx_tests
 )
 target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch)
 target_include_directories(fovx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                              FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(fovx_tests)
 
 add_test(NAME traceability COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR})

@@ -22,7 +22,7 @@ Vec3 ned_from_geodetic(const Geodetic& origin, const Geodetic& point);
 Geodetic geodetic_from_ned(const Geodetic& origin, const Vec3& ned_m);
 
 /// The flat-earth model the dissertation assumes for o: north = Δφ·(M+h0), east = Δλ·cos φ0·(N+h0),
-/// down = −Δh, with M and N the WGS84 radii of curvature at the origin (ERR-2.9).
+/// down = −Δh, with M and N the WGS84 radii of curvature at the origin (ERR-2.8).
 /// spec: ALG-ned-flat-earth
 Vec3 ned_from_geodetic_flat_earth(const Geodetic& origin, const Geodetic& point);
 

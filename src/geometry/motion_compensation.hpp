@@ -21,7 +21,7 @@ struct LaserPlatform {
 };
 
 /// p_o,i = T_o_from_b(t_i)·T_b_from_l·p_l,i, with T_o_from_b(t_i) extrapolated by EQ-2.13 from the
-/// latest solution valid at or before t_i (ERR-2.8 for the printed factor order).
+/// latest solution valid at or before t_i (ERR-2.7 for the printed factor order).
 /// spec: EQ-2.20
 std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
                                               const LaserPlatform& platform);

@@ -13,7 +13,7 @@ struct NavigationSolution {
   Vec3 v_o_b_m_s = Vec3::Zero();    ///< its first time derivative in o
   Vec3 a_o_b_m_s2 = Vec3::Zero();   ///< its second time derivative in o
   EulerAngles euler;                ///< attitude of b relative to o (R_o_from_b by EQ-2.4)
-  EulerRates euler_rates;           ///< d/dt of euler (not body rates; ERR-2.7)
+  EulerRates euler_rates;           ///< d/dt of euler (not body rates; ERR-2.6)
 };
 
 /// The pose of b in o at one instant.

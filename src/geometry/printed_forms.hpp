@@ -18,7 +18,7 @@ Mat3 rotation_eq_2_4(const EulerAngles& euler);
 Vec3 point_s_eq_2_1(const Mat3& R_bs, const Vec3& t_bs, const Vec3& p_b);
 /// Eq. 2.11 as printed: bT_l = (cT_l)⁻¹·(bT_c)⁻¹ with pose matrices; it yields the pose of b in l. ERR-2.5.
 Mat4 transform_eq_2_11(const Mat4& T_c_l, const Mat4& T_b_c);
-/// Eq. 2.20 as printed: (oT_l)⁻¹ = (oT_b)⁻¹·(bT_l)⁻¹, the factors in reversed order. ERR-2.8.
+/// Eq. 2.20 as printed: (oT_l)⁻¹ = (oT_b)⁻¹·(bT_l)⁻¹, the factors in reversed order. ERR-2.7.
 Mat4 transform_eq_2_20(const Mat4& T_o_b, const Mat4& T_b_l);
 
 }  // namespace fovx::printed

@@ -17,7 +17,7 @@ struct EulerAngles {
   double psi_rad = 0.0;    ///< yaw Ψ, about the original z axis
 };
 
-/// Time derivatives of EulerAngles; not the body rates (see ERR-2.7).
+/// Time derivatives of EulerAngles; not the body rates (see ERR-2.6).
 struct EulerRates {
   double phi_rad_s = 0.0;
   double theta_rad_s = 0.0;

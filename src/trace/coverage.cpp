@@ -22,6 +22,11 @@ struct Evidence {
 
 std::string at(const Location& where) { return where.file + ":" + std::to_string(where.line); }
 
+// Locations are reported relative to the project root, as a reviewer would type them.
+void make_relative(std::vector<Citation>& citations, const fs::path& root) {
+  for (Citation& c : citations) c.where.file = fs::relative(c.where.file, root).string();
+}
+
 std::string fraction(int have, int of) { return std::to_string(have) + "/" + std::to_string(of); }
 
 bool is_erratum(const std::string& id) { return id.rfind("ERR-", 0) == 0; }
@@ -49,10 +54,13 @@ std::string missing_evidence(const Evidence& e) {
 }  // namespace
 
 CoverageReport coverage_of(const fs::path& root) {
-  const SpecIndex spec = read_spec(root / "spec");
-  const std::vector<Citation> code = read_code_citations(root / "src");
-  const std::vector<Citation> tests = read_test_citations(root / "tests");
-  const std::vector<Citation> vectors = read_vector_citations(root / "fixtures" / "vectors");
+  SpecIndex spec = read_spec(root / "spec");
+  std::vector<Citation> code = read_code_citations(root / "src");
+  std::vector<Citation> tests = read_test_citations(root / "tests");
+  std::vector<Citation> vectors = read_vector_citations(root / "fixtures" / "vectors");
+  for (auto* citations : {&code, &tests, &vectors}) make_relative(*citations, root);
+  for (SpecEntry& e : spec.entries) e.where.file = fs::relative(e.where.file, root).string();
+  for (auto& [id, where] : spec.errata_cited) where.file = fs::relative(where.file, root).string();
 
   CoverageReport report;
   std::set<std::string> known(spec.errata.begin(), spec.errata.end());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -107,19 +108,21 @@ std::vector<Citation> read_code_citations(const fs::path& src_dir) {
 std::vector<Citation> read_test_citations(const fs::path& tests_dir) {
   std::vector<Citation> citations;
   for (const fs::path& file : files_under(tests_dir, {".cpp"})) {
-    for_each_line(file, [&](const std::string& line, int number) {
-      std::smatch m;
-      if (!std::regex_search(line, m, kTestCase)) return;
-      const std::string tags = m[1];
+    std::ifstream in(file);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    // A TEST_CASE's name and tags may stand on separate lines, so the whole file is searched.
+    for (std::sregex_iterator it(text.begin(), text.end(), kTestCase), end; it != end; ++it) {
+      const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + it->position(), '\n'));
+      const std::string tags = (*it)[1];
       std::vector<std::string> names;
-      for (std::sregex_iterator it(tags.begin(), tags.end(), kTag), end; it != end; ++it) names.push_back((*it)[1]);
+      for (std::sregex_iterator t(tags.begin(), tags.end(), kTag), tend; t != tend; ++t) names.push_back((*t)[1]);
       const bool analytic = std::find(names.begin(), names.end(), "analytic") != names.end();
       const bool property = std::find(names.begin(), names.end(), "property") != names.end();
       for (const std::string& name : names) {
         if (!std::regex_match(name, kSpecId)) continue;
-        citations.push_back(Citation{name, Location{file.string(), number}, analytic, property});
+        citations.push_back(Citation{name, Location{file.string(), line}, analytic, property});
       }
-    });
+    }
   }
   return citations;
 }

@@ -1,4 +1,4 @@
-// spec: ALG-ned-from-geodetic, ALG-geodetic-from-ned, ALG-ned-flat-earth, ERR-2.9
+// spec: ALG-ned-from-geodetic, ALG-geodetic-from-ned, ALG-ned-flat-earth, ERR-2.8
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
@@ -105,7 +105,7 @@ TEST_CASE("the flat-earth error stays within the stated bound", "[ALG-ned-flat-e
   });
 }
 
-TEST_CASE("the flat earth misses the curvature drop that the exact NED frame shows", "[ERR-2.9][analytic]") {
+TEST_CASE("the flat earth misses the curvature drop that the exact NED frame shows", "[ERR-2.8][analytic]") {
   // 10 km east of 52° N on the ellipsoid: the tangent plane is d²/(2N) ≈ 7.8 m above the surface.
   const Geodetic origin{52, 10, 0};
   const Geodetic p = geodetic_from_ned(origin, Vec3(0, 10e3, 0));

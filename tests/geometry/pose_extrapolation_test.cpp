@@ -1,4 +1,4 @@
-// spec: EQ-2.13, ALG-attitude-body-rates, ERR-2.7
+// spec: EQ-2.13, ALG-attitude-body-rates, ERR-2.6
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
@@ -117,7 +117,7 @@ TEST_CASE("body-rate extrapolation is a flow and agrees with Euler-rate integrat
   });
 }
 
-TEST_CASE("treating body rates as Euler rates in eq. 2.13 is wrong once the carrier is rolled", "[ERR-2.7][analytic]") {
+TEST_CASE("treating body rates as Euler rates in eq. 2.13 is wrong once the carrier is rolled", "[ERR-2.6][analytic]") {
   const EulerAngles rolled{0.5, 0.1, 0.0};
   const Vec3 omega_b(0.0, 0.3, 0.0);  // pure body pitch rate
   NavigationSolution naive;

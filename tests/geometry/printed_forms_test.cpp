@@ -1,5 +1,5 @@
 // Pins of the §2.2 errata: the printed forms next to what fovx implements.
-// spec: ERR-2.1, ERR-2.2, ERR-2.5, ERR-2.8
+// spec: ERR-2.1, ERR-2.2, ERR-2.5, ERR-2.7
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
@@ -57,7 +57,7 @@ TEST_CASE("printed eq. 2.11 yields the inverse of the laser pose on the carrier"
   });
 }
 
-TEST_CASE("printed eq. 2.20 multiplies the inverses in the wrong order", "[ERR-2.8][analytic]") {
+TEST_CASE("printed eq. 2.20 multiplies the inverses in the wrong order", "[ERR-2.7][analytic]") {
   const Mat4 T_o_from_b = homogeneous_transform(rotation_z(kPi / 2), Vec3(10, 0, 0));
   const Mat4 T_b_from_l = homogeneous_transform(Mat3::Identity(), Vec3(1, 0, 0));
   const Mat4 T_l_from_o = inverse_transform(compose(T_o_from_b, T_b_from_l));

@@ -1,10 +1,12 @@
 // The traceability check on a small synthetic project: it must see complete IDs as complete and
 // report every kind of gap.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "trace/coverage.hpp"
+#include "trace/spec_index.hpp"
 
 namespace fs = std::filesystem;
 
@@ -25,8 +27,9 @@ std::string vector_lines(const std::string& id, int count) {
 
 // A project in which EQ-9.1 is complete, EQ-9.2 lacks its property test and has two vectors only,
 // EQ-9.3 is planned, and section 9.9 is planned as a whole.
-fs::path synthetic_project() {
-  const fs::path root = fs::temp_directory_path() / "fovx_trace_test";
+// Each test case gets its own directory: ctest runs them in parallel.
+fs::path synthetic_project(const std::string& name) {
+  const fs::path root = fs::temp_directory_path() / ("fovx_trace_test_" + name);
   fs::remove_all(root);
   write(root / "spec/9.1-demo.md", "# 9.1\n### EQ-9.1 complete\nsee ERR-9.1\n### EQ-9.2 partial\n### EQ-9.3 later\nStatus: planned\n");
   write(root / "spec/9.9-later.md", "# 9.9\nStatus: planned\n### EQ-9.9 all later\n");
@@ -49,7 +52,7 @@ bool has_problem(const fovx::trace::CoverageReport& r, const std::string& text) 
 }  // namespace
 
 TEST_CASE("traceability: complete, partial and planned IDs", "[trace]") {
-  const fs::path root = synthetic_project();
+  const fs::path root = synthetic_project("complete");
   const auto report = fovx::trace::coverage_of(root);
   std::ostringstream table;
   fovx::trace::print_coverage(report, table);
@@ -67,7 +70,7 @@ TEST_CASE("traceability: complete, partial and planned IDs", "[trace]") {
 }
 
 TEST_CASE("traceability: unknown IDs and unpinned errata are problems", "[trace]") {
-  const fs::path root = synthetic_project();
+  const fs::path root = synthetic_project("unknown");
   write(root / "src/m/g.hpp", "/// spec: EQ-9.7\n");
   write(root / "tests/u.cpp", "TEST_CASE(\"d\", \"[EQ-9.8][analytic]\")\n");
   write(root / "spec/errata.md", "## ERR-9.1 something\n## ERR-9.2 unpinned\n");
@@ -77,4 +80,15 @@ TEST_CASE("traceability: unknown IDs and unpinned errata are problems", "[trace]
   CHECK(has_problem(report, "a test cites EQ-9.8, which the spec does not define"));
   CHECK(has_problem(report, "ERR-9.2 has no test that pins it"));
   CHECK(has_problem(report, "cites ERR-9.5, which spec/errata.md does not define"));
+}
+
+TEST_CASE("the project's spec numbers chapter 4 as printed, without EQ-4.15", "[ERR-4.1][analytic]") {
+  const auto spec = fovx::trace::read_spec(fs::path(FOVX_SOURCE_DIR) / "spec");
+  auto defined = [&](const std::string& id) {
+    return std::any_of(spec.entries.begin(), spec.entries.end(), [&](const auto& e) { return e.id == id; });
+  };
+  CHECK(defined("EQ-4.14"));
+  CHECK(defined("EQ-4.16"));
+  CHECK_FALSE(defined("EQ-4.15"));
+  for (int n = 1; n <= 63; ++n) CHECK(defined("EQ-2." + std::to_string(n)));
 }
