@@ -34,11 +34,14 @@ Eigen::Matrix<double, Rows, Cols> matrix_from(const nlohmann::json& value, const
 
 }  // namespace
 
-Inputs::Inputs(const nlohmann::json& object, std::string context) : object_(&object), context_(std::move(context)) {
-  if (!object.is_object()) throw ProtocolError(context_ + " must be a JSON object");
+Inputs::Inputs(const nlohmann::json& object, std::string prefix) : object_(&object), prefix_(std::move(prefix)) {
+  if (!object.is_object()) {
+    throw ProtocolError(prefix_.empty() ? "the inputs must be a JSON object"
+                                        : "input '" + prefix_.substr(0, prefix_.size() - 1) + "' must be a JSON object");
+  }
 }
 
-std::string Inputs::where(const std::string& name) const { return context_ + " '" + name + "'"; }
+std::string Inputs::where(const std::string& name) const { return "input '" + prefix_ + name + "'"; }
 
 const nlohmann::json& Inputs::take(const std::string& name) {
   const auto it = object_->find(name);
@@ -60,15 +63,13 @@ Vec3 Inputs::vec3(const std::string& name) {
 Mat3 Inputs::mat3(const std::string& name) { return matrix_from<3, 3>(take(name), where(name)); }
 Mat4 Inputs::mat4(const std::string& name) { return matrix_from<4, 4>(take(name), where(name)); }
 
-Inputs Inputs::object(const std::string& name) { return Inputs(take(name), context_ + " '" + name + "'"); }
-
 std::vector<Inputs> Inputs::objects(const std::string& name) {
   const nlohmann::json& value = take(name);
   if (!value.is_array()) throw ProtocolError(where(name) + " must be an array of objects");
   std::vector<Inputs> items;
   items.reserve(value.size());
   for (std::size_t i = 0; i < value.size(); ++i) {
-    items.emplace_back(value[i], context_ + " '" + name + "[" + std::to_string(i) + "]'");
+    items.emplace_back(value[i], prefix_ + name + "[" + std::to_string(i) + "].");
   }
   return items;
 }

@@ -22,15 +22,13 @@ public:
 /// Named inputs of one evaluation; every input must be read exactly once (finish() rejects extras).
 class Inputs {
 public:
-  explicit Inputs(const nlohmann::json& object, std::string context = "input");
+  explicit Inputs(const nlohmann::json& object, std::string prefix = "");
 
   double number(const std::string& name);
   Vec3 vec3(const std::string& name);
   Mat3 mat3(const std::string& name);
   Mat4 mat4(const std::string& name);
-  /// A nested object with named inputs of its own (e.g. one navigation solution).
-  Inputs object(const std::string& name);
-  /// An array of nested objects.
+  /// An array of nested objects, each with named inputs of its own (e.g. navigation solutions).
   std::vector<Inputs> objects(const std::string& name);
   /// Throws ProtocolError naming the first input that no one read.
   void finish() const;
@@ -40,7 +38,7 @@ private:
   std::string where(const std::string& name) const;
 
   const nlohmann::json* object_;
-  std::string context_;
+  std::string prefix_;  ///< the path of a nested object, e.g. "navigation[2]."
   std::set<std::string> used_;
 };
 

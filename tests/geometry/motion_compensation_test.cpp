@@ -68,29 +68,20 @@ TEST_CASE("bad navigation histories and points are rejected by name", "[EQ-2.20]
 
 TEST_CASE("motion compensation of a moving scanner's scan of a static wall reproduces the wall", "[EQ-2.20][property]") {
   rc::prop("every compensated point lies on the wall plane", [] {
-    const Vec3 p0 = *fovx::test::vec3_in(-5, 5), v = *fovx::test::vec3_in(-15, 15), a = *fovx::test::vec3_in(-3, 3);
-    const EulerAngles e0{*fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-3, 3)};
-    const EulerRates rates{*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)};
-    auto truth = [&](double t) {
-      NavigationSolution nav;
-      nav.t_nav_s = t;
-      nav.t_o_b_m = p0 + v * t + 0.5 * a * t * t;
-      nav.v_o_b_m_s = v + a * t;
-      nav.a_o_b_m_s2 = a;
-      nav.euler = {e0.phi_rad + rates.phi_rad_s * t, e0.theta_rad + rates.theta_rad_s * t, e0.psi_rad + rates.psi_rad_s * t};
-      nav.euler_rates = rates;
-      return nav;
-    };
+    const fovx::test::ConstantRateMotion motion{
+        *fovx::test::vec3_in(-5, 5), *fovx::test::vec3_in(-15, 15), *fovx::test::vec3_in(-3, 3),
+        {*fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-3, 3)},
+        {*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)}};
     LaserPlatform platform;
     platform.T_b_from_l = homogeneous_transform(*fovx::test::any_rotation(), *fovx::test::vec3_in(-0.5, 0.5));
-    for (int k = 0; k < 4; ++k) platform.navigation.push_back(truth(0.01 * k));
+    for (int k = 0; k < 4; ++k) platform.navigation.push_back(motion.at(0.01 * k));
     // A wall: unit normal n, offset d (n·p = d), far enough that the scanner stays on one side.
     const Vec3 n = (*fovx::test::vec3_in(-1, 1) + Vec3(0, 0, 1e-3)).normalized();
-    const double d = 40.0 + n.dot(p0);
+    const double d = 40.0 + n.dot(motion.p0);
     std::vector<TimedLaserPoint> points;
     for (int i = 0; i < 200; ++i) {
       const double t = 0.001 + 0.03 * i / 200.0;
-      const NavigationSolution pose = truth(t);
+      const NavigationSolution pose = motion.at(t);
       const Mat4 T_o_from_l = compose(transform_o_from_b(PoseAtTime{pose.t_o_b_m, pose.euler}), platform.T_b_from_l);
       const double phi = -2.3 + 4.6 * i / 200.0;
       const Vec3 direction_l(std::sin(phi), 0.0, std::cos(phi));

@@ -55,22 +55,13 @@ TEST_CASE("a measurement before the navigation solution is rejected", "[EQ-2.13]
 
 TEST_CASE("extrapolation is exact for constant acceleration and constant Euler rates", "[EQ-2.13][property]") {
   rc::prop("pose_extrapolated(truth(t_nav), t_s) = truth(t_s)", [] {
-    const Vec3 p0 = *fovx::test::vec3_in(-1000, 1000), v = *fovx::test::vec3_in(-30, 30), a = *fovx::test::vec3_in(-5, 5);
-    const EulerAngles e0 = *fovx::test::any_euler();
-    const EulerRates rates{*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)};
+    const fovx::test::ConstantRateMotion motion{
+        *fovx::test::vec3_in(-1000, 1000), *fovx::test::vec3_in(-30, 30), *fovx::test::vec3_in(-5, 5),
+        *fovx::test::any_euler(),
+        {*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)}};
     const double t_nav = *fovx::test::uniform(0, 100), dt = *fovx::test::uniform(0, 0.5);
-    auto truth = [&](double t) {
-      NavigationSolution nav;
-      nav.t_nav_s = t;
-      nav.t_o_b_m = p0 + v * t + 0.5 * a * t * t;
-      nav.v_o_b_m_s = v + a * t;
-      nav.a_o_b_m_s2 = a;
-      nav.euler = {e0.phi_rad + rates.phi_rad_s * t, e0.theta_rad + rates.theta_rad_s * t, e0.psi_rad + rates.psi_rad_s * t};
-      nav.euler_rates = rates;
-      return nav;
-    };
-    const PoseAtTime pose = pose_extrapolated(truth(t_nav), t_nav + dt);
-    const NavigationSolution expected = truth(t_nav + dt);
+    const PoseAtTime pose = pose_extrapolated(motion.at(t_nav), t_nav + dt);
+    const NavigationSolution expected = motion.at(t_nav + dt);
     RC_ASSERT(max_abs_difference(pose.t_o_b_m, expected.t_o_b_m) < 1e-7);
     RC_ASSERT(std::abs(pose.euler.psi_rad - expected.euler.psi_rad) < 1e-11);
     RC_ASSERT(max_abs_difference(transform_o_from_b(pose).topLeftCorner<3, 3>(),

@@ -51,3 +51,29 @@ inline rc::Gen<Mat4> any_rigid_transform() {
 }
 
 }  // namespace fovx::test
+
+#include "geometry/pose_extrapolation.hpp"
+
+namespace fovx::test {
+
+/// A carrier moving with constant acceleration and constant Euler-angle rates: the motion for which
+/// eq. 2.13 is exact. at(t) is its true navigation solution at time t.
+struct ConstantRateMotion {
+  Vec3 p0 = Vec3::Zero(), v = Vec3::Zero(), a = Vec3::Zero();
+  EulerAngles e0;
+  EulerRates rates;
+
+  NavigationSolution at(double t) const {
+    NavigationSolution nav;
+    nav.t_nav_s = t;
+    nav.t_o_b_m = p0 + v * t + 0.5 * a * t * t;
+    nav.v_o_b_m_s = v + a * t;
+    nav.a_o_b_m_s2 = a;
+    nav.euler = {e0.phi_rad + rates.phi_rad_s * t, e0.theta_rad + rates.theta_rad_s * t,
+                 e0.psi_rad + rates.psi_rad_s * t};
+    nav.euler_rates = rates;
+    return nav;
+  }
+};
+
+}  // namespace fovx::test
