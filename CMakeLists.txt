@@ -25,7 +25,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(octomap REQUIRED)
 find_package(GeographicLib REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

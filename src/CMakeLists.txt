@@ -8,6 +8,18 @@ add_library(fovx
   geometry/pose_extrapolation.cpp
   geometry/motion_compensation.cpp
   geometry/local_frame.cpp
+  core/random.cpp
+  sensors/laser_beam.cpp
+  sensors/time_of_flight.cpp
+  sensors/intensity.cpp
+  sensors/scan_geometry.cpp
+  sensors/beam_model.cpp
+  sensors/inverse_sensor_model.cpp
+  sensors/camera_model.cpp
+  sensors/distortion.cpp
+  sensors/presets.cpp
+  sensors/printed_forms.cpp
+  conformance/sensor_evaluators.cpp
   conformance/json_io.cpp
   conformance/geometry_evaluators.cpp
   conformance/registry.cpp

@@ -10,8 +10,14 @@ add_executable(fovx_tests
   geometry/local_frame_test.cpp
   conformance/vector_runner_test.cpp
   trace/coverage_test.cpp
+  sensors/laser_physics_test.cpp
+  sensors/beam_model_test.cpp
+  sensors/inverse_sensor_model_test.cpp
+  sensors/camera_model_test.cpp
+  sensors/distortion_test.cpp
 )
-target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch)
+target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
+                                         opencv_core opencv_calib3d)
 target_include_directories(fovx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -50,6 +50,11 @@ void require_non_negative(double value, std::string_view argument) {
   if (value < 0.0) fail(argument, "must be >= 0 (got " + number_text(value) + ")");
 }
 
+void require_positive(double value, std::string_view argument) {
+  require_finite(value, argument);
+  if (value <= 0.0) fail(argument, "must be > 0 (got " + number_text(value) + ")");
+}
+
 void require_rotation(const Eigen::Matrix3d& R, std::string_view argument) {
   require_finite(R, argument);
   const double orthonormality_error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();

@@ -11,6 +11,7 @@ void require_finite(double value, std::string_view argument);
 void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument);
 void require_in_range(double value, double lo, double hi, std::string_view argument);
 void require_non_negative(double value, std::string_view argument);
+void require_positive(double value, std::string_view argument);
 
 /// Tolerance on max|RᵀR − I| for a matrix to count as a rotation (spec/conventions.md).
 inline constexpr double kRotationTolerance = 1e-8;

@@ -4,10 +4,12 @@
 
 #include "core/invalid_argument.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 
 using namespace fovx;
 using fovx::test::kPi;
 using fovx::test::max_abs_difference;
+using fovx::test::rejected_argument;
 
 namespace {
 
@@ -19,16 +21,6 @@ struct HandChain {
   Mat4 T_b_from_c = homogeneous_transform((Mat3() << 0, 0, 1, 1, 0, 0, 0, 1, 0).finished(), Vec3(1, 0, 0.5));
   Mat4 T_c_from_l = homogeneous_transform(Mat3::Identity(), Vec3(0, 0.1, 0));
 };
-
-template <typename F>
-std::string rejected_argument(F f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.argument();
-  }
-  return "(nothing rejected)";
-}
 
 }  // namespace
 

@@ -1,0 +1,103 @@
+#include "sensors/inverse_sensor_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <numbers>
+
+#include "core/invalid_argument.hpp"
+#include "core/require.hpp"
+
+namespace fovx {
+namespace {
+
+const double kSqrtTwoPi = std::sqrt(2.0 * std::numbers::pi);
+
+void require_range_pair(double z_m, double z_p_m, double z_max_m) {
+  require_positive(z_max_m, "z_max_m");
+  require_in_range(z_m, 0.0, z_max_m, "z_m");
+  require_non_negative(z_p_m, "z_p_m");
+}
+
+void require_hit(double z_p_m, double z_max_m) {
+  if (z_p_m > z_max_m) throw InvalidArgument("z_p_m", "lies beyond z_max_m: use inverse_sensor_probability (eq. 2.27)");
+}
+
+InverseSensorModel with_peak(double peak_probability) {
+  InverseSensorModel model;
+  model.eta = eta_for_peak_probability(peak_probability, model.sigma_m, model.p_unknown);
+  return model;
+}
+
+}  // namespace
+
+double ideal_inverse_sensor_probability(double z_m, double z_p_m, double z_max_m) {
+  require_range_pair(z_m, z_p_m, z_max_m);
+  require_hit(z_p_m, z_max_m);
+  if (z_m < z_p_m) return 0.0;
+  return z_m == z_p_m ? 1.0 : 0.5;
+}
+
+double base_probability(const InverseSensorModel& model, double z_m, double z_p_m) {
+  require_admissible(model);
+  require_range_pair(z_m, z_p_m, model.z_max_m);
+  require_hit(z_p_m, model.z_max_m);
+  return z_m < z_p_m ? model.p_free : model.p_unknown;
+}
+
+double object_probability(const InverseSensorModel& model, double z_m, double z_p_m) {
+  const double base = base_probability(model, z_m, z_p_m);
+  const double d = (z_m - z_p_m) / model.sigma_m;
+  return (model.eta / (model.sigma_m * kSqrtTwoPi) + model.p_unknown - base) * std::exp(-0.5 * d * d);
+}
+
+std::optional<double> inverse_sensor_probability(const InverseSensorModel& model, double z_m, double z_p_m) {
+  require_admissible(model);
+  require_range_pair(z_m, z_p_m, model.z_max_m);
+  if (z_p_m > model.z_max_m) {
+    if (z_m < model.z_max_m) return model.p_free;
+    return std::nullopt;
+  }
+  // EQ-2.26 keeps the exact value in [0, 1]; the clamp only removes rounding at the admissible limit.
+  return std::clamp(base_probability(model, z_m, z_p_m) + object_probability(model, z_m, z_p_m), 0.0, 1.0);
+}
+
+double max_admissible_eta(double sigma_m, double p_unknown) {
+  require_positive(sigma_m, "sigma_m");
+  require_in_range(p_unknown, 0.0, 1.0, "p_unknown");
+  return (1.0 - p_unknown) * sigma_m * kSqrtTwoPi;
+}
+
+double eta_for_peak_probability(double peak_probability, double sigma_m, double p_unknown) {
+  require_positive(sigma_m, "sigma_m");
+  require_in_range(p_unknown, 0.0, 1.0, "p_unknown");
+  require_in_range(peak_probability, p_unknown, 1.0, "peak_probability");
+  return (peak_probability - p_unknown) * sigma_m * kSqrtTwoPi;
+}
+
+void require_admissible(const InverseSensorModel& model) {
+  require_in_range(model.p_unknown, 0.0, 1.0, "p_unknown");
+  if (model.p_unknown == 0.0 || model.p_unknown == 1.0) throw InvalidArgument("p_unknown", "must lie strictly inside (0, 1)");
+  require_in_range(model.p_free, 0.0, model.p_unknown, "p_free");
+  if (model.p_free == 0.0 || model.p_free == model.p_unknown) {
+    throw InvalidArgument("p_free", "must lie strictly between 0 and p_unknown");
+  }
+  require_positive(model.sigma_m, "sigma_m");
+  require_positive(model.z_max_m, "z_max_m");
+  const double eta_max = max_admissible_eta(model.sigma_m, model.p_unknown);
+  require_finite(model.eta, "eta");
+  if (model.eta < 0.0 || model.eta > eta_max) {
+    throw InvalidArgument("eta", "is not admissible (eq. 2.26): it must lie in [0, (1 - p_unknown)·sigma·sqrt(2π)] = [0, " +
+                                     std::to_string(eta_max) + "] for sigma_m = " + std::to_string(model.sigma_m));
+  }
+}
+
+namespace inverse_model_presets {
+
+InverseSensorModel laser_hit_p08() { return with_peak(0.8); }
+InverseSensorModel laser_admissible_limit() { return with_peak(1.0); }
+InverseSensorModel laser_weak_hit_p06() { return with_peak(0.6); }
+
+}  // namespace inverse_model_presets
+
+}  // namespace fovx
