@@ -17,27 +17,43 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run_eval(const std::string& id, bool list) {
+// One evaluation; returns the message of a failure, or an empty string.
+std::string evaluate_to(const std::string& id, const std::string& text, std::ostream& out) {
   using namespace fovx::conformance;
+  const nlohmann::json inputs = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (inputs.is_discarded()) return "not one valid JSON object";
+  try {
+    out << evaluate(id, inputs).dump() << "\n";
+    return "";
+  } catch (const ProtocolError& e) {
+    return e.what();
+  } catch (const fovx::InvalidArgument& e) {
+    return std::string("rejected: ") + e.what();
+  }
+}
+
+int run_eval(const std::string& id, bool list, bool jsonl) {
   if (list) {
-    for (const Evaluator& e : all_evaluators()) std::cout << e.id << "\n";
+    for (const auto& e : fovx::conformance::all_evaluators()) std::cout << e.id << "\n";
     return 0;
   }
-  const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
-  const nlohmann::json inputs = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (inputs.is_discarded()) {
-    std::cerr << "fovx eval: stdin is not one valid JSON object\n";
+  if (!jsonl) {
+    const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+    const std::string failure = evaluate_to(id, text, std::cout);
+    if (failure.empty()) return 0;
+    std::cerr << "fovx eval " << id << ": stdin: " << failure << "\n";
     return 2;
   }
-  try {
-    std::cout << evaluate(id, inputs).dump() << "\n";
-    return 0;
-  } catch (const ProtocolError& e) {
-    std::cerr << "fovx eval " << id << ": " << e.what() << "\n";
-  } catch (const fovx::InvalidArgument& e) {
-    std::cerr << "fovx eval " << id << ": rejected: " << e.what() << "\n";
+  std::string line;
+  for (int number = 1; std::getline(std::cin, line); ++number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string failure = evaluate_to(id, line, std::cout);
+    if (!failure.empty()) {
+      std::cerr << "fovx eval " << id << ": stdin line " << number << ": " << failure << "\n";
+      return 2;
+    }
   }
-  return 2;
+  return 0;
 }
 
 int run_conform(const std::vector<std::string>& files) {
@@ -64,9 +80,11 @@ int main(int argc, char** argv) {
 
   std::string eval_id;
   bool eval_list = false;
+  bool eval_jsonl = false;
   auto* eval = app.add_subcommand("eval", "Evaluate one spec entry: JSON inputs on stdin, JSON outputs on stdout");
   eval->add_option("id", eval_id, "Spec ID, e.g. EQ-2.4");
   eval->add_flag("--list", eval_list, "List the spec IDs that can be evaluated");
+  eval->add_flag("--jsonl", eval_jsonl, "Batch: one JSON object of inputs per stdin line, one output line each");
 
   std::vector<std::string> vector_files;
   auto* conform = app.add_subcommand("conform", "Run conformance vector files (.jsonl) or directories of them");
@@ -84,7 +102,7 @@ int main(int argc, char** argv) {
         std::cerr << "fovx eval: give a spec ID (or --list)\n";
         return 2;
       }
-      return run_eval(eval_id, eval_list);
+      return run_eval(eval_id, eval_list, eval_jsonl);
     }
     if (*conform) return run_conform(vector_files);
     if (*trace) return run_trace(trace_root);

@@ -34,11 +34,18 @@ if [ "$output" != '{"R_b_from_s":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]],"R_
   echo "FAIL: eval EQ-2.4 at zero angles printed: $output"; failures=$((failures + 1))
 fi
 
+expect_failure "batch line out of domain" "stdin line 2: rejected: argument 'beam_diameter_m'" \
+  $'{"beam_diameter_m": 1}\n{"beam_diameter_m": -2}\n' eval --jsonl EQ-2.21
+batch=$(printf '{"beam_diameter_m": 2}\n\n{"beam_diameter_m": 0}\n' | "$fovx" eval --jsonl EQ-2.21)
+if [ "$batch" != $'{"spot_area_m2":3.141592653589793}\n{"spot_area_m2":0.0}' ]; then
+  echo "FAIL: eval --jsonl printed: $batch"; failures=$((failures + 1))
+fi
+
 report=$("$fovx" conform "$data/vectors-bad/mixed.jsonl")
 status=$?
 if [ "$status" -eq 0 ] || [[ "$report" != *"mixed.jsonl:4: malformed vector"* ]] || [[ "$(tail -n 1 <<<"$report")" != "1 passed, 6 failed" ]]; then
   echo "FAIL: conform on a bad file: status $status, report: $report"; failures=$((failures + 1))
 fi
 
-echo "$((9 - failures)) passed, $failures failed"
+echo "$((11 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

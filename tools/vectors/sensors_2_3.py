@@ -1,0 +1,313 @@
+#!/usr/bin/python3
+"""Conformance vectors for spec/2.3-sensors.md (EQ-2.14 ... EQ-2.38 without EQ-2.20, and the ALG entries).
+
+The expected outputs are computed here, independently of fovx: closed forms in numpy where the
+equation is its own definition, root finding (scipy.optimize.brentq) for the far-field range and the
+admissible significance, scipy.stats distributions for the forward beam model, scipy's Rotation for
+the line scanner's beams, and OpenCV's Python bindings (cv2.projectPoints, cv2.undistortPointsIter)
+for projection and distortion.
+
+Run from the repository root:  /usr/bin/python3 tools/vectors/sensors_2_3.py > fixtures/vectors/2.3-sensors.jsonl
+Needs Debian's python3-numpy, python3-scipy and python3-opencv. Deterministic: fixed seed.
+"""
+import json
+import math
+import sys
+
+import cv2
+import numpy as np
+import scipy
+from scipy import optimize, stats
+from scipy.spatial.transform import Rotation
+
+SEED = 20261213
+rng = np.random.default_rng(SEED)
+lines = []
+
+CLOSED = {"abs": 1e-15, "rel": 1e-13, "why": "a closed form of a few operations evaluated in double precision"}
+ROOT = {"rel": 1e-9, "why": "the oracle solves for the value with brentq to xtol 1e-14 relative"}
+SCIPY = {"abs": 1e-12, "rel": 1e-10, "why": "scipy.stats evaluates erf and exp to near machine precision"}
+CV = {"abs": 1e-7, "why": "OpenCV computes in double precision; its iterative undistortion stops at 1e-14 px"}
+
+
+def emit(id_, inputs, outputs=None, tol=None, error=None, note=None):
+    vector = {"id": id_, "in": inputs}
+    if note:
+        vector["note"] = note
+    if error is not None:
+        vector["error"] = error
+    else:
+        vector["out"] = outputs
+        vector["tol"] = tol
+    lines.append(json.dumps(vector))
+
+
+def v(a):
+    return [float(x) for x in np.asarray(a).ravel()]
+
+
+def m(a):
+    return [[float(x) for x in row] for row in np.asarray(a)]
+
+
+# EQ-2.14 / EQ-2.15 / ALG-far-field-range / EQ-2.21: the laser beam.
+def gaussian_radius(w0, lam, z):
+    return w0 * math.sqrt(1 + (lam * z / (math.pi * w0 ** 2)) ** 2)
+
+
+for w0, lam, z in [(1e-3, 905e-9, 0.0), (1e-3, 905e-9, math.pi * 1e-6 / 905e-9), (2.5e-3, 950e-9, 30.0),
+                   (4e-4, 1550e-9, 12.5)]:
+    emit("EQ-2.14", {"waist_radius_m": w0, "wavelength_m": lam, "range_m": z},
+         {"beam_radius_m": gaussian_radius(w0, lam, z)}, CLOSED)
+emit("EQ-2.14", {"waist_radius_m": 1e-3, "wavelength_m": 905e-9, "range_m": -1.0}, error="range_m")
+emit("EQ-2.14", {"waist_radius_m": 0.0, "wavelength_m": 905e-9, "range_m": 1.0}, error="waist_radius_m")
+for gamma, z in [(2 * math.atan(0.01), 30.0), (0.5 * math.pi, 2.0), (1e-3, 15.0)]:
+    emit("EQ-2.15", {"divergence_full_angle_rad": gamma, "range_m": z},
+         {"beam_diameter_m": 2 * z * math.tan(gamma / 2)}, CLOSED)
+emit("EQ-2.15", {"divergence_full_angle_rad": math.pi, "range_m": 1.0}, error="divergence_full_angle_rad")
+for w0, lam, eps in [(1e-3, 905e-9, 0.01), (2.5e-3, 950e-9, 0.001), (4e-4, 1550e-9, 0.1)]:
+    gamma = 2 * math.atan(lam / (math.pi * w0))
+    rel = lambda z: 1 - 2 * z * math.tan(gamma / 2) / (2 * gaussian_radius(w0, lam, z)) - eps
+    z_far = optimize.brentq(rel, 1e-9, 1e9, xtol=1e-14, rtol=1e-14)
+    emit("ALG-far-field-range", {"waist_radius_m": w0, "wavelength_m": lam, "relative_tolerance": eps},
+         {"divergence_full_angle_rad": gamma, "far_field_range_m": z_far}, ROOT)
+emit("ALG-far-field-range", {"waist_radius_m": 1e-3, "wavelength_m": 905e-9, "relative_tolerance": 1.0},
+     error="relative_tolerance")
+for d in [0.0, 2.0, 0.0123]:
+    emit("EQ-2.21", {"beam_diameter_m": d}, {"spot_area_m2": math.pi * (d / 2) ** 2}, CLOSED)
+emit("EQ-2.21", {"beam_diameter_m": -0.1}, error="beam_diameter_m")
+
+# EQ-2.16 / EQ-2.17: time of flight, by hand.
+C = 299792458.0
+for t_t, t_d in [(0.0, 2e-7), (1.5, 1.5), (10.0, 10.0 + 1e-8)]:
+    emit("EQ-2.16", {"t_transmit_s": t_t, "t_detect_s": t_d}, {"time_of_flight_s": t_d - t_t},
+         {"abs": 1e-20, "why": "one subtraction of exactly representable times"})
+emit("EQ-2.16", {"t_transmit_s": 1.0, "t_detect_s": 0.5}, error="t_detect_s")
+for dt in [2e-7, 0.0, 1.2345e-8]:
+    emit("EQ-2.17", {"time_of_flight_s": dt}, {"range_m": dt * C / 2}, CLOSED)
+emit("EQ-2.17", {"time_of_flight_s": "NaN"}, error="time_of_flight_s")
+
+# EQ-2.18: intensity with an explicit scale.
+for k, rho, theta, z in [(100.0, 0.8, math.pi / 3, 2.0), (1.0, 20.0, 0.0, 1.0), (5e3, 0.1, 1.2, 29.5)]:
+    emit("EQ-2.18", {"scale": k, "remission": rho, "incidence_rad": theta, "range_m": z},
+         {"intensity": k * rho * math.cos(theta) / z ** 2}, CLOSED)
+emit("EQ-2.18", {"scale": 1.0, "remission": -0.1, "incidence_rad": 0.0, "range_m": 1.0}, error="remission")
+emit("EQ-2.18", {"scale": 1.0, "remission": 0.5, "incidence_rad": 1.6, "range_m": 1.0}, error="incidence_rad")
+emit("EQ-2.18", {"scale": 1.0, "remission": 0.5, "incidence_rad": 0.0, "range_m": 0.0}, error="range_m")
+
+# EQ-2.19 and the line scanner's beams (a rotation about y turns the viewing axis z towards +x).
+for r, polar, azimuth in [(2.0, 0.0, 1.234), (2.0, math.pi / 2, math.pi / 2), (7.5, 0.3, -2.0)]:
+    emit("EQ-2.19", {"range_m": r, "polar_rad": polar, "azimuth_rad": azimuth},
+         {"p_m": [r * math.sin(polar) * math.cos(azimuth), r * math.sin(polar) * math.sin(azimuth), r * math.cos(polar)]},
+         CLOSED)
+emit("EQ-2.19", {"range_m": 1.0, "polar_rad": -0.1, "azimuth_rad": 0.0}, error="polar_rad")
+for r, phi in [(5.0, 0.0), (5.0, math.pi / 2), (12.0, -3 * math.pi / 4), (29.9, math.radians(134.75))]:
+    emit("ALG-line-scanner-point", {"range_m": r, "beam_angle_rad": phi},
+         {"p_l_m": v(Rotation.from_euler("y", phi).apply([0.0, 0.0, r]))}, {"abs": 1e-14, "why": "a rotation by scipy"})
+emit("ALG-line-scanner-point", {"range_m": -1.0, "beam_angle_rad": 0.0}, error="range_m")
+
+# ALG-beam-model: scipy.stats for each component.
+def beam_inputs(model, z_exp, z):
+    return dict(model, z_exp_m=z_exp, z_m=z)
+
+
+models = [
+    {"z_max_m": 30.0, "sigma_hit_m": 0.03, "lambda_short_per_m": 0.5, "w_hit": 0.85, "w_short": 0.05, "w_max": 0.05,
+     "w_rand": 0.05},
+    {"z_max_m": 10.0, "sigma_hit_m": 0.8, "lambda_short_per_m": 0.2, "w_hit": 0.6, "w_short": 0.2, "w_max": 0.1,
+     "w_rand": 0.1},
+]
+for model, z_exp, z in [(models[0], 12.0, 12.01), (models[0], 12.0, 3.0), (models[1], 9.5, 9.9), (models[1], 9.5, 10.0),
+                        (models[1], 2.0, 0.0)]:
+    zmax, s = model["z_max_m"], model["sigma_hit_m"]
+    hit = stats.truncnorm((0 - z_exp) / s, (zmax - z_exp) / s, loc=z_exp, scale=s)
+    short = stats.truncexpon(b=model["lambda_short_per_m"] * z_exp, scale=1 / model["lambda_short_per_m"])
+    density = (model["w_hit"] * hit.pdf(z) + model["w_short"] * (short.pdf(z) if z <= z_exp else 0.0) +
+               model["w_rand"] / zmax)
+    cdf = 1.0 if z == zmax else (model["w_hit"] * hit.cdf(z) + model["w_short"] * short.cdf(min(z, z_exp)) +
+                                 model["w_rand"] * z / zmax)
+    emit("ALG-beam-model", beam_inputs(model, z_exp, z),
+         {"density_per_m": float(density), "cdf": float(cdf), "max_range_probability": model["w_max"]}, SCIPY)
+emit("ALG-beam-model", beam_inputs(dict(models[0], w_rand=0.5), 12.0, 1.0), error="w_hit",
+     note="the weights must sum to 1")
+emit("ALG-beam-model", beam_inputs(dict(models[0], sigma_hit_m=0.0), 12.0, 1.0), error="sigma_hit_m")
+emit("ALG-beam-model", beam_inputs(models[0], 31.0, 1.0), error="z_exp_m")
+
+
+# EQ-2.22 ... EQ-2.27: inverse sensor models, and the admissible η by root finding.
+def realistic(model, z, z_p):
+    if z_p > model["z_max_m"]:
+        return {"defined": True, "p": model["p_free"]} if z < model["z_max_m"] else {"defined": False}
+    base = model["p_free"] if z < z_p else model["p_unknown"]
+    obj = (model["eta"] / (model["sigma_m"] * math.sqrt(2 * math.pi)) + model["p_unknown"] - base) * \
+        math.exp(-(z - z_p) ** 2 / (2 * model["sigma_m"] ** 2))
+    return {"defined": True, "p": min(1.0, base + obj), "p_base": base, "p_obj": obj}
+
+
+def peak_eta(peak, sigma, p_unknown):
+    return optimize.brentq(lambda eta: p_unknown + eta / (sigma * math.sqrt(2 * math.pi)) - peak, 0.0, 10.0,
+                           xtol=1e-16, rtol=1e-15)
+
+
+for z, z_p, z_max in [(0.0, 10.0, 30.0), (10.0, 10.0, 30.0), (30.0, 10.0, 30.0), (9.999, 10.0, 30.0)]:
+    emit("EQ-2.22", {"z_m": z, "z_p_m": z_p, "z_max_m": z_max},
+         {"p": 0.0 if z < z_p else (1.0 if z == z_p else 0.5)}, {"abs": 0, "why": "a step function"})
+emit("EQ-2.22", {"z_m": 31.0, "z_p_m": 10.0, "z_max_m": 30.0}, error="z_m")
+inverse_models = [
+    {"p_free": 0.4, "p_unknown": 0.5, "sigma_m": 0.03, "eta": peak_eta(0.8, 0.03, 0.5), "z_max_m": 30.0},
+    {"p_free": 0.3, "p_unknown": 0.5, "sigma_m": 0.1, "eta": peak_eta(0.7, 0.1, 0.5), "z_max_m": 30.0},
+    {"p_free": 0.2, "p_unknown": 0.5, "sigma_m": 0.05, "eta": peak_eta(1.0, 0.05, 0.5), "z_max_m": 20.0},
+]
+cases = [(inverse_models[0], 12.0, 12.0), (inverse_models[0], 11.97, 12.0), (inverse_models[1], 5.1, 5.0),
+         (inverse_models[1], 0.0, 5.0), (inverse_models[2], 7.0, 7.0), (inverse_models[2], 7.2, 7.0)]
+for model, z, z_p in cases:
+    result = realistic(model, z, z_p)
+    inputs = dict(model, z_m=z, z_p_m=z_p)
+    emit("EQ-2.23", inputs, {"defined": True, "p": result["p"]}, CLOSED)
+    emit("EQ-2.24", inputs, {"p_base": result["p_base"]}, {"abs": 0, "why": "a choice between two inputs"})
+    emit("EQ-2.25", inputs, {"p_obj": result["p_obj"]}, CLOSED)
+too_strong = dict(inverse_models[0], eta=1.01 * 0.5 * 0.03 * math.sqrt(2 * math.pi))
+emit("EQ-2.23", dict(too_strong, z_m=1.0, z_p_m=12.0), error="eta", note="beyond eq. 2.26")
+emit("EQ-2.23", dict(inverse_models[0], eta=-1e-6, z_m=1.0, z_p_m=12.0), error="eta", note="negative significance")
+emit("EQ-2.24", dict(inverse_models[0], p_free=0.5, z_m=1.0, z_p_m=12.0), error="p_free")
+emit("EQ-2.25", dict(inverse_models[0], sigma_m=0.0, z_m=1.0, z_p_m=12.0), error="sigma_m")
+for sigma, p_unknown, peak in [(0.03, 0.5, 0.8), (0.1, 0.5, 0.6), (0.05, 0.4, 0.9)]:
+    emit("EQ-2.26", {"sigma_m": sigma, "p_unknown": p_unknown, "peak_probability": peak},
+         {"eta_max": peak_eta(1.0, sigma, p_unknown), "eta_for_peak": peak_eta(peak, sigma, p_unknown)}, ROOT)
+emit("EQ-2.26", {"sigma_m": 0.03, "p_unknown": 0.5, "peak_probability": 1.2}, error="peak_probability")
+for model, z, z_p in [(inverse_models[0], 10.0, 31.0), (inverse_models[0], 29.999, 45.0), (inverse_models[2], 20.0, 20.5),
+                      (inverse_models[2], 0.0, 21.0)]:
+    emit("EQ-2.27", dict(model, z_m=z, z_p_m=z_p), realistic(model, z, z_p), {"abs": 0, "why": "a copy of p_free"})
+emit("EQ-2.27", dict(inverse_models[0], z_m=30.5, z_p_m=31.0), error="z_m")
+
+# EQ-2.28 ... EQ-2.31 and the pixel ray: OpenCV's projection as the oracle where it applies.
+f, cx, cy = 580.0, 319.5, 239.5
+K = np.array([[f, 0, cx], [0, f, cy], [0, 0, 1.0]])
+
+
+def intrinsics(c, sx, sy, theta, x0, y0):
+    return {"camera_constant_m": c, "pixel_pitch_x_m": sx, "pixel_pitch_y_m": sy, "axis_angle_rad": theta,
+            "x0_px": x0, "y0_px": y0}
+
+
+for c, sx, sy, theta, x0, y0 in [(4e-3, 5e-6, 4e-6, math.pi / 2, 320, 240), (4e-3, 5e-6, 4e-6, math.pi / 4, 320, 240),
+                                 (580 * 5.6e-6, 5.6e-6, 5.6e-6, math.pi / 2, cx, cy)]:
+    expected = [[c / sx, -(c / sx) / math.tan(theta), x0], [0, (c / sy) / math.sin(theta), y0], [0, 0, 1]]
+    emit("EQ-2.29", intrinsics(c, sx, sy, theta, x0, y0), {"K": expected}, {"abs": 1e-9, "why": "ratios near 1e3"})
+emit("EQ-2.29", intrinsics(4e-3, 5e-6, 4e-6, 0.0, 320, 240), error="axis_angle_rad")
+
+
+def random_pose():
+    R = Rotation.random(random_state=rng.integers(1 << 31)).as_matrix()
+    T = np.eye(4)
+    T[:3, :3], T[:3, 3] = R, rng.uniform(-20, 20, 3)
+    return T
+
+
+for _ in range(3):
+    T_o_c = random_pose()
+    R_c_o = T_o_c[:3, :3].T
+    P = K @ np.hstack([R_c_o, (-R_c_o @ T_o_c[:3, 3])[:, None]])
+    emit("EQ-2.30", {"K": m(K), "T_o_from_c": m(T_o_c)}, {"P": m(P)}, {"abs": 1e-9, "why": "entries up to 1e4"})
+    p_c = np.array([rng.uniform(-3, 3), rng.uniform(-2, 2), rng.uniform(1, 40)])
+    p_o = T_o_c[:3, :3] @ p_c + T_o_c[:3, 3]
+    rvec, _ = cv2.Rodrigues(R_c_o)
+    image, _ = cv2.projectPoints(p_o.reshape(1, 1, 3), rvec, -R_c_o @ T_o_c[:3, 3], K, None)
+    emit("EQ-2.28", {"P": m(P), "p_o": v(p_o)}, {"visible": True, "q_px": v(image)}, CV)
+    image_c, _ = cv2.projectPoints(p_c.reshape(1, 1, 3), np.zeros(3), np.zeros(3), K, None)
+    emit("EQ-2.31", {"K": m(K), "p_c": v(p_c)}, {"visible": True, "q_px": v(image_c)}, CV)
+    q = np.array([rng.uniform(0, 639), rng.uniform(0, 479)])
+    ray = np.linalg.solve(K, np.append(q, 1.0))
+    emit("ALG-pixel-ray", {"K": m(K), "q_px": v(q)}, {"ray_c": v(ray / np.linalg.norm(ray))},
+         {"abs": 1e-15, "why": "a unit vector from a triangular solve"})
+emit("EQ-2.28", {"P": m(K @ np.hstack([np.eye(3), np.zeros((3, 1))])), "p_o": [0, 0, -1]}, {"visible": False},
+     {"abs": 0, "why": "behind the camera: no image point"})
+emit("EQ-2.31", {"K": m(K), "p_c": [1, 2, 0]}, {"visible": False}, {"abs": 0, "why": "in the camera plane"})
+emit("EQ-2.30", {"K": m(K), "T_o_from_c": m(2 * np.eye(4))}, error="T_o_from_c")
+emit("ALG-pixel-ray", {"K": m(K), "q_px": ["NaN", 0]}, error="q_px")
+
+
+# EQ-2.32 ... EQ-2.38 and distort / undistort / the OpenCV conversion.
+def radial(k, q):
+    r2, r02 = q @ q, k["r0_px"] ** 2
+    return q * (k["A1"] * (r2 - r02) + k["A2"] * (r2 ** 2 - r02 ** 2) + k["A3"] * (r2 ** 3 - r02 ** 3))
+
+
+def decentering(k, q):
+    x, y, r2 = q[0], q[1], q @ q
+    return np.array([k["B1"] * (r2 + 2 * x * x) + 2 * k["B2"] * x * y, k["B2"] * (r2 + 2 * y * y) + 2 * k["B1"] * x * y])
+
+
+def printed_decentering(k, q):
+    x, y, r2 = q[0], q[1], q @ q
+    return np.array([k["B1"] * (r2 + 2 * x * y) + k["B2"] * x * y, k["B2"] * (r2 + 2 * y * y) + k["B1"] * x * y])
+
+
+def affine(k, q):
+    return np.array([k["C1"] * q[0] + k["C2"] * q[1], 0.0])
+
+
+def total(k, q):
+    return radial(k, q) + decentering(k, q) + affine(k, q)
+
+
+def from_opencv(d):
+    return {"A1": d[0] / f ** 2, "A2": d[1] / f ** 4, "A3": d[4] / f ** 6, "r0_px": 0.0, "B1": d[3] / f, "B2": d[2] / f,
+            "C1": 0.0, "C2": 0.0}
+
+
+full = {"A1": 1e-6, "A2": -2e-12, "A3": 1e-18, "r0_px": 150.0, "B1": 1e-5, "B2": -2e-5, "C1": 1e-3, "C2": -5e-4}
+opencv_sets = [(-0.29, 0.1, 1e-3, -2e-3, 0.01), (0.05, -0.02, -5e-4, 8e-4, 0.0), (-0.1, 0.0, 0.0, 0.0, 0.0)]
+for q, h in [((322.5, 243.5), (319.5, 239.5)), ((0.0, 0.0), (319.5, 239.5)), ((639.0, 100.25), (320.0, 240.0))]:
+    emit("EQ-2.32", {"q_px": list(q), "principal_point_px": list(h)}, {"q_centred_px": v(np.subtract(q, h))},
+         {"abs": 0, "why": "a subtraction of representable values"})
+for q in [(3.0, 4.0), (-319.5, 239.5), (0.0, 0.0)]:
+    emit("EQ-2.33", {"q_centred_px": list(q)}, {"r_px": math.hypot(*q)}, CLOSED)
+for q, dq in [((300.0, 400.0), (1.0, -2.0)), ((-100.5, 20.25), (0.125, 0.5)), ((0.0, 0.0), (0.0, 0.0))]:
+    emit("EQ-2.34", {"q_ideal_centred_px": list(q), "distortion_px": list(dq)},
+         {"q_observed_centred_px": v(np.add(q, dq))}, {"abs": 0, "why": "an addition of representable values"})
+emit("EQ-2.32", {"q_px": [0, "Infinity"], "principal_point_px": [0, 0]}, error="q_px")
+points = [np.array([300.0, 400.0]), np.array([-250.0, 180.0]), np.array([12.5, -230.0])]
+for q in points:
+    emit("EQ-2.35", dict(full, q_ideal_centred_px=v(q)), {"distortion_px": v(total(full, q))}, CLOSED)
+    emit("EQ-2.36", {k: full[k] for k in ("A1", "A2", "A3", "r0_px")} | {"q_centred_px": v(q)},
+         {"radial_px": v(radial(full, q))}, CLOSED)
+    emit("EQ-2.37", {"B1": full["B1"], "B2": full["B2"], "q_centred_px": v(q)},
+         {"decentering_px": v(decentering(full, q)), "decentering_printed_px": v(printed_decentering(full, q))}, CLOSED)
+    emit("EQ-2.38", {"C1": full["C1"], "C2": full["C2"], "q_centred_px": v(q)}, {"affine_px": v(affine(full, q))}, CLOSED)
+emit("EQ-2.36", {"A1": 0, "A2": 0, "A3": 0, "r0_px": -1.0, "q_centred_px": [1, 1]}, error="r0_px")
+
+h = np.array([cx, cy])
+for d in opencv_sets:
+    k = from_opencv(d)
+    emit("ALG-opencv-distortion", {"k1": d[0], "k2": d[1], "p1": d[2], "p2": d[3], "k3": d[4], "focal_length_px": f},
+         k, {"rel": 1e-15, "abs": 0, "why": "a division by a power of f"})
+    for _ in range(2):
+        p_c = np.array([rng.uniform(-0.55, 0.55), rng.uniform(-0.41, 0.41), 1.0])
+        ideal = h + f * p_c[:2]
+        observed, _ = cv2.projectPoints(p_c.reshape(1, 1, 3), np.zeros(3), np.zeros(3), K, np.array(d))
+        observed = observed.ravel()
+        emit("ALG-distort", dict(k, principal_point_px=v(h), q_ideal_px=v(ideal)), {"q_observed_px": v(observed)}, CV)
+        back = cv2.undistortPointsIter(observed.reshape(1, 1, 2), K, np.array(d), None, K,
+                                       (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 200, 1e-14))
+        emit("ALG-undistort", dict(k, principal_point_px=v(h), q_observed_px=v(observed)), {"q_ideal_px": v(back)}, CV)
+emit("ALG-opencv-distortion", {"k1": 0, "k2": 0, "p1": 0, "p2": 0, "k3": 0, "focal_length_px": 0.0},
+     error="focal_length_px")
+# The full model (balanced radial, affinity) has no OpenCV equivalent: numpy forward, scipy's fsolve backward.
+for ideal in [np.array([600.0, 450.0]), np.array([10.0, 20.0])]:
+    observed = h + (ideal - h) + total(full, ideal - h)
+    emit("ALG-distort", dict(full, principal_point_px=v(h), q_ideal_px=v(ideal)), {"q_observed_px": v(observed)}, CLOSED)
+    solved = optimize.fsolve(lambda q: q + total(full, q) - (observed - h), observed - h, xtol=1e-14)
+    emit("ALG-undistort", dict(full, principal_point_px=v(h), q_observed_px=v(observed)), {"q_ideal_px": v(h + solved)},
+         {"abs": 1e-8, "why": "fsolve to xtol 1e-14 on a well-conditioned 2x2 system"})
+emit("ALG-undistort", dict(full, A1=1e-4, principal_point_px=v(h), q_observed_px=[639.0, 479.0]),
+     error="q_observed_px", note="far beyond any lens: the iteration does not converge")
+
+header = {"header": {
+    "source": "computed independently of fovx by tools/vectors/sensors_2_3.py: numpy closed forms, scipy brentq "
+              "and fsolve, scipy.stats truncnorm and truncexpon, scipy Rotation, OpenCV projectPoints and "
+              "undistortPointsIter",
+    "generator": "tools/vectors/sensors_2_3.py", "seed": SEED,
+    "oracles": {"numpy": np.__version__, "scipy": scipy.__version__, "opencv": cv2.__version__},
+    "spec": "spec/2.3-sensors.md"}}
+sys.stdout.write("\n".join([json.dumps(header)] + lines) + "\n")
