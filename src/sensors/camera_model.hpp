@@ -3,6 +3,7 @@
 // Pixel coordinates: u to the right, v down, (0, 0) at the centre of the top-left pixel.
 
 #include <Eigen/Core>
+#include <numbers>
 #include <optional>
 
 #include "geometry/types.hpp"
@@ -17,7 +18,7 @@ struct CameraIntrinsics {
   double camera_constant_m = 3.248e-3;  ///< c, distance of the projection centre from the image plane, > 0
   double pixel_pitch_x_m = 5.6e-6;      ///< s_x, > 0
   double pixel_pitch_y_m = 5.6e-6;      ///< s_y, > 0
-  double axis_angle_rad = 1.5707963267948966;  ///< Θ between the image axes, (0, π); π/2 = no shear
+  double axis_angle_rad = std::numbers::pi / 2;  ///< Θ between the image axes, (0, π); π/2 = no shear
   double x0_px = 319.5;                 ///< principal point H
   double y0_px = 239.5;
 };

@@ -17,6 +17,7 @@ struct LineScannerPreset {
   double wavelength_m;
   double angular_step_rad() const { return field_of_view_rad / (beam_count - 1); }
   /// φ_i = −fov/2 + i·step, from the viewing axis z towards +x.
+  /// spec: ALG-line-scanner-point
   double beam_angle_rad(int beam_index) const;
   /// Time between two beams: one angular step of a mirror turning a full revolution per scan.
   double beam_time_increment_s() const;
