@@ -19,7 +19,13 @@ add_library(fovx
   sensors/distortion.cpp
   sensors/presets.cpp
   sensors/printed_forms.cpp
+  edges/image_filters.cpp
+  edges/canny.cpp
+  edges/histogram_concavity.cpp
+  edges/segmentation_check.cpp
+  edges/preprocessing.cpp
   conformance/sensor_evaluators.cpp
+  conformance/edge_evaluators.cpp
   conformance/json_io.cpp
   conformance/geometry_evaluators.cpp
   conformance/registry.cpp
@@ -30,12 +36,13 @@ add_library(fovx
 target_include_directories(fovx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fovx SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(fovx
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES}
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES} opencv_core opencv_imgproc
   PRIVATE fovx_options)
 
 add_executable(fovx_cli
   cli/main.cpp
   cli/demo_command.cpp
+  cli/edges_command.cpp
 )
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

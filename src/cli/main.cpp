@@ -1,5 +1,5 @@
-// fovx command line: a thin layer over the library. Exit codes: 0 success, 1 checks failed,
-// 2 bad usage or bad input (with a one-line message on stderr).
+// fovx command line: a thin layer over the library. Exit codes: 0 success, 1 checks failed (or an
+// unusable image), 2 bad usage or bad input (with a one-line message on stderr).
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/demo_command.hpp"
+#include "cli/edges_command.hpp"
 #include "conformance/registry.hpp"
 #include "conformance/vector_runner.hpp"
 #include "core/invalid_argument.hpp"
@@ -94,7 +95,20 @@ int main(int argc, char** argv) {
   auto* trace = app.add_subcommand("trace", "Print the spec coverage table; fails when traceability is broken");
   trace->add_option("--root", trace_root, "Project root holding spec/, src/, tests/, fixtures/")->capture_default_str();
 
+  fovx::cli::EdgesRequest edges_request;
+  double edges_low = 0.0, edges_high = 0.0;
+  auto* edges = app.add_subcommand("edges", "Camera preprocessing of §4.3.1: equalise, halve, filter, Canny (automatic thresholds)");
+  edges->add_option("image", edges_request.image_path, "Input image (8- or 16-bit, grey or colour)")->required();
+  edges->add_option("-o,--output", edges_request.output_path, "Edge image to write (PNG)")->required();
+  edges->add_option("--stages", edges_request.stages_dir, "Directory for a PNG of every stage");
+  auto* low = edges->add_option("--low", edges_low, "Manual low threshold (with --high)");
+  auto* high = edges->add_option("--high", edges_high, "Manual high threshold (with --low)");
+  edges->add_flag("--grey-histogram", edges_request.grey_level_histogram,
+                  "Take the thresholds from the grey-level histogram, as §2.4.2 prints it (default: gradient magnitudes)");
+
   CLI11_PARSE(app, argc, argv);
+  if (*low) edges_request.low = edges_low;
+  if (*high) edges_request.high = edges_high;
   try {
     if (*demo) return fovx::cli::run_demo(demo_out, std::cout);
     if (*eval) {
@@ -105,6 +119,7 @@ int main(int argc, char** argv) {
       return run_eval(eval_id, eval_list, eval_jsonl);
     }
     if (*conform) return run_conform(vector_files);
+    if (*edges) return fovx::cli::run_edges(edges_request, std::cout, std::cerr);
     if (*trace) return run_trace(trace_root);
   } catch (const std::exception& e) {
     std::cerr << "fovx: " << e.what() << "\n";

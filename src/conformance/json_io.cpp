@@ -1,5 +1,6 @@
 #include "conformance/json_io.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace fovx::conformance {
@@ -33,6 +34,40 @@ const nlohmann::json& Inputs::take(const std::string& name) {
 
 double Inputs::number(const std::string& name) { return number_from(take(name), where(name)); }
 
+std::vector<double> Inputs::numbers(const std::string& name) {
+  const nlohmann::json& value = take(name);
+  if (!value.is_array()) throw ProtocolError(where(name) + " must be an array of numbers");
+  std::vector<double> out;
+  for (const auto& item : value) out.push_back(number_from(item, where(name)));
+  return out;
+}
+
+cv::Mat Inputs::image(const std::string& name) {
+  const nlohmann::json& value = take(name);
+  const bool rectangular = value.is_array() && !value.empty() && value[0].is_array() && !value[0].empty() &&
+                           std::all_of(value.begin(), value.end(), [&](const nlohmann::json& row) {
+                             return row.is_array() && row.size() == value[0].size();
+                           });
+  if (!rectangular) throw ProtocolError(where(name) + " must be a non-empty rectangular array of rows");
+  cv::Mat m(static_cast<int>(value.size()), static_cast<int>(value[0].size()), CV_64F);
+  for (int r = 0; r < m.rows; ++r) {
+    for (int c = 0; c < m.cols; ++c) m.at<double>(r, c) = number_from(value[r][c], where(name));
+  }
+  return m;
+}
+
+bool Inputs::flag(const std::string& name) {
+  const nlohmann::json& value = take(name);
+  if (!value.is_boolean()) throw ProtocolError(where(name) + " must be true or false");
+  return value.get<bool>();
+}
+
+std::string Inputs::text(const std::string& name) {
+  const nlohmann::json& value = take(name);
+  if (!value.is_string()) throw ProtocolError(where(name) + " must be a string");
+  return value.get<std::string>();
+}
+
 std::vector<Inputs> Inputs::objects(const std::string& name) {
   const nlohmann::json& value = take(name);
   if (!value.is_array()) throw ProtocolError(where(name) + " must be an array of objects");
@@ -48,6 +83,18 @@ void Inputs::finish() const {
   for (const auto& [key, value] : object_->items()) {
     if (!used_.contains(key)) throw ProtocolError("unexpected " + where(key));
   }
+}
+
+nlohmann::json image_to_json(const cv::Mat& image) {
+  cv::Mat values;
+  image.convertTo(values, CV_64F);
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < values.rows; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int c = 0; c < values.cols; ++c) row.push_back(values.at<double>(r, c));
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 }  // namespace fovx::conformance

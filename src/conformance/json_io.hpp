@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,14 @@ public:
   Vec3 vec3(const std::string& name) { return vector<3>(name); }
   Mat3 mat3(const std::string& name) { return matrix<3, 3>(name); }
   Mat4 mat4(const std::string& name) { return matrix<4, 4>(name); }
+  /// An array of numbers of any length.
+  std::vector<double> numbers(const std::string& name);
+  /// A non-empty rectangular array of rows of numbers (an image), as CV_64F.
+  cv::Mat image(const std::string& name);
+  /// A boolean.
+  bool flag(const std::string& name);
+  /// A string.
+  std::string text(const std::string& name);
   /// An array of nested objects, each with named inputs of its own (e.g. navigation solutions).
   std::vector<Inputs> objects(const std::string& name);
   /// Throws ProtocolError naming the first input that no one read.
@@ -79,6 +88,9 @@ Eigen::Matrix<double, Rows, Cols> Inputs::matrix(const std::string& name) {
   }
   return m;
 }
+
+/// An image as an array of rows.
+nlohmann::json image_to_json(const cv::Mat& image);
 
 /// A vector as a flat array, a matrix as an array of rows.
 template <typename Derived>

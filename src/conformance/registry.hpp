@@ -21,6 +21,7 @@ struct Evaluator {
 /// One module's evaluators; each module provides one such list.
 std::vector<Evaluator> geometry_evaluators();
 std::vector<Evaluator> sensor_evaluators();
+std::vector<Evaluator> edge_evaluators();
 
 /// All evaluators of the library, sorted by ID.
 const std::vector<Evaluator>& all_evaluators();

@@ -1,0 +1,108 @@
+#include "cli/edges_command.hpp"
+
+#include <filesystem>
+#include <iomanip>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <ostream>
+
+#include "edges/preprocessing.hpp"
+
+namespace fovx::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The magnitude stretched to 0…255 for looking at it.
+cv::Mat visible_magnitude(const cv::Mat& magnitude) {
+  double hi = 0.0;
+  cv::minMaxLoc(magnitude, nullptr, &hi);
+  cv::Mat out;
+  magnitude.convertTo(out, CV_8U, hi > 0.0 ? 255.0 / hi : 0.0);
+  return out;
+}
+
+// The threshold histogram with its upper hull and the chosen T_l, T_h, as Fig. 2.13 draws it.
+cv::Mat histogram_picture(const Histogram& h, const ConcavityThresholds& t) {
+  const int width = 800, height = 300, bins = static_cast<int>(h.size());
+  cv::Mat image(height, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  const std::vector<double> hull = upper_convex_hull(h);
+  const double top = *std::max_element(hull.begin(), hull.end());
+  auto point = [&](int g, double count) {
+    return cv::Point(static_cast<int>(20 + (width - 40) * (g + 0.5) / bins),
+                     static_cast<int>(height - 30 - (height - 60) * count / (top > 0 ? top : 1)));
+  };
+  for (int g = 0; g < bins; ++g) cv::line(image, point(g, 0), point(g, h[g]), cv::Scalar(150, 150, 150));
+  for (int g = 0; g + 1 < bins; ++g) cv::line(image, point(g, hull[g]), point(g + 1, hull[g + 1]), cv::Scalar(200, 0, 0), 2);
+  for (auto [value, colour] : {std::pair{t.low, cv::Scalar(0, 160, 0)}, std::pair{t.high, cv::Scalar(0, 0, 220)}}) {
+    const int g = std::min(bins - 1, static_cast<int>(value));
+    cv::line(image, point(g, 0), point(g, top), colour, 1);
+  }
+  cv::putText(image, "threshold histogram (grey), upper convex hull (blue), T_l (green), T_h (red)", cv::Point(20, 20),
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  return image;
+}
+
+void write_stages(const PreprocessingResult& r, const fs::path& dir) {
+  fs::create_directories(dir);
+  cv::imwrite((dir / "0_input.png").string(), r.grey);
+  cv::imwrite((dir / "1_equalised.png").string(), r.equalised);
+  cv::imwrite((dir / "2_pyramid.png").string(), r.pyramid);
+  cv::imwrite((dir / "3_bilateral.png").string(), r.filtered);
+  cv::imwrite((dir / "4_gradient_magnitude.png").string(), visible_magnitude(r.canny.magnitude));
+  cv::imwrite((dir / "5_non_maximum_suppression.png").string(), visible_magnitude(r.canny.thinned));
+  cv::imwrite((dir / "6_edges.png").string(), r.canny.edges);
+  cv::imwrite((dir / "7_threshold_histogram.png").string(), histogram_picture(r.threshold_histogram, r.thresholds));
+}
+
+const char* source_name(ConcavityThresholds::Source s) {
+  switch (s) {
+    case ConcavityThresholds::Source::deepest_concavity: return "deepest concavity";
+    case ConcavityThresholds::Source::median_fallback: return "median fallback";
+    case ConcavityThresholds::Source::single_bin: return "single occupied bin, no edges";
+  }
+  return "";
+}
+
+}  // namespace
+
+int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err) {
+  if (request.low.has_value() != request.high.has_value()) {
+    err << "fovx edges: give both --low and --high, or neither\n";
+    return 2;
+  }
+  const cv::Mat image = fs::is_regular_file(request.image_path) ? cv::imread(request.image_path, cv::IMREAD_UNCHANGED)
+                                                                  : cv::Mat();
+  if (image.empty()) {
+    err << "fovx edges: cannot read an image from '" << request.image_path << "'\n";
+    return 2;
+  }
+  cv::Mat eight_bit = image;
+  if (image.depth() == CV_16U) image.convertTo(eight_bit, CV_8U, 1.0 / 257.0);
+  if (eight_bit.channels() == 4) cv::cvtColor(eight_bit, eight_bit, cv::COLOR_BGRA2BGR);
+  PreprocessingParameters parameters;
+  if (request.grey_level_histogram) parameters.histogram = ThresholdHistogram::grey_level;
+  PreprocessingResult r = preprocess_camera_image(eight_bit, parameters);
+  std::string chosen = std::string(request.grey_level_histogram ? "grey-level" : "gradient-magnitude") +
+                       " histogram, " + source_name(r.thresholds.source);
+  if (request.low) {
+    r.thresholds = ConcavityThresholds{*request.low, *request.high, 0.0, ConcavityThresholds::Source::deepest_concavity};
+    r.canny.edges = hysteresis(r.canny.thinned, HysteresisThresholds{*request.low, *request.high});
+    chosen = "given on the command line";
+  }
+  if (const fs::path parent = fs::path(request.output_path).parent_path(); !parent.empty()) fs::create_directories(parent);
+  if (!cv::imwrite(request.output_path, r.canny.edges)) {
+    err << "fovx edges: cannot write '" << request.output_path << "'\n";
+    return 2;
+  }
+  if (!request.stages_dir.empty()) write_stages(r, request.stages_dir);
+  out << std::setprecision(6) << "T_l = " << r.thresholds.low << ", T_h = " << r.thresholds.high
+      << ", E(T_h) = " << r.thresholds.balance_at_high << " (" << chosen << "); " << cv::countNonZero(r.canny.edges)
+      << " edge pixels in " << r.canny.edges.cols << "x" << r.canny.edges.rows << "; "
+      << (r.usability.usable ? "usable" : "UNUSABLE") << " (" << 100.0 * r.usability.saturated_fraction
+      << " % saturated); wrote " << request.output_path
+      << (request.stages_dir.empty() ? "" : " and the stages in " + request.stages_dir) << "\n";
+  return r.usability.usable ? 0 : 1;
+}
+
+}  // namespace fovx::cli

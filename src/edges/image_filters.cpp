@@ -1,0 +1,154 @@
+#include "edges/image_filters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "core/invalid_argument.hpp"
+#include "core/require.hpp"
+
+namespace fovx {
+namespace {
+
+int border_index(int i, int n, Border border) {
+  if (n == 1) return 0;
+  if (border == Border::replicate) return std::clamp(i, 0, n - 1);
+  while (i < 0 || i >= n) i = i < 0 ? -i : 2 * (n - 1) - i;
+  return i;
+}
+
+cv::Mat kernel_from(std::initializer_list<std::initializer_list<double>> rows) {
+  cv::Mat k(static_cast<int>(rows.size()), static_cast<int>(rows.begin()->size()), CV_64F);
+  int r = 0;
+  for (const auto& row : rows) {
+    int c = 0;
+    for (double value : row) k.at<double>(r, c++) = value;
+    ++r;
+  }
+  return k;
+}
+
+void require_same_size_gradient(const ImageGradient& g) {
+  if (g.du.empty() || g.du.type() != CV_64F || g.dv.type() != CV_64F || g.du.size() != g.dv.size()) {
+    throw InvalidArgument("gradient", "du and dv must be non-empty CV_64F images of one size");
+  }
+}
+
+}  // namespace
+
+cv::Mat grey_as_double(const cv::Mat& image, const char* argument) {
+  if (image.empty()) throw InvalidArgument(argument, "is empty");
+  cv::Mat grey = image;
+  if (image.channels() == 3 && image.depth() == CV_8U) {
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  } else if (image.channels() != 1) {
+    throw InvalidArgument(argument, "must have 1 channel (or 3 channels of 8 bit, BGR); it has " +
+                                        std::to_string(image.channels()));
+  }
+  const int depth = grey.depth();
+  if (depth != CV_8U && depth != CV_16U && depth != CV_32F && depth != CV_64F) {
+    throw InvalidArgument(argument, "must be 8- or 16-bit unsigned, or 32- or 64-bit float");
+  }
+  cv::Mat out;
+  grey.convertTo(out, CV_64F);
+  if (!cv::checkRange(out)) throw InvalidArgument(argument, "holds non-finite values");
+  return out;
+}
+
+cv::Mat correlate(const cv::Mat& image, const cv::Mat& kernel, Border border) {
+  if (image.empty() || image.type() != CV_64F) throw InvalidArgument("image", "must be a non-empty CV_64F image");
+  if (kernel.type() != CV_64F || kernel.rows % 2 == 0 || kernel.cols % 2 == 0) {
+    throw InvalidArgument("kernel", "must be CV_64F with odd width and height");
+  }
+  const int ry = kernel.rows / 2, rx = kernel.cols / 2;
+  // Padding once keeps the border rule out of the inner loop; one-pixel images need it by hand,
+  // since reflection has nothing to reflect there.
+  cv::Mat padded(image.rows + 2 * ry, image.cols + 2 * rx, CV_64F);
+  for (int v = 0; v < padded.rows; ++v) {
+    const double* source = image.ptr<double>(border_index(v - ry, image.rows, border));
+    double* target = padded.ptr<double>(v);
+    for (int u = 0; u < padded.cols; ++u) target[u] = source[border_index(u - rx, image.cols, border)];
+  }
+  cv::Mat out = cv::Mat::zeros(image.size(), CV_64F);
+  for (int j = 0; j < kernel.rows; ++j) {
+    for (int i = 0; i < kernel.cols; ++i) {
+      const double weight = kernel.at<double>(j, i);
+      if (weight == 0.0) continue;
+      for (int v = 0; v < image.rows; ++v) {
+        const double* source = padded.ptr<double>(v + j) + i;
+        double* target = out.ptr<double>(v);
+        for (int u = 0; u < image.cols; ++u) target[u] += weight * source[u];
+      }
+    }
+  }
+  return out;
+}
+
+double central_difference(const std::vector<double>& f, int u) {
+  if (u <= 0 || u + 1 >= static_cast<int>(f.size())) {
+    throw InvalidArgument("u", "needs both neighbours: 0 < u < " + std::to_string(f.size()) + " - 1");
+  }
+  require_finite(f[u - 1], "f");
+  require_finite(f[u + 1], "f");
+  return 0.5 * (f[u + 1] - f[u - 1]);
+}
+
+cv::Mat central_difference_kernel_x() { return kernel_from({{-0.5, 0.0, 0.5}}); }
+cv::Mat central_difference_kernel_y() { return kernel_from({{-0.5}, {0.0}, {0.5}}); }
+cv::Mat prewitt_kernel_x() { return kernel_from({{-1, 0, 1}, {-1, 0, 1}, {-1, 0, 1}}); }
+cv::Mat prewitt_kernel_y() { return kernel_from({{-1, -1, -1}, {0, 0, 0}, {1, 1, 1}}); }
+cv::Mat binomial_kernel_3x3() { return kernel_from({{1, 2, 1}, {2, 4, 2}, {1, 2, 1}}) / 16.0; }
+cv::Mat sobel_kernel_x() { return kernel_from({{-1, 0, 1}, {-2, 0, 2}, {-1, 0, 1}}); }
+cv::Mat sobel_kernel_y() { return kernel_from({{-1, -2, -1}, {0, 0, 0}, {1, 2, 1}}); }
+
+cv::Mat gaussian_kernel(double sigma_px, int radius_px) {
+  require_positive(sigma_px, "sigma_px");
+  if (radius_px < 0 || radius_px > 100) throw InvalidArgument("radius_px", "must lie in [0, 100]");
+  const int n = 2 * radius_px + 1;
+  cv::Mat k(n, n, CV_64F);
+  for (int m = -radius_px; m <= radius_px; ++m) {
+    for (int c = -radius_px; c <= radius_px; ++c) {
+      k.at<double>(m + radius_px, c + radius_px) = std::exp(-(m * m + c * c) / (2.0 * sigma_px * sigma_px));
+    }
+  }
+  return k / cv::sum(k)[0];
+}
+
+ImageGradient image_gradient(const cv::Mat& image, DerivativeOperator op, Border border) {
+  const cv::Mat grey = grey_as_double(image);
+  switch (op) {
+    case DerivativeOperator::central_difference:
+      return {correlate(grey, central_difference_kernel_x(), border), correlate(grey, central_difference_kernel_y(), border)};
+    case DerivativeOperator::prewitt:
+      return {correlate(grey, prewitt_kernel_x(), border), correlate(grey, prewitt_kernel_y(), border)};
+    case DerivativeOperator::sobel:
+      break;
+  }
+  return {correlate(grey, sobel_kernel_x(), border), correlate(grey, sobel_kernel_y(), border)};
+}
+
+cv::Mat gradient_magnitude(const ImageGradient& gradient) {
+  require_same_size_gradient(gradient);
+  cv::Mat out(gradient.du.size(), CV_64F);
+  for (int v = 0; v < out.rows; ++v) {
+    for (int u = 0; u < out.cols; ++u) out.at<double>(v, u) = std::hypot(gradient.du.at<double>(v, u), gradient.dv.at<double>(v, u));
+  }
+  return out;
+}
+
+cv::Mat gradient_direction(const ImageGradient& gradient) {
+  require_same_size_gradient(gradient);
+  cv::Mat out(gradient.du.size(), CV_64F);
+  for (int v = 0; v < out.rows; ++v) {
+    for (int u = 0; u < out.cols; ++u) {
+      const double du = gradient.du.at<double>(v, u), dv = gradient.dv.at<double>(v, u);
+      const double angle = du == 0.0 && dv == 0.0 ? 0.0 : std::atan2(dv, du);
+      out.at<double>(v, u) = angle == -std::numbers::pi ? std::numbers::pi : angle;
+    }
+  }
+  return out;
+}
+
+}  // namespace fovx
