@@ -82,7 +82,9 @@ ConcavityThresholds concavity_thresholds(const Histogram& h, const ConcavityRule
   const OccupiedRange r = occupied_range(h);
   ConcavityThresholds t;
   if (r.g_s == r.g_e) {
-    t.high = r.g_e + 1.0;
+    // One strength only: it is the threshold, so uniform ridges stay edges; never below 1, so a
+    // ridge-free image (its single bin is 0) gives none.
+    t.high = std::max(r.g_e, 1);
     t.source = ConcavityThresholds::Source::single_bin;
   } else {
     const std::vector<double> k = concavity_depth(h), e = balance(h);

@@ -51,8 +51,8 @@ struct ConcavityThresholds {
 };
 
 /// T_h = the g in (g_s, g_e) with the deepest concavity among those with E(g) ≥ min_relative_balance·max E
-/// (smallest g on ties); if none has k > 0, the histogram's median bin; with one occupied bin, g_e + 1
-/// (nothing reaches it). T_l = low_ratio·T_h.
+/// (smallest g on ties); if none has k > 0, the histogram's median bin; with one occupied bin g, max(g, 1).
+/// T_l = low_ratio·T_h.
 /// spec: ALG-concavity-thresholds
 ConcavityThresholds concavity_thresholds(const Histogram& h, const ConcavityRule& rule = {});
 

@@ -209,7 +209,7 @@ def balance_reference(h, gs, ge):
 def thresholds_reference(h):
     hull, gs, ge = hull_brute_force(h)
     if gs == ge:
-        return {"low": 0.4 * (ge + 1), "high": float(ge + 1), "balance_at_high": 0.0, "source": "single_bin"}
+        return {"low": 0.4 * max(ge, 1), "high": float(max(ge, 1)), "balance_at_high": 0.0, "source": "single_bin"}
     k, e = np.maximum(hull - h, 0), balance_reference(h, gs, ge)
     candidates = [g for g in range(gs + 1, ge) if k[g] > 0 and e[g] >= 0.05 * e.max()]
     if candidates:

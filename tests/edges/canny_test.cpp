@@ -1,0 +1,148 @@
+// spec: ALG-non-maximum-suppression, EQ-2.51, ALG-canny, ERR-2.19
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "edges/canny.hpp"
+#include "edges/histogram_concavity.hpp"
+#include "edges/preprocessing.hpp"
+#include "support/geometry_generators.hpp"
+#include "support/images.hpp"
+#include "support/rejection.hpp"
+
+using namespace fovx;
+using fovx::test::intersection_over_union;
+using fovx::test::rejected_argument;
+
+namespace {
+
+cv::Mat vertical_step(int rows, int cols, int at_u) {
+  cv::Mat image(rows, cols, CV_8U, cv::Scalar(20));
+  image(cv::Rect(at_u, 0, cols - at_u, rows)).setTo(200);
+  return image;
+}
+
+// Thresholds as the chain picks them, for an 8-bit image without smoothing.
+HysteresisThresholds automatic_thresholds(const cv::Mat& grey) {
+  const CannyStages stages = canny_gradient_stages(grey, CannyOptions{false});
+  const ConcavityThresholds t = concavity_thresholds(threshold_histogram(stages, grey, ThresholdHistogram::gradient_magnitude));
+  return {t.low, t.high};
+}
+
+// cv::Canny counts a magnitude as strong when it exceeds T_h, eq. 2.51 when it reaches it; with integer
+// magnitudes ties are common, so ours runs with the next larger doubles, which is cv::Canny's rule.
+double iou_with_opencv(const cv::Mat& grey, const HysteresisThresholds& t) {
+  cv::Mat oracle;
+  cv::Canny(grey, oracle, t.low, t.high, 3, true);
+  const HysteresisThresholds strict{std::nextafter(t.low, INFINITY), std::nextafter(t.high, INFINITY)};
+  return intersection_over_union(canny(grey, strict, CannyOptions{false}).edges, oracle);
+}
+
+}  // namespace
+
+TEST_CASE("non-maximum suppression thins a blurred step to one column", "[ALG-non-maximum-suppression][analytic]") {
+  cv::Mat blurred;
+  cv::GaussianBlur(vertical_step(9, 12, 6), blurred, cv::Size(5, 5), 1.5);
+  const CannyStages s = canny_gradient_stages(blurred, CannyOptions{false});
+  for (int v = 0; v < 9; ++v) {
+    int survivors = 0;
+    for (int u = 0; u < 12; ++u) survivors += s.thinned.at<double>(v, u) > 0;
+    CHECK(survivors == 1);
+  }
+  CHECK(rejected_argument([&] { non_maximum_suppression(s.gradient, cv::Mat(2, 2, CV_64F)); }) == "magnitude");
+}
+
+TEST_CASE("non-maximum suppression keeps only local maxima along the gradient", "[ALG-non-maximum-suppression][property]") {
+  rc::prop("thinned ⊆ magnitude; a survivor is not below either neighbour across the edge", [] {
+    const CannyStages s = canny_gradient_stages(*fovx::test::random_grey_image(16), CannyOptions{false});
+    for (int v = 0; v < s.thinned.rows; ++v) {
+      for (int u = 0; u < s.thinned.cols; ++u) {
+        const double t = s.thinned.at<double>(v, u), m = s.magnitude.at<double>(v, u);
+        RC_ASSERT(t == 0.0 || t == m);
+        if (t == 0.0) continue;
+        // The gradient direction rounded to the nearest multiple of 45°, i.e. sector borders at 22.5° + k·45°.
+        const double angle = std::atan2(s.gradient.dv.at<double>(v, u), s.gradient.du.at<double>(v, u));
+        const double sector = std::round(angle / (fovx::test::kPi / 4)) * (fovx::test::kPi / 4);
+        const int du = static_cast<int>(std::lround(std::cos(sector))), dv = static_cast<int>(std::lround(std::sin(sector)));
+        for (int side : {-1, 1}) {
+          const int nu = u + side * du, nv = v + side * dv;
+          if (nu >= 0 && nv >= 0 && nu < s.magnitude.cols && nv < s.magnitude.rows) {
+            RC_ASSERT(m >= s.magnitude.at<double>(nv, nu) - 1e-9);
+          }
+        }
+      }
+    }
+  });
+}
+
+TEST_CASE("hysteresis by hand: weak pixels survive only when connected to a strong one", "[EQ-2.51][ERR-2.19][analytic]") {
+  const cv::Mat h = (cv::Mat_<double>(2, 6) << 10, 5, 5, 20, 3, 0, 0, 0, 0, 0, 0, 9);
+  const cv::Mat edges = hysteresis(h, {4, 15});
+  const cv::Mat expected = (cv::Mat_<uchar>(2, 6) << 255, 255, 255, 255, 0, 0, 0, 0, 0, 0, 0, 0);
+  CHECK(cv::norm(edges, expected, cv::NORM_INF) == 0);
+  // T_h itself counts as strong and T_l as weak (the print's "T_l ≥ h < T_h" cannot be meant).
+  CHECK(hysteresis((cv::Mat_<double>(1, 2) << 15, 4), {4, 15}).at<uchar>(0, 1) == 255);
+  CHECK(rejected_argument([&] { hysteresis(h, {10, 5}); }) == "high");
+}
+
+TEST_CASE("hysteresis keeps every strong pixel, never a sub-threshold one, and grows with a lower T_l", "[EQ-2.51][property]") {
+  rc::prop("h ≥ T_h ⇒ edge; edge ⇒ h ≥ T_l; edges(T_l) ⊇ edges(T_l') for T_l ≤ T_l'", [] {
+    const cv::Mat image = *fovx::test::random_grey_image(16);
+    cv::Mat h;
+    image.convertTo(h, CV_64F);
+    const double high = *fovx::test::uniform(1, 255), low = *fovx::test::uniform(0, 1) * high;
+    const double lower = *fovx::test::uniform(0, 1) * low;
+    const cv::Mat edges = hysteresis(h, {low, high}), more = hysteresis(h, {lower, high});
+    for (int v = 0; v < h.rows; ++v) {
+      for (int u = 0; u < h.cols; ++u) {
+        const double value = h.at<double>(v, u);
+        if (value >= high && value > 0) RC_ASSERT(edges.at<uchar>(v, u) == 255);
+        if (edges.at<uchar>(v, u)) {
+          RC_ASSERT(value >= low);
+          RC_ASSERT(more.at<uchar>(v, u) == 255);
+        }
+      }
+    }
+  });
+}
+
+TEST_CASE("Canny finds the border of a bright square", "[ALG-canny][analytic]") {
+  cv::Mat image(20, 20, CV_8U, cv::Scalar(20));
+  image(cv::Rect(6, 6, 8, 8)).setTo(220);
+  const cv::Mat edges = canny(image, {100, 300}).edges;
+  CHECK(cv::countNonZero(edges) > 20);
+  for (int v = 0; v < 20; ++v) {
+    for (int u = 0; u < 20; ++u) {
+      const bool near_border = u >= 4 && u <= 15 && v >= 4 && v <= 15 && !(u >= 8 && u <= 11 && v >= 8 && v <= 11);
+      if (edges.at<uchar>(v, u)) CHECK(near_border);
+    }
+  }
+  CHECK(cv::countNonZero(canny(cv::Mat(5, 5, CV_8U, cv::Scalar(9)), {1, 2}).edges) == 0);
+  CHECK(cv::countNonZero(canny(cv::Mat(1, 1, CV_8U, cv::Scalar(9)), {1, 2}).edges) == 0);
+}
+
+TEST_CASE("Canny agrees with cv::Canny on synthetic scenes (IoU >= 0.95)", "[ALG-canny][property]") {
+  rc::prop("edge-set intersection over union with cv::Canny (L2, same thresholds) >= 0.95", [] {
+    const cv::Mat scene = fovx::test::synthetic_scene(*rc::gen::inRange(1u, 100000u));
+    const HysteresisThresholds t = automatic_thresholds(scene);
+    RC_ASSERT(iou_with_opencv(scene, t) >= 0.95);
+  });
+}
+
+TEST_CASE("Canny agrees with cv::Canny on skimage's photographs (IoU >= 0.95)", "[ALG-canny][oracle]") {
+  const auto dir = fovx::test::skimage_data_dir();
+  if (!dir) {
+    WARN("python3-skimage is not installed (tools/setup-deps installs it): the photograph oracle is skipped");
+    return;
+  }
+  for (const std::string& name : fovx::test::skimage_photographs()) {
+    const cv::Mat grey = cv::imread((*dir / name).string(), cv::IMREAD_GRAYSCALE);
+    REQUIRE_FALSE(grey.empty());
+    const HysteresisThresholds t = automatic_thresholds(grey);
+    const double iou = iou_with_opencv(grey, t);
+    INFO(name << ": T_l " << t.low << ", T_h " << t.high << ", IoU " << iou);
+    CHECK(iou >= 0.95);
+  }
+}
