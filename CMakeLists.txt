@@ -32,6 +32,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(tools/bench)
 
 if(FOVX_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)

@@ -18,7 +18,7 @@ double magnitude_at(const cv::Mat& m, int v, int u) {
 bool is_local_maximum(const cv::Mat& m, int v, int u, double du, double dv) {
   const double value = m.at<double>(v, u);
   const double ax = std::abs(du), ay = std::abs(dv);
-  const double tan_22_5 = std::tan(std::numbers::pi / 8), tan_67_5 = std::tan(3 * std::numbers::pi / 8);
+  static const double tan_22_5 = std::tan(std::numbers::pi / 8), tan_67_5 = std::tan(3 * std::numbers::pi / 8);
   if (ay <= tan_22_5 * ax) return value > magnitude_at(m, v, u - 1) && value >= magnitude_at(m, v, u + 1);
   if (ay >= tan_67_5 * ax) return value > magnitude_at(m, v - 1, u) && value >= magnitude_at(m, v + 1, u);
   const int s = (du * dv < 0) ? -1 : 1;  // same signs: the gradient runs along the main diagonal
@@ -33,11 +33,12 @@ cv::Mat non_maximum_suppression(const ImageGradient& gradient, const cv::Mat& ma
   }
   cv::Mat thinned = cv::Mat::zeros(magnitude.size(), CV_64F);
   for (int v = 0; v < magnitude.rows; ++v) {
+    const double* m = magnitude.ptr<double>(v);
+    const double* du = gradient.du.ptr<double>(v);
+    const double* dv = gradient.dv.ptr<double>(v);
+    double* out = thinned.ptr<double>(v);
     for (int u = 0; u < magnitude.cols; ++u) {
-      const double value = magnitude.at<double>(v, u);
-      if (value > 0.0 && is_local_maximum(magnitude, v, u, gradient.du.at<double>(v, u), gradient.dv.at<double>(v, u))) {
-        thinned.at<double>(v, u) = value;
-      }
+      if (m[u] > 0.0 && is_local_maximum(magnitude, v, u, du[u], dv[u])) out[u] = m[u];
     }
   }
   return thinned;

@@ -12,13 +12,6 @@
 namespace fovx {
 namespace {
 
-int border_index(int i, int n, Border border) {
-  if (n == 1) return 0;
-  if (border == Border::replicate) return std::clamp(i, 0, n - 1);
-  while (i < 0 || i >= n) i = i < 0 ? -i : 2 * (n - 1) - i;
-  return i;
-}
-
 cv::Mat kernel_from(std::initializer_list<std::initializer_list<double>> rows) {
   cv::Mat k(static_cast<int>(rows.size()), static_cast<int>(rows.begin()->size()), CV_64F);
   int r = 0;
@@ -51,9 +44,12 @@ cv::Mat grey_as_double(const cv::Mat& image, const char* argument) {
   if (depth != CV_8U && depth != CV_16U && depth != CV_32F && depth != CV_64F) {
     throw InvalidArgument(argument, "must be 8- or 16-bit unsigned, or 32- or 64-bit float");
   }
+  if ((depth == CV_32F || depth == CV_64F) && !cv::checkRange(grey)) {
+    throw InvalidArgument(argument, "holds non-finite values");
+  }
+  if (depth == CV_64F) return grey;  // cv::Mat shares its data; callers never write into it
   cv::Mat out;
   grey.convertTo(out, CV_64F);
-  if (!cv::checkRange(out)) throw InvalidArgument(argument, "holds non-finite values");
   return out;
 }
 
@@ -63,14 +59,10 @@ cv::Mat correlate(const cv::Mat& image, const cv::Mat& kernel, Border border) {
     throw InvalidArgument("kernel", "must be CV_64F with odd width and height");
   }
   const int ry = kernel.rows / 2, rx = kernel.cols / 2;
-  // Padding once keeps the border rule out of the inner loop; one-pixel images need it by hand,
-  // since reflection has nothing to reflect there.
-  cv::Mat padded(image.rows + 2 * ry, image.cols + 2 * rx, CV_64F);
-  for (int v = 0; v < padded.rows; ++v) {
-    const double* source = image.ptr<double>(border_index(v - ry, image.rows, border));
-    double* target = padded.ptr<double>(v);
-    for (int u = 0; u < padded.cols; ++u) target[u] = source[border_index(u - rx, image.cols, border)];
-  }
+  // Padding once keeps the border rule out of the inner loop.
+  cv::Mat padded;
+  cv::copyMakeBorder(image, padded, ry, ry, rx, rx,
+                     border == Border::replicate ? cv::BORDER_REPLICATE : cv::BORDER_REFLECT_101);
   cv::Mat out = cv::Mat::zeros(image.size(), CV_64F);
   for (int j = 0; j < kernel.rows; ++j) {
     for (int i = 0; i < kernel.cols; ++i) {
@@ -133,7 +125,10 @@ cv::Mat gradient_magnitude(const ImageGradient& gradient) {
   require_same_size_gradient(gradient);
   cv::Mat out(gradient.du.size(), CV_64F);
   for (int v = 0; v < out.rows; ++v) {
-    for (int u = 0; u < out.cols; ++u) out.at<double>(v, u) = std::hypot(gradient.du.at<double>(v, u), gradient.dv.at<double>(v, u));
+    const double* du = gradient.du.ptr<double>(v);
+    const double* dv = gradient.dv.ptr<double>(v);
+    double* m = out.ptr<double>(v);
+    for (int u = 0; u < out.cols; ++u) m[u] = std::sqrt(du[u] * du[u] + dv[u] * dv[u]);
   }
   return out;
 }
