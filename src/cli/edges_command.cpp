@@ -55,15 +55,6 @@ void write_stages(const PreprocessingResult& r, const fs::path& dir) {
   cv::imwrite((dir / "7_threshold_histogram.png").string(), histogram_picture(r.threshold_histogram, r.thresholds));
 }
 
-const char* source_name(ConcavityThresholds::Source s) {
-  switch (s) {
-    case ConcavityThresholds::Source::deepest_concavity: return "deepest concavity";
-    case ConcavityThresholds::Source::median_fallback: return "median fallback";
-    case ConcavityThresholds::Source::single_bin: return "single occupied bin, no edges";
-  }
-  return "";
-}
-
 }  // namespace
 
 int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err) {
@@ -84,7 +75,7 @@ int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err)
   if (request.grey_level_histogram) parameters.histogram = ThresholdHistogram::grey_level;
   PreprocessingResult r = preprocess_camera_image(eight_bit, parameters);
   std::string chosen = std::string(request.grey_level_histogram ? "grey-level" : "gradient-magnitude") +
-                       " histogram, " + source_name(r.thresholds.source);
+                       " histogram, " + fovx::source_name(r.thresholds.source);
   if (request.low) {
     r.thresholds = ConcavityThresholds{*request.low, *request.high, 0.0, ConcavityThresholds::Source::deepest_concavity};
     r.canny.edges = hysteresis(r.canny.thinned, HysteresisThresholds{*request.low, *request.high});

@@ -109,18 +109,9 @@ json eq_2_52(Inputs& in) {
 
 json eq_2_53(Inputs& in) { return json{{"E", balance(in.numbers("h"))}}; }
 
-const char* source_text(ConcavityThresholds::Source s) {
-  switch (s) {
-    case ConcavityThresholds::Source::deepest_concavity: return "deepest_concavity";
-    case ConcavityThresholds::Source::median_fallback: return "median_fallback";
-    case ConcavityThresholds::Source::single_bin: return "single_bin";
-  }
-  return "";
-}
-
 json concavity_thresholds_eval(Inputs& in) {
   const ConcavityThresholds t = concavity_thresholds(in.numbers("h"));
-  return json{{"low", t.low}, {"high", t.high}, {"balance_at_high", t.balance_at_high}, {"source", source_text(t.source)}};
+  return json{{"low", t.low}, {"high", t.high}, {"balance_at_high", t.balance_at_high}, {"source", source_name(t.source)}};
 }
 
 cv::Mat eight_bit_image(Inputs& in) {

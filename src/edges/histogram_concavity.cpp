@@ -76,6 +76,15 @@ std::vector<double> balance(const Histogram& h) {
   return e;
 }
 
+const char* source_name(ConcavityThresholds::Source source) {
+  switch (source) {
+    case ConcavityThresholds::Source::deepest_concavity: return "deepest_concavity";
+    case ConcavityThresholds::Source::median_fallback: return "median_fallback";
+    case ConcavityThresholds::Source::single_bin: return "single_bin";
+  }
+  return "";
+}
+
 ConcavityThresholds concavity_thresholds(const Histogram& h, const ConcavityRule& rule) {
   require_in_range(rule.min_relative_balance, 0.0, 1.0, "min_relative_balance");
   require_in_range(rule.low_ratio, 1.0 / 3.0, 0.5, "low_ratio");

@@ -50,6 +50,9 @@ struct ConcavityThresholds {
   enum class Source { deepest_concavity, median_fallback, single_bin } source = Source::deepest_concavity;
 };
 
+/// "deepest_concavity", "median_fallback" or "single_bin".
+const char* source_name(ConcavityThresholds::Source source);
+
 /// T_h = the g in (g_s, g_e) with the deepest concavity among those with E(g) ≥ min_relative_balance·max E
 /// (smallest g on ties); if none has k > 0, the histogram's median bin; with one occupied bin g, max(g, 1).
 /// T_l = low_ratio·T_h.

@@ -4,6 +4,8 @@ set -u
 fovx="$1"
 data="$2"
 failures=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
 
 expect_failure() {  # expect_failure DESCRIPTION EXPECTED_TEXT STDIN ARGS...
   local description="$1" expected="$2" input="$3"
@@ -41,11 +43,18 @@ if [ "$batch" != $'{"spot_area_m2":3.141592653589793}\n{"spot_area_m2":0.0}' ]; 
   echo "FAIL: eval --jsonl printed: $batch"; failures=$((failures + 1))
 fi
 
+expect_failure "edges: unreadable image" "cannot read an image from" "" edges "$data/no_such_image.png" -o "$tmp/x.png"
+expect_failure "edges: half a manual threshold pair" "give both --low and --high" "" edges "$data/step_and_disc_64x48.png" -o "$tmp/x.png" --low 5
+summary=$("$fovx" edges "$data/step_and_disc_64x48.png" -o "$tmp/edges.png" --stages "$tmp/stages")
+if [ $? -ne 0 ] || [[ "$summary" != "T_l = "*"wrote $tmp/edges.png"* ]] || [ ! -s "$tmp/edges.png" ] || [ ! -s "$tmp/stages/7_threshold_histogram.png" ]; then
+  echo "FAIL: fovx edges on a small image: $summary"; failures=$((failures + 1))
+fi
+
 report=$("$fovx" conform "$data/vectors-bad/mixed.jsonl")
 status=$?
 if [ "$status" -eq 0 ] || [[ "$report" != *"mixed.jsonl:4: malformed vector"* ]] || [[ "$(tail -n 1 <<<"$report")" != "1 passed, 6 failed" ]]; then
   echo "FAIL: conform on a bad file: status $status, report: $report"; failures=$((failures + 1))
 fi
 
-echo "$((11 - failures)) passed, $failures failed"
+echo "$((14 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]
