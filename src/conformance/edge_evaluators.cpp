@@ -50,7 +50,8 @@ json eq_2_40(Inputs& in) {
 json eq_2_41(Inputs& in) {
   const cv::Mat image = in.image("image");
   const int u = static_cast<int>(in.number("u")), v = static_cast<int>(in.number("v"));
-  if (u < 0 || v < 0 || u >= image.cols || v >= image.rows) throw InvalidArgument("u", "(u, v) must lie inside the image");
+  if (u < 0 || u >= image.cols) throw InvalidArgument("u", "must lie inside the image");
+  if (v < 0 || v >= image.rows) throw InvalidArgument("v", "must lie inside the image");
   const ImageGradient g = image_gradient(image, DerivativeOperator::central_difference);
   return json{{"gradient", {g.du.at<double>(v, u), g.dv.at<double>(v, u)}}};
 }

@@ -82,7 +82,8 @@ cv::Mat hysteresis(const cv::Mat& thinned_magnitude, const HysteresisThresholds&
 CannyStages canny_gradient_stages(const cv::Mat& image, const CannyOptions& options) {
   CannyStages stages;
   const cv::Mat grey = grey_as_double(image);
-  stages.smoothed = options.smooth_binomial ? correlate(grey, binomial_kernel_3x3(), Border::replicate) : grey;
+  // A copy without smoothing: grey_as_double may share the caller's pixels, the stages must not.
+  stages.smoothed = options.smooth_binomial ? correlate(grey, binomial_kernel_3x3(), Border::replicate) : grey.clone();
   stages.gradient = image_gradient(stages.smoothed, DerivativeOperator::sobel, Border::replicate);
   stages.magnitude = gradient_magnitude(stages.gradient);
   stages.thinned = non_maximum_suppression(stages.gradient, stages.magnitude);

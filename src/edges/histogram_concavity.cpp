@@ -129,6 +129,7 @@ Histogram unit_bin_histogram(const cv::Mat& image) {
   double lo = 0.0, hi = 0.0;
   cv::minMaxLoc(image, &lo, &hi);
   if (!cv::checkRange(image) || lo < 0.0) throw InvalidArgument("image", "magnitudes must be finite and >= 0");
+  if (hi >= 1e7) throw InvalidArgument("image", "magnitudes of 1e7 and more need coarser than unit bins");
   Histogram h(static_cast<std::size_t>(std::floor(hi)) + 1, 0.0);
   for (int v = 0; v < image.rows; ++v) {
     for (int u = 0; u < image.cols; ++u) h[static_cast<std::size_t>(std::floor(image.at<double>(v, u)))] += 1.0;
