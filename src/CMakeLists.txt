@@ -24,8 +24,12 @@ add_library(fovx
   edges/histogram_concavity.cpp
   edges/segmentation_check.cpp
   edges/preprocessing.cpp
+  map/grid_index.cpp
+  map/ray_traversal.cpp
+  map/occupancy.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp
+  conformance/map_evaluators.cpp
   conformance/json_io.cpp
   conformance/geometry_evaluators.cpp
   conformance/registry.cpp

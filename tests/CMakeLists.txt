@@ -18,9 +18,10 @@ add_executable(fovx_tests
   edges/filters_test.cpp
   edges/canny_test.cpp
   edges/concavity_test.cpp
+  map/occupancy_test.cpp
 )
 target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
-                                         opencv_core opencv_calib3d opencv_imgproc opencv_imgcodecs)
+                                         opencv_core opencv_calib3d opencv_imgproc opencv_imgcodecs ${OCTOMAP_LIBRARIES})
 target_include_directories(fovx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -22,6 +22,7 @@ struct Evaluator {
 std::vector<Evaluator> geometry_evaluators();
 std::vector<Evaluator> sensor_evaluators();
 std::vector<Evaluator> edge_evaluators();
+std::vector<Evaluator> map_evaluators();
 
 /// All evaluators of the library, sorted by ID.
 const std::vector<Evaluator>& all_evaluators();

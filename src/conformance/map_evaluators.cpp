@@ -1,0 +1,103 @@
+// Conformance evaluators for spec/2.5-occupancy.md and EQ-3.6. Cell indices and OctoMap keys are
+// arrays of three integers.
+
+#include <cmath>
+
+#include "conformance/registry.hpp"
+#include "core/invalid_argument.hpp"
+#include "map/grid_index.hpp"
+#include "map/occupancy.hpp"
+#include "map/ray_traversal.hpp"
+
+namespace fovx::conformance {
+namespace {
+
+using nlohmann::json;
+
+json cell_json(const CellIndex& c) { return json::array({c.x(), c.y(), c.z()}); }
+
+int integer_from(double value, const char* argument) {
+  if (!std::isfinite(value) || value != std::floor(value) || std::abs(value) > 2e9) {
+    throw InvalidArgument(argument, "must be an integer");
+  }
+  return static_cast<int>(value);
+}
+
+json eq_2_54(Inputs& in) {
+  const Vec3 p = in.vec3("p_i"), t = in.vec3("t_mi");
+  return json{{"p_m", cell_json(cell_index(p, t, in.number("d_m")))}};
+}
+
+json eq_2_55(Inputs& in) {
+  const Vec3 m = in.vec3("p_m");
+  const CellIndex index(integer_from(m.x(), "p_m"), integer_from(m.y(), "p_m"), integer_from(m.z(), "p_m"));
+  const Vec3 t = in.vec3("t_mi");
+  return json{{"p_i", to_json(cell_centre(index, t, in.number("d_m")))}};
+}
+
+json octomap_key_eval(Inputs& in) {
+  const Vec3 p = in.vec3("p");
+  return json{{"key", cell_json(octomap_key(p, in.number("resolution_m")))}};
+}
+
+json ray_eval(Inputs& in) {
+  const Vec3 origin = in.vec3("origin"), end = in.vec3("end");
+  const RayCells ray = ray_cells(origin, end, in.number("resolution_m"));
+  json cells = json::array();
+  for (const CellIndex& c : ray.traversed) cells.push_back(cell_json(c));
+  return json{{"traversed", cells}, {"end_cell", cell_json(ray.end)}};
+}
+
+json eq_2_56(Inputs& in) { return json{{"o_m", require_binary_state(integer_from(in.number("o_m"), "o_m"))}}; }
+json eq_2_57(Inputs& in) { return json{{"p_m", require_occupancy_probability(in.number("p_m"))}}; }
+
+json eq_2_58(Inputs& in) {
+  const double l = log_odds(in.number("p_m"));
+  return json{{"l_m", l}, {"p_m_back", probability_from_log_odds(l)}};
+}
+
+json eq_2_59(Inputs& in) {
+  const double p = in.number("p_m");
+  return json{{"o_m", occupancy_decision(p, in.number("p_unknown"))}};
+}
+
+json eq_2_60(Inputs& in) {
+  const double previous = in.number("p_previous"), measurement = in.number("p_measurement");
+  return json{{"p", bayes_update_probability(previous, measurement, in.number("p_prior"))}};
+}
+
+json eq_2_61(Inputs& in) {
+  const double previous = in.number("l_previous"), measurement = in.number("l_measurement");
+  return json{{"l", bayes_update_log_odds(previous, measurement, in.number("l_prior"))}};
+}
+
+ChildLogOdds children_from(Inputs& in) {
+  const std::vector<double> values = in.numbers("children");
+  if (values.size() != 8) throw ProtocolError("input 'children' must hold exactly 8 log-odds");
+  ChildLogOdds children;
+  std::copy(values.begin(), values.end(), children.begin());
+  return children;
+}
+
+json eq_2_62(Inputs& in) { return json{{"mean", parent_log_odds_mean(children_from(in))}}; }
+json eq_2_63(Inputs& in) { return json{{"max", parent_log_odds_max(children_from(in))}}; }
+
+json eq_3_6(Inputs& in) {
+  const int height = integer_from(in.number("height"), "height");
+  const int n = integer_from(in.number("children_per_node"), "children_per_node");
+  return json{{"nodes", complete_tree_node_count(height, n)}};
+}
+
+}  // namespace
+
+std::vector<Evaluator> map_evaluators() {
+  return {
+      {"EQ-2.54", eq_2_54}, {"EQ-2.55", eq_2_55}, {"EQ-2.56", eq_2_56}, {"EQ-2.57", eq_2_57},
+      {"EQ-2.58", eq_2_58}, {"EQ-2.59", eq_2_59}, {"EQ-2.60", eq_2_60}, {"EQ-2.61", eq_2_61},
+      {"EQ-2.62", eq_2_62}, {"EQ-2.63", eq_2_63}, {"EQ-3.6", eq_3_6},
+      {"ALG-octomap-key", octomap_key_eval},
+      {"ALG-ray-traversal", ray_eval},
+  };
+}
+
+}  // namespace fovx::conformance

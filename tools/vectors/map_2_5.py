@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""Conformance vectors for spec/2.5-occupancy.md and EQ-3.6.
+
+Computed independently of fovx: numpy for the grid index and centre, OctoMap's key formula written
+out, a Python voxel traversal (Amanatides & Woo) in numpy float32 — the arithmetic OctoMap uses —
+math.log/exp for log-odds and the Bayes update, Python integers for the node count; the counts of
+§3.2.5 (1,227,133,513 and 78,536,544,841) are the printed values.
+
+Run from the repository root:  /usr/bin/python3 tools/vectors/map_2_5.py > fixtures/vectors/2.5-occupancy.jsonl
+Needs Debian's python3-numpy. Deterministic: fixed seed.
+"""
+import json
+import math
+import sys
+
+import numpy as np
+
+SEED = 20261215
+rng = np.random.default_rng(SEED)
+lines = []
+EXACT = {"abs": 0, "why": "integers, or a few exactly rounded operations"}
+CLOSE = {"abs": 1e-12, "why": "a logarithm or exponential of values near 1"}
+
+
+def emit(id_, inputs, outputs=None, tol=None, error=None, note=None):
+    vector = {"id": id_, "in": inputs}
+    if note:
+        vector["note"] = note
+    if error is not None:
+        vector["error"] = error
+    else:
+        vector["out"] = outputs
+        vector["tol"] = tol
+    lines.append(json.dumps(vector))
+
+
+# EQ-2.54 / EQ-2.55: cell index and centre.
+for p, t, d in [((1.24, 0.26, -0.5), (1.0, 0.0, -0.5), 0.5), ((0.74, -0.26, -1.0), (1.0, 0.0, -0.5), 0.5),
+                (tuple(rng.uniform(-50, 50, 3)), tuple(rng.uniform(-1, 1, 3)), 0.1)]:
+    index = np.floor((np.array(p) - np.array(t)) / d + 0.5).astype(int)
+    emit("EQ-2.54", {"p_i": list(p), "t_mi": list(t), "d_m": d}, {"p_m": [int(i) for i in index]}, EXACT)
+    emit("EQ-2.55", {"p_m": [int(i) for i in index], "t_mi": list(t), "d_m": d},
+         {"p_i": [float(x) for x in index * d + np.array(t)]}, {"abs": 1e-12, "why": "a product and a sum"})
+emit("EQ-2.54", {"p_i": [0, 0, 0], "t_mi": [0, 0, 0], "d_m": 0}, error="d_m")
+emit("EQ-2.55", {"p_m": [0.5, 0, 0], "t_mi": [0, 0, 0], "d_m": 1}, error="p_m")
+
+
+# ALG-octomap-key: floor(p·(1/res)) + 2^15, as OcTreeBaseImpl::coordToKey writes it.
+def key(p, res):
+    return [int(math.floor((1.0 / res) * c)) + 32768 for c in p]
+
+
+for p, res in [((0.0, 0.05, -0.05), 0.1), ((0.1, 0.0, 0.0), 0.1), ((-856.45, 12.3, 1000.0), 0.05)]:
+    emit("ALG-octomap-key", {"p": list(p), "resolution_m": res}, {"key": key(p, res)}, EXACT)
+emit("ALG-octomap-key", {"p": [4000, 0, 0], "resolution_m": 0.1}, error="p")
+
+
+# ALG-ray-traversal: the DDA in float32 points, direction and length, double tMax, as OctoMap.
+def ray(origin, end, res):
+    f32 = np.float32
+    o = np.array(origin, dtype=f32)
+    e = np.array(end, dtype=f32)
+    k0, k1 = key(o.astype(float), res), key(e.astype(float), res)
+    if k0 == k1:
+        return [], k1
+    cells = [list(k0)]
+    d = e - o
+    length = f32(math.sqrt(float(f32(f32(d[0] * d[0]) + f32(d[1] * d[1])) + f32(d[2] * d[2]))))
+    direction = d / length
+    step, t_max, t_delta = [0] * 3, [0.0] * 3, [0.0] * 3
+    for a in range(3):
+        step[a] = 1 if direction[a] > 0 else (-1 if direction[a] < 0 else 0)
+        if step[a] == 0:
+            t_max[a] = t_delta[a] = sys.float_info.max
+            continue
+        border = (k0[a] - 32768 + 0.5) * res + float(f32(step[a] * res * 0.5))
+        t_max[a] = (border - float(o[a])) / float(direction[a])
+        t_delta[a] = res / float(abs(direction[a]))
+    current = list(k0)
+    while True:
+        a = (0 if t_max[0] < t_max[2] else 2) if t_max[0] < t_max[1] else (1 if t_max[1] < t_max[2] else 2)
+        current[a] += step[a]
+        t_max[a] += t_delta[a]
+        if current == k1 or min(t_max) > float(length):
+            break
+        cells.append(list(current))
+    return cells, k1
+
+
+def inside_cell(res, n):
+    return [float(np.float32((rng.integers(-n, n) + rng.uniform(0.01, 0.99)) * res)) for _ in range(3)]
+
+
+for origin, end, res in [((0.05, 0.05, 0.05), (0.35, 0.05, 0.05), 0.1), ((0.01, 0.01, 0.01), (0.02, 0.03, 0.04), 0.1),
+                         (tuple(inside_cell(0.1, 40)), tuple(inside_cell(0.1, 40)), 0.1),
+                         (tuple(inside_cell(0.25, 40)), tuple(inside_cell(0.25, 40)), 0.25)]:
+    cells, end_cell = ray(origin, end, res)
+    emit("ALG-ray-traversal", {"origin": list(origin), "end": list(end), "resolution_m": res},
+         {"traversed": cells, "end_cell": end_cell}, EXACT)
+emit("ALG-ray-traversal", {"origin": [0, 0, 0], "end": [1e6, 0, 0], "resolution_m": 0.1}, error="end")
+
+# EQ-2.56 ... EQ-2.61: states, log-odds, decision, Bayes update.
+for o in [0, 1, 1]:
+    emit("EQ-2.56", {"o_m": o}, {"o_m": o}, EXACT)
+emit("EQ-2.56", {"o_m": 2}, error="o_m")
+for p in [0.0, 0.5, 1.0]:
+    emit("EQ-2.57", {"p_m": p}, {"p_m": p}, EXACT)
+emit("EQ-2.57", {"p_m": 1.5}, error="p_m")
+for p in [0.5, 0.8, 0.12, 0.97]:
+    emit("EQ-2.58", {"p_m": p}, {"l_m": math.log(p / (1 - p)), "p_m_back": p}, CLOSE)
+emit("EQ-2.58", {"p_m": 1.0}, error="p_m")
+for p, pu in [(0.5, 0.5), (0.51, 0.5), (0.6, 0.7)]:
+    emit("EQ-2.59", {"p_m": p, "p_unknown": pu}, {"o_m": int(p > pu)}, EXACT)
+emit("EQ-2.59", {"p_m": 0.6, "p_unknown": 0.0}, error="p_unknown")
+for a, b, c in [(0.8, 0.8, 0.5), (0.3, 0.6, 0.6), (0.12, 0.97, 0.4), (0.55, 0.2, 0.5)]:
+    odds = a / (1 - a) * b / (1 - b) * (1 - c) / c
+    emit("EQ-2.60", {"p_previous": a, "p_measurement": b, "p_prior": c}, {"p": odds / (1 + odds)}, CLOSE)
+    logit = lambda p: math.log(p / (1 - p))
+    emit("EQ-2.61", {"l_previous": logit(a), "l_measurement": logit(b), "l_prior": logit(c)},
+         {"l": logit(a) + logit(b) - logit(c)}, CLOSE)
+emit("EQ-2.60", {"p_previous": 1.0, "p_measurement": 0.5, "p_prior": 0.5}, error="p_previous")
+
+# EQ-2.62 / EQ-2.63: parent aggregation.
+for children in [[3, 1, 0, 0, 0, 0, 0, -2], [2, 0, 0, 0, 0, 0, 0, -6], list(rng.uniform(-4, 4, 8))]:
+    children = [float(c) for c in children]
+    emit("EQ-2.62", {"children": children}, {"mean": sum(children) / 8}, CLOSE)
+    emit("EQ-2.63", {"children": children}, {"max": max(children)}, EXACT)
+emit("EQ-2.63", {"children": [0, 0, 0, 0, 0, 0, 0, "NaN"]}, error="children")
+
+# EQ-3.6: complete octrees; h = 10 and 12 are the values printed in §3.2.5.
+for h, n, expected in [(10, 8, 1227133513), (12, 8, 78536544841), (3, 2, 15), (0, 8, 1)]:
+    assert expected == (n ** (h + 1) - 1) // (n - 1)
+    emit("EQ-3.6", {"height": h, "children_per_node": n}, {"nodes": expected}, EXACT)
+emit("EQ-3.6", {"height": 40, "children_per_node": 8}, error="height")
+
+header = {"header": {
+    "source": "computed independently of fovx by tools/vectors/map_2_5.py: numpy, OctoMap's key formula written "
+              "out, a float32 voxel traversal in Python, math.log/exp, Python integers; EQ-3.6 checked against the "
+              "counts printed in §3.2.5",
+    "generator": "tools/vectors/map_2_5.py", "seed": SEED, "oracles": {"numpy": np.__version__},
+    "spec": "spec/2.5-occupancy.md, spec/3.2-free-marking.md"}}
+sys.stdout.write("\n".join([json.dumps(header)] + lines) + "\n")
