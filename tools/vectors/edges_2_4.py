@@ -10,32 +10,21 @@ preprocessing vectors are derived by hand (constant, black and one-pixel images)
 Run from the repository root:  /usr/bin/python3 tools/vectors/edges_2_4.py > fixtures/vectors/2.4-edges.jsonl
 Needs Debian's python3-numpy, python3-scipy and python3-opencv. Deterministic: fixed seed.
 """
-import json
 import math
-import sys
 
 import cv2
 import numpy as np
 import scipy
 from scipy import ndimage
 
+from vectorfile import VectorFile
+
 SEED = 20261214
 rng = np.random.default_rng(SEED)
-lines = []
+vectors = VectorFile()
+emit = vectors.emit
 EXACT = {"abs": 0, "why": "integer arithmetic on small integers, exact in double"}
 FLOAT = {"abs": 1e-9, "why": "sums of a few dozen products of values up to 255 in double precision"}
-
-
-def emit(id_, inputs, outputs=None, tol=None, error=None, note=None):
-    vector = {"id": id_, "in": inputs}
-    if note:
-        vector["note"] = note
-    if error is not None:
-        vector["error"] = error
-    else:
-        vector["out"] = outputs
-        vector["tol"] = tol
-    lines.append(json.dumps(vector))
 
 
 def rows(a):
@@ -245,11 +234,10 @@ for image, out in [(np.zeros((4, 4)), {"usable": False, "saturated_fraction": 1.
                    (np.array([[0, 255, 128, 128]], float), {"usable": True, "saturated_fraction": 0.5})]:
     emit("ALG-image-usability", {"image": rows(image)}, out, {"abs": 1e-15, "why": "a count divided by a count"})
 
-header = {"header": {
+vectors.write({
     "source": "computed independently of fovx by tools/vectors/edges_2_4.py: OpenCV filter2D, Sobel, "
               "getGaussianKernel and Canny; scipy.ndimage.label; a brute-force upper hull and numpy "
               "re-implementations of the spec's rules; the preprocessing vectors by hand",
     "generator": "tools/vectors/edges_2_4.py", "seed": SEED,
     "oracles": {"numpy": np.__version__, "scipy": scipy.__version__, "opencv": cv2.__version__},
-    "spec": "spec/2.4-segmentation.md, spec/4.3-preprocessing.md"}}
-sys.stdout.write("\n".join([json.dumps(header)] + lines) + "\n")
+    "spec": "spec/2.4-segmentation.md, spec/4.3-preprocessing.md"})

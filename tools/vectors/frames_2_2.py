@@ -10,16 +10,17 @@ dissertation are written out entry by entry from the printed matrices.
 Run from the repository root:  /usr/bin/python3 tools/vectors/frames_2_2.py > fixtures/vectors/2.2-frames.jsonl
 Needs Debian's python3-numpy and python3-scipy. Deterministic: fixed seed, shortest round-trip floats.
 """
-import json
 import math
-import sys
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from vectorfile import VectorFile
+
 SEED = 20261212
 rng = np.random.default_rng(SEED)
-lines = []
+vectors = VectorFile()
+emit = vectors.emit
 
 EXACT = {"abs": 1e-15, "why": "a few products of sines and cosines; both sides round to within a few ulp of 1"}
 CHAIN = {"abs": 1e-12, "rel": 1e-14, "why": "products of up to three rigid transforms with entries up to 100 m"}
@@ -27,18 +28,6 @@ TIME = {"abs": 1e-12, "rel": 1e-14, "why": "a quadratic polynomial in dt evaluat
 GEO = {"abs": 1e-6, "why": "ECEF coordinates near 6.4e6 m carry ~1e-9 m rounding; GeographicLib is exact to nanometres"}
 GEO_DEG = {"abs": 1e-10, "why": "1e-10 deg is 1e-5 m on the ground; the iterated inverse converges to 1e-15 rad"}
 DIFF = {"abs": 1e-7, "why": "the oracle differentiates numerically (central difference, h = 1e-5 s)"}
-
-
-def emit(id_, inputs, outputs=None, tol=None, error=None, note=None):
-    vector = {"id": id_, "in": inputs}
-    if note:
-        vector["note"] = note
-    if error is not None:
-        vector["error"] = error
-    else:
-        vector["out"] = outputs
-        vector["tol"] = tol
-    lines.append(json.dumps(vector))
 
 
 def m(a):
@@ -299,11 +288,10 @@ emit("ALG-ned-from-geodetic", origin_point((0, 0, 0), (90.5, 0, 0)), error="lat_
 emit("ALG-geodetic-from-ned", {"lat0_deg": -91, "lon0_deg": 0, "h0_m": 0, "ned_m": [0, 0, 0]}, error="lat0_deg")
 emit("ALG-ned-flat-earth", origin_point((0, 181, 0), (0, 0, 0)), error="lon0_deg")
 
-header = {"header": {
+vectors.write({
     "source": "computed independently of fovx by tools/vectors/frames_2_2.py: scipy Rotation (intrinsic ZYX), "
               "numpy general inverses, closed-form WGS84 ECEF with an iterated inverse, numerical differentiation "
               "for Euler rates; printed forms written out from the dissertation's matrices",
     "generator": "tools/vectors/frames_2_2.py", "seed": SEED,
     "oracles": {"numpy": np.__version__, "scipy": __import__("scipy").__version__},
-    "spec": "spec/2.2-frames.md"}}
-sys.stdout.write("\n".join([json.dumps(header)] + lines) + "\n")
+    "spec": "spec/2.2-frames.md"})

@@ -9,29 +9,19 @@ math.log/exp for log-odds and the Bayes update, Python integers for the node cou
 Run from the repository root:  /usr/bin/python3 tools/vectors/map_2_5.py > fixtures/vectors/2.5-occupancy.jsonl
 Needs Debian's python3-numpy. Deterministic: fixed seed.
 """
-import json
 import math
 import sys
 
 import numpy as np
 
+from vectorfile import VectorFile
+
 SEED = 20261215
 rng = np.random.default_rng(SEED)
-lines = []
+vectors = VectorFile()
+emit = vectors.emit
 EXACT = {"abs": 0, "why": "integers, or a few exactly rounded operations"}
 CLOSE = {"abs": 1e-12, "why": "a logarithm or exponential of values near 1"}
-
-
-def emit(id_, inputs, outputs=None, tol=None, error=None, note=None):
-    vector = {"id": id_, "in": inputs}
-    if note:
-        vector["note"] = note
-    if error is not None:
-        vector["error"] = error
-    else:
-        vector["out"] = outputs
-        vector["tol"] = tol
-    lines.append(json.dumps(vector))
 
 
 # EQ-2.54 / EQ-2.55: cell index and centre.
@@ -133,10 +123,9 @@ for h, n, expected in [(10, 8, 1227133513), (12, 8, 78536544841), (3, 2, 15), (0
     emit("EQ-3.6", {"height": h, "children_per_node": n}, {"nodes": expected}, EXACT)
 emit("EQ-3.6", {"height": 40, "children_per_node": 8}, error="height")
 
-header = {"header": {
+vectors.write({
     "source": "computed independently of fovx by tools/vectors/map_2_5.py: numpy, OctoMap's key formula written "
               "out, a float32 voxel traversal in Python, math.log/exp, Python integers; EQ-3.6 checked against the "
               "counts printed in §3.2.5",
     "generator": "tools/vectors/map_2_5.py", "seed": SEED, "oracles": {"numpy": np.__version__},
-    "spec": "spec/2.5-occupancy.md, spec/3.2-free-marking.md"}}
-sys.stdout.write("\n".join([json.dumps(header)] + lines) + "\n")
+    "spec": "spec/2.5-occupancy.md, spec/3.2-free-marking.md"})

@@ -10,9 +10,7 @@ for projection and distortion.
 Run from the repository root:  /usr/bin/python3 tools/vectors/sensors_2_3.py > fixtures/vectors/2.3-sensors.jsonl
 Needs Debian's python3-numpy, python3-scipy and python3-opencv. Deterministic: fixed seed.
 """
-import json
 import math
-import sys
 
 import cv2
 import numpy as np
@@ -20,26 +18,17 @@ import scipy
 from scipy import optimize, stats
 from scipy.spatial.transform import Rotation
 
+from vectorfile import VectorFile
+
 SEED = 20261213
 rng = np.random.default_rng(SEED)
-lines = []
+vectors = VectorFile()
+emit = vectors.emit
 
 CLOSED = {"abs": 1e-15, "rel": 1e-13, "why": "a closed form of a few operations evaluated in double precision"}
 ROOT = {"rel": 1e-9, "why": "the oracle solves for the value with brentq to xtol 1e-14 relative"}
 SCIPY = {"abs": 1e-12, "rel": 1e-10, "why": "scipy.stats evaluates erf and exp to near machine precision"}
 CV = {"abs": 1e-7, "why": "OpenCV computes in double precision; its iterative undistortion stops at 1e-14 px"}
-
-
-def emit(id_, inputs, outputs=None, tol=None, error=None, note=None):
-    vector = {"id": id_, "in": inputs}
-    if note:
-        vector["note"] = note
-    if error is not None:
-        vector["error"] = error
-    else:
-        vector["out"] = outputs
-        vector["tol"] = tol
-    lines.append(json.dumps(vector))
 
 
 def v(a):
@@ -303,11 +292,10 @@ for ideal in [np.array([600.0, 450.0]), np.array([10.0, 20.0])]:
 emit("ALG-undistort", dict(full, A1=1e-4, principal_point_px=v(h), q_observed_px=[639.0, 479.0]),
      error="q_observed_px", note="far beyond any lens: the iteration does not converge")
 
-header = {"header": {
+vectors.write({
     "source": "computed independently of fovx by tools/vectors/sensors_2_3.py: numpy closed forms, scipy brentq "
               "and fsolve, scipy.stats truncnorm and truncexpon, scipy Rotation, OpenCV projectPoints and "
               "undistortPointsIter",
     "generator": "tools/vectors/sensors_2_3.py", "seed": SEED,
     "oracles": {"numpy": np.__version__, "scipy": scipy.__version__, "opencv": cv2.__version__},
-    "spec": "spec/2.3-sensors.md"}}
-sys.stdout.write("\n".join([json.dumps(header)] + lines) + "\n")
+    "spec": "spec/2.3-sensors.md"})
