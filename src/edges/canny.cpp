@@ -82,8 +82,10 @@ cv::Mat hysteresis(const cv::Mat& thinned_magnitude, const HysteresisThresholds&
 CannyStages canny_gradient_stages(const cv::Mat& image, const CannyOptions& options) {
   CannyStages stages;
   const cv::Mat grey = grey_as_double(image);
-  // A copy without smoothing: grey_as_double may share the caller's pixels, the stages must not.
-  stages.smoothed = options.smooth_binomial ? correlate(grey, binomial_kernel_3x3(), Border::replicate) : grey.clone();
+  // grey_as_double shares the pixels of a CV_64F input; the stages must not, so that one is copied.
+  const bool shares_input = grey.data == image.data;
+  stages.smoothed = options.smooth_binomial ? correlate(grey, binomial_kernel_3x3(), Border::replicate)
+                                            : (shares_input ? grey.clone() : grey);
   stages.gradient = image_gradient(stages.smoothed, DerivativeOperator::sobel, Border::replicate);
   stages.magnitude = gradient_magnitude(stages.gradient);
   stages.thinned = non_maximum_suppression(stages.gradient, stages.magnitude);
