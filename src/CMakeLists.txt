@@ -27,6 +27,8 @@ add_library(fovx
   map/grid_index.cpp
   map/ray_traversal.cpp
   map/occupancy.cpp
+  map/ray_update.cpp
+  map/octree_integration.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp
   conformance/map_evaluators.cpp
@@ -41,6 +43,7 @@ target_include_directories(fovx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fovx SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(fovx
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES} opencv_core opencv_imgproc
+         ${OCTOMAP_LIBRARIES}
   PRIVATE fovx_options)
 
 add_executable(fovx_cli

@@ -19,6 +19,7 @@ add_executable(fovx_tests
   edges/canny_test.cpp
   edges/concavity_test.cpp
   map/occupancy_test.cpp
+  map/integration_test.cpp
 )
 target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
                                          opencv_core opencv_calib3d opencv_imgproc opencv_imgcodecs ${OCTOMAP_LIBRARIES})

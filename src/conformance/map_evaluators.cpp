@@ -7,7 +7,9 @@
 #include "core/invalid_argument.hpp"
 #include "map/grid_index.hpp"
 #include "map/occupancy.hpp"
+#include "map/octree_integration.hpp"
 #include "map/ray_traversal.hpp"
+#include "map/ray_update.hpp"
 
 namespace fovx::conformance {
 namespace {
@@ -88,6 +90,48 @@ json eq_3_6(Inputs& in) {
   return json{{"nodes", complete_tree_node_count(height, n)}};
 }
 
+InverseSensorModel model_from(Inputs& in) {
+  InverseSensorModel m;
+  m.p_free = in.number("p_free");
+  m.p_unknown = in.number("p_unknown");
+  m.sigma_m = in.number("sigma_m");
+  m.eta = in.number("eta");
+  m.z_max_m = in.number("z_max_m");
+  return m;
+}
+
+json ray_update_eval(Inputs& in) {
+  const Vec3 origin = in.vec3("origin"), end = in.vec3("end");
+  const double resolution = in.number("resolution_m");
+  json cells = json::array();
+  for (const CellUpdate& u : ray_update(origin, end, resolution, model_from(in))) {
+    cells.push_back(json{{"key", cell_json(u.key)}, {"z_m", u.z_m}, {"p", u.p}});
+  }
+  return json{{"updates", cells}};
+}
+
+json octree_integration_eval(Inputs& in) {
+  const double resolution = in.number("resolution_m");
+  const InverseSensorModel model = model_from(in);
+  octomap::OcTree tree(resolution);
+  configure_clamping(tree, in.flag("clamping"));
+  for (Inputs& ray : in.objects("rays")) {
+    integrate_updates(tree, ray_update(ray.vec3("origin"), ray.vec3("end"), resolution, model));
+    ray.finish();
+  }
+  // Queried by key for each requested cell: OctoMap may prune equal siblings into their parent.
+  json cells = json::array();
+  for (Inputs& query : in.objects("query")) {
+    const Vec3 k = query.vec3("key");
+    query.finish();
+    const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(
+        static_cast<octomap::key_type>(integer_from(k.x(), "key")), static_cast<octomap::key_type>(integer_from(k.y(), "key")),
+        static_cast<octomap::key_type>(integer_from(k.z(), "key"))));
+    cells.push_back(node ? json{{"known", true}, {"log_odds", node->getLogOdds()}} : json{{"known", false}});
+  }
+  return json{{"cells", cells}};
+}
+
 }  // namespace
 
 std::vector<Evaluator> map_evaluators() {
@@ -97,6 +141,8 @@ std::vector<Evaluator> map_evaluators() {
       {"EQ-2.62", eq_2_62}, {"EQ-2.63", eq_2_63}, {"EQ-3.6", eq_3_6},
       {"ALG-octomap-key", octomap_key_eval},
       {"ALG-ray-traversal", ray_eval},
+      {"ALG-ray-update", ray_update_eval},
+      {"ALG-octree-integration", octree_integration_eval},
   };
 }
 

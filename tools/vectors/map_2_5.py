@@ -89,6 +89,66 @@ for origin, end, res in [((0.05, 0.05, 0.05), (0.35, 0.05, 0.05), 0.1), ((0.01, 
          {"traversed": cells, "end_cell": end_cell}, EXACT)
 emit("ALG-ray-traversal", {"origin": [0, 0, 0], "end": [1e6, 0, 0], "resolution_m": 0.1}, error="end")
 
+# ALG-ray-update and ALG-octree-integration: the inverse sensor model at each cell's chord midpoint,
+# summed per cell in log-odds (eq. 2.61, prior 0.5, no clamping).
+MODEL = {"p_free": 0.4, "p_unknown": 0.5, "sigma_m": 0.03, "eta": 0.3 * 0.03 * math.sqrt(2 * math.pi), "z_max_m": 30.0}
+
+
+def inverse_model(z, z_p, m):
+    base = m["p_free"] if z < z_p else m["p_unknown"]
+    g = math.exp(-(z - z_p) ** 2 / (2 * m["sigma_m"] ** 2))
+    return base + (m["eta"] / (m["sigma_m"] * math.sqrt(2 * math.pi)) + m["p_unknown"] - base) * g
+
+
+def chord_midpoint(cell, origin, direction, length, res):
+    lo = [(c - 32768) * res for c in cell]
+    t0, t1 = 0.0, length
+    for a in range(3):
+        if direction[a] == 0:
+            continue
+        ta, tb = (lo[a] - origin[a]) / direction[a], (lo[a] + res - origin[a]) / direction[a]
+        t0, t1 = max(t0, min(ta, tb)), min(t1, max(ta, tb))
+    return 0.5 * (t0 + t1) if t1 >= t0 else t0
+
+
+def updates_of(origin, end, res, m):
+    z_p = math.dist(origin, end)
+    direction = [(e - o) / z_p for o, e in zip(origin, end)]
+    beyond = z_p > m["z_max_m"]
+    cut = [o + m["z_max_m"] * d for o, d in zip(origin, direction)] if beyond else list(end)
+    length = m["z_max_m"] if beyond else z_p
+    cells, end_cell = ray(origin, cut, res)
+    out = []
+    for c in cells:
+        z = min(chord_midpoint(c, origin, direction, length, res), length)
+        out.append({"key": c, "z_m": z, "p": m["p_free"] if beyond else min(1.0, inverse_model(z, z_p, m))})
+    if not beyond:
+        out.append({"key": end_cell, "z_m": z_p, "p": inverse_model(z_p, z_p, m)})
+    return out
+
+
+for origin, end, res, m in [((0.05, 0.05, 0.05), (0.35, 0.05, 0.05), 0.1, MODEL),
+                            ((0.05, 0.05, 0.05), (3.05, 0.05, 0.05), 0.1, dict(MODEL, z_max_m=1.0)),
+                            (tuple(inside_cell(0.1, 20)), tuple(inside_cell(0.1, 20)), 0.1, MODEL)]:
+    emit("ALG-ray-update", dict(m, origin=list(origin), end=list(end), resolution_m=res),
+         {"updates": updates_of(origin, end, res, m)}, {"abs": 1e-12, "why": "the model at a distance found by slabs"})
+emit("ALG-ray-update", dict(MODEL, eta=0.5 * 0.03 * math.sqrt(2 * math.pi), origin=[0, 0, 0], end=[1, 0, 0],
+                            resolution_m=0.1), error="eta", note="p = 1 at the hit has infinite log-odds")
+for n_rays, res in [(2, 0.1), (5, 0.1), (6, 0.25)]:
+    origin = inside_cell(res, 4)
+    rays = [{"origin": origin, "end": inside_cell(res, 16)} for _ in range(n_rays)]
+    if n_rays == 2:
+        rays = [{"origin": [0.05, 0.05, 0.05], "end": [0.35, 0.05, 0.05]}] * 2
+    totals = {}
+    for r in rays:
+        for u in updates_of(r["origin"], r["end"], res, MODEL):
+            key_t = tuple(u["key"])
+            totals[key_t] = totals.get(key_t, 0.0) + math.log(u["p"] / (1 - u["p"]))
+    keys = sorted(totals)[:12] + [(40000, 40000, 40000)]
+    emit("ALG-octree-integration", dict(MODEL, rays=rays, resolution_m=res, clamping=False, query=[{"key": list(k)} for k in keys]),
+         {"cells": [{"known": True, "log_odds": totals[k]} if k in totals else {"known": False} for k in keys]},
+         {"abs": 1e-5, "why": "OctoMap stores and sums log-odds in float"})
+
 # EQ-2.56 ... EQ-2.61: states, log-odds, decision, Bayes update.
 for o in [0, 1, 1]:
     emit("EQ-2.56", {"o_m": o}, {"o_m": o}, EXACT)

@@ -1,0 +1,27 @@
+#pragma once
+// spec: ALG-octree-integration (spec/2.5-occupancy.md) — folding measurements into an octomap::OcTree
+// by eq. 2.61. The world model is OctoMap's tree; this is the one place that writes into it.
+
+#include <octomap/OcTree.h>
+
+#include <vector>
+
+#include "map/ray_update.hpp"
+
+namespace fovx {
+
+/// How the tree is updated.
+struct IntegrationOptions {
+  double prior = 0.5;  ///< p_0 of eq. 2.61; OctoMap starts every new cell at 0.5 regardless
+};
+
+/// Configures clamping on the tree: OctoMap's defaults, or thresholds so wide (1e-12 … 1 − 1e-12) that
+/// nothing a test inserts reaches them.
+void configure_clamping(octomap::OcTree& tree, bool clamping);
+
+/// Adds l(p) − l(p_0) to each cell's log-odds (eq. 2.61), in order. The probabilities come from
+/// ray_update and lie in (0, 1), so every increment is finite.
+/// spec: ALG-octree-integration
+void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options = {});
+
+}  // namespace fovx

@@ -1,0 +1,119 @@
+// spec: ALG-ray-update, ALG-octree-integration
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include <map>
+#include <octomap/OcTree.h>
+
+#include "map/occupancy.hpp"
+#include "map/octree_integration.hpp"
+#include "map/ray_update.hpp"
+#include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
+
+using namespace fovx;
+using fovx::test::rejected_argument;
+using fovx::test::uniform;
+
+namespace {
+
+const InverseSensorModel kHit = inverse_model_presets::laser_hit_p08();
+
+rc::Gen<Vec3> point_in_box(double half_size_m) { return fovx::test::vec3_in(-half_size_m, half_size_m); }
+
+std::array<int, 3> as_array(const CellIndex& k) { return {k.x(), k.y(), k.z()}; }
+
+}  // namespace
+
+TEST_CASE("the updates of one ray by hand", "[ALG-ray-update][analytic]") {
+  const auto updates = ray_update(Vec3(0.05, 0.05, 0.05), Vec3(0.35, 0.05, 0.05), 0.1, kHit);
+  REQUIRE(updates.size() == 4);
+  // Chord midpoints: [0, 0.05] → 0.025, [0.05, 0.15] → 0.1, [0.15, 0.25] → 0.2; the end cell at Z_p = 0.3.
+  CHECK(updates[0].z_m == Approx(0.025).epsilon(1e-12));
+  CHECK(updates[2].z_m == Approx(0.2).epsilon(1e-12));
+  CHECK(updates[3].z_m == Approx(0.3).epsilon(1e-12));
+  CHECK(updates[3].p == Approx(0.8).epsilon(1e-12));
+  // 0.1 m = 3.33 σ before the hit: p = p_free·(1 − g) + 0.8·g with g = e^(−(0.1/0.03)²/2).
+  const double g = std::exp(-0.5 * (0.1 / 0.03) * (0.1 / 0.03));
+  CHECK(updates[2].p == Approx(0.4 * (1 - g) + 0.8 * g).epsilon(1e-12));
+  CHECK(updates[0].p == Approx(0.4).epsilon(1e-12));
+}
+
+TEST_CASE("a reading beyond the range frees the ray up to Z_max and marks nothing", "[ALG-ray-update][analytic]") {
+  InverseSensorModel model = kHit;
+  model.z_max_m = 1.0;
+  const auto updates = ray_update(Vec3(0.05, 0.05, 0.05), Vec3(3.05, 0.05, 0.05), 0.1, model);
+  REQUIRE(updates.size() == 10);  // cells 0 … 9 up to 1.05 m; the cell at Z_max itself gets nothing
+  for (const CellUpdate& u : updates) CHECK(u.p == model.p_free);
+  CHECK(rejected_argument([] { ray_update(Vec3::Zero(), Vec3(1, 0, 0), 0.1, inverse_model_presets::laser_admissible_limit()); }) ==
+        "eta");
+  CHECK(rejected_argument([] { ray_update(Vec3(NAN, 0, 0), Vec3(1, 0, 0), 0.1, kHit); }) == "origin");
+}
+
+TEST_CASE("every update is a finite probability on the ray's cells, free before the hit and occupied at it", "[ALG-ray-update][property]") {
+  rc::prop("cells = ray_cells(+ end); 0 < p < 1; z increasing and ≤ Z_p; p(end) is the peak; earlier cells ≤ p_unknown", [] {
+    const Vec3 origin = *point_in_box(5), end = *point_in_box(5);
+    const double res = *rc::gen::element(0.1, 0.2, 0.5);
+    const auto updates = ray_update(origin, end, res, kHit);
+    const RayCells cells = ray_cells(origin, end, res);
+    const double z_p = (end - origin).norm();
+    RC_ASSERT(updates.size() == cells.traversed.size() + 1);
+    for (std::size_t i = 0; i < updates.size(); ++i) {
+      RC_ASSERT(std::isfinite(updates[i].p));
+      RC_ASSERT(updates[i].p > 0.0);
+      RC_ASSERT(updates[i].p < 1.0);
+      RC_ASSERT(updates[i].z_m <= z_p + 1e-9);
+      if (i > 0) RC_ASSERT(updates[i].z_m >= updates[i - 1].z_m - 1e-9);
+      if (i + 1 < updates.size()) {
+        RC_ASSERT(updates[i].key == cells.traversed[i]);
+        RC_ASSERT(updates[i].p <= *inverse_sensor_probability(kHit, z_p, z_p));
+      }
+    }
+    RC_ASSERT(updates.back().key == cells.end);
+    RC_ASSERT(std::abs(updates.back().p - 0.8) < 1e-12);
+  });
+}
+
+TEST_CASE("two hits on one cell add their log-odds in the OcTree", "[ALG-octree-integration][analytic]") {
+  octomap::OcTree tree(0.1);
+  configure_clamping(tree, false);
+  const auto updates = ray_update(Vec3(0.05, 0.05, 0.05), Vec3(0.35, 0.05, 0.05), 0.1, kHit);
+  integrate_updates(tree, updates);
+  integrate_updates(tree, updates);
+  const octomap::OcTreeNode* hit = tree.search(octomap::point3d(0.35f, 0.05f, 0.05f));
+  REQUIRE(hit != nullptr);
+  CHECK(hit->getLogOdds() == Approx(2 * std::log(4.0)).epsilon(1e-6));  // 2·logit(0.8)
+  const octomap::OcTreeNode* free = tree.search(octomap::point3d(0.05f, 0.05f, 0.05f));
+  CHECK(free->getLogOdds() == Approx(2 * std::log(0.4 / 0.6)).epsilon(1e-6));
+  // With OctoMap's clamping, three hits stop at its upper threshold 0.971.
+  octomap::OcTree clamped(0.1);
+  configure_clamping(clamped, true);
+  for (int i = 0; i < 3; ++i) integrate_updates(clamped, updates);
+  CHECK(clamped.search(octomap::point3d(0.35f, 0.05f, 0.05f))->getOccupancy() == Approx(0.971).epsilon(1e-4));
+}
+
+TEST_CASE("without clamping the OcTree holds exactly the Bayes sums of the pure updates", "[ALG-octree-integration][property]") {
+  rc::prop("leaf log-odds = Σ logit(p) per key (eq. 2.61, prior 0.5); every value finite", [] {
+    const double res = *rc::gen::element(0.1, 0.25);
+    octomap::OcTree tree(res);
+    configure_clamping(tree, false);
+    std::map<std::array<int, 3>, double> expected;
+    const int rays = *rc::gen::inRange(1, 12);
+    const Vec3 origin = *point_in_box(1);
+    for (int r = 0; r < rays; ++r) {
+      const auto updates = ray_update(origin, *point_in_box(4), res, kHit);
+      integrate_updates(tree, updates);
+      for (const CellUpdate& u : updates) expected[as_array(u.key)] += log_odds(u.p);
+    }
+    // Looked up by key: OctoMap may prune eight equal siblings into their parent.
+    for (const auto& [k, l] : expected) {
+      const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(static_cast<octomap::key_type>(k[0]),
+                                                                       static_cast<octomap::key_type>(k[1]),
+                                                                       static_cast<octomap::key_type>(k[2])));
+      RC_ASSERT(node != nullptr);
+      RC_ASSERT(std::abs(node->getLogOdds() - l) < 1e-4);
+    }
+    for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) RC_ASSERT(std::isfinite(it->getLogOdds()));
+    RC_ASSERT(tree.getNumLeafNodes() <= expected.size());
+  });
+}
