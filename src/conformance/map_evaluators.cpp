@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "conformance/registry.hpp"
+#include "conformance/shared_inputs.hpp"
 #include "core/invalid_argument.hpp"
 #include "map/grid_index.hpp"
 #include "map/occupancy.hpp"
@@ -90,21 +91,11 @@ json eq_3_6(Inputs& in) {
   return json{{"nodes", complete_tree_node_count(height, n)}};
 }
 
-InverseSensorModel model_from(Inputs& in) {
-  InverseSensorModel m;
-  m.p_free = in.number("p_free");
-  m.p_unknown = in.number("p_unknown");
-  m.sigma_m = in.number("sigma_m");
-  m.eta = in.number("eta");
-  m.z_max_m = in.number("z_max_m");
-  return m;
-}
-
 json ray_update_eval(Inputs& in) {
   const Vec3 origin = in.vec3("origin"), end = in.vec3("end");
   const double resolution = in.number("resolution_m");
   json cells = json::array();
-  for (const CellUpdate& u : ray_update(origin, end, resolution, model_from(in))) {
+  for (const CellUpdate& u : ray_update(origin, end, resolution, inverse_model_from(in))) {
     cells.push_back(json{{"key", cell_json(u.key)}, {"z_m", u.z_m}, {"p", u.p}});
   }
   return json{{"updates", cells}};
@@ -112,7 +103,7 @@ json ray_update_eval(Inputs& in) {
 
 json octree_integration_eval(Inputs& in) {
   const double resolution = in.number("resolution_m");
-  const InverseSensorModel model = model_from(in);
+  const InverseSensorModel model = inverse_model_from(in);
   octomap::OcTree tree(resolution);
   configure_clamping(tree, in.flag("clamping"));
   for (Inputs& ray : in.objects("rays")) {

@@ -2,6 +2,7 @@
 // names are the spec's symbol names; each evaluator is a thin adapter over the sensor functions.
 
 #include "conformance/registry.hpp"
+#include "conformance/shared_inputs.hpp"
 #include "sensors/beam_model.hpp"
 #include "sensors/camera_model.hpp"
 #include "sensors/distortion.hpp"
@@ -80,16 +81,6 @@ json beam_model(Inputs& in) {
 json eq_2_22(Inputs& in) {
   const double z = in.number("z_m"), z_p = in.number("z_p_m");
   return json{{"p", ideal_inverse_sensor_probability(z, z_p, in.number("z_max_m"))}};
-}
-
-InverseSensorModel inverse_model_from(Inputs& in) {
-  InverseSensorModel m;
-  m.p_free = in.number("p_free");
-  m.p_unknown = in.number("p_unknown");
-  m.sigma_m = in.number("sigma_m");
-  m.eta = in.number("eta");
-  m.z_max_m = in.number("z_max_m");
-  return m;
 }
 
 json eq_2_23(Inputs& in) {
@@ -232,6 +223,16 @@ json opencv_distortion(Inputs& in) {
 }
 
 }  // namespace
+
+InverseSensorModel inverse_model_from(Inputs& in) {
+  InverseSensorModel m;
+  m.p_free = in.number("p_free");
+  m.p_unknown = in.number("p_unknown");
+  m.sigma_m = in.number("sigma_m");
+  m.eta = in.number("eta");
+  m.z_max_m = in.number("z_max_m");
+  return m;
+}
 
 std::vector<Evaluator> sensor_evaluators() {
   return {
