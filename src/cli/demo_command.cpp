@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <cmath>
 #include <numbers>
 #include <opencv2/core.hpp>
@@ -13,6 +14,7 @@
 #include "geometry/local_frame.hpp"
 #include "geometry/motion_compensation.hpp"
 #include "geometry/rigid_transform.hpp"
+#include "map/octree_integration.hpp"
 
 namespace fovx::cli {
 namespace {
@@ -135,11 +137,22 @@ void draw_top_view(const DemoScenario& s, const std::vector<Vec3>& compensated, 
   cv::imwrite(file.string(), image);
 }
 
+// Every compensated beam as a ray from the laser's position at its time into an OcTree (§2.5.2).
+octomap::OcTree map_of_scan(const DemoScan& scan, const std::vector<Vec3>& points_o, double resolution_m) {
+  octomap::OcTree tree(resolution_m);
+  const InverseSensorModel model = inverse_model_presets::laser_hit_p08();
+  for (std::size_t i = 0; i < points_o.size(); ++i) {
+    const Vec3 origin_o = transform_o_from_l_at(scan.platform, scan.points[i].t_s).topRightCorner<3, 1>();
+    integrate_updates(tree, ray_update(origin_o, points_o[i], resolution_m, model));
+  }
+  return tree;
+}
+
 }  // namespace
 
 int run_demo(const std::filesystem::path& out_dir, std::ostream& out) {
   const DemoScenario scenario;
-  out << "fovx demo: frames, transforms and motion compensation (spec/2.2-frames.md, EQ-2.20)\n";
+  out << "fovx demo: frames, motion compensation and OcTree mapping (spec/2.2-frames.md, EQ-2.20, spec/2.5-occupancy.md)\n";
   const DemoScan scan = simulate_scan(scenario);
   const double scan_end_s = scan.points.back().t_s;
   const std::vector<Vec3> compensated = points_o_motion_compensated(scan.points, scan.platform);
@@ -161,6 +174,14 @@ int run_demo(const std::filesystem::path& out_dir, std::ostream& out) {
   const std::filesystem::path picture = out_dir / "motion_compensation_top_view.png";
   draw_top_view(scenario, compensated, single, picture);
   out << "  wrote " << picture.string() << "\n";
+  const octomap::OcTree tree = map_of_scan(scan, compensated, 0.1);
+  std::size_t occupied = 0, free = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) (tree.isNodeOccupied(*it) ? occupied : free)++;
+  const std::filesystem::path map_file = out_dir / "wall_scan.bt";
+  std::ofstream map_stream(map_file, std::ios::binary);
+  tree.writeBinaryConst(map_stream);  // liboctomap itself logs "Writing … done." on stderr
+  out << "  mapped the " << compensated.size() << " beams into an OcTree at 0.1 m (p = 0.8 per hit, spec/2.5-occupancy.md): "
+      << occupied << " occupied and " << free << " free leaves; wrote " << map_file.string() << " (octovis opens it)\n";
   return 0;
 }
 

@@ -34,7 +34,7 @@ const NavigationSolution& latest_solution_at(const std::vector<NavigationSolutio
   return *(after - 1);
 }
 
-Mat4 transform_o_from_l_at(const LaserPlatform& platform, double t_s, const std::string& argument) {
+Mat4 transform_o_from_l_checked(const LaserPlatform& platform, double t_s, const std::string& argument) {
   const NavigationSolution& nav = latest_solution_at(platform.navigation, t_s, argument);
   return compose(transform_o_from_b(pose_extrapolated(nav, t_s)), platform.T_b_from_l);
 }
@@ -49,16 +49,21 @@ std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string argument = "points[" + std::to_string(i) + "]";
     require_finite(points[i].p_l_m, argument + ".p_l_m");
-    points_o.push_back(transform_point(transform_o_from_l_at(platform, points[i].t_s, argument + ".t_s"),
+    points_o.push_back(transform_point(transform_o_from_l_checked(platform, points[i].t_s, argument + ".t_s"),
                                        points[i].p_l_m));
   }
   return points_o;
 }
 
+Mat4 transform_o_from_l_at(const LaserPlatform& platform, double t_s) {
+  require_valid_platform(platform);
+  return transform_o_from_l_checked(platform, t_s, "t_s");
+}
+
 std::vector<Vec3> points_o_single_pose(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform,
                                        double t_reference_s) {
   require_valid_platform(platform);
-  const Mat4 T_o_from_l = transform_o_from_l_at(platform, t_reference_s, "t_reference_s");
+  const Mat4 T_o_from_l = transform_o_from_l_checked(platform, t_reference_s, "t_reference_s");
   std::vector<Vec3> points_o;
   points_o.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {

@@ -26,6 +26,11 @@ struct LaserPlatform {
 std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
                                               const LaserPlatform& platform);
 
+/// T_o_from_l at time t_s: EQ-2.13 from the latest solution valid at or before t_s, then T_b_from_l. Its
+/// translation is the laser's position in o, the origin of the beam measured at t_s.
+/// spec: EQ-2.20
+Mat4 transform_o_from_l_at(const LaserPlatform& platform, double t_s);
+
 /// The uncompensated reference of Fig. 2.6: every point moved with the single pose at t_reference_s.
 /// spec: EQ-2.20
 std::vector<Vec3> points_o_single_pose(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform,
