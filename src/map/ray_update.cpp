@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
@@ -30,8 +29,7 @@ double chord_midpoint_m(const CellIndex& key, const Vec3& origin, const Vec3& di
 
 std::vector<CellUpdate> ray_update(const Vec3& origin, const Vec3& end, double resolution_m,
                                    const InverseSensorModel& model) {
-  require_admissible(model);
-  if (model.p_unknown + model.eta / (model.sigma_m * std::sqrt(2.0 * std::numbers::pi)) >= 1.0) {
+  if (peak_probability(model) >= 1.0) {
     throw InvalidArgument("eta", "gives p = 1 at the hit, whose log-odds are infinite: a map cannot take it");
   }
   require_finite(origin, "origin");

@@ -23,6 +23,24 @@ void require_hit(double z_p_m, double z_max_m) {
   if (z_p_m > z_max_m) throw InvalidArgument("z_p_m", "lies beyond z_max_m: use inverse_sensor_probability (eq. 2.27)");
 }
 
+// Eqs. 2.24 and 2.25 without input checks: each public function checks its inputs once, and
+// inverse_sensor_probability, which map integration calls per cell, should not check them three times.
+double base_of(const InverseSensorModel& model, double z_m, double z_p_m) {
+  return z_m < z_p_m ? model.p_free : model.p_unknown;
+}
+
+double object_of(const InverseSensorModel& model, double z_m, double z_p_m) {
+  const double d = (z_m - z_p_m) / model.sigma_m;
+  return (model.eta / (model.sigma_m * kSqrtTwoPi) + model.p_unknown - base_of(model, z_m, z_p_m)) *
+         std::exp(-0.5 * d * d);
+}
+
+void require_model_and_hit(const InverseSensorModel& model, double z_m, double z_p_m) {
+  require_admissible(model);
+  require_range_pair(z_m, z_p_m, model.z_max_m);
+  require_hit(z_p_m, model.z_max_m);
+}
+
 InverseSensorModel with_peak(double peak_probability) {
   InverseSensorModel model;
   model.eta = eta_for_peak_probability(peak_probability, model.sigma_m, model.p_unknown);
@@ -39,16 +57,13 @@ double ideal_inverse_sensor_probability(double z_m, double z_p_m, double z_max_m
 }
 
 double base_probability(const InverseSensorModel& model, double z_m, double z_p_m) {
-  require_admissible(model);
-  require_range_pair(z_m, z_p_m, model.z_max_m);
-  require_hit(z_p_m, model.z_max_m);
-  return z_m < z_p_m ? model.p_free : model.p_unknown;
+  require_model_and_hit(model, z_m, z_p_m);
+  return base_of(model, z_m, z_p_m);
 }
 
 double object_probability(const InverseSensorModel& model, double z_m, double z_p_m) {
-  const double base = base_probability(model, z_m, z_p_m);
-  const double d = (z_m - z_p_m) / model.sigma_m;
-  return (model.eta / (model.sigma_m * kSqrtTwoPi) + model.p_unknown - base) * std::exp(-0.5 * d * d);
+  require_model_and_hit(model, z_m, z_p_m);
+  return object_of(model, z_m, z_p_m);
 }
 
 std::optional<double> inverse_sensor_probability(const InverseSensorModel& model, double z_m, double z_p_m) {
@@ -59,7 +74,12 @@ std::optional<double> inverse_sensor_probability(const InverseSensorModel& model
     return std::nullopt;
   }
   // EQ-2.26 keeps the exact value in [0, 1]; the clamp only removes rounding at the admissible limit.
-  return std::clamp(base_probability(model, z_m, z_p_m) + object_probability(model, z_m, z_p_m), 0.0, 1.0);
+  return std::clamp(base_of(model, z_m, z_p_m) + object_of(model, z_m, z_p_m), 0.0, 1.0);
+}
+
+double peak_probability(const InverseSensorModel& model) {
+  require_admissible(model);
+  return model.p_unknown + model.eta / (model.sigma_m * kSqrtTwoPi);
 }
 
 double max_admissible_eta(double sigma_m, double p_unknown) {

@@ -31,6 +31,10 @@ double object_probability(const InverseSensorModel& model, double z_m, double z_
 /// spec: EQ-2.23, EQ-2.27
 std::optional<double> inverse_sensor_probability(const InverseSensorModel& model, double z_m, double z_p_m);
 
+/// p(Z_p, Z_p) = p_unknown + η_l/(σ_l√(2π)), the model's maximum.
+/// spec: EQ-2.23
+double peak_probability(const InverseSensorModel& model);
+
 /// Eq. 2.26 solved for η_l: the model stays in [0, 1] exactly when 0 ≤ η_l ≤ (1 − p_unknown)·σ_l·√(2π).
 /// spec: EQ-2.26
 double max_admissible_eta(double sigma_m, double p_unknown);

@@ -5,6 +5,7 @@
 #include "core/invalid_argument.hpp"
 #include "geometry/motion_compensation.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 
 using namespace fovx;
 using fovx::test::max_abs_difference;
@@ -20,12 +21,7 @@ NavigationSolution moving_north_at(double t_nav_s, double north_m, double speed_
 }
 
 std::string rejected_argument(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform) {
-  try {
-    points_o_motion_compensated(points, platform);
-  } catch (const InvalidArgument& e) {
-    return e.argument();
-  }
-  return "(nothing rejected)";
+  return fovx::test::rejected_argument([&] { points_o_motion_compensated(points, platform); });
 }
 
 }  // namespace

@@ -136,5 +136,6 @@ TEST_CASE("the named parameter sets put the peak where their names say", "[EQ-2.
   CHECK(p(laser_hit_p08(), 12.0, 12.0) == Approx(0.8).epsilon(1e-14));
   CHECK(p(laser_weak_hit_p06(), 12.0, 12.0) == Approx(0.6).epsilon(1e-14));
   CHECK(p(laser_admissible_limit(), 12.0, 12.0) == 1.0);
+  CHECK(peak_probability(laser_hit_p08()) == Approx(0.8).epsilon(1e-14));
   CHECK(laser_hit_p08().eta == Approx(0.3 * 0.03 * kSqrtTwoPi).epsilon(1e-14));
 }
