@@ -30,6 +30,7 @@ find_package(octomap REQUIRED)
 find_package(GeographicLib REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(tools/bench)

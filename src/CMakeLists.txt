@@ -9,6 +9,9 @@ add_library(fovx
   geometry/motion_compensation.cpp
   geometry/local_frame.cpp
   core/random.cpp
+  core/file_error.cpp
+  core/located_json.cpp
+  core/text_table.cpp
   sensors/laser_beam.cpp
   sensors/time_of_flight.cpp
   sensors/intensity.cpp
@@ -29,6 +32,17 @@ add_library(fovx
   map/occupancy.cpp
   map/ray_update.cpp
   map/octree_integration.cpp
+  dataset/dataset_writer.cpp
+  dataset/dataset_reader.cpp
+  sim/scene.cpp
+  sim/trajectory.cpp
+  sim/laser_simulator.cpp
+  sim/camera_simulator.cpp
+  sim/navigation_simulator.cpp
+  sim/scenario.cpp
+  sim/target_views.cpp
+  sim/simulation.cpp
+  sim/pictures.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp
   conformance/map_evaluators.cpp
@@ -43,13 +57,14 @@ target_include_directories(fovx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fovx SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(fovx
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES} opencv_core opencv_imgproc
-         ${OCTOMAP_LIBRARIES}
+         opencv_imgcodecs ${OCTOMAP_LIBRARIES} Threads::Threads
   PRIVATE fovx_options)
 
 add_executable(fovx_cli
   cli/main.cpp
   cli/demo_command.cpp
   cli/edges_command.cpp
+  cli/simulate_command.cpp
 )
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,7 @@
 
 #include "cli/demo_command.hpp"
 #include "cli/edges_command.hpp"
+#include "cli/simulate_command.hpp"
 #include "conformance/registry.hpp"
 #include "conformance/vector_runner.hpp"
 #include "core/invalid_argument.hpp"
@@ -106,7 +107,32 @@ int main(int argc, char** argv) {
   edges->add_flag("--grey-histogram", edges_request.grey_level_histogram,
                   "Take the thresholds from the grey-level histogram, as §2.4.2 prints it (default: gradient magnitudes)");
 
+  fovx::cli::SimulateRequest simulate_request;
+  std::uint64_t simulate_seed = 0;
+  int simulate_scans = 0, simulate_picture = 0;
+  auto* simulate = app.add_subcommand("simulate", "Simulate a scenario into a dataset (docs/simulator.md, docs/dataset.md)");
+  simulate->add_option("scenario", simulate_request.scenario,
+                       "Scenario name under fixtures/scenarios/ (meadow, calib-target, extent, …) or a scenario file")
+      ->required();
+  simulate->add_option("-o,--output", simulate_request.output_dir, "Dataset directory to write")->required();
+  auto* seed = simulate->add_option("--seed", simulate_seed, "Random seed (default: the scenario's)");
+  auto* scans = simulate->add_option("--scans", simulate_scans, "Keep only the first K scans (or target views)")
+                    ->check(CLI::PositiveNumber);
+  auto* picture = simulate->add_option("--picture-frame", simulate_picture,
+                                       "Also write pictures/: this frame with its scan, and a top view")
+                      ->check(CLI::NonNegativeNumber);
+  simulate->add_option("--threads", simulate_request.options.threads, "Worker threads (default: all cores)");
+
+  std::string dataset_dir;
+  auto* dataset = app.add_subcommand("dataset", "Work with datasets (docs/dataset.md)");
+  dataset->require_subcommand(1);
+  auto* dataset_check = dataset->add_subcommand("check", "Check a dataset; report every problem with file and line");
+  dataset_check->add_option("directory", dataset_dir, "Dataset directory")->required();
+
   CLI11_PARSE(app, argc, argv);
+  if (*seed) simulate_request.options.seed = simulate_seed;
+  if (*scans) simulate_request.options.max_scans = simulate_scans;
+  if (*picture) simulate_request.options.picture_frame = simulate_picture;
   if (*low) edges_request.low = edges_low;
   if (*high) edges_request.high = edges_high;
   try {
@@ -121,6 +147,8 @@ int main(int argc, char** argv) {
     if (*conform) return run_conform(vector_files);
     if (*edges) return fovx::cli::run_edges(edges_request, std::cout, std::cerr);
     if (*trace) return run_trace(trace_root);
+    if (*simulate) return fovx::cli::run_simulate(simulate_request, std::cout, std::cerr);
+    if (*dataset_check) return fovx::cli::run_dataset_check(dataset_dir, std::cout, std::cerr);
   } catch (const std::exception& e) {
     std::cerr << "fovx: " << e.what() << "\n";
     return 2;

@@ -8,6 +8,10 @@
 
 namespace fovx {
 
+/// A seed for one independent stream (stream, index) of a run seeded with seed, e.g. the noise of
+/// scan 17: results do not depend on the order, or the thread, in which the streams are drawn.
+std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream, std::uint64_t index);
+
 class Rng {
 public:
   explicit Rng(std::uint64_t seed) : engine_(seed) {}

@@ -1,0 +1,347 @@
+#include "dataset/dataset_reader.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/file_error.hpp"
+#include "core/invalid_argument.hpp"
+#include "core/located_json.hpp"
+#include "core/require.hpp"
+#include "core/text_table.hpp"
+
+namespace fovx::dataset {
+namespace {
+
+namespace fs = std::filesystem;
+
+Mat4 transform_from(const JsonField& f) {
+  Mat4 T = Mat4::Identity();
+  T.topRightCorner<3, 1>() = f["translation_m"].vec3();
+  const auto rows = f["rotation"].elements();
+  if (rows.size() != 3) f["rotation"].fail("must hold 3 rows of 3 numbers");
+  for (int r = 0; r < 3; ++r) T.block<1, 3>(r, 0) = rows[static_cast<std::size_t>(r)].vec3().transpose();
+  try {
+    require_rigid_transform(T, f.pointer());
+  } catch (const InvalidArgument&) {
+    f["rotation"].fail("is not a rotation (orthonormal, det +1 within 1e-8)");
+  }
+  return T;
+}
+
+Geodetic geodetic_from(const JsonField& f) {
+  return Geodetic{f["lat_deg"].number_in(-90, 90), f["lon_deg"].number_in(-180, 180), f["h_m"].number()};
+}
+
+LaserDescription laser_from(const JsonField& f) {
+  LaserDescription l;
+  l.model = f.has("model") ? f["model"].text() : "";
+  l.beam_count = f["beam_count"].integer_in(1, 100000);
+  l.first_beam_angle_rad = f["first_beam_angle_rad"].number_in(-std::numbers::pi, std::numbers::pi);
+  l.angular_step_rad = f["angular_step_rad"].positive();
+  l.beam_time_increment_s = f["beam_time_increment_s"].non_negative();
+  l.scan_period_s = f["scan_period_s"].positive();
+  l.min_range_m = f["min_range_m"].non_negative();
+  l.max_range_m = f["max_range_m"].positive();
+  if (l.max_range_m <= l.min_range_m) f["max_range_m"].fail("must exceed min_range_m");
+  return l;
+}
+
+CameraDescription camera_from(const JsonField& f) {
+  CameraDescription c;
+  c.model = f.has("model") ? f["model"].text() : "";
+  c.width_px = f["width_px"].integer_in(1, 100000);
+  c.height_px = f["height_px"].integer_in(1, 100000);
+  c.fx_px = f["fx_px"].positive();
+  c.fy_px = f["fy_px"].positive();
+  c.cx_px = f["cx_px"].number();
+  c.cy_px = f["cy_px"].number();
+  if (const auto d = f.optional("distortion_opencv")) {
+    c.distortion = OpenCvDistortion{(*d)["k1"].number(), (*d)["k2"].number(), (*d)["p1"].number(),
+                                    (*d)["p2"].number(), (*d)["k3"].number()};
+  }
+  return c;
+}
+
+Manifest manifest_from(const LocatedJson& doc) {
+  const JsonField root = JsonField::root_of(doc);
+  if (root["format"].text() != "fovx-dataset") root["format"].fail("must be \"fovx-dataset\"");
+  const int version = root["format_version"].integer_in(1, 1000);
+  if (version != kFormatVersion) {
+    root["format_version"].fail("version " + std::to_string(version) + " is not supported (this reader: " +
+                                std::to_string(kFormatVersion) + ")");
+  }
+  Manifest m;
+  m.name = root["name"].text();
+  m.description = root.has("description") ? root["description"].text() : "";
+  m.origin = geodetic_from(root["origin_wgs84"]);
+  m.laser = laser_from(root["laser"]);
+  m.camera = camera_from(root["camera"]);
+  m.T_b_from_c = transform_from(root["extrinsics"]["T_b_from_c"]);
+  m.T_c_from_l = transform_from(root["extrinsics"]["T_c_from_l"]);
+  m.has_truth = root.has("truth");
+  return m;
+}
+
+// The cells of one row, read with the column names for messages; any problem marks the row bad.
+class RowCells {
+public:
+  RowCells(const TextTable& table, const TextRow& row, DatasetReport& report)
+      : table_(table), row_(row), report_(report) {
+    if (row.cells.size() != table.header.size()) {
+      problem("", "has " + std::to_string(row.cells.size()) + " cells, the header names " +
+                      std::to_string(table.header.size()));
+    }
+  }
+  bool ok() const { return ok_; }
+  double number(std::size_t column) {
+    if (!ok_) return 0.0;
+    const auto v = parse_number(row_.cells[column]);
+    if (!v) problem(table_.header[column], "'" + row_.cells[column] + "' is not a number");
+    return v.value_or(0.0);
+  }
+  double finite(std::size_t column) {
+    const double v = number(column);
+    if (ok_ && !std::isfinite(v)) problem(table_.header[column], "must be finite");
+    return v;
+  }
+  int integer(std::size_t column) {
+    const double v = finite(column);
+    if (ok_ && (v != std::floor(v) || std::abs(v) > 1e9)) problem(table_.header[column], "must be an integer");
+    return static_cast<int>(v);
+  }
+  void problem(const std::string& field, const std::string& reason) {
+    report_.problems.push_back(file_error_message(table_.file, row_.line, field, reason));
+    ok_ = false;
+  }
+
+private:
+  const TextTable& table_;
+  const TextRow& row_;
+  DatasetReport& report_;
+  bool ok_ = true;
+};
+
+bool header_is(const TextTable& table, const std::vector<std::string>& expected, DatasetReport& report) {
+  if (table.header == expected) return true;
+  std::string list;
+  for (const auto& e : expected) list += (list.empty() ? "" : ",") + e;
+  report.problems.push_back(file_error_message(table.file, 0, "", "the header must be: " + list));
+  return false;
+}
+
+std::vector<std::string> scan_header(int beams) {
+  std::vector<std::string> h{"scan", "t_start_s", "beam_dt_s"};
+  for (int i = 0; i < beams; ++i) h.push_back("range_" + std::to_string(i) + "_m");
+  for (int i = 0; i < beams; ++i) h.push_back("intensity_" + std::to_string(i));
+  return h;
+}
+
+void count_reading(double r, const LaserDescription& laser, RowCells& cells, std::size_t column, ReadingCounts& n) {
+  if (std::isnan(r)) ++n.invalid_nan;
+  else if (r == INFINITY) ++n.no_echo_inf;
+  else if (r == -INFINITY) ++n.too_close_neg_inf;
+  else if (r < 0.0 || r > laser.max_range_m) cells.problem("", "range in column " + std::to_string(column + 1) +
+                                                                   " is outside [0, max_range_m]: " +
+                                                                   format_number(r, 9));
+  else ++n.valid;
+}
+
+std::vector<LaserScan> scans_from(const fs::path& dir, const LaserDescription& laser, DatasetReport& report) {
+  const TextTable table = read_text_table(dir / files::scans);
+  std::vector<LaserScan> scans;
+  if (!header_is(table, scan_header(laser.beam_count), report)) return scans;
+  const auto n = static_cast<std::size_t>(laser.beam_count);
+  for (const TextRow& row : table.rows) {
+    RowCells cells(table, row, report);
+    LaserScan s;
+    s.index = cells.integer(0);
+    s.t_start_s = cells.finite(1);
+    s.beam_dt_s = cells.finite(2);
+    if (cells.ok() && s.beam_dt_s < 0.0) cells.problem("beam_dt_s", "must be ≥ 0");
+    if (cells.ok() && !scans.empty() && s.t_start_s <= scans.back().t_start_s) {
+      cells.problem("t_start_s", "must increase from scan to scan");
+    }
+    ReadingCounts counts;
+    for (std::size_t i = 0; i < n && cells.ok(); ++i) {
+      const double r = cells.number(3 + i);
+      count_reading(r, laser, cells, 3 + i, counts);
+      s.ranges_m.push_back(r);
+    }
+    for (std::size_t i = 0; i < n && cells.ok(); ++i) {
+      const double intensity = cells.finite(3 + n + i);
+      if (cells.ok() && intensity < 0.0) cells.problem(table.header[3 + n + i], "must be ≥ 0");
+      s.intensities.push_back(intensity);
+    }
+    if (!cells.ok()) {
+      ++report.skipped_rows;
+      continue;
+    }
+    report.readings.valid += counts.valid;
+    report.readings.invalid_nan += counts.invalid_nan;
+    report.readings.no_echo_inf += counts.no_echo_inf;
+    report.readings.too_close_neg_inf += counts.too_close_neg_inf;
+    scans.push_back(std::move(s));
+  }
+  if (scans.empty() && report.problems.empty()) report.problems.push_back(file_error_message(table.file, 0, "", "holds no scan"));
+  return scans;
+}
+
+void verify_image(const CameraFrame& frame, const CameraDescription& camera, RowCells& cells) {
+  const cv::Mat image = cv::imread(frame.image.string(), cv::IMREAD_UNCHANGED);
+  if (image.empty()) return cells.problem("image", frame.image.string() + " cannot be read as an image");
+  if (image.type() != CV_8UC1) cells.problem("image", frame.image.string() + " is not 8-bit grey");
+  else if (image.cols != camera.width_px || image.rows != camera.height_px) {
+    cells.problem("image", frame.image.string() + " is " + std::to_string(image.cols) + "×" +
+                               std::to_string(image.rows) + ", the manifest says " + std::to_string(camera.width_px) +
+                               "×" + std::to_string(camera.height_px));
+  }
+}
+
+std::vector<CameraFrame> frames_from(const fs::path& dir, const CameraDescription& camera, const ReadOptions& options,
+                                     DatasetReport& report) {
+  const TextTable table = read_text_table(dir / files::frames);
+  std::vector<CameraFrame> frames;
+  if (!header_is(table, {"frame", "t_exposure_s", "image"}, report)) return frames;
+  for (const TextRow& row : table.rows) {
+    RowCells cells(table, row, report);
+    CameraFrame f;
+    f.index = cells.integer(0);
+    f.t_exposure_s = cells.finite(1);
+    if (cells.ok() && !frames.empty() && f.t_exposure_s <= frames.back().t_exposure_s) {
+      cells.problem("t_exposure_s", "must increase from frame to frame");
+    }
+    if (cells.ok()) {
+      f.image = dir / "camera" / row.cells[2];
+      if (!fs::is_regular_file(f.image)) cells.problem("image", f.image.string() + " does not exist");
+      else if (options.verify_images) {
+        verify_image(f, camera, cells);
+        ++report.images_checked;
+      }
+    }
+    if (!cells.ok()) {
+      ++report.skipped_rows;
+      continue;
+    }
+    frames.push_back(f);
+  }
+  return frames;
+}
+
+std::vector<NavigationRecord> navigation_from(const fs::path& dir, const Geodetic& origin, DatasetReport& report) {
+  const TextTable table = read_text_table(dir / files::navigation);
+  std::vector<NavigationRecord> records;
+  const std::vector<std::string> header{
+      "t_valid_s",   "t_publish_s", "lat_deg",     "lon_deg",     "h_m",         "v_north_m_s",
+      "v_east_m_s",  "v_down_m_s",  "a_north_m_s2", "a_east_m_s2", "a_down_m_s2", "roll_rad",
+      "pitch_rad",   "yaw_rad",     "roll_rate_rad_s", "pitch_rate_rad_s", "yaw_rate_rad_s"};
+  if (!header_is(table, header, report)) return records;
+  for (const TextRow& row : table.rows) {
+    RowCells cells(table, row, report);
+    double v[17] = {};
+    for (std::size_t i = 0; i < 17; ++i) v[i] = cells.finite(i);
+    if (cells.ok() && v[1] < v[0]) cells.problem("t_publish_s", "a solution cannot be published before it is valid");
+    if (cells.ok() && !records.empty() && v[0] <= records.back().solution.t_nav_s) {
+      cells.problem("t_valid_s", "must increase from solution to solution");
+    }
+    if (cells.ok() && std::abs(v[2]) > 90.0) cells.problem("lat_deg", "must lie in [-90, 90]");
+    if (cells.ok() && std::abs(v[3]) > 180.0) cells.problem("lon_deg", "must lie in [-180, 180]");
+    if (!cells.ok()) {
+      ++report.skipped_rows;
+      continue;
+    }
+    NavigationRecord r;
+    r.t_publish_s = v[1];
+    r.position = Geodetic{v[2], v[3], v[4]};
+    r.solution.t_nav_s = v[0];
+    r.solution.t_o_b_m = ned_from_geodetic(origin, r.position);
+    r.solution.v_o_b_m_s = Vec3(v[5], v[6], v[7]);
+    r.solution.a_o_b_m_s2 = Vec3(v[8], v[9], v[10]);
+    r.solution.euler = EulerAngles{v[11], v[12], v[13]};
+    r.solution.euler_rates = EulerRates{v[14], v[15], v[16]};
+    records.push_back(r);
+  }
+  return records;
+}
+
+PoseAtTime pose_from(RowCells& cells, std::size_t first) {
+  PoseAtTime p;
+  p.t_o_b_m = Vec3(cells.finite(first), cells.finite(first + 1), cells.finite(first + 2));
+  p.euler = EulerAngles{cells.finite(first + 3), cells.finite(first + 4), cells.finite(first + 5)};
+  return p;
+}
+
+Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report) {
+  Truth truth;
+  const LocatedJson extrinsics = read_located_json(dir / files::truth_extrinsics);
+  truth.T_b_from_c = transform_from(JsonField::root_of(extrinsics)["T_b_from_c"]);
+  truth.T_c_from_l = transform_from(JsonField::root_of(extrinsics)["T_c_from_l"]);
+  const TextTable beams = read_text_table(dir / files::truth_beams);
+  if (header_is(beams, {"scan", "beam", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad",
+                        "true_range_m"},
+                report)) {
+    for (const TextRow& row : beams.rows) {
+      RowCells cells(beams, row, report);
+      BeamTruth b{cells.integer(0), cells.integer(1), cells.finite(2), pose_from(cells, 3), cells.number(9)};
+      if (cells.ok()) truth.beams.push_back(b);
+    }
+  }
+  const TextTable exposures = read_text_table(dir / files::truth_exposures);
+  if (header_is(exposures, {"frame", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad"},
+                report)) {
+    for (const TextRow& row : exposures.rows) {
+      RowCells cells(exposures, row, report);
+      ExposureTruth e{cells.integer(0), cells.finite(1), pose_from(cells, 2)};
+      if (cells.ok()) truth.exposures.push_back(e);
+    }
+  }
+  const std::size_t expected_beams = data.scans.size() * static_cast<std::size_t>(data.manifest.laser.beam_count);
+  if (truth.beams.size() != expected_beams) {
+    report.problems.push_back(file_error_message(beams.file, 0, "", "holds " + std::to_string(truth.beams.size()) +
+                                                                        " beams, the scans " +
+                                                                        std::to_string(expected_beams)));
+  }
+  if (truth.exposures.size() != data.frames.size()) {
+    report.problems.push_back(file_error_message(exposures.file, 0, "",
+                                                 "holds " + std::to_string(truth.exposures.size()) +
+                                                     " exposures, camera/frames.csv " +
+                                                     std::to_string(data.frames.size())));
+  }
+  truth.scene_file = dir / files::truth_scene;
+  read_located_json(truth.scene_file);
+  return truth;
+}
+
+// Runs one part of the reading; a FileError stops that part only.
+template <typename Part>
+void guarded(DatasetReport& report, Part part) {
+  try {
+    part();
+  } catch (const FileError& e) {
+    report.problems.push_back(e.what());
+  }
+}
+
+}  // namespace
+
+Dataset read_dataset(const fs::path& directory, DatasetReport& report, const ReadOptions& options) {
+  Dataset data;
+  data.directory = directory;
+  if (!fs::is_directory(directory)) {
+    report.problems.push_back(directory.string() + ": is not a directory");
+    return data;
+  }
+  bool manifest_ok = false;
+  guarded(report, [&] {
+    data.manifest = manifest_from(read_located_json(directory / files::manifest));
+    manifest_ok = true;
+  });
+  if (!manifest_ok) return data;
+  guarded(report, [&] { data.scans = scans_from(directory, data.manifest.laser, report); });
+  guarded(report, [&] { data.frames = frames_from(directory, data.manifest.camera, options, report); });
+  guarded(report, [&] { data.navigation = navigation_from(directory, data.manifest.origin, report); });
+  if (data.manifest.has_truth) guarded(report, [&] { data.truth = truth_from(directory, data, report); });
+  return data;
+}
+
+}  // namespace fovx::dataset

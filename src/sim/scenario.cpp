@@ -1,0 +1,383 @@
+#include "sim/scenario.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "core/file_error.hpp"
+#include "core/located_json.hpp"
+#include "geometry/rigid_transform.hpp"
+#include "geometry/rotation.hpp"
+#include "sensors/presets.hpp"
+
+namespace fovx::sim {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+EulerAngles euler_deg_from(const JsonField& f) {
+  f.require_only_keys({"roll", "pitch", "yaw"});
+  return EulerAngles{f["roll"].number_in(-180, 180) * kDeg, f["pitch"].number_in(-90, 90) * kDeg,
+                     f["yaw"].number_in(-360, 360) * kDeg};
+}
+
+Mat4 transform_from(const JsonField& f) {
+  f.require_only_keys({"translation_m", "euler_deg"});
+  return homogeneous_transform(rotation_b_from_s(euler_deg_from(f["euler_deg"])), f["translation_m"].vec3());
+}
+
+Texture texture_from(const JsonField& f) {
+  f.require_only_keys({"pattern", "period_m", "contrast"});
+  static const std::map<std::string, Texture::Pattern> patterns{{"uniform", Texture::Pattern::uniform},
+                                                                {"noise", Texture::Pattern::noise},
+                                                                {"checker", Texture::Pattern::checker},
+                                                                {"stripes", Texture::Pattern::stripes}};
+  const auto found = patterns.find(f["pattern"].text());
+  if (found == patterns.end()) f["pattern"].fail("must be uniform, noise, checker or stripes");
+  return Texture{found->second, f["period_m"].positive(), f["contrast"].number_in(0, 1)};
+}
+
+Material material_from(const std::string& name, const JsonField& f, unsigned index) {
+  f.require_only_keys({"remission", "albedo", "luminance", "texture", "note"});
+  Material m;
+  m.name = name;
+  m.remission = f["remission"].number_in(0, 1e4);
+  m.albedo = f["albedo"].number_in(0, 1);
+  if (const auto l = f.optional("luminance")) m.luminance = l->number_in(0, 1);
+  if (const auto t = f.optional("texture")) m.texture = texture_from(*t);
+  m.texture_seed = 7919u * (index + 1);
+  return m;
+}
+
+class SceneReader {
+public:
+  explicit SceneReader(Scene& scene) : scene_(scene) {}
+
+  void materials(const JsonField& f) {
+    for (const std::string& name : f.keys()) {
+      material_index_[name] = static_cast<int>(scene_.materials.size());
+      scene_.materials.push_back(material_from(name, f[name], static_cast<unsigned>(scene_.materials.size())));
+    }
+    if (scene_.materials.empty()) f.fail("must define at least one material");
+  }
+
+  int material(const JsonField& f) const {
+    const auto found = material_index_.find(f.text());
+    if (found == material_index_.end()) f.fail("names no material of scene/materials: '" + f.text() + "'");
+    return found->second;
+  }
+
+  void object(const JsonField& f) {
+    const std::string type = f["type"].text();
+    if (type == "ground") {
+      f.require_only_keys({"type", "material", "down_m"});
+      scene_.grounds.push_back(GroundPlane{f["down_m"].number(), material(f["material"])});
+    } else if (type == "box") {
+      f.require_only_keys({"type", "material", "center_o_m", "size_m", "yaw_deg"});
+      const Vec3 size = f["size_m"].vec3();
+      if (size.minCoeff() <= 0.0) f["size_m"].fail("every side must be > 0");
+      const double yaw = f.has("yaw_deg") ? f["yaw_deg"].number() * kDeg : 0.0;
+      scene_.boxes.push_back(Box{f["center_o_m"].vec3(), 0.5 * size, yaw, material(f["material"])});
+    } else if (type == "cylinder") {
+      f.require_only_keys({"type", "material", "base_o_m", "radius_m", "height_m"});
+      scene_.cylinders.push_back(VerticalCylinder{f["base_o_m"].vec3(), f["radius_m"].positive(),
+                                                  f["height_m"].positive(), material(f["material"])});
+    } else if (type == "patch") {
+      f.require_only_keys({"type", "material", "center_o_m", "half_u_o_m", "half_v_o_m"});
+      Patch p{f["center_o_m"].vec3(), f["half_u_o_m"].vec3(), f["half_v_o_m"].vec3(), material(f["material"])};
+      if (p.half_u_o_m.cross(p.half_v_o_m).norm() < 1e-12) f.fail("half_u_o_m and half_v_o_m must span a plane");
+      scene_.patches.push_back(p);
+    } else if (type == "fence") {
+      f.require_only_keys({"type", "material", "start_o_m", "end_o_m", "height_m", "post_spacing_m", "post_width_m",
+                           "bar_count", "bar_thickness_m"});
+      FenceLayout layout{f["start_o_m"].vec3(),        f["end_o_m"].vec3(),          f["height_m"].positive(),
+                         f["post_spacing_m"].positive(), f["post_width_m"].positive(), f["bar_count"].integer_in(0, 100),
+                         f["bar_thickness_m"].positive(), material(f["material"])};
+      if ((layout.end_o_m - layout.start_o_m).norm() <= 0.0) f["end_o_m"].fail("must differ from start_o_m");
+      scene_.box_groups.push_back(fence_boxes(layout));
+    } else if (type == "triangle_target") {
+      target(f);
+    } else {
+      f["type"].fail("must be ground, box, cylinder, patch, fence or triangle_target, not '" + type + "'");
+    }
+  }
+
+private:
+  void target(const JsonField& f) {
+    f.require_only_keys({"type", "pose", "base_m", "height_m", "border_m", "strip_width_m", "checker", "materials"});
+    TriangleTarget t;
+    t.T_o_from_t = transform_from(f["pose"]);
+    t.base_m = f["base_m"].positive();
+    t.height_m = f["height_m"].positive();
+    t.border_m = f["border_m"].non_negative();
+    t.strip_width_m = f["strip_width_m"].non_negative();
+    const JsonField checker = f["checker"];
+    checker.require_only_keys({"rows", "cols", "square_m", "center_y_m"});
+    t.checker_rows = checker["rows"].integer_in(0, 100);
+    t.checker_cols = checker["cols"].integer_in(0, 100);
+    t.checker_square_m = checker["square_m"].positive();
+    t.checker_center_y_m = checker["center_y_m"].number_in(0, t.height_m);
+    const JsonField m = f["materials"];
+    m.require_only_keys({"black", "white", "reflector"});
+    t.black = material(m["black"]);
+    t.white = material(m["white"]);
+    t.reflector = material(m["reflector"]);
+    scene_.targets.push_back(t);
+  }
+
+  Scene& scene_;
+  std::map<std::string, int> material_index_;
+};
+
+Scene scene_from(const JsonField& f) {
+  f.require_only_keys({"materials", "objects", "sky", "lighting"});
+  Scene scene;
+  SceneReader reader(scene);
+  reader.materials(f["materials"]);
+  for (const JsonField& object : f["objects"].elements()) reader.object(object);
+  if (const auto sky = f.optional("sky")) {
+    sky->require_only_keys({"horizon_grey", "zenith_grey"});
+    scene.sky = Sky{(*sky)["horizon_grey"].number_in(0, 1), (*sky)["zenith_grey"].number_in(0, 1)};
+  }
+  if (const auto light = f.optional("lighting")) {
+    light->require_only_keys({"sun_direction_o", "ambient"});
+    const Vec3 sun = (*light)["sun_direction_o"].vec3();
+    if (sun.norm() < 1e-9) (*light)["sun_direction_o"].fail("must not be the zero vector");
+    scene.lighting = Lighting{sun.normalized(), (*light)["ambient"].number_in(0, 1)};
+  }
+  return scene;
+}
+
+BeamModel beam_model_from(const JsonField& f, double max_range_m) {
+  f.require_only_keys({"sigma_hit_m", "lambda_short_per_m", "w_hit", "w_short", "w_max", "w_rand"});
+  BeamModel m{max_range_m,         f["sigma_hit_m"].positive(), f["lambda_short_per_m"].positive(),
+              f["w_hit"].number_in(0, 1), f["w_short"].number_in(0, 1), f["w_max"].number_in(0, 1),
+              f["w_rand"].number_in(0, 1)};
+  if (std::abs(m.w_hit + m.w_short + m.w_max + m.w_rand - 1.0) > 1e-9) f.fail("the weights w_* must sum to 1");
+  return m;
+}
+
+double optional_number(const JsonField& f, const std::string& key, double fallback, double lo, double hi) {
+  return f.has(key) ? f[key].number_in(lo, hi) : fallback;
+}
+
+LaserSimulatorConfig laser_from(const JsonField& f, std::string& model) {
+  f.require_only_keys({"preset", "field_of_view_deg", "beam_count", "scan_rate_hz", "max_range_m", "min_range_m",
+                       "divergence_full_angle_rad", "footprint_rings", "footprint_extent", "intensity_scale",
+                       "detection_threshold", "echo_separation_m", "intensity_noise_relative", "beam_model"});
+  if (f["preset"].text() != "hokuyo_utm_30lx") f["preset"].fail("the only laser preset is hokuyo_utm_30lx");
+  const LineScannerPreset p = hokuyo_utm_30lx();
+  model = std::string(p.name);
+  const double fov = optional_number(f, "field_of_view_deg", p.field_of_view_rad / kDeg, 1e-3, 360) * kDeg;
+  LaserSimulatorConfig c;
+  c.beam_count = f.has("beam_count") ? f["beam_count"].integer_in(1, 100000) : p.beam_count;
+  c.scan_rate_hz = f.has("scan_rate_hz") ? f["scan_rate_hz"].positive() : p.scan_rate_hz;
+  c.max_range_m = f.has("max_range_m") ? f["max_range_m"].positive() : p.max_range_m;
+  c.min_range_m = optional_number(f, "min_range_m", 0.1, 0, c.max_range_m);
+  c.angular_step_rad = c.beam_count > 1 ? fov / (c.beam_count - 1) : 0.0;
+  c.first_beam_angle_rad = -0.5 * fov;
+  c.beam_time_increment_s = c.angular_step_rad / (2.0 * std::numbers::pi * c.scan_rate_hz);
+  c.divergence_full_angle_rad = f["divergence_full_angle_rad"].number_in(0, 0.5);
+  c.footprint_rings = f["footprint_rings"].integer_in(0, 20);
+  c.footprint_extent = f["footprint_extent"].number_in(0.1, 4);
+  c.intensity_scale = f["intensity_scale"].positive();
+  c.detection_threshold = f["detection_threshold"].positive();
+  c.echo_separation_m = f["echo_separation_m"].positive();
+  c.intensity_noise_relative = f["intensity_noise_relative"].number_in(0, 1);
+  c.beam_model = beam_model_from(f["beam_model"], c.max_range_m);
+  return c;
+}
+
+CameraSimConfig camera_from(const JsonField& f, std::string& model) {
+  f.require_only_keys({"preset", "width_px", "height_px", "focal_length_px", "frame_rate_hz", "first_exposure_s",
+                       "pixel_noise_grey", "distortion_opencv", "max_range_m"});
+  if (f["preset"].text() != "imagingsource_dmk_21f04") {
+    f["preset"].fail("the only camera preset is imagingsource_dmk_21f04");
+  }
+  const CameraPreset p = imagingsource_dmk_21f04();
+  model = std::string(p.name);
+  CameraSimConfig c;
+  c.width_px = f.has("width_px") ? f["width_px"].integer_in(1, 20000) : p.width_px;
+  c.height_px = f.has("height_px") ? f["height_px"].integer_in(1, 20000) : p.height_px;
+  c.focal_length_px = f.has("focal_length_px") ? f["focal_length_px"].positive() : p.focal_length_px;
+  c.frame_rate_hz = f.has("frame_rate_hz") ? f["frame_rate_hz"].positive() : p.frame_rate_hz;
+  c.cx_px = 0.5 * (c.width_px - 1);
+  c.cy_px = 0.5 * (c.height_px - 1);
+  c.first_exposure_s = f["first_exposure_s"].non_negative();
+  c.pixel_noise_grey = f["pixel_noise_grey"].number_in(0, 128);
+  c.max_range_m = optional_number(f, "max_range_m", 500.0, 1.0, 1e6);
+  if (const auto d = f.optional("distortion_opencv")) {
+    d->require_only_keys({"k1", "k2", "p1", "p2", "k3"});
+    c.distortion = OpenCvDistortion{(*d)["k1"].number_in(-2, 2), (*d)["k2"].number_in(-2, 2),
+                                    (*d)["p1"].number_in(-0.1, 0.1), (*d)["p2"].number_in(-0.1, 0.1),
+                                    (*d)["k3"].number_in(-2, 2)};
+  }
+  return c;
+}
+
+NavigationNoise navigation_from(const JsonField& f) {
+  f.require_only_keys({"rate_hz", "latency_s", "sigma_position_m", "sigma_velocity_m_s", "sigma_acceleration_m_s2",
+                       "sigma_attitude_deg", "sigma_attitude_rate_deg_s"});
+  return NavigationNoise{f["rate_hz"].positive(),
+                         f["latency_s"].number_in(0, 10),
+                         f["sigma_position_m"].non_negative(),
+                         f["sigma_velocity_m_s"].non_negative(),
+                         f["sigma_acceleration_m_s2"].non_negative(),
+                         f["sigma_attitude_deg"].number_in(0, 90) * kDeg,
+                         f["sigma_attitude_rate_deg_s"].number_in(0, 1000) * kDeg};
+}
+
+Oscillation oscillation_from(const JsonField& f) {
+  static const std::map<std::string, Oscillation::Axis> axes{
+      {"north", Oscillation::Axis::north}, {"east", Oscillation::Axis::east}, {"down", Oscillation::Axis::down},
+      {"roll", Oscillation::Axis::roll},   {"pitch", Oscillation::Axis::pitch}, {"yaw", Oscillation::Axis::yaw}};
+  const auto found = axes.find(f["axis"].text());
+  if (found == axes.end()) f["axis"].fail("must be north, east, down, roll, pitch or yaw");
+  const bool angular = found->second >= Oscillation::Axis::roll;
+  const std::string amplitude_key = angular ? "amplitude_deg" : "amplitude_m";
+  f.require_only_keys({"axis", amplitude_key, "period_s", "phase_deg"});
+  const double amplitude = f[amplitude_key].number_in(-1e4, 1e4) * (angular ? kDeg : 1.0);
+  return Oscillation{found->second, amplitude, f["period_s"].positive(), f["phase_deg"].number() * kDeg};
+}
+
+Trajectory flight_from(const JsonField& f) {
+  f.require_only_keys({"kind", "duration_s", "start_o_m", "velocity_o_m_s", "attitude_deg", "oscillations"});
+  Trajectory t;
+  t.is_flight = true;
+  t.duration_s = f["duration_s"].positive();
+  t.flight.start_o_m = f["start_o_m"].vec3();
+  t.flight.velocity_o_m_s = f["velocity_o_m_s"].vec3();
+  t.flight.mean_attitude = euler_deg_from(f["attitude_deg"]);
+  if (const auto list = f.optional("oscillations")) {
+    for (const JsonField& o : list->elements()) t.flight.oscillations.push_back(oscillation_from(o));
+  }
+  return t;
+}
+
+Trajectory stations_from(const JsonField& f) {
+  f.require_only_keys({"kind", "dwell_s", "stations"});
+  Trajectory t;
+  t.is_flight = false;
+  t.station_dwell_s = f["dwell_s"].positive();
+  for (const JsonField& s : f["stations"].elements()) {
+    s.require_only_keys({"position_o_m", "attitude_deg"});
+    const double begin = t.station_dwell_s * static_cast<double>(t.stations.size());
+    t.stations.push_back(Station{begin, PoseAtTime{s["position_o_m"].vec3(), euler_deg_from(s["attitude_deg"])}});
+  }
+  if (t.stations.empty()) f["stations"].fail("must list at least one station");
+  t.duration_s = t.station_dwell_s * static_cast<double>(t.stations.size());
+  return t;
+}
+
+TargetViews target_views_from(const JsonField& f, const Scene& scene) {
+  f.require_only_keys({"kind", "count", "dwell_s", "distance_m", "max_offset_deg", "max_roll_deg",
+                       "height_fraction"});
+  if (scene.targets.empty()) f.fail("target_views needs a triangle_target in the scene");
+  TargetViews v;
+  v.count = f["count"].integer_in(1, 10000);
+  v.dwell_s = f["dwell_s"].positive();
+  const auto distance = f["distance_m"].elements();
+  if (distance.size() != 2) f["distance_m"].fail("must be [min, max]");
+  v.min_distance_m = distance[0].positive();
+  v.max_distance_m = distance[1].number_in(v.min_distance_m, 1e3);
+  v.max_offset_rad = f["max_offset_deg"].number_in(0, 80) * kDeg;
+  v.max_roll_rad = f["max_roll_deg"].number_in(0, 80) * kDeg;
+  const auto fraction = f["height_fraction"].elements();
+  if (fraction.size() != 2) f["height_fraction"].fail("must be [min, max]");
+  v.min_height_fraction = fraction[0].number_in(0, 1);
+  v.max_height_fraction = fraction[1].number_in(v.min_height_fraction, 1);
+  return v;
+}
+
+Scenario variant_from(const fs::path& file, const JsonField& root) {
+  root.require_only_keys({"scenario", "description", "variant_of", "scans"});
+  const fs::path base_file = file.parent_path() / (root["variant_of"].text() + ".json");
+  if (!fs::exists(base_file)) root["variant_of"].fail("names no scenario file: " + base_file.string());
+  if (read_located_json(base_file).root.contains("variant_of")) root["variant_of"].fail("must name a full scenario, not a variant");
+  Scenario s = load_scenario(base_file);
+  s.name = root["scenario"].text();
+  s.description = root["description"].text();
+  s.scan_limit = root["scans"].integer_in(1, 1000000);
+  return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const fs::path& file) {
+  const LocatedJson doc = read_located_json(file);
+  const JsonField root = JsonField::root_of(doc);
+  if (root.has("variant_of")) return variant_from(file, root);
+  root.require_only_keys({"scenario", "description", "seed", "origin_wgs84", "laser", "camera", "mounting",
+                          "navigation", "trajectory", "scene", "notes"});
+  Scenario s;
+  s.name = root["scenario"].text();
+  s.description = root["description"].text();
+  s.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, 2147483647));
+  const JsonField origin = root["origin_wgs84"];
+  s.origin = Geodetic{origin["lat_deg"].number_in(-85, 85), origin["lon_deg"].number_in(-180, 180),
+                      origin["h_m"].number_in(-1000, 10000)};
+  s.scene = scene_from(root["scene"]);
+  s.scene_json = doc.root["scene"];
+  s.laser = laser_from(root["laser"], s.laser_model);
+  s.camera = camera_from(root["camera"], s.camera_model);
+  s.navigation = navigation_from(root["navigation"]);
+  const JsonField mounting = root["mounting"];
+  mounting.require_only_keys({"T_b_from_c", "T_c_from_l", "true_T_b_from_c", "true_T_c_from_l"});
+  s.nominal = Mounting{transform_from(mounting["T_b_from_c"]), transform_from(mounting["T_c_from_l"])};
+  s.truth = s.nominal;
+  if (const auto t = mounting.optional("true_T_b_from_c")) s.truth.T_b_from_c = transform_from(*t);
+  if (const auto t = mounting.optional("true_T_c_from_l")) s.truth.T_c_from_l = transform_from(*t);
+  const JsonField trajectory = root["trajectory"];
+  const std::string kind = trajectory["kind"].text();
+  if (kind == "flight") {
+    s.trajectory = flight_from(trajectory);
+  } else if (kind == "stations") {
+    s.trajectory = stations_from(trajectory);
+  } else if (kind == "target_views") {
+    s.target_views = target_views_from(trajectory, s.scene);
+    s.trajectory.is_flight = false;
+    s.trajectory.station_dwell_s = s.target_views->dwell_s;
+    s.trajectory.duration_s = s.target_views->dwell_s * s.target_views->count;
+  } else {
+    trajectory["kind"].fail("must be flight, stations or target_views");
+  }
+  return s;
+}
+
+fs::path scenario_path(const std::string& name_or_path, const fs::path& scenario_dir) {
+  const bool is_path = name_or_path.find('/') != std::string::npos ||
+                       (name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".json");
+  return is_path ? fs::path(name_or_path) : scenario_dir / (name_or_path + ".json");
+}
+
+std::vector<double> scan_start_times(const Scenario& s) {
+  std::vector<double> times;
+  if (!s.trajectory.is_flight) {
+    for (const Station& station : s.trajectory.stations) times.push_back(station.t_begin_s + 0.25 * s.trajectory.station_dwell_s);
+    return times;
+  }
+  // A scan counts when it starts before the end (16.15 s at 40 Hz: 646 scans, as §4.6.2 has it).
+  for (int k = 0;; ++k) {
+    const double t = k / s.laser.scan_rate_hz;
+    if (t >= s.trajectory.duration_s - 1e-9) break;
+    times.push_back(t);
+  }
+  return times;
+}
+
+std::vector<double> exposure_times(const Scenario& s) {
+  std::vector<double> times;
+  if (!s.trajectory.is_flight) {
+    for (const Station& station : s.trajectory.stations) times.push_back(station.t_begin_s + 0.5 * s.trajectory.station_dwell_s);
+    return times;
+  }
+  for (int k = 0;; ++k) {
+    const double t = s.camera.first_exposure_s + k / s.camera.frame_rate_hz;
+    if (t >= s.trajectory.duration_s) break;
+    times.push_back(t);
+  }
+  return times;
+}
+
+}  // namespace fovx::sim

@@ -1,0 +1,147 @@
+#pragma once
+// The simulator's world (docs/simulator.md): analytic primitives in the local world frame o (NED,
+// so "up" is −z), each with a material that the laser sees as a remission ρ (Table 2.1) and the camera
+// as a grey level. A ray cast returns the first surface hit, its normal and its material.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/types.hpp"
+
+namespace fovx::sim {
+
+using Vec2 = Eigen::Vector2d;
+
+/// A grey-level pattern on a surface, in the surface's own metric coordinates.
+struct Texture {
+  enum class Pattern { uniform, noise, checker, stripes };
+  Pattern pattern = Pattern::uniform;
+  double period_m = 1.0;   ///< cell size of the noise lattice, the checker or the stripes
+  double contrast = 0.0;   ///< relative grey-level modulation, [0, 1]
+};
+
+struct Material {
+  std::string name;
+  double remission = 0.5;               ///< ρ for the laser (Table 2.1; > 1 for directed reflection)
+  double albedo = 0.5;                  ///< grey level of a fully lit surface for the camera, [0, 1]
+  std::optional<double> luminance;      ///< a fixed grey level, unshaded: light shining through (flags)
+  Texture texture;
+  unsigned texture_seed = 0;            ///< decorrelates the noise of different materials
+};
+
+/// The horizontal ground: the plane z_o = down_m.
+struct GroundPlane {
+  double down_m = 0.0;
+  int material = 0;
+};
+
+/// A box turned by yaw about the vertical.
+struct Box {
+  Vec3 center_o_m = Vec3::Zero();
+  Vec3 half_size_m = Vec3::Constant(0.5);
+  double yaw_rad = 0.0;
+  int material = 0;
+};
+
+/// Boxes tested together behind one bounding box (a fence of thin bars).
+struct BoxGroup {
+  std::vector<Box> boxes;
+  Vec3 bound_min_o_m = Vec3::Zero();
+  Vec3 bound_max_o_m = Vec3::Zero();
+};
+
+/// A vertical cylinder standing on base_o_m (its lowest point, NED) with its top height_m above.
+struct VerticalCylinder {
+  Vec3 base_o_m = Vec3::Zero();
+  double radius_m = 0.05;
+  double height_m = 1.0;
+  int material = 0;
+};
+
+/// A thin rectangle centre ± half_u ± half_v, seen from both sides.
+struct Patch {
+  Vec3 center_o_m = Vec3::Zero();
+  Vec3 half_u_o_m = Vec3::UnitX();
+  Vec3 half_v_o_m = Vec3::UnitY();
+  int material = 0;
+};
+
+/// The calibration target of Fig. 3.7 in its own frame t: x along the base, y towards the apex,
+/// z the normal towards the sensors; origin at the midpoint of the black triangle's base.
+struct TriangleTarget {
+  Mat4 T_o_from_t = Mat4::Identity();
+  double base_m = 0.8;           ///< black isosceles triangle: base width
+  double height_m = 0.8;         ///< and height
+  double border_m = 0.05;        ///< white border around it
+  double strip_width_m = 0.002;  ///< reflector strips on both legs, inside the black triangle
+  int checker_rows = 4, checker_cols = 4;
+  double checker_square_m = 0.04;
+  double checker_center_y_m = 0.2;
+  int black = 0, white = 0, reflector = 0;
+};
+
+/// Sky brightness for camera rays that hit nothing, blended by elevation.
+struct Sky {
+  double horizon_grey = 0.85;
+  double zenith_grey = 0.6;
+};
+
+/// Diffuse lighting: grey = albedo·texture·(ambient + (1 − ambient)·max(0, n·s)).
+struct Lighting {
+  Vec3 sun_direction_o = Vec3(-0.3, 0.2, -0.93).normalized();  ///< towards the sun
+  double ambient = 0.4;
+};
+
+struct Scene {
+  std::vector<Material> materials;
+  std::vector<GroundPlane> grounds;
+  std::vector<Box> boxes;
+  std::vector<BoxGroup> box_groups;
+  std::vector<VerticalCylinder> cylinders;
+  std::vector<Patch> patches;
+  std::vector<TriangleTarget> targets;
+  Sky sky;
+  Lighting lighting;
+};
+
+struct Ray {
+  Vec3 origin_o_m = Vec3::Zero();
+  Vec3 direction_o = Vec3::UnitZ();  ///< unit length
+};
+
+struct SurfaceHit {
+  double range_m = 0.0;
+  Vec3 normal_o = Vec3::UnitZ();  ///< unit, turned towards the ray's origin
+  int material = 0;
+  Vec2 surface_m = Vec2::Zero();  ///< texture coordinates
+};
+
+/// The first surface along the ray within (0, max_range_m], or nullopt.
+std::optional<SurfaceHit> first_hit(const Scene& scene, const Ray& ray, double max_range_m);
+
+/// Grey-level factor of a texture at surface coordinates (1 for a uniform surface), in [1 − c, 1 + c].
+double texture_factor(const Texture& texture, unsigned seed, const Vec2& surface_m);
+
+/// Camera grey level in [0, 1] of a surface hit lit by the scene's lighting.
+double shaded_grey(const Scene& scene, const SurfaceHit& hit);
+
+/// Camera grey level in [0, 1] of the sky in direction d (unit, o).
+double sky_grey(const Sky& sky, const Vec3& direction_o);
+
+/// The boxes of a fence from start to end: posts every post_spacing_m and bar_count horizontal bars.
+struct FenceLayout {
+  Vec3 start_o_m = Vec3::Zero();  ///< on the ground
+  Vec3 end_o_m = Vec3::UnitY();
+  double height_m = 1.2;
+  double post_spacing_m = 2.0;
+  double post_width_m = 0.08;
+  int bar_count = 3;
+  double bar_thickness_m = 0.03;
+  int material = 0;
+};
+BoxGroup fence_boxes(const FenceLayout& layout);
+
+}  // namespace fovx::sim
