@@ -11,6 +11,10 @@
 namespace fovx::sim {
 namespace {
 
+// Sub-rays look a little beyond the maximum range, so that an echo just inside it is not cut in half
+// (which would pull its range towards the sensor); an echo beyond the maximum range is no echo.
+constexpr double kSubRayReach = 1.25;
+
 struct SubReturn {
   double range_m;
   double power;
@@ -44,7 +48,7 @@ Echo first_echo(const Scene& scene, const LaserSimulatorConfig& config, const st
     const double spread = std::tan(s.radius * half_angle);
     const Vec3 offset = std::cos(s.angle_rad) * perpendicular_o + std::sin(s.angle_rad) * other;
     const Ray sub{beam_axis.origin_o_m, (beam_axis.direction_o + spread * offset).normalized()};
-    const auto hit = first_hit(scene, sub, config.max_range_m);
+    const auto hit = first_hit(scene, sub, kSubRayReach * config.max_range_m);
     if (!hit) continue;
     const double cos_incidence = std::clamp(-hit->normal_o.dot(sub.direction_o), 0.0, 1.0);
     IntensityInputs in;
@@ -64,7 +68,10 @@ Echo first_echo(const Scene& scene, const LaserSimulatorConfig& config, const st
       power += returns[i].power;
       weighted_range += returns[i].power * returns[i].range_m;
     }
-    if (power >= config.detection_threshold && power > 0.0) return Echo{true, weighted_range / power, power};
+    if (power >= config.detection_threshold && power > 0.0) {
+      const double range = weighted_range / power;
+      return range <= config.max_range_m ? Echo{true, range, power} : Echo{};
+    }
     begin = end;
   }
   return Echo{};

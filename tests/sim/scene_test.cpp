@@ -1,0 +1,173 @@
+// The scene's ray casts against hand-derived intersections, and the first hit as the nearest of all.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include "sim/scene.hpp"
+#include "support/geometry_generators.hpp"
+
+namespace {
+
+using namespace fovx;
+using namespace fovx::sim;
+using fovx::test::uniform;
+using fovx::test::vec3_in;
+
+Scene scene_with_materials() {
+  Scene scene;
+  for (int i = 0; i < 4; ++i) scene.materials.push_back(Material{std::to_string(i), 0.5, 0.5, {}, {}, 0});
+  return scene;
+}
+
+Ray ray_towards(const Vec3& from, const Vec3& to) { return Ray{from, (to - from).normalized()}; }
+
+}  // namespace
+
+TEST_CASE("a ray meets the ground at h / cos of its angle from the vertical", "[sim][analytic]") {
+  Scene scene = scene_with_materials();
+  scene.grounds.push_back(GroundPlane{0.0, 1});
+  const double h = 6.0, angle = 70.0 * test::kPi / 180.0;
+  const Ray ray{Vec3(0, 0, -h), Vec3(std::sin(angle), 0, std::cos(angle))};
+  const auto hit = first_hit(scene, ray, 100.0);
+  REQUIRE(hit);
+  CHECK(hit->range_m == Approx(h / std::cos(angle)));
+  CHECK(hit->material == 1);
+  CHECK(hit->normal_o.isApprox(Vec3(0, 0, -1)));
+  CHECK_FALSE(first_hit(scene, ray, 0.99 * h / std::cos(angle)));
+  CHECK_FALSE(first_hit(scene, Ray{Vec3(0, 0, -h), Vec3(0, 0, -1)}, 100.0));
+}
+
+TEST_CASE("boxes, cylinders and patches by hand", "[sim][analytic]") {
+  Scene scene = scene_with_materials();
+  SECTION("an axis-aligned box is entered through its near face") {
+    scene.boxes.push_back(Box{Vec3(10, 0, 0), Vec3(1, 2, 3), 0.0, 2});
+    const auto hit = first_hit(scene, Ray{Vec3::Zero(), Vec3::UnitX()}, 100.0);
+    REQUIRE(hit);
+    CHECK(hit->range_m == Approx(9.0));
+    CHECK(hit->normal_o.isApprox(Vec3(-1, 0, 0)));
+  }
+  SECTION("a box turned by 90° swaps its sides") {
+    scene.boxes.push_back(Box{Vec3(10, 0, 0), Vec3(1, 2, 3), test::kPi / 2, 2});
+    const auto hit = first_hit(scene, Ray{Vec3::Zero(), Vec3::UnitX()}, 100.0);
+    REQUIRE(hit);
+    CHECK(hit->range_m == Approx(8.0));
+  }
+  SECTION("a vertical cylinder is met at its radius, above its top it is missed, from above on its cap") {
+    scene.cylinders.push_back(VerticalCylinder{Vec3(5, 0, 0), 0.5, 2.0, 3});
+    const auto side = first_hit(scene, Ray{Vec3(0, 0, -1), Vec3::UnitX()}, 100.0);
+    REQUIRE(side);
+    CHECK(side->range_m == Approx(4.5));
+    CHECK(side->normal_o.isApprox(Vec3(-1, 0, 0)));
+    CHECK_FALSE(first_hit(scene, Ray{Vec3(0, 0, -2.5), Vec3::UnitX()}, 100.0));
+    const auto cap = first_hit(scene, Ray{Vec3(5, 0.2, -10), Vec3::UnitZ()}, 100.0);
+    REQUIRE(cap);
+    CHECK(cap->range_m == Approx(8.0));
+  }
+  SECTION("a patch is seen from both sides inside its half extents only") {
+    scene.patches.push_back(Patch{Vec3(3, 0, 0), Vec3(0, 0.5, 0), Vec3(0, 0, 0.25), 1});
+    CHECK(first_hit(scene, Ray{Vec3::Zero(), Vec3::UnitX()}, 10.0)->range_m == Approx(3.0));
+    CHECK(first_hit(scene, Ray{Vec3(6, 0, 0), -Vec3::UnitX()}, 10.0)->range_m == Approx(3.0));
+    CHECK_FALSE(first_hit(scene, ray_towards(Vec3::Zero(), Vec3(3, 0.51, 0)), 10.0));
+    CHECK_FALSE(first_hit(scene, ray_towards(Vec3::Zero(), Vec3(3, 0, 0.26)), 10.0));
+  }
+}
+
+TEST_CASE("the calibration target's regions: border, strips on the legs, checkerboard, black", "[sim][analytic]") {
+  Scene scene = scene_with_materials();
+  TriangleTarget t;  // in o = t: the plane z = 0, seen from z < 0 looking along +z
+  t.base_m = 0.8;
+  t.height_m = 0.8;
+  t.border_m = 0.05;
+  t.strip_width_m = 0.002;
+  t.checker_rows = t.checker_cols = 2;
+  t.checker_square_m = 0.1;
+  t.checker_center_y_m = 0.2;
+  t.black = 0;
+  t.white = 1;
+  t.reflector = 2;
+  scene.targets.push_back(t);
+  const auto material_at = [&](double x, double y) {
+    const auto hit = first_hit(scene, Ray{Vec3(x, y, -1), Vec3::UnitZ()}, 10.0);
+    return hit ? hit->material : -1;
+  };
+  // The left leg runs from (-0.4, 0) to (0, 0.8); at y = 0.4 it is at x = -0.2, its inward normal is
+  // (0.8, -0.4)/|…| = (0.894, -0.447), so 1 mm inside is x = -0.2 + 0.001/0.894.
+  CHECK(material_at(-0.2 + 0.001 / 0.894427, 0.4) == 2);
+  CHECK(material_at(0.2 - 0.001 / 0.894427, 0.4) == 2);
+  CHECK(material_at(-0.2 + 0.003 / 0.894427, 0.4) == 0);
+  CHECK(material_at(-0.2 - 0.02 / 0.894427, 0.4) == 1);
+  CHECK(material_at(-0.2 - 0.06 / 0.894427, 0.4) == -1);
+  CHECK(material_at(0.0, -0.03) == 1);
+  CHECK(material_at(0.0, -0.06) == -1);
+  CHECK(material_at(-0.05, 0.15) == 1);  // checker square (0, 0): light
+  CHECK(material_at(0.05, 0.15) == 0);   // its neighbour: dark
+  CHECK(material_at(0.0, 0.6) == 0);
+}
+
+TEST_CASE("a fence has a post every spacing and its bars within its bounds", "[sim][analytic]") {
+  FenceLayout f;
+  f.start_o_m = Vec3(0, -5, 0);
+  f.end_o_m = Vec3(0, 5, 0);
+  f.post_spacing_m = 2.5;
+  f.bar_count = 3;
+  const BoxGroup g = fence_boxes(f);
+  CHECK(g.boxes.size() == 5 + 3);
+  for (const Box& b : g.boxes) {
+    CHECK((b.center_o_m.array() >= g.bound_min_o_m.array()).all());
+    CHECK((b.center_o_m.array() <= g.bound_max_o_m.array()).all());
+    CHECK(b.center_o_m.z() < 0.0);  // above the ground
+  }
+}
+
+TEST_CASE("the first hit is the nearest of the hits of the single primitives", "[sim][property]") {
+  rc::prop("random boxes, cylinders and patches", [] {
+    Scene all = scene_with_materials();
+    std::vector<Scene> singles;
+    const int count = *rc::gen::inRange(1, 6);
+    for (int i = 0; i < count; ++i) {
+      Scene one = scene_with_materials();
+      const Vec3 centre = *vec3_in(-10, 10);
+      switch (*rc::gen::inRange(0, 3)) {
+        case 0:
+          one.boxes.push_back(Box{centre, *vec3_in(0.1, 2), *uniform(-3, 3), i % 4});
+          all.boxes.push_back(one.boxes.back());
+          break;
+        case 1:
+          one.cylinders.push_back(VerticalCylinder{centre, *uniform(0.05, 2), *uniform(0.1, 5), i % 4});
+          all.cylinders.push_back(one.cylinders.back());
+          break;
+        default:
+          one.patches.push_back(Patch{centre, *vec3_in(-2, 2), *vec3_in(-2, 2), i % 4});
+          all.patches.push_back(one.patches.back());
+      }
+      singles.push_back(one);
+    }
+    const Vec3 direction = *vec3_in(-1, 1);
+    RC_PRE(direction.norm() > 0.1);
+    const Ray ray{*vec3_in(-15, 15), direction.normalized()};
+    double nearest = 100.0;
+    for (const Scene& one : singles) {
+      if (const auto hit = first_hit(one, ray, 100.0)) nearest = std::min(nearest, hit->range_m);
+    }
+    const auto hit = first_hit(all, ray, 100.0);
+    RC_ASSERT(hit.has_value() == (nearest < 100.0));
+    if (hit) {
+      RC_ASSERT(std::abs(hit->range_m - nearest) < 1e-12);
+      RC_ASSERT(hit->normal_o.dot(ray.direction_o) <= 1e-12);  // the normal faces the ray
+      RC_ASSERT(std::abs(hit->normal_o.norm() - 1.0) < 1e-9);
+    }
+  });
+}
+
+TEST_CASE("a texture modulates the grey level within its contrast", "[sim][property]") {
+  rc::prop("noise, checker and stripes stay in [1 - c, 1 + c]", [] {
+    Texture t;
+    t.pattern = static_cast<Texture::Pattern>(*rc::gen::inRange(0, 4));
+    t.period_m = *uniform(0.01, 2);
+    t.contrast = *uniform(0, 1);
+    const double f = texture_factor(t, *rc::gen::inRange(0u, 1000u), Vec2(*uniform(-100, 100), *uniform(-100, 100)));
+    RC_ASSERT(f >= 1.0 - t.contrast - 1e-12);
+    RC_ASSERT(f <= 1.0 + t.contrast + 1e-12);
+  });
+}
