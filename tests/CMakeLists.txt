@@ -20,11 +20,16 @@ add_executable(fovx_tests
   edges/concavity_test.cpp
   map/occupancy_test.cpp
   map/integration_test.cpp
+  core/located_json_test.cpp
+  core/text_table_test.cpp
+  dataset/dataset_test.cpp
   sim/extent_findings_test.cpp
   sim/scene_test.cpp
   sim/laser_simulator_test.cpp
   sim/camera_simulator_test.cpp
   sim/trajectory_test.cpp
+  sim/scenario_test.cpp
+  sim/simulation_test.cpp
 )
 target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
                                          opencv_core opencv_calib3d opencv_imgproc opencv_imgcodecs ${OCTOMAP_LIBRARIES})

@@ -295,13 +295,15 @@ Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report
       if (cells.ok()) truth.exposures.push_back(e);
     }
   }
+  // The counts must match the other files when all their rows could be read (else they cannot).
+  const bool all_rows_read = report.skipped_rows == 0;
   const std::size_t expected_beams = data.scans.size() * static_cast<std::size_t>(data.manifest.laser.beam_count);
-  if (truth.beams.size() != expected_beams) {
+  if (all_rows_read && truth.beams.size() != expected_beams) {
     report.problems.push_back(file_error_message(beams.file, 0, "", "holds " + std::to_string(truth.beams.size()) +
                                                                         " beams, the scans " +
                                                                         std::to_string(expected_beams)));
   }
-  if (truth.exposures.size() != data.frames.size()) {
+  if (all_rows_read && truth.exposures.size() != data.frames.size()) {
     report.problems.push_back(file_error_message(exposures.file, 0, "",
                                                  "holds " + std::to_string(truth.exposures.size()) +
                                                      " exposures, camera/frames.csv " +

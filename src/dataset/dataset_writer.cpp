@@ -1,6 +1,7 @@
 #include "dataset/dataset_writer.hpp"
 
 #include <cstdio>
+#include <regex>
 #include <fstream>
 #include <stdexcept>
 
@@ -10,7 +11,7 @@ namespace fovx::dataset {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 std::ofstream open_for_writing(const fs::path& file) {
   fs::create_directories(file.parent_path());
@@ -111,6 +112,26 @@ void write_navigation(const fs::path& directory, const std::vector<NavigationRec
   }
 }
 
+// dump(2) with every array of numbers on one line: a rotation reads as three rows.
+std::string readable(const nlohmann::ordered_json& j) {
+  static const std::regex number_array(R"(\[(\s*-?[0-9][-+0-9.eE]*(,\s*-?[0-9][-+0-9.eE]*)*\s*)\])");
+  const std::string text = j.dump(2);
+  std::string out;
+  auto begin = text.cbegin();
+  for (std::smatch m; std::regex_search(begin, text.cend(), m, number_array); begin = m[0].second) {
+    out.append(begin, m[0].first);
+    out += '[';
+    for (const char c : m[1].str()) {
+      if (c == ' ' || c == '\n') continue;
+      out += c;
+      if (c == ',') out += ' ';
+    }
+    out += ']';
+  }
+  out.append(begin, text.cend());
+  return out;
+}
+
 }  // namespace
 
 std::string frame_image_name(int index) {
@@ -127,16 +148,16 @@ json transform_json(const Mat4& T) {
 
 void write_dataset_tables(const fs::path& directory, const Dataset& dataset) {
   auto manifest = open_for_writing(directory / files::manifest);
-  manifest << manifest_json(dataset.manifest).dump(2) << "\n";
+  manifest << readable(manifest_json(dataset.manifest)) << "\n";
   write_scans(directory, dataset.scans, dataset.manifest.laser.beam_count);
   write_frames(directory, dataset.frames);
   write_navigation(directory, dataset.navigation);
 }
 
-void write_truth(const fs::path& directory, const Truth& truth, const json& scene) {
+void write_truth(const fs::path& directory, const Truth& truth, const nlohmann::json& scene) {
   auto extrinsics = open_for_writing(directory / files::truth_extrinsics);
-  extrinsics << json{{"T_b_from_c", transform_json(truth.T_b_from_c)}, {"T_c_from_l", transform_json(truth.T_c_from_l)}}
-                    .dump(2)
+  extrinsics << readable(json{{"T_b_from_c", transform_json(truth.T_b_from_c)},
+                              {"T_c_from_l", transform_json(truth.T_c_from_l)}})
              << "\n";
   auto beams = open_for_writing(directory / files::truth_beams);
   beams << "# true pose of b in o at each beam's measurement time; true_range_m of the beam's central ray\n";
@@ -152,7 +173,7 @@ void write_truth(const fs::path& directory, const Truth& truth, const json& scen
     exposures << e.frame << "," << n12(e.t_s) << "," << pose_cells(e.pose_b) << "\n";
   }
   auto scene_out = open_for_writing(directory / files::truth_scene);
-  scene_out << scene.dump(2) << "\n";
+  scene_out << readable(json(scene)) << "\n";
 }
 
 }  // namespace fovx::dataset

@@ -13,7 +13,7 @@ namespace fovx::dataset {
 std::string frame_image_name(int index);
 
 /// The JSON form of a rigid transform: translation and rotation matrix (rows).
-nlohmann::json transform_json(const Mat4& T);
+nlohmann::ordered_json transform_json(const Mat4& T);
 
 /// manifest.json, laser/scans.csv, camera/frames.csv and navigation.csv (the images are written by
 /// whoever makes them, under camera/ with frame_image_name).

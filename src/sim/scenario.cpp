@@ -292,13 +292,14 @@ TargetViews target_views_from(const JsonField& f, const Scene& scene) {
 
 Scenario variant_from(const fs::path& file, const JsonField& root) {
   root.require_only_keys({"scenario", "description", "variant_of", "scans"});
+  const int scans = root["scans"].integer_in(1, 1000000);
   const fs::path base_file = file.parent_path() / (root["variant_of"].text() + ".json");
   if (!fs::exists(base_file)) root["variant_of"].fail("names no scenario file: " + base_file.string());
   if (read_located_json(base_file).root.contains("variant_of")) root["variant_of"].fail("must name a full scenario, not a variant");
   Scenario s = load_scenario(base_file);
   s.name = root["scenario"].text();
   s.description = root["description"].text();
-  s.scan_limit = root["scans"].integer_in(1, 1000000);
+  s.scan_limit = scans;
   return s;
 }
 

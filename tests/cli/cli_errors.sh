@@ -56,5 +56,16 @@ if [ "$status" -eq 0 ] || [[ "$report" != *"mixed.jsonl:4: malformed vector"* ]]
   echo "FAIL: conform on a bad file: status $status, report: $report"; failures=$((failures + 1))
 fi
 
-echo "$((14 - failures)) passed, $failures failed"
+expect_failure "simulate: unknown scenario" "nosuch.json: cannot be read" "" simulate nosuch -o "$tmp/sim"
+printf '{\n  "scenario": "x",\n  "description": "y",\n  "variant_of": "meadow",\n  "scans": 0\n}\n' > "$tmp/zero.json"
+expect_failure "simulate: a variant of no scans" "zero.json:5: field 'scans': must lie in [1, 1000000]" "" simulate "$tmp/zero.json" -o "$tmp/sim"
+expect_failure "dataset check: no such directory" "is not a directory" "" dataset check "$tmp/none"
+summary=$("$fovx" simulate meadow-short -o "$tmp/meadow" --seed 3 2>&1)
+if [ $? -ne 0 ] || [[ "$summary" != *"simulated meadow-short (seed 3)"*"12 scans"*"$tmp/meadow: ok"* ]]; then
+  echo "FAIL: fovx simulate meadow-short: $summary"; failures=$((failures + 1))
+fi
+sed -i '3s/^0,0,/0,zero,/' "$tmp/meadow/laser/scans.csv"
+expect_failure "dataset check: a damaged scan" "scans.csv:3: field 't_start_s': 'zero' is not a number" "" dataset check "$tmp/meadow"
+
+echo "$((19 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

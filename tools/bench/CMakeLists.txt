@@ -1,3 +1,7 @@
 # Benchmark programs: they measure and print, they do not pass or fail.
 add_executable(fovx_bench_edges edges_bench.cpp)
 target_link_libraries(fovx_bench_edges PRIVATE fovx fovx_options opencv_core opencv_imgproc opencv_imgcodecs)
+
+add_executable(fovx_bench_simulate simulate_bench.cpp)
+target_link_libraries(fovx_bench_simulate PRIVATE fovx fovx_options)
+target_compile_definitions(fovx_bench_simulate PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,119 @@
+// Whole simulated datasets: byte-identical for the same scenario and seed whatever the threads, accepted
+// by the dataset check, and consistent with their own truth.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dataset/dataset_reader.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace fovx;
+using namespace fovx::sim;
+
+const fs::path kScenarios = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "scenarios";
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("fovx_simulation_test_" + name)) {
+    fs::remove_all(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+std::string bytes_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every file below dir, by relative path, with its bytes.
+std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (entry.is_regular_file()) out[fs::relative(entry.path(), dir).string()] = bytes_of(entry.path());
+  }
+  return out;
+}
+
+SimulationSummary simulate(const std::string& scenario, const fs::path& dir, SimulationOptions options) {
+  const Scenario s = prepared_scenario(load_scenario(kScenarios / (scenario + ".json")), options);
+  return simulate_dataset(s, options, dir);
+}
+
+}  // namespace
+
+TEST_CASE("the same scenario and seed give byte-identical datasets, with one thread or two", "[sim][determinism]") {
+  const TempDir one("one"), two("two"), other("other");
+  SimulationOptions options;
+  options.max_scans = 4;
+  options.threads = 1;
+  simulate("meadow", one.path, options);
+  options.threads = 2;
+  simulate("meadow", two.path, options);
+  const auto a = contents(one.path), b = contents(two.path);
+  CHECK(a.size() >= 8);  // manifest, scans, frames, navigation, truth ×4, images
+  CHECK(a == b);
+  options.seed = 99;
+  simulate("meadow", other.path, options);
+  const auto c = contents(other.path);
+  CHECK(c.at("laser/scans.csv") != a.at("laser/scans.csv"));
+  CHECK(c.at("truth/beam_poses.csv") == a.at("truth/beam_poses.csv"));  // the flight is the same
+}
+
+TEST_CASE("simulating into a directory replaces an earlier dataset there, and refuses anything else", "[sim][analytic]") {
+  const TempDir dir("replace");
+  SimulationOptions options;
+  options.max_scans = 4;
+  simulate("meadow", dir.path, options);
+  options.max_scans = 2;
+  const auto summary = simulate("meadow", dir.path, options);
+  dataset::DatasetReport report;
+  const auto data = dataset::read_dataset(dir.path, report, {true});
+  CHECK(report.ok());
+  CHECK(data.frames.size() == static_cast<std::size_t>(summary.frames));
+  std::size_t images = 0;
+  for (const auto& entry : fs::directory_iterator(dir.path / "camera")) images += entry.path().extension() == ".png";
+  CHECK(images == data.frames.size());
+  const TempDir foreign("foreign");
+  fs::create_directories(foreign.path);
+  std::ofstream(foreign.path / "notes.txt") << "mine";
+  CHECK_THROWS_WITH(simulate("meadow", foreign.path, options), Catch::Contains("refusing to write into it"));
+}
+
+TEST_CASE("the short meadow and calibration datasets pass the check and agree with their truth", "[sim][analytic]") {
+  for (const std::string name : {"meadow-short", "calib-target-short"}) {
+    INFO(name);
+    const TempDir dir(name);
+    SimulationOptions options;
+    options.picture_frame = 0;
+    const auto summary = simulate(name, dir.path, options);
+    dataset::DatasetReport report;
+    const auto data = dataset::read_dataset(dir.path, report, {true});
+    INFO((report.problems.empty() ? "" : report.problems.front()));
+    REQUIRE(report.ok());
+    CHECK(data.scans.size() == static_cast<std::size_t>(summary.scans));
+    REQUIRE(data.truth);
+    CHECK(data.truth->beams.size() == data.scans.size() * 1081);
+    CHECK(report.readings.valid > 1000);
+    CHECK(summary.pictures.size() == 2);
+    // Most valid readings lie within 3σ of the true range of their central ray (edge hits and the
+    // beam model's outliers are the rest).
+    std::size_t near = 0, valid = 0;
+    for (const auto& b : data.truth->beams) {
+      const double r = data.scans[static_cast<std::size_t>(b.scan)].ranges_m[static_cast<std::size_t>(b.beam)];
+      if (!std::isfinite(r) || !std::isfinite(b.true_range_m)) continue;
+      ++valid;
+      near += std::abs(r - b.true_range_m) < 0.03;
+    }
+    CHECK(static_cast<double>(near) > 0.9 * static_cast<double>(valid));
+  }
+}
