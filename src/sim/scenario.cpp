@@ -352,33 +352,32 @@ fs::path scenario_path(const std::string& name_or_path, const fs::path& scenario
   return is_path ? fs::path(name_or_path) : scenario_dir / (name_or_path + ".json");
 }
 
-std::vector<double> scan_start_times(const Scenario& s) {
+namespace {
+
+// Instants first + k / rate before the end of a flight (less 1 ns against rounding), or one per station
+// at the given fraction of its dwell.
+std::vector<double> sampling_times(const Trajectory& t, double station_fraction, double first_s, double rate_hz) {
   std::vector<double> times;
-  if (!s.trajectory.is_flight) {
-    for (const Station& station : s.trajectory.stations) times.push_back(station.t_begin_s + 0.25 * s.trajectory.station_dwell_s);
+  if (!t.is_flight) {
+    for (const Station& station : t.stations) times.push_back(station.t_begin_s + station_fraction * t.station_dwell_s);
     return times;
   }
-  // A scan counts when it starts before the end (16.15 s at 40 Hz: 646 scans, as §4.6.2 has it).
   for (int k = 0;; ++k) {
-    const double t = k / s.laser.scan_rate_hz;
-    if (t >= s.trajectory.duration_s - 1e-9) break;
-    times.push_back(t);
+    const double time = first_s + k / rate_hz;
+    if (time >= t.duration_s - 1e-9) return times;
+    times.push_back(time);
   }
-  return times;
+}
+
+}  // namespace
+
+// 16.15 s at 40 Hz from t = 0 gives 646 scans, as §4.6.2 has it.
+std::vector<double> scan_start_times(const Scenario& s) {
+  return sampling_times(s.trajectory, 0.25, 0.0, s.laser.scan_rate_hz);
 }
 
 std::vector<double> exposure_times(const Scenario& s) {
-  std::vector<double> times;
-  if (!s.trajectory.is_flight) {
-    for (const Station& station : s.trajectory.stations) times.push_back(station.t_begin_s + 0.5 * s.trajectory.station_dwell_s);
-    return times;
-  }
-  for (int k = 0;; ++k) {
-    const double t = s.camera.first_exposure_s + k / s.camera.frame_rate_hz;
-    if (t >= s.trajectory.duration_s) break;
-    times.push_back(t);
-  }
-  return times;
+  return sampling_times(s.trajectory, 0.5, s.camera.first_exposure_s, s.camera.frame_rate_hz);
 }
 
 }  // namespace fovx::sim
