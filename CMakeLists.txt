@@ -19,7 +19,8 @@ if(FOVX_WERROR)
   target_compile_options(fovx_options INTERFACE -Werror)
 endif()
 if(FOVX_SANITIZE)
-  target_compile_options(fovx_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(fovx_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                                           -O1)
   target_link_options(fovx_options INTERFACE -fsanitize=address,undefined)
 endif()
 

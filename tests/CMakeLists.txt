@@ -36,7 +36,9 @@ target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidc
 target_include_directories(fovx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(fovx_tests)
+# CMake splits test names at ';' and Catch2 passes a filter that matches nothing: --warn NoTests makes
+# such a test fail instead of silently running nothing.
+catch_discover_tests(fovx_tests EXTRA_ARGS --warn NoTests)
 
 add_test(NAME traceability COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR})
 add_test(NAME conformance_vectors COMMAND fovx_cli conform ${PROJECT_SOURCE_DIR}/fixtures/vectors)

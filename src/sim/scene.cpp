@@ -74,6 +74,8 @@ void intersect_box(const Box& box, const Ray& ray, Candidate& best) {
 }
 
 bool hits_bound(const BoxGroup& group, const Ray& ray, double max_range_m) {
+  const Vec3& o = ray.origin_o_m;
+  if ((o.array() >= group.bound_min_o_m.array()).all() && (o.array() <= group.bound_max_o_m.array()).all()) return true;
   double range = 0.0, sign = 1.0;
   int axis = 0;
   return slab_range(ray.origin_o_m, ray.direction_o, group.bound_min_o_m, group.bound_max_o_m, range, axis, sign) &&

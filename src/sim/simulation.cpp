@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/invalid_argument.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "sim/parallel_for.hpp"
@@ -125,6 +126,10 @@ std::vector<SimulatedScan> simulate_scans(const Scenario& s, unsigned threads, c
 
 SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& options, const fs::path& directory,
                                    const Progress& progress) {
+  const std::vector<double> exposures = exposure_times(s);
+  if (options.picture_frame && (*options.picture_frame < 0 || *options.picture_frame >= static_cast<int>(exposures.size()))) {
+    throw InvalidArgument("picture_frame", "must lie in [0, " + std::to_string(exposures.size()) + ") for this scenario");
+  }
   clear_output_directory(directory);
   dataset::Dataset data;
   data.manifest = manifest_of(s);
@@ -138,7 +143,6 @@ SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& o
     add_beam_truth(scans[k], static_cast<int>(k), s.laser.beam_time_increment_s, truth);
   }
 
-  const std::vector<double> exposures = exposure_times(s);
   const std::vector<Vec3> rays_c = pixel_rays_c(s.camera);
   fs::create_directories(directory / "camera");
   const int total = static_cast<int>(exposures.size());

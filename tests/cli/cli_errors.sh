@@ -59,6 +59,7 @@ fi
 expect_failure "simulate: unknown scenario" "nosuch.json: cannot be read" "" simulate nosuch -o "$tmp/sim"
 printf '{\n  "scenario": "x",\n  "description": "y",\n  "variant_of": "meadow",\n  "scans": 0\n}\n' > "$tmp/zero.json"
 expect_failure "simulate: a variant of no scans" "zero.json:5: field 'scans': must lie in [1, 1000000]" "" simulate "$tmp/zero.json" -o "$tmp/sim"
+expect_failure "simulate: a picture frame beyond the last" "argument 'picture_frame': must lie in [0, 9)" "" simulate meadow-short -o "$tmp/sim" --picture-frame 9
 expect_failure "dataset check: no such directory" "is not a directory" "" dataset check "$tmp/none"
 summary=$("$fovx" simulate meadow-short -o "$tmp/meadow" --seed 3 2>&1)
 if [ $? -ne 0 ] || [[ "$summary" != *"simulated meadow-short (seed 3)"*"12 scans"*"$tmp/meadow: ok"* ]]; then
@@ -67,5 +68,5 @@ fi
 sed -i '3s/^0,0,/0,zero,/' "$tmp/meadow/laser/scans.csv"
 expect_failure "dataset check: a damaged scan" "scans.csv:3: field 't_start_s': 'zero' is not a number" "" dataset check "$tmp/meadow"
 
-echo "$((19 - failures)) passed, $failures failed"
+echo "$((20 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -11,7 +11,7 @@
 
 using namespace fovx;
 
-TEST_CASE("numbers, nan and ±inf are numbers; anything else is not", "[core][analytic]") {
+TEST_CASE("numbers, nan and ±inf are numbers, anything else is not", "[core][analytic]") {
   CHECK(*parse_number("1.5") == 1.5);
   CHECK(*parse_number("-2e-3") == -2e-3);
   CHECK(std::isnan(*parse_number("nan")));

@@ -103,7 +103,7 @@ TEST_CASE("a written dataset reads back as it was, invalid readings counted", "[
   CHECK(report.images_checked == 1);
 }
 
-TEST_CASE("damaged files are reported with file and line; the other rows are still read", "[dataset][analytic]") {
+TEST_CASE("damaged files are reported with file and line, the other rows are still read", "[dataset][analytic]") {
   const Dataset d = small_dataset();
   const std::string scans = "laser/scans.csv";
   SECTION("a row with a cell missing") {

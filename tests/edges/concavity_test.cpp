@@ -122,7 +122,7 @@ TEST_CASE("segmentation requirements by hand", "[EQ-2.39][analytic]") {
   CHECK(check_segmentation({{{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}}}, size).outside.size() == 1);
 }
 
-TEST_CASE("connected components of any label image are a segmentation; breaking one requirement is seen", "[EQ-2.39][property]") {
+TEST_CASE("connected components of any label image are a segmentation, and breaking one requirement is seen", "[EQ-2.39][property]") {
   rc::prop("components of a random image hold; dropping a pixel breaks completeness, doubling it disjointness", [] {
     const cv::Mat image = *fovx::test::random_grey_image(10) > 128;
     cv::Mat labels;

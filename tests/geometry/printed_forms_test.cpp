@@ -11,7 +11,7 @@ using namespace fovx;
 using fovx::test::kPi;
 using fovx::test::max_abs_difference;
 
-TEST_CASE("printed eq. 2.1 does not send the origin of s to zero; the corrected form does", "[ERR-2.1][analytic]") {
+TEST_CASE("printed eq. 2.1 does not send the origin of s to zero, the corrected form does", "[ERR-2.1][analytic]") {
   const Mat3 R = rotation_z(kPi / 2);
   const Vec3 t_b_s(1, 2, 3);
   CHECK(max_abs_difference(point_s_from_b(R, t_b_s, t_b_s), Vec3::Zero()) == 0.0);

@@ -113,7 +113,7 @@ TEST_CASE("no echo, out of range and too close readings follow REP-117", "[sim][
   CHECK(noisy_reading(c, Echo{true, 5.0, 10.0}, rng).range_m == INFINITY);
 }
 
-TEST_CASE("a turning, moving scanner's raw scan of a wall is bent; the per-beam poses straighten it (EQ-2.20)",
+TEST_CASE("a turning, moving scanner's raw scan of a wall is bent, the per-beam poses straighten it (EQ-2.20)",
           "[sim][finding]") {
   const double wall_x = 10.0;
   const Scene scene = wall_scene(wall_x, 0.8);

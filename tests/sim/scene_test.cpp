@@ -120,6 +120,19 @@ TEST_CASE("a fence has a post every spacing and its bars within its bounds", "[s
   }
 }
 
+TEST_CASE("a ray starting inside a fence's bounds still meets its posts", "[sim][analytic]") {
+  Scene scene = scene_with_materials();
+  FenceLayout f;  // posts at y = -5, 0, 5 (8 cm wide), 1.2 m high, along y at x = 0
+  f.start_o_m = Vec3(0, -5, 0);
+  f.end_o_m = Vec3(0, 5, 0);
+  f.post_spacing_m = 5.0;
+  f.bar_count = 0;
+  scene.box_groups.push_back(fence_boxes(f));
+  const auto hit = first_hit(scene, Ray{Vec3(0, -2, -0.5), Vec3::UnitY()}, 100.0);
+  REQUIRE(hit);
+  CHECK(hit->range_m == Approx(2.0 - 0.04));
+}
+
 TEST_CASE("the first hit is the nearest of the hits of the single primitives", "[sim][property]") {
   rc::prop("random boxes, cylinders and patches", [] {
     Scene all = scene_with_materials();
