@@ -1,7 +1,6 @@
 #include "dataset/dataset_writer.hpp"
 
 #include <cstdio>
-#include <regex>
 #include <fstream>
 #include <stdexcept>
 
@@ -112,23 +111,33 @@ void write_navigation(const fs::path& directory, const std::vector<NavigationRec
   }
 }
 
-// dump(2) with every array of numbers on one line: a rotation reads as three rows.
+bool is_number_array_text(const std::string& text, std::size_t begin, std::size_t end) {
+  return text.find_first_not_of("0123456789+-.eE, \n", begin) >= end;
+}
+
+// dump(2) with every array of numbers on one line: a rotation reads as three rows. Text inside JSON
+// strings is copied unchanged.
 std::string readable(const nlohmann::ordered_json& j) {
-  static const std::regex number_array(R"(\[(\s*-?[0-9][-+0-9.eE]*(,\s*-?[0-9][-+0-9.eE]*)*\s*)\])");
   const std::string text = j.dump(2);
   std::string out;
-  auto begin = text.cbegin();
-  for (std::smatch m; std::regex_search(begin, text.cend(), m, number_array); begin = m[0].second) {
-    out.append(begin, m[0].first);
-    out += '[';
-    for (const char c : m[1].str()) {
-      if (c == ' ' || c == '\n') continue;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"' && (i == 0 || text[i - 1] != '\\')) in_string = !in_string;
+    const std::size_t close = c == '[' && !in_string ? text.find_first_of("[]", i + 1) : std::string::npos;
+    if (close == std::string::npos || text[close] != ']' || !is_number_array_text(text, i + 1, close)) {
       out += c;
-      if (c == ',') out += ' ';
+      continue;
+    }
+    out += '[';
+    for (std::size_t k = i + 1; k < close; ++k) {
+      if (text[k] == ' ' || text[k] == '\n') continue;
+      out += text[k];
+      if (text[k] == ',') out += ' ';
     }
     out += ']';
+    i = close;
   }
-  out.append(begin, text.cend());
   return out;
 }
 
