@@ -19,8 +19,11 @@ if(FOVX_WERROR)
   target_compile_options(fovx_options INTERFACE -Werror)
 endif()
 if(FOVX_SANITIZE)
+  # -O1: Eigen and the simulator at -O0 make the sanitized tests ten times slower. GCC 12 reports
+  # -Wmaybe-uninitialized false positives inside libstdc++'s <regex> at -O1 with the sanitizers; the
+  # release build keeps that warning.
   target_compile_options(fovx_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-                                           -O1)
+                                           -O1 -Wno-maybe-uninitialized)
   target_link_options(fovx_options INTERFACE -fsanitize=address,undefined)
 endif()
 
