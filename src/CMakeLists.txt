@@ -32,6 +32,11 @@ add_library(fovx
   map/occupancy.cpp
   map/ray_update.cpp
   map/octree_integration.cpp
+  map/free_marking.cpp
+  map/free_marking_approaches.cpp
+  map/dataset_rays.cpp
+  map/map_measures.cpp
+  map/map_view.cpp
   dataset/dataset_writer.cpp
   dataset/dataset_reader.cpp
   sim/scene.cpp
@@ -65,6 +70,7 @@ add_executable(fovx_cli
   cli/demo_command.cpp
   cli/edges_command.cpp
   cli/simulate_command.cpp
+  cli/map_command.cpp
 )
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -20,6 +20,8 @@ add_executable(fovx_tests
   edges/concavity_test.cpp
   map/occupancy_test.cpp
   map/integration_test.cpp
+  map/free_marking_test.cpp
+  map/free_marking_approaches_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

@@ -9,6 +9,7 @@
 
 #include "cli/demo_command.hpp"
 #include "cli/edges_command.hpp"
+#include "cli/map_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "conformance/registry.hpp"
 #include "conformance/vector_runner.hpp"
@@ -129,7 +130,27 @@ int main(int argc, char** argv) {
   auto* dataset_check = dataset->add_subcommand("check", "Check a dataset; report every problem with file and line");
   dataset_check->add_option("directory", dataset_dir, "Dataset directory")->required();
 
+  fovx::cli::MapRequest map_request;
+  fovx::cli::ApproachChoice map_choice;
+  std::string map_view;
+  auto* map = app.add_subcommand("map", "Laser-only mapping of a dataset into an OctoMap .bt with a remedy of §3.2");
+  map->add_option("dataset", map_request.dataset_dir, "Dataset directory (docs/dataset.md)");
+  map->add_option("-o,--output", map_request.output_bt, "Map to write (.bt; the summary .json and the views .png beside it)")
+      ->required();
+  map->add_option("--preset", map_choice.preset, "plain, A2, A3, B1…B4, andert, C1…C4 (Table 3.1); default C4");
+  map->add_option("--integration", map_choice.integration, "plain, A, B, andert or C, with the parameters below");
+  map->add_option("--levels", map_choice.levels, "A: insert this many levels finer (d_in − d_out)")->capture_default_str();
+  map->add_option("--buffered-scans", map_choice.buffered_scans, "B: scans in the FIFO (j)")->capture_default_str();
+  map->add_option("--th-free", map_choice.th_free, "C: free cells tolerated between occupied ones")->capture_default_str();
+  map->add_option("--th-occ", map_choice.th_occ, "C: occupied cells tolerated in a row")->capture_default_str();
+  map->add_option("--resolution", map_request.resolution_m, "Cell size d_m in metres")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bool map_no_clamping = false;
+  map->add_flag("--no-clamping", map_no_clamping, "Switch OctoMap's clamping off (pure Bayes sums)");
+  map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
+
   CLI11_PARSE(app, argc, argv);
+  map_request.clamping = !map_no_clamping;
   if (*seed) simulate_request.options.seed = simulate_seed;
   if (*scans) simulate_request.options.max_scans = simulate_scans;
   if (*picture) simulate_request.options.picture_frame = simulate_picture;
@@ -149,6 +170,15 @@ int main(int argc, char** argv) {
     if (*trace) return run_trace(trace_root);
     if (*simulate) return fovx::cli::run_simulate(simulate_request, std::cout, std::cerr);
     if (*dataset_check) return fovx::cli::run_dataset_check(dataset_dir, std::cout, std::cerr);
+    if (*map) {
+      if (!map_view.empty()) return fovx::cli::run_map_view(map_view, map_request.output_bt, std::cout);
+      if (map_request.dataset_dir.empty()) {
+        std::cerr << "fovx map: give a dataset directory (or --view MAP.bt)\n";
+        return 2;
+      }
+      map_request.approach = fovx::cli::chosen_approach(map_choice);
+      return fovx::cli::run_map(map_request, std::cout, std::cerr);
+    }
   } catch (const std::exception& e) {
     std::cerr << "fovx: " << e.what() << "\n";
     return 2;

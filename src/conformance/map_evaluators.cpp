@@ -6,6 +6,7 @@
 #include "conformance/registry.hpp"
 #include "conformance/shared_inputs.hpp"
 #include "core/invalid_argument.hpp"
+#include "map/free_marking.hpp"
 #include "map/grid_index.hpp"
 #include "map/occupancy.hpp"
 #include "map/octree_integration.hpp"
@@ -49,6 +50,26 @@ json ray_eval(Inputs& in) {
   json cells = json::array();
   for (const CellIndex& c : ray.traversed) cells.push_back(cell_json(c));
   return json{{"traversed", cells}, {"end_cell", cell_json(ray.end)}};
+}
+
+json eq_3_4(Inputs& in) {
+  const bool known = in.flag("known");
+  const double current = in.number("current");
+  const double measured = in.number("measured");
+  return json{{"p", andert_cell_probability(known ? std::optional<double>(current) : std::nullopt, measured)}};
+}
+
+json eq_3_5(Inputs& in) {
+  std::vector<CellSymbol> symbols;
+  for (const char c : in.text("symbols")) {
+    if (c != 'F' && c != 'O' && c != 'E') throw InvalidArgument("symbols", "holds only F, O and E");
+    symbols.push_back(c == 'F' ? CellSymbol::free_or_unknown : c == 'O' ? CellSymbol::occupied : CellSymbol::end);
+  }
+  const FreeMarkingTolerances t{integer_from(in.number("th_free"), "th_free"), integer_from(in.number("th_occ"), "th_occ")};
+  const FreeMarkingOutcome outcome = conditional_free_marking(symbols, t);
+  json applied = json::array();
+  for (const bool a : outcome.applied) applied.push_back(a);
+  return json{{"applied", applied}, {"final_state", std::string(state_name(outcome.final_state))}};
 }
 
 json eq_2_56(Inputs& in) { return json{{"o_m", require_binary_state(integer_from(in.number("o_m"), "o_m"))}}; }
@@ -129,7 +150,7 @@ std::vector<Evaluator> map_evaluators() {
   return {
       {"EQ-2.54", eq_2_54}, {"EQ-2.55", eq_2_55}, {"EQ-2.56", eq_2_56}, {"EQ-2.57", eq_2_57},
       {"EQ-2.58", eq_2_58}, {"EQ-2.59", eq_2_59}, {"EQ-2.60", eq_2_60}, {"EQ-2.61", eq_2_61},
-      {"EQ-2.62", eq_2_62}, {"EQ-2.63", eq_2_63}, {"EQ-3.6", eq_3_6},
+      {"EQ-2.62", eq_2_62}, {"EQ-2.63", eq_2_63}, {"EQ-3.4", eq_3_4}, {"EQ-3.5", eq_3_5}, {"EQ-3.6", eq_3_6},
       {"ALG-octomap-key", octomap_key_eval},
       {"ALG-ray-traversal", ray_eval},
       {"ALG-ray-update", ray_update_eval},

@@ -10,13 +10,16 @@ void configure_clamping(octomap::OcTree& tree, bool clamping) {
   tree.setClampingThresMax(clamping ? 0.971 : 1.0 - 1e-12);
 }
 
+octomap::OcTreeKey octree_key(const CellIndex& key) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(key.x()), static_cast<octomap::key_type>(key.y()),
+                            static_cast<octomap::key_type>(key.z()));
+}
+
 void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options) {
   const double prior_log_odds = log_odds(options.prior);
   for (const CellUpdate& u : updates) {
     const double increment = log_odds(u.p) - prior_log_odds;
-    const octomap::OcTreeKey key(static_cast<octomap::key_type>(u.key.x()), static_cast<octomap::key_type>(u.key.y()),
-                                 static_cast<octomap::key_type>(u.key.z()));
-    tree.updateNode(key, static_cast<float>(increment));
+    tree.updateNode(octree_key(u.key), static_cast<float>(increment));
   }
 }
 

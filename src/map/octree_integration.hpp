@@ -19,6 +19,9 @@ struct IntegrationOptions {
 /// nothing a test inserts reaches them.
 void configure_clamping(octomap::OcTree& tree, bool clamping);
 
+/// The OctoMap key of a cell index.
+octomap::OcTreeKey octree_key(const CellIndex& key);
+
 /// Adds l(p) − l(p_0) to each cell's log-odds (eq. 2.61), in order. The probabilities come from
 /// ray_update and lie in (0, 1), so every increment is finite.
 /// spec: ALG-octree-integration

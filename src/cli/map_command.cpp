@@ -1,0 +1,144 @@
+#include "cli/map_command.hpp"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <ostream>
+
+#include "core/invalid_argument.hpp"
+#include "dataset/dataset_reader.hpp"
+#include "map/dataset_rays.hpp"
+#include "map/map_measures.hpp"
+#include "map/map_view.hpp"
+
+namespace fovx::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+double peak_rss_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+nlohmann::ordered_json approach_json(const ApproachConfig& a) {
+  nlohmann::ordered_json j{{"name", a.name}};
+  if (a.approach == FreeMarkingApproach::A) j["extra_levels"] = a.a_extra_levels;
+  if (a.approach == FreeMarkingApproach::B) j["buffered_scans"] = a.b_buffered_scans;
+  if (a.approach == FreeMarkingApproach::C) {
+    j["th_free"] = a.c_tolerances.th_free;
+    j["th_occ"] = a.c_tolerances.th_occ;
+  }
+  return j;
+}
+
+bool write_view(const octomap::OcTree& map, const fs::path& png) {
+  return cv::imwrite(png.string(), occupancy_views(map));
+}
+
+}  // namespace
+
+ApproachConfig chosen_approach(const ApproachChoice& c) {
+  if (!c.preset.empty()) {
+    if (!c.integration.empty()) throw InvalidArgument("preset", "give --preset or --integration, not both");
+    return approach_preset(c.preset);
+  }
+  const std::string& kind = c.integration.empty() ? std::string("C") : c.integration;
+  ApproachConfig config;
+  if (kind == "plain" || kind == "andert") return approach_preset(kind);
+  if (kind == "A") {
+    config = approach_preset("A2");
+    config.a_extra_levels = c.levels;
+    config.name = "A(levels=" + std::to_string(c.levels) + ")";
+  } else if (kind == "B") {
+    config = approach_preset("B1");
+    config.b_buffered_scans = c.buffered_scans;
+    config.name = "B(scans=" + std::to_string(c.buffered_scans) + ")";
+  } else if (kind == "C") {
+    if (c.th_free < 0) throw InvalidArgument("th_free", "must be ≥ 0");
+    if (c.th_occ < 0) throw InvalidArgument("th_occ", "must be ≥ 0");
+    config = approach_preset("C1");
+    config.c_tolerances = FreeMarkingTolerances{c.th_free, c.th_occ};
+    config.name = "C(th_free=" + std::to_string(c.th_free) + ",th_occ=" + std::to_string(c.th_occ) + ")";
+  } else {
+    throw InvalidArgument("integration", "must be plain, A, B, andert or C, not '" + kind + "'");
+  }
+  return config;
+}
+
+int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
+  dataset::DatasetReport report;
+  const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
+  for (const auto& problem : report.problems) err << problem << "\n";
+  if (data.scans.empty()) {
+    err << "fovx map: " << request.dataset_dir << ": no scan could be read\n";
+    return 2;
+  }
+  RayCounts rays;
+  const auto scans = dataset_scan_rays(data, rays);
+  const auto started = std::chrono::steady_clock::now();
+  FreeMarkingMapper mapper(request.resolution_m, request.approach, inverse_model_presets::laser_hit_p08(),
+                           request.clamping);
+  for (const ScanRays& scan : scans) mapper.add_scan(scan);
+  const auto map = mapper.map_at_resolution();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  const fs::path bt = request.output_bt;
+  if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
+  if (!map->writeBinaryConst(bt.string())) {
+    err << "fovx map: " << bt.string() << ": cannot be written\n";
+    return 2;
+  }
+  const LeafCounts leaves = leaf_counts(*map);
+  nlohmann::ordered_json summary{
+      {"dataset", request.dataset_dir},
+      {"approach", approach_json(request.approach)},
+      {"resolution_m", request.resolution_m},
+      {"clamping", request.clamping},
+      {"scans", mapper.statistics().scans},
+      {"rays", mapper.statistics().rays},
+      {"readings_skipped", {{"no_echo", rays.no_echo}, {"too_close", rays.too_close}, {"invalid", rays.invalid},
+                            {"before_navigation", rays.before_navigation}}},
+      {"cell_updates", mapper.statistics().cell_updates},
+      {"occupied_leaves", leaves.occupied},
+      {"free_leaves", leaves.free},
+      {"mapping_time_s", seconds},
+      {"data_duration_s", data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s},
+      {"tree_memory_bytes", mapper.tree().memoryUsage()},
+      {"peak_rss_mib", peak_rss_mib()}};
+  if (data.truth) {
+    const HoleCounts holes = hole_counts(*map, true_hit_points_o(data));
+    summary["true_surface_cells"] = holes.surface_cells;
+    summary["holes"] = holes.holes;
+  }
+  const fs::path json_file = fs::path(bt).replace_extension(".json");
+  const fs::path png_file = fs::path(bt).replace_extension(".png");
+  std::ofstream(json_file) << summary.dump(2) << "\n";
+  if (!write_view(*map, png_file)) {
+    err << "fovx map: " << png_file.string() << ": cannot be written\n";
+    return 2;
+  }
+  out << "mapped " << mapper.statistics().scans << " scans (" << mapper.statistics().rays << " rays) with "
+      << request.approach.name << " at " << request.resolution_m << " m in " << seconds << " s: "
+      << leaves.occupied << " occupied, " << leaves.free << " free leaves";
+  if (data.truth) out << ", " << summary["holes"].get<long long>() << " holes of " << summary["true_surface_cells"].get<long long>() << " surface cells";
+  out << "\n  wrote " << bt.string() << ", " << json_file.string() << ", " << png_file.string() << "\n";
+  return 0;
+}
+
+int run_map_view(const std::string& bt_file, const std::string& png_file, std::ostream& out) {
+  octomap::OcTree map(0.1);
+  if (!fs::is_regular_file(bt_file) || !map.readBinary(bt_file)) {
+    throw std::runtime_error(bt_file + ": cannot be read as an OctoMap .bt file");
+  }
+  if (!write_view(map, png_file)) throw std::runtime_error(png_file + ": cannot be written");
+  out << "wrote " << png_file << "\n";
+  return 0;
+}
+
+}  // namespace fovx::cli

@@ -1,0 +1,29 @@
+#pragma once
+// spec: EQ-2.20 — a dataset's laser scans as rays in o: every beam from the laser's position at its own
+// time to its point, both moved with the navigation solution extrapolated to that time (EQ-2.13).
+
+#include <vector>
+
+#include "dataset/dataset.hpp"
+#include "map/free_marking_approaches.hpp"
+
+namespace fovx {
+
+/// What happened to the readings: used as rays, or skipped by kind (REP-117 codes, no navigation yet).
+struct RayCounts {
+  long long used = 0;
+  long long no_echo = 0;              ///< +inf: nothing within range (not inserted; see docs/mapping.md)
+  long long too_close = 0;            ///< −inf
+  long long invalid = 0;              ///< nan
+  long long before_navigation = 0;    ///< measured before the first navigation solution's validity
+};
+
+/// One ScanRays per scan, with the manifest's mounting (T_b_from_c·T_c_from_l) and the navigation
+/// solution valid last before each beam (an offline map may use solutions published after the beam).
+std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts& counts);
+
+/// The true surface points the laser hit (truth/: true pose, true mounting, true range of each beam
+/// with a finite reading), in o. Empty without truth.
+std::vector<Vec3> true_hit_points_o(const dataset::Dataset& data);
+
+}  // namespace fovx

@@ -1,0 +1,141 @@
+// The approaches of §3.2.5 on small scenes: a grazed ground plane loses cells to unintended
+// free-marking with plain insertion and keeps them with C; A reads out the maximum; B reinserts.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include "map/free_marking_approaches.hpp"
+#include "map/map_measures.hpp"
+#include "map/occupancy.hpp"
+#include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
+
+namespace {
+
+using namespace fovx;
+
+// A sensor 1.5 m above flat ground, moving north by 0.1 m per scan; each scan's beams meet the ground
+// 4 to 12 m ahead, grazing it. The ground lies at down = 0.2 m, inside the cell layer [0, 0.5) m, so
+// that a ray crosses cells of that layer — holding other rays' hits — before it reaches its own.
+std::vector<ScanRays> grazing_scans(int count, std::vector<Vec3>& hits) {
+  std::vector<ScanRays> scans;
+  for (int k = 0; k < count; ++k) {
+    ScanRays scan;
+    const Vec3 origin(0.1 * k, 0.0, -1.5);
+    for (int b = 0; b < 40; ++b) {
+      const Vec3 hit(origin.x() + 4.0 + 0.2 * b, 0.05 * (b % 7) - 0.15, 0.2);
+      scan.origins_o.push_back(origin);
+      scan.ends_o.push_back(hit);
+      hits.push_back(hit);
+    }
+    scans.push_back(scan);
+  }
+  return scans;
+}
+
+FreeMarkingMapper mapped(const std::string& preset, const std::vector<ScanRays>& scans) {
+  FreeMarkingMapper mapper(0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08());
+  for (const auto& s : scans) mapper.add_scan(s);
+  return mapper;
+}
+
+}  // namespace
+
+TEST_CASE("a grazed ground keeps its cells with approach C and loses them with plain insertion", "[map][analytic]") {
+  std::vector<Vec3> hits;
+  const auto scans = grazing_scans(30, hits);
+  const auto plain = mapped("plain", scans), c4 = mapped("C4", scans);
+  const HoleCounts plain_holes = hole_counts(*plain.map_at_resolution(), hits);
+  const HoleCounts c4_holes = hole_counts(*c4.map_at_resolution(), hits);
+  INFO("plain: " << plain_holes.holes << " holes, C4: " << c4_holes.holes << " of " << plain_holes.surface_cells);
+  CHECK(plain_holes.holes > plain_holes.surface_cells / 4);
+  CHECK(c4_holes.holes < plain_holes.holes / 2);
+  CHECK(c4.statistics().cell_updates < plain.statistics().cell_updates);
+}
+
+TEST_CASE("approach C with zero tolerances builds the plain map", "[map][analytic]") {
+  std::vector<Vec3> hits;
+  const auto scans = grazing_scans(10, hits);
+  ApproachConfig zero = approach_preset("C1");
+  zero.c_tolerances = FreeMarkingTolerances{0, 0};
+  FreeMarkingMapper c(0.5, zero, inverse_model_presets::laser_hit_p08());
+  for (const auto& s : scans) c.add_scan(s);
+  const auto plain = mapped("plain", scans);
+  CHECK(c.statistics().cell_updates == plain.statistics().cell_updates);
+  std::size_t compared = 0;
+  for (auto it = plain.tree().begin_leafs(), end = plain.tree().end_leafs(); it != end; ++it, ++compared) {
+    const octomap::OcTreeNode* other = c.tree().search(it.getKey());
+    REQUIRE(other != nullptr);
+    CHECK(other->getLogOdds() == it->getLogOdds());
+  }
+  CHECK(compared == c.tree().getNumLeafNodes());
+}
+
+TEST_CASE("approach A's presets insert one and two levels finer and read out at the map's resolution",
+          "[ERR-3.3][analytic]") {
+  CHECK(approach_preset("A2").a_extra_levels == 1);
+  CHECK(approach_preset("A3").a_extra_levels == 2);
+  std::vector<Vec3> hits;
+  const auto scans = grazing_scans(5, hits);
+  const auto a3 = mapped("A3", scans);
+  CHECK(a3.tree().getResolution() == 0.125);
+  const auto map = a3.map_at_resolution();
+  CHECK(map->getResolution() == 0.5);
+  // Each coarse cell carries the maximum log-odds of the fine cells inside it (EQ-2.63).
+  int checked = 0;
+  for (auto it = map->begin_leafs(), end = map->end_leafs(); it != end && checked < 200; ++it, ++checked) {
+    float maximum = -1e9f;
+    bool any = false;
+    const auto c = it.getCoordinate();
+    for (int x = 0; x < 4; ++x) {
+      for (int y = 0; y < 4; ++y) {
+        for (int z = 0; z < 4; ++z) {
+          const octomap::point3d fine = c + octomap::point3d(-0.1875f + 0.125f * x, -0.1875f + 0.125f * y, -0.1875f + 0.125f * z);
+          if (const auto* node = a3.tree().search(fine)) {
+            maximum = std::max(maximum, node->getLogOdds());
+            any = true;
+          }
+        }
+      }
+    }
+    REQUIRE(any);
+    CHECK(it->getLogOdds() == Approx(maximum));
+  }
+  CHECK(checked > 10);
+}
+
+TEST_CASE("approach B reinserts: the more scans it buffers, the more updates", "[map][analytic]") {
+  std::vector<Vec3> hits;
+  const auto scans = grazing_scans(30, hits);
+  const auto plain = mapped("plain", scans), b1 = mapped("B1", scans), b2 = mapped("B2", scans);
+  CHECK(b1.statistics().cell_updates > 10 * plain.statistics().cell_updates);
+  CHECK(b2.statistics().cell_updates > b1.statistics().cell_updates);  // B1 holds 20 of the 30 scans, B2 all
+  CHECK(approach_preset("B4").b_buffered_scans == 80);
+}
+
+TEST_CASE("Andert's per-scan grid updates every cell once per scan", "[map][analytic]") {
+  std::vector<Vec3> hits;
+  const auto scans = grazing_scans(3, hits);
+  const auto andert = mapped("andert", scans), plain = mapped("plain", scans);
+  CHECK(andert.statistics().cell_updates < plain.statistics().cell_updates);
+  CHECK(test::rejected_argument([] { approach_preset("D1"); }) == "preset");
+}
+
+TEST_CASE("whatever the approach, only finite log-odds enter the tree", "[map][property]") {
+  rc::prop("random rays, some beyond the range", [] {
+    const auto names = approach_preset_names();
+    const std::string preset = names[static_cast<std::size_t>(*rc::gen::inRange(0, static_cast<int>(names.size())))];
+    FreeMarkingMapper mapper(0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08());
+    for (int k = 0; k < 3; ++k) {
+      ScanRays scan;
+      for (int b = 0; b < 5; ++b) {
+        scan.origins_o.push_back(*test::vec3_in(-2, 2));
+        scan.ends_o.push_back(*test::vec3_in(-40, 40));
+      }
+      mapper.add_scan(scan);
+    }
+    const auto map = mapper.map_at_resolution();
+    for (auto it = map->begin_leafs(), end = map->end_leafs(); it != end; ++it) RC_ASSERT(std::isfinite(it->getLogOdds()));
+  });
+}
