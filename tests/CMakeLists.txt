@@ -22,6 +22,7 @@ add_executable(fovx_tests
   map/integration_test.cpp
   map/free_marking_test.cpp
   map/free_marking_approaches_test.cpp
+  map/dataset_rays_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

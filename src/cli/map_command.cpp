@@ -132,8 +132,12 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
 }
 
 int run_map_view(const std::string& bt_file, const std::string& png_file, std::ostream& out) {
+  // OctoMap reports a bad header on stderr itself; look at it first to give one message of ours.
+  std::string first_line;
+  std::ifstream in(bt_file);
+  std::getline(in, first_line);
   octomap::OcTree map(0.1);
-  if (!fs::is_regular_file(bt_file) || !map.readBinary(bt_file)) {
+  if (first_line.rfind("# Octomap OcTree binary file", 0) != 0 || !map.readBinary(bt_file)) {
     throw std::runtime_error(bt_file + ": cannot be read as an OctoMap .bt file");
   }
   if (!write_view(map, png_file)) throw std::runtime_error(png_file + ": cannot be written");

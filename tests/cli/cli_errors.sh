@@ -68,5 +68,15 @@ fi
 sed -i '3s/^0,0,/0,zero,/' "$tmp/meadow/laser/scans.csv"
 expect_failure "dataset check: a damaged scan" "scans.csv:3: field 't_start_s': 'zero' is not a number" "" dataset check "$tmp/meadow"
 
-echo "$((20 - failures)) passed, $failures failed"
+expect_failure "map: an unknown preset" "argument 'preset': 'D7' is none of plain" "" map "$tmp/sim" -o "$tmp/m.bt" --preset D7
+expect_failure "map: a negative tolerance" "argument 'th_free': must be ≥ 0" "" map "$tmp/sim" -o "$tmp/m.bt" --integration C --th-free -1
+expect_failure "map: no dataset" "give a dataset directory" "" map -o "$tmp/m.bt"
+expect_failure "map --view: not a map" "cannot be read as an OctoMap .bt file" "" map --view "$tmp/zero.json" -o "$tmp/v.png"
+"$fovx" simulate meadow-short -o "$tmp/sim" > /dev/null 2>&1
+summary=$("$fovx" map "$tmp/sim" -o "$tmp/maps/short.bt" --preset C4 2>/dev/null)
+if [ $? -ne 0 ] || [[ "$summary" != "mapped 12 scans"*"with C4 at 0.5 m"*"holes of"*"wrote $tmp/maps/short.bt"* ]] || [ ! -s "$tmp/maps/short.json" ] || [ ! -s "$tmp/maps/short.png" ]; then
+  echo "FAIL: fovx map on meadow-short: $summary"; failures=$((failures + 1))
+fi
+
+echo "$((25 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

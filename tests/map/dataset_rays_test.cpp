@@ -1,0 +1,45 @@
+// A simulated dataset's scans as rays in o: they start where the laser truly was and end near the true
+// surface points, within the navigation noise the scenario states.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+
+#include "dataset/dataset_reader.hpp"
+#include "map/dataset_rays.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace fovx;
+
+}  // namespace
+
+TEST_CASE("a simulated dataset's rays start at the true laser position and end at the true surface", "[map][analytic]") {
+  const fs::path dir = fs::temp_directory_path() / "fovx_dataset_rays_test";
+  fs::remove_all(dir);
+  sim::SimulationOptions options;
+  options.max_scans = 3;
+  const auto scenario = sim::prepared_scenario(sim::load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/meadow.json"), options);
+  sim::simulate_dataset(scenario, options, dir);
+  dataset::DatasetReport report;
+  const auto data = dataset::read_dataset(dir, report);
+  REQUIRE(report.ok());
+  RayCounts counts;
+  const auto scans = dataset_scan_rays(data, counts);
+  REQUIRE(scans.size() == 3);
+  CHECK(counts.used + counts.no_echo + counts.too_close + counts.invalid + counts.before_navigation == 3 * 1081);
+  CHECK(counts.used > 500);
+  // The true laser position of beam 540 of scan 1 against the ray's origin: the navigation noise is
+  // 2 cm in position and 0.05° in attitude, with a lever arm of 0.3 m.
+  const auto& truth = data.truth->beams[1081 + 540];
+  const Mat4 T_o_from_l = transform_o_from_b(truth.pose_b) * data.truth->T_b_from_c * data.truth->T_c_from_l;
+  double nearest = 1e9;
+  for (const Vec3& origin : scans[1].origins_o) nearest = std::min(nearest, (origin - T_o_from_l.topRightCorner<3, 1>()).norm());
+  CHECK(nearest < 0.1);
+  // Ground points end near the ground (down = 0) within noise, footprint and attitude error at 20 m.
+  int near_ground = 0;
+  for (const Vec3& end : scans[1].ends_o) near_ground += std::abs(end.z()) < 0.15;
+  CHECK(near_ground > 0.9 * static_cast<double>(scans[1].ends_o.size()));
+  fs::remove_all(dir);
+}
