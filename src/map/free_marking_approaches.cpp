@@ -4,14 +4,10 @@
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
+#include "map/occupancy.hpp"
 
 namespace fovx {
 namespace {
-
-CellSymbol symbol_of(const octomap::OcTree& tree, const CellIndex& key, double p_unknown) {
-  const octomap::OcTreeNode* node = tree.search(octree_key(key));
-  return node != nullptr && node->getOccupancy() > p_unknown ? CellSymbol::occupied : CellSymbol::free_or_unknown;
-}
 
 }  // namespace
 
@@ -54,6 +50,18 @@ void FreeMarkingMapper::apply(const std::vector<CellUpdate>& updates) {
   statistics_.cell_updates += static_cast<long long>(updates.size());
 }
 
+void FreeMarkingMapper::apply_tracking_occupancy(const std::vector<CellUpdate>& updates) {
+  const double prior_log_odds = log_odds(IntegrationOptions{}.prior);
+  const double occupied_above = log_odds(model_.p_unknown);
+  for (const CellUpdate& u : updates) {
+    const octomap::OcTreeKey key = octree_key(u.key);
+    const octomap::OcTreeNode* node = tree_->updateNode(key, static_cast<float>(log_odds(u.p) - prior_log_odds));
+    if (node->getLogOdds() > occupied_above) occupied_.insert(key);
+    else occupied_.erase(key);
+  }
+  statistics_.cell_updates += static_cast<long long>(updates.size());
+}
+
 void FreeMarkingMapper::insert_ray(const Vec3& origin, const Vec3& end) {
   apply(ray_update(origin, end, tree_->getResolution(), model_));
 }
@@ -64,8 +72,10 @@ void FreeMarkingMapper::insert_ray_conditionally(const Vec3& origin, const Vec3&
   std::vector<CellSymbol> symbols;
   symbols.reserve(updates.size());
   for (std::size_t k = 0; k < updates.size(); ++k) {
+    const bool occupied = occupied_.count(octree_key(updates[k].key)) > 0;
     symbols.push_back(hit && k + 1 == updates.size() ? CellSymbol::end
-                                                     : symbol_of(*tree_, updates[k].key, model_.p_unknown));
+                      : occupied                      ? CellSymbol::occupied
+                                                      : CellSymbol::free_or_unknown);
   }
   const FreeMarkingOutcome outcome = conditional_free_marking(symbols, config_.c_tolerances);
   std::vector<CellUpdate> applied;
@@ -73,7 +83,7 @@ void FreeMarkingMapper::insert_ray_conditionally(const Vec3& origin, const Vec3&
   for (std::size_t k = 0; k < updates.size(); ++k) {
     if (outcome.applied[k]) applied.push_back(updates[k]);
   }
-  apply(applied);
+  apply_tracking_occupancy(applied);
 }
 
 void FreeMarkingMapper::add_scan(const ScanRays& scan) {

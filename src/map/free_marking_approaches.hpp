@@ -6,6 +6,7 @@
 #include <memory>
 #include <octomap/OcTree.h>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "map/free_marking.hpp"
@@ -60,12 +61,16 @@ private:
   void insert_ray(const Vec3& origin, const Vec3& end);
   void insert_ray_conditionally(const Vec3& origin, const Vec3& end);
   void apply(const std::vector<CellUpdate>& updates);
+  void apply_tracking_occupancy(const std::vector<CellUpdate>& updates);
 
   double resolution_m_;
   ApproachConfig config_;
   InverseSensorModel model_;
   std::unique_ptr<octomap::OcTree> tree_;
   std::deque<std::vector<Vec3>> buffered_points_;  ///< B: the last j scans' points
+  /// C: the keys whose log-odds are > 0 (p > p_unknown), kept with every update, so that reading a
+  /// cell's symbol is a hash lookup instead of a second walk down the tree.
+  std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> occupied_;
   MapStatistics statistics_;
 };
 

@@ -12,11 +12,16 @@ struct Voxel {
   double north, east, up, size, p;
 };
 
+// OpenCV's JET colour map for p from 0.5 to 1, looked up in a table made once.
 cv::Scalar colour_of(double p) {
-  cv::Mat value(1, 1, CV_8UC1, cv::Scalar(std::clamp((p - 0.5) * 2.0, 0.0, 1.0) * 255.0));
-  cv::Mat colour;
-  cv::applyColorMap(value, colour, cv::COLORMAP_JET);
-  const auto c = colour.at<cv::Vec3b>(0, 0);
+  static const cv::Mat table = [] {
+    cv::Mat ramp(1, 256, CV_8UC1), colours;
+    for (int i = 0; i < 256; ++i) ramp.at<unsigned char>(0, i) = static_cast<unsigned char>(i);
+    cv::applyColorMap(ramp, colours, cv::COLORMAP_JET);
+    return colours;
+  }();
+  const int index = static_cast<int>(std::lround(std::clamp((p - 0.5) * 2.0, 0.0, 1.0) * 255.0));
+  const auto c = table.at<cv::Vec3b>(0, index);
   return cv::Scalar(c[0], c[1], c[2]);
 }
 

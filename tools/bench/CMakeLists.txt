@@ -5,3 +5,7 @@ target_link_libraries(fovx_bench_edges PRIVATE fovx fovx_options opencv_core ope
 add_executable(fovx_bench_simulate simulate_bench.cpp)
 target_link_libraries(fovx_bench_simulate PRIVATE fovx fovx_options)
 target_compile_definitions(fovx_bench_simulate PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(fovx_bench_free_marking free_marking_study.cpp)
+target_link_libraries(fovx_bench_free_marking PRIVATE fovx fovx_options)
+target_compile_definitions(fovx_bench_free_marking PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

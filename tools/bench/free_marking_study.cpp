@@ -1,0 +1,113 @@
+// The study of §3.2.5 (Fig. 3.19) as a benchmark: laser-only mapping of meadow with plain, A(3), B(4)
+// and C(4) (or every preset with --all), one core. Per scan it records the cell updates ("inserts"),
+// the time and the tree's memory; at the end the occupied and free leaves and the holes against the
+// simulator's truth. Ratios are measured in this run: time C(4)/plain and B(4)/C(4).
+//
+// Usage: fovx_bench_free_marking [--all] [DATASET] [OUT_DIR]
+//   DATASET: a dataset directory (default: meadow simulated into a temporary directory)
+//   OUT_DIR: where free_marking_study.csv and free_marking_summary.csv go (default: .)
+// Plot with: /usr/bin/python3 tools/plots/free_marking_study.py OUT_DIR
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dataset/dataset_reader.hpp"
+#include "map/dataset_rays.hpp"
+#include "map/map_measures.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace fovx;
+
+struct Result {
+  double seconds = 0.0;
+  long long updates = 0;
+  LeafCounts leaves;
+  HoleCounts holes;
+  std::size_t memory_bytes = 0;
+};
+
+fs::path dataset_directory(const std::vector<std::string>& args) {
+  if (!args.empty()) return args[0];
+  const fs::path dir = fs::temp_directory_path() / "fovx_bench_meadow";
+  if (!fs::exists(dir / "manifest.json")) {
+    std::printf("simulating meadow into %s …\n", dir.c_str());
+    const auto s = sim::prepared_scenario(sim::load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/meadow.json"), {});
+    sim::simulate_dataset(s, {}, dir);
+  }
+  return dir;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool all = false;
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--all") all = true;
+    else args.emplace_back(argv[i]);
+  }
+  const fs::path dataset_dir = dataset_directory(args);
+  const fs::path out_dir = args.size() > 1 ? fs::path(args[1]) : fs::path(".");
+  fs::create_directories(out_dir);
+  dataset::DatasetReport report;
+  const auto data = dataset::read_dataset(dataset_dir, report);
+  if (!report.ok() || data.scans.empty()) {
+    std::fprintf(stderr, "%s: not a usable dataset\n", dataset_dir.c_str());
+    return 2;
+  }
+  RayCounts counts;
+  const auto scans = dataset_scan_rays(data, counts);
+  const auto truth = true_hit_points_o(data);
+  const std::vector<std::string> presets = all ? approach_preset_names() : std::vector<std::string>{"plain", "A3", "B4", "C4"};
+
+  std::ofstream per_scan(out_dir / "free_marking_study.csv");
+  per_scan << "approach,scan,updates,milliseconds,tree_memory_bytes\n";
+  std::map<std::string, Result> results;
+  for (const std::string& preset : presets) {
+    FreeMarkingMapper mapper(0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08());
+    Result& r = results[preset];
+    for (std::size_t k = 0; k < scans.size(); ++k) {
+      const long long before = mapper.statistics().cell_updates;
+      const auto start = std::chrono::steady_clock::now();
+      mapper.add_scan(scans[k]);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      r.seconds += ms / 1000.0;
+      per_scan << preset << "," << k << "," << mapper.statistics().cell_updates - before << "," << ms << ","
+               << mapper.tree().memoryUsage() << "\n";
+    }
+    const auto map = mapper.map_at_resolution();
+    r.updates = mapper.statistics().cell_updates;
+    r.leaves = leaf_counts(*map);
+    r.holes = hole_counts(*map, truth);
+    r.memory_bytes = mapper.tree().memoryUsage();
+    std::printf("%-7s %7.2f s  %10lld updates  %6lld occupied  %6lld free  %5lld holes of %lld  %8.1f KiB\n",
+                preset.c_str(), r.seconds, r.updates, r.leaves.occupied, r.leaves.free, r.holes.holes,
+                r.holes.surface_cells, r.memory_bytes / 1024.0);
+  }
+  std::ofstream summary(out_dir / "free_marking_summary.csv");
+  summary << "approach,seconds,updates,occupied_leaves,free_leaves,holes,surface_cells,tree_memory_bytes\n";
+  for (const auto& [preset, r] : results) {
+    summary << preset << "," << r.seconds << "," << r.updates << "," << r.leaves.occupied << "," << r.leaves.free << ","
+            << r.holes.holes << "," << r.holes.surface_cells << "," << r.memory_bytes << "\n";
+  }
+  const double duration = data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
+  const auto& plain = results.at("plain");
+  const auto& c4 = results.at("C4");
+  const auto& b4 = results.at("B4");
+  std::printf("ratios: time C4/plain %.2f, B4/C4 %.2f; updates B4/C4 %.1f; free leaves B4/C4 %.2f, occupied B4/C4 %.2f\n",
+              c4.seconds / plain.seconds, b4.seconds / c4.seconds, static_cast<double>(b4.updates) / c4.updates,
+              static_cast<double>(b4.leaves.free) / c4.leaves.free,
+              static_cast<double>(b4.leaves.occupied) / c4.leaves.occupied);
+  std::printf("real-time factor of C4 on one core: %.1f (%.2f s for %.2f s of data; %lld rays, %lld no-echo readings skipped)\n",
+              duration / c4.seconds, c4.seconds, duration, counts.used, counts.no_echo);
+  std::printf("wrote %s and %s\n", (out_dir / "free_marking_study.csv").c_str(), (out_dir / "free_marking_summary.csv").c_str());
+  return 0;
+}
