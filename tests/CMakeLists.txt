@@ -23,6 +23,7 @@ add_executable(fovx_tests
   map/free_marking_test.cpp
   map/free_marking_approaches_test.cpp
   map/dataset_rays_test.cpp
+  map/insert_ray_reference_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp
@@ -47,4 +48,4 @@ add_test(NAME traceability COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR})
 add_test(NAME conformance_vectors COMMAND fovx_cli conform ${PROJECT_SOURCE_DIR}/fixtures/vectors)
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:fovx_cli>
                                     ${CMAKE_CURRENT_SOURCE_DIR}/data)
-add_test(NAME demo_runs COMMAND fovx_cli demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo)
+add_test(NAME demo_runs COMMAND fovx_cli demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --scans 40)

@@ -77,9 +77,12 @@ int main(int argc, char** argv) {
   CLI::App app{"fovx: reference implementation of Krause (2016), camera-extended field of view of a laser scanner"};
   app.require_subcommand(1);
 
-  std::string demo_out = "fovx-demo";
-  auto* demo = app.add_subcommand("demo", "Run the pipeline as far as it exists on the built-in default scenario");
-  demo->add_option("--out", demo_out, "Directory for the pictures and data it writes")->capture_default_str();
+  fovx::cli::DemoRequest demo_request;
+  std::string demo_out = demo_request.out_dir.string();
+  int demo_scans = 0;
+  auto* demo = app.add_subcommand("demo", "The main job on the default scenario: simulate the meadow, map it with C(4)");
+  demo->add_option("--out", demo_out, "Directory for the dataset, maps and pictures")->capture_default_str();
+  auto* demo_short = demo->add_option("--scans", demo_scans, "Only the first K scans (a quick run)")->check(CLI::PositiveNumber);
 
   std::string eval_id;
   bool eval_list = false;
@@ -151,13 +154,15 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   map_request.clamping = !map_no_clamping;
+  demo_request.out_dir = demo_out;
+  if (*demo_short) demo_request.scans = demo_scans;
   if (*seed) simulate_request.options.seed = simulate_seed;
   if (*scans) simulate_request.options.max_scans = simulate_scans;
   if (*picture) simulate_request.options.picture_frame = simulate_picture;
   if (*low) edges_request.low = edges_low;
   if (*high) edges_request.high = edges_high;
   try {
-    if (*demo) return fovx::cli::run_demo(demo_out, std::cout);
+    if (*demo) return fovx::cli::run_demo(demo_request, std::cout, std::cerr);
     if (*eval) {
       if (eval_id.empty() && !eval_list) {
         std::cerr << "fovx eval: give a spec ID (or --list)\n";

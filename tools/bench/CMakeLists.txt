@@ -9,3 +9,6 @@ target_compile_definitions(fovx_bench_simulate PRIVATE FOVX_SOURCE_DIR="${PROJEC
 add_executable(fovx_bench_free_marking free_marking_study.cpp)
 target_link_libraries(fovx_bench_free_marking PRIVATE fovx fovx_options)
 target_compile_definitions(fovx_bench_free_marking PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(fovx_bench_scan_dat scan_dat_bench.cpp)
+target_link_libraries(fovx_bench_scan_dat PRIVATE fovx fovx_options)
