@@ -48,6 +48,9 @@ add_library(fovx
   sim/target_views.cpp
   sim/simulation.cpp
   sim/pictures.cpp
+  calibration/line_features.cpp
+  calibration/extrinsic_solver.cpp
+  conformance/calibration_evaluators.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp
   conformance/map_evaluators.cpp

@@ -24,6 +24,8 @@ add_executable(fovx_tests
   map/free_marking_approaches_test.cpp
   map/dataset_rays_test.cpp
   map/insert_ray_reference_test.cpp
+  calibration/line_features_test.cpp
+  calibration/extrinsic_solver_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

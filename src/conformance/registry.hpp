@@ -23,6 +23,7 @@ std::vector<Evaluator> geometry_evaluators();
 std::vector<Evaluator> sensor_evaluators();
 std::vector<Evaluator> edge_evaluators();
 std::vector<Evaluator> map_evaluators();
+std::vector<Evaluator> calibration_evaluators();
 
 /// All evaluators of the library, sorted by ID.
 const std::vector<Evaluator>& all_evaluators();

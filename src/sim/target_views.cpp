@@ -1,4 +1,4 @@
-// spec: none (simulator) — rig poses from which both sensors see the whole calibration target (§3.1.5's
+// Rig poses from which both sensors see the whole calibration target (§3.1.5's
 // "30 corresponding recordings from different poses"), drawn at random and kept when they pass.
 #include <array>
 #include <cmath>

@@ -1,0 +1,55 @@
+#include "calibration/line_features.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include "core/invalid_argument.hpp"
+#include "core/require.hpp"
+
+namespace fovx {
+namespace {
+
+double cross2(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+
+}  // namespace
+
+double point_line_distance_px(const Vec2& a, const Vec2& b, const Vec2& e) {
+  return std::abs(signed_point_line_distance_px(a, b, e));
+}
+
+double signed_point_line_distance_px(const Vec2& a, const Vec2& b, const Vec2& e) {
+  require_finite(a, "a");
+  require_finite(b, "b");
+  require_finite(e, "e");
+  const Vec2 ab = b - a;
+  const double length = ab.norm();
+  if (!(length > 0.0)) throw InvalidArgument("b", "must differ from a: the line is undefined");
+  return cross2(ab, e - a) / length;
+}
+
+Vec3 projection_onto_line(const Vec3& m0, const Vec3& n, const Vec3& u) {
+  require_finite(m0, "m0");
+  require_finite(n, "n");
+  require_finite(u, "u");
+  const double nn = n.dot(n);
+  if (!(nn > 0.0)) throw InvalidArgument("n", "must not be the zero vector");
+  return m0 + n * (n.dot(u - m0) / nn);
+}
+
+Line3 regression_line(const std::vector<Vec3>& points) {
+  if (points.size() < 2) throw InvalidArgument("points", "needs at least two points, got " + std::to_string(points.size()));
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : points) {
+    require_finite(p, "points");
+    mean += p;
+  }
+  mean /= static_cast<double>(points.size());
+  Mat3 scatter = Mat3::Zero();
+  for (const Vec3& p : points) scatter += (p - mean) * (p - mean).transpose();
+  if (!(scatter.trace() > 0.0)) throw InvalidArgument("points", "are all the same point: no line");
+  const Eigen::SelfAdjointEigenSolver<Mat3> eigen(scatter);
+  Vec3 n = eigen.eigenvectors().col(2).normalized();
+  if (n.dot(points.back() - points.front()) < 0.0) n = -n;
+  return Line3{mean, n};
+}
+
+}  // namespace fovx

@@ -1,0 +1,68 @@
+// Conformance evaluators for spec/3.1-calibration.md.
+
+#include "calibration/extrinsic_solver.hpp"
+#include "calibration/line_features.hpp"
+#include "conformance/registry.hpp"
+
+namespace fovx::conformance {
+namespace {
+
+using nlohmann::json;
+
+std::vector<CalibrationView> views_from(Inputs& in) {
+  std::vector<CalibrationView> views;
+  for (Inputs& v : in.objects("views")) {
+    views.push_back(CalibrationView{v.vector<2>("a"), v.vector<2>("b"), v.vector<2>("c"), v.vec3("E"), v.vec3("F")});
+    v.finish();
+  }
+  return views;
+}
+
+json eq_3_1(Inputs& in) {
+  const Vec2 a = in.vector<2>("a"), b = in.vector<2>("b"), e = in.vector<2>("e");
+  return json{{"d_px", point_line_distance_px(a, b, e)}, {"signed_d_px", signed_point_line_distance_px(a, b, e)}};
+}
+
+json eq_3_2(Inputs& in) {
+  const Mat3 K = in.mat3("K");
+  const Mat4 T = in.mat4("T_c_from_l");
+  const auto views = views_from(in);
+  return json{{"cost_printed", calibration_cost_printed(views, K, T)},
+              {"residuals", to_json(calibration_residuals(views, K, T))}};
+}
+
+json eq_3_3(Inputs& in) {
+  const Vec3 m0 = in.vec3("m0"), n = in.vec3("n"), u = in.vec3("u");
+  return json{{"E", to_json(projection_onto_line(m0, n, u))}};
+}
+
+json regression_line_eval(Inputs& in) {
+  const std::vector<double> flat = in.numbers("points");
+  if (flat.size() % 3 != 0) throw ProtocolError("'points' must hold x, y, z triples");
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < flat.size(); i += 3) points.emplace_back(flat[i], flat[i + 1], flat[i + 2]);
+  const Line3 line = regression_line(points);
+  return json{{"m0", to_json(line.m0)}, {"n", to_json(line.n)}};
+}
+
+json solver_eval(Inputs& in) {
+  const Mat3 K = in.mat3("K");
+  const Mat4 initial = in.mat4("initial");
+  const auto views = views_from(in);
+  const CalibrationResult r = solve_extrinsics(views, K, initial);
+  return json{{"T_c_from_l", to_json(r.T_c_from_l)}, {"cost", r.cost}};
+}
+
+}  // namespace
+
+std::vector<Evaluator> calibration_evaluators() {
+  return {
+      {"EQ-3.1", eq_3_1},
+      {"EQ-3.2", eq_3_2},
+      {"EQ-3.3", eq_3_3},
+      {"ALG-regression-line", regression_line_eval},
+      {"ALG-calibration-solver", solver_eval},
+  };
+}
+
+}  // namespace fovx::conformance

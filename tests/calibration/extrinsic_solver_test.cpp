@@ -1,0 +1,100 @@
+// The calibration cost (EQ-3.2) and the Levenberg–Marquardt solver on exact synthetic views.
+#include <catch2/catch.hpp>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include "calibration/extrinsic_solver.hpp"
+#include "support/calibration_views.hpp"
+#include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
+
+using namespace fovx;
+
+namespace {
+
+double rotation_error_deg(const Mat4& a, const Mat4& b) {
+  return Eigen::AngleAxisd(Mat3(a.topLeftCorner<3, 3>().transpose() * b.topLeftCorner<3, 3>())).angle() * 180.0 / M_PI;
+}
+
+}  // namespace
+
+TEST_CASE("the cost of one view by hand", "[EQ-3.2][analytic]") {
+  // Camera = laser frame; the triangle's image lines: ab the vertical x = 100, ac the vertical x = 300.
+  // E = (0, 0, 2) projects with f = 100, centre (200, 150) to (200, 150): 100 px right of ab (signed
+  // +100 seen along a→b downwards … to the camera's left, so −100) and 100 px left of ac.
+  Mat3 K;
+  K << 100, 0, 200, 0, 100, 150, 0, 0, 1;
+  const CalibrationView v{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(0, 0, 2), Vec3(0, 0, 4)};
+  const Eigen::VectorXd r = calibration_residuals({v}, K, Mat4::Identity());
+  // a = (100, 0) → b = (100, 300) points down; e = (200, 150) lies to its left as seen: (b−a)×(e−a) < 0.
+  CHECK(r(0) == Approx(-100.0));
+  // a → c = (300, 300); f = (200, 150) lies on the segment's line? (200 − 100)/(300 − 100) = 0.5, y = 150: yes.
+  CHECK(r(1) == Approx(0.0).margin(1e-9));
+  CHECK(calibration_cost_printed({v}, K, Mat4::Identity()) == Approx(100.0 * 100.0));
+  const CalibrationView behind{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(0, 0, -2), Vec3(0, 0, 4)};
+  CHECK(test::rejected_argument([&] { calibration_residuals({behind}, K, Mat4::Identity()); }) == "T_c_from_l");
+}
+
+TEST_CASE("the printed cost lies between our cost and twice it, and both vanish at the truth", "[ERR-3.4][analytic]") {
+  Rng rng(3);
+  const Mat3 K = test::vga_camera_matrix();
+  const Mat4 truth = test::bracket_mounting();
+  const auto views = test::random_views(K, truth, 10, rng);
+  CHECK(calibration_cost_printed(views, K, truth) == Approx(0.0).margin(1e-12));
+  CHECK(calibration_residuals(views, K, truth).squaredNorm() == Approx(0.0).margin(1e-12));
+  const Mat4 off = test::bracket_mounting(3.0, 0.0, -1.0);
+  const double ours = calibration_residuals(views, K, off).squaredNorm();
+  const double printed = calibration_cost_printed(views, K, off);
+  CHECK(ours > 1.0);
+  CHECK(printed >= ours);
+  CHECK(printed <= 2.0 * ours);
+}
+
+TEST_CASE("the cost does not depend on the order of the views", "[EQ-3.2][property]") {
+  rc::prop("random views, a random mounting to evaluate", [] {
+    Rng rng(*rc::gen::inRange(0u, 100000u));
+    const Mat3 K = test::vga_camera_matrix();
+    auto views = test::random_views(K, test::bracket_mounting(), 8, rng);
+    const Mat4 T = test::bracket_mounting(*test::uniform(-5, 5), *test::uniform(-5, 5), *test::uniform(-5, 5));
+    const double cost = calibration_cost_printed(views, K, T);
+    const double ours = calibration_residuals(views, K, T).squaredNorm();
+    std::reverse(views.begin(), views.end());
+    RC_ASSERT(std::abs(calibration_cost_printed(views, K, T) - cost) <= 1e-9 * std::max(1.0, cost));
+    RC_ASSERT(std::abs(calibration_residuals(views, K, T).squaredNorm() - ours) <= 1e-9 * std::max(1.0, ours));
+    RC_ASSERT(ours <= cost + 1e-9 && cost <= 2 * ours + 1e-9);
+  });
+}
+
+TEST_CASE("exact views give the true mounting from the thesis's zero start", "[ALG-calibration-solver][analytic]") {
+  Rng rng(11);
+  const Mat3 K = test::vga_camera_matrix();
+  const Mat4 truth = test::bracket_mounting();
+  const auto views = test::random_views(K, truth, 12, rng);
+  const CalibrationResult r = solve_extrinsics(views, K, Mat4::Identity());
+  INFO("cost " << r.cost << " after " << r.iterations << " iterations");
+  CHECK((r.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm() < 1e-6);
+  CHECK(rotation_error_deg(r.T_c_from_l, truth) < 1e-5);
+  CHECK(r.rms_residual_px < 1e-6);
+  CHECK_FALSE(r.likely_local_minimum);
+  CHECK(test::rejected_argument([&] {
+          solve_extrinsics(std::vector<CalibrationView>(views.begin(), views.begin() + 5), K, Mat4::Identity());
+        }) == "views");
+}
+
+TEST_CASE("exact views give the true mounting from any start within 15° and 0.15 m, in any order",
+          "[ALG-calibration-solver][property]") {
+  rc::prop("random mountings, views and starts", [] {
+    Rng rng(*rc::gen::inRange(0u, 100000u));
+    const Mat3 K = test::vga_camera_matrix();
+    const Mat4 truth = test::bracket_mounting(*test::uniform(-5, 5), *test::uniform(-5, 5), *test::uniform(-5, 5));
+    auto views = test::random_views(K, truth, 10, rng);
+    Eigen::Matrix<double, 6, 1> start = rotation_vector_from_transform(truth);
+    const Vec3 turn = *test::vec3_in(-1, 1), shift = *test::vec3_in(-1, 1);
+    start.head<3>() += (15.0 * M_PI / 180.0 / std::sqrt(3.0)) * turn;
+    start.tail<3>() += (0.15 / std::sqrt(3.0)) * shift;
+    if (*rc::gen::arbitrary<bool>()) std::reverse(views.begin(), views.end());
+    const CalibrationResult r = solve_extrinsics(views, K, transform_from_rotation_vector(start));
+    RC_ASSERT((r.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm() < 1e-5);
+    RC_ASSERT(rotation_error_deg(r.T_c_from_l, truth) < 1e-4);
+  });
+}
