@@ -50,6 +50,7 @@ add_library(fovx
   sim/pictures.cpp
   calibration/line_features.cpp
   calibration/extrinsic_solver.cpp
+  calibration/laser_target.cpp
   conformance/calibration_evaluators.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp

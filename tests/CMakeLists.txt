@@ -26,6 +26,7 @@ add_executable(fovx_tests
   map/insert_ray_reference_test.cpp
   calibration/line_features_test.cpp
   calibration/extrinsic_solver_test.cpp
+  calibration/laser_target_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

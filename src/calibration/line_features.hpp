@@ -3,6 +3,7 @@
 // al.'s calibration: a point's distance from an image line, and the laser's line across the target.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "geometry/types.hpp"

@@ -1,6 +1,7 @@
 // Conformance evaluators for spec/3.1-calibration.md.
 
 #include "calibration/extrinsic_solver.hpp"
+#include "calibration/laser_target.hpp"
 #include "calibration/line_features.hpp"
 #include "conformance/registry.hpp"
 
@@ -53,6 +54,16 @@ json solver_eval(Inputs& in) {
   return json{{"T_c_from_l", to_json(r.T_c_from_l)}, {"cost", r.cost}};
 }
 
+json laser_target_eval(Inputs& in) {
+  TargetScan scan{in.numbers("ranges_m"), in.numbers("intensities"), in.number("first_beam_angle_rad"),
+                  in.number("angular_step_rad")};
+  std::string why_not;
+  const auto f = laser_target_features(scan, TargetSearch{}, why_not);
+  if (!f) return json{{"found", false}, {"why_not", why_not}};
+  return json{{"found", true}, {"r0", f->r0}, {"r1", f->r1}, {"d0", f->d0}, {"d1", f->d1},
+              {"E", to_json(f->E)}, {"F", to_json(f->F)}};
+}
+
 }  // namespace
 
 std::vector<Evaluator> calibration_evaluators() {
@@ -62,6 +73,7 @@ std::vector<Evaluator> calibration_evaluators() {
       {"EQ-3.3", eq_3_3},
       {"ALG-regression-line", regression_line_eval},
       {"ALG-calibration-solver", solver_eval},
+      {"ALG-target-laser-features", laser_target_eval},
   };
 }
 

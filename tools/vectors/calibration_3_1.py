@@ -129,6 +129,86 @@ for count, noise_px in ((8, 0.0), (12, 0.0), (15, 0.5)):
 vectors.emit("ALG-calibration-solver", {"K": K.tolist(), "initial": np.eye(4).tolist(),
                                         "views": [view(truth) for _ in range(5)]}, error="views")
 
+# ALG-target-laser-features: the rules of the spec, transcribed, on synthetic scans of a flat target.
+def synthetic_scan(depth=2.0, tilt=0.0, half_width=0.5, strips=(-0.2, 0.25), bright_background=None):
+    phis = -0.5 + 0.005 * np.arange(201)
+    r = depth / (np.cos(phis) - tilt * np.sin(phis))
+    on = np.abs(r * np.sin(phis)) <= half_width
+    ranges = np.where(on, r, 5.0 / np.cos(phis))
+    intensities = np.where(on, 500.0, 100.0)
+    for x in strips:
+        k = int(np.argmin(np.where(on, np.abs(r * np.sin(phis) - x), np.inf)))
+        intensities[k] = 12000.0
+    if bright_background is not None:
+        intensities[bright_background] = 20000.0
+    return ranges, intensities
+
+
+def laser_features(ranges, intensities, first=-0.5, step=0.005, min_peak=1000.0, to_median=2.5, dmin=0.05, dmax=1.2,
+                   jump=0.1, outliers=0.2, max_rms=0.03):
+    n = len(ranges)
+    phis = first + step * np.arange(n)
+    pts = np.stack([ranges * np.sin(phis), np.zeros(n), ranges * np.cos(phis)], axis=1)
+    ok = np.isfinite(ranges)
+    norm = np.where(ok, intensities * np.where(ok, ranges, 0) ** 2, 0)
+    floor = to_median * np.median(norm[ok])
+
+    def same(i, j):
+        return ok[i] and ok[j] and abs(ranges[i] - ranges[j]) <= jump
+
+    peaks = [i for i in range(n) if ok[i] and intensities[i] >= min_peak and norm[i] >= floor
+             and intensities[i] >= (intensities[i - 1] if i > 0 else -1) and intensities[i] > (intensities[i + 1] if i + 1 < n else -1)
+             and (same(i, max(i - 1, 0)) or same(i, min(i + 1, n - 1)))]
+    if len(peaks) < 2:
+        return None
+
+    def on_chord(a, b):
+        along = (pts[b] - pts[a]) / np.linalg.norm(pts[b] - pts[a])
+        return [pts[i] for i in range(a + 1, b) if ok[i] and np.linalg.norm(np.cross(pts[i] - pts[a], along)) <= jump]
+
+    best, strength = None, -1
+    for x in range(len(peaks)):
+        for y in range(x + 1, len(peaks)):
+            a, b = peaks[x], peaks[y]
+            if not dmin <= np.linalg.norm(pts[b] - pts[a]) <= dmax:
+                continue
+            if (b - a - 1) - len(on_chord(a, b)) > outliers * (b - a - 1):
+                continue
+            if min(intensities[a], intensities[b]) > strength:
+                best, strength = (a, b), min(intensities[a], intensities[b])
+    if best is None:
+        return None
+    r0, r1 = best
+    between = np.array(on_chord(r0, r1))
+    mean = between.mean(axis=0)
+    direction = np.linalg.svd(between - mean)[2][0]
+    if direction @ (between[-1] - between[0]) < 0:
+        direction = -direction
+
+    def flank(start, step_):
+        edge, nxt = start, start + step_
+        while 0 <= nxt < n:
+            if same(edge, nxt):
+                edge = nxt
+            elif 0 <= nxt + step_ < n and same(edge, nxt + step_):
+                edge = nxt = nxt + step_
+            else:
+                break
+            nxt += step_
+        return edge
+
+    foot = [mean + direction * (direction @ (pts[k] - mean)) for k in (r0, r1)]
+    return {"found": True, "r0": r0, "r1": r1, "d0": flank(r0, -1), "d1": flank(r1, 1), "E": foot[0].tolist(),
+            "F": foot[1].tolist()}
+
+
+for kwargs in ({}, {"bright_background": 10}, {"depth": 3.0, "tilt": 0.5, "strips": (-0.15, 0.2)}, {"strips": (-0.2,)}):
+    ranges, intensities = synthetic_scan(**kwargs)
+    out = laser_features(ranges, intensities) or {"found": False}
+    vectors.emit("ALG-target-laser-features", {"ranges_m": ranges.tolist(), "intensities": intensities.tolist(),
+                                               "first_beam_angle_rad": -0.5, "angular_step_rad": 0.005},
+                 out, {"abs": 1e-9, "why": "beam indices, and the feet of two points on a fitted line"})
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/calibration_3_1.py: numpy distances and projections, "
               "numpy's SVD for the regression line, scipy.optimize.least_squares (method lm) for the solver",
