@@ -51,6 +51,8 @@ add_library(fovx
   calibration/line_features.cpp
   calibration/extrinsic_solver.cpp
   calibration/laser_target.cpp
+  calibration/image_target.cpp
+  calibration/dataset_calibration.cpp
   conformance/calibration_evaluators.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp
@@ -75,6 +77,7 @@ add_executable(fovx_cli
   cli/edges_command.cpp
   cli/simulate_command.cpp
   cli/map_command.cpp
+  cli/calibrate_command.cpp
 )
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -27,6 +27,8 @@ add_executable(fovx_tests
   calibration/line_features_test.cpp
   calibration/extrinsic_solver_test.cpp
   calibration/laser_target_test.cpp
+  calibration/image_target_test.cpp
+  calibration/dataset_calibration_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

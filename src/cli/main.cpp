@@ -7,6 +7,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "cli/calibrate_command.hpp"
 #include "cli/demo_command.hpp"
 #include "cli/edges_command.hpp"
 #include "cli/map_command.hpp"
@@ -152,6 +153,12 @@ int main(int argc, char** argv) {
   map->add_flag("--no-clamping", map_no_clamping, "Switch OctoMap's clamping off (pure Bayes sums)");
   map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
 
+  fovx::cli::CalibrateRequest calibrate_request;
+  auto* calibrate = app.add_subcommand("calibrate", "Camera-laser calibration of a calibration dataset (§3.1)");
+  calibrate->add_option("dataset", calibrate_request.dataset_dir, "Dataset directory (docs/dataset.md)")->required();
+  calibrate->add_option("-o,--output", calibrate_request.output_json, "Result (JSON; default DATASET/calibration.json)");
+  calibrate->add_option("--overlays", calibrate_request.overlays_dir, "Directory for one picture per used view");
+
   CLI11_PARSE(app, argc, argv);
   map_request.clamping = !map_no_clamping;
   demo_request.out_dir = demo_out;
@@ -175,6 +182,7 @@ int main(int argc, char** argv) {
     if (*trace) return run_trace(trace_root);
     if (*simulate) return fovx::cli::run_simulate(simulate_request, std::cout, std::cerr);
     if (*dataset_check) return fovx::cli::run_dataset_check(dataset_dir, std::cout, std::cerr);
+    if (*calibrate) return fovx::cli::run_calibrate(calibrate_request, std::cout, std::cerr);
     if (*map) {
       if (!map_view.empty()) return fovx::cli::run_map_view(map_view, map_request.output_bt, std::cout);
       if (map_request.dataset_dir.empty()) {

@@ -1,6 +1,7 @@
 // Conformance evaluators for spec/3.1-calibration.md.
 
 #include "calibration/extrinsic_solver.hpp"
+#include "calibration/image_target.hpp"
 #include "calibration/laser_target.hpp"
 #include "calibration/line_features.hpp"
 #include "conformance/registry.hpp"
@@ -64,6 +65,16 @@ json laser_target_eval(Inputs& in) {
               {"E", to_json(f->E)}, {"F", to_json(f->F)}};
 }
 
+json image_corners_eval(Inputs& in) {
+  const cv::Mat values = in.image("image");
+  cv::Mat grey;
+  values.convertTo(grey, CV_8U);
+  std::string why_not;
+  const auto c = image_target_corners(grey, DistortionCoefficients{}, in.vector<2>("principal_point_px"), CornerSearch{}, why_not);
+  if (!c) return json{{"found", false}, {"why_not", why_not}};
+  return json{{"found", true}, {"a", to_json(c->a_px)}, {"b", to_json(c->b_px)}, {"c", to_json(c->c_px)}};
+}
+
 }  // namespace
 
 std::vector<Evaluator> calibration_evaluators() {
@@ -74,6 +85,7 @@ std::vector<Evaluator> calibration_evaluators() {
       {"ALG-regression-line", regression_line_eval},
       {"ALG-calibration-solver", solver_eval},
       {"ALG-target-laser-features", laser_target_eval},
+      {"ALG-target-image-corners", image_corners_eval},
   };
 }
 

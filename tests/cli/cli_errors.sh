@@ -78,5 +78,9 @@ if [ $? -ne 0 ] || [[ "$summary" != "mapped 12 scans"*"with C4 at 0.5 m"*"holes 
   echo "FAIL: fovx map on meadow-short: $summary"; failures=$((failures + 1))
 fi
 
-echo "$((25 - failures)) passed, $failures failed"
+"$fovx" simulate calib-target-short -o "$tmp/calib" > /dev/null 2>&1
+expect_failure "calibrate: too few views" "only 4 views with the target in both sensors; 6 are needed" "" calibrate "$tmp/calib"
+expect_failure "calibrate: not a dataset" "none: is not a directory" "" calibrate "$tmp/none"
+
+echo "$((27 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

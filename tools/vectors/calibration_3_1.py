@@ -209,8 +209,37 @@ for kwargs in ({}, {"bright_background": 10}, {"depth": 3.0, "tilt": 0.5, "strip
                                                "first_beam_angle_rad": -0.5, "angular_step_rad": 0.005},
                  out, {"abs": 1e-9, "why": "beam indices, and the feet of two points on a fitted line"})
 
+# ALG-target-image-corners: targets drawn with OpenCV's Python bindings at 8x, anti-aliased, averaged down.
+import cv2  # noqa: E402
+
+
+def drawn_target(a, b, c, width=96, height=80):
+    k = 8
+    big = np.full((height * k, width * k), 120, np.uint8)
+    g = (np.array(a) + np.array(b) + np.array(c)) / 3.0
+    for scale, grey in ((1.4, 230), (1.0, 15)):
+        corners = [g + scale * (np.array(v) - g) for v in (a, b, c)]
+        pts = np.array([[round((x * k + 0.5 * (k - 1)) * 16), round((y * k + 0.5 * (k - 1)) * 16)] for x, y in corners],
+                       np.int32)
+        cv2.fillPoly(big, [pts], grey, cv2.LINE_8, 4)
+    return cv2.resize(big, (width, height), interpolation=cv2.INTER_AREA)
+
+
+for a, b, c in [((48.3, 12.6), (22.2, 58.1), (73.7, 56.4)), ((50.0, 14.0), (20.5, 60.5), (70.0, 62.0)),
+                ((44.6, 15.2), (25.1, 63.3), (75.4, 52.8))]:
+    image = drawn_target(a, b, c)
+    left, right = (b, c) if b[0] < c[0] else (c, b)
+    vectors.emit("ALG-target-image-corners", {"image": image.tolist(), "principal_point_px": [47.5, 39.5]},
+                 {"found": True, "a": list(a), "b": list(left), "c": list(right)},
+                 {"abs": 0.5, "why": "subpixel corners of an anti-aliased drawing"})
+vectors.emit("ALG-target-image-corners", {"image": np.full((80, 96), 128).tolist(), "principal_point_px": [47.5, 39.5]},
+             {"found": False}, {"abs": 0, "why": "nothing to find"})
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/calibration_3_1.py: numpy distances and projections, "
-              "numpy's SVD for the regression line, scipy.optimize.least_squares (method lm) for the solver",
+              "numpy's SVD for the regression line, scipy.optimize.least_squares (method lm) for the solver, "
+              "the spec's laser rules transcribed in numpy, and targets drawn with known corners by OpenCV's Python "
+              "bindings",
     "generator": "tools/vectors/calibration_3_1.py", "seed": SEED,
-    "oracles": {"numpy": np.__version__, "scipy": scipy.__version__}, "spec": "spec/3.1-calibration.md"})
+    "oracles": {"numpy": np.__version__, "scipy": scipy.__version__, "opencv": cv2.__version__},
+    "spec": "spec/3.1-calibration.md"})

@@ -1,0 +1,43 @@
+#pragma once
+// The calibration of a recorded or simulated calibration dataset (§3.1.5): every scan paired with the
+// frame nearest in time, the target found in both (ALG-target-laser-features, ALG-target-image-corners),
+// and T_c_from_l solved from the views (ALG-calibration-solver), starting at the manifest's mounting.
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calibration/extrinsic_solver.hpp"
+#include "calibration/image_target.hpp"
+#include "calibration/laser_target.hpp"
+#include "dataset/dataset.hpp"
+
+namespace fovx {
+
+/// What became of one scan–frame pair.
+struct CalibrationPair {
+  int scan = 0;
+  int frame = -1;                   ///< −1: no frame within max_pair_gap_s
+  std::optional<CalibrationView> view;
+  std::string why_not;              ///< empty when the view is used
+};
+
+struct DatasetCalibration {
+  std::vector<CalibrationPair> pairs;
+  std::optional<CalibrationResult> result;  ///< empty when fewer than 6 views were found
+  std::string why_not;
+};
+
+struct DatasetCalibrationOptions {
+  double max_pair_gap_s = 0.5;  ///< a scan and a frame further apart in time are not a pair
+  TargetSearch laser;
+  CornerSearch image;
+  CalibrationSolverOptions solver;
+};
+
+/// images[k] is the CV_8UC1 image of data.frames[k].
+DatasetCalibration calibrate_dataset(const dataset::Dataset& data, const std::vector<cv::Mat>& images,
+                                     const DatasetCalibrationOptions& options = {});
+
+}  // namespace fovx

@@ -1,0 +1,113 @@
+#include "cli/calibrate_command.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <ostream>
+
+#include "calibration/dataset_calibration.hpp"
+#include "dataset/dataset_reader.hpp"
+#include "dataset/dataset_writer.hpp"
+#include "sensors/distortion.hpp"
+
+namespace fovx::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+double rotation_difference_deg(const Mat4& a, const Mat4& b) {
+  return Eigen::AngleAxisd(Mat3(a.topLeftCorner<3, 3>().transpose() * b.topLeftCorner<3, 3>())).angle() * 180.0 / M_PI;
+}
+
+// The frame with the found corners and legs (green), and E, F projected with the solution (red), all
+// distorted back into the recorded image.
+void write_overlay(const cv::Mat& grey, const CalibrationPair& pair, const dataset::Manifest& m, const Mat4& T_c_from_l,
+                   const fs::path& file) {
+  cv::Mat colour;
+  cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
+  const DistortionCoefficients k = distortion_from_opencv(m.camera.distortion, m.camera.fx_px);
+  const Vec2 principal(m.camera.cx_px, m.camera.cy_px);
+  const auto image_point = [&](const Vec2& ideal) {
+    const Vec2 q = distort(k, principal, ideal);
+    return cv::Point2d(q.x(), q.y());
+  };
+  const auto& v = *pair.view;
+  for (const Vec2* c : {&v.a_px, &v.b_px, &v.c_px}) cv::circle(colour, image_point(*c), 4, cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
+  for (const Vec2* c : {&v.b_px, &v.c_px}) {
+    cv::line(colour, image_point(v.a_px), image_point(*c), cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
+  }
+  for (const Vec3* p : {&v.E_l_m, &v.F_l_m}) {
+    const Vec3 p_c = T_c_from_l.topLeftCorner<3, 3>() * *p + T_c_from_l.topRightCorner<3, 1>();
+    const Vec2 ideal(m.camera.fx_px * p_c.x() / p_c.z() + m.camera.cx_px, m.camera.fy_px * p_c.y() / p_c.z() + m.camera.cy_px);
+    cv::circle(colour, image_point(ideal), 3, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
+  }
+  cv::imwrite(file.string(), colour);
+}
+
+}  // namespace
+
+int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostream& err) {
+  dataset::DatasetReport report;
+  const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
+  if (data.scans.empty() || data.frames.empty()) {
+    err << "fovx calibrate: "
+        << (report.problems.empty() ? request.dataset_dir + ": needs laser scans and camera frames" : report.problems.front())
+        << "\n";
+    return 2;
+  }
+  for (const auto& problem : report.problems) err << problem << "\n";
+  std::vector<cv::Mat> images;
+  for (const auto& frame : data.frames) images.push_back(cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE));
+  const DatasetCalibration calibration = calibrate_dataset(data, images);
+  int used = 0;
+  for (const auto& pair : calibration.pairs) {
+    out << "  scan " << pair.scan << " / frame " << pair.frame << ": "
+        << (pair.view ? "target found in both" : "skipped, " + pair.why_not) << "\n";
+    used += pair.view ? 1 : 0;
+  }
+  out << used << " of " << calibration.pairs.size() << " pairs used\n";
+  if (!calibration.result) {
+    err << "fovx calibrate: " << calibration.why_not << "\n";
+    return 1;
+  }
+  const CalibrationResult& r = *calibration.result;
+  out << std::fixed << std::setprecision(4) << "T_c_from_l: translation (" << r.T_c_from_l(0, 3) << ", "
+      << r.T_c_from_l(1, 3) << ", " << r.T_c_from_l(2, 3) << ") m; residual RMS " << r.rms_residual_px << " px after "
+      << r.iterations << " iterations" << (r.likely_local_minimum ? " — WARNING: likely a local minimum" : "") << "\n";
+  nlohmann::ordered_json result{{"T_c_from_l", dataset::transform_json(r.T_c_from_l)},
+                                {"views", used},
+                                {"cost_px2", r.cost},
+                                {"rms_residual_px", r.rms_residual_px},
+                                {"likely_local_minimum", r.likely_local_minimum}};
+  if (data.truth) {
+    const Mat4& truth = data.truth->T_c_from_l;
+    const double metres = (r.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
+    const double degrees = rotation_difference_deg(r.T_c_from_l, truth);
+    const double nominal_m = (data.manifest.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
+    const double nominal_deg = rotation_difference_deg(data.manifest.T_c_from_l, truth);
+    out << "against the truth: " << metres << " m and " << degrees << " deg off (the nominal mounting: " << nominal_m
+        << " m and " << nominal_deg << " deg)\n";
+    result["error_against_truth"] = {{"translation_m", metres}, {"rotation_deg", degrees}};
+  }
+  out.unsetf(std::ios::floatfield);
+  const fs::path json_file =
+      request.output_json.empty() ? fs::path(request.dataset_dir) / "calibration.json" : fs::path(request.output_json);
+  std::ofstream(json_file) << result.dump(2) << "\n";
+  out << "wrote " << json_file.string() << "\n";
+  if (!request.overlays_dir.empty()) {
+    fs::create_directories(request.overlays_dir);
+    for (const auto& pair : calibration.pairs) {
+      if (!pair.view) continue;
+      write_overlay(images[static_cast<std::size_t>(pair.frame)], pair, data.manifest, r.T_c_from_l,
+                    fs::path(request.overlays_dir) / ("view_" + std::to_string(pair.scan) + ".png"));
+    }
+    out << "wrote the overlays into " << request.overlays_dir << "\n";
+  }
+  return 0;
+}
+
+}  // namespace fovx::cli

@@ -1,0 +1,18 @@
+#pragma once
+// `fovx calibrate DATASET`: the extrinsic camera–laser calibration of §3.1 on a calibration dataset.
+
+#include <iosfwd>
+#include <string>
+
+namespace fovx::cli {
+
+struct CalibrateRequest {
+  std::string dataset_dir;
+  std::string output_json;   ///< empty: DATASET/calibration.json
+  std::string overlays_dir;  ///< empty: no overlay pictures
+};
+
+/// Detects, solves, prints each pair's outcome and the result (and its error against the truth).
+int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostream& err);
+
+}  // namespace fovx::cli

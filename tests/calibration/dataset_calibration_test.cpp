@@ -1,0 +1,91 @@
+// The whole calibration on the simulated calib-target dataset: the corners the camera sees, and the
+// mounting solved from 30 views against the truth the simulator knows.
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "calibration/dataset_calibration.hpp"
+#include "dataset/dataset_reader.hpp"
+#include "geometry/rigid_transform.hpp"
+#include "sensors/camera_model.hpp"
+#include "sim/simulation.hpp"
+
+using namespace fovx;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SimulatedCalibration {
+  sim::Scenario scenario;
+  dataset::Dataset data;
+  std::vector<cv::Mat> images;
+};
+
+const SimulatedCalibration& simulated() {
+  static const SimulatedCalibration s = [] {
+    SimulatedCalibration out;
+    const fs::path dir = fs::temp_directory_path() / "fovx_dataset_calibration_test";
+    fs::remove_all(dir);
+    out.scenario = sim::prepared_scenario(sim::load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/calib-target.json"), {});
+    sim::simulate_dataset(out.scenario, {}, dir);
+    dataset::DatasetReport report;
+    out.data = dataset::read_dataset(dir, report);
+    for (const auto& f : out.data.frames) out.images.push_back(cv::imread(f.image.string(), cv::IMREAD_GRAYSCALE));
+    fs::remove_all(dir);
+    return out;
+  }();
+  return s;
+}
+
+}  // namespace
+
+// The simulator casts one ray per pixel, so its edges are aliased: corners within 1.5 px, not the
+// fraction of a pixel the anti-aliased drawings of image_target_test.cpp give.
+TEST_CASE("the simulated frames give the target's corners within 1.5 px of their true projections",
+          "[ALG-target-image-corners][analytic]") {
+  const auto& s = simulated();
+  const auto& target = s.scenario.scene.targets.front();
+  const auto& camera = s.data.manifest.camera;
+  const DistortionCoefficients k = distortion_from_opencv(camera.distortion, camera.fx_px);
+  Mat3 K;
+  K << camera.fx_px, 0, camera.cx_px, 0, camera.fy_px, camera.cy_px, 0, 0, 1;
+  int found = 0;
+  for (std::size_t f = 0; f < s.images.size(); ++f) {
+    std::string why;
+    const auto corners = image_target_corners(s.images[f], k, Vec2(camera.cx_px, camera.cy_px), CornerSearch{}, why);
+    if (!corners) {
+      WARN("frame " << f << ": " << why);
+      continue;
+    }
+    ++found;
+    const Mat4 T_o_from_c = transform_o_from_b(s.data.truth->exposures[f].pose_b) * s.data.truth->T_b_from_c;
+    const Mat34 P = projection_matrix(K, T_o_from_c);
+    const auto truth = [&](double x, double y) { return *project_world_point(P, transform_point(target.T_o_from_t, Vec3(x, y, 0))); };
+    INFO("frame " << f);
+    CHECK((corners->a_px - truth(0, target.height_m)).norm() < 1.5);
+    CHECK((corners->b_px - truth(-0.5 * target.base_m, 0)).norm() < 1.5);
+    CHECK((corners->c_px - truth(0.5 * target.base_m, 0)).norm() < 1.5);
+  }
+  CHECK(found >= 28);
+}
+
+TEST_CASE("calibrating the simulated dataset recovers the true mounting better than the nominal one",
+          "[calibration][analytic]") {
+  const auto& s = simulated();
+  const DatasetCalibration c = calibrate_dataset(s.data, s.images);
+  REQUIRE(c.result);
+  int used = 0;
+  for (const auto& p : c.pairs) used += p.view ? 1 : 0;
+  CHECK(used >= 26);
+  const Mat4& truth = s.data.truth->T_c_from_l;
+  const Mat4& found = c.result->T_c_from_l;
+  const double metres = (found.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
+  const double degrees =
+      Eigen::AngleAxisd(Mat3(found.topLeftCorner<3, 3>().transpose() * truth.topLeftCorner<3, 3>())).angle() * 180 / M_PI;
+  INFO("off by " << metres << " m and " << degrees << " deg; rms " << c.result->rms_residual_px << " px");
+  CHECK(metres < 0.02);
+  CHECK(degrees < 1.0);
+  CHECK_FALSE(c.result->likely_local_minimum);
+}
