@@ -53,6 +53,7 @@ add_library(fovx
   calibration/laser_target.cpp
   calibration/image_target.cpp
   calibration/dataset_calibration.cpp
+  calibration/synthetic_views.cpp
   conformance/calibration_evaluators.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp

@@ -93,3 +93,19 @@ TEST_CASE("the regression line moves with the points and no direction fits them 
     RC_ASSERT(residual(line.n) <= residual((line.n + 0.05 * *vec3_in(-1, 1)).normalized()) + 1e-12);
   });
 }
+
+TEST_CASE("eq. 3.3 keeps a range error's sideways component, the beam's meeting with the line does not",
+          "[ERR-3.5][analytic]") {
+  // The target's line z = 2 m in the scan plane; the beam at φ = 0.3 rad meets it at x = 2·tan 0.3.
+  // A range 5 cm too long puts U0 at (r + 0.05)(sin φ, 0, cos φ); its foot on the line keeps
+  // x = (r + 0.05)·sin φ: 0.05·sin 0.3 = 1.48 cm beside the true crossing.
+  const double phi = 0.3, r = 2.0 / std::cos(phi);
+  const Vec3 truth(2.0 * std::tan(phi), 0, 2.0);
+  const Vec3 u0 = (r + 0.05) * Vec3(std::sin(phi), 0, std::cos(phi));
+  const Vec3 foot = projection_onto_line(Vec3(0, 0, 2), Vec3(1, 0, 0), u0);
+  CHECK((foot - truth).norm() == Approx(0.05 * std::sin(phi)).epsilon(1e-9));
+  // The beam's own meeting with the line is the true crossing, whatever the range error.
+  const Vec3 beam = u0.normalized();
+  const Vec3 on_beam = (2.0 / beam.z()) * beam;
+  CHECK((on_beam - truth).norm() < 1e-12);
+}

@@ -12,3 +12,6 @@ target_compile_definitions(fovx_bench_free_marking PRIVATE FOVX_SOURCE_DIR="${PR
 
 add_executable(fovx_bench_scan_dat scan_dat_bench.cpp)
 target_link_libraries(fovx_bench_scan_dat PRIVATE fovx fovx_options)
+
+add_executable(fovx_bench_calibration calibration_study.cpp)
+target_link_libraries(fovx_bench_calibration PRIVATE fovx fovx_options)
