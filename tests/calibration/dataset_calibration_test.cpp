@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <unistd.h>
 
 #include "calibration/dataset_calibration.hpp"
 #include "dataset/dataset_reader.hpp"
@@ -26,7 +27,8 @@ struct SimulatedCalibration {
 const SimulatedCalibration& simulated() {
   static const SimulatedCalibration s = [] {
     SimulatedCalibration out;
-    const fs::path dir = fs::temp_directory_path() / "fovx_dataset_calibration_test";
+    // One directory per process: ctest runs the test cases of this file in parallel processes.
+    const fs::path dir = fs::temp_directory_path() / ("fovx_dataset_calibration_test_" + std::to_string(getpid()));
     fs::remove_all(dir);
     out.scenario = sim::prepared_scenario(sim::load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/calib-target.json"), {});
     sim::simulate_dataset(out.scenario, {}, dir);
