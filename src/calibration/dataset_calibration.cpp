@@ -8,12 +8,6 @@
 namespace fovx {
 namespace {
 
-Mat3 camera_matrix_of(const dataset::CameraDescription& c) {
-  Mat3 K;
-  K << c.fx_px, 0.0, c.cx_px, 0.0, c.fy_px, c.cy_px, 0.0, 0.0, 1.0;
-  return K;
-}
-
 int nearest_frame(const dataset::Dataset& data, double t_s, double max_gap_s) {
   int best = -1;
   double gap = max_gap_s;
@@ -72,7 +66,7 @@ DatasetCalibration calibrate_dataset(const dataset::Dataset& data, const std::ve
     out.why_not = "only " + std::to_string(views.size()) + " views with the target in both sensors; 6 are needed";
     return out;
   }
-  out.result = solve_extrinsics(views, camera_matrix_of(data.manifest.camera), data.manifest.T_c_from_l, options.solver);
+  out.result = solve_extrinsics(views, data.manifest.camera.camera_matrix(), data.manifest.T_c_from_l, options.solver);
   return out;
 }
 

@@ -12,6 +12,8 @@
 #include "calibration/dataset_calibration.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
+#include "geometry/rigid_transform.hpp"
+#include "sensors/camera_model.hpp"
 #include "sensors/distortion.hpp"
 
 namespace fovx::cli {
@@ -41,9 +43,8 @@ void write_overlay(const cv::Mat& grey, const CalibrationPair& pair, const datas
     cv::line(colour, image_point(v.a_px), image_point(*c), cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
   }
   for (const Vec3* p : {&v.E_l_m, &v.F_l_m}) {
-    const Vec3 p_c = T_c_from_l.topLeftCorner<3, 3>() * *p + T_c_from_l.topRightCorner<3, 1>();
-    const Vec2 ideal(m.camera.fx_px * p_c.x() / p_c.z() + m.camera.cx_px, m.camera.fy_px * p_c.y() / p_c.z() + m.camera.cy_px);
-    cv::circle(colour, image_point(ideal), 3, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
+    const auto ideal = project_camera_point(m.camera.camera_matrix(), transform_point(T_c_from_l, *p));
+    if (ideal) cv::circle(colour, image_point(*ideal), 3, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
   }
   cv::imwrite(file.string(), colour);
 }

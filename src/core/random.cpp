@@ -14,20 +14,16 @@ double Rng::standard_normal() {
 }  // namespace fovx
 
 namespace fovx {
-namespace {
 
-// splitmix64's finaliser: consecutive inputs give unrelated outputs.
-std::uint64_t mixed(std::uint64_t x) {
+std::uint64_t mixed_bits(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
 }
 
-}  // namespace
-
 std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
-  return mixed(mixed(mixed(seed) ^ stream) ^ index);
+  return mixed_bits(mixed_bits(mixed_bits(seed) ^ stream) ^ index);
 }
 
 }  // namespace fovx

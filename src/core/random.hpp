@@ -8,6 +8,9 @@
 
 namespace fovx {
 
+/// splitmix64's finaliser: consecutive inputs give unrelated 64-bit outputs (hashing, seeding).
+std::uint64_t mixed_bits(std::uint64_t x);
+
 /// A seed for one independent stream (stream, index) of a run seeded with seed, e.g. the noise of
 /// scan 17: results do not depend on the order, or the thread, in which the streams are drawn.
 std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t stream, std::uint64_t index);

@@ -32,6 +32,12 @@ struct CameraDescription {
   int height_px = 0;
   double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
   OpenCvDistortion distortion;
+  /// K of the ideal (undistorted) image.
+  Mat3 camera_matrix() const {
+    Mat3 K;
+    K << fx_px, 0.0, cx_px, 0.0, fy_px, cy_px, 0.0, 0.0, 1.0;
+    return K;
+  }
 };
 
 struct Manifest {

@@ -51,14 +51,11 @@ void FreeMarkingMapper::apply(const std::vector<CellUpdate>& updates) {
 }
 
 void FreeMarkingMapper::apply_tracking_occupancy(const std::vector<CellUpdate>& updates) {
-  const double prior_log_odds = log_odds(IntegrationOptions{}.prior);
   const double occupied_above = log_odds(model_.p_unknown);
-  for (const CellUpdate& u : updates) {
-    const octomap::OcTreeKey key = octree_key(u.key);
-    const octomap::OcTreeNode* node = tree_->updateNode(key, static_cast<float>(log_odds(u.p) - prior_log_odds));
-    if (node->getLogOdds() > occupied_above) occupied_.insert(key);
+  integrate_updates_visiting(*tree_, updates, {}, [&](const octomap::OcTreeKey& key, const octomap::OcTreeNode& node) {
+    if (node.getLogOdds() > occupied_above) occupied_.insert(key);
     else occupied_.erase(key);
-  }
+  });
   statistics_.cell_updates += static_cast<long long>(updates.size());
 }
 

@@ -16,11 +16,7 @@ octomap::OcTreeKey octree_key(const CellIndex& key) {
 }
 
 void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options) {
-  const double prior_log_odds = log_odds(options.prior);
-  for (const CellUpdate& u : updates) {
-    const double increment = log_odds(u.p) - prior_log_odds;
-    tree.updateNode(octree_key(u.key), static_cast<float>(increment));
-  }
+  integrate_updates_visiting(tree, updates, options, [](const octomap::OcTreeKey&, const octomap::OcTreeNode&) {});
 }
 
 }  // namespace fovx

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "map/occupancy.hpp"
 #include "map/ray_update.hpp"
 
 namespace fovx {
@@ -21,6 +22,20 @@ void configure_clamping(octomap::OcTree& tree, bool clamping);
 
 /// The OctoMap key of a cell index.
 octomap::OcTreeKey octree_key(const CellIndex& key);
+
+/// Adds l(p) − l(p_0) to each cell's log-odds (eq. 2.61), in order, and calls after_each(key, node) with
+/// the node as the update left it (a template, so that the per-cell call costs nothing on the hot path).
+/// spec: ALG-octree-integration
+template <typename AfterEach>
+void integrate_updates_visiting(octomap::OcTree& tree, const std::vector<CellUpdate>& updates,
+                                const IntegrationOptions& options, AfterEach&& after_each) {
+  const double prior_log_odds = log_odds(options.prior);
+  for (const CellUpdate& u : updates) {
+    const octomap::OcTreeKey key = octree_key(u.key);
+    const octomap::OcTreeNode* node = tree.updateNode(key, static_cast<float>(log_odds(u.p) - prior_log_odds));
+    after_each(key, *node);
+  }
+}
 
 /// Adds l(p) − l(p_0) to each cell's log-odds (eq. 2.61), in order. The probabilities come from
 /// ray_update and lie in (0, 1), so every increment is finite.

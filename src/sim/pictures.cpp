@@ -17,11 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-PoseAtTime true_pose(const Trajectory& trajectory, double t_s) {
-  const NavigationSolution s = true_state_at(trajectory, t_s);
-  return PoseAtTime{s.t_o_b_m, s.euler};
-}
-
 constexpr int kMarginPx = 30;
 
 // Maps north/east to top-view pixels over the bounding box of the given points.
@@ -131,7 +126,7 @@ std::vector<fs::path> write_pictures(const Scenario& s, const std::vector<Simula
   }
   const cv::Mat grey =
       cv::imread((directory / "camera" / dataset::frame_image_name(frame)).string(), cv::IMREAD_GRAYSCALE);
-  const Mat4 T_o_from_c = transform_o_from_b(true_pose(s.trajectory, t)) * s.truth.T_b_from_c;
+  const Mat4 T_o_from_c = transform_o_from_b(true_pose_at(s.trajectory, t)) * s.truth.T_b_from_c;
   fs::create_directories(directory / "pictures");
   std::vector<fs::path> written;
   char name[64];
@@ -140,7 +135,7 @@ std::vector<fs::path> write_pictures(const Scenario& s, const std::vector<Simula
   cv::imwrite(written.back().string(), image_with_points(grey, s, T_o_from_c, scan_points_o(s, scans[latest])));
 
   std::vector<Vec3> trajectory, points;
-  for (double time = 0.0; time <= s.trajectory.duration_s; time += 0.05) trajectory.push_back(true_pose(s.trajectory, time).t_o_b_m);
+  for (double time = 0.0; time <= s.trajectory.duration_s; time += 0.05) trajectory.push_back(true_pose_at(s.trajectory, time).t_o_b_m);
   for (std::size_t k = 0; k < scans.size(); k += 4) {
     const auto p = scan_points_o(s, scans[k]);
     for (std::size_t i = 0; i < p.size(); i += 3) points.push_back(p[i]);

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/random.hpp"
+
 
 namespace fovx::sim {
 namespace {
@@ -165,15 +167,9 @@ void intersect_target(const TriangleTarget& t, const Ray& ray, Candidate& best) 
   best.offer(range, R.col(2), material, Vec2(p.x(), p.y()), ray.direction_o);
 }
 
-std::uint64_t mix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
 double lattice_value(long long i, long long j, unsigned seed) {
-  const std::uint64_t h = mix(static_cast<std::uint64_t>(i) * 0x100000001b3ULL ^ mix(static_cast<std::uint64_t>(j) + seed));
+  const std::uint64_t h =
+      mixed_bits(static_cast<std::uint64_t>(i) * 0x100000001b3ULL ^ mixed_bits(static_cast<std::uint64_t>(j) + seed));
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 

@@ -42,11 +42,6 @@ dataset::Manifest manifest_of(const Scenario& s) {
   return m;
 }
 
-PoseAtTime true_pose_at(const Trajectory& trajectory, double t_s) {
-  const NavigationSolution state = true_state_at(trajectory, t_s);
-  return PoseAtTime{state.t_o_b_m, state.euler};
-}
-
 dataset::LaserScan recorded(const SimulatedScan& scan, int index, double beam_dt_s) {
   dataset::LaserScan out{index, scan.t_start_s, beam_dt_s, {}, {}};
   for (const BeamReading& r : scan.readings) {

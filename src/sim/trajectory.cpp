@@ -67,4 +67,9 @@ NavigationSolution true_state_at(const Trajectory& trajectory, double t_s) {
   return s;
 }
 
+PoseAtTime true_pose_at(const Trajectory& trajectory, double t_s) {
+  const NavigationSolution state = true_state_at(trajectory, t_s);
+  return PoseAtTime{state.t_o_b_m, state.euler};
+}
+
 }  // namespace fovx::sim

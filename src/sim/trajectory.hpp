@@ -42,4 +42,7 @@ struct Trajectory {
 /// The exact state at t_s, as a navigation solution valid at t_s.
 NavigationSolution true_state_at(const Trajectory& trajectory, double t_s);
 
+/// The exact pose of b in o at t_s.
+PoseAtTime true_pose_at(const Trajectory& trajectory, double t_s);
+
 }  // namespace fovx::sim

@@ -19,17 +19,16 @@ double rotation_error_deg(const Mat4& a, const Mat4& b) {
 }  // namespace
 
 TEST_CASE("the cost of one view by hand", "[EQ-3.2][analytic]") {
-  // Camera = laser frame; the triangle's image lines: ab the vertical x = 100, ac the vertical x = 300.
-  // E = (0, 0, 2) projects with f = 100, centre (200, 150) to (200, 150): 100 px right of ab (signed
-  // +100 seen along a→b downwards … to the camera's left, so −100) and 100 px left of ac.
+  // Camera = laser frame, f = 100 px, centre (200, 150); E = (0, 0, 2) and F = (0, 0, 4) both project
+  // to (200, 150). ab is the vertical x = 100 from (100, 0) down to (100, 300); ac runs from (100, 0) to
+  // (300, 300) and passes through (200, 150).
   Mat3 K;
   K << 100, 0, 200, 0, 100, 150, 0, 0, 1;
   const CalibrationView v{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(0, 0, 2), Vec3(0, 0, 4)};
   const Eigen::VectorXd r = calibration_residuals({v}, K, Mat4::Identity());
-  // a = (100, 0) → b = (100, 300) points down; e = (200, 150) lies to its left as seen: (b−a)×(e−a) < 0.
+  // (b − a) × (e − a) = (0, 300) × (100, 150) = 0·150 − 300·100 = −30000, over |ab| = 300: −100 px.
   CHECK(r(0) == Approx(-100.0));
-  // a → c = (300, 300); f = (200, 150) lies on the segment's line? (200 − 100)/(300 − 100) = 0.5, y = 150: yes.
-  CHECK(r(1) == Approx(0.0).margin(1e-9));
+  CHECK(r(1) == Approx(0.0).margin(1e-9));  // f lies on ac
   CHECK(calibration_cost_printed({v}, K, Mat4::Identity()) == Approx(100.0 * 100.0));
   const CalibrationView behind{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(0, 0, -2), Vec3(0, 0, 4)};
   CHECK(test::rejected_argument([&] { calibration_residuals({behind}, K, Mat4::Identity()); }) == "T_c_from_l");
