@@ -54,6 +54,8 @@ add_library(fovx
   calibration/image_target.cpp
   calibration/dataset_calibration.cpp
   calibration/synthetic_views.cpp
+  calibration/leg_pairing.cpp
+  calibration/calibration_errors.cpp
   conformance/calibration_evaluators.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp

@@ -29,6 +29,8 @@ add_executable(fovx_tests
   calibration/laser_target_test.cpp
   calibration/image_target_test.cpp
   calibration/dataset_calibration_test.cpp
+  calibration/leg_pairing_test.cpp
+  calibration/calibration_errors_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

@@ -51,6 +51,15 @@ CalibrationPair pair_of(const dataset::Dataset& data, const std::vector<cv::Mat>
   return pair;
 }
 
+// The image corners were labelled for an upright camera and the apex above the scan (image_target_corners):
+// a the top, b the left, c the right corner.
+std::string relabelling_of(const LegPairing& pairing) {
+  if (!pairing.relabelled()) return {};
+  static const char* const kCorner[] = {"top", "left", "right"};
+  return std::string("the apex is the ") + kCorner[pairing.apex] + " corner and E lies on its leg to the " +
+         kCorner[pairing.e_leg_end] + " corner";
+}
+
 }  // namespace
 
 DatasetCalibration calibrate_dataset(const dataset::Dataset& data, const std::vector<cv::Mat>& images,
@@ -58,15 +67,35 @@ DatasetCalibration calibrate_dataset(const dataset::Dataset& data, const std::ve
   if (images.size() != data.frames.size()) throw InvalidArgument("images", "needs one image per frame");
   DatasetCalibration out;
   std::vector<CalibrationView> views;
+  std::vector<std::size_t> pair_of_view;
   for (std::size_t k = 0; k < data.scans.size(); ++k) {
     out.pairs.push_back(pair_of(data, images, k, options));
-    if (out.pairs.back().view) views.push_back(*out.pairs.back().view);
+    if (!out.pairs.back().view) continue;
+    views.push_back(*out.pairs.back().view);
+    pair_of_view.push_back(k);
   }
   if (views.size() < 6) {
     out.why_not = "only " + std::to_string(views.size()) + " views with the target in both sensors; 6 are needed";
     return out;
   }
-  out.result = solve_extrinsics(views, data.manifest.camera.camera_matrix(), data.manifest.T_c_from_l, options.solver);
+  const PairedCalibration paired =
+      solve_with_paired_legs(views, data.manifest.camera.camera_matrix(), data.manifest.T_c_from_l, options.pairing);
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    CalibrationPair& pair = out.pairs[pair_of_view[i]];
+    const PairedViewOutcome& outcome = paired.views[i];
+    if (outcome.pairing) {
+      pair.view = outcome.pairing->view;
+      pair.legs_relabelled = relabelling_of(*outcome.pairing);
+    }
+    if (!outcome.used) {
+      pair.view.reset();
+      pair.why_not = "pairing: " + outcome.why_not;
+    }
+  }
+  out.result = paired.result;
+  out.why_not = paired.why_not;
+  out.rounds = paired.rounds;
+  out.pairing_stable = paired.pairing_stable;
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -27,6 +28,18 @@ double outside_grey(const cv::Mat& grey, const cv::Point2f& p, const cv::Point2f
     ++n;
   }
   return sum / n;
+}
+
+// The smallest interior angle of a triangle, degrees.
+double smallest_angle_deg(const std::vector<cv::Point2f>& t) {
+  double smallest = 180.0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const cv::Point2f u = t[(k + 1) % 3] - t[k], v = t[(k + 2) % 3] - t[k];
+    const double lengths = static_cast<double>(std::hypot(u.x, u.y)) * static_cast<double>(std::hypot(v.x, v.y));
+    const double cosine = static_cast<double>(u.dot(v)) / std::max(1e-9, lengths);
+    smallest = std::min(smallest, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI);
+  }
+  return smallest;
 }
 
 }  // namespace
@@ -62,6 +75,11 @@ std::optional<ImageCorners> image_target_corners(const cv::Mat& grey, const Dist
   if (!best) {
     why_not = "no dark triangle with a bright border of at least " + std::to_string(static_cast<int>(search.min_area_px2)) +
               " px²";
+    return std::nullopt;
+  }
+  if (const double angle = smallest_angle_deg(*best); angle < search.min_corner_angle_deg) {
+    why_not = "degenerate view: the triangle's smallest angle in the image is " + std::to_string(angle) +
+              " deg (at least " + std::to_string(search.min_corner_angle_deg) + " deg): the target is seen nearly edge-on";
     return std::nullopt;
   }
   const int w = search.subpixel_window_px;

@@ -23,11 +23,13 @@ struct CornerSearch {
   double min_fill = 0.9;             ///< contour area / triangle area
   double border_probe_px = 3.0;      ///< the white border is sampled this far outside each side
   int subpixel_window_px = 3;        ///< cv::cornerSubPix half window (larger ones reach the border's outer edges)
+  double min_corner_angle_deg = 15.0;///< a sharper triangle is the target seen nearly edge-on: a degenerate view
 };
 
 /// The corners of the largest dark triangle with a bright surround in a CV_8UC1 image, refined to
 /// subpixel (cv::cornerSubPix) and undistorted (ALG-undistort with the image's distortion about the
-/// principal point). nullopt with the reason in why_not. The labels assume an upright camera and the
+/// principal point). nullopt with the reason in why_not, also when the triangle's smallest angle is
+/// below min_corner_angle_deg. The labels assume an upright camera and the
 /// apex above the base.
 /// spec: ALG-target-image-corners
 std::optional<ImageCorners> image_target_corners(const cv::Mat& grey, const DistortionCoefficients& distortion,

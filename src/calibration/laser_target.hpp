@@ -27,6 +27,7 @@ struct TargetSearch {
   double max_range_step_m = 0.1;        ///< a point this close to the chord between the peaks is on the target
   double max_outlier_fraction = 0.2;    ///< of the beams between the peaks, at most this many off it
   double max_line_rms_m = 0.03;         ///< the points between the peaks fit a line this well
+  double max_incidence_deg = 75.0;      ///< beams meeting the line more obliquely: a degenerate view
 };
 
 struct LaserTargetFeatures {
@@ -36,10 +37,11 @@ struct LaserTargetFeatures {
   Line3 line;           ///< the regression line of the points strictly between the peaks
   Vec3 E = Vec3::Zero(), F = Vec3::Zero();    ///< U0 and U1 projected onto the line (EQ-3.3)
   double line_rms_m = 0.0;
+  double incidence_deg = 0.0;  ///< between the beam to the line's centre and the line's normal in the scan plane
 };
 
 /// The target's features, or nullopt with the reason in why_not (no two peaks, no pair that fits the
-/// geometry, too few points between them, a poor line).
+/// geometry, too few points between them, a poor line, a target hit at grazing incidence).
 /// spec: ALG-target-laser-features
 std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan, const TargetSearch& search,
                                                          std::string& why_not);

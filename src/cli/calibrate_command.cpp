@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 
+#include "calibration/calibration_errors.hpp"
 #include "calibration/dataset_calibration.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
@@ -64,13 +65,23 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
   std::vector<cv::Mat> images;
   for (const auto& frame : data.frames) images.push_back(cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE));
   const DatasetCalibration calibration = calibrate_dataset(data, images);
-  int used = 0;
+  int used = 0, relabelled = 0;
   for (const auto& pair : calibration.pairs) {
-    out << "  scan " << pair.scan << " / frame " << pair.frame << ": "
-        << (pair.view ? "target found in both" : "skipped, " + pair.why_not) << "\n";
+    out << "  scan " << pair.scan << " / frame " << pair.frame << ": ";
+    if (pair.view) {
+      out << "target found in both";
+    } else {
+      out << "skipped, " << pair.why_not;
+    }
+    if (!pair.legs_relabelled.empty()) out << " (legs paired by the data: " << pair.legs_relabelled << ")";
+    out << "\n";
     used += pair.view ? 1 : 0;
+    relabelled += pair.legs_relabelled.empty() ? 0 : 1;
   }
-  out << used << " of " << calibration.pairs.size() << " pairs used\n";
+  out << used << " of " << calibration.pairs.size() << " pairs used; " << relabelled
+      << " relabelled against the upright guess; legs paired and solved in " << calibration.rounds
+      << (calibration.rounds == 1 ? " round" : " rounds")
+      << (calibration.pairing_stable ? "" : " — WARNING: the pairing did not settle") << "\n";
   if (!calibration.result) {
     err << "fovx calibrate: " << calibration.why_not << "\n";
     return 1;
@@ -83,16 +94,24 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
                                 {"views", used},
                                 {"cost_px2", r.cost},
                                 {"rms_residual_px", r.rms_residual_px},
-                                {"likely_local_minimum", r.likely_local_minimum}};
+                                {"likely_local_minimum", r.likely_local_minimum},
+                                {"legs_relabelled", relabelled},
+                                {"pairing_rounds", calibration.rounds},
+                                {"pairing_stable", calibration.pairing_stable}};
   if (data.truth) {
     const Mat4& truth = data.truth->T_c_from_l;
     const double metres = (r.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
     const double degrees = rotation_difference_deg(r.T_c_from_l, truth);
     const double nominal_m = (data.manifest.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
     const double nominal_deg = rotation_difference_deg(data.manifest.T_c_from_l, truth);
+    const CalibrationErrors study = calibration_errors(r.T_c_from_l, truth);
     out << "against the truth: " << metres << " m and " << degrees << " deg off (the nominal mounting: " << nominal_m
-        << " m and " << nominal_deg << " deg)\n";
-    result["error_against_truth"] = {{"translation_m", metres}, {"rotation_deg", degrees}};
+        << " m and " << nominal_deg << " deg); as §3.1.5 measures it: eps_t " << study.translation_m << " m, eps_phi "
+        << study.rotation_deg << " deg\n";
+    result["error_against_truth"] = {{"translation_m", metres},
+                                     {"rotation_deg", degrees},
+                                     {"eps_t_m", study.translation_m},
+                                     {"eps_phi_deg", study.rotation_deg}};
   }
   out.unsetf(std::ios::floatfield);
   const fs::path json_file =

@@ -1,8 +1,10 @@
 // Conformance evaluators for spec/3.1-calibration.md.
 
+#include "calibration/calibration_errors.hpp"
 #include "calibration/extrinsic_solver.hpp"
 #include "calibration/image_target.hpp"
 #include "calibration/laser_target.hpp"
+#include "calibration/leg_pairing.hpp"
 #include "calibration/line_features.hpp"
 #include "conformance/registry.hpp"
 
@@ -75,6 +77,24 @@ json image_corners_eval(Inputs& in) {
   return json{{"found", true}, {"a", to_json(c->a_px)}, {"b", to_json(c->b_px)}, {"c", to_json(c->c_px)}};
 }
 
+json leg_pairing_eval(Inputs& in) {
+  const CalibrationView view{in.vector<2>("a"), in.vector<2>("b"), in.vector<2>("c"), in.vec3("E"), in.vec3("F")};
+  const auto p = paired_legs(view, in.mat3("K"), in.mat4("T_c_from_l"));
+  if (!p) return json{{"paired", false}};
+  return json{{"paired", true},
+              {"apex", p->apex},
+              {"e_leg_end", p->e_leg_end},
+              {"apex_margin_px", p->apex_margin_px},
+              {"leg_margin_px", p->leg_margin_px},
+              {"rms_px", p->rms_px},
+              {"crossing_angle_deg", p->crossing_angle_deg}};
+}
+
+json calibration_errors_eval(Inputs& in) {
+  const CalibrationErrors e = calibration_errors(in.mat4("estimate"), in.mat4("truth"));
+  return json{{"eps_t_m", e.translation_m}, {"eps_phi_deg", e.rotation_deg}};
+}
+
 }  // namespace
 
 std::vector<Evaluator> calibration_evaluators() {
@@ -86,6 +106,8 @@ std::vector<Evaluator> calibration_evaluators() {
       {"ALG-calibration-solver", solver_eval},
       {"ALG-target-laser-features", laser_target_eval},
       {"ALG-target-image-corners", image_corners_eval},
+      {"ALG-leg-pairing", leg_pairing_eval},
+      {"ALG-calibration-errors", calibration_errors_eval},
   };
 }
 

@@ -3,12 +3,14 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <unistd.h>
 
 #include "calibration/dataset_calibration.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "geometry/rigid_transform.hpp"
+#include "geometry/rotation.hpp"
 #include "sensors/camera_model.hpp"
 #include "sim/simulation.hpp"
 
@@ -89,4 +91,43 @@ TEST_CASE("calibrating the simulated dataset recovers the true mounting better t
   CHECK(metres < 0.02);
   CHECK(degrees < 1.0);
   CHECK_FALSE(c.result->likely_local_minimum);
+}
+
+TEST_CASE("a camera mounted upside down: the data pair the legs against the upright guess", "[ALG-leg-pairing][ERR-3.6][analytic]") {
+  // The same dataset as if the camera were turned by 180° about its optical axis: every image rotated
+  // by 180°, the principal point mirrored (u' = w − 1 − u), both mountings turned by R_z(π) (x' = −x,
+  // y' = −y). The radial distortion about the principal point is unchanged. The upright labels now put
+  // a base corner on top and swap left and right; the pairing must find the apex below and E on the
+  // leg to the (now) right corner.
+  const auto& s = simulated();
+  dataset::Dataset flipped = s.data;
+  auto& camera = flipped.manifest.camera;
+  camera.cx_px = camera.width_px - 1 - camera.cx_px;
+  camera.cy_px = camera.height_px - 1 - camera.cy_px;
+  const Mat4 turn = homogeneous_transform(rotation_z(M_PI), Vec3::Zero());
+  flipped.manifest.T_c_from_l = turn * s.data.manifest.T_c_from_l;
+  std::vector<cv::Mat> images;
+  for (const cv::Mat& image : s.images) {
+    cv::Mat rotated;
+    cv::rotate(image, rotated, cv::ROTATE_180);
+    images.push_back(rotated);
+  }
+  const DatasetCalibration c = calibrate_dataset(flipped, images);
+  REQUIRE(c.result);
+  int used = 0;
+  for (const auto& p : c.pairs) {
+    if (!p.view) continue;
+    ++used;
+    INFO("scan " << p.scan);
+    CHECK_FALSE(p.legs_relabelled.empty());
+    CHECK(p.view->a_px.y() > std::max(p.view->b_px.y(), p.view->c_px.y()));  // the apex is the lowest corner
+    CHECK(p.view->b_px.x() > p.view->c_px.x());  // E, left of the laser, is right in the turned image
+  }
+  CHECK(used >= 26);
+  CHECK(c.pairing_stable);
+  const Mat4 truth = turn * s.data.truth->T_c_from_l;
+  const Mat4& found = c.result->T_c_from_l;
+  CHECK((found.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm() < 0.02);
+  CHECK(Eigen::AngleAxisd(Mat3(found.topLeftCorner<3, 3>().transpose() * truth.topLeftCorner<3, 3>())).angle() * 180 / M_PI <
+        1.0);
 }

@@ -79,3 +79,19 @@ TEST_CASE("drawn targets anywhere, turned and scaled, give their corners within 
     RC_ASSERT((found->c_px - (b.x() < c.x() ? c : b)).norm() < 0.5);
   });
 }
+
+TEST_CASE("a triangle with a 12 degree corner is the target seen nearly edge-on: skipped with the reason",
+          "[ALG-target-image-corners][analytic]") {
+  // a = (20, 20), b = (20, 100), c = (400, 60): the angle at c is 2·atan(40/380) = 12.02°, below the
+  // default 15°; with min_corner_angle_deg = 10 the same image gives its corners.
+  const cv::Mat image = drawn_target(Vec2(20, 20), Vec2(20, 100), Vec2(400, 60), 420, 120);
+  std::string why;
+  CHECK_FALSE(image_target_corners(image, kNoDistortion, Vec2(209.5, 59.5), CornerSearch{}, why));
+  CHECK(why.find("degenerate view") != std::string::npos);
+  CHECK(why.find("edge-on") != std::string::npos);
+  CornerSearch lenient;
+  lenient.min_corner_angle_deg = 10.0;
+  const auto corners = image_target_corners(image, kNoDistortion, Vec2(209.5, 59.5), lenient, why);
+  REQUIRE(corners);
+  CHECK((corners->c_px - Vec2(400, 60)).norm() < 2.0);  // a sharp corner: cornerSubPix's window sees both sides
+}

@@ -135,3 +135,22 @@ TEST_CASE("on the simulated calibration views E and F lie near the true crossing
   }
   CHECK(found >= 27);  // of 30
 }
+
+TEST_CASE("a target hit at grazing incidence is a degenerate view, skipped with the reason",
+          "[ALG-target-laser-features][analytic]") {
+  // z = 2 + tilt·x: the line's direction is (1, 0, tilt)/√(1 + tilt²) and the beam to its centre (x ≈ 0)
+  // runs along z, so the incidence is atan(tilt): 71.57° for tilt 3 (found), 78.69° for tilt 5 (above
+  // the default 75°).
+  SyntheticTarget t;
+  t.half_width_m = 0.3;
+  t.strip_left_m = -0.05;
+  t.strip_right_m = 0.05;
+  t.tilt = 3.0;
+  std::string why;
+  const auto found = laser_target_features(synthetic_scan(t), TargetSearch{}, why);
+  REQUIRE(found);
+  CHECK(found->incidence_deg == Approx(std::atan(3.0) * 180.0 / M_PI).margin(1.0));
+  t.tilt = 5.0;
+  CHECK_FALSE(laser_target_features(synthetic_scan(t), TargetSearch{}, why));
+  CHECK(why.find("degenerate view") != std::string::npos);
+}

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/calibration_errors.hpp"
 #include "calibration/synthetic_views.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "geometry/rotation.hpp"
@@ -149,13 +150,10 @@ Errors run_once(const Configuration& c, int views_wanted, std::uint64_t seed, bo
     if (auto v = noisy_view(c, truth, rng, gaussian)) views.push_back(*v);
   }
   const CalibrationResult r = solve_extrinsics(views, camera_matrix(c), Mat4::Identity());
-  const Vec3 dt = (r.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).cwiseAbs();
-  const EulerAngles e = euler_from_rotation(r.T_c_from_l.topLeftCorner<3, 3>()).euler;
-  const EulerAngles g = euler_from_rotation(truth.topLeftCorner<3, 3>()).euler;
-  const double dphi = (std::abs(e.phi_rad - g.phi_rad) + std::abs(e.theta_rad - g.theta_rad) + std::abs(e.psi_rad - g.psi_rad)) / kDeg;
+  const CalibrationErrors e = calibration_errors(r.T_c_from_l, truth);
   // A run counts as diverged when it ends far from the truth (a wrong basin), whatever its residual.
-  const bool diverged = dt.maxCoeff() > 0.1 || dphi > 3.0 * 5.0;
-  return Errors{dt.sum() / 3.0, dphi / 3.0, diverged};
+  const bool diverged = e.translation_m > 0.1 || e.rotation_deg > 5.0;
+  return Errors{e.translation_m, e.rotation_deg, diverged};
 }
 
 StudyOptions options_from(int argc, char** argv) {

@@ -1,10 +1,13 @@
 #!/usr/bin/python3
-"""Conformance vectors for spec/3.1-calibration.md: EQ-3.1, EQ-3.2, EQ-3.3, ALG-regression-line and
-ALG-calibration-solver.
+"""Conformance vectors for spec/3.1-calibration.md: EQ-3.1, EQ-3.2, EQ-3.3, ALG-regression-line,
+ALG-calibration-solver, ALG-leg-pairing, ALG-calibration-errors, ALG-target-laser-features and
+ALG-target-image-corners.
 
 Computed independently of fovx: numpy for the distances (2D cross products), the projection and the
 cost; numpy's SVD for the regression line; scipy.optimize.least_squares (MINPACK's LM through scipy)
-on the same signed residuals for the solver, with target views generated here in numpy.
+on the same signed residuals for the solver, with target views generated here in numpy; the leg
+pairing's rule and the laser rules transcribed in numpy; scipy's Euler angles for the error measures;
+targets drawn with known corners by OpenCV's Python bindings.
 
 Run from the repository root:  /usr/bin/python3 tools/vectors/calibration_3_1.py > fixtures/vectors/3.1-calibration.jsonl
 Needs Debian's python3-numpy and python3-scipy. Deterministic: fixed seed.
@@ -129,6 +132,85 @@ for count, noise_px in ((8, 0.0), (12, 0.0), (15, 0.5)):
 vectors.emit("ALG-calibration-solver", {"K": K.tolist(), "initial": np.eye(4).tolist(),
                                         "views": [view(truth) for _ in range(5)]}, error="views")
 
+# ALG-leg-pairing: the spec's rule transcribed: the apex alone on its side of the line e→f, E's leg the one
+# that line meets nearer to e.
+def leg_pairing(v, K_, T):
+    def image_of(p_l):
+        p = (T @ np.append(p_l, 1))[:3]
+        return None if p[2] <= 1e-9 else (K_ @ p)[:2] / (K_ @ p)[2]
+
+    e, f = image_of(v["E"]), image_of(v["F"])
+    if e is None or f is None or np.linalg.norm(f - e) <= 1e-9:
+        return {"paired": False}
+    corners = [np.array(v[k], float) for k in "abc"]
+    side = [signed_distance(e, f, x) for x in corners]
+    apexes = [k for k in range(3) if (side[k] > 0) != (side[(k + 1) % 3] > 0)
+              and (side[(k + 1) % 3] > 0) == (side[(k + 2) % 3] > 0)]
+    if not apexes:
+        return {"paired": False}
+    apex = apexes[0]
+    first, second = [k for k in range(3) if k != apex]
+    d = f - e
+
+    def along(k):
+        u = corners[k] - corners[apex]
+        return np.linalg.solve(np.column_stack([d, -u]), corners[apex] - e)[0]
+
+    to_first = abs(along(first)) + abs(along(second) - 1)
+    to_second = abs(along(second)) + abs(along(first) - 1)
+    e_end = first if to_first <= to_second else second
+    f_end = 3 - apex - e_end
+    r = [signed_distance(corners[apex], corners[end], q) for end, q in ((e_end, e), (f_end, f))]
+
+    def angle(u):
+        return float(np.degrees(np.arccos(min(1.0, abs(d @ u) / (np.linalg.norm(d) * np.linalg.norm(u))))))
+
+    return {"paired": True, "apex": apex, "e_leg_end": e_end, "apex_margin_px": float(min(abs(x) for x in side)),
+            "leg_margin_px": float(0.5 * abs(to_first - to_second) * np.linalg.norm(d)),
+            "rms_px": float(np.sqrt(np.mean(np.square(r)))),
+            "crossing_angle_deg": min(angle(corners[e_end] - corners[apex]), angle(corners[f_end] - corners[apex]))}
+
+
+PAIRING_TOL = {"abs": 1e-6, "why": "projections and 2x2 solves in pixels"}
+hand_K = np.array([[100.0, 0, 200], [0, 100.0, 150], [0, 0, 1]])
+hand = {"a": [100, 250], "b": [300, 250], "c": [200, 50], "E": [-1, 0, 2], "F": [1, 0, 2]}
+vectors.emit("ALG-leg-pairing", {"K": hand_K.tolist(), "T_c_from_l": np.eye(4).tolist(), **hand},
+             leg_pairing(hand, hand_K, np.eye(4)), PAIRING_TOL, note="the spec's hand example, given base-first")
+nominal = transform(np.zeros(3), [0.0, 0.07, 0.0])
+for order, T in (((0, 1, 2), truth), ((2, 0, 1), truth), ((1, 2, 0), nominal), ((0, 2, 1), nominal)):
+    v = view(truth)
+    given = dict(v, **{k: v["abc"[i]] for k, i in zip("abc", order)})
+    vectors.emit("ALG-leg-pairing", {"K": K.tolist(), "T_c_from_l": T.tolist(), **given}, leg_pairing(given, K, T),
+                 PAIRING_TOL)
+missed = dict(hand, c=[200, 160])
+vectors.emit("ALG-leg-pairing", {"K": hand_K.tolist(), "T_c_from_l": np.eye(4).tolist(), **missed}, {"paired": False},
+             {"abs": 0, "why": "the row v = 150 leaves all corners below it"})
+
+
+# ALG-calibration-errors: scipy's intrinsic ZYX Euler angles, differences wrapped to (-180, 180].
+def calibration_errors(estimate, truth_):
+    angles = [Rotation.from_matrix(M[:3, :3]).as_euler("ZYX") for M in (estimate, truth_)]
+    wrapped = np.abs((angles[0] - angles[1] + np.pi) % (2 * np.pi) - np.pi)
+    return {"eps_t_m": float(np.mean(np.abs(estimate[:3, 3] - truth_[:3, 3]))),
+            "eps_phi_deg": float(np.degrees(np.mean(wrapped)))}
+
+
+def euler_pose(zyx_deg, t):
+    T = np.eye(4)
+    T[:3, :3] = Rotation.from_euler("ZYX", zyx_deg, degrees=True).as_matrix()
+    T[:3, 3] = t
+    return T
+
+
+for estimate, truth_ in ((euler_pose([3, -2, 1], [0.03, 0.01, 0.5]), euler_pose([0, 0, 0], [0, 0.07, 0.5])),
+                         (euler_pose([179, 0, 0], [0, 0, 0]), euler_pose([-179, 0, 0], [0, 0, 0])),
+                         (euler_pose(rng.uniform(-60, 60, 3), rng.uniform(-1, 1, 3)),
+                          euler_pose(rng.uniform(-60, 60, 3), rng.uniform(-1, 1, 3)))):
+    vectors.emit("ALG-calibration-errors", {"estimate": estimate.tolist(), "truth": truth_.tolist()},
+                 calibration_errors(estimate, truth_), {"abs": 1e-9, "why": "Euler angles of two rotations"})
+vectors.emit("ALG-calibration-errors", {"estimate": (2 * np.eye(4)).tolist(), "truth": np.eye(4).tolist()},
+             error="estimate")
+
 # ALG-target-laser-features: the rules of the spec, transcribed, on synthetic scans of a flat target.
 def synthetic_scan(depth=2.0, tilt=0.0, half_width=0.5, strips=(-0.2, 0.25), bright_background=None):
     phis = -0.5 + 0.005 * np.arange(201)
@@ -145,7 +227,7 @@ def synthetic_scan(depth=2.0, tilt=0.0, half_width=0.5, strips=(-0.2, 0.25), bri
 
 
 def laser_features(ranges, intensities, first=-0.5, step=0.005, min_peak=1000.0, to_median=2.5, dmin=0.05, dmax=1.2,
-                   jump=0.1, outliers=0.2, max_rms=0.03):
+                   jump=0.1, outliers=0.2, max_rms=0.03, max_incidence_deg=75.0):
     n = len(ranges)
     phis = first + step * np.arange(n)
     pts = np.stack([ranges * np.sin(phis), np.zeros(n), ranges * np.cos(phis)], axis=1)
@@ -184,6 +266,13 @@ def laser_features(ranges, intensities, first=-0.5, step=0.005, min_peak=1000.0,
     direction = np.linalg.svd(between - mean)[2][0]
     if direction @ (between[-1] - between[0]) < 0:
         direction = -direction
+    if len(between) < 3:
+        return None
+    off_line = between - mean - np.outer((between - mean) @ direction, direction)
+    if np.sqrt(np.mean(np.sum(off_line ** 2, axis=1))) > max_rms:
+        return None
+    if np.degrees(np.arcsin(min(1.0, abs(mean @ direction) / np.linalg.norm(mean)))) > max_incidence_deg:
+        return None
 
     def flank(start, step_):
         edge, nxt = start, start + step_
@@ -202,7 +291,9 @@ def laser_features(ranges, intensities, first=-0.5, step=0.005, min_peak=1000.0,
             "F": foot[1].tolist()}
 
 
-for kwargs in ({}, {"bright_background": 10}, {"depth": 3.0, "tilt": 0.5, "strips": (-0.15, 0.2)}, {"strips": (-0.2,)}):
+for kwargs in ({}, {"bright_background": 10}, {"depth": 3.0, "tilt": 0.5, "strips": (-0.15, 0.2)}, {"strips": (-0.2,)},
+               {"tilt": 3.0, "half_width": 0.3, "strips": (-0.05, 0.05)},
+               {"tilt": 5.0, "half_width": 0.3, "strips": (-0.05, 0.05)}):
     ranges, intensities = synthetic_scan(**kwargs)
     out = laser_features(ranges, intensities) or {"found": False}
     vectors.emit("ALG-target-laser-features", {"ranges_m": ranges.tolist(), "intensities": intensities.tolist(),
@@ -234,11 +325,15 @@ for a, b, c in [((48.3, 12.6), (22.2, 58.1), (73.7, 56.4)), ((50.0, 14.0), (20.5
                  {"abs": 0.5, "why": "subpixel corners of an anti-aliased drawing"})
 vectors.emit("ALG-target-image-corners", {"image": np.full((80, 96), 128).tolist(), "principal_point_px": [47.5, 39.5]},
              {"found": False}, {"abs": 0, "why": "nothing to find"})
+vectors.emit("ALG-target-image-corners", {"image": drawn_target((6, 6), (6, 70), (270, 38), 280, 80).tolist(),
+                                          "principal_point_px": [139.5, 39.5]},
+             {"found": False}, {"abs": 0, "why": "a degenerate view: the corner at (270, 38) is 2 atan(32/264) = 13.8 deg"})
 
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/calibration_3_1.py: numpy distances and projections, "
               "numpy's SVD for the regression line, scipy.optimize.least_squares (method lm) for the solver, "
-              "the spec's laser rules transcribed in numpy, and targets drawn with known corners by OpenCV's Python "
+              "the spec's laser and leg-pairing rules transcribed in numpy, scipy's Euler angles for the error "
+              "measures, and targets drawn with known corners by OpenCV's Python "
               "bindings",
     "generator": "tools/vectors/calibration_3_1.py", "seed": SEED,
     "oracles": {"numpy": np.__version__, "scipy": scipy.__version__, "opencv": cv2.__version__},

@@ -1,0 +1,52 @@
+// The error measures of §3.1.5 (ALG-calibration-errors).
+#include <catch2/catch.hpp>
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
+
+#include "calibration/calibration_errors.hpp"
+#include "geometry/rigid_transform.hpp"
+#include "geometry/rotation.hpp"
+#include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
+
+using namespace fovx;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+Mat4 pose(double roll_deg, double pitch_deg, double yaw_deg, const Vec3& t) {
+  return homogeneous_transform(rotation_b_from_s(EulerAngles{roll_deg * kDeg, pitch_deg * kDeg, yaw_deg * kDeg}), t);
+}
+
+}  // namespace
+
+TEST_CASE("the error measures by hand", "[ALG-calibration-errors][ERR-3.7][analytic]") {
+  // |Δt| = (0.03, 0.06, 0): mean 0.03 m. Euler angles (1, −2, 3)° against (0, 0, 0): mean 2°.
+  const CalibrationErrors e = calibration_errors(pose(1, -2, 3, Vec3(0.03, 0.01, 0.5)), pose(0, 0, 0, Vec3(0, 0.07, 0.5)));
+  CHECK(e.translation_m == Approx(0.03));
+  CHECK(e.rotation_deg == Approx(2.0));
+  // Yaw 179° against −179°: 2° across the wrap, not 358°; mean over three angles 2/3°.
+  CHECK(calibration_errors(pose(0, 0, 179, Vec3::Zero()), pose(0, 0, -179, Vec3::Zero())).rotation_deg ==
+        Approx(2.0 / 3.0));
+  Mat4 broken = Mat4::Identity();
+  broken(0, 3) = std::nan("");
+  CHECK(test::rejected_argument([&] { calibration_errors(broken, Mat4::Identity()); }) == "estimate");
+}
+
+TEST_CASE("the error measures are symmetric and vanish only at the truth", "[ALG-calibration-errors][property]") {
+  rc::prop("two random mountings within 80 degrees", [] {
+    const auto angle = [] { return *test::uniform(-80, 80); };
+    const Mat4 a = pose(angle(), angle(), angle(), Vec3(*test::uniform(-1, 1), *test::uniform(-1, 1), *test::uniform(-1, 1)));
+    const Mat4 b = pose(angle(), angle(), angle(), Vec3(*test::uniform(-1, 1), *test::uniform(-1, 1), *test::uniform(-1, 1)));
+    const CalibrationErrors ab = calibration_errors(a, b), ba = calibration_errors(b, a);
+    RC_ASSERT(std::abs(ab.translation_m - ba.translation_m) < 1e-12);
+    RC_ASSERT(std::abs(ab.rotation_deg - ba.rotation_deg) < 1e-9);
+    RC_ASSERT(calibration_errors(a, a).translation_m == 0.0);
+    RC_ASSERT(calibration_errors(a, a).rotation_deg < 1e-9);
+    // The mean of three absolute components lies between a third of the norm and the norm over √3.
+    const double norm = (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm();
+    RC_ASSERT(ab.translation_m >= norm / 3.0 - 1e-12);
+    RC_ASSERT(ab.translation_m <= norm / std::sqrt(3.0) + 1e-12);
+  });
+}
