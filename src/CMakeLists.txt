@@ -48,6 +48,7 @@ add_library(fovx
   sim/target_views.cpp
   sim/simulation.cpp
   sim/pictures.cpp
+  sim/extent_study.cpp
   calibration/line_features.cpp
   calibration/extrinsic_solver.cpp
   calibration/laser_target.cpp

@@ -15,3 +15,7 @@ target_link_libraries(fovx_bench_scan_dat PRIVATE fovx fovx_options)
 
 add_executable(fovx_bench_calibration calibration_study.cpp)
 target_link_libraries(fovx_bench_calibration PRIVATE fovx fovx_options)
+
+add_executable(fovx_bench_edge_hits edge_hits.cpp)
+target_link_libraries(fovx_bench_edge_hits PRIVATE fovx fovx_options)
+target_compile_definitions(fovx_bench_edge_hits PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
