@@ -29,8 +29,8 @@ struct CornerSearch {
 /// The corners of the largest dark triangle with a bright surround in a CV_8UC1 image, refined to
 /// subpixel (cv::cornerSubPix) and undistorted (ALG-undistort with the image's distortion about the
 /// principal point). nullopt with the reason in why_not, also when the triangle's smallest angle is
-/// below min_corner_angle_deg. The labels assume an upright camera and the
-/// apex above the base.
+/// below min_corner_angle_deg. The labels are the upright camera's first guess (apex above the base);
+/// ALG-leg-pairing decides from the data.
 /// spec: ALG-target-image-corners
 std::optional<ImageCorners> image_target_corners(const cv::Mat& grey, const DistortionCoefficients& distortion,
                                                  const Vec2& principal_point_px, const CornerSearch& search,

@@ -40,6 +40,15 @@ double crossing_parameter(const Vec2& e, const Vec2& f, const Vec2& p, const Vec
   return (w.x() * u.y() - w.y() * u.x()) / det;
 }
 
+// The index of the one side value whose sign the other two do not share; −1 when all three agree.
+int corner_alone_on_its_side(const std::array<double, 3>& side) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const bool here = side[k] > 0, next = side[(k + 1) % 3] > 0, after = side[(k + 2) % 3] > 0;
+    if (here != next && next == after) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 PairedViewOutcome outcome_at(const CalibrationView& view, const Mat3& K, const Mat4& T, const LegPairingOptions& o) {
   PairedViewOutcome out;
   out.pairing = paired_legs(view, K, T);
@@ -76,12 +85,7 @@ std::optional<LegPairing> paired_legs(const CalibrationView& view, const Mat3& K
   const std::array<Vec2, 3> corners{view.a_px, view.b_px, view.c_px};
   std::array<double, 3> side{};
   for (std::size_t k = 0; k < 3; ++k) side[k] = signed_point_line_distance_px(*e, *f, corners[k]);
-  int apex = -1;
-  for (int k = 0; k < 3; ++k) {
-    const double s_k = side[static_cast<std::size_t>(k)];
-    const double s_j = side[static_cast<std::size_t>((k + 1) % 3)], s_m = side[static_cast<std::size_t>((k + 2) % 3)];
-    if ((s_k > 0) != (s_j > 0) && (s_j > 0) == (s_m > 0)) apex = k;
-  }
+  const int apex = corner_alone_on_its_side(side);
   if (apex < 0) return std::nullopt;
   const int first = apex == 0 ? 1 : 0, second = 3 - apex - first;
   const double along_first = crossing_parameter(*e, *f, corners[static_cast<std::size_t>(apex)],
