@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -37,7 +38,7 @@ double smallest_angle_deg(const std::vector<cv::Point2f>& t) {
     const cv::Point2f u = t[(k + 1) % 3] - t[k], v = t[(k + 2) % 3] - t[k];
     const double lengths = static_cast<double>(std::hypot(u.x, u.y)) * static_cast<double>(std::hypot(v.x, v.y));
     const double cosine = static_cast<double>(u.dot(v)) / std::max(1e-9, lengths);
-    smallest = std::min(smallest, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI);
+    smallest = std::min(smallest, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi);
   }
   return smallest;
 }

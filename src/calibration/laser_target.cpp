@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/invalid_argument.hpp"
 #include "sensors/scan_geometry.hpp"
@@ -141,7 +142,7 @@ std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan,
     why_not = "the points between the peaks do not lie on a line (rms " + std::to_string(f.line_rms_m) + " m)";
     return std::nullopt;
   }
-  f.incidence_deg = std::asin(std::min(1.0, std::abs(f.line.m0.normalized().dot(f.line.n)))) * 180.0 / M_PI;
+  f.incidence_deg = std::asin(std::min(1.0, std::abs(f.line.m0.normalized().dot(f.line.n)))) * 180.0 / std::numbers::pi;
   if (f.incidence_deg > search.max_incidence_deg) {
     why_not = "degenerate view: the beams meet the target at " + std::to_string(f.incidence_deg) +
               " deg incidence (at most " + std::to_string(search.max_incidence_deg) + " deg)";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "geometry/rigid_transform.hpp"
@@ -11,7 +12,7 @@
 namespace fovx {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kMinViews = 6;
 
 CalibrationView labelled(const CalibrationView& view, int apex, int e_leg_end) {
@@ -82,6 +83,7 @@ std::optional<LegPairing> paired_legs(const CalibrationView& view, const Mat3& K
   const auto e = project_camera_point(K, transform_point(T_c_from_l, view.E_l_m));
   const auto f = project_camera_point(K, transform_point(T_c_from_l, view.F_l_m));
   if (!e || !f || !((*f - *e).norm() > 1e-9)) return std::nullopt;
+  const Vec2 scan = *f - *e;
   const std::array<Vec2, 3> corners{view.a_px, view.b_px, view.c_px};
   std::array<double, 3> side{};
   for (std::size_t k = 0; k < 3; ++k) side[k] = signed_point_line_distance_px(*e, *f, corners[k]);
@@ -100,9 +102,8 @@ std::optional<LegPairing> paired_legs(const CalibrationView& view, const Mat3& K
   p.e_leg_end = e_to_first <= e_to_second ? first : second;
   p.view = labelled(view, apex, p.e_leg_end);
   p.apex_margin_px = std::min({std::abs(side[0]), std::abs(side[1]), std::abs(side[2])});
-  p.leg_margin_px = 0.5 * std::abs(e_to_first - e_to_second) * (*f - *e).norm();
+  p.leg_margin_px = 0.5 * std::abs(e_to_first - e_to_second) * scan.norm();
   p.rms_px = calibration_residuals({p.view}, K, T_c_from_l).norm() / std::sqrt(2.0);
-  const Vec2 scan = *f - *e;
   p.crossing_angle_deg = std::min(line_angle_deg(scan, p.view.b_px - p.view.a_px),
                                   line_angle_deg(scan, p.view.c_px - p.view.a_px));
   return p;

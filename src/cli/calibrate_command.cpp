@@ -1,6 +1,5 @@
 #include "cli/calibrate_command.hpp"
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,10 +20,6 @@ namespace fovx::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-double rotation_difference_deg(const Mat4& a, const Mat4& b) {
-  return Eigen::AngleAxisd(Mat3(a.topLeftCorner<3, 3>().transpose() * b.topLeftCorner<3, 3>())).angle() * 180.0 / M_PI;
-}
 
 // The frame with the found corners and legs (green), and E, F projected with the solution (red), all
 // distorted back into the recorded image.
@@ -100,18 +95,16 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
                                 {"pairing_stable", calibration.pairing_stable}};
   if (data.truth) {
     const Mat4& truth = data.truth->T_c_from_l;
-    const double metres = (r.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
-    const double degrees = rotation_difference_deg(r.T_c_from_l, truth);
-    const double nominal_m = (data.manifest.T_c_from_l.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
-    const double nominal_deg = rotation_difference_deg(data.manifest.T_c_from_l, truth);
-    const CalibrationErrors study = calibration_errors(r.T_c_from_l, truth);
-    out << "against the truth: " << metres << " m and " << degrees << " deg off (the nominal mounting: " << nominal_m
-        << " m and " << nominal_deg << " deg); as §3.1.5 measures it: eps_t " << study.translation_m << " m, eps_phi "
-        << study.rotation_deg << " deg\n";
-    result["error_against_truth"] = {{"translation_m", metres},
-                                     {"rotation_deg", degrees},
-                                     {"eps_t_m", study.translation_m},
-                                     {"eps_phi_deg", study.rotation_deg}};
+    const CalibrationErrors found = calibration_errors(r.T_c_from_l, truth);
+    const CalibrationErrors nominal = calibration_errors(data.manifest.T_c_from_l, truth);
+    out << "against the truth: " << found.translation_norm_m << " m and " << found.rotation_angle_deg
+        << " deg off (the nominal mounting: " << nominal.translation_norm_m << " m and " << nominal.rotation_angle_deg
+        << " deg); as §3.1.5 measures it: eps_t " << found.translation_m << " m, eps_phi " << found.rotation_deg
+        << " deg\n";
+    result["error_against_truth"] = {{"translation_m", found.translation_norm_m},
+                                     {"rotation_deg", found.rotation_angle_deg},
+                                     {"eps_t_m", found.translation_m},
+                                     {"eps_phi_deg", found.rotation_deg}};
   }
   out.unsetf(std::ios::floatfield);
   const fs::path json_file =

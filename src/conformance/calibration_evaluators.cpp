@@ -92,7 +92,10 @@ json leg_pairing_eval(Inputs& in) {
 
 json calibration_errors_eval(Inputs& in) {
   const CalibrationErrors e = calibration_errors(in.mat4("estimate"), in.mat4("truth"));
-  return json{{"eps_t_m", e.translation_m}, {"eps_phi_deg", e.rotation_deg}};
+  return json{{"eps_t_m", e.translation_m},
+              {"eps_phi_deg", e.rotation_deg},
+              {"translation_norm_m", e.translation_norm_m},
+              {"rotation_angle_deg", e.rotation_angle_deg}};
 }
 
 }  // namespace

@@ -26,9 +26,12 @@ TEST_CASE("the error measures by hand", "[ALG-calibration-errors][ERR-3.7][analy
   const CalibrationErrors e = calibration_errors(pose(1, -2, 3, Vec3(0.03, 0.01, 0.5)), pose(0, 0, 0, Vec3(0, 0.07, 0.5)));
   CHECK(e.translation_m == Approx(0.03));
   CHECK(e.rotation_deg == Approx(2.0));
-  // Yaw 179° against −179°: 2° across the wrap, not 358°; mean over three angles 2/3°.
-  CHECK(calibration_errors(pose(0, 0, 179, Vec3::Zero()), pose(0, 0, -179, Vec3::Zero())).rotation_deg ==
-        Approx(2.0 / 3.0));
+  CHECK(e.translation_norm_m == Approx(std::sqrt(0.03 * 0.03 + 0.06 * 0.06)));
+  // Yaw 179° against −179°: 2° across the wrap, not 358°; mean over three angles 2/3°; one rotation
+  // about z by 2°.
+  const CalibrationErrors wrap = calibration_errors(pose(0, 0, 179, Vec3::Zero()), pose(0, 0, -179, Vec3::Zero()));
+  CHECK(wrap.rotation_deg == Approx(2.0 / 3.0));
+  CHECK(wrap.rotation_angle_deg == Approx(2.0));
   Mat4 broken = Mat4::Identity();
   broken(0, 3) = std::nan("");
   CHECK(test::rejected_argument([&] { calibration_errors(broken, Mat4::Identity()); }) == "estimate");
@@ -42,10 +45,13 @@ TEST_CASE("the error measures are symmetric and vanish only at the truth", "[ALG
     const CalibrationErrors ab = calibration_errors(a, b), ba = calibration_errors(b, a);
     RC_ASSERT(std::abs(ab.translation_m - ba.translation_m) < 1e-12);
     RC_ASSERT(std::abs(ab.rotation_deg - ba.rotation_deg) < 1e-9);
+    RC_ASSERT(std::abs(ab.rotation_angle_deg - ba.rotation_angle_deg) < 1e-9);
+    RC_ASSERT(calibration_errors(a, a).rotation_angle_deg < 1e-6);
     RC_ASSERT(calibration_errors(a, a).translation_m == 0.0);
     RC_ASSERT(calibration_errors(a, a).rotation_deg < 1e-9);
     // The mean of three absolute components lies between a third of the norm and the norm over √3.
     const double norm = (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm();
+    RC_ASSERT(std::abs(ab.translation_norm_m - norm) < 1e-12);
     RC_ASSERT(ab.translation_m >= norm / 3.0 - 1e-12);
     RC_ASSERT(ab.translation_m <= norm / std::sqrt(3.0) + 1e-12);
   });

@@ -1,12 +1,12 @@
 // The whole calibration on the simulated calib-target dataset: the corners the camera sees, and the
 // mounting solved from 30 views against the truth the simulator knows.
-#include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <unistd.h>
 
+#include "calibration/calibration_errors.hpp"
 #include "calibration/dataset_calibration.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -82,14 +82,11 @@ TEST_CASE("calibrating the simulated dataset recovers the true mounting better t
   int used = 0;
   for (const auto& p : c.pairs) used += p.view ? 1 : 0;
   CHECK(used >= 26);
-  const Mat4& truth = s.data.truth->T_c_from_l;
-  const Mat4& found = c.result->T_c_from_l;
-  const double metres = (found.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm();
-  const double degrees =
-      Eigen::AngleAxisd(Mat3(found.topLeftCorner<3, 3>().transpose() * truth.topLeftCorner<3, 3>())).angle() * 180 / M_PI;
-  INFO("off by " << metres << " m and " << degrees << " deg; rms " << c.result->rms_residual_px << " px");
-  CHECK(metres < 0.02);
-  CHECK(degrees < 1.0);
+  const CalibrationErrors e = calibration_errors(c.result->T_c_from_l, s.data.truth->T_c_from_l);
+  INFO("off by " << e.translation_norm_m << " m and " << e.rotation_angle_deg << " deg; rms "
+                 << c.result->rms_residual_px << " px");
+  CHECK(e.translation_norm_m < 0.02);
+  CHECK(e.rotation_angle_deg < 1.0);
   CHECK_FALSE(c.result->likely_local_minimum);
 }
 
@@ -125,9 +122,7 @@ TEST_CASE("a camera mounted upside down: the data pair the legs against the upri
   }
   CHECK(used >= 26);
   CHECK(c.pairing_stable);
-  const Mat4 truth = turn * s.data.truth->T_c_from_l;
-  const Mat4& found = c.result->T_c_from_l;
-  CHECK((found.topRightCorner<3, 1>() - truth.topRightCorner<3, 1>()).norm() < 0.02);
-  CHECK(Eigen::AngleAxisd(Mat3(found.topLeftCorner<3, 3>().transpose() * truth.topLeftCorner<3, 3>())).angle() * 180 / M_PI <
-        1.0);
+  const CalibrationErrors e = calibration_errors(c.result->T_c_from_l, turn * s.data.truth->T_c_from_l);
+  CHECK(e.translation_norm_m < 0.02);
+  CHECK(e.rotation_angle_deg < 1.0);
 }

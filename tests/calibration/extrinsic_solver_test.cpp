@@ -3,6 +3,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
+#include "calibration/calibration_errors.hpp"
 #include "calibration/extrinsic_solver.hpp"
 #include "support/calibration_views.hpp"
 #include "support/geometry_generators.hpp"
@@ -12,9 +13,7 @@ using namespace fovx;
 
 namespace {
 
-double rotation_error_deg(const Mat4& a, const Mat4& b) {
-  return Eigen::AngleAxisd(Mat3(a.topLeftCorner<3, 3>().transpose() * b.topLeftCorner<3, 3>())).angle() * 180.0 / M_PI;
-}
+double rotation_error_deg(const Mat4& a, const Mat4& b) { return calibration_errors(a, b).rotation_angle_deg; }
 
 }  // namespace
 

@@ -76,9 +76,7 @@ TEST_CASE("a pairing counts only when both margins reach the minimum", "[ALG-leg
   CHECK_FALSE(pairing_is_unambiguous(p, o));
   // A scan line that misses the triangle (all corners below v = 150 in the hand camera) pairs nothing.
   const CalibrationView missed{Vec2(200, 160), Vec2(100, 250), Vec2(300, 250), Vec3(-1, 0, 2), Vec3(1, 0, 2)};
-  Mat3 K;
-  K << 100, 0, 200, 0, 100, 150, 0, 0, 1;
-  CHECK_FALSE(paired_legs(missed, K, Mat4::Identity()));
+  CHECK_FALSE(paired_legs(missed, hand_camera(), Mat4::Identity()));
 }
 
 TEST_CASE("any order of an exact view's corners is paired back at the true mounting", "[ALG-leg-pairing][property]") {

@@ -192,7 +192,10 @@ def calibration_errors(estimate, truth_):
     angles = [Rotation.from_matrix(M[:3, :3]).as_euler("ZYX") for M in (estimate, truth_)]
     wrapped = np.abs((angles[0] - angles[1] + np.pi) % (2 * np.pi) - np.pi)
     return {"eps_t_m": float(np.mean(np.abs(estimate[:3, 3] - truth_[:3, 3]))),
-            "eps_phi_deg": float(np.degrees(np.mean(wrapped)))}
+            "eps_phi_deg": float(np.degrees(np.mean(wrapped))),
+            "translation_norm_m": float(np.linalg.norm(estimate[:3, 3] - truth_[:3, 3])),
+            "rotation_angle_deg": float(np.degrees(
+                Rotation.from_matrix(estimate[:3, :3].T @ truth_[:3, :3]).magnitude()))}
 
 
 def euler_pose(zyx_deg, t):
