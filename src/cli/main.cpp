@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
   std::string map_view;
   auto* map = app.add_subcommand("map", "Laser-only mapping of a dataset into an OctoMap .bt with a remedy of §3.2");
   map->add_option("dataset", map_request.dataset_dir, "Dataset directory (docs/dataset.md)");
-  map->add_option("-o,--output", map_request.output_bt, "Map to write (.bt; the summary .json and the views .png beside it)")
+  map->add_option("-o,--output", map_request.output_bt, "Map to write (.bt, or .ot with every log-odds value; the summary .json and the views .png beside it)")
       ->required();
   map->add_option("--preset", map_choice.preset, "plain, A2, A3, B1…B4, andert, C1…C4 (Table 3.1); default C4");
   map->add_option("--integration", map_choice.integration, "plain, A, B, andert or C, with the parameters below");

@@ -41,6 +41,11 @@ bool write_view(const octomap::OcTree& map, const fs::path& png) {
   return cv::imwrite(png.string(), occupancy_views(map));
 }
 
+// .ot keeps every node's log-odds (OctoMap's full format); .bt only each leaf's occupancy state.
+bool write_map(const octomap::OcTree& map, const fs::path& file) {
+  return file.extension() == ".ot" ? map.write(file.string()) : map.writeBinaryConst(file.string());
+}
+
 }  // namespace
 
 ApproachConfig chosen_approach(const ApproachChoice& c) {
@@ -90,7 +95,7 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
 
   const fs::path bt = request.output_bt;
   if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
-  if (!map->writeBinaryConst(bt.string())) {
+  if (!write_map(*map, bt)) {
     err << "fovx map: " << bt.string() << ": cannot be written\n";
     return 2;
   }
