@@ -6,6 +6,7 @@ add_library(fovx
   geometry/printed_forms.cpp
   geometry/rigid_transform.cpp
   geometry/pose_extrapolation.cpp
+  geometry/navigation_history.cpp
   geometry/motion_compensation.cpp
   geometry/local_frame.cpp
   core/random.cpp
@@ -19,6 +20,7 @@ add_library(fovx
   sensors/beam_model.cpp
   sensors/inverse_sensor_model.cpp
   sensors/camera_model.cpp
+  sensors/camera.cpp
   sensors/distortion.cpp
   sensors/presets.cpp
   sensors/printed_forms.cpp
@@ -32,6 +34,7 @@ add_library(fovx
   map/occupancy.cpp
   map/ray_update.cpp
   map/octree_integration.cpp
+  map/occupancy_map.cpp
   map/free_marking.cpp
   map/free_marking_approaches.cpp
   map/dataset_rays.cpp

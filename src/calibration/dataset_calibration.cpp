@@ -40,9 +40,8 @@ CalibrationPair pair_of(const dataset::Dataset& data, const std::vector<cv::Mat>
     return pair;
   }
   const auto& camera = data.manifest.camera;
-  const DistortionCoefficients distortion = distortion_from_opencv(camera.distortion, camera.fx_px);
-  const auto corners = image_target_corners(images[static_cast<std::size_t>(pair.frame)], distortion,
-                                            Vec2(camera.cx_px, camera.cy_px), options.image, why);
+  const auto corners = image_target_corners(images[static_cast<std::size_t>(pair.frame)], camera.distortion_px(),
+                                            camera.principal_point_px(), options.image, why);
   if (!corners) {
     pair.why_not = "image: " + why;
     return pair;

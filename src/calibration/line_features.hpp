@@ -10,8 +10,6 @@
 
 namespace fovx {
 
-using Vec2 = Eigen::Vector2d;
-
 /// d(ab, e) = ‖eb × ab‖ / ‖ab‖, the distance of e from the line through a and b (pixels, ≥ 0).
 /// a = b is rejected (InvalidArgument naming b).
 /// spec: EQ-3.1

@@ -27,8 +27,8 @@ void write_overlay(const cv::Mat& grey, const CalibrationPair& pair, const datas
                    const fs::path& file) {
   cv::Mat colour;
   cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
-  const DistortionCoefficients k = distortion_from_opencv(m.camera.distortion, m.camera.fx_px);
-  const Vec2 principal(m.camera.cx_px, m.camera.cy_px);
+  const DistortionCoefficients k = m.camera.distortion_px();
+  const Vec2 principal = m.camera.principal_point_px();
   const auto image_point = [&](const Vec2& ideal) {
     const Vec2 q = distort(k, principal, ideal);
     return cv::Point2d(q.x(), q.y());

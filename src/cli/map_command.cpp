@@ -12,6 +12,7 @@
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "map/dataset_rays.hpp"
+#include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
 #include "map/map_view.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "core/vector_types.hpp"
 
 namespace fovx {
 

@@ -9,7 +9,7 @@
 
 #include "geometry/local_frame.hpp"
 #include "geometry/pose_extrapolation.hpp"
-#include "sensors/distortion.hpp"
+#include "sensors/camera.hpp"
 
 namespace fovx::dataset {
 
@@ -26,26 +26,13 @@ struct LaserDescription {
   double max_range_m = 0.0;
 };
 
-struct CameraDescription {
-  std::string model;
-  int width_px = 0;
-  int height_px = 0;
-  double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
-  OpenCvDistortion distortion;
-  /// K of the ideal (undistorted) image.
-  Mat3 camera_matrix() const {
-    Mat3 K;
-    K << fx_px, 0.0, cx_px, 0.0, fy_px, cy_px, 0.0, 0.0, 1.0;
-    return K;
-  }
-};
-
 struct Manifest {
   std::string name;
   std::string description;
   Geodetic origin;                  ///< WGS84 origin of the local NED frame o
   LaserDescription laser;
-  CameraDescription camera;
+  std::string camera_model;
+  Camera camera;
   Mat4 T_b_from_c = Mat4::Identity();
   Mat4 T_c_from_l = Mat4::Identity();
   bool has_truth = false;

@@ -47,9 +47,8 @@ LaserDescription laser_from(const JsonField& f) {
   return l;
 }
 
-CameraDescription camera_from(const JsonField& f) {
-  CameraDescription c;
-  c.model = f.has("model") ? f["model"].text() : "";
+Camera camera_from(const JsonField& f) {
+  Camera c;
   c.width_px = f["width_px"].integer_in(1, 100000);
   c.height_px = f["height_px"].integer_in(1, 100000);
   c.fx_px = f["fx_px"].positive();
@@ -76,6 +75,7 @@ Manifest manifest_from(const LocatedJson& doc) {
   m.description = root.has("description") ? root["description"].text() : "";
   m.origin = geodetic_from(root["origin_wgs84"]);
   m.laser = laser_from(root["laser"]);
+  m.camera_model = root["camera"].has("model") ? root["camera"]["model"].text() : "";
   m.camera = camera_from(root["camera"]);
   m.T_b_from_c = transform_from(root["extrinsics"]["T_b_from_c"]);
   m.T_c_from_l = transform_from(root["extrinsics"]["T_c_from_l"]);
@@ -187,7 +187,7 @@ std::vector<LaserScan> scans_from(const fs::path& dir, const LaserDescription& l
   return scans;
 }
 
-void verify_image(const CameraFrame& frame, const CameraDescription& camera, RowCells& cells) {
+void verify_image(const CameraFrame& frame, const Camera& camera, RowCells& cells) {
   const cv::Mat image = cv::imread(frame.image.string(), cv::IMREAD_UNCHANGED);
   if (image.empty()) return cells.problem("image", frame.image.string() + " cannot be read as an image");
   if (image.type() != CV_8UC1) cells.problem("image", frame.image.string() + " is not 8-bit grey");
@@ -198,7 +198,7 @@ void verify_image(const CameraFrame& frame, const CameraDescription& camera, Row
   }
 }
 
-std::vector<CameraFrame> frames_from(const fs::path& dir, const CameraDescription& camera, const ReadOptions& options,
+std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, const ReadOptions& options,
                                      DatasetReport& report) {
   const TextTable table = read_text_table(dir / files::frames);
   std::vector<CameraFrame> frames;

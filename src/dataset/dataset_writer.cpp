@@ -1,9 +1,11 @@
 #include "dataset/dataset_writer.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
+#include "core/invalid_argument.hpp"
 #include "core/text_table.hpp"
 
 namespace fovx::dataset {
@@ -29,7 +31,9 @@ std::string pose_cells(const PoseAtTime& p) {
 
 json manifest_json(const Manifest& m) {
   const LaserDescription& l = m.laser;
-  const CameraDescription& c = m.camera;
+  const Camera& c = m.camera;
+  // The format describes rectangular pixels; what EQ-2.29 leaves of cot 90° in floating point is no shear.
+  if (std::abs(c.skew_px) > 1e-9) throw InvalidArgument("camera.skew_px", "the dataset format has no skew");
   json j;
   j["format"] = "fovx-dataset";
   j["format_version"] = kFormatVersion;
@@ -51,7 +55,7 @@ json manifest_json(const Manifest& m) {
                 {"invalid_readings", "REP-117: nan = invalid, inf = no echo within max_range_m, -inf = closer "
                                      "than min_range_m"},
                 {"file", files::scans}};
-  j["camera"] = {{"model", c.model},
+  j["camera"] = {{"model", m.camera_model},
                  {"width_px", c.width_px},
                  {"height_px", c.height_px},
                  {"fx_px", c.fx_px},

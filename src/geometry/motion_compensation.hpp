@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "geometry/pose_extrapolation.hpp"
+#include "geometry/navigation_history.hpp"
 
 namespace fovx {
 
@@ -25,6 +25,12 @@ struct LaserPlatform {
 /// spec: EQ-2.20
 std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
                                               const LaserPlatform& platform);
+
+/// The same with a history and a mounting that were checked once (for a whole recording).
+/// spec: EQ-2.20
+std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
+                                              const NavigationHistory& navigation,
+                                              const Transform<frame::b, frame::l>& T_b_from_l);
 
 /// T_o_from_l at time t_s: EQ-2.13 from the latest solution valid at or before t_s, then T_b_from_l. Its
 /// translation is the laser's position in o, the origin of the beam measured at t_s.

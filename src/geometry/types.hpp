@@ -2,13 +2,9 @@
 // spec: spec/2.2-frames.md — the vocabulary shared by the geometry functions.
 // Frame names follow spec/conventions.md: T_a_from_b maps coordinates in frame b to frame a.
 
-#include <Eigen/Core>
+#include "core/vector_types.hpp"
 
 namespace fovx {
-
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
-using Mat4 = Eigen::Matrix4d;
 
 /// Attitude of frame s relative to frame b in the z-y'-x'' sequence (yaw Ψ, then pitch Θ, then roll Φ).
 struct EulerAngles {

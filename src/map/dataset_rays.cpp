@@ -1,6 +1,7 @@
 #include "map/dataset_rays.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "geometry/motion_compensation.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -21,30 +22,47 @@ void count_skipped(double r, RayCounts& counts) {
 
 }  // namespace
 
+std::optional<NavigationHistory> navigation_history(const dataset::Dataset& data) {
+  if (data.navigation.empty()) return std::nullopt;
+  std::vector<NavigationSolution> solutions;
+  std::vector<double> t_publish_s;
+  for (const auto& record : data.navigation) {
+    solutions.push_back(record.solution);
+    t_publish_s.push_back(record.t_publish_s);
+  }
+  return NavigationHistory(std::move(solutions), std::move(t_publish_s));
+}
+
 std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts& counts) {
-  LaserPlatform platform;
-  platform.T_b_from_l = data.manifest.T_b_from_c * data.manifest.T_c_from_l;
-  for (const auto& record : data.navigation) platform.navigation.push_back(record.solution);
+  const std::optional<NavigationHistory> navigation = navigation_history(data);
+  const double first_solution_s = navigation ? navigation->solutions().front().t_nav_s : INFINITY;
+  const auto T_b_from_l = Transform<frame::b, frame::l>::from_matrix(
+      data.manifest.T_b_from_c * data.manifest.T_c_from_l, "T_b_from_l");
   std::vector<ScanRays> scans;
   for (const dataset::LaserScan& scan : data.scans) {
     std::vector<TimedLaserPoint> points, origins;
+    ScanRays rays{scan.index, {}};
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
       const double r = scan.ranges_m[i];
       const double t = scan.t_start_s + static_cast<double>(i) * scan.beam_dt_s;
       if (!std::isfinite(r)) {
         count_skipped(r, counts);
-      } else if (platform.navigation.empty() || t < platform.navigation.front().t_nav_s) {
+      } else if (t < first_solution_s) {
         ++counts.before_navigation;
       } else {
         points.push_back({t, point_l_line_scanner(r, beam_angle(data.manifest.laser, i))});
         origins.push_back({t, Vec3::Zero()});
+        rays.rays.push_back(LaserRay{Vec3::Zero(), Vec3::Zero(), t, r, static_cast<int>(i)});
       }
     }
     counts.used += static_cast<long long>(points.size());
-    ScanRays rays;
     if (!points.empty()) {
-      rays.ends_o = points_o_motion_compensated(points, platform);
-      rays.origins_o = points_o_motion_compensated(origins, platform);
+      const std::vector<Vec3> ends_o = points_o_motion_compensated(points, *navigation, T_b_from_l);
+      const std::vector<Vec3> origins_o = points_o_motion_compensated(origins, *navigation, T_b_from_l);
+      for (std::size_t k = 0; k < rays.rays.size(); ++k) {
+        rays.rays[k].origin_o = origins_o[k];
+        rays.rays[k].end_o = ends_o[k];
+      }
     }
     scans.push_back(std::move(rays));
   }

@@ -4,8 +4,11 @@
 
 #include <vector>
 
+#include <optional>
+
 #include "dataset/dataset.hpp"
-#include "map/free_marking_approaches.hpp"
+#include "geometry/navigation_history.hpp"
+#include "map/scan_rays.hpp"
 
 namespace fovx {
 
@@ -17,6 +20,9 @@ struct RayCounts {
   long long invalid = 0;              ///< nan
   long long before_navigation = 0;    ///< measured before the first navigation solution's validity
 };
+
+/// The dataset's navigation solutions with their publication times, checked once; nullopt without any.
+std::optional<NavigationHistory> navigation_history(const dataset::Dataset& data);
 
 /// One ScanRays per scan, with the manifest's mounting (T_b_from_c·T_c_from_l) and the navigation
 /// solution valid last before each beam (an offline map may use solutions published after the beam).

@@ -7,9 +7,6 @@
 #include "map/occupancy.hpp"
 
 namespace fovx {
-namespace {
-
-}  // namespace
 
 ApproachConfig approach_preset(const std::string& preset) {
   using A = FreeMarkingApproach;
@@ -31,86 +28,66 @@ std::vector<std::string> approach_preset_names() {
   return {"plain", "A2", "A3", "B1", "B2", "B3", "B4", "andert", "C1", "C2", "C3", "C4"};
 }
 
-FreeMarkingMapper::FreeMarkingMapper(double resolution_m, ApproachConfig config, InverseSensorModel model, bool clamping)
-    : resolution_m_(resolution_m), config_(std::move(config)), model_(model) {
+namespace {
+
+double insert_resolution(double resolution_m, const ApproachConfig& config) {
   require_positive(resolution_m, "resolution_m");
-  if (config_.approach == FreeMarkingApproach::A && (config_.a_extra_levels < 1 || config_.a_extra_levels > 4)) {
+  if (config.approach == FreeMarkingApproach::A && (config.a_extra_levels < 1 || config.a_extra_levels > 4)) {
     throw InvalidArgument("a_extra_levels", "must lie in [1, 4]");
   }
-  if (config_.approach == FreeMarkingApproach::B && config_.b_buffered_scans < 1) {
+  if (config.approach == FreeMarkingApproach::B && config.b_buffered_scans < 1) {
     throw InvalidArgument("b_buffered_scans", "must be ≥ 1");
   }
-  const double insert_resolution = resolution_m / std::pow(2.0, config_.a_extra_levels);
-  tree_ = std::make_unique<octomap::OcTree>(insert_resolution);
-  configure_clamping(*tree_, clamping);
+  return resolution_m / std::pow(2.0, config.a_extra_levels);
 }
 
-void FreeMarkingMapper::apply(const std::vector<CellUpdate>& updates) {
-  integrate_updates(*tree_, updates);
-  statistics_.cell_updates += static_cast<long long>(updates.size());
-}
+}  // namespace
 
-void FreeMarkingMapper::apply_tracking_occupancy(const std::vector<CellUpdate>& updates) {
-  const double occupied_above = log_odds(model_.p_unknown);
-  integrate_updates_visiting(*tree_, updates, {}, [&](const octomap::OcTreeKey& key, const octomap::OcTreeNode& node) {
-    if (node.getLogOdds() > occupied_above) occupied_.insert(key);
-    else occupied_.erase(key);
-  });
-  statistics_.cell_updates += static_cast<long long>(updates.size());
-}
+FreeMarkingMapper::FreeMarkingMapper(double resolution_m, ApproachConfig config, InverseSensorModel model, bool clamping)
+    : resolution_m_(resolution_m),
+      config_(std::move(config)),
+      model_(model),
+      map_(insert_resolution(resolution_m, config_), clamping,
+           config_.approach == FreeMarkingApproach::C ? OccupiedCellTracking::on : OccupiedCellTracking::off,
+           model.p_unknown) {}
 
-void FreeMarkingMapper::insert_ray(const Vec3& origin, const Vec3& end) {
-  apply(ray_update(origin, end, tree_->getResolution(), model_));
-}
-
-void FreeMarkingMapper::insert_ray_conditionally(const Vec3& origin, const Vec3& end) {
-  const std::vector<CellUpdate> updates = ray_update(origin, end, tree_->getResolution(), model_);
-  const bool hit = (end - origin).norm() <= model_.z_max_m;
-  std::vector<CellSymbol> symbols;
-  symbols.reserve(updates.size());
-  for (std::size_t k = 0; k < updates.size(); ++k) {
-    const bool occupied = occupied_.count(octree_key(updates[k].key)) > 0;
-    symbols.push_back(hit && k + 1 == updates.size() ? CellSymbol::end
-                      : occupied                      ? CellSymbol::occupied
-                                                      : CellSymbol::free_or_unknown);
-  }
-  const FreeMarkingOutcome outcome = conditional_free_marking(symbols, config_.c_tolerances);
-  std::vector<CellUpdate> applied;
-  applied.reserve(updates.size());
-  for (std::size_t k = 0; k < updates.size(); ++k) {
-    if (outcome.applied[k]) applied.push_back(updates[k]);
-  }
-  apply_tracking_occupancy(applied);
+MapStatistics FreeMarkingMapper::statistics() const {
+  MapStatistics s = statistics_;
+  s.cell_updates = map_.cell_updates();
+  return s;
 }
 
 void FreeMarkingMapper::add_scan(const ScanRays& scan) {
-  if (scan.origins_o.size() != scan.ends_o.size()) throw InvalidArgument("scan", "needs one origin per end point");
   ++statistics_.scans;
-  statistics_.rays += static_cast<long long>(scan.ends_o.size());
+  statistics_.rays += static_cast<long long>(scan.rays.size());
+  const FreeMarkingRule plain = FreeMarkingRule::plain();
   switch (config_.approach) {
     case FreeMarkingApproach::plain:
     case FreeMarkingApproach::A:
-      for (std::size_t k = 0; k < scan.ends_o.size(); ++k) insert_ray(scan.origins_o[k], scan.ends_o[k]);
+      for (const LaserRay& ray : scan.rays) map_.integrate_ray(ray.origin_o, ray.end_o, model_, plain);
       return;
-    case FreeMarkingApproach::C:
-      for (std::size_t k = 0; k < scan.ends_o.size(); ++k) insert_ray_conditionally(scan.origins_o[k], scan.ends_o[k]);
+    case FreeMarkingApproach::C: {
+      const FreeMarkingRule rule = FreeMarkingRule::approach_c(config_.c_tolerances);
+      for (const LaserRay& ray : scan.rays) map_.integrate_ray(ray.origin_o, ray.end_o, model_, rule);
       return;
+    }
     case FreeMarkingApproach::andert: {
       std::vector<std::vector<CellUpdate>> rays;
-      for (std::size_t k = 0; k < scan.ends_o.size(); ++k) {
-        rays.push_back(ray_update(scan.origins_o[k], scan.ends_o[k], tree_->getResolution(), model_));
-      }
-      apply(andert_scan_updates(rays));
+      for (const LaserRay& ray : scan.rays) rays.push_back(ray_update(ray.origin_o, ray.end_o, map_.resolution_m(), model_));
+      map_.integrate_updates(andert_scan_updates(rays));
       return;
     }
     case FreeMarkingApproach::B: {
-      if (scan.ends_o.empty()) return;
-      buffered_points_.push_back(scan.ends_o);
+      if (scan.rays.empty()) return;
+      std::vector<Vec3> points;
+      points.reserve(scan.rays.size());
+      for (const LaserRay& ray : scan.rays) points.push_back(ray.end_o);
+      buffered_points_.push_back(std::move(points));
       if (static_cast<int>(buffered_points_.size()) > config_.b_buffered_scans) buffered_points_.pop_front();
       // One sensor origin for the whole buffer: the newest scan's (§3.2.2; Fig. 3.20 blames it).
-      const Vec3 origin = scan.origins_o[scan.origins_o.size() / 2];
-      for (const auto& points : buffered_points_) {
-        for (const Vec3& p : points) insert_ray(origin, p);
+      const Vec3 origin = scan.rays[scan.rays.size() / 2].origin_o;
+      for (const auto& buffered : buffered_points_) {
+        for (const Vec3& p : buffered) map_.integrate_ray(origin, p, model_, plain);
       }
       return;
     }
@@ -118,12 +95,13 @@ void FreeMarkingMapper::add_scan(const ScanRays& scan) {
 }
 
 std::unique_ptr<octomap::OcTree> FreeMarkingMapper::map_at_resolution() const {
-  if (config_.a_extra_levels == 0) return std::make_unique<octomap::OcTree>(*tree_);
+  const octomap::OcTree& tree = map_.tree();
+  if (config_.a_extra_levels == 0) return std::make_unique<octomap::OcTree>(tree);
   auto map = std::make_unique<octomap::OcTree>(resolution_m_);
-  map->setClampingThresMin(tree_->getClampingThresMin());
-  map->setClampingThresMax(tree_->getClampingThresMax());
-  const unsigned depth = tree_->getTreeDepth() - static_cast<unsigned>(config_.a_extra_levels);
-  for (auto it = tree_->begin_leafs(depth), end = tree_->end_leafs(); it != end; ++it) {
+  map->setClampingThresMin(tree.getClampingThresMin());
+  map->setClampingThresMax(tree.getClampingThresMax());
+  const unsigned depth = tree.getTreeDepth() - static_cast<unsigned>(config_.a_extra_levels);
+  for (auto it = tree.begin_leafs(depth), end = tree.end_leafs(); it != end; ++it) {
     // A leaf above the read-out depth stands for all its cells; OctoMap keeps inner nodes at the
     // maximum of their children (EQ-2.63), which is what approach A reads.
     const double size = it.getSize();

@@ -6,11 +6,11 @@
 #include <memory>
 #include <octomap/OcTree.h>
 #include <string>
-#include <unordered_set>
 #include <vector>
 
 #include "map/free_marking.hpp"
-#include "map/octree_integration.hpp"
+#include "map/occupancy_map.hpp"
+#include "map/scan_rays.hpp"
 
 namespace fovx {
 
@@ -31,12 +31,6 @@ ApproachConfig approach_preset(const std::string& preset);
 /// The names approach_preset knows, in order.
 std::vector<std::string> approach_preset_names();
 
-/// The beams of one scan in o: each from its own origin (motion compensation, EQ-2.20) to its point.
-struct ScanRays {
-  std::vector<Vec3> origins_o;
-  std::vector<Vec3> ends_o;
-};
-
 struct MapStatistics {
   long long scans = 0;
   long long rays = 0;
@@ -54,23 +48,18 @@ public:
   /// The map at d_m: the tree itself, or for A the fine tree read out λ levels up (max of the children).
   std::unique_ptr<octomap::OcTree> map_at_resolution() const;
 
-  const octomap::OcTree& tree() const { return *tree_; }
-  const MapStatistics& statistics() const { return statistics_; }
+  const octomap::OcTree& tree() const { return map_.tree(); }
+  /// The map owner, for writers of other rays into the same tree (the fused map of §4.5).
+  OccupancyMap& map() { return map_; }
+  /// Scans and rays added here; cell updates of every writer of the map.
+  MapStatistics statistics() const;
 
 private:
-  void insert_ray(const Vec3& origin, const Vec3& end);
-  void insert_ray_conditionally(const Vec3& origin, const Vec3& end);
-  void apply(const std::vector<CellUpdate>& updates);
-  void apply_tracking_occupancy(const std::vector<CellUpdate>& updates);
-
   double resolution_m_;
   ApproachConfig config_;
   InverseSensorModel model_;
-  std::unique_ptr<octomap::OcTree> tree_;
+  OccupancyMap map_;
   std::deque<std::vector<Vec3>> buffered_points_;  ///< B: the last j scans' points
-  /// C: the keys whose log-odds are > 0 (p > p_unknown), kept with every update, so that reading a
-  /// cell's symbol is a hash lookup instead of a second walk down the tree.
-  std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> occupied_;
   MapStatistics statistics_;
 };
 

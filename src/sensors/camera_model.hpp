@@ -10,7 +10,6 @@
 
 namespace fovx {
 
-using Vec2 = Eigen::Vector2d;
 using Mat34 = Eigen::Matrix<double, 3, 4>;
 
 /// The interior orientation of eq. 2.29.

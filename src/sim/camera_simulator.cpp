@@ -7,23 +7,14 @@
 
 namespace fovx::sim {
 
-Mat3 camera_matrix_of(const CameraSimConfig& config) {
-  CameraIntrinsics in;
-  in.camera_constant_m = config.focal_length_px * in.pixel_pitch_x_m;
-  in.pixel_pitch_y_m = in.pixel_pitch_x_m;
-  in.x0_px = config.cx_px;
-  in.y0_px = config.cy_px;
-  return camera_matrix(in);
-}
-
-std::vector<Vec3> pixel_rays_c(const CameraSimConfig& config) {
-  const Mat3 K = camera_matrix_of(config);
-  const DistortionCoefficients k = distortion_from_opencv(config.distortion, config.focal_length_px);
-  const Vec2 principal(config.cx_px, config.cy_px);
+std::vector<Vec3> pixel_rays_c(const Camera& camera) {
+  const Mat3 K = camera.camera_matrix();
+  const DistortionCoefficients k = camera.distortion_px();
+  const Vec2 principal = camera.principal_point_px();
   std::vector<Vec3> rays;
-  rays.reserve(static_cast<std::size_t>(config.width_px) * static_cast<std::size_t>(config.height_px));
-  for (int v = 0; v < config.height_px; ++v) {
-    for (int u = 0; u < config.width_px; ++u) {
+  rays.reserve(static_cast<std::size_t>(camera.width_px) * static_cast<std::size_t>(camera.height_px));
+  for (int v = 0; v < camera.height_px; ++v) {
+    for (int u = 0; u < camera.width_px; ++u) {
       const Vec2 observed(u, v);
       rays.push_back(ray_c_from_pixel(K, undistort(k, principal, observed)));
     }
@@ -31,15 +22,15 @@ std::vector<Vec3> pixel_rays_c(const CameraSimConfig& config) {
   return rays;
 }
 
-cv::Mat render_image(const Scene& scene, const CameraSimConfig& config, const std::vector<Vec3>& rays_c,
-                     const Mat4& T_o_from_c, Rng& rng) {
-  cv::Mat image(config.height_px, config.width_px, CV_8UC1);
+cv::Mat render_image(const Scene& scene, const Camera& camera, const CameraSimConfig& config,
+                     const std::vector<Vec3>& rays_c, const Mat4& T_o_from_c, Rng& rng) {
+  cv::Mat image(camera.height_px, camera.width_px, CV_8UC1);
   const Mat3 R = T_o_from_c.topLeftCorner<3, 3>();
   const Vec3 origin = T_o_from_c.topRightCorner<3, 1>();
   std::size_t index = 0;
-  for (int v = 0; v < config.height_px; ++v) {
+  for (int v = 0; v < camera.height_px; ++v) {
     auto* row = image.ptr<unsigned char>(v);
-    for (int u = 0; u < config.width_px; ++u, ++index) {
+    for (int u = 0; u < camera.width_px; ++u, ++index) {
       const Ray ray{origin, R * rays_c[index]};
       const auto hit = first_hit(scene, ray, config.max_range_m);
       const double grey = hit ? shaded_grey(scene, *hit) : sky_grey(scene.sky, ray.direction_o);

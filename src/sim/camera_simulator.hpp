@@ -6,33 +6,25 @@
 #include <vector>
 
 #include "core/random.hpp"
-#include "sensors/distortion.hpp"
+#include "sensors/camera.hpp"
 #include "sim/scene.hpp"
 
 namespace fovx::sim {
 
+/// What the simulator adds to the camera model: when it exposes, how noisy, how far it sees.
 struct CameraSimConfig {
-  int width_px = 640;
-  int height_px = 480;
-  double focal_length_px = 580.0;
-  double cx_px = 319.5;
-  double cy_px = 239.5;
-  OpenCvDistortion distortion;      ///< of the observed image (zero: an ideal pinhole)
   double frame_rate_hz = 30.0;
   double first_exposure_s = 0.0;    ///< exposures at first + k / rate, asynchronous to the scans
   double pixel_noise_grey = 2.0;    ///< σ of the Gaussian pixel noise, in grey levels (0…255)
   double max_range_m = 500.0;       ///< farther surfaces are drawn as sky
 };
 
-/// K of the configuration (square pixels, no shear).
-Mat3 camera_matrix_of(const CameraSimConfig& config);
-
 /// The unit direction in c of every pixel's centre, row-major; with distortion the observed pixel is
 /// undistorted first (ALG-undistort), so the image shows the distortion.
-std::vector<Vec3> pixel_rays_c(const CameraSimConfig& config);
+std::vector<Vec3> pixel_rays_c(const Camera& camera);
 
 /// One exposure from the camera pose T_o_from_c: CV_8UC1, height × width.
-cv::Mat render_image(const Scene& scene, const CameraSimConfig& config, const std::vector<Vec3>& rays_c,
-                     const Mat4& T_o_from_c, Rng& rng);
+cv::Mat render_image(const Scene& scene, const Camera& camera, const CameraSimConfig& config,
+                     const std::vector<Vec3>& rays_c, const Mat4& T_o_from_c, Rng& rng);
 
 }  // namespace fovx::sim

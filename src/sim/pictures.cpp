@@ -8,8 +8,7 @@
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "geometry/rigid_transform.hpp"
-#include "sensors/camera_model.hpp"
-#include "sensors/distortion.hpp"
+#include "sensors/camera.hpp"
 #include "sensors/scan_geometry.hpp"
 
 namespace fovx::sim {
@@ -70,13 +69,11 @@ cv::Mat image_with_points(const cv::Mat& grey, const Scenario& s, const Mat4& T_
                           const std::vector<Vec3>& points_o) {
   cv::Mat colour;
   cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
-  const Mat34 P = projection_matrix(camera_matrix_of(s.camera), T_o_from_c);
-  const DistortionCoefficients k = distortion_from_opencv(s.camera.distortion, s.camera.focal_length_px);
-  const Vec2 principal(s.camera.cx_px, s.camera.cy_px);
+  const auto T_c_from_o = Transform<frame::o, frame::c>::from_matrix(T_o_from_c, "T_o_from_c").inverse();
   for (const Vec3& p : points_o) {
-    const auto ideal = project_world_point(P, p);
-    if (!ideal) continue;
-    const Vec2 q = distort(k, principal, *ideal);
+    const ImageProjection seen = project_into_image(s.camera, T_c_from_o, p);
+    if (seen.status == ProjectionStatus::behind_camera) continue;
+    const Vec2& q = seen.q_px;
     cv::circle(colour, cv::Point(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))), 1,
                cv::Scalar(0, 0, 255), cv::FILLED);
   }

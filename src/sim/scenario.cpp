@@ -189,7 +189,12 @@ LaserSimulatorConfig laser_from(const JsonField& f, std::string& model) {
   return c;
 }
 
-CameraSimConfig camera_from(const JsonField& f, std::string& model) {
+struct SimulatedCamera {
+  Camera camera;
+  CameraSimConfig exposures;
+};
+
+SimulatedCamera camera_from(const JsonField& f, std::string& model) {
   f.require_only_keys({"preset", "width_px", "height_px", "focal_length_px", "frame_rate_hz", "first_exposure_s",
                        "pixel_noise_grey", "distortion_opencv", "max_range_m"});
   if (f["preset"].text() != "imagingsource_dmk_21f04") {
@@ -197,23 +202,28 @@ CameraSimConfig camera_from(const JsonField& f, std::string& model) {
   }
   const CameraPreset p = imagingsource_dmk_21f04();
   model = std::string(p.name);
-  CameraSimConfig c;
-  c.width_px = f.has("width_px") ? f["width_px"].integer_in(1, 20000) : p.width_px;
-  c.height_px = f.has("height_px") ? f["height_px"].integer_in(1, 20000) : p.height_px;
-  c.focal_length_px = f.has("focal_length_px") ? f["focal_length_px"].positive() : p.focal_length_px;
-  c.frame_rate_hz = f.has("frame_rate_hz") ? f["frame_rate_hz"].positive() : p.frame_rate_hz;
-  c.cx_px = 0.5 * (c.width_px - 1);
-  c.cy_px = 0.5 * (c.height_px - 1);
-  c.first_exposure_s = f["first_exposure_s"].non_negative();
-  c.pixel_noise_grey = f["pixel_noise_grey"].number_in(0, 128);
-  c.max_range_m = optional_number(f, "max_range_m", 500.0, 1.0, 1e6);
+  CameraSimConfig e;
+  const int width_px = f.has("width_px") ? f["width_px"].integer_in(1, 20000) : p.width_px;
+  const int height_px = f.has("height_px") ? f["height_px"].integer_in(1, 20000) : p.height_px;
+  const double focal_length_px = f.has("focal_length_px") ? f["focal_length_px"].positive() : p.focal_length_px;
+  e.frame_rate_hz = f.has("frame_rate_hz") ? f["frame_rate_hz"].positive() : p.frame_rate_hz;
+  OpenCvDistortion distortion;
+  e.first_exposure_s = f["first_exposure_s"].non_negative();
+  e.pixel_noise_grey = f["pixel_noise_grey"].number_in(0, 128);
+  e.max_range_m = optional_number(f, "max_range_m", 500.0, 1.0, 1e6);
   if (const auto d = f.optional("distortion_opencv")) {
     d->require_only_keys({"k1", "k2", "p1", "p2", "k3"});
-    c.distortion = OpenCvDistortion{(*d)["k1"].number_in(-2, 2), (*d)["k2"].number_in(-2, 2),
-                                    (*d)["p1"].number_in(-0.1, 0.1), (*d)["p2"].number_in(-0.1, 0.1),
-                                    (*d)["k3"].number_in(-2, 2)};
+    distortion = OpenCvDistortion{(*d)["k1"].number_in(-2, 2), (*d)["k2"].number_in(-2, 2),
+                                  (*d)["p1"].number_in(-0.1, 0.1), (*d)["p2"].number_in(-0.1, 0.1),
+                                  (*d)["k3"].number_in(-2, 2)};
   }
-  return c;
+  // The simulated camera is the dissertation's: square pixels of the preset's pitch, axes at 90° (EQ-2.29).
+  CameraIntrinsics in;
+  in.camera_constant_m = focal_length_px * in.pixel_pitch_x_m;
+  in.pixel_pitch_y_m = in.pixel_pitch_x_m;
+  in.x0_px = 0.5 * (width_px - 1);
+  in.y0_px = 0.5 * (height_px - 1);
+  return SimulatedCamera{camera_from_interior_orientation(in, width_px, height_px, distortion), e};
 }
 
 NavigationNoise navigation_from(const JsonField& f) {
@@ -321,7 +331,9 @@ Scenario load_scenario(const fs::path& file) {
   s.scene = scene_from(root["scene"]);
   s.scene_json = doc.root["scene"];
   s.laser = laser_from(root["laser"], s.laser_model);
-  s.camera = camera_from(root["camera"], s.camera_model);
+  const SimulatedCamera camera = camera_from(root["camera"], s.camera_model);
+  s.camera = camera.camera;
+  s.camera_sim = camera.exposures;
   s.navigation = navigation_from(root["navigation"]);
   const JsonField mounting = root["mounting"];
   mounting.require_only_keys({"T_b_from_c", "T_c_from_l", "true_T_b_from_c", "true_T_c_from_l"});
@@ -377,7 +389,7 @@ std::vector<double> scan_start_times(const Scenario& s) {
 }
 
 std::vector<double> exposure_times(const Scenario& s) {
-  return sampling_times(s.trajectory, 0.5, s.camera.first_exposure_s, s.camera.frame_rate_hz);
+  return sampling_times(s.trajectory, 0.5, s.camera_sim.first_exposure_s, s.camera_sim.frame_rate_hz);
 }
 
 }  // namespace fovx::sim

@@ -45,7 +45,8 @@ struct Scenario {
   nlohmann::json scene_json;            ///< the scene as written, for truth/scene.json
   LaserSimulatorConfig laser;
   std::string laser_model;
-  CameraSimConfig camera;
+  Camera camera;
+  CameraSimConfig camera_sim;
   std::string camera_model;
   NavigationNoise navigation;
   Mounting nominal;                     ///< what the dataset's manifest states

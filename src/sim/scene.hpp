@@ -13,8 +13,6 @@
 
 namespace fovx::sim {
 
-using Vec2 = Eigen::Vector2d;
-
 /// A grey-level pattern on a surface, in the surface's own metric coordinates.
 struct Texture {
   enum class Pattern { uniform, noise, checker, stripes };

@@ -33,9 +33,8 @@ dataset::Manifest manifest_of(const Scenario& s) {
                                       1.0 / s.laser.scan_rate_hz,
                                       s.laser.min_range_m,
                                       s.laser.max_range_m};
-  m.camera = dataset::CameraDescription{s.camera_model,         s.camera.width_px, s.camera.height_px,
-                                        s.camera.focal_length_px, s.camera.focal_length_px, s.camera.cx_px,
-                                        s.camera.cy_px,          s.camera.distortion};
+  m.camera_model = s.camera_model;
+  m.camera = s.camera;
   m.T_b_from_c = s.nominal.T_b_from_c;
   m.T_c_from_l = s.nominal.T_c_from_l;
   m.has_truth = true;
@@ -146,7 +145,7 @@ SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& o
       [&](int k) {
         Rng rng(derived_seed(s.seed, kFrames, static_cast<std::uint64_t>(k)));
         const Mat4 T_o_from_c = transform_o_from_b(true_pose_at(s.trajectory, exposures[k])) * s.truth.T_b_from_c;
-        const cv::Mat image = render_image(s.scene, s.camera, rays_c, T_o_from_c, rng);
+        const cv::Mat image = render_image(s.scene, s.camera, s.camera_sim, rays_c, T_o_from_c, rng);
         const fs::path file = directory / "camera" / dataset::frame_image_name(k);
         if (!cv::imwrite(file.string(), image)) throw std::runtime_error(file.string() + ": cannot be written");
       },

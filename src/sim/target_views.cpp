@@ -8,7 +8,7 @@
 #include "core/invalid_argument.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "geometry/rotation.hpp"
-#include "sensors/camera_model.hpp"
+#include "sensors/camera.hpp"
 #include "sim/scenario.hpp"
 
 namespace fovx::sim {
@@ -64,13 +64,16 @@ bool target_is_first_hit(const Scene& scene, const Vec3& from_o, const Vec3& to_
 }
 
 bool camera_sees_target(const Scenario& s, const TriangleTarget& target, const Mat4& T_o_from_c) {
-  const Mat34 P = projection_matrix(camera_matrix_of(s.camera), T_o_from_c);
+  const auto T_c_from_o = Transform<frame::o, frame::c>::from_matrix(T_o_from_c, "T_o_from_c").inverse();
   const Vec3 centre = T_o_from_c.topRightCorner<3, 1>();
   const Vec2 incentre = (outer_corners(target)[0] + outer_corners(target)[1] + outer_corners(target)[2]) / 3.0;
   for (const Vec2& corner : outer_corners(target)) {
-    const auto q = project_world_point(P, point_o(target, corner.x(), corner.y()));
-    if (!q || q->x() < kImageMarginPx || q->y() < kImageMarginPx || q->x() > s.camera.width_px - 1 - kImageMarginPx ||
-        q->y() > s.camera.height_px - 1 - kImageMarginPx) {
+    const ImageProjection seen = project_into_image(s.camera, T_c_from_o, point_o(target, corner.x(), corner.y()));
+    // The ideal pixel: views are drawn against the pinhole image; the margin absorbs the few pixels by which
+    // the simulated distortion moves a corner.
+    const Vec2& q = seen.q_ideal_px;
+    if (seen.status == ProjectionStatus::behind_camera || q.x() < kImageMarginPx || q.y() < kImageMarginPx ||
+        q.x() > s.camera.width_px - 1 - kImageMarginPx || q.y() > s.camera.height_px - 1 - kImageMarginPx) {
       return false;
     }
     const Vec2 inside = incentre + 0.97 * (corner - incentre);

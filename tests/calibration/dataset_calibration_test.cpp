@@ -52,7 +52,7 @@ TEST_CASE("the simulated frames give the target's corners within 1.5 px of their
   const auto& s = simulated();
   const auto& target = s.scenario.scene.targets.front();
   const auto& camera = s.data.manifest.camera;
-  const DistortionCoefficients k = distortion_from_opencv(camera.distortion, camera.fx_px);
+  const DistortionCoefficients k = camera.distortion_px();
   const Mat3 K = camera.camera_matrix();
   int found = 0;
   for (std::size_t f = 0; f < s.images.size(); ++f) {

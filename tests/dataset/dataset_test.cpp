@@ -23,7 +23,8 @@ Dataset small_dataset() {
   d.manifest.name = "small";
   d.manifest.origin = Geodetic{52.3, 10.5, 80.0};
   d.manifest.laser = LaserDescription{"test", 3, -0.5, 0.5, 0.001, 0.025, 0.1, 30.0};
-  d.manifest.camera = CameraDescription{"test", 8, 6, 5.0, 5.0, 3.5, 2.5, {}};
+  d.manifest.camera_model = "test";
+  d.manifest.camera = Camera{8, 6, 5.0, 5.0, 0.0, 3.5, 2.5, {}};
   d.manifest.T_b_from_c = homogeneous_transform(rotation_b_from_s(EulerAngles{0.1, 0.2, 0.3}), Vec3(0.1, 0.2, 0.3));
   d.manifest.T_c_from_l = homogeneous_transform(Mat3::Identity(), Vec3(0, 0.07, 0));
   d.scans = {LaserScan{0, 0.0, 0.001, {1.5, INFINITY, std::nan("")}, {100, 0, 0}},

@@ -35,11 +35,11 @@ TEST_CASE("a simulated dataset's rays start at the true laser position and end a
   const auto& truth = data.truth->beams[1081 + 540];
   const Mat4 T_o_from_l = transform_o_from_b(truth.pose_b) * data.truth->T_b_from_c * data.truth->T_c_from_l;
   double nearest = 1e9;
-  for (const Vec3& origin : scans[1].origins_o) nearest = std::min(nearest, (origin - T_o_from_l.topRightCorner<3, 1>()).norm());
+  for (const LaserRay& ray : scans[1].rays) nearest = std::min(nearest, (ray.origin_o - T_o_from_l.topRightCorner<3, 1>()).norm());
   CHECK(nearest < 0.1);
   // Ground points end near the ground (down = 0) within noise, footprint and attitude error at 20 m.
   int near_ground = 0;
-  for (const Vec3& end : scans[1].ends_o) near_ground += std::abs(end.z()) < 0.15;
-  CHECK(near_ground > 0.9 * static_cast<double>(scans[1].ends_o.size()));
+  for (const LaserRay& ray : scans[1].rays) near_ground += std::abs(ray.end_o.z()) < 0.15;
+  CHECK(near_ground > 0.9 * static_cast<double>(scans[1].rays.size()));
   fs::remove_all(dir);
 }

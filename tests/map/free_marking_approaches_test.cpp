@@ -25,8 +25,7 @@ std::vector<ScanRays> grazing_scans(int count, std::vector<Vec3>& hits) {
     const Vec3 origin(0.1 * k, 0.0, -1.5);
     for (int b = 0; b < 40; ++b) {
       const Vec3 hit(origin.x() + 4.0 + 0.2 * b, 0.05 * (b % 7) - 0.15, 0.2);
-      scan.origins_o.push_back(origin);
-      scan.ends_o.push_back(hit);
+      scan.rays.push_back(LaserRay{origin, hit});
       hits.push_back(hit);
     }
     scans.push_back(scan);
@@ -130,8 +129,8 @@ TEST_CASE("whatever the approach, only finite log-odds enter the tree", "[map][p
     for (int k = 0; k < 3; ++k) {
       ScanRays scan;
       for (int b = 0; b < 5; ++b) {
-        scan.origins_o.push_back(*test::vec3_in(-2, 2));
-        scan.ends_o.push_back(*test::vec3_in(-40, 40));
+        const Vec3 origin = *test::vec3_in(-2, 2);
+        scan.rays.push_back(LaserRay{origin, *test::vec3_in(-40, 40)});
       }
       mapper.add_scan(scan);
     }

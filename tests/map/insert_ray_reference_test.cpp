@@ -56,8 +56,8 @@ TEST_CASE("plain insertion equals octomap::OcTree::insertRay ray by ray", "[map]
     for (const Vec3& p : points) {
       reference.insertRay(octomap::point3d(0, 0, 0), octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                                                       static_cast<float>(p.z())));
-      scan.origins_o.push_back(Vec3::Zero());
-      scan.ends_o.push_back(Vec3(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+      scan.rays.push_back(
+          LaserRay{Vec3::Zero(), Vec3(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()))});
     }
     ours.add_scan(scan);
     const octomap::OcTree& tree = ours.tree();

@@ -14,15 +14,20 @@ namespace {
 using namespace fovx;
 using namespace fovx::sim;
 
-CameraSimConfig small_camera() {
-  CameraSimConfig c;
+Camera small_camera() {
+  Camera c;
   c.width_px = 64;
   c.height_px = 48;
-  c.focal_length_px = 58.0;
+  c.fx_px = c.fy_px = 58.0;
   c.cx_px = 31.5;
   c.cy_px = 23.5;
-  c.pixel_noise_grey = 0.0;
   return c;
+}
+
+CameraSimConfig noiseless() {
+  CameraSimConfig e;
+  e.pixel_noise_grey = 0.0;
+  return e;
 }
 
 // The camera looks north and level from 2 m above the ground: c's z = north, x = east, y = down.
@@ -35,7 +40,7 @@ Mat4 level_camera_looking_north() {
 }  // namespace
 
 TEST_CASE("without distortion a pixel's ray is K⁻¹·(u, v, 1) normalised", "[sim][analytic]") {
-  const CameraSimConfig c = small_camera();
+  const Camera c = small_camera();
   const auto rays = pixel_rays_c(c);
   REQUIRE(rays.size() == 64u * 48u);
   const Vec3 corner = rays[0];
@@ -45,11 +50,11 @@ TEST_CASE("without distortion a pixel's ray is K⁻¹·(u, v, 1) normalised", "[
 }
 
 TEST_CASE("with distortion a pixel's ray projects and distorts back onto the pixel", "[sim][property]") {
-  CameraSimConfig c = small_camera();
+  Camera c = small_camera();
   c.distortion = OpenCvDistortion{-0.2, 0.05, 0.001, -0.002, 0.0};
   const auto rays = pixel_rays_c(c);
-  const Mat3 K = camera_matrix_of(c);
-  const DistortionCoefficients k = distortion_from_opencv(c.distortion, c.focal_length_px);
+  const Mat3 K = c.camera_matrix();
+  const DistortionCoefficients k = distortion_from_opencv(c.distortion, c.fx_px);
   rc::prop("every pixel", [&] {
     const int u = *rc::gen::inRange(0, 64), v = *rc::gen::inRange(0, 48);
     const auto ideal = project_camera_point(K, rays[static_cast<std::size_t>(v * 64 + u)]);
@@ -60,14 +65,14 @@ TEST_CASE("with distortion a pixel's ray projects and distorts back onto the pix
 }
 
 TEST_CASE("a level camera over flat ground: sky above the centre row, the shaded ground below", "[sim][analytic]") {
-  const CameraSimConfig c = small_camera();
+  const Camera c = small_camera();
   Scene scene;
   scene.materials.push_back(Material{"ground", 0.3, 0.5, {}, {}, 0});
   scene.grounds.push_back(GroundPlane{0.0, 0});
   scene.sky = Sky{0.9, 0.5};
   scene.lighting = Lighting{Vec3(0, 0, -1), 0.4};  // sun at the zenith: n·s = 1, so grey = albedo
   Rng rng(1);
-  const cv::Mat image = render_image(scene, c, pixel_rays_c(c), level_camera_looking_north(), rng);
+  const cv::Mat image = render_image(scene, c, noiseless(), pixel_rays_c(c), level_camera_looking_north(), rng);
   // Row 47 looks (47 − 23.5)/58 below the horizon: the ground, 0.5·(0.4 + 0.6·1)·255 = 127.5 → 128.
   CHECK(image.at<unsigned char>(47, 10) == 128);
   // Row 0 looks 23.5/58 above the horizon: elevation sin = 0.3756…, grey 0.9 + (0.5 − 0.9)·√0.3756.
@@ -77,16 +82,17 @@ TEST_CASE("a level camera over flat ground: sky above the centre row, the shaded
 }
 
 TEST_CASE("pixel noise has the configured spread and no bias", "[sim][property]") {
-  CameraSimConfig c = small_camera();
+  Camera c = small_camera();
   c.width_px = 200;
   c.height_px = 100;
   c.cx_px = 99.5;
   c.cy_px = 49.5;
-  c.pixel_noise_grey = 3.0;
+  CameraSimConfig e;
+  e.pixel_noise_grey = 3.0;
   Scene scene;
   scene.sky = Sky{0.5, 0.5};  // a uniform grey of 127.5
   Rng rng(11);
-  const cv::Mat image = render_image(scene, c, pixel_rays_c(c), level_camera_looking_north(), rng);
+  const cv::Mat image = render_image(scene, c, e, pixel_rays_c(c), level_camera_looking_north(), rng);
   cv::Scalar mean, stddev;
   cv::meanStdDev(image, mean, stddev);
   CHECK(mean[0] == Approx(127.5).margin(0.1));   // 20 000 pixels: σ/√n = 0.02

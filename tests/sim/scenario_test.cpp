@@ -73,7 +73,7 @@ TEST_CASE("meadow has the overflight of §4.6.2: 646 scans in 16.15 s, and about
   CHECK(exposure_times(s).size() == 485);
   CHECK(s.laser.beam_count == 1081);
   CHECK(s.laser.max_range_m == 30.0);
-  CHECK(s.camera.focal_length_px == 580.0);
+  CHECK(s.camera.fx_px == 580.0);
   // The laser's central beam meets the ground at about 70° from the normal (§3.2.5, Fig. 4.25 mounting).
   const NavigationSolution level = true_state_at(s.trajectory, 0.0);
   const Mat4 T_o_from_l = transform_o_from_b(PoseAtTime{level.t_o_b_m, EulerAngles{0, 0, 0}}) * s.truth.T_b_from_l();

@@ -18,6 +18,7 @@
 
 #include "dataset/dataset_reader.hpp"
 #include "map/dataset_rays.hpp"
+#include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
 #include "sim/simulation.hpp"
 

@@ -67,8 +67,8 @@ int main(int argc, char** argv) {
   ScanRays scan;
   octomap::Pointcloud cloud;
   for (const Vec3& p : points) {
-    scan.origins_o.push_back(Vec3::Zero());
-    scan.ends_o.push_back(Vec3(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+    scan.rays.push_back(
+          LaserRay{Vec3::Zero(), Vec3(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()))});
     cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
   }
   std::printf("scan.dat: %zu points, sensor at the origin\n", points.size());
@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     const double t_plain = seconds_of([&] { plain.add_scan(scan); });
     const double t_c4 = seconds_of([&] { c4.add_scan(scan); });
     const double t_ray = seconds_of([&] {
-      for (const Vec3& p : scan.ends_o) {
+      for (const LaserRay& ray : scan.rays) {
+        const Vec3& p = ray.end_o;
         per_ray.insertRay(octomap::point3d(0, 0, 0), octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                                                       static_cast<float>(p.z())));
       }

@@ -1,0 +1,61 @@
+#pragma once
+// spec: ALG-octree-integration, EQ-3.5 (spec/3.2-free-marking.md, "The map owner") — the one owner of
+// an OcTree: every writer hands it a ray with its own inverse sensor model and free-marking rule (the
+// raw laser with C(4), the approximated points of §4.5 with theirs), and it keeps the set of occupied
+// cells that approach C reads true under all of them. Outside code sees the tree read-only.
+
+#include <memory>
+#include <octomap/OcTree.h>
+#include <unordered_set>
+#include <vector>
+
+#include "map/free_marking.hpp"
+#include "map/ray_update.hpp"
+
+namespace fovx {
+
+/// How the updates of one ray reach the tree.
+struct FreeMarkingRule {
+  bool conditional = false;           ///< false: every update (plain); true: the automaton of approach C
+  FreeMarkingTolerances tolerances;   ///< approach C's th_free, th_occ
+
+  static FreeMarkingRule plain() { return {}; }
+  static FreeMarkingRule approach_c(FreeMarkingTolerances tolerances) { return {true, tolerances}; }
+};
+
+/// Whether the map keeps the set of its occupied cells (approach C needs it; plain mapping does not pay for it).
+enum class OccupiedCellTracking { off, on };
+
+class OccupancyMap {
+public:
+  /// A map of cells of resolution_m; clamping as configure_clamping. With tracking on, a cell counts as
+  /// occupied when its log-odds exceed l(p_unknown) (EQ-3.5's symbol O).
+  OccupancyMap(double resolution_m, bool clamping, OccupiedCellTracking tracking, double p_unknown = 0.5);
+
+  /// Integrates one measurement from origin to end (ALG-ray-update with model), its updates filtered by
+  /// rule (approach C reads every cell's state before this ray). A conditional rule needs tracking on
+  /// and a model with the map's p_unknown (InvalidArgument naming rule or model otherwise).
+  void integrate_ray(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model,
+                     const FreeMarkingRule& rule);
+
+  /// Integrates updates in order (Andert's one update per cell and scan, EQ-3.4).
+  void integrate_updates(const std::vector<CellUpdate>& updates);
+
+  const octomap::OcTree& tree() const { return *tree_; }
+  double resolution_m() const { return tree_->getResolution(); }
+  /// The state approach C reads; requires tracking on.
+  bool is_occupied(const octomap::OcTreeKey& key) const;
+  /// Updates written into the tree so far ("inserts"), reinsertions included.
+  long long cell_updates() const { return cell_updates_; }
+
+private:
+  std::unique_ptr<octomap::OcTree> tree_;
+  OccupiedCellTracking tracking_;
+  double p_unknown_;
+  /// The keys whose log-odds exceed l(p_unknown), kept with every update, so that reading a cell's
+  /// symbol is a hash lookup instead of a second walk down the tree.
+  std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> occupied_;
+  long long cell_updates_ = 0;
+};
+
+}  // namespace fovx

@@ -1,0 +1,87 @@
+#include "sensors/camera.hpp"
+
+#include <string>
+
+#include "core/invalid_argument.hpp"
+#include "core/require.hpp"
+#include "sensors/camera_model.hpp"
+
+namespace fovx {
+namespace {
+
+std::string field(std::string_view argument, const char* name) { return std::string(argument) + "." + name; }
+
+void require_level(int level) {
+  if (level < 0 || level > 16) throw InvalidArgument("level", "must lie in [0, 16]");
+}
+
+}  // namespace
+
+Mat3 Camera::camera_matrix() const {
+  Mat3 K;
+  K << fx_px, skew_px, cx_px, 0.0, fy_px, cy_px, 0.0, 0.0, 1.0;
+  return K;
+}
+
+Camera camera_from_interior_orientation(const CameraIntrinsics& intrinsics, int width_px, int height_px,
+                                        const OpenCvDistortion& distortion) {
+  const Mat3 K = camera_matrix(intrinsics);
+  return Camera{width_px, height_px, K(0, 0), K(1, 1), K(0, 1), K(0, 2), K(1, 2), distortion};
+}
+
+DistortionCoefficients Camera::distortion_px() const { return distortion_from_opencv(distortion, fx_px); }
+
+void require_valid_camera(const Camera& camera, std::string_view argument) {
+  if (camera.width_px < 1) throw InvalidArgument(field(argument, "width_px"), "must be ≥ 1");
+  if (camera.height_px < 1) throw InvalidArgument(field(argument, "height_px"), "must be ≥ 1");
+  require_positive(camera.fx_px, field(argument, "fx_px"));
+  require_positive(camera.fy_px, field(argument, "fy_px"));
+  require_finite(camera.skew_px, field(argument, "skew_px"));
+  require_finite(camera.cx_px, field(argument, "cx_px"));
+  require_finite(camera.cy_px, field(argument, "cy_px"));
+  const OpenCvDistortion& d = camera.distortion;
+  for (const double k : {d.k1, d.k2, d.p1, d.p2, d.k3}) require_finite(k, field(argument, "distortion"));
+}
+
+Camera camera_at_pyramid_level(const Camera& camera, int level, PyramidDownsampling downsampling) {
+  require_valid_camera(camera, "camera");
+  require_level(level);
+  Camera c = camera;
+  const double shift = downsampling == PyramidDownsampling::gaussian ? 0.0 : 0.5;
+  for (int k = 0; k < level; ++k) {
+    c.fx_px /= 2.0;
+    c.fy_px /= 2.0;
+    c.cx_px = (c.cx_px - shift) / 2.0;
+    c.cy_px = (c.cy_px - shift) / 2.0;
+    c.width_px = downsampling == PyramidDownsampling::gaussian ? (c.width_px + 1) / 2 : c.width_px / 2;
+    c.height_px = downsampling == PyramidDownsampling::gaussian ? (c.height_px + 1) / 2 : c.height_px / 2;
+    if (c.width_px < 1 || c.height_px < 1) throw InvalidArgument("level", "leaves no pixel of the image");
+  }
+  return c;
+}
+
+Vec2 full_resolution_pixel(const Vec2& q_level_px, int level, PyramidDownsampling downsampling) {
+  require_finite(q_level_px, "q_level_px");
+  require_level(level);
+  const double shift = downsampling == PyramidDownsampling::gaussian ? 0.0 : 0.5;
+  Vec2 q = q_level_px;
+  for (int k = 0; k < level; ++k) q = 2.0 * q + Vec2(shift, shift);
+  return q;
+}
+
+ImageProjection project_into_image(const Camera& camera, const Transform<frame::c, frame::o>& T_c_from_o,
+                                   const Vec3& p_o) {
+  require_finite(p_o, "p_o");
+  ImageProjection result;
+  result.p_c = T_c_from_o * p_o;
+  const auto ideal = project_camera_point(camera.camera_matrix(), result.p_c);
+  if (!ideal) return result;
+  result.q_ideal_px = *ideal;
+  result.q_px = distort(camera.distortion_px(), camera.principal_point_px(), *ideal);
+  const bool inside = result.q_px.x() >= -0.5 && result.q_px.x() < camera.width_px - 0.5 &&
+                      result.q_px.y() >= -0.5 && result.q_px.y() < camera.height_px - 0.5;
+  result.status = inside ? ProjectionStatus::in_image : ProjectionStatus::outside_image;
+  return result;
+}
+
+}  // namespace fovx
