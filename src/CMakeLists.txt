@@ -9,6 +9,7 @@ add_library(fovx
   geometry/navigation_history.cpp
   geometry/motion_compensation.cpp
   geometry/local_frame.cpp
+  geometry/principal_components.cpp
   core/random.cpp
   core/file_error.cpp
   core/located_json.cpp
@@ -39,6 +40,7 @@ add_library(fovx
   map/free_marking_approaches.cpp
   map/dataset_rays.cpp
   map/map_measures.cpp
+  map/leaf_comparison.cpp
   map/map_view.cpp
   dataset/dataset_writer.cpp
   dataset/dataset_reader.cpp

@@ -8,6 +8,9 @@ add_executable(fovx_tests
   geometry/pose_extrapolation_test.cpp
   geometry/motion_compensation_test.cpp
   geometry/local_frame_test.cpp
+  geometry/navigation_history_test.cpp
+  geometry/frame_transform_test.cpp
+  geometry/principal_components_test.cpp
   conformance/vector_runner_test.cpp
   trace/coverage_test.cpp
   sensors/laser_physics_test.cpp
@@ -15,6 +18,7 @@ add_executable(fovx_tests
   sensors/inverse_sensor_model_test.cpp
   sensors/camera_model_test.cpp
   sensors/distortion_test.cpp
+  sensors/camera_test.cpp
   edges/filters_test.cpp
   edges/canny_test.cpp
   edges/concavity_test.cpp
@@ -24,6 +28,9 @@ add_executable(fovx_tests
   map/free_marking_approaches_test.cpp
   map/dataset_rays_test.cpp
   map/insert_ray_reference_test.cpp
+  map/occupancy_map_test.cpp
+  map/leaf_comparison_test.cpp
+  map/map_fixtures_test.cpp
   calibration/line_features_test.cpp
   calibration/extrinsic_solver_test.cpp
   calibration/laser_target_test.cpp

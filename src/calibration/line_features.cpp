@@ -1,9 +1,8 @@
 #include "calibration/line_features.hpp"
 
-#include <Eigen/Eigenvalues>
-
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
+#include "geometry/principal_components.hpp"
 
 namespace fovx {
 namespace {
@@ -37,19 +36,11 @@ Vec3 projection_onto_line(const Vec3& m0, const Vec3& n, const Vec3& u) {
 
 Line3 regression_line(const std::vector<Vec3>& points) {
   if (points.size() < 2) throw InvalidArgument("points", "needs at least two points, got " + std::to_string(points.size()));
-  Vec3 mean = Vec3::Zero();
-  for (const Vec3& p : points) {
-    require_finite(p, "points");
-    mean += p;
-  }
-  mean /= static_cast<double>(points.size());
-  Mat3 scatter = Mat3::Zero();
-  for (const Vec3& p : points) scatter += (p - mean) * (p - mean).transpose();
-  if (!(scatter.trace() > 0.0)) throw InvalidArgument("points", "are all the same point: no line");
-  const Eigen::SelfAdjointEigenSolver<Mat3> eigen(scatter);
-  Vec3 n = eigen.eigenvectors().col(2).normalized();
+  const PrincipalComponents<3> pca = principal_components(points);
+  if (!(pca.scatter.trace() > 0.0)) throw InvalidArgument("points", "are all the same point: no line");
+  Vec3 n = pca.eigenvectors.col(0).normalized();
   if (n.dot(points.back() - points.front()) < 0.0) n = -n;
-  return Line3{mean, n};
+  return Line3{pca.centroid, n};
 }
 
 }  // namespace fovx

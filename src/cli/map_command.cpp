@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <ostream>
 
+#include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "map/dataset_rays.hpp"
@@ -144,9 +145,9 @@ int run_map_view(const std::string& bt_file, const std::string& png_file, std::o
   std::getline(in, first_line);
   octomap::OcTree map(0.1);
   if (first_line.rfind("# Octomap OcTree binary file", 0) != 0 || !map.readBinary(bt_file)) {
-    throw std::runtime_error(bt_file + ": cannot be read as an OctoMap .bt file");
+    throw FileError(bt_file, 0, "", "cannot be read as an OctoMap .bt file");
   }
-  if (!write_view(map, png_file)) throw std::runtime_error(png_file + ": cannot be written");
+  if (!write_view(map, png_file)) throw FileError(png_file, 0, "", "cannot be written");
   out << "wrote " << png_file << "\n";
   return 0;
 }

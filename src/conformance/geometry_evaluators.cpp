@@ -4,6 +4,8 @@
 #include "conformance/registry.hpp"
 #include "geometry/local_frame.hpp"
 #include "geometry/motion_compensation.hpp"
+#include "geometry/navigation_history.hpp"
+#include "geometry/principal_components.hpp"
 #include "geometry/pose_extrapolation.hpp"
 #include "geometry/printed_forms.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -144,6 +146,45 @@ json eq_2_20(Inputs& in) {
   return json{{"points_o_m", points_o}};
 }
 
+NavigationChoice choice_from(Inputs& in) {
+  const std::string choice = in.text("choice");
+  if (choice == "valid_at") return NavigationChoice::valid_at;
+  if (choice == "published_by") return NavigationChoice::published_by;
+  throw ProtocolError("input 'choice' must be \"valid_at\" or \"published_by\"");
+}
+
+json sensor_pose_at_time(Inputs& in) {
+  std::vector<NavigationSolution> solutions;
+  std::vector<double> t_publish_s;
+  for (Inputs& nav : in.objects("navigation")) {
+    solutions.push_back(navigation_from(nav));
+    t_publish_s.push_back(nav.number("t_publish_s"));
+    nav.finish();
+  }
+  const NavigationHistory history(std::move(solutions), std::move(t_publish_s));
+  const auto T_b_from_s = Transform<frame::b, frame::c>::from_matrix(in.mat4("T_b_from_s"), "T_b_from_s");
+  const double t_s = in.number("t_s");
+  return json{{"T_o_from_s", to_json(transform_o_from_sensor_at(history, T_b_from_s, t_s, choice_from(in)).matrix())}};
+}
+
+json principal_components_eval(Inputs& in) {
+  const std::vector<double> flat = in.numbers("points");
+  if (flat.size() % 3 != 0) throw ProtocolError("'points' must hold x, y, z triples");
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < flat.size(); i += 3) points.emplace_back(flat[i], flat[i + 1], flat[i + 2]);
+  const PrincipalComponents<3> pca = principal_components(points);
+  json projectors = json::array();
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 v = pca.eigenvectors.col(i);
+    projectors.push_back(to_json(Mat3(v * v.transpose())));
+  }
+  return json{{"centroid", to_json(pca.centroid)},
+              {"scatter", to_json(pca.scatter)},
+              {"eigenvalues", to_json(pca.eigenvalues)},
+              {"axis_projectors", projectors},
+              {"condition_ratio", pca.condition_ratio}};
+}
+
 json ned_from_geodetic_eval(Inputs& in) {
   const Geodetic origin = origin_from(in);
   return json{{"ned_m", to_json(ned_from_geodetic(origin, point_from(in)))}};
@@ -173,6 +214,8 @@ std::vector<Evaluator> geometry_evaluators() {
       {"ALG-ned-from-geodetic", ned_from_geodetic_eval},
       {"ALG-geodetic-from-ned", geodetic_from_ned_eval},
       {"ALG-ned-flat-earth", ned_flat_earth_eval},
+      {"ALG-sensor-pose-at-time", sensor_pose_at_time},
+      {"ALG-principal-components", principal_components_eval},
   };
 }
 

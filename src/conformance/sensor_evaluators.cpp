@@ -1,9 +1,13 @@
 // Conformance evaluators for spec/2.3-sensors.md (EQ-2.20 is with the geometry). Input and output
 // names are the spec's symbol names; each evaluator is a thin adapter over the sensor functions.
 
+#include <cmath>
+
 #include "conformance/registry.hpp"
+#include "core/invalid_argument.hpp"
 #include "conformance/shared_inputs.hpp"
 #include "sensors/beam_model.hpp"
+#include "sensors/camera.hpp"
 #include "sensors/camera_model.hpp"
 #include "sensors/distortion.hpp"
 #include "sensors/intensity.hpp"
@@ -222,6 +226,61 @@ json opencv_distortion(Inputs& in) {
               {"C1", k.C1}, {"C2", k.C2}};
 }
 
+PyramidDownsampling downsampling_from(Inputs& in) {
+  const std::string name = in.text("downsampling");
+  if (name == "gaussian") return PyramidDownsampling::gaussian;
+  if (name == "mean_of_four") return PyramidDownsampling::mean_of_four;
+  throw ProtocolError("input 'downsampling' must be \"gaussian\" or \"mean_of_four\"");
+}
+
+int whole_number(Inputs& in, const std::string& name) {
+  const double value = in.number(name);
+  if (!(std::abs(value) < 1e9) || value != std::floor(value)) throw InvalidArgument(name, "must be a whole number");
+  return static_cast<int>(value);
+}
+
+Camera camera_from(Inputs& in) {
+  Camera c;
+  c.width_px = whole_number(in, "width_px");
+  c.height_px = whole_number(in, "height_px");
+  c.fx_px = in.number("fx_px");
+  c.fy_px = in.number("fy_px");
+  c.cx_px = in.number("cx_px");
+  c.cy_px = in.number("cy_px");
+  return c;
+}
+
+json camera_json(const Camera& c) {
+  return json{{"width_px", c.width_px}, {"height_px", c.height_px}, {"fx_px", c.fx_px},
+              {"fy_px", c.fy_px},       {"cx_px", c.cx_px},         {"cy_px", c.cy_px}};
+}
+
+json pyramid_camera(Inputs& in) {
+  const Camera camera = camera_from(in);
+  const int level = whole_number(in, "level");
+  const PyramidDownsampling downsampling = downsampling_from(in);
+  json out = camera_json(camera_at_pyramid_level(camera, level, downsampling));
+  out["q_full_px"] = to_json(full_resolution_pixel(in.vector<2>("q_level_px"), level, downsampling));
+  return out;
+}
+
+json image_projection(Inputs& in) {
+  Camera camera = camera_from(in);
+  camera.distortion = OpenCvDistortion{in.number("k1"), in.number("k2"), in.number("p1"), in.number("p2"), in.number("k3")};
+  require_valid_camera(camera, "camera");
+  const auto T_c_from_o = Transform<frame::c, frame::o>::from_matrix(in.mat4("T_c_from_o"), "T_c_from_o");
+  const ImageProjection p = project_into_image(camera, T_c_from_o, in.vec3("p_o"));
+  const char* status = p.status == ProjectionStatus::in_image        ? "in_image"
+                       : p.status == ProjectionStatus::outside_image ? "outside_image"
+                                                                     : "behind_camera";
+  json out{{"status", status}, {"p_c", to_json(p.p_c)}};
+  if (p.status != ProjectionStatus::behind_camera) {
+    out["q_ideal_px"] = to_json(p.q_ideal_px);
+    out["q_px"] = to_json(p.q_px);
+  }
+  return out;
+}
+
 }  // namespace
 
 InverseSensorModel inverse_model_from(Inputs& in) {
@@ -249,6 +308,8 @@ std::vector<Evaluator> sensor_evaluators() {
       {"ALG-distort", distort_eval},
       {"ALG-undistort", undistort_eval},
       {"ALG-opencv-distortion", opencv_distortion},
+      {"ALG-pyramid-camera", pyramid_camera},
+      {"ALG-image-projection", image_projection},
   };
 }
 

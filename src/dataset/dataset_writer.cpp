@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <stdexcept>
 
+#include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/text_table.hpp"
 
@@ -17,7 +17,7 @@ using json = nlohmann::ordered_json;
 std::ofstream open_for_writing(const fs::path& file) {
   fs::create_directories(file.parent_path());
   std::ofstream out(file, std::ios::binary);
-  if (!out) throw std::runtime_error(file.string() + ": cannot be written");
+  if (!out) throw FileError(file, 0, "", "cannot be written");
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -70,10 +71,10 @@ std::vector<dataset::NavigationRecord> navigation_records(const Scenario& s) {
 // anything else there is left alone and refused.
 void clear_output_directory(const fs::path& directory) {
   if (!fs::exists(directory)) return;
-  if (!fs::is_directory(directory)) throw std::runtime_error(directory.string() + ": exists and is not a directory");
+  if (!fs::is_directory(directory)) throw FileError(directory, 0, "", "exists and is not a directory");
   if (fs::is_empty(directory)) return;
   if (!fs::exists(directory / dataset::files::manifest)) {
-    throw std::runtime_error(directory.string() + ": is neither empty nor a dataset; refusing to write into it");
+    throw FileError(directory, 0, "", "is neither empty nor a dataset; refusing to write into it");
   }
   for (const char* part : {"camera", "laser", "truth", "pictures"}) fs::remove_all(directory / part);
   fs::remove(directory / dataset::files::manifest);
@@ -147,7 +148,7 @@ SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& o
         const Mat4 T_o_from_c = transform_o_from_b(true_pose_at(s.trajectory, exposures[k])) * s.truth.T_b_from_c;
         const cv::Mat image = render_image(s.scene, s.camera, s.camera_sim, rays_c, T_o_from_c, rng);
         const fs::path file = directory / "camera" / dataset::frame_image_name(k);
-        if (!cv::imwrite(file.string(), image)) throw std::runtime_error(file.string() + ": cannot be written");
+        if (!cv::imwrite(file.string(), image)) throw FileError(file, 0, "", "cannot be written");
       },
       [&](int done) { report(progress, "camera frames", done, total); });
   for (int k = 0; k < total; ++k) {

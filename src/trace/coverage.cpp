@@ -31,6 +31,15 @@ std::string fraction(int have, int of) { return std::to_string(have) + "/" + std
 
 bool is_erratum(const std::string& id) { return id.rfind("ERR-", 0) == 0; }
 
+// ERR-4.3 before ERR-4.10: chapter, then number.
+bool erratum_order(const std::string& a, const std::string& b) {
+  const auto key = [](const std::string& id) {
+    const std::size_t dot = id.find('.');
+    return std::make_pair(std::stoi(id.substr(4, dot - 4)), std::stoi(id.substr(dot + 1)));
+  };
+  return key(a) < key(b);
+}
+
 void check_known(const std::vector<Citation>& citations, const std::set<std::string>& known, const char* what,
                  std::vector<std::string>& problems) {
   for (const Citation& c : citations) {
@@ -81,7 +90,12 @@ CoverageReport coverage_of(const fs::path& root) {
   for (const auto& [id, where] : spec.errata_cited) {
     if (!spec.errata.contains(id)) report.problems.push_back(at(where) + ": cites " + id + ", which spec/errata.md does not define");
   }
+  if (spec.sections.empty()) report.problems.push_back((root / "spec").string() + ": no spec section files found");
+  report.errata = static_cast<int>(spec.errata.size());
+  report.planned_errata.assign(spec.planned_errata.begin(), spec.planned_errata.end());
+  std::sort(report.planned_errata.begin(), report.planned_errata.end(), erratum_order);
   for (const std::string& id : spec.errata) {
+    if (spec.planned_errata.contains(id)) continue;
     if (!evidence[id].analytic && !evidence[id].property) {
       report.problems.push_back("spec/errata.md: " + id + " has no test that pins it (tag [" + id + "])");
     }
@@ -95,6 +109,7 @@ CoverageReport coverage_of(const fs::path& root) {
       const Evidence& ev = evidence[e.id];
       if (e.planned) {
         ++row.planned;
+        report.planned.push_back(e.id + " — " + e.title + " (" + at(e.where) + ")");
         continue;
       }
       row.with_function += ev.function;
@@ -123,6 +138,14 @@ void print_coverage(const CoverageReport& report, std::ostream& out) {
         << std::setw(10) << fraction(s.with_property, active) << std::setw(10) << fraction(s.with_vectors, active)
         << std::setw(11) << coverage << "\n";
   }
+  if (!report.planned.empty()) {
+    out << "planned (" << report.planned.size() << ", specified, not implemented yet):\n";
+    for (const std::string& p : report.planned) out << "  " << p << "\n";
+  }
+  out << "errata: " << report.errata << " defined, " << report.planned_errata.size()
+      << " planned (pinned once their code exists)";
+  for (std::size_t i = 0; i < report.planned_errata.size(); ++i) out << (i == 0 ? ": " : ", ") << report.planned_errata[i];
+  out << "\n";
   if (report.problems.empty()) {
     out << "traceability: complete (every implemented ID has a function, an analytic test, a property test and >= "
         << kMinVectorsPerId << " vectors)\n";

@@ -23,13 +23,16 @@ struct SectionCoverage {
 
 struct CoverageReport {
   std::vector<SectionCoverage> sections;
+  std::vector<std::string> planned;          ///< "ID — title (file:line)" of every planned entry, in spec order
+  std::vector<std::string> planned_errata;   ///< errata whose code does not exist yet (their pins are not checked)
+  int errata = 0;
   std::vector<std::string> problems;  ///< each one fails the check; empty means traceable
 };
 
 /// Reads root/spec, root/src, root/tests and root/fixtures/vectors and cross-checks them.
 CoverageReport coverage_of(const std::filesystem::path& root);
 
-/// The table, one row per spec section, then every problem.
+/// The table, one row per spec section, the planned entries and errata, then every problem.
 void print_coverage(const CoverageReport& report, std::ostream& out);
 
 }  // namespace fovx::trace

@@ -11,7 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::regex kEntryHeading(R"(^#{2,4}\s+((EQ-\d+\.\d+)|(ALG-[a-z0-9-]+))(\s|$))");
+const std::regex kEntryHeading(R"(^#{2,4}\s+((EQ-\d+\.\d+)|(ALG-[a-z0-9-]+))(\s|$)(\s*—\s*)?(.*)$)");
 const std::regex kErratumHeading(R"(^#{2,4}\s+(ERR-\d+\.\d+)(\s|$))");
 const std::regex kPlanned(R"(^Status:\s*planned\b)");
 const std::regex kSpecId(R"((EQ-\d+\.\d+|ALG-[a-z0-9-]+|ERR-\d+\.\d+))");
@@ -59,7 +59,7 @@ void read_section(const fs::path& file, SpecIndex& index) {
   for_each_line(file, [&](const std::string& line, int number) {
     std::smatch m;
     if (std::regex_search(line, m, kEntryHeading)) {
-      index.entries.push_back(SpecEntry{m[1], section, section_planned, Location{file.string(), number}});
+      index.entries.push_back(SpecEntry{m[1], section, section_planned, Location{file.string(), number}, m[6]});
       in_entry = true;
       return;
     }
@@ -81,9 +81,17 @@ SpecIndex read_spec(const fs::path& spec_dir) {
   for (const fs::path& file : files_under(spec_dir, {".md"})) {
     if (is_section_file(file)) read_section(file, index);
   }
+  std::string current;
   for_each_line(spec_dir / "errata.md", [&](const std::string& line, int) {
     std::smatch m;
-    if (std::regex_search(line, m, kErratumHeading)) index.errata.insert(m[1]);
+    if (std::regex_search(line, m, kErratumHeading)) {
+      current = m[1];
+      index.errata.insert(current);
+    } else if (line.rfind("## ", 0) == 0) {
+      current.clear();
+    } else if (!current.empty() && std::regex_search(line, kPlanned)) {
+      index.planned_errata.insert(current);
+    }
   });
   return index;
 }

@@ -21,12 +21,14 @@ struct SpecEntry {
   std::string section;  ///< the spec file's stem, e.g. "2.2-frames"
   bool planned = false;
   Location where;
+  std::string title;    ///< the heading after the ID, e.g. "pose extrapolation to the measurement time"
 };
 
 struct SpecIndex {
   std::vector<std::string> sections;  ///< in file-name order
   std::vector<SpecEntry> entries;
   std::set<std::string> errata;       ///< ERR IDs defined in spec/errata.md
+  std::set<std::string> planned_errata;  ///< of those, the ones marked "Status: planned" (code not yet written)
   std::vector<std::pair<std::string, Location>> errata_cited;  ///< ERR IDs cited by spec entries
 };
 

@@ -92,3 +92,19 @@ TEST_CASE("the project's spec numbers chapter 4 as printed, without EQ-4.15", "[
   CHECK_FALSE(defined("EQ-4.15"));
   for (int n = 1; n <= 63; ++n) CHECK(defined("EQ-2." + std::to_string(n)));
 }
+
+TEST_CASE("traceability: planned errata are listed, not checked, and an empty root is a problem", "[trace]") {
+  const fs::path root = synthetic_project("planned_errata");
+  write(root / "spec/errata.md", "## ERR-9.1 something\n## ERR-9.10 later\nStatus: planned\n## ERR-9.3 also later\n"
+                                 "Status: planned\n## ERR-9.4 unpinned\n");
+  const auto report = fovx::trace::coverage_of(root);
+  CHECK(report.errata == 4);
+  CHECK(report.planned_errata == std::vector<std::string>{"ERR-9.3", "ERR-9.10"});  // numeric order
+  CHECK_FALSE(has_problem(report, "ERR-9.3"));
+  CHECK_FALSE(has_problem(report, "ERR-9.10"));
+  CHECK(has_problem(report, "ERR-9.4 has no test that pins it"));
+  REQUIRE(report.planned.size() == 2);
+  CHECK(report.planned[0].rfind("EQ-9.3 — later (spec/9.1-demo.md:", 0) == 0);
+  const auto empty = fovx::trace::coverage_of(fs::temp_directory_path() / "fovx_trace_test_no_such_project");
+  CHECK(has_problem(empty, "no spec section files found"));
+}

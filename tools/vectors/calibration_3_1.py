@@ -332,8 +332,34 @@ vectors.emit("ALG-target-image-corners", {"image": drawn_target((6, 6), (6, 70),
                                           "principal_point_px": [139.5, 39.5]},
              {"found": False}, {"abs": 0, "why": "a degenerate view: the corner at (270, 38) is 2 atan(32/264) = 13.8 deg"})
 
+# ALG-principal-components: numpy's eigh of the scatter matrix; the eigenvectors compared as projectors
+# v·vᵀ, which do not depend on their sign.
+PCA = {"abs": 1e-9, "rel": 1e-12, "why": "eigh and Eigen's solver agree to rounding on well-separated eigenvalues"}
+for case in range(4):
+    n = int(rng.integers(4, 30))
+    axes = Rotation.from_rotvec(rng.uniform(-2, 2, 3)).as_matrix()
+    spreads = np.array([rng.uniform(3, 6), rng.uniform(1, 2), rng.uniform(0.01, 0.3)])
+    points = rng.uniform(-50, 50, 3) + (rng.normal(size=(n, 3)) * spreads) @ axes.T
+    centroid3 = points.mean(axis=0)
+    scatter = (points - centroid3).T @ (points - centroid3)
+    values, vectors3 = np.linalg.eigh(scatter)
+    order = np.argsort(values)[::-1]
+    values, vectors3 = values[order], vectors3[:, order]
+    vectors.emit("ALG-principal-components", {"points": points.ravel().tolist()},
+         {"centroid": [float(x) for x in centroid3], "scatter": [[float(x) for x in row] for row in scatter],
+          "eigenvalues": [float(x) for x in values],
+          "axis_projectors": [[[float(x) for x in row] for row in np.outer(vectors3[:, i], vectors3[:, i])] for i in range(3)],
+          "condition_ratio": float(values[2] / values[0])}, PCA)
+collinear = [float(x) for k in range(5) for x in (k, 2.0 * k, -1.0 * k)]
+vectors.emit("ALG-principal-components", {"points": collinear},
+     {"eigenvalues": [60.0, 0.0, 0.0], "condition_ratio": 0.0},
+     {"abs": 1e-12, "why": "five collinear points along (1, 2, -1): λ1 = Σ (k - 2)² · 6 = 60, the others vanish"},
+     note="ERR-4.5: a single scan's points on a plane are collinear; the scatter matrix is singular")
+vectors.emit("ALG-principal-components", {"points": []}, error="points")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/calibration_3_1.py: numpy distances and projections, "
+              "numpy's eigh for the principal components, "
               "numpy's SVD for the regression line, scipy.optimize.least_squares (method lm) for the solver, "
               "the spec's laser and leg-pairing rules transcribed in numpy, scipy's Euler angles for the error "
               "measures, and targets drawn with known corners by OpenCV's Python "

@@ -288,10 +288,34 @@ emit("ALG-ned-from-geodetic", origin_point((0, 0, 0), (90.5, 0, 0)), error="lat_
 emit("ALG-geodetic-from-ned", {"lat0_deg": -91, "lon0_deg": 0, "h0_m": 0, "ned_m": [0, 0, 0]}, error="lat0_deg")
 emit("ALG-ned-flat-earth", origin_point((0, 181, 0), (0, 0, 0)), error="lon0_deg")
 
+
+# ALG-sensor-pose-at-time: the pose of a mounted sensor at a time, from the solution valid (or published)
+# last before it; the chosen solution is found by a plain scan here, extrapolated as for EQ-2.20.
+for case in range(4):
+    navs = []
+    for k in range(5):
+        nav = navigation(0.1 * k, rng.uniform(-50, 50, 3), rng.uniform(-10, 10, 3), rng.uniform(-2, 2, 3),
+                         (rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-3, 3)), rng.uniform(-1, 1, 3))
+        nav["t_publish_s"] = 0.1 * k + rng.uniform(0.0, 0.25)
+        navs.append(nav)
+    T_b_s = homogeneous(random_rotation(), rng.uniform(-0.5, 0.5, 3))
+    t = rng.uniform(0.26, 0.5)
+    for choice in ("valid_at", "published_by"):
+        usable = [n for n in navs if n["t_nav_s"] <= t and (choice == "valid_at" or n["t_publish_s"] <= t)]
+        emit("ALG-sensor-pose-at-time", {"navigation": navs, "T_b_from_s": m(T_b_s), "t_s": t, "choice": choice},
+             {"T_o_from_s": m(extrapolated_T_o_from_b(usable[-1], t) @ T_b_s)}, CHAIN)
+late = dict(navigation(10.0, np.zeros(3), np.zeros(3), np.zeros(3), (0, 0, 0), (0, 0, 0)), t_publish_s=10.2)
+emit("ALG-sensor-pose-at-time", {"navigation": [late], "T_b_from_s": m(np.eye(4)), "t_s": 10.1, "choice": "published_by"},
+     error="t_s", note="valid at 10.0 s but published only at 10.2 s: nothing is known online at 10.1 s")
+emit("ALG-sensor-pose-at-time", {"navigation": [dict(late, t_publish_s=9.0)], "T_b_from_s": m(np.eye(4)), "t_s": 11.0,
+                                 "choice": "valid_at"},
+     error="navigation[0].t_publish_s", note="a solution cannot be published before it is valid")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/frames_2_2.py: scipy Rotation (intrinsic ZYX), "
               "numpy general inverses, closed-form WGS84 ECEF with an iterated inverse, numerical differentiation "
-              "for Euler rates; printed forms written out from the dissertation's matrices",
+              "for Euler rates; printed forms written out from the dissertation's matrices; the sensor pose at a "
+              "time with the solution chosen by a plain scan",
     "generator": "tools/vectors/frames_2_2.py", "seed": SEED,
     "oracles": {"numpy": np.__version__, "scipy": __import__("scipy").__version__},
     "spec": "spec/2.2-frames.md"})

@@ -292,10 +292,89 @@ for ideal in [np.array([600.0, 450.0]), np.array([10.0, 20.0])]:
 emit("ALG-undistort", dict(full, A1=1e-4, principal_point_px=v(h), q_observed_px=[639.0, 479.0]),
      error="q_observed_px", note="far beyond any lens: the iteration does not converge")
 
+
+# ALG-pyramid-camera: where a pyramid level's pixel sits in the full image, measured on OpenCV's own
+# downsampling (a small bright blob, found again by its intensity centroid), then the level's camera.
+def blob_image(width, height, x, y):
+    u, w = np.meshgrid(np.arange(width), np.arange(height))
+    return (200.0 * np.exp(-((u - x) ** 2 + (w - y) ** 2) / (2 * 3.0 ** 2))).astype(np.float32)
+
+
+def centroid(image):
+    u, w = np.meshgrid(np.arange(image.shape[1]), np.arange(image.shape[0]))
+    return np.array([(u * image).sum(), (w * image).sum()]) / image.sum()
+
+
+def measured_level_offset(downsampling):
+    """(scale, shift) with u_level = (u - shift) / scale, from one blob in a 96 x 80 image."""
+    x, y = 41.3, 37.8
+    full = blob_image(96, 80, x, y)
+    half = cv2.pyrDown(full) if downsampling == "gaussian" else cv2.resize(full, (48, 40), interpolation=cv2.INTER_AREA)
+    found = centroid(half)
+    return np.array([x, y]) - 2.0 * found  # the shift: u = 2 u_level + shift
+
+
+PYRAMID = {"abs": 1e-12, "why": "halvings of numbers below 2000"}
+for downsampling, shift in (("gaussian", 0.0), ("mean_of_four", 0.5)):
+    measured = measured_level_offset(downsampling)
+    assert np.all(np.abs(measured - shift) < 0.02), (downsampling, measured)
+    for level in (1, 2):
+        w, h = int(rng.integers(200, 1300)), int(rng.integers(150, 1000))
+        fx, fy = rng.uniform(300, 1500), rng.uniform(300, 1500)
+        cx, cy = rng.uniform(0.4, 0.6) * w, rng.uniform(0.4, 0.6) * h
+        q = rng.uniform(0, 100, 2)
+        out = {"fx_px": fx / 2 ** level, "fy_px": fy / 2 ** level}
+        cxl, cyl, wl, hl, ql = cx, cy, w, h, q.copy()
+        for _ in range(level):
+            cxl, cyl = (cxl - shift) / 2, (cyl - shift) / 2
+            wl, hl = ((wl + 1) // 2, (hl + 1) // 2) if downsampling == "gaussian" else (wl // 2, hl // 2)
+            ql = 2 * ql + shift
+        out.update({"cx_px": cxl, "cy_px": cyl, "width_px": wl, "height_px": hl, "q_full_px": v(ql)})
+        emit("ALG-pyramid-camera", {"width_px": w, "height_px": h, "fx_px": fx, "fy_px": fy, "cx_px": cx, "cy_px": cy,
+                                    "level": level, "downsampling": downsampling, "q_level_px": v(q)}, out, PYRAMID)
+emit("ALG-pyramid-camera", {"width_px": 640, "height_px": 480, "fx_px": 580, "fy_px": 580, "cx_px": 319.5, "cy_px": 239.5,
+                            "level": -1, "downsampling": "gaussian", "q_level_px": [0, 0]}, error="level")
+emit("ALG-pyramid-camera", {"width_px": 640, "height_px": 480, "fx_px": 0, "fy_px": 580, "cx_px": 319.5, "cy_px": 239.5,
+                            "level": 1, "downsampling": "gaussian", "q_level_px": [0, 0]}, error="camera.fx_px")
+
+# ALG-image-projection: OpenCV's projectPoints with the same K and distortion is the oracle for the
+# observed pixel; the status follows from the pixel and the depth. With distortion the pixels are
+# square (the conversion of ALG-opencv-distortion is exact only then); case 3 has fx != fy without it.
+PROJECT = {"abs": 1e-9, "why": "OpenCV's projectPoints and ours evaluate the same polynomial in another order"}
+for case in range(6):
+    R_c_o = Rotation.from_rotvec(rng.uniform(-1, 1, 3)).as_matrix()
+    t_c_o = rng.uniform(-5, 5, 3)
+    fy, dist = (575.0, [0.0] * 5) if case == 3 else (580.0, [-0.08, 0.02, 0.001, -0.0005, 0.0])
+    camera = {"width_px": 640, "height_px": 480, "fx_px": 580.0, "fy_px": fy, "cx_px": 319.5, "cy_px": 239.5,
+              "k1": dist[0], "k2": dist[1], "p1": dist[2], "p2": dist[3], "k3": dist[4]}
+    p_c_wanted = np.array([rng.uniform(-0.9, 0.9), rng.uniform(-0.7, 0.7), 1.0]) * rng.uniform(2, 40)
+    if case == 4:
+        p_c_wanted[2] = -p_c_wanted[2]
+    if case == 5:
+        p_c_wanted[0] = 1.5 * p_c_wanted[2]
+    p_o = R_c_o.T @ (p_c_wanted - t_c_o)
+    T_c_o = np.eye(4)
+    T_c_o[:3, :3], T_c_o[:3, 3] = R_c_o, t_c_o
+    p_c = R_c_o @ p_o + t_c_o
+    K = np.array([[580.0, 0, 319.5], [0, fy, 239.5], [0, 0, 1]])
+    inputs = dict(camera, T_c_from_o=m(T_c_o), p_o=v(p_o))
+    if p_c[2] <= 0:
+        emit("ALG-image-projection", inputs, {"status": "behind_camera", "p_c": v(p_c)}, PROJECT)
+        continue
+    q, _ = cv2.projectPoints(p_o.reshape(1, 3), cv2.Rodrigues(R_c_o)[0], t_c_o, K, np.array(dist))
+    q = q.reshape(2)
+    inside = -0.5 <= q[0] < 639.5 and -0.5 <= q[1] < 479.5
+    ideal = (K @ (p_c / p_c[2]))[:2]
+    emit("ALG-image-projection", inputs, {"status": "in_image" if inside else "outside_image", "p_c": v(p_c),
+                                          "q_ideal_px": v(ideal), "q_px": v(q)}, PROJECT)
+emit("ALG-image-projection", {"width_px": 640, "height_px": 480, "fx_px": 580.0, "fy_px": 580.0, "cx_px": 319.5,
+                              "cy_px": 239.5, "k1": 0, "k2": 0, "p1": 0, "p2": 0, "k3": 0, "T_c_from_o": m(np.eye(4)),
+                              "p_o": [0, 0, "NaN"]}, error="p_o")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/sensors_2_3.py: numpy closed forms, scipy brentq "
               "and fsolve, scipy.stats truncnorm and truncexpon, scipy Rotation, OpenCV projectPoints and "
-              "undistortPointsIter",
+              "undistortPointsIter; the pyramid's pixel grid measured on cv2.pyrDown and cv2.resize (INTER_AREA)",
     "generator": "tools/vectors/sensors_2_3.py", "seed": SEED,
     "oracles": {"numpy": np.__version__, "scipy": scipy.__version__, "opencv": cv2.__version__},
     "spec": "spec/2.3-sensors.md"})
