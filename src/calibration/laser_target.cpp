@@ -152,8 +152,13 @@ std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan,
   f.d1 = flank(scan, f.r1, +1, search.max_range_step_m);
   f.U0 = point_of(scan, f.r0);
   f.U1 = point_of(scan, f.r1);
-  f.E = projection_onto_line(f.line.m0, f.line.n, f.U0);
-  f.F = projection_onto_line(f.line.m0, f.line.n, f.U1);
+  if (search.ef_rule == EfRule::beam_on_line) {
+    f.E = beam_meeting_line(f.line, f.U0);
+    f.F = beam_meeting_line(f.line, f.U1);
+  } else {
+    f.E = projection_onto_line(f.line.m0, f.line.n, f.U0);
+    f.F = projection_onto_line(f.line.m0, f.line.n, f.U1);
+  }
   return f;
 }
 

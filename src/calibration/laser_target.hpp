@@ -19,6 +19,12 @@ struct TargetScan {
   double angular_step_rad = 0.0;
 };
 
+/// How E and F are taken from U0, U1 and the line (ERR-3.5).
+enum class EfRule {
+  projection_onto_line,  ///< eq. 3.3 as printed: the feet of U0, U1 on the line (default)
+  beam_on_line,          ///< where the beams of U0, U1 meet the line (ERR-3.5's better variant)
+};
+
 struct TargetSearch {
   double min_peak_intensity = 1000.0;   ///< an absolute floor; §3.1.5's "≈ 4000" is one example at 2-3 m
   double peak_to_median = 2.5;          ///< and, as I·r², the scan's median I·r² by this factor
@@ -28,6 +34,7 @@ struct TargetSearch {
   double max_outlier_fraction = 0.2;    ///< of the beams between the peaks, at most this many off it
   double max_line_rms_m = 0.03;         ///< the points between the peaks fit a line this well
   double max_incidence_deg = 75.0;      ///< beams meeting the line more obliquely: a degenerate view
+  EfRule ef_rule = EfRule::projection_onto_line;
 };
 
 struct LaserTargetFeatures {
@@ -35,7 +42,7 @@ struct LaserTargetFeatures {
   int d0 = 0, d1 = 0;   ///< outermost beams of the run of ranges that holds both peaks (D0, D1)
   Vec3 U0 = Vec3::Zero(), U1 = Vec3::Zero();  ///< the points of beams r0 and r1, in l
   Line3 line;           ///< the regression line of the points strictly between the peaks
-  Vec3 E = Vec3::Zero(), F = Vec3::Zero();    ///< U0 and U1 projected onto the line (EQ-3.3)
+  Vec3 E = Vec3::Zero(), F = Vec3::Zero();    ///< U0 and U1 onto the line by the search's EfRule
   double line_rms_m = 0.0;
   double incidence_deg = 0.0;  ///< between the beam to the line's centre and the line's normal in the scan plane
 };

@@ -34,6 +34,16 @@ Vec3 projection_onto_line(const Vec3& m0, const Vec3& n, const Vec3& u) {
   return m0 + n * (n.dot(u - m0) / nn);
 }
 
+Vec3 beam_meeting_line(const Line3& line, const Vec3& p_l) {
+  require_finite(p_l, "p_l");
+  const Vec3 d = p_l.normalized();
+  // s·d = m0 + λ·n in x and z: the 2×2 system by Cramer's rule.
+  const double det = -d.x() * line.n.z() + d.z() * line.n.x();
+  if (!(std::abs(det) > 1e-12)) throw InvalidArgument("p_l", "its beam runs parallel to the line");
+  const double s = (-line.m0.x() * line.n.z() + line.m0.z() * line.n.x()) / det;
+  return s * d;
+}
+
 Line3 regression_line(const std::vector<Vec3>& points) {
   if (points.size() < 2) throw InvalidArgument("points", "needs at least two points, got " + std::to_string(points.size()));
   const PrincipalComponents<3> pca = principal_components(points);

@@ -31,6 +31,12 @@ struct Line3 {
   Vec3 n = Vec3::UnitX();
 };
 
+/// Where the beam from the scanner's origin through p_l meets the line, both in the scan plane x–z of
+/// l: the option of ERR-3.5 (the depth averaged by the line, the beam angle kept). A beam parallel to
+/// the line (within 1e-12) is rejected naming p_l.
+/// spec: ALG-target-laser-features
+Vec3 beam_meeting_line(const Line3& line, const Vec3& p_l);
+
 /// The least-squares line through points by principal component analysis: through their mean along
 /// the eigenvector of the largest eigenvalue of their scatter matrix (sign: n·(last − first) ≥ 0). At
 /// least two distinct finite points (else InvalidArgument naming points).

@@ -10,6 +10,7 @@
 
 #include "calibration/calibration_errors.hpp"
 #include "calibration/dataset_calibration.hpp"
+#include "core/invalid_argument.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -59,7 +60,10 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
   for (const auto& problem : report.problems) err << problem << "\n";
   std::vector<cv::Mat> images;
   for (const auto& frame : data.frames) images.push_back(cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE));
-  const DatasetCalibration calibration = calibrate_dataset(data, images);
+  DatasetCalibrationOptions options;
+  if (request.ef_rule == "beam-on-line") options.laser.ef_rule = EfRule::beam_on_line;
+  else if (request.ef_rule != "projection") throw InvalidArgument("ef", "must be projection or beam-on-line, not '" + request.ef_rule + "'");
+  const DatasetCalibration calibration = calibrate_dataset(data, images, options);
   int used = 0, relabelled = 0;
   for (const auto& pair : calibration.pairs) {
     out << "  scan " << pair.scan << " / frame " << pair.frame << ": ";
@@ -93,6 +97,8 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
                                 {"legs_relabelled", relabelled},
                                 {"pairing_rounds", calibration.rounds},
                                 {"pairing_stable", calibration.pairing_stable}};
+  // Absent means eq. 3.3 as printed, so that results of the default stay as they always were.
+  if (options.laser.ef_rule == EfRule::beam_on_line) result["ef_rule"] = "beam_on_line";
   if (data.truth) {
     const Mat4& truth = data.truth->T_c_from_l;
     const CalibrationErrors found = calibration_errors(r.T_c_from_l, truth);

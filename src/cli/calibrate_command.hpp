@@ -10,6 +10,7 @@ struct CalibrateRequest {
   std::string dataset_dir;
   std::string output_json;   ///< empty: DATASET/calibration.json
   std::string overlays_dir;  ///< empty: no overlay pictures
+  std::string ef_rule = "projection";  ///< E, F by eq. 3.3 as printed, or "beam-on-line" (ERR-3.5)
 };
 
 /// Detects, solves, prints each pair's outcome and the result (and its error against the truth).

@@ -73,6 +73,7 @@ int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err)
   if (eight_bit.channels() == 4) cv::cvtColor(eight_bit, eight_bit, cv::COLOR_BGRA2BGR);
   PreprocessingParameters parameters;
   if (request.grey_level_histogram) parameters.histogram = ThresholdHistogram::grey_level;
+  if (request.mean_of_four) parameters.pyramid = PyramidDownsampling::mean_of_four;
   PreprocessingResult r = preprocess_camera_image(eight_bit, parameters);
   std::string chosen = std::string(request.grey_level_histogram ? "grey-level" : "gradient-magnitude") +
                        " histogram, " + fovx::source_name(r.thresholds.source);

@@ -14,6 +14,7 @@ struct EdgesRequest {
   std::optional<double> low;       ///< both or neither: manual thresholds
   std::optional<double> high;
   bool grey_level_histogram = false;
+  bool mean_of_four = false;  ///< stage 2 as the 2×2 mean the print describes (ERR-4.2)
 };
 
 /// Runs the chain, writes the edge image (and the stages), prints one summary line; returns the exit code.

@@ -111,6 +111,8 @@ int main(int argc, char** argv) {
   auto* high = edges->add_option("--high", edges_high, "Manual high threshold (with --low)");
   edges->add_flag("--grey-histogram", edges_request.grey_level_histogram,
                   "Take the thresholds from the grey-level histogram, as §2.4.2 prints it (default: gradient magnitudes)");
+  edges->add_flag("--mean-of-four", edges_request.mean_of_four,
+                  "Halve the image by 2×2 means, as §4.3.1 describes it (default: cv::pyrDown, the Gaussian pyramid it names)");
 
   fovx::cli::SimulateRequest simulate_request;
   std::uint64_t simulate_seed = 0;
@@ -158,6 +160,10 @@ int main(int argc, char** argv) {
   calibrate->add_option("dataset", calibrate_request.dataset_dir, "Dataset directory (docs/dataset.md)")->required();
   calibrate->add_option("-o,--output", calibrate_request.output_json, "Result (JSON; default DATASET/calibration.json)");
   calibrate->add_option("--overlays", calibrate_request.overlays_dir, "Directory for one picture per used view");
+  calibrate->add_option("--ef", calibrate_request.ef_rule,
+                        "E, F from the laser's line: projection (eq. 3.3 as printed) or beam-on-line (ERR-3.5)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"projection", "beam-on-line"}));
 
   CLI11_PARSE(app, argc, argv);
   map_request.clamping = !map_no_clamping;

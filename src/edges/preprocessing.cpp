@@ -48,12 +48,26 @@ Histogram threshold_histogram(const CannyStages& stages, const cv::Mat& filtered
   return h;
 }
 
+// Stage 2. The mean of four: the 2×2 blocks of the even-sized top-left part (a last odd row or column has
+// no block), rounded to nearest with halves up, as cv::resize's INTER_AREA does for an exact halving.
+cv::Mat half_resolution(const cv::Mat& image, PyramidDownsampling downsampling) {
+  cv::Mat half;
+  if (downsampling == PyramidDownsampling::gaussian) {
+    cv::pyrDown(image, half);
+    return half;
+  }
+  if (image.cols < 2 || image.rows < 2) throw InvalidArgument("image", "needs at least 2×2 pixels for the mean of four");
+  const cv::Rect even(0, 0, image.cols / 2 * 2, image.rows / 2 * 2);
+  cv::resize(image(even), half, cv::Size(even.width / 2, even.height / 2), 0, 0, cv::INTER_AREA);
+  return half;
+}
+
 PreprocessingResult preprocess_camera_image(const cv::Mat& image, const PreprocessingParameters& p) {
   PreprocessingResult r;
   r.grey = grey8_of(image);
   r.usability = image_usability(r.grey, p);
   cv::equalizeHist(r.grey, r.equalised);
-  cv::pyrDown(r.equalised, r.pyramid);
+  r.pyramid = half_resolution(r.equalised, p.pyramid);
   cv::bilateralFilter(r.pyramid, r.filtered, p.bilateral_diameter_px, p.bilateral_sigma_color, p.bilateral_sigma_space_px);
   r.canny = canny_gradient_stages(r.filtered, p.canny);
   r.threshold_histogram = threshold_histogram(r.canny, r.filtered, p.histogram);

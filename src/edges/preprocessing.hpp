@@ -7,6 +7,7 @@
 
 #include "edges/canny.hpp"
 #include "edges/histogram_concavity.hpp"
+#include "sensors/camera.hpp"
 
 namespace fovx {
 
@@ -15,6 +16,9 @@ struct PreprocessingParameters {
   double bilateral_sigma_color = 50.0;   ///< grey levels
   double bilateral_sigma_space_px = 5.0;
   ThresholdHistogram histogram = ThresholdHistogram::gradient_magnitude;
+  /// Stage 2: the Gaussian pyramid the text names, or the mean of four pixels it describes (ERR-4.2);
+  /// the edge image's pixel grid follows (ALG-pyramid-camera).
+  PyramidDownsampling pyramid = PyramidDownsampling::gaussian;
   ConcavityRule rule;
   CannyOptions canny;
   int dark_level = 5;                    ///< grey ≤ this counts as saturated black
@@ -36,15 +40,15 @@ struct PreprocessingResult {
   ImageUsability usability;
   cv::Mat grey;       ///< CV_8U input as grey
   cv::Mat equalised;  ///< CV_8U, cv::equalizeHist
-  cv::Mat pyramid;    ///< CV_8U, cv::pyrDown (half size)
+  cv::Mat pyramid;    ///< CV_8U, half size: cv::pyrDown, or the 2×2 means (ERR-4.2)
   cv::Mat filtered;   ///< CV_8U, cv::bilateralFilter
   CannyStages canny;  ///< ours, on filtered; canny.edges is the result (CV_8U 0/255)
   Histogram threshold_histogram;
   ConcavityThresholds thresholds;
 };
 
-/// The whole chain. Accepts CV_8U grey or 8-bit BGR; other depths or an empty image are an
-/// InvalidArgument naming image. An unusable image still runs through the chain; the caller decides.
+/// The whole chain. Accepts CV_8U grey or 8-bit BGR; other depths or an empty image (or, for the mean
+/// of four, one below 2×2 pixels) are an InvalidArgument naming image. An unusable image still runs through the chain; the caller decides.
 /// spec: ALG-preprocessing-chain
 PreprocessingResult preprocess_camera_image(const cv::Mat& image, const PreprocessingParameters& parameters = {});
 

@@ -104,8 +104,11 @@ TEST_CASE("eq. 3.3 keeps a range error's sideways component, the beam's meeting 
   const Vec3 u0 = (r + 0.05) * Vec3(std::sin(phi), 0, std::cos(phi));
   const Vec3 foot = projection_onto_line(Vec3(0, 0, 2), Vec3(1, 0, 0), u0);
   CHECK((foot - truth).norm() == Approx(0.05 * std::sin(phi)).epsilon(1e-9));
-  // The beam's own meeting with the line is the true crossing, whatever the range error.
+  // The beam's own meeting with the line is the true crossing, whatever the range error: by hand, and
+  // as the option beam_meeting_line computes it.
   const Vec3 beam = u0.normalized();
   const Vec3 on_beam = (2.0 / beam.z()) * beam;
   CHECK((on_beam - truth).norm() < 1e-12);
+  CHECK((beam_meeting_line(Line3{Vec3(0, 0, 2), Vec3(1, 0, 0)}, u0) - truth).norm() < 1e-12);
+  CHECK(test::rejected_argument([] { beam_meeting_line(Line3{Vec3(0, 0, 2), Vec3(0, 0, 1)}, Vec3(0, 0, 3)); }) == "p_l");
 }

@@ -176,6 +176,23 @@ TEST_CASE("the pyramid stage is cv::pyrDown, not the printed mean of four pixels
   CHECK(cv::norm(r.pyramid, mean_of_four, cv::NORM_INF) > 0);
 }
 
+TEST_CASE("the printed mean of four pixels is an option: 2×2 means by hand", "[ALG-preprocessing-chain][ERR-4.2][analytic]") {
+  // After equalisation a 5×3 image of the grey levels below; its 2×2 blocks (the last column and row have
+  // none) round to nearest, halves up: (a + b + c + d + 2) div 4.
+  cv::Mat image = (cv::Mat_<unsigned char>(3, 5) << 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150);
+  PreprocessingParameters p;
+  p.pyramid = PyramidDownsampling::mean_of_four;
+  const PreprocessingResult r = preprocess_camera_image(image, p);
+  REQUIRE(r.pyramid.size() == cv::Size(2, 1));
+  const auto& e = r.equalised;
+  for (int u = 0; u < 2; ++u) {
+    const int sum = e.at<unsigned char>(0, 2 * u) + e.at<unsigned char>(0, 2 * u + 1) + e.at<unsigned char>(1, 2 * u) +
+                    e.at<unsigned char>(1, 2 * u + 1);
+    CHECK(r.pyramid.at<unsigned char>(0, u) == (sum + 2) / 4);
+  }
+  CHECK(rejected_argument([&] { preprocess_camera_image(cv::Mat(1, 5, CV_8U, cv::Scalar(7)), p); }) == "image");
+}
+
 TEST_CASE("the chain is deterministic, binary, half-sized, and its usability is a fraction", "[ALG-preprocessing-chain][ALG-image-usability][property]") {
   rc::prop("two runs agree byte for byte; edges ∈ {0, 255}; size ⌈w/2⌉ × ⌈h/2⌉; 0 ≤ saturated ≤ 1", [] {
     const cv::Mat image = *fovx::test::random_grey_image(24);

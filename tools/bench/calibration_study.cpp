@@ -48,15 +48,6 @@ struct Configuration {
                               ///< where their beams meet the line (ERR-3.5)
 };
 
-// Where the beam through p (from the laser's origin, in the x–z plane) meets the line.
-Vec3 beam_on_line(const Line3& line, const Vec3& p) {
-  const Vec3 d = p.normalized();
-  // s·d = m0 + λ·n in x and z: solve the 2×2 system.
-  const double det = d.x() * (-line.n.z()) - d.z() * (-line.n.x());
-  const double s = (line.m0.x() * (-line.n.z()) - line.m0.z() * (-line.n.x())) / det;
-  return s * d;
-}
-
 struct StudyOptions {
   int runs = 500, min_views = 6, max_views = 30;
   bool gaussian_range_noise = false;
@@ -135,8 +126,8 @@ std::optional<CalibrationView> noisy_view(const Configuration& c, const Mat4& T_
       view->F_l_m = projection_onto_line(line.m0, line.n, points.back());
       break;
     case F::beam_on_line:
-      view->E_l_m = beam_on_line(line, points.front());
-      view->F_l_m = beam_on_line(line, points.back());
+      view->E_l_m = beam_meeting_line(line, points.front());
+      view->F_l_m = beam_meeting_line(line, points.back());
       break;
   }
   return view;
