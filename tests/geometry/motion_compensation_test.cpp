@@ -9,16 +9,9 @@
 
 using namespace fovx;
 using fovx::test::max_abs_difference;
+using fovx::test::moving_north_at;
 
 namespace {
-
-NavigationSolution moving_north_at(double t_nav_s, double north_m, double speed_m_s) {
-  NavigationSolution nav;
-  nav.t_nav_s = t_nav_s;
-  nav.t_o_b_m = Vec3(north_m, 0, 0);
-  nav.v_o_b_m_s = Vec3(speed_m_s, 0, 0);
-  return nav;
-}
 
 std::string rejected_argument(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform) {
   return fovx::test::rejected_argument([&] { points_o_motion_compensated(points, platform); });

@@ -76,4 +76,13 @@ struct ConstantRateMotion {
   }
 };
 
+/// A level carrier at north_m, moving north at speed_m_s, valid at t_nav_s.
+inline NavigationSolution moving_north_at(double t_nav_s, double north_m, double speed_m_s) {
+  NavigationSolution nav;
+  nav.t_nav_s = t_nav_s;
+  nav.t_o_b_m = Vec3(north_m, 0, 0);
+  nav.v_o_b_m_s = Vec3(speed_m_s, 0, 0);
+  return nav;
+}
+
 }  // namespace fovx::test
