@@ -30,18 +30,21 @@ void write_overlay(const cv::Mat& grey, const CalibrationPair& pair, const datas
   cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
   const DistortionCoefficients k = m.camera.distortion_px();
   const Vec2 principal = m.camera.principal_point_px();
+  // The corners were found undistorted; the overlay draws them where the recorded image shows them.
   const auto image_point = [&](const Vec2& ideal) {
     const Vec2 q = distort(k, principal, ideal);
     return cv::Point2d(q.x(), q.y());
   };
+  const auto T = Transform<frame::c, frame::l>::from_matrix(T_c_from_l, "T_c_from_l");
   const auto& v = *pair.view;
   for (const Vec2* c : {&v.a_px, &v.b_px, &v.c_px}) cv::circle(colour, image_point(*c), 4, cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
   for (const Vec2* c : {&v.b_px, &v.c_px}) {
     cv::line(colour, image_point(v.a_px), image_point(*c), cv::Scalar(0, 200, 0), 1, cv::LINE_AA);
   }
   for (const Vec3* p : {&v.E_l_m, &v.F_l_m}) {
-    const auto ideal = project_camera_point(m.camera.camera_matrix(), transform_point(T_c_from_l, *p));
-    if (ideal) cv::circle(colour, image_point(*ideal), 3, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
+    const ImageProjection seen = project_into_image(m.camera, T, *p);
+    if (seen.status == ProjectionStatus::behind_camera) continue;
+    cv::circle(colour, cv::Point2d(seen.q_px.x(), seen.q_px.y()), 3, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
   }
   cv::imwrite(file.string(), colour);
 }

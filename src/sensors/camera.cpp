@@ -69,11 +69,9 @@ Vec2 full_resolution_pixel(const Vec2& q_level_px, int level, PyramidDownsamplin
   return q;
 }
 
-ImageProjection project_into_image(const Camera& camera, const Transform<frame::c, frame::o>& T_c_from_o,
-                                   const Vec3& p_o) {
-  require_finite(p_o, "p_o");
+ImageProjection project_camera_frame_point(const Camera& camera, const Vec3& p_c) {
   ImageProjection result;
-  result.p_c = T_c_from_o * p_o;
+  result.p_c = p_c;
   const auto ideal = project_camera_point(camera.camera_matrix(), result.p_c);
   if (!ideal) return result;
   result.q_ideal_px = *ideal;

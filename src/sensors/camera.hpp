@@ -67,10 +67,18 @@ struct ImageProjection {
   Vec2 q_px = Vec2::Zero();        ///< the observed (distorted) pixel; set unless behind_camera
 };
 
-/// p_c = T_c_from_o·p_o; behind_camera for z_c ≤ 0; else the ideal pixel K·p_c/z_c (EQ-2.31), distorted
+/// A point of c: behind_camera for z_c ≤ 0; else the ideal pixel K·p_c/z_c (EQ-2.31), distorted
 /// (ALG-distort), in_image when it lies in [−½, w − ½) × [−½, h − ½).
 /// spec: ALG-image-projection
-ImageProjection project_into_image(const Camera& camera, const Transform<frame::c, frame::o>& T_c_from_o,
-                                   const Vec3& p_o);
+ImageProjection project_camera_frame_point(const Camera& camera, const Vec3& p_c);
+
+/// A point of any frame f (o for world points, l for the calibration's laser points): p_c = T_c_from_f·p_f,
+/// then project_camera_frame_point.
+/// spec: ALG-image-projection
+template <typename From>
+ImageProjection project_into_image(const Camera& camera, const Transform<frame::c, From>& T_c_from_f, const Vec3& p_f) {
+  require_finite(p_f, "p_f");
+  return project_camera_frame_point(camera, T_c_from_f * p_f);
+}
 
 }  // namespace fovx

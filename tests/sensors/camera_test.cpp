@@ -103,7 +103,7 @@ TEST_CASE("projections into a VGA image, by hand", "[ALG-image-projection][analy
       Transform<frame::o, frame::c>::from_rotation_translation(R_o_from_c, Vec3(2, 0, 0), "T_o_from_c").inverse();
   const ImageProjection north = project_into_image(vga(), T_c_from_o, Vec3(12, 1, 0.5));
   CHECK(max_abs_difference(north.p_c, Vec3(1, 0.5, 10)) < 1e-12);
-  CHECK(fovx::test::rejected_argument([&] { project_into_image(vga(), identity, Vec3(NAN, 0, 1)); }) == "p_o");
+  CHECK(fovx::test::rejected_argument([&] { project_into_image(vga(), identity, Vec3(NAN, 0, 1)); }) == "p_f");
 }
 
 TEST_CASE("the projection agrees with cv::projectPoints", "[ALG-image-projection][property]") {

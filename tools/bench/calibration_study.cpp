@@ -29,6 +29,7 @@
 #include "calibration/synthetic_views.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "geometry/rotation.hpp"
+#include "sensors/camera.hpp"
 #include "sensors/scan_geometry.hpp"
 #include "sim/parallel_for.hpp"
 
@@ -40,8 +41,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct Configuration {
   const char* name;
-  int width_px, height_px;
-  double focal_px;
+  Camera camera;
   double corner_quantum_px;   ///< corners are rounded to multiples of this
   enum class LaserFeature { single_point, projection_onto_line, beam_on_line };
   LaserFeature laser;         ///< E/F: the outermost points, their feet on the regression line (EQ-3.3), or
@@ -59,10 +59,9 @@ struct Errors {
   bool diverged = false;
 };
 
-Mat3 camera_matrix(const Configuration& c) {
-  Mat3 K;
-  K << c.focal_px, 0, 0.5 * (c.width_px - 1), 0, c.focal_px, 0.5 * (c.height_px - 1), 0, 0, 1;
-  return K;
+// A distortion-free camera with square pixels and the principal point at the image centre.
+Camera pinhole(int width_px, int height_px, double focal_px) {
+  return Camera{width_px, height_px, focal_px, focal_px, 0.0, 0.5 * (width_px - 1), 0.5 * (height_px - 1), {}};
 }
 
 Mat4 true_mounting() {
@@ -104,10 +103,10 @@ std::vector<Vec3> laser_points_on_target(const Mat4& T_l_from_t, const TargetTri
 std::optional<CalibrationView> noisy_view(const Configuration& c, const Mat4& T_c_from_l, Rng& rng, bool gaussian) {
   const TargetTriangle tri;
   const Mat4 T_c_from_t = random_target_pose(T_c_from_l, rng, tri);
-  auto view = exact_target_view(camera_matrix(c), T_c_from_l, T_c_from_t, tri);
+  auto view = exact_target_view(c.camera.camera_matrix(), T_c_from_l, T_c_from_t, tri);
   if (!view) return std::nullopt;
   for (Vec2* q : {&view->a_px, &view->b_px, &view->c_px}) {
-    if (q->x() < 5 || q->y() < 5 || q->x() > c.width_px - 6 || q->y() > c.height_px - 6) return std::nullopt;
+    if (q->x() < 5 || q->y() < 5 || q->x() > c.camera.width_px - 6 || q->y() > c.camera.height_px - 6) return std::nullopt;
     *q = Vec2(quantised(q->x() + 0.5 * rng.standard_normal(), c.corner_quantum_px),
               quantised(q->y() + 0.5 * rng.standard_normal(), c.corner_quantum_px));
   }
@@ -140,7 +139,7 @@ Errors run_once(const Configuration& c, int views_wanted, std::uint64_t seed, bo
   while (static_cast<int>(views.size()) < views_wanted) {
     if (auto v = noisy_view(c, truth, rng, gaussian)) views.push_back(*v);
   }
-  const CalibrationResult r = solve_extrinsics(views, camera_matrix(c), Mat4::Identity());
+  const CalibrationResult r = solve_extrinsics(views, c.camera.camera_matrix(), Mat4::Identity());
   const CalibrationErrors e = calibration_errors(r.T_c_from_l, truth);
   // A run counts as diverged when it ends far from the truth (a wrong basin), whatever its residual.
   const bool diverged = e.translation_m > 0.1 || e.rotation_deg > 5.0;
@@ -166,10 +165,11 @@ StudyOptions options_from(int argc, char** argv) {
 int main(int argc, char** argv) {
   const StudyOptions o = options_from(argc, argv);
   using F = Configuration::LaserFeature;
-  const std::vector<Configuration> configurations{{"sim. VGA", 640, 480, 580.0, 1.0, F::single_point},
-                                                  {"sim. XGA", 1024, 768, 928.0, 1.0, F::single_point},
-                                                  {"sim. VGA mean+subpixel", 640, 480, 580.0, 0.1, F::projection_onto_line},
-                                                  {"sim. VGA beam-on-line+subpixel", 640, 480, 580.0, 0.1, F::beam_on_line}};
+  const std::vector<Configuration> configurations{
+      {"sim. VGA", pinhole(640, 480, 580.0), 1.0, F::single_point},
+      {"sim. XGA", pinhole(1024, 768, 928.0), 1.0, F::single_point},
+      {"sim. VGA mean+subpixel", pinhole(640, 480, 580.0), 0.1, F::projection_onto_line},
+      {"sim. VGA beam-on-line+subpixel", pinhole(640, 480, 580.0), 0.1, F::beam_on_line}};
   std::filesystem::create_directories(o.out);
   std::ofstream csv(o.out / "calibration_study.csv");
   csv << "configuration,views,eps_t_m,eps_phi_deg,diverged_runs\n";

@@ -369,7 +369,7 @@ for case in range(6):
                                           "q_ideal_px": v(ideal), "q_px": v(q)}, PROJECT)
 emit("ALG-image-projection", {"width_px": 640, "height_px": 480, "fx_px": 580.0, "fy_px": 580.0, "cx_px": 319.5,
                               "cy_px": 239.5, "k1": 0, "k2": 0, "p1": 0, "p2": 0, "k3": 0, "T_c_from_o": m(np.eye(4)),
-                              "p_o": [0, 0, "NaN"]}, error="p_o")
+                              "p_o": [0, 0, "NaN"]}, error="p_f")
 
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/sensors_2_3.py: numpy closed forms, scipy brentq "
