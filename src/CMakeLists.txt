@@ -62,7 +62,10 @@ add_library(fovx
   calibration/synthetic_views.cpp
   calibration/leg_pairing.cpp
   calibration/calibration_errors.cpp
+  fusion/edge_pixels.cpp
+  fusion/pseudo_measurements.cpp
   conformance/calibration_evaluators.cpp
+  conformance/fusion_evaluators.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp
   conformance/map_evaluators.cpp

@@ -38,6 +38,8 @@ add_executable(fovx_tests
   calibration/dataset_calibration_test.cpp
   calibration/leg_pairing_test.cpp
   calibration/calibration_errors_test.cpp
+  fusion/edge_pixels_test.cpp
+  fusion/pseudo_measurements_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

@@ -1,7 +1,10 @@
 #include "conformance/json_io.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+
+#include "core/invalid_argument.hpp"
 
 namespace fovx::conformance {
 
@@ -33,6 +36,12 @@ const nlohmann::json& Inputs::take(const std::string& name) {
 }
 
 double Inputs::number(const std::string& name) { return number_from(take(name), where(name)); }
+
+int Inputs::integer(const std::string& name) {
+  const double value = number(name);
+  if (!(std::abs(value) < 1e9) || value != std::floor(value)) throw InvalidArgument(name, "must be a whole number");
+  return static_cast<int>(value);
+}
 
 std::vector<double> Inputs::numbers(const std::string& name) {
   const nlohmann::json& value = take(name);

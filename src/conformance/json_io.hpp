@@ -30,6 +30,8 @@ public:
   explicit Inputs(const nlohmann::json& object, std::string prefix = "");
 
   double number(const std::string& name);
+  /// A whole number within ±10⁹; fovx::InvalidArgument naming the input otherwise.
+  int integer(const std::string& name);
   /// A vector of N numbers, written as a flat array.
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const std::string& name);

@@ -24,6 +24,7 @@ std::vector<Evaluator> sensor_evaluators();
 std::vector<Evaluator> edge_evaluators();
 std::vector<Evaluator> map_evaluators();
 std::vector<Evaluator> calibration_evaluators();
+std::vector<Evaluator> fusion_evaluators();
 
 /// All evaluators of the library, sorted by ID.
 const std::vector<Evaluator>& all_evaluators();

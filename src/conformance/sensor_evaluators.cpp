@@ -1,10 +1,7 @@
 // Conformance evaluators for spec/2.3-sensors.md (EQ-2.20 is with the geometry). Input and output
 // names are the spec's symbol names; each evaluator is a thin adapter over the sensor functions.
 
-#include <cmath>
-
 #include "conformance/registry.hpp"
-#include "core/invalid_argument.hpp"
 #include "conformance/shared_inputs.hpp"
 #include "sensors/beam_model.hpp"
 #include "sensors/camera.hpp"
@@ -233,16 +230,10 @@ PyramidDownsampling downsampling_from(Inputs& in) {
   throw ProtocolError("input 'downsampling' must be \"gaussian\" or \"mean_of_four\"");
 }
 
-int whole_number(Inputs& in, const std::string& name) {
-  const double value = in.number(name);
-  if (!(std::abs(value) < 1e9) || value != std::floor(value)) throw InvalidArgument(name, "must be a whole number");
-  return static_cast<int>(value);
-}
-
 Camera camera_from(Inputs& in) {
   Camera c;
-  c.width_px = whole_number(in, "width_px");
-  c.height_px = whole_number(in, "height_px");
+  c.width_px = in.integer("width_px");
+  c.height_px = in.integer("height_px");
   c.fx_px = in.number("fx_px");
   c.fy_px = in.number("fy_px");
   c.cx_px = in.number("cx_px");
@@ -257,7 +248,7 @@ json camera_json(const Camera& c) {
 
 json pyramid_camera(Inputs& in) {
   const Camera camera = camera_from(in);
-  const int level = whole_number(in, "level");
+  const int level = in.integer("level");
   const PyramidDownsampling downsampling = downsampling_from(in);
   json out = camera_json(camera_at_pyramid_level(camera, level, downsampling));
   out["q_full_px"] = to_json(full_resolution_pixel(in.vector<2>("q_level_px"), level, downsampling));

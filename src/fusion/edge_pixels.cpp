@@ -1,0 +1,58 @@
+#include "fusion/edge_pixels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/invalid_argument.hpp"
+#include "geometry/principal_components.hpp"
+
+namespace fovx {
+
+std::optional<Pixel> edge_pixel(const Vec2& q_px, int width_px, int height_px) {
+  if (!q_px.allFinite()) return std::nullopt;
+  const double u = std::floor(q_px.x() + 0.5), v = std::floor(q_px.y() + 0.5);
+  if (u < 0 || v < 0 || u >= width_px || v >= height_px) return std::nullopt;
+  return Pixel{static_cast<int>(u), static_cast<int>(v)};
+}
+
+std::optional<SearchAxisChoice> search_axis(const std::vector<Vec2>& tail_px) {
+  if (tail_px.size() < 2) return std::nullopt;
+  const PrincipalComponents<2> pca = principal_components(tail_px);
+  if (!(pca.eigenvalues(0) > 0.0)) return std::nullopt;
+  const Vec2 direction = pca.eigenvectors.col(0);
+  const double beta = std::atan2(std::abs(direction.y()), std::abs(direction.x()));
+  // β ≤ 45° exactly in the tie: |d_y| ≤ |d_x| rather than a rounded angle.
+  const SearchAxis axis = std::abs(direction.y()) <= std::abs(direction.x()) ? SearchAxis::columns : SearchAxis::rows;
+  return SearchAxisChoice{axis, beta};
+}
+
+ColumnSearchResult column_search(const cv::Mat& edges, const std::vector<Pixel>& seeds) {
+  if (edges.empty() || edges.type() != CV_8UC1) throw InvalidArgument("edges", "must be a non-empty CV_8U image");
+  std::vector<Pixel> sorted = seeds;
+  std::sort(sorted.begin(), sorted.end(), [](const Pixel& a, const Pixel& b) { return a.u < b.u; });
+  ColumnSearchResult result;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const Pixel& s = sorted[i];
+    if (s.u < 0 || s.v < 0 || s.u >= edges.cols || s.v >= edges.rows) {
+      throw InvalidArgument("seeds", "(" + std::to_string(s.u) + ", " + std::to_string(s.v) + ") lies outside the image");
+    }
+    if (i > 0 && sorted[i - 1].u == s.u) {
+      throw InvalidArgument("seeds", "column " + std::to_string(s.u) + " holds more than one seed (ERR-4.13)");
+    }
+    const auto edge = [&](int v) { return edges.at<unsigned char>(v, s.u) != 0; };
+    if (edge(s.v)) {
+      ++result.seeds_on_edges;
+      continue;
+    }
+    int up = s.v - 1;
+    while (up >= 0 && !edge(up)) --up;
+    int down = s.v + 1;
+    while (down < edges.rows && !edge(down)) ++down;
+    result.U.push_back(up >= 0 ? BoundaryPixel{s.u, up, false} : BoundaryPixel{s.u, 0, true});
+    result.D.push_back(down < edges.rows ? BoundaryPixel{s.u, down, false} : BoundaryPixel{s.u, edges.rows - 1, true});
+  }
+  return result;
+}
+
+}  // namespace fovx

@@ -1,0 +1,116 @@
+#!/usr/bin/python3
+"""Conformance vectors for the cooperative fusion: ALG-edge-pixel (spec/4.3-preprocessing.md),
+ALG-search-axis and ALG-column-search (spec/4.4-cooperative-fusion.md).
+
+The expected outputs are computed here, independently of fovx: pixel rounding by math.floor, the
+scan's principal direction by numpy's SVD of the centred points, and the column search transcribed
+from the spec as plain loops over numpy arrays.
+
+Run from the repository root:  /usr/bin/python3 tools/vectors/fusion_4_4.py > fixtures/vectors/4.4-cooperative-fusion.jsonl
+Needs Debian's python3-numpy. Deterministic: fixed seed, shortest round-trip floats.
+"""
+import math
+
+import numpy as np
+
+from vectorfile import VectorFile
+
+SEED = 20261215
+rng = np.random.default_rng(SEED)
+vectors = VectorFile()
+emit = vectors.emit
+EXACT = {"abs": 0, "why": "integer pixels and flags"}
+ANGLE = {"abs": 1e-12, "why": "an arctangent of the principal direction; numpy's SVD and Eigen's eigensolver agree to rounding"}
+
+# ALG-edge-pixel: the nearest pixel centre; points on a pixel's left or upper edge belong to it.
+for q in ([0.49, 0.5], [-0.5, 0.0], [-0.51, 0.0], [639.49, 479.49], [639.5, 0.0], [12.5, 7.5], [100.25, -0.5]):
+    u, v = math.floor(q[0] + 0.5), math.floor(q[1] + 0.5)
+    inside = 0 <= u < 640 and 0 <= v < 480
+    emit("ALG-edge-pixel", {"q_px": q, "width_px": 640, "height_px": 480},
+         {"inside": True, "pixel": [u, v]} if inside else {"inside": False}, EXACT)
+emit("ALG-edge-pixel", {"q_px": [1.0, 1.0], "width_px": 640.5, "height_px": 480}, error="width_px")
+
+# ALG-search-axis: columns when the principal direction is within 45 degrees of the u axis.
+for case in range(6):
+    theta = rng.uniform(0, math.pi)
+    if abs(abs(math.cos(theta)) - abs(math.sin(theta))) < 0.05:
+        theta += 0.2
+    d = np.array([math.cos(theta), math.sin(theta)])
+    start = rng.uniform(0, 300, 2)
+    points = np.array([start + 3.0 * k * d + rng.uniform(-0.3, 0.3, 2) for k in range(int(rng.integers(5, 40)))])
+    centred = points - points.mean(axis=0)
+    direction = np.linalg.svd(centred)[2][0]
+    beta = math.atan2(abs(direction[1]), abs(direction[0]))
+    emit("ALG-search-axis", {"tail_px": points.ravel().tolist()},
+         {"defined": True, "axis": "columns" if abs(direction[1]) <= abs(direction[0]) else "rows", "beta_rad": beta},
+         ANGLE)
+emit("ALG-search-axis", {"tail_px": [3.0, 4.0, 3.0, 4.0]}, {"defined": False}, EXACT,
+     note="two identical points define no direction")
+emit("ALG-search-axis", {"tail_px": [3.0, 4.0]}, {"defined": False}, EXACT)
+
+
+# ALG-column-search: nearest edges above and below each seed; the border where there is none.
+def column_search(edges, seeds):
+    height = edges.shape[0]
+    U, D, on_edges = [], [], 0
+    for u, v in sorted(seeds):
+        if edges[v, u]:
+            on_edges += 1
+            continue
+        above = [w for w in range(v) if edges[w, u]]
+        below = [w for w in range(v + 1, height) if edges[w, u]]
+        U.append([u, above[-1], False] if above else [u, 0, True])
+        D.append([u, below[0], False] if below else [u, height - 1, True])
+    return U, D, on_edges
+
+
+for case in range(5):
+    width, height = int(rng.integers(3, 16)), int(rng.integers(3, 16))
+    edges = (rng.uniform(size=(height, width)) < 0.2).astype(int)
+    seeds = [(u, int(rng.integers(0, height))) for u in range(width) if rng.uniform() < 0.6]
+    U, D, on_edges = column_search(edges, seeds)
+    emit("ALG-column-search", {"edges": edges.tolist(), "seeds": [x for s in seeds for x in s]},
+         {"U": U, "D": D, "seeds_on_edges": on_edges}, EXACT)
+emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [1, 0, 1, 1]}, error="seeds",
+     note="two seeds in one column would put the edge between them in U and in D (ERR-4.13)")
+emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [2, 0]}, error="seeds")
+
+
+# ALG-pseudo-measurements: each spot covers the columns within rho of its continuous centre; per column
+# the nearest range wins (then the smaller row, then the real measurement).
+def column_seeds(tail, gamma, f, width, height):
+    best = {}
+    for q, r, z in tail:
+        u0, v0 = math.floor(q[0] + 0.5), math.floor(q[1] + 0.5)
+        if not (0 <= u0 < width and 0 <= v0 < height):
+            continue
+        rho = f * 2.0 * r * math.tan(gamma / 2.0) / (2.0 * z)
+        candidates = [(u0, True)] + [(u, False) for u in range(width) if u != u0 and abs(u - q[0]) <= rho]
+        for u, real in candidates:
+            key = (r, v0, not real)
+            if u not in best or key < best[u][0]:
+                best[u] = (key, [u, v0, r, real])
+    return [best[u][1] for u in sorted(best)]
+
+
+for case in range(4):
+    gamma, f, width, height = 0.0044, 290.0, 320, 240
+    tail = []
+    for k in range(int(rng.integers(3, 25))):
+        r = float(rng.uniform(2, 30))
+        tail.append(([float(rng.uniform(-5, 325)), float(rng.uniform(0, 240))], r, r * float(rng.uniform(0.3, 1.0))))
+    emit("ALG-pseudo-measurements",
+         {"tail": [{"q_px": q, "range_m": r, "z_c_m": z} for q, r, z in tail], "divergence_full_angle_rad": gamma,
+          "focal_length_px": f, "width_px": width, "height_px": height},
+         {"seeds": column_seeds(tail, gamma, f, width, height)},
+         {"abs": 0, "why": "pixels, flags and ranges copied from the input"})
+emit("ALG-pseudo-measurements", {"tail": [{"q_px": [1, 1], "range_m": -1.0, "z_c_m": 1.0}], "divergence_full_angle_rad": 0.0044,
+                                 "focal_length_px": 290.0, "width_px": 320, "height_px": 240}, error="tail[0].range_m")
+
+vectors.write({
+    "source": "computed independently of fovx by tools/vectors/fusion_4_4.py: math.floor rounding, numpy's SVD for "
+              "the principal direction, the column search and the per-column seeds transcribed from the spec as "
+              "plain loops",
+    "generator": "tools/vectors/fusion_4_4.py", "seed": SEED,
+    "oracles": {"numpy": np.__version__},
+    "spec": "spec/4.3-preprocessing.md, spec/4.4-cooperative-fusion.md"})
