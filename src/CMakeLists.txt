@@ -64,6 +64,7 @@ add_library(fovx
   calibration/calibration_errors.cpp
   fusion/edge_pixels.cpp
   fusion/pseudo_measurements.cpp
+  fusion/line_subsets.cpp
   conformance/calibration_evaluators.cpp
   conformance/fusion_evaluators.cpp
   conformance/sensor_evaluators.cpp

@@ -6,6 +6,7 @@
 #include "conformance/registry.hpp"
 #include "core/invalid_argument.hpp"
 #include "fusion/edge_pixels.hpp"
+#include "fusion/line_subsets.hpp"
 #include "fusion/pseudo_measurements.hpp"
 
 namespace fovx::conformance {
@@ -69,6 +70,18 @@ json pseudo_measurements_eval(Inputs& in) {
   return json{{"seeds", seeds}};
 }
 
+json eq_4_3(Inputs& in) {
+  std::vector<BoundaryPixel> pixels;
+  for (const Vec2& p : points_from(in, "pixels")) {
+    if (p.x() != std::floor(p.x()) || p.y() != std::floor(p.y())) throw InvalidArgument("pixels", "must be whole pixels");
+    pixels.push_back(BoundaryPixel{static_cast<int>(p.x()), static_cast<int>(p.y()), false});
+  }
+  const LineSplit split = split_into_lines(pixels, in.number("max_distance_px"));
+  json subsets = json::array();
+  for (const LineSubset& s : split.subsets) subsets.push_back(json{s.pixels.front().u, s.pixels.back().u});
+  return json{{"subsets", subsets}, {"singletons", split.singletons}};
+}
+
 }  // namespace
 
 std::vector<Evaluator> fusion_evaluators() {
@@ -77,6 +90,7 @@ std::vector<Evaluator> fusion_evaluators() {
       {"ALG-search-axis", search_axis_eval},
       {"ALG-column-search", column_search_eval},
       {"ALG-pseudo-measurements", pseudo_measurements_eval},
+      {"EQ-4.3", eq_4_3},
   };
 }
 

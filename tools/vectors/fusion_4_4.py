@@ -107,6 +107,44 @@ for case in range(4):
 emit("ALG-pseudo-measurements", {"tail": [{"q_px": [1, 1], "range_m": -1.0, "z_c_m": 1.0}], "divergence_full_angle_rad": 0.0044,
                                  "focal_length_px": 290.0, "width_px": 320, "height_px": 240}, error="tail[0].range_m")
 
+
+# EQ-4.3: the boundary pixels split into straight runs; lines by numpy's SVD of the centred pixels.
+def line_distance(run, p):
+    centres = np.array(run, dtype=float)
+    mean = centres.mean(axis=0)
+    direction = np.linalg.svd(centres - mean)[2][0]
+    d = np.array(p, dtype=float) - mean
+    return abs(direction[0] * d[1] - direction[1] * d[0])
+
+
+def split_into_lines(pixels, d_max):
+    subsets, singletons, i = [], 0, 0
+    while i < len(pixels):
+        if i + 1 == len(pixels) or pixels[i + 1][0] != pixels[i][0] + 1:
+            singletons, i = singletons + 1, i + 1
+            continue
+        run, j = [pixels[i], pixels[i + 1]], i + 2
+        while j < len(pixels) and pixels[j][0] == run[-1][0] + 1 and line_distance(run, pixels[j]) <= d_max:
+            run.append(pixels[j])
+            j += 1
+        subsets.append([run[0][0], run[-1][0]])
+        i = j
+    return subsets, singletons
+
+
+for case in range(5):
+    pixels, v = [], int(rng.integers(0, 100))
+    for u in range(int(rng.integers(5, 40))):
+        if rng.uniform() < 0.1:
+            continue
+        v += int(rng.choice([0, 0, 0, 1, -1, 5]))
+        pixels.append([u, v])
+    d_max = float(rng.choice([0.5, 1.0, 1.5, 3.0]))
+    subsets, singletons = split_into_lines(pixels, d_max)
+    emit("EQ-4.3", {"pixels": [x for p in pixels for x in p], "max_distance_px": d_max},
+         {"subsets": subsets, "singletons": singletons}, EXACT)
+emit("EQ-4.3", {"pixels": [2, 0, 2, 1], "max_distance_px": 1.0}, error="pixels", note="two pixels in one column")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/fusion_4_4.py: math.floor rounding, numpy's SVD for "
               "the principal direction, the column search and the per-column seeds transcribed from the spec as "
