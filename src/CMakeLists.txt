@@ -65,6 +65,7 @@ add_library(fovx
   fusion/edge_pixels.cpp
   fusion/pseudo_measurements.cpp
   fusion/line_subsets.cpp
+  fusion/trapezoids.cpp
   conformance/calibration_evaluators.cpp
   conformance/fusion_evaluators.cpp
   conformance/sensor_evaluators.cpp

@@ -41,6 +41,7 @@ add_executable(fovx_tests
   fusion/edge_pixels_test.cpp
   fusion/pseudo_measurements_test.cpp
   fusion/line_subsets_test.cpp
+  fusion/trapezoids_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

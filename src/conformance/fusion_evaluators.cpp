@@ -8,6 +8,7 @@
 #include "fusion/edge_pixels.hpp"
 #include "fusion/line_subsets.hpp"
 #include "fusion/pseudo_measurements.hpp"
+#include "fusion/trapezoids.hpp"
 
 namespace fovx::conformance {
 namespace {
@@ -70,16 +71,34 @@ json pseudo_measurements_eval(Inputs& in) {
   return json{{"seeds", seeds}};
 }
 
-json eq_4_3(Inputs& in) {
+std::vector<BoundaryPixel> boundary_from(Inputs& in, const std::string& name) {
   std::vector<BoundaryPixel> pixels;
-  for (const Vec2& p : points_from(in, "pixels")) {
-    if (p.x() != std::floor(p.x()) || p.y() != std::floor(p.y())) throw InvalidArgument("pixels", "must be whole pixels");
+  for (const Vec2& p : points_from(in, name)) {
+    if (p.x() != std::floor(p.x()) || p.y() != std::floor(p.y())) throw InvalidArgument(name, "must be whole pixels");
     pixels.push_back(BoundaryPixel{static_cast<int>(p.x()), static_cast<int>(p.y()), false});
   }
+  return pixels;
+}
+
+json eq_4_3(Inputs& in) {
+  const std::vector<BoundaryPixel> pixels = boundary_from(in, "pixels");
   const LineSplit split = split_into_lines(pixels, in.number("max_distance_px"));
   json subsets = json::array();
   for (const LineSubset& s : split.subsets) subsets.push_back(json{s.pixels.front().u, s.pixels.back().u});
   return json{{"subsets", subsets}, {"singletons", split.singletons}};
+}
+
+json trapezoids_eval(Inputs& in) {
+  const std::vector<BoundaryPixel> U = boundary_from(in, "U"), D = boundary_from(in, "D");
+  const double d_max = in.number("max_distance_px");
+  const TrapezoidSplit t = trapezoids_from(split_into_lines(U, d_max).subsets, split_into_lines(D, d_max).subsets);
+  json trapezoids = json::array();
+  for (const Trapezoid& z : t.trapezoids) {
+    json corners = json::array();
+    for (const Vec2& c : z.corners_px) corners.push_back(to_json(c));
+    trapezoids.push_back(json{{"first_u", z.first_u}, {"last_u", z.last_u}, {"corners_px", corners}});
+  }
+  return json{{"trapezoids", trapezoids}, {"single_column", t.single_column}, {"crossed_legs", t.crossed_legs}};
 }
 
 }  // namespace
@@ -91,6 +110,7 @@ std::vector<Evaluator> fusion_evaluators() {
       {"ALG-column-search", column_search_eval},
       {"ALG-pseudo-measurements", pseudo_measurements_eval},
       {"EQ-4.3", eq_4_3},
+      {"ALG-trapezoids", trapezoids_eval},
   };
 }
 

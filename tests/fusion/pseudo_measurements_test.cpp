@@ -37,7 +37,7 @@ TEST_CASE("a spot covers the columns whose centres its image covers, by hand", "
   CHECK(rejected_argument([] { column_seeds({}, SpotProjection{0.0044, 290.0, 0, 240}); }) == "width_px");
 }
 
-TEST_CASE("two seeds in one column would put an edge in U and in D; the nearer one is kept", "[ERR-4.13][analytic]") {
+TEST_CASE("two seeds in one column would put an edge in U and in D, so the nearer one is kept", "[ERR-4.13][analytic]") {
   // Column 20 holds a pole at 6 m (row 100) and the ground behind it at 9 m (row 140), with an edge at
   // row 120 between them: searched from both, row 120 would be D of the pole and U of the ground.
   cv::Mat edges(240, 320, CV_8U, cv::Scalar(0));

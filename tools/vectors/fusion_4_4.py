@@ -145,6 +145,56 @@ for case in range(5):
          {"subsets": subsets, "singletons": singletons}, EXACT)
 emit("EQ-4.3", {"pixels": [2, 0, 2, 1], "max_distance_px": 1.0}, error="pixels", note="two pixels in one column")
 
+
+# ALG-trapezoids: every upper and lower run overlapping in two or more columns, legs from numpy's SVD.
+def runs_with_lines(pixels, d_max):
+    runs = []
+    for first, last in split_into_lines(pixels, d_max)[0]:
+        run = np.array([p for p in pixels if first <= p[0] <= last], dtype=float)
+        mean = run.mean(axis=0)
+        runs.append((first, last, mean, np.linalg.svd(run - mean)[2][0]))
+    return runs
+
+
+def row_at(mean, direction, u):
+    return mean[1] + (u - mean[0]) * direction[1] / direction[0]
+
+
+def boundary(v_lo, v_hi):
+    pixels, v = [], int(rng.integers(v_lo, v_hi))
+    for u in range(30):
+        if rng.uniform() < 0.12:
+            continue
+        v = int(np.clip(v + rng.choice([0, 0, 1, -1, 6, -6]), v_lo, v_hi))
+        pixels.append([u, v])
+    return pixels
+
+
+for case in range(4):
+    U, D, d_max = boundary(0, 40), boundary(60, 100), 1.5
+    trapezoids, single, crossed = [], 0, 0
+    for f1, l1, m1, d1 in runs_with_lines(U, d_max):
+        for f2, l2, m2, d2 in runs_with_lines(D, d_max):
+            first, last = max(f1, f2), min(l1, l2)
+            if last < first:
+                continue
+            if last == first:
+                single += 1
+                continue
+            left, right = first - 0.5, last + 0.5
+            corners = [[left, row_at(m1, d1, left)], [right, row_at(m1, d1, right)],
+                       [right, row_at(m2, d2, right)], [left, row_at(m2, d2, left)]]
+            if not (corners[0][1] < corners[3][1] and corners[1][1] < corners[2][1]):
+                crossed += 1
+                continue
+            trapezoids.append({"first_u": first, "last_u": last, "corners_px": corners})
+    trapezoids.sort(key=lambda z: z["first_u"])
+    emit("ALG-trapezoids", {"U": [x for p in U for x in p], "D": [x for p in D for x in p], "max_distance_px": d_max},
+         {"trapezoids": trapezoids, "single_column": single, "crossed_legs": crossed},
+         {"abs": 1e-9, "why": "leg rows from numpy's SVD and Eigen's eigensolver, extrapolated half a pixel"})
+emit("ALG-trapezoids", {"U": [0, 1, 0, 2], "D": [0, 9, 1, 9], "max_distance_px": 1.5}, error="pixels",
+     note="U with two pixels in one column")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/fusion_4_4.py: math.floor rounding, numpy's SVD for "
               "the principal direction, the column search and the per-column seeds transcribed from the spec as "
