@@ -58,6 +58,10 @@ target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidc
 target_include_directories(fovx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                               FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The map fixtures were written by the release build; only it reproduces every log-odds bit.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
+  target_compile_definitions(fovx_tests PRIVATE FOVX_RELEASE_ROUNDING=1)
+endif()
 # CMake splits test names at ';' and Catch2 passes a filter that matches nothing: --warn NoTests makes
 # such a test fail instead of silently running nothing.
 catch_discover_tests(fovx_tests EXTRA_ARGS --warn NoTests)

@@ -110,7 +110,9 @@ TEST_CASE("U and D bound the seeds' columns at the nearest edges, disjoint and s
       const BoundaryPixel& up = r.U[i];
       const BoundaryPixel& down = r.D[i];
       RC_ASSERT(up.u == down.u);
-      RC_ASSERT(i == 0 || r.U[i - 1].u < up.u);
+      // RC_ASSERT decomposes its expression and evaluates both sides of ||: decide first.
+      const bool sorted = i == 0 || r.U[i - 1].u < up.u;
+      RC_ASSERT(sorted);
       const Pixel seed = *std::find_if(seeds.begin(), seeds.end(), [&](const Pixel& s) { return s.u == up.u; });
       RC_ASSERT(!edge(seed.u, seed.v));
       const bool up_ok = up.border ? up.v == 0 : (edge(up.u, up.v) && up.v < seed.v);
