@@ -44,6 +44,7 @@ add_library(fovx
   map/map_view.cpp
   dataset/dataset_writer.cpp
   dataset/dataset_reader.cpp
+  dataset/true_range_image.cpp
   sim/scene.cpp
   sim/trajectory.cpp
   sim/laser_simulator.cpp
@@ -66,6 +67,13 @@ add_library(fovx
   fusion/pseudo_measurements.cpp
   fusion/line_subsets.cpp
   fusion/trapezoids.cpp
+  fusion/laser_buffer.cpp
+  fusion/segment_points.cpp
+  fusion/segment_planes.cpp
+  fusion/polygon_backprojection.cpp
+  fusion/plane_merging.cpp
+  fusion/snapshot.cpp
+  fusion/range_comparison.cpp
   conformance/calibration_evaluators.cpp
   conformance/fusion_evaluators.cpp
   conformance/sensor_evaluators.cpp
@@ -92,6 +100,8 @@ add_executable(fovx_cli
   cli/simulate_command.cpp
   cli/map_command.cpp
   cli/calibrate_command.cpp
+  cli/fuse_command.cpp
+  cli/fuse_pictures.cpp
 )
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

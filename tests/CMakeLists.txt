@@ -42,6 +42,13 @@ add_executable(fovx_tests
   fusion/pseudo_measurements_test.cpp
   fusion/line_subsets_test.cpp
   fusion/trapezoids_test.cpp
+  fusion/laser_buffer_test.cpp
+  fusion/segment_points_test.cpp
+  fusion/segment_planes_test.cpp
+  fusion/polygon_backprojection_test.cpp
+  fusion/plane_merging_test.cpp
+  fusion/snapshot_test.cpp
+  fusion/range_comparison_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

@@ -10,6 +10,7 @@
 #include "cli/calibrate_command.hpp"
 #include "cli/demo_command.hpp"
 #include "cli/edges_command.hpp"
+#include "cli/fuse_command.hpp"
 #include "cli/map_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "conformance/registry.hpp"
@@ -165,6 +166,20 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"projection", "beam-on-line"}));
 
+  fovx::cli::FuseRequest fuse_request;
+  int fuse_frame = 0;
+  double fuse_time = 0.0;
+  auto* fuse = app.add_subcommand("fuse", "Cooperative fusion of §4.3-4.4: a snapshot per camera frame, pictures, truth comparison");
+  fuse->add_option("dataset", fuse_request.dataset_dir, "Dataset directory (docs/dataset.md)")->required();
+  fuse->add_option("-o,--output", fuse_request.output_dir, "Directory for the records and pictures")->required();
+  auto* fuse_at_frame = fuse->add_option("--frame", fuse_frame, "Pictures and the full record of this frame")
+                            ->check(CLI::NonNegativeNumber);
+  auto* fuse_at_time = fuse->add_option("--time", fuse_time, "… of the frame nearest this exposure time (s)");
+  fuse->add_flag("--all", fuse_request.all, "A record and the truth comparison for every frame, and the totals");
+  fuse->add_option("--scans", fuse_request.scans, "Scans in the laser buffer (n_buf: the latest and n_buf - 1 older)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+
   CLI11_PARSE(app, argc, argv);
   map_request.clamping = !map_no_clamping;
   demo_request.out_dir = demo_out;
@@ -172,6 +187,8 @@ int main(int argc, char** argv) {
   if (*seed) simulate_request.options.seed = simulate_seed;
   if (*scans) simulate_request.options.max_scans = simulate_scans;
   if (*picture) simulate_request.options.picture_frame = simulate_picture;
+  if (*fuse_at_frame) fuse_request.frame = fuse_frame;
+  if (*fuse_at_time) fuse_request.time_s = fuse_time;
   if (*low) edges_request.low = edges_low;
   if (*high) edges_request.high = edges_high;
   try {
@@ -189,6 +206,7 @@ int main(int argc, char** argv) {
     if (*simulate) return fovx::cli::run_simulate(simulate_request, std::cout, std::cerr);
     if (*dataset_check) return fovx::cli::run_dataset_check(dataset_dir, std::cout, std::cerr);
     if (*calibrate) return fovx::cli::run_calibrate(calibrate_request, std::cout, std::cerr);
+    if (*fuse) return fovx::cli::run_fuse(fuse_request, std::cout, std::cerr);
     if (*map) {
       if (!map_view.empty()) return fovx::cli::run_map_view(map_view, map_request.output_bt, std::cout);
       if (map_request.dataset_dir.empty()) {

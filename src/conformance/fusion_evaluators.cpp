@@ -4,11 +4,17 @@
 #include <cmath>
 
 #include "conformance/registry.hpp"
+#include "conformance/shared_inputs.hpp"
 #include "core/invalid_argument.hpp"
 #include "fusion/edge_pixels.hpp"
+#include "fusion/laser_buffer.hpp"
 #include "fusion/line_subsets.hpp"
+#include "fusion/plane_merging.hpp"
+#include "fusion/polygon_backprojection.hpp"
 #include "fusion/pseudo_measurements.hpp"
+#include "fusion/segment_points.hpp"
 #include "fusion/trapezoids.hpp"
+#include "geometry/motion_compensation.hpp"
 
 namespace fovx::conformance {
 namespace {
@@ -101,6 +107,137 @@ json trapezoids_eval(Inputs& in) {
   return json{{"trapezoids", trapezoids}, {"single_column", t.single_column}, {"crossed_legs", t.crossed_legs}};
 }
 
+json laser_buffer_eval(Inputs& in) {
+  std::vector<ScanRays> scans;
+  for (const double t_end : in.numbers("t_end_s")) scans.push_back(ScanRays{static_cast<int>(scans.size()), {}, t_end});
+  const double t_c = in.number("t_c_s");
+  json buffered = json::array();
+  for (const ScanRays* s : buffered_scans_at(scans, t_c, LaserBufferParameters{in.integer("scans")})) buffered.push_back(s->scan);
+  return json{{"buffered", buffered}};
+}
+
+json eq_4_1(Inputs& in) {
+  const NavigationHistory history = navigation_history_from(in);
+  const auto T_b_from_l = Transform<frame::b, frame::l>::from_matrix(in.mat4("T_b_from_l"), "T_b_from_l");
+  const double t_m = in.number("t_m_s");
+  const Vec3 p_l = in.vec3("p_l_m");
+  if (history.solution_for(t_m) == nullptr) return json{{"status", "before_navigation"}};
+  return json{{"status", "placed"}, {"p_o_m", to_json(points_o_motion_compensated({{t_m, p_l}}, history, T_b_from_l).front())}};
+}
+
+const char* projection_status(ProjectionStatus status) {
+  return status == ProjectionStatus::in_image ? "in_image" : status == ProjectionStatus::outside_image ? "outside_image" : "behind_camera";
+}
+
+json eq_4_2(Inputs& in) {
+  const NavigationHistory history = navigation_history_from(in);
+  const auto T_b_from_c = Transform<frame::b, frame::c>::from_matrix(in.mat4("T_b_from_c"), "T_b_from_c");
+  const Camera camera = distorted_camera_from(in);
+  const auto T_c_from_o = transform_c_from_o_at(history, T_b_from_c, in.number("t_c_s"));
+  const ImageProjection p = project_into_image(camera, T_c_from_o, in.vec3("p_o_m"));
+  json out{{"status", projection_status(p.status)}, {"p_c_m", to_json(p.p_c)}};
+  if (p.status != ProjectionStatus::behind_camera) out["q_px"] = to_json(p.q_px);
+  return out;
+}
+
+Line2 leg_from(Inputs& in, const std::string& name) {
+  const Eigen::Vector4d two_points = in.vector<4>(name);
+  const Vec2 a(two_points(0), two_points(1)), b(two_points(2), two_points(3));
+  if (!(b.x() > a.x())) throw InvalidArgument(name, "must give two points of increasing u");
+  return Line2{a, (b - a).normalized()};
+}
+
+json segment_points_eval(Inputs& in) {
+  std::vector<Trapezoid> trapezoids;
+  for (Inputs& t : in.objects("trapezoids")) {
+    const int first_u = t.integer("first_u"), last_u = t.integer("last_u");
+    const Line2 upper = leg_from(t, "upper_px"), lower = leg_from(t, "lower_px");
+    t.finish();
+    trapezoids.push_back(trapezoid_over(first_u, last_u, upper, lower));
+  }
+  json members = json::array();
+  for (const std::vector<int>& m : points_of_segments(trapezoids, points_from(in, "points_px"))) members.push_back(m);
+  return json{{"members", members}};
+}
+
+std::vector<Vec3> points3_from(Inputs& in, const std::string& name) {
+  const std::vector<double> flat = in.numbers(name);
+  if (flat.size() % 3 != 0) throw ProtocolError("'" + name + "' must hold x, y, z triples");
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < flat.size(); i += 3) points.emplace_back(flat[i], flat[i + 1], flat[i + 2]);
+  return points;
+}
+
+json eq_4_4(Inputs& in) { return json{{"centroid_m", to_json(principal_components(points3_from(in, "points_m")).centroid)}}; }
+
+json eq_4_5(Inputs& in) {
+  const std::vector<Vec3> points = points3_from(in, "points_m");
+  const Vec3 m = principal_components(points).centroid;
+  json centred = json::array();
+  for (const Vec3& p : points) centred.push_back(to_json(Vec3(p - m)));
+  return json{{"centred_m", centred}};
+}
+
+json eq_4_6(Inputs& in) { return json{{"scatter_m2", to_json(principal_components(points3_from(in, "points_m")).scatter)}}; }
+
+PlaneParameters plane_parameters_from(Inputs& in) { return PlaneParameters{in.integer("min_points"), in.number("spread_factor")}; }
+
+json plane_conditions_eval(Inputs& in) {
+  const PrincipalComponents<3> pca = principal_components(points3_from(in, "points_m"));
+  const double sigma_l = in.number("sigma_l_m");
+  const PlaneCondition c = plane_condition(pca, sigma_l, plane_parameters_from(in));
+  return json{{"condition", c == PlaneCondition::defined ? "defined" : c == PlaneCondition::collinear ? "collinear" : "too_few_points"}};
+}
+
+json eq_4_7(Inputs& in) {
+  const Plane plane = approximating_plane(principal_components(points3_from(in, "points_m")));
+  return json{{"centroid_m", to_json(plane.centroid)}, {"normal", to_json(plane.normal)}};
+}
+
+json eq_4_8(Inputs& in) {
+  const PrincipalComponents<3> pca = principal_components(points3_from(in, "points_m"));
+  return json{{"variance_m2", plane_variance_m2(pca)}, {"printed_m2", printed::plane_variance_eq_4_8(pca)}};
+}
+
+json eq_4_9(Inputs& in) {
+  const double variance = in.number("variance_m2");
+  return json{{"sigma_e_m", approximation_sigma_m(variance, in.number("sigma_l_m"))}};
+}
+
+const char* corner_status(CornerStatus s) {
+  switch (s) {
+    case CornerStatus::valid: return "valid";
+    case CornerStatus::behind: return "behind";
+    case CornerStatus::grazing: return "grazing";
+    case CornerStatus::far: return "far";
+  }
+  return "";
+}
+
+json polygon_backprojection_eval(Inputs& in) {
+  const Camera camera = distorted_camera_from(in);
+  Plane plane;
+  plane.centroid = in.vec3("plane_centroid_m");
+  plane.normal = in.vec3("plane_normal");
+  if (std::abs(plane.normal.norm() - 1.0) > 1e-9) throw InvalidArgument("plane_normal", "must be a unit vector");
+  const PolygonParameters parameters{in.number("grazing_angle_rad"), in.number("max_range_m")};
+  const PolygonCorner c = backprojected_corner(camera, plane, in.vector<2>("q_edge_px"), parameters);
+  json out{{"status", corner_status(c.status)}, {"q_ideal_px", to_json(c.q_ideal_px)}};
+  if (c.status == CornerStatus::valid || c.status == CornerStatus::far) out["p_c_m"] = to_json(c.p_c);
+  return out;
+}
+
+json plane_merging_eval(Inputs& in) {
+  std::vector<std::vector<Vec3>> segments;
+  for (Inputs& s : in.objects("segments")) {
+    segments.push_back(points3_from(s, "points_m"));
+    s.finish();
+  }
+  const MergeParameters parameters{plane_parameters_from(in), in.number("sigma_l_m"), in.number("threshold_m2")};
+  const MergeResult r = merged_planes(segments, parameters);
+  return json{{"plane_of_segment", r.plane_of_segment}, {"merged", r.merged}, {"ambiguous", r.ambiguous}};
+}
+
 }  // namespace
 
 std::vector<Evaluator> fusion_evaluators() {
@@ -111,6 +248,19 @@ std::vector<Evaluator> fusion_evaluators() {
       {"ALG-pseudo-measurements", pseudo_measurements_eval},
       {"EQ-4.3", eq_4_3},
       {"ALG-trapezoids", trapezoids_eval},
+      {"ALG-laser-buffer", laser_buffer_eval},
+      {"EQ-4.1", eq_4_1},
+      {"EQ-4.2", eq_4_2},
+      {"ALG-segment-points", segment_points_eval},
+      {"EQ-4.4", eq_4_4},
+      {"EQ-4.5", eq_4_5},
+      {"EQ-4.6", eq_4_6},
+      {"ALG-plane-conditions", plane_conditions_eval},
+      {"EQ-4.7", eq_4_7},
+      {"EQ-4.8", eq_4_8},
+      {"EQ-4.9", eq_4_9},
+      {"ALG-polygon-backprojection", polygon_backprojection_eval},
+      {"ALG-plane-merging", plane_merging_eval},
   };
 }
 

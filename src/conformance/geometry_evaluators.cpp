@@ -2,6 +2,7 @@
 // symbol names; each evaluator is a thin adapter over the pure geometry functions.
 
 #include "conformance/registry.hpp"
+#include "conformance/shared_inputs.hpp"
 #include "geometry/local_frame.hpp"
 #include "geometry/motion_compensation.hpp"
 #include "geometry/navigation_history.hpp"
@@ -12,15 +13,10 @@
 #include "geometry/rotation.hpp"
 
 namespace fovx::conformance {
-namespace {
-
-using nlohmann::json;
 
 EulerAngles euler_from(Inputs& in) {
   return EulerAngles{in.number("phi_rad"), in.number("theta_rad"), in.number("psi_rad")};
 }
-
-json euler_json(const EulerAngles& e) { return json{{"phi_rad", e.phi_rad}, {"theta_rad", e.theta_rad}, {"psi_rad", e.psi_rad}}; }
 
 NavigationSolution navigation_from(Inputs& in) {
   NavigationSolution nav;
@@ -32,6 +28,21 @@ NavigationSolution navigation_from(Inputs& in) {
   nav.euler_rates = EulerRates{in.number("phi_rate_rad_s"), in.number("theta_rate_rad_s"), in.number("psi_rate_rad_s")};
   return nav;
 }
+
+NavigationHistory navigation_history_from(Inputs& in) {
+  std::vector<NavigationSolution> solutions;
+  for (Inputs& nav : in.objects("navigation")) {
+    solutions.push_back(navigation_from(nav));
+    nav.finish();
+  }
+  return NavigationHistory(std::move(solutions));
+}
+
+namespace {
+
+using nlohmann::json;
+
+json euler_json(const EulerAngles& e) { return json{{"phi_rad", e.phi_rad}, {"theta_rad", e.theta_rad}, {"psi_rad", e.psi_rad}}; }
 
 Geodetic origin_from(Inputs& in) { return Geodetic{in.number("lat0_deg"), in.number("lon0_deg"), in.number("h0_m")}; }
 Geodetic point_from(Inputs& in) { return Geodetic{in.number("lat_deg"), in.number("lon_deg"), in.number("h_m")}; }

@@ -230,17 +230,6 @@ PyramidDownsampling downsampling_from(Inputs& in) {
   throw ProtocolError("input 'downsampling' must be \"gaussian\" or \"mean_of_four\"");
 }
 
-Camera camera_from(Inputs& in) {
-  Camera c;
-  c.width_px = in.integer("width_px");
-  c.height_px = in.integer("height_px");
-  c.fx_px = in.number("fx_px");
-  c.fy_px = in.number("fy_px");
-  c.cx_px = in.number("cx_px");
-  c.cy_px = in.number("cy_px");
-  return c;
-}
-
 json camera_json(const Camera& c) {
   return json{{"width_px", c.width_px}, {"height_px", c.height_px}, {"fx_px", c.fx_px},
               {"fy_px", c.fy_px},       {"cx_px", c.cx_px},         {"cy_px", c.cy_px}};
@@ -256,9 +245,7 @@ json pyramid_camera(Inputs& in) {
 }
 
 json image_projection(Inputs& in) {
-  Camera camera = camera_from(in);
-  camera.distortion = OpenCvDistortion{in.number("k1"), in.number("k2"), in.number("p1"), in.number("p2"), in.number("k3")};
-  require_valid_camera(camera, "camera");
+  const Camera camera = distorted_camera_from(in);
   const auto T_c_from_o = Transform<frame::c, frame::o>::from_matrix(in.mat4("T_c_from_o"), "T_c_from_o");
   const ImageProjection p = project_into_image(camera, T_c_from_o, in.vec3("p_o"));
   const char* status = p.status == ProjectionStatus::in_image        ? "in_image"
@@ -273,6 +260,24 @@ json image_projection(Inputs& in) {
 }
 
 }  // namespace
+
+Camera camera_from(Inputs& in) {
+  Camera c;
+  c.width_px = in.integer("width_px");
+  c.height_px = in.integer("height_px");
+  c.fx_px = in.number("fx_px");
+  c.fy_px = in.number("fy_px");
+  c.cx_px = in.number("cx_px");
+  c.cy_px = in.number("cy_px");
+  return c;
+}
+
+Camera distorted_camera_from(Inputs& in) {
+  Camera camera = camera_from(in);
+  camera.distortion = OpenCvDistortion{in.number("k1"), in.number("k2"), in.number("p1"), in.number("p2"), in.number("k3")};
+  require_valid_camera(camera, "camera");
+  return camera;
+}
 
 InverseSensorModel inverse_model_from(Inputs& in) {
   InverseSensorModel m;

@@ -2,11 +2,29 @@
 // Inputs that several modules' evaluators read the same way.
 
 #include "conformance/json_io.hpp"
+#include "geometry/navigation_history.hpp"
+#include "geometry/rotation.hpp"
+#include "sensors/camera.hpp"
 #include "sensors/inverse_sensor_model.hpp"
 
 namespace fovx::conformance {
 
 /// The inverse sensor model from `p_free`, `p_unknown`, `sigma_m`, `eta`, `z_max_m`.
 InverseSensorModel inverse_model_from(Inputs& in);
+
+/// Euler angles from `phi_rad`, `theta_rad`, `psi_rad`.
+EulerAngles euler_from(Inputs& in);
+
+/// A navigation solution from `t_nav_s`, `t_o_b_m`, `v_o_b_m_s`, `a_o_b_m_s2`, the Euler angles and their rates.
+NavigationSolution navigation_from(Inputs& in);
+
+/// The solutions of `navigation` (objects as navigation_from reads them), published when valid.
+NavigationHistory navigation_history_from(Inputs& in);
+
+/// A pinhole camera from `width_px`, `height_px`, `fx_px`, `fy_px`, `cx_px`, `cy_px` (no distortion).
+Camera camera_from(Inputs& in);
+
+/// The same with the OpenCV distortion `k1`, `k2`, `p1`, `p2`, `k3`, checked.
+Camera distorted_camera_from(Inputs& in);
 
 }  // namespace fovx::conformance

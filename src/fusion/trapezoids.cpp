@@ -11,6 +11,13 @@ double leg_row_px(const Line2& leg, double u) {
   return leg.point.y() + (u - leg.point.x()) * leg.direction.y() / leg.direction.x();
 }
 
+Trapezoid trapezoid_over(int first_u, int last_u, const Line2& upper, const Line2& lower) {
+  const double left = first_u - 0.5, right = last_u + 0.5;
+  return Trapezoid{first_u, last_u, upper, lower,
+                   {Vec2(left, leg_row_px(upper, left)), Vec2(right, leg_row_px(upper, right)),
+                    Vec2(right, leg_row_px(lower, right)), Vec2(left, leg_row_px(lower, left))}};
+}
+
 TrapezoidSplit trapezoids_from(const std::vector<LineSubset>& upper, const std::vector<LineSubset>& lower) {
   TrapezoidSplit split;
   for (const LineSubset& up : upper) {
@@ -22,10 +29,7 @@ TrapezoidSplit trapezoids_from(const std::vector<LineSubset>& upper, const std::
         ++split.single_column;
         continue;
       }
-      const double left = first - 0.5, right = last + 0.5;
-      const Trapezoid t{first, last, up.line, down.line,
-                        {Vec2(left, leg_row_px(up.line, left)), Vec2(right, leg_row_px(up.line, right)),
-                         Vec2(right, leg_row_px(down.line, right)), Vec2(left, leg_row_px(down.line, left))}};
+      const Trapezoid t = trapezoid_over(first, last, up.line, down.line);
       // The upper leg must stay above the lower one (smaller v) at both bases, hence in between.
       if (!(t.corners_px[0].y() < t.corners_px[3].y() && t.corners_px[1].y() < t.corners_px[2].y())) {
         ++split.crossed_legs;

@@ -28,6 +28,11 @@ struct TrapezoidSplit {
 /// The leg's row at column u (the line is not vertical: its pixels lie in distinct columns).
 double leg_row_px(const Line2& leg, double u);
 
+/// The trapezoid over columns first_u … last_u between the legs, its corners at the bases u = first_u − ½
+/// and last_u + ½.
+/// spec: ALG-trapezoids
+Trapezoid trapezoid_over(int first_u, int last_u, const Line2& upper, const Line2& lower);
+
 /// Every pair of an upper subset (from U) and a lower one (from D) whose columns overlap in at least two
 /// columns gives the trapezoid over the overlap; one-column overlaps and crossed legs are counted.
 /// spec: ALG-trapezoids

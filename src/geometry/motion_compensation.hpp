@@ -26,8 +26,9 @@ struct LaserPlatform {
 std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
                                               const LaserPlatform& platform);
 
-/// The same with a history and a mounting that were checked once (for a whole recording).
-/// spec: EQ-2.20
+/// The same with a history and a mounting that were checked once (for a whole recording): also the
+/// buffered laser points of the cooperative fusion, each beam into o at its own time.
+/// spec: EQ-2.20, EQ-4.1
 std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
                                               const NavigationHistory& navigation,
                                               const Transform<frame::b, frame::l>& T_b_from_l);

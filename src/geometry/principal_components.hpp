@@ -30,7 +30,8 @@ struct PrincipalComponents {
 /// The components of at least one finite point (InvalidArgument naming points otherwise).
 /// spec: ALG-principal-components
 PrincipalComponents<2> principal_components(const std::vector<Eigen::Vector2d>& points);
-/// spec: ALG-principal-components
+/// For a segment's point set this is §4.4.3's centroid m, centred points V and scatter V·Vᵀ.
+/// spec: ALG-principal-components, EQ-4.4, EQ-4.5, EQ-4.6
 PrincipalComponents<3> principal_components(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace fovx

@@ -1,5 +1,6 @@
 #include "map/dataset_rays.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -41,7 +42,8 @@ std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts&
   std::vector<ScanRays> scans;
   for (const dataset::LaserScan& scan : data.scans) {
     std::vector<TimedLaserPoint> points, origins;
-    ScanRays rays{scan.index, {}};
+    const double beams = static_cast<double>(std::max<std::size_t>(scan.ranges_m.size(), 1) - 1);
+    ScanRays rays{scan.index, {}, scan.t_start_s + beams * scan.beam_dt_s};
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
       const double r = scan.ranges_m[i];
       const double t = scan.t_start_s + static_cast<double>(i) * scan.beam_dt_s;

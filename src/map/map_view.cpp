@@ -12,16 +12,9 @@ struct Voxel {
   double north, east, up, size, p;
 };
 
-// OpenCV's JET colour map for p from 0.5 to 1, looked up in a table made once.
+// The JET colour of p from 0.5 (blue) to 1 (red).
 cv::Scalar colour_of(double p) {
-  static const cv::Mat table = [] {
-    cv::Mat ramp(1, 256, CV_8UC1), colours;
-    for (int i = 0; i < 256; ++i) ramp.at<unsigned char>(0, i) = static_cast<unsigned char>(i);
-    cv::applyColorMap(ramp, colours, cv::COLORMAP_JET);
-    return colours;
-  }();
-  const int index = static_cast<int>(std::lround(std::clamp((p - 0.5) * 2.0, 0.0, 1.0) * 255.0));
-  const auto c = table.at<cv::Vec3b>(0, index);
+  const cv::Vec3b c = jet_colour((p - 0.5) * 2.0);
   return cv::Scalar(c[0], c[1], c[2]);
 }
 
@@ -40,6 +33,16 @@ cv::Mat view(std::vector<Voxel> voxels, double Voxel::*h, double Voxel::*v, doub
 }
 
 }  // namespace
+
+cv::Vec3b jet_colour(double share) {
+  static const cv::Mat table = [] {
+    cv::Mat ramp(1, 256, CV_8UC1), colours;
+    for (int i = 0; i < 256; ++i) ramp.at<unsigned char>(0, i) = static_cast<unsigned char>(i);
+    cv::applyColorMap(ramp, colours, cv::COLORMAP_JET);
+    return colours;
+  }();
+  return table.at<cv::Vec3b>(0, static_cast<int>(std::lround(std::clamp(share, 0.0, 1.0) * 255.0)));
+}
 
 cv::Mat occupancy_views(const octomap::OcTree& map) {
   std::vector<Voxel> voxels;

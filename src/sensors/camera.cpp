@@ -82,4 +82,21 @@ ImageProjection project_camera_frame_point(const Camera& camera, const Vec3& p_c
   return result;
 }
 
+PixelGrid pixel_grid(const Camera& camera) {
+  const Mat3 K = camera.camera_matrix();
+  const DistortionCoefficients k = camera.distortion_px();
+  const Vec2 principal = camera.principal_point_px();
+  PixelGrid grid;
+  const auto pixels = static_cast<std::size_t>(camera.width_px) * static_cast<std::size_t>(camera.height_px);
+  grid.q_ideal_px.reserve(pixels);
+  grid.ray_c.reserve(pixels);
+  for (int v = 0; v < camera.height_px; ++v) {
+    for (int u = 0; u < camera.width_px; ++u) {
+      grid.q_ideal_px.push_back(undistort(k, principal, Vec2(u, v)));
+      grid.ray_c.push_back(ray_c_from_pixel(K, grid.q_ideal_px.back()));
+    }
+  }
+  return grid;
+}
+
 }  // namespace fovx

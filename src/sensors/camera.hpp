@@ -5,6 +5,7 @@
 // Pixel coordinates: u to the right, v down, (0, 0) at the centre of the top-left pixel.
 
 #include <string_view>
+#include <vector>
 
 #include "geometry/frame_transform.hpp"
 #include "sensors/camera_model.hpp"
@@ -56,6 +57,14 @@ Camera camera_at_pyramid_level(const Camera& camera, int level,
 /// spec: ALG-pyramid-camera
 Vec2 full_resolution_pixel(const Vec2& q_level_px, int level,
                            PyramidDownsampling downsampling = PyramidDownsampling::gaussian);
+
+/// The ideal (undistorted, ALG-undistort) pixel and the unit ray (ALG-pixel-ray) of every pixel centre of
+/// the observed image, row-major: what a camera ray through each observed pixel is.
+struct PixelGrid {
+  std::vector<Vec2> q_ideal_px;
+  std::vector<Vec3> ray_c;
+};
+PixelGrid pixel_grid(const Camera& camera);
 
 /// Where a world point appears.
 enum class ProjectionStatus { in_image, behind_camera, outside_image };

@@ -23,6 +23,14 @@ struct CameraSimConfig {
 /// undistorted first (ALG-undistort), so the image shows the distortion.
 std::vector<Vec3> pixel_rays_c(const Camera& camera);
 
+/// One exposure and its truth: the image and the range along each pixel's ray to the first surface.
+struct RenderedExposure {
+  cv::Mat image;    ///< CV_8UC1, height × width
+  cv::Mat range_m;  ///< CV_32FC1, NaN where the ray meets nothing within max_range_m (sky)
+};
+RenderedExposure render_exposure(const Scene& scene, const Camera& camera, const CameraSimConfig& config,
+                                 const std::vector<Vec3>& rays_c, const Mat4& T_o_from_c, Rng& rng);
+
 /// One exposure from the camera pose T_o_from_c: CV_8UC1, height × width.
 cv::Mat render_image(const Scene& scene, const Camera& camera, const CameraSimConfig& config,
                      const std::vector<Vec3>& rays_c, const Mat4& T_o_from_c, Rng& rng);

@@ -5,6 +5,7 @@
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_writer.hpp"
+#include "dataset/true_range_image.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "sim/parallel_for.hpp"
 #include "sim/pictures.hpp"
@@ -146,9 +147,10 @@ SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& o
       [&](int k) {
         Rng rng(derived_seed(s.seed, kFrames, static_cast<std::uint64_t>(k)));
         const Mat4 T_o_from_c = transform_o_from_b(true_pose_at(s.trajectory, exposures[k])) * s.truth.T_b_from_c;
-        const cv::Mat image = render_image(s.scene, s.camera, s.camera_sim, rays_c, T_o_from_c, rng);
+        const RenderedExposure exposure = render_exposure(s.scene, s.camera, s.camera_sim, rays_c, T_o_from_c, rng);
         const fs::path file = directory / "camera" / dataset::frame_image_name(k);
-        if (!cv::imwrite(file.string(), image)) throw FileError(file, 0, "", "cannot be written");
+        if (!cv::imwrite(file.string(), exposure.image)) throw FileError(file, 0, "", "cannot be written");
+        dataset::write_true_range_image(directory / dataset::true_range_image_path(k), exposure.range_m);
       },
       [&](int done) { report(progress, "camera frames", done, total); });
   for (int k = 0; k < total; ++k) {

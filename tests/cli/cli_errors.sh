@@ -82,5 +82,21 @@ fi
 expect_failure "calibrate: too few views" "only 4 views with the target in both sensors; 6 are needed" "" calibrate "$tmp/calib"
 expect_failure "calibrate: not a dataset" "none: is not a directory" "" calibrate "$tmp/none"
 
-echo "$((27 - failures)) passed, $failures failed"
+expect_failure "fuse: no frame chosen" "give --frame N, --time T or --all" "" fuse "$tmp/sim" -o "$tmp/fused"
+expect_failure "fuse: a frame beyond the last" "argument 'frame': must lie in [0, 9)" "" fuse "$tmp/sim" -o "$tmp/fused" --frame 9
+expect_failure "fuse: not a dataset" "none: is not a directory" "" fuse "$tmp/none" -o "$tmp/fused" --all
+cp -r "$tmp/sim" "$tmp/no_range"
+rm -r "$tmp/no_range/truth/range"
+expect_failure "fuse: no true range image" "truth/range/000003.png: is missing" "" fuse "$tmp/no_range" -o "$tmp/fused" --frame 3
+cp -r "$tmp/sim" "$tmp/no_frames"
+sed -i '3,$d' "$tmp/no_frames/camera/frames.csv" "$tmp/no_frames/truth/exposure_poses.csv"
+expect_failure "fuse: a dataset without camera frames" "has no camera frame" "" fuse "$tmp/no_frames" -o "$tmp/fused" --all
+summary=$("$fovx" fuse "$tmp/sim" -o "$tmp/fused" --all --time 0.2 2>/dev/null)
+if [ $? -ne 0 ] || [[ "$summary" != "frame 6 (t_c = 0.213 s): made"*"frames: 9, made 8, no_scan 1"*"over all frames: coverage"* ]] ||
+   [ "$(wc -l < "$tmp/fused/frames.jsonl")" -ne 9 ] || grep -q -w -i "nan\|inf\|infinity" "$tmp/fused/frames.jsonl" "$tmp/fused/frame_000006.json" ||
+   [ ! -s "$tmp/fused/frame_000006_range.png" ] || [ ! -s "$tmp/fused/frame_000006_range_error.png" ]; then
+  echo "FAIL: fovx fuse on meadow-short: $summary"; failures=$((failures + 1))
+fi
+
+echo "$((34 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

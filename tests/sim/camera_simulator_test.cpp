@@ -4,9 +4,11 @@
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
+#include "dataset/true_range_image.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "sensors/camera_model.hpp"
 #include "sim/camera_simulator.hpp"
+#include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 
 namespace {
@@ -14,15 +16,7 @@ namespace {
 using namespace fovx;
 using namespace fovx::sim;
 
-Camera small_camera() {
-  Camera c;
-  c.width_px = 64;
-  c.height_px = 48;
-  c.fx_px = c.fy_px = 58.0;
-  c.cx_px = 31.5;
-  c.cy_px = 23.5;
-  return c;
-}
+Camera small_camera() { return test::pinhole_camera(64, 48, 58.0); }
 
 CameraSimConfig noiseless() {
   CameraSimConfig e;
@@ -97,4 +91,24 @@ TEST_CASE("pixel noise has the configured spread and no bias", "[sim][property]"
   cv::meanStdDev(image, mean, stddev);
   CHECK(mean[0] == Approx(127.5).margin(0.1));   // 20 000 pixels: σ/√n = 0.02
   CHECK(stddev[0] == Approx(std::sqrt(9.0 + 1.0 / 12)).epsilon(0.03));  // noise and rounding
+}
+
+TEST_CASE("the true range image: the distance to the ground along each ray, NaN for the sky, in centimetres on disk", "[sim][analytic]") {
+  const Camera c = small_camera();
+  Scene scene;
+  scene.materials.push_back(Material{"ground", 0.3, 0.5, {}, {}, 0});
+  scene.grounds.push_back(GroundPlane{0.0, 0});
+  Rng rng(1);
+  const Mat4 pose = level_camera_looking_north();
+  const RenderedExposure e = render_exposure(scene, c, noiseless(), pixel_rays_c(c), pose, rng);
+  // Row 47, column 10 looks down by (47 − 23.5)/58 per unit forward: the ground −z_o below the camera is
+  // met at range h·|d|/d_down.
+  const double h = -pose(2, 3), right = (10 - 31.5) / 58.0, down = (47 - 23.5) / 58.0;
+  CHECK(e.range_m.at<float>(47, 10) == Approx(h * std::sqrt(1 + right * right + down * down) / down).epsilon(1e-6));
+  CHECK(std::isnan(e.range_m.at<float>(0, 10)));
+  const cv::Mat png = dataset::true_range_png(e.range_m);
+  CHECK(png.at<std::uint16_t>(0, 10) == 0);
+  CHECK(png.at<std::uint16_t>(47, 10) == std::lround(e.range_m.at<float>(47, 10) * 100.0));
+  cv::Mat too_far(1, 1, CV_32FC1, cv::Scalar(700.0));
+  CHECK_THROWS_WITH(dataset::true_range_png(too_far), Catch::Contains("range_m"));
 }

@@ -19,3 +19,6 @@ target_link_libraries(fovx_bench_calibration PRIVATE fovx fovx_options)
 add_executable(fovx_bench_edge_hits edge_hits.cpp)
 target_link_libraries(fovx_bench_edge_hits PRIVATE fovx fovx_options)
 target_compile_definitions(fovx_bench_edge_hits PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(fovx_bench_fuse fuse_bench.cpp)
+target_link_libraries(fovx_bench_fuse PRIVATE fovx fovx_options opencv_core opencv_imgcodecs)

@@ -1,0 +1,377 @@
+#include "cli/fuse_command.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "cli/fuse_pictures.hpp"
+#include "core/file_error.hpp"
+#include "core/invalid_argument.hpp"
+#include "dataset/dataset_reader.hpp"
+#include "dataset/dataset_writer.hpp"
+#include "dataset/true_range_image.hpp"
+#include "edges/preprocessing.hpp"
+#include "fusion/range_comparison.hpp"
+#include "map/dataset_rays.hpp"
+#include "sensors/inverse_sensor_model.hpp"
+
+namespace fovx::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+constexpr double kPictureMaxErrorM = 2.0;
+constexpr int kLaserReachRadiusPx = 2;  // one edge-image pixel about each projected laser point
+
+struct Fusion {
+  const dataset::Dataset& data;
+  NavigationHistory navigation;
+  Transform<frame::b, frame::c> T_b_from_c;
+  std::vector<ScanRays> scans;
+  PixelGrid grid;
+  SnapshotParameters parameters;
+  LaserBufferParameters buffer;
+};
+
+struct FrameResult {
+  int frame = 0;
+  double t_c_s = 0.0;
+  std::string status;
+  cv::Mat grey;
+  Snapshot snapshot;
+  Transform<frame::o, frame::c> T_o_from_c;
+  cv::Mat range_m;
+  cv::Mat true_range_m;
+  std::optional<RangeComparison> truth;
+};
+
+SnapshotParameters fusion_parameters() {
+  SnapshotParameters p;
+  p.merge.sigma_l_m = inverse_model_presets::laser_hit_p08().sigma_m;
+  p.merge.threshold_m2 = p.merge.sigma_l_m * p.merge.sigma_l_m;
+  return p;
+}
+
+const char* snapshot_status(SnapshotStatus status) {
+  switch (status) {
+    case SnapshotStatus::made: return "made";
+    case SnapshotStatus::no_scan: return "no_scan";
+    case SnapshotStatus::tail_too_short: return "tail_too_short";
+  }
+  return "";
+}
+
+cv::Mat laser_reach(const ProjectedBuffer& projected, int width_px, int height_px) {
+  cv::Mat reach(height_px, width_px, CV_8UC1, cv::Scalar(0));
+  for (const ProjectedBeam& beam : projected.buffer) {
+    const Vec2 q = full_resolution_pixel(beam.q_px, 1);
+    cv::circle(reach, cv::Point(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))),
+               kLaserReachRadiusPx, cv::Scalar(255), cv::FILLED);
+  }
+  return reach;
+}
+
+std::vector<SurfacePolygon> polygons_of(const Snapshot& snapshot) {
+  std::vector<SurfacePolygon> polygons;
+  for (const SnapshotSegment& s : snapshot.approximation.segments) {
+    if (s.plane >= 0) polygons.push_back(s.polygon);
+  }
+  return polygons;
+}
+
+FrameResult fused_frame(const Fusion& f, const dataset::CameraFrame& frame) {
+  FrameResult r;
+  r.frame = frame.index;
+  r.t_c_s = frame.t_exposure_s;
+  r.grey = cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE);
+  if (r.grey.empty()) throw FileError(frame.image, 0, "", "cannot be read as an image");
+  if (!image_usability(r.grey).usable) {
+    r.status = "unusable_image";
+    return r;
+  }
+  if (f.navigation.solution_for(r.t_c_s) == nullptr) {
+    r.status = "no_navigation";
+    return r;
+  }
+  const Camera& camera = f.data.manifest.camera;
+  const cv::Mat edges = preprocess_camera_image(r.grey).canny.edges;
+  const auto T_c_from_o = transform_c_from_o_at(f.navigation, f.T_b_from_c, r.t_c_s);
+  r.T_o_from_c = T_c_from_o.inverse();
+  r.snapshot = make_snapshot(edges, buffered_scans_at(f.scans, r.t_c_s, f.buffer), T_c_from_o, camera, f.parameters);
+  r.status = snapshot_status(r.snapshot.status);
+  r.range_m = polygon_range_image(polygons_of(r.snapshot), f.grid, camera.width_px, camera.height_px,
+                                  f.parameters.polygon.max_range_m);
+  if (f.data.truth) {
+    r.true_range_m = dataset::read_true_range_image(f.data.directory / dataset::true_range_image_path(frame.index),
+                                                    camera.width_px, camera.height_px);
+    r.truth = compare_ranges(r.range_m, r.true_range_m, laser_reach(r.snapshot.projected, camera.width_px, camera.height_px));
+  }
+  return r;
+}
+
+json vec_json(const Vec3& v) { return json{v.x(), v.y(), v.z()}; }
+json vec_json(const Vec2& v) { return json{v.x(), v.y()}; }
+
+const char* condition_name(PlaneCondition c) {
+  switch (c) {
+    case PlaneCondition::defined: return "defined";
+    case PlaneCondition::too_few_points: return "too_few_points";
+    case PlaneCondition::collinear: return "collinear";
+  }
+  return "";
+}
+
+const char* corner_name(CornerStatus c) {
+  switch (c) {
+    case CornerStatus::valid: return "valid";
+    case CornerStatus::behind: return "behind";
+    case CornerStatus::grazing: return "grazing";
+    case CornerStatus::far: return "far";
+  }
+  return "";
+}
+
+// A number for JSON: null where it is not finite (an empty comparison has no quantiles).
+json finite_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+
+json truth_json(const RangeComparison& c) {
+  const auto share = [&](long long n) { return c.pixels > 0 ? static_cast<double>(n) / static_cast<double>(c.pixels) : 0.0; };
+  return json{{"pixels", c.pixels},
+              {"covered", c.covered},
+              {"coverage", share(c.covered)},
+              {"beyond_laser", share(c.covered_beyond_laser)},
+              {"against_sky", c.against_sky},
+              {"compared", c.errors.count()},
+              {"error_median_m", finite_or_null(c.errors.quantile_m(0.5))},
+              {"error_p90_m", finite_or_null(c.errors.quantile_m(0.9))},
+              {"within_0_25_m", finite_or_null(c.errors.share_within(0.25))},
+              {"within_0_5_m", finite_or_null(c.errors.share_within(0.5))}};
+}
+
+json counts_json(const FrameResult& r) {
+  const Snapshot& s = r.snapshot;
+  const SurfaceApproximation& a = s.approximation;
+  const Segmentation& g = s.segmentation;
+  return json{{"tail_beams", s.projected.tail.size()},
+              {"buffer_beams", s.projected.buffer.size()},
+              {"behind_camera", s.projected.behind_camera},
+              {"outside_image", s.projected.outside_image},
+              {"seeds", g.seeds.size()},
+              {"seeds_on_edges", g.search.seeds_on_edges},
+              {"U", g.search.U.size()},
+              {"D", g.search.D.size()},
+              {"singletons", g.upper.singletons + g.lower.singletons},
+              {"single_column", g.trapezoids.single_column},
+              {"crossed_legs", g.trapezoids.crossed_legs},
+              {"segments", a.segments.size()},
+              {"too_few_points", a.merge.too_few_points},
+              {"collinear", a.merge.collinear},
+              {"merged", a.merge.merged},
+              {"ambiguous", a.merge.ambiguous},
+              {"planes", a.planes.size()},
+              {"corners_behind", a.corners_behind},
+              {"corners_grazing", a.corners_grazing},
+              {"corners_far", a.corners_far}};
+}
+
+json frame_summary_json(const FrameResult& r) {
+  json j{{"frame", r.frame}, {"t_c_s", r.t_c_s}, {"status", r.status}};
+  if (r.status != "made") return j;
+  j["axis"] = r.snapshot.segmentation.axis.axis == SearchAxis::columns ? "columns" : "rows";
+  j["beta_rad"] = r.snapshot.segmentation.axis.beta_rad;
+  j["counts"] = counts_json(r);
+  if (r.truth) j["truth"] = truth_json(*r.truth);
+  return j;
+}
+
+json planes_json(const FrameResult& r) {
+  json planes = json::array();
+  for (const SnapshotPlane& p : r.snapshot.approximation.planes) {
+    const Vec3 normal_o = r.T_o_from_c.rotation() * p.plane.normal;
+    planes.push_back(json{{"segments", p.segments},
+                          {"points", p.components.count},
+                          {"centroid_c_m", vec_json(p.plane.centroid)},
+                          {"normal_c", vec_json(p.plane.normal)},
+                          {"centroid_o_m", vec_json(r.T_o_from_c * p.plane.centroid)},
+                          {"normal_o", vec_json(normal_o)},
+                          {"eigenvalues_m2", vec_json(p.components.eigenvalues)},
+                          {"variance_m2", p.variance_m2},
+                          {"sigma_e_m", p.sigma_e_m}});
+  }
+  return planes;
+}
+
+json segments_json(const FrameResult& r) {
+  json segments = json::array();
+  for (const SnapshotSegment& s : r.snapshot.approximation.segments) {
+    json corners_px = json::array();
+    for (const Vec2& c : s.corners_px) corners_px.push_back(vec_json(c));
+    json j{{"corners_px", corners_px}, {"points", s.points.size()}, {"condition", condition_name(s.condition)},
+           {"plane", s.plane}};
+    if (s.plane >= 0) {
+      json polygon = json::array();
+      for (const PolygonCorner& c : s.polygon.corners) {
+        json corner{{"status", corner_name(c.status)}, {"q_ideal_px", vec_json(c.q_ideal_px)}};
+        if (c.status == CornerStatus::valid || c.status == CornerStatus::far) corner["p_o_m"] = vec_json(r.T_o_from_c * c.p_c);
+        polygon.push_back(corner);
+      }
+      j["polygon"] = polygon;
+    }
+    segments.push_back(j);
+  }
+  return segments;
+}
+
+void write_json(const fs::path& file, const json& j) {
+  std::ofstream out(file);
+  out << j.dump(2) << "\n";
+  if (!out) throw FileError(file, 0, "", "cannot be written");
+}
+
+void write_png(const fs::path& file, const cv::Mat& image) {
+  if (!cv::imwrite(file.string(), image)) throw FileError(file, 0, "", "cannot be written");
+}
+
+std::string frame_stem(int frame) {
+  return "frame_" + fs::path(dataset::frame_image_name(frame)).stem().string();
+}
+
+void write_frame_details(const FrameResult& r, const fs::path& dir, double max_range_m, std::ostream& out) {
+  const std::string stem = frame_stem(r.frame);
+  json record = frame_summary_json(r);
+  if (r.status == "made") {
+    record["segments"] = segments_json(r);
+    record["planes"] = planes_json(r);
+  }
+  write_json(dir / (stem + ".json"), record);
+  out << "frame " << r.frame << " (t_c = " << r.t_c_s << " s): " << r.status;
+  if (r.status != "made") {
+    out << ", no pictures\n";
+    return;
+  }
+  write_png(dir / (stem + "_scan_edges.png"), scan_and_edges_picture(r.grey, r.snapshot));
+  write_png(dir / (stem + "_trapezoids.png"), trapezoids_picture(r.grey, r.snapshot));
+  write_png(dir / (stem + "_buffer.png"), buffer_picture(r.grey, r.snapshot));
+  write_png(dir / (stem + "_range.png"), range_picture(r.range_m, max_range_m));
+  if (r.truth) write_png(dir / (stem + "_range_error.png"), range_error_picture(r.range_m, r.true_range_m, kPictureMaxErrorM));
+  out << ", " << r.snapshot.approximation.planes.size() << " planes from " << r.snapshot.approximation.segments.size()
+      << " segments; " << stem << "_*.png\n";
+}
+
+int chosen_frame(const FuseRequest& request, const dataset::Dataset& data) {
+  const int frames = static_cast<int>(data.frames.size());
+  if (request.frame) {
+    if (*request.frame < 0 || *request.frame >= frames) {
+      throw InvalidArgument("frame", "must lie in [0, " + std::to_string(frames) + ") for this dataset");
+    }
+    return *request.frame;
+  }
+  int best = 0;
+  for (int k = 1; k < frames; ++k) {
+    if (std::abs(data.frames[k].t_exposure_s - *request.time_s) < std::abs(data.frames[best].t_exposure_s - *request.time_s)) best = k;
+  }
+  return best;
+}
+
+struct DatasetTotals {
+  std::map<std::string, int> status;
+  RangeComparison truth;
+};
+
+void add_to(DatasetTotals& totals, const FrameResult& r) {
+  ++totals.status[r.status];
+  if (!r.truth) return;
+  totals.truth.pixels += r.truth->pixels;
+  totals.truth.covered += r.truth->covered;
+  totals.truth.covered_beyond_laser += r.truth->covered_beyond_laser;
+  totals.truth.against_sky += r.truth->against_sky;
+  totals.truth.errors.add(r.truth->errors);
+}
+
+void write_truth_row(std::ostream& csv, const FrameResult& r) {
+  csv << r.frame << "," << r.t_c_s << "," << r.status;
+  if (r.truth) {
+    const json t = truth_json(*r.truth);
+    for (const char* key : {"coverage", "beyond_laser", "against_sky", "error_median_m", "error_p90_m", "within_0_25_m", "within_0_5_m"}) {
+      csv << "," << (t[key].is_null() ? std::string() : t[key].dump());
+    }
+  }
+  csv << "\n";
+}
+
+int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> picture_frame, std::ostream& out,
+             std::ostream& err) {
+  const fs::path dir = request.output_dir;
+  std::ofstream jsonl(dir / "frames.jsonl");
+  std::ofstream csv(dir / "truth_comparison.csv");
+  csv << "frame,t_c_s,status,coverage,beyond_laser,against_sky,error_median_m,error_p90_m,within_0_25_m,within_0_5_m\n";
+  DatasetTotals totals;
+  const int frames = static_cast<int>(f.data.frames.size());
+  for (int k = 0; k < frames; ++k) {
+    const FrameResult r = fused_frame(f, f.data.frames[static_cast<std::size_t>(k)]);
+    jsonl << frame_summary_json(r).dump() << "\n";
+    write_truth_row(csv, r);
+    add_to(totals, r);
+    if (picture_frame && *picture_frame == k) write_frame_details(r, dir, f.parameters.polygon.max_range_m, out);
+    if ((k + 1) % 50 == 0 || k + 1 == frames) err << "fovx fuse: " << k + 1 << "/" << frames << " frames\n";
+  }
+  if (!jsonl || !csv) throw FileError(dir, 0, "", "frames.jsonl or truth_comparison.csv cannot be written");
+  json summary{{"dataset", f.data.manifest.name}, {"frames", frames}, {"scans_buffered", f.buffer.scans}, {"status", totals.status}};
+  if (f.data.truth) summary["truth"] = truth_json(totals.truth);
+  write_json(dir / "summary.json", summary);
+  out << "frames: " << frames;
+  for (const auto& [status, count] : totals.status) out << ", " << status << " " << count;
+  out << "\n";
+  if (f.data.truth) {
+    const json& t = summary["truth"];
+    const auto shown = [](const json& x, double scale, const char* unit) {
+      std::ostringstream text;
+      if (x.is_null()) text << "n/a";
+      else text << std::setprecision(3) << scale * x.get<double>() << unit;
+      return text.str();
+    };
+    out << "over all frames: coverage " << shown(t["coverage"], 100, " %") << " of the image, "
+        << shown(t["beyond_laser"], 100, " %") << " beyond the laser's reach; range error median "
+        << shown(t["error_median_m"], 1, " m") << ", 90th percentile " << shown(t["error_p90_m"], 1, " m")
+        << ", within 0.25 m " << shown(t["within_0_25_m"], 100, " %") << ", within 0.5 m "
+        << shown(t["within_0_5_m"], 100, " %") << "\n";
+  }
+  out << "written: frames.jsonl, truth_comparison.csv, summary.json in " << dir.string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
+  if (!request.frame && !request.time_s && !request.all) throw InvalidArgument("frame", "give --frame N, --time T or --all");
+  if (request.frame && request.time_s) throw InvalidArgument("frame", "give --frame or --time, not both");
+  if (request.scans < 1) throw InvalidArgument("scans", "must be at least 1");
+  if (!fs::is_directory(request.dataset_dir)) throw FileError(request.dataset_dir, 0, "", "is not a directory");
+  dataset::DatasetReport report;
+  const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
+  for (const auto& problem : report.problems) err << problem << "\n";
+  if (data.frames.empty()) throw FileError(request.dataset_dir, 0, "", "has no camera frame: nothing to fuse");
+  std::optional<NavigationHistory> navigation = navigation_history(data);
+  if (!navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
+  RayCounts counts;
+  Fusion f{data, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+           dataset_scan_rays(data, counts), pixel_grid(data.manifest.camera), fusion_parameters(),
+           LaserBufferParameters{request.scans}};
+  fs::create_directories(request.output_dir);
+  const std::optional<int> picture_frame =
+      request.frame || request.time_s ? std::optional<int>(chosen_frame(request, data)) : std::nullopt;
+  if (request.all) return fuse_all(f, request, picture_frame, out, err);
+  write_frame_details(fused_frame(f, data.frames[static_cast<std::size_t>(*picture_frame)]), request.output_dir,
+                      f.parameters.polygon.max_range_m, out);
+  return 0;
+}
+
+}  // namespace fovx::cli

@@ -1,0 +1,24 @@
+#pragma once
+// `fovx fuse DATASET -o DIR`: the cooperative fusion of §4.3–4.4, one snapshot per camera frame, with the
+// dissertation's pictures and, on simulated data, the comparison with the true range images.
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+namespace fovx::cli {
+
+struct FuseRequest {
+  std::string dataset_dir;
+  std::string output_dir;
+  std::optional<int> frame;      ///< pictures and the full record for this frame
+  std::optional<double> time_s;  ///< … or for the frame nearest this exposure time
+  bool all = false;              ///< a record and the truth comparison for every frame
+  int scans = 9;                 ///< n_buf
+};
+
+/// Runs the fusion, writes into output_dir and reports on out (progress and problems on err); returns the
+/// exit code.
+int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err);
+
+}  // namespace fovx::cli
