@@ -74,6 +74,8 @@ add_library(fovx
   fusion/plane_merging.cpp
   fusion/snapshot.cpp
   fusion/range_comparison.cpp
+  fusion/significance.cpp
+  fusion/laser_trapezoid.cpp
   conformance/calibration_evaluators.cpp
   conformance/fusion_evaluators.cpp
   conformance/sensor_evaluators.cpp

@@ -49,6 +49,8 @@ add_executable(fovx_tests
   fusion/plane_merging_test.cpp
   fusion/snapshot_test.cpp
   fusion/range_comparison_test.cpp
+  fusion/significance_test.cpp
+  fusion/laser_trapezoid_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

@@ -33,6 +33,7 @@ constexpr int kLaserReachRadiusPx = 2;  // one edge-image pixel about each proje
 
 struct Fusion {
   const dataset::Dataset& data;
+  RayCounts readings;
   NavigationHistory navigation;
   Transform<frame::b, frame::c> T_b_from_c;
   std::vector<ScanRays> scans;
@@ -230,6 +231,15 @@ json segments_json(const FrameResult& r) {
   return segments;
 }
 
+json frame_record_json(const FrameResult& r) {
+  json record = frame_summary_json(r);
+  if (r.status == "made") {
+    record["segments"] = segments_json(r);
+    record["planes"] = planes_json(r);
+  }
+  return record;
+}
+
 void write_json(const fs::path& file, const json& j) {
   std::ofstream out(file);
   out << j.dump(2) << "\n";
@@ -246,12 +256,7 @@ std::string frame_stem(int frame) {
 
 void write_frame_details(const FrameResult& r, const fs::path& dir, double max_range_m, std::ostream& out) {
   const std::string stem = frame_stem(r.frame);
-  json record = frame_summary_json(r);
-  if (r.status == "made") {
-    record["segments"] = segments_json(r);
-    record["planes"] = planes_json(r);
-  }
-  write_json(dir / (stem + ".json"), record);
+  write_json(dir / (stem + ".json"), frame_record_json(r));
   out << "frame " << r.frame << " (t_c = " << r.t_c_s << " s): " << r.status;
   if (r.status != "made") {
     out << ", no pictures\n";
@@ -317,14 +322,18 @@ int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> pic
   const int frames = static_cast<int>(f.data.frames.size());
   for (int k = 0; k < frames; ++k) {
     const FrameResult r = fused_frame(f, f.data.frames[static_cast<std::size_t>(k)]);
-    jsonl << frame_summary_json(r).dump() << "\n";
+    jsonl << frame_record_json(r).dump() << "\n";
     write_truth_row(csv, r);
     add_to(totals, r);
     if (picture_frame && *picture_frame == k) write_frame_details(r, dir, f.parameters.polygon.max_range_m, out);
     if ((k + 1) % 50 == 0 || k + 1 == frames) err << "fovx fuse: " << k + 1 << "/" << frames << " frames\n";
   }
   if (!jsonl || !csv) throw FileError(dir, 0, "", "frames.jsonl or truth_comparison.csv cannot be written");
-  json summary{{"dataset", f.data.manifest.name}, {"frames", frames}, {"scans_buffered", f.buffer.scans}, {"status", totals.status}};
+  const RayCounts& c = f.readings;
+  const json readings{{"used", c.used},       {"no_echo", c.no_echo}, {"too_close", c.too_close},
+                      {"invalid", c.invalid}, {"before_navigation", c.before_navigation}};
+  json summary{{"dataset", f.data.manifest.name}, {"frames", frames},           {"scans_buffered", f.buffer.scans},
+               {"laser_readings", readings},    {"status", totals.status}};
   if (f.data.truth) summary["truth"] = truth_json(totals.truth);
   write_json(dir / "summary.json", summary);
   out << "frames: " << frames;
@@ -361,10 +370,10 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
   if (data.frames.empty()) throw FileError(request.dataset_dir, 0, "", "has no camera frame: nothing to fuse");
   std::optional<NavigationHistory> navigation = navigation_history(data);
   if (!navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
-  RayCounts counts;
-  Fusion f{data, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
-           dataset_scan_rays(data, counts), pixel_grid(data.manifest.camera), fusion_parameters(),
-           LaserBufferParameters{request.scans}};
+  RayCounts readings;
+  std::vector<ScanRays> scans = dataset_scan_rays(data, readings);
+  Fusion f{data, readings, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+           std::move(scans), pixel_grid(data.manifest.camera), fusion_parameters(), LaserBufferParameters{request.scans}};
   fs::create_directories(request.output_dir);
   const std::optional<int> picture_frame =
       request.frame || request.time_s ? std::optional<int>(chosen_frame(request, data)) : std::nullopt;

@@ -8,11 +8,13 @@
 #include "core/invalid_argument.hpp"
 #include "fusion/edge_pixels.hpp"
 #include "fusion/laser_buffer.hpp"
+#include "fusion/laser_trapezoid.hpp"
 #include "fusion/line_subsets.hpp"
 #include "fusion/plane_merging.hpp"
 #include "fusion/polygon_backprojection.hpp"
 #include "fusion/pseudo_measurements.hpp"
 #include "fusion/segment_points.hpp"
+#include "fusion/significance.hpp"
 #include "fusion/trapezoids.hpp"
 #include "geometry/motion_compensation.hpp"
 
@@ -238,6 +240,52 @@ json plane_merging_eval(Inputs& in) {
   return json{{"plane_of_segment", r.plane_of_segment}, {"merged", r.merged}, {"ambiguous", r.ambiguous}};
 }
 
+json eq_4_10(Inputs& in) {
+  const InverseSensorModel laser = inverse_model_from(in);
+  const double sigma_e = in.number("sigma_e_m"), eta = in.number("eta_point"), z_max_f = in.number("z_max_f_m");
+  const InverseSensorModel point = approximated_point_model(laser, sigma_e, eta, z_max_f);
+  const double z = in.number("z_m"), z_p = in.number("z_p_m");
+  return json{{"p_obj", object_probability(point, z, z_p)}, {"p", *inverse_sensor_probability(point, z, z_p)}};
+}
+
+json eq_4_11(Inputs& in) {
+  const double eta_l = in.number("eta_l"), kl = in.number("kl_m");
+  return json{{"eta_d", eta_by_distance(eta_l, kl, in.number("kp_m"))}};
+}
+
+json eq_4_12(Inputs& in) {
+  const double b = in.number("b_m"), z_a = in.number("z_a_m");
+  return json{{"a_m", intercept_size_m(b, z_a, in.number("z_b_m"))}};
+}
+
+json eq_4_13(Inputs& in) {
+  const double f = in.number("f_px");
+  return json{{"pixels_per_m", pixels_per_metre(f, in.number("z_m"))}};
+}
+
+json eq_4_14(Inputs& in) {
+  const double eta_l = in.number("eta_l"), z = in.number("z_m");
+  return json{{"eta_z", eta_by_range(eta_l, z, in.number("z_min_m"))}};
+}
+
+json laser_trapezoid_eval(Inputs& in) {
+  const auto t = minimal_laser_trapezoid(points_from(in, "points_px"));
+  if (!t) return json{{"defined", false}};
+  return json{{"defined", true},
+              {"u_min", t->u_min},
+              {"u_max", t->u_max},
+              {"upper_rows_px", json{leg_row_px(t->upper, t->u_min), leg_row_px(t->upper, t->u_max)}},
+              {"lower_rows_px", json{leg_row_px(t->lower, t->u_min), leg_row_px(t->lower, t->u_max)}}};
+}
+
+json fused_significance_eval(Inputs& in) {
+  const double eta_l = in.number("eta_l"), eta_d = in.number("eta_d"), eta_z = in.number("eta_z");
+  const std::string combination = in.text("combination");
+  if (combination != "product" && combination != "minimum") throw ProtocolError("input 'combination' must be \"product\" or \"minimum\"");
+  return json{{"eta", fused_significance(eta_l, eta_d, eta_z,
+                                         combination == "product" ? SignificanceCombination::product : SignificanceCombination::minimum)}};
+}
+
 }  // namespace
 
 std::vector<Evaluator> fusion_evaluators() {
@@ -261,6 +309,13 @@ std::vector<Evaluator> fusion_evaluators() {
       {"EQ-4.9", eq_4_9},
       {"ALG-polygon-backprojection", polygon_backprojection_eval},
       {"ALG-plane-merging", plane_merging_eval},
+      {"EQ-4.10", eq_4_10},
+      {"EQ-4.11", eq_4_11},
+      {"EQ-4.12", eq_4_12},
+      {"EQ-4.13", eq_4_13},
+      {"EQ-4.14", eq_4_14},
+      {"ALG-fused-significance", fused_significance_eval},
+      {"ALG-laser-trapezoid", laser_trapezoid_eval},
   };
 }
 

@@ -1,0 +1,76 @@
+#include "fusion/significance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/invalid_argument.hpp"
+#include "core/require.hpp"
+
+namespace fovx {
+namespace {
+
+void require_length(double length_m, const char* argument) {
+  require_finite(length_m, argument);
+  require_non_negative(length_m, argument);
+}
+
+void require_reduction(double eta, double eta_l, const char* argument) {
+  require_finite(eta, argument);
+  require_in_range(eta, 0.0, eta_l, argument);
+}
+
+}  // namespace
+
+InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta, double z_max_f_m) {
+  require_admissible(laser);
+  require_finite(sigma_e_m, "sigma_e_m");
+  if (!(sigma_e_m >= laser.sigma_m)) throw InvalidArgument("sigma_e_m", "must be at least the laser's σ_l (EQ-4.9)");
+  InverseSensorModel model = laser;
+  model.sigma_m = sigma_e_m;
+  model.eta = eta;
+  model.z_max_m = z_max_f_m;
+  require_admissible(model);
+  return model;
+}
+
+double eta_by_distance(double eta_l, double kl_m, double kp_m) {
+  require_length(eta_l, "eta_l");
+  require_length(kl_m, "kl_m");
+  require_length(kp_m, "kp_m");
+  if (kp_m <= kl_m) return eta_l;
+  return eta_l * (kl_m / kp_m);
+}
+
+double intercept_size_m(double b_m, double z_a_m, double z_b_m) {
+  require_finite(b_m, "b_m");
+  require_positive(z_a_m, "z_a_m");
+  require_positive(z_b_m, "z_b_m");
+  return b_m * z_a_m / z_b_m;
+}
+
+double pixels_per_metre(double focal_length_px, double z_m) {
+  require_positive(focal_length_px, "focal_length_px");
+  require_positive(z_m, "z_m");
+  return focal_length_px / z_m;
+}
+
+double eta_by_range(double eta_l, double z_m, double z_min_m) {
+  require_length(eta_l, "eta_l");
+  require_positive(z_min_m, "z_min_m");
+  require_positive(z_m, "z_m");
+  if (z_m <= z_min_m) return eta_l;
+  // n(Z)/n(Z_min) for any focal length: it cancels.
+  return eta_l * pixels_per_metre(1.0, z_m) / pixels_per_metre(1.0, z_min_m);
+}
+
+double fused_significance(double eta_l, double eta_d, double eta_z, SignificanceCombination combination) {
+  require_length(eta_l, "eta_l");
+  require_reduction(eta_d, eta_l, "eta_d");
+  require_reduction(eta_z, eta_l, "eta_z");
+  if (combination == SignificanceCombination::minimum) return std::min(eta_d, eta_z);
+  if (eta_l == 0.0) return 0.0;
+  // The product is at most either factor; the min keeps rounding from lifting it above them.
+  return std::min({eta_d * (eta_z / eta_l), eta_d, eta_z});
+}
+
+}  // namespace fovx

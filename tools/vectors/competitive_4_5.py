@@ -1,0 +1,115 @@
+#!/usr/bin/python3
+"""Conformance vectors for the significance of approximated points (spec/4.5-competitive-fusion.md):
+EQ-4.10 … EQ-4.14 and ALG-fused-significance.
+
+The expected outputs are computed here, independently of fovx: the Gaussian of eq. 2.25 as scipy's
+normal density, the reductions written out from the spec's formulas.
+
+Run from the repository root:  /usr/bin/python3 tools/vectors/competitive_4_5.py > fixtures/vectors/4.5-competitive-fusion.jsonl
+Needs Debian's python3-numpy and python3-scipy. Deterministic: fixed seed, shortest round-trip floats.
+"""
+import math
+
+import numpy as np
+from scipy.stats import norm
+
+from vectorfile import VectorFile
+
+SEED = 20261217
+rng = np.random.default_rng(SEED)
+vectors = VectorFile()
+emit = vectors.emit
+RATIO = {"abs": 1e-15, "why": "one product or quotient of numbers below 1"}
+EXACT = {"abs": 0, "why": "extreme rows and flags"}
+DENSITY = {"abs": 1e-12, "why": "scipy's normal density against the printed exponential, to rounding"}
+
+# The laser model L of the laser-only map: p_free 0.4, p_unknown 0.5, σ_l 0.03 m, peak 0.8, Z_max 30 m.
+P_FREE, P_UNKNOWN, SIGMA_L, Z_MAX = 0.4, 0.5, 0.03, 30.0
+ETA_L = 0.3 * SIGMA_L * math.sqrt(2 * math.pi)
+
+
+def laser_inputs():
+    return {"p_free": P_FREE, "p_unknown": P_UNKNOWN, "sigma_m": SIGMA_L, "eta": ETA_L, "z_max_m": Z_MAX}
+
+
+# EQ-4.10: eq. 2.25 with σ_E and the point's η; p = p_base + p_obj.
+for case in range(6):
+    sigma_e = SIGMA_L * rng.uniform(1, 10)
+    eta = ETA_L * rng.uniform(0, 1)
+    z_p = rng.uniform(1, 29)
+    z = min(Z_MAX, max(0.0, z_p + rng.normal(0, 3 * sigma_e)))
+    base = P_FREE if z < z_p else P_UNKNOWN
+    p_obj = eta * norm.pdf(z, z_p, sigma_e) + (P_UNKNOWN - base) * math.sqrt(2 * math.pi) * sigma_e * norm.pdf(z, z_p, sigma_e)
+    emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=sigma_e, eta_point=eta, z_max_f_m=Z_MAX, z_m=z, z_p_m=z_p),
+         {"p_obj": p_obj, "p": base + p_obj}, DENSITY)
+emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.01, eta_point=ETA_L, z_max_f_m=Z_MAX, z_m=5, z_p_m=5), error="sigma_e_m",
+     note="σ_E below σ_l: EQ-4.9 makes σ_l the floor")
+emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.05, eta_point=1.0, z_max_f_m=Z_MAX, z_m=5, z_p_m=5), error="eta",
+     note="η beyond EQ-2.26's limit for σ_E")
+
+# EQ-4.11: η_l·min(1, |kl|/|kp̃|).
+for kl, kp in ((2.0, 1.0), (2.0, 2.0), (2.0, 5.0), (0.5, 40.0), (0.0, 0.0), (3.0, 0.0)):
+    emit("EQ-4.11", {"eta_l": ETA_L, "kl_m": kl, "kp_m": kp}, {"eta_d": ETA_L * (1.0 if kp <= kl else kl / kp)}, RATIO)
+emit("EQ-4.11", {"eta_l": ETA_L, "kl_m": -1.0, "kp_m": 2.0}, error="kl_m")
+
+# EQ-4.12 and EQ-4.13.
+for b, z_a, z_b in ((0.5, 0.008, 20.0), (2.0, 0.0036, 7.5), (0.05, 0.01, 100.0)):
+    emit("EQ-4.12", {"b_m": b, "z_a_m": z_a, "z_b_m": z_b}, {"a_m": b * z_a / z_b}, RATIO)
+emit("EQ-4.12", {"b_m": 1.0, "z_a_m": 0.01, "z_b_m": 0.0}, error="z_b_m")
+for f, z in ((290.0, 10.0), (580.0, 29.0), (580.0, 0.5)):
+    emit("EQ-4.13", {"f_px": f, "z_m": z}, {"pixels_per_m": f / z}, {"abs": 1e-12, "why": "one quotient"})
+emit("EQ-4.13", {"f_px": 580.0, "z_m": -1.0}, error="z_m")
+
+# EQ-4.14: constant up to Z_min, then Z_min/Z.
+for z, z_min in ((5.0, 10.0), (10.0, 10.0), (20.0, 10.0), (47.3, 10.0), (3.0, 2.0)):
+    emit("EQ-4.14", {"eta_l": ETA_L, "z_m": z, "z_min_m": z_min}, {"eta_z": ETA_L * (1.0 if z <= z_min else z_min / z)}, RATIO)
+emit("EQ-4.14", {"eta_l": ETA_L, "z_m": 5.0, "z_min_m": 0.0}, error="z_min_m", note="Z_min must be positive (ERR-4.11)")
+
+# ALG-fused-significance: the nested product, or the minimum.
+for case in range(4):
+    eta_d, eta_z = ETA_L * rng.uniform(0, 1), ETA_L * rng.uniform(0, 1)
+    emit("ALG-fused-significance", {"eta_l": ETA_L, "eta_d": eta_d, "eta_z": eta_z, "combination": "product"},
+         {"eta": eta_d * eta_z / ETA_L}, RATIO)
+    emit("ALG-fused-significance", {"eta_l": ETA_L, "eta_d": eta_d, "eta_z": eta_z, "combination": "minimum"},
+         {"eta": min(eta_d, eta_z)}, RATIO)
+emit("ALG-fused-significance", {"eta_l": ETA_L, "eta_d": 2 * ETA_L, "eta_z": ETA_L, "combination": "product"}, error="eta_d",
+     note="a reduction above η_l")
+
+# ALG-laser-trapezoid: by brute force over every line through two points that bounds the set from one side.
+def brute_force_legs(P):
+    u_min, u_max = P[:, 0].min(), P[:, 0].max()
+    u_mid = 0.5 * (u_min + u_max)
+    best_upper, best_lower = None, None
+    for a in P:
+        for b in P:
+            if not b[0] > a[0]:
+                continue
+            slope = (b[1] - a[1]) / (b[0] - a[0])
+            rows = a[1] + (P[:, 0] - a[0]) * slope
+            at = lambda u, a=a, slope=slope: a[1] + (u - a[0]) * slope  # noqa: E731
+            if np.all(rows <= P[:, 1] + 1e-9) and (best_upper is None or at(u_mid) > best_upper(u_mid)):
+                best_upper = at
+            if np.all(rows >= P[:, 1] - 1e-9) and (best_lower is None or at(u_mid) < best_lower(u_mid)):
+                best_lower = at
+    return u_min, u_max, [best_upper(u_min), best_upper(u_max)], [best_lower(u_min), best_lower(u_max)]
+
+
+TRAPEZOID = {"abs": 1e-9, "why": "lines through two points evaluated at the bases, in pixels up to 300"}
+for case in range(5):
+    u = rng.uniform(0, 300, int(rng.integers(2, 25)))
+    P = np.column_stack([u, 100 + 0.2 * u + rng.normal(0, 3, len(u))])  # a projected scan line with some spread
+    u_min, u_max, upper, lower = brute_force_legs(P)
+    emit("ALG-laser-trapezoid", {"points_px": [float(x) for x in P.ravel()]},
+         {"defined": True, "u_min": u_min, "u_max": u_max, "upper_rows_px": upper, "lower_rows_px": lower}, TRAPEZOID)
+emit("ALG-laser-trapezoid", {"points_px": [3, 5, 3, 1, 3, 4]},
+     {"defined": True, "u_min": 3, "u_max": 3, "upper_rows_px": [1, 1], "lower_rows_px": [5, 5]}, EXACT,
+     note="all points in one column: horizontal legs through the extremes")
+emit("ALG-laser-trapezoid", {"points_px": []}, {"defined": False}, EXACT)
+emit("ALG-laser-trapezoid", {"points_px": [0, 0, 1, "NaN"]}, error="q_px")
+
+vectors.write({
+    "source": "computed independently of fovx by tools/vectors/competitive_4_5.py: scipy's normal density for eq. 2.25, "
+              "the reductions written out from the spec",
+    "generator": "tools/vectors/competitive_4_5.py", "seed": SEED,
+    "oracles": {"numpy": np.__version__, "scipy": __import__("scipy").__version__},
+    "spec": "spec/4.5-competitive-fusion.md"})
