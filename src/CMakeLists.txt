@@ -76,6 +76,7 @@ add_library(fovx
   fusion/range_comparison.cpp
   fusion/significance.cpp
   fusion/laser_trapezoid.cpp
+  fusion/approximated_points.cpp
   conformance/calibration_evaluators.cpp
   conformance/fusion_evaluators.cpp
   conformance/sensor_evaluators.cpp

@@ -51,6 +51,7 @@ add_executable(fovx_tests
   fusion/range_comparison_test.cpp
   fusion/significance_test.cpp
   fusion/laser_trapezoid_test.cpp
+  fusion/approximated_points_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

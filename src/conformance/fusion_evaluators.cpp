@@ -5,6 +5,7 @@
 
 #include "conformance/registry.hpp"
 #include "conformance/shared_inputs.hpp"
+#include "fusion/approximated_points.hpp"
 #include "core/invalid_argument.hpp"
 #include "fusion/edge_pixels.hpp"
 #include "fusion/laser_buffer.hpp"
@@ -278,6 +279,33 @@ json laser_trapezoid_eval(Inputs& in) {
               {"lower_rows_px", json{leg_row_px(t->lower, t->u_min), leg_row_px(t->lower, t->u_max)}}};
 }
 
+json approximated_points_eval(Inputs& in) {
+  Camera camera = camera_from(in);
+  require_valid_camera(camera, "camera");
+  std::vector<SurfacePolygon> polygons;
+  for (Inputs& p : in.objects("polygons")) {
+    SurfacePolygon polygon;
+    polygon.plane.centroid = p.vec3("plane_centroid_m");
+    polygon.plane.normal = p.vec3("plane_normal");
+    const std::vector<Vec2> corners = points_from(p, "corners_ideal_px");
+    p.finish();
+    if (corners.size() != 4) throw ProtocolError("'corners_ideal_px' must hold four u, v pairs");
+    for (std::size_t k = 0; k < 4; ++k) polygon.corners[k].q_ideal_px = corners[k];
+    polygons.push_back(polygon);
+  }
+  const SamplingParameters parameters{in.number("step_rad"), PolygonParameters{in.number("grazing_angle_rad"), in.number("max_range_m")}};
+  const auto T_o_from_c = Transform<frame::o, frame::c>::from_matrix(in.mat4("T_o_from_c"), "T_o_from_c");
+  const ApproximatedPoints a = approximated_points(polygons, camera, T_o_from_c, parameters);
+  json indices = json::array(), ranges = json::array(), points_o = json::array();
+  for (const ApproximatedPoint& p : a.points) {
+    indices.push_back(p.polygon);
+    ranges.push_back(p.range_m);
+    points_o.push_back(to_json(p.p_o));
+  }
+  return json{{"polygon", indices}, {"range_m", ranges},       {"p_o_m", points_o}, {"directions", a.directions},
+              {"no_polygon", a.no_polygon}, {"grazing", a.grazing}, {"far", a.far}};
+}
+
 json fused_significance_eval(Inputs& in) {
   const double eta_l = in.number("eta_l"), eta_d = in.number("eta_d"), eta_z = in.number("eta_z");
   const std::string combination = in.text("combination");
@@ -316,6 +344,7 @@ std::vector<Evaluator> fusion_evaluators() {
       {"EQ-4.14", eq_4_14},
       {"ALG-fused-significance", fused_significance_eval},
       {"ALG-laser-trapezoid", laser_trapezoid_eval},
+      {"ALG-approximated-points", approximated_points_eval},
   };
 }
 

@@ -107,9 +107,77 @@ emit("ALG-laser-trapezoid", {"points_px": [3, 5, 3, 1, 3, 4]},
 emit("ALG-laser-trapezoid", {"points_px": []}, {"defined": False}, EXACT)
 emit("ALG-laser-trapezoid", {"points_px": [0, 0, 1, "NaN"]}, error="q_px")
 
+# ALG-approximated-points: the grid enumerated afresh, shapely's covers for the quadrilaterals.
+from shapely.geometry import Point, Polygon  # noqa: E402
+
+
+def sampled(camera, polygons, step, graze, z_max, T_o_from_c):
+    K = np.array([[camera["fx_px"], 0, camera["cx_px"]], [0, camera["fy_px"], camera["cy_px"]], [0, 0, 1.0]])
+    n_max = int(math.ceil(math.pi / 2 / step))
+    out = {"polygon": [], "range_m": [], "p_o_m": [], "directions": 0, "no_polygon": 0, "grazing": 0, "far": 0}
+    shapes = [Polygon(np.reshape(p["corners_ideal_px"], (4, 2))) for p in polygons]
+    for j in range(-n_max, n_max + 1):
+        for i in range(-n_max, n_max + 1):
+            theta, phi = i * step, j * step
+            d = np.array([math.sin(theta) * math.cos(phi), math.sin(phi), math.cos(theta) * math.cos(phi)])
+            if d[2] <= 1e-9:
+                continue
+            q = (K @ d)[:2] / (K @ d)[2]
+            if not (-0.5 <= q[0] < camera["width_px"] - 0.5 and -0.5 <= q[1] < camera["height_px"] - 0.5):
+                continue
+            out["directions"] += 1
+            best = None
+            for k, (p, shape) in enumerate(zip(polygons, shapes)):
+                n, m = np.array(p["plane_normal"]), np.array(p["plane_centroid_m"])
+                along = n @ d
+                t = (n @ m) / along if along != 0 else float("nan")
+                if shape.covers(Point(*q)) and t > 0 and (best is None or t < best[1]):
+                    best = (k, t, abs(along))
+            if best is None:
+                out["no_polygon"] += 1
+            elif math.asin(min(1.0, best[2])) < graze:
+                out["grazing"] += 1
+            elif best[1] > z_max:
+                out["far"] += 1
+            else:
+                out["polygon"].append(best[0])
+                out["range_m"].append(best[1])
+                out["p_o_m"].append([float(x) for x in (T_o_from_c @ np.append(best[1] * d, 1))[:3]])
+    return out
+
+
+SAMPLING = {"abs": 1e-9, "why": "ray-plane meetings at up to 40 m; directions from libm's and numpy's sin and cos"}
+small = {"width_px": 64, "height_px": 48, "fx_px": 100.0, "fy_px": 100.0, "cx_px": 31.5, "cy_px": 23.5}
+for case in range(4):
+    polygons = []
+    for k in range(int(rng.integers(1, 4))):
+        u0, v0 = rng.uniform(-10, 50), rng.uniform(-10, 40)
+        corners = [u0, v0, u0 + rng.uniform(5, 40), v0 + rng.uniform(-3, 3), u0 + rng.uniform(5, 40), v0 + rng.uniform(5, 30),
+                   u0 + rng.uniform(-3, 3), v0 + rng.uniform(5, 30)]
+        n = -np.array([rng.uniform(-1, 1), rng.uniform(-1, 1), 1.0])
+        polygons.append({"plane_centroid_m": [float(x) for x in rng.uniform(-2, 2, 2)] + [float(rng.uniform(3, 45))],
+                         "plane_normal": [float(x) for x in n / np.linalg.norm(n)], "corners_ideal_px": [float(c) for c in corners]})
+    step = float(rng.uniform(0.01, 0.05))
+    T = np.eye(4)
+    T[:3, 3] = rng.uniform(-10, 10, 3)
+    emit("ALG-approximated-points", dict(small, polygons=polygons, step_rad=step, grazing_angle_rad=math.radians(2.0),
+                                         max_range_m=30.0, T_o_from_c=[[float(x) for x in row] for row in T]),
+         sampled(small, polygons, step, math.radians(2.0), 30.0, T), SAMPLING)
+floor = {"plane_centroid_m": [0.0, 1.5, 10.0], "plane_normal": [0.0, -1.0, 0.0],
+         "corners_ideal_px": [-100.0, -100.0, 200.0, -100.0, 200.0, 200.0, -100.0, 200.0]}
+emit("ALG-approximated-points", dict(small, polygons=[floor], step_rad=0.02, grazing_angle_rad=math.radians(2.0), max_range_m=30.0,
+                                     T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
+     sampled(small, [floor], 0.02, math.radians(2.0), 30.0, np.eye(4)), SAMPLING,
+     note="a floor 1.5 m below: the row 0.02 rad below the horizon meets it at grazing incidence, the next ones beyond 30 m")
+emit("ALG-approximated-points", dict(small, polygons=[], step_rad=-0.1, grazing_angle_rad=0.03, max_range_m=30.0,
+                                     T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
+     error="parameters.step_rad")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/competitive_4_5.py: scipy's normal density for eq. 2.25, "
-              "the reductions written out from the spec",
+              "the reductions written out from the spec, a brute force over point pairs for the laser trapezoid, the "
+              "sampling grid enumerated afresh with shapely's covers for the polygons",
     "generator": "tools/vectors/competitive_4_5.py", "seed": SEED,
-    "oracles": {"numpy": np.__version__, "scipy": __import__("scipy").__version__},
+    "oracles": {"numpy": np.__version__, "scipy": __import__("scipy").__version__,
+                "shapely": __import__("shapely").__version__},
     "spec": "spec/4.5-competitive-fusion.md"})

@@ -1,0 +1,75 @@
+#include "fusion/approximated_points.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "core/invalid_argument.hpp"
+#include "core/require.hpp"
+
+namespace fovx {
+namespace {
+
+struct Meeting {
+  int polygon = -1;
+  double range_m = INFINITY;
+};
+
+Meeting nearest_meeting(const std::vector<SurfacePolygon>& polygons, const Vec2& q_ideal_px, const Vec3& d) {
+  Meeting best;
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    const std::optional<double> r = polygon_range_m(polygons[k], q_ideal_px, d);
+    if (r && *r < best.range_m) best = Meeting{static_cast<int>(k), *r};
+  }
+  return best;
+}
+
+bool inside_image(const Camera& camera, const Vec2& q) {
+  return q.x() >= -0.5 && q.x() < camera.width_px - 0.5 && q.y() >= -0.5 && q.y() < camera.height_px - 0.5;
+}
+
+// The largest index i with |i·Δ| below the half-angle that reaches past the image's farthest border.
+int index_bound(double extent_px, double focal_px, double step_rad) {
+  return static_cast<int>(std::ceil(std::atan(extent_px / focal_px) / step_rad)) + 1;
+}
+
+}  // namespace
+
+Vec3 grid_direction_c(double theta_rad, double phi_rad) {
+  return Vec3(std::sin(theta_rad) * std::cos(phi_rad), std::sin(phi_rad), std::cos(theta_rad) * std::cos(phi_rad));
+}
+
+ApproximatedPoints approximated_points(const std::vector<SurfacePolygon>& polygons, const Camera& camera,
+                                       const Transform<frame::o, frame::c>& T_o_from_c, const SamplingParameters& parameters) {
+  require_valid_camera(camera, "camera");
+  require_finite(parameters.step_rad, "parameters.step_rad");
+  if (parameters.step_rad < 0.0) throw InvalidArgument("parameters.step_rad", "must be > 0 (or 0 for 1/f_x)");
+  const double step = parameters.step_rad == 0.0 ? 1.0 / camera.fx_px : parameters.step_rad;
+  const Mat3 K = camera.camera_matrix();
+  const double extent_px = std::max({camera.cx_px + 0.5, camera.width_px - camera.cx_px, camera.cy_px + 0.5,
+                                     camera.height_px - camera.cy_px}) + std::abs(camera.skew_px);
+  const int i_bound = index_bound(extent_px, std::min(camera.fx_px, camera.fy_px), step);
+  ApproximatedPoints out;
+  for (int j = -i_bound; j <= i_bound; ++j) {
+    for (int i = -i_bound; i <= i_bound; ++i) {
+      const Vec3 d = grid_direction_c(i * step, j * step);
+      if (!(d.z() > 0.0)) continue;
+      const Vec3 projected = K * d;
+      const Vec2 q(projected.x() / projected.z(), projected.y() / projected.z());
+      if (!inside_image(camera, q)) continue;
+      ++out.directions;
+      const Meeting m = nearest_meeting(polygons, q, d);
+      if (m.polygon < 0) {
+        ++out.no_polygon;
+        continue;
+      }
+      const PolygonCorner c = corner_on_plane(q, d, polygons[static_cast<std::size_t>(m.polygon)].plane, parameters.polygon);
+      if (c.status == CornerStatus::grazing) ++out.grazing;
+      if (c.status == CornerStatus::far) ++out.far;
+      if (c.status != CornerStatus::valid) continue;
+      out.points.push_back(ApproximatedPoint{c.p_c, T_o_from_c * c.p_c, m.polygon, c.p_c.norm()});
+    }
+  }
+  return out;
+}
+
+}  // namespace fovx

@@ -1,0 +1,94 @@
+// spec: ALG-approximated-points
+// A snapshot's polygons sampled from the camera on an equal-angle grid (§4.5.1).
+#include <catch2/catch.hpp>
+#include <rapidcheck/catch.h>
+
+#include "core/invalid_argument.hpp"
+#include "fusion/approximated_points.hpp"
+#include "support/cameras.hpp"
+#include "support/geometry_generators.hpp"
+
+using namespace fovx;
+using fovx::test::max_abs_difference;
+
+namespace {
+
+// A wall z = depth whose polygon's ideal quadrilateral spans the pixels [u0, u1] × [v0, v1].
+SurfacePolygon wall(double depth_m, double u0, double v0, double u1, double v1) {
+  SurfacePolygon p{Plane{Vec3(0, 0, depth_m), Vec3::UnitX(), -Vec3::UnitY(), Vec3(0, 0, -1)}, {}};
+  const Vec2 corners[4] = {{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}};
+  for (std::size_t k = 0; k < 4; ++k) p.corners[k].q_ideal_px = corners[k];
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand", "[ALG-approximated-points][analytic]") {
+  // f = 100 px, 64 × 48: tan θ ∈ [−0.32, 0.32) gives θ = −0.3 … 0.3 (7 columns); tan φ/cos θ ∈ [−0.24, 0.24)
+  // gives φ = −0.2 … 0.2 (5 rows, even at θ = 0.3): 35 directions, all on the wall 10 m ahead.
+  const Camera camera = test::pinhole_camera(64, 48, 100.0);
+  SamplingParameters parameters;
+  parameters.step_rad = 0.1;
+  const auto T_o_from_c = Transform<frame::o, frame::c>::from_rotation_translation(Mat3::Identity(), Vec3(1, 2, 3), "T");
+  const ApproximatedPoints a = approximated_points({wall(10, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
+  CHECK(a.directions == 35);
+  REQUIRE(a.points.size() == 35);
+  CHECK(a.no_polygon == 0);
+  const ApproximatedPoint& first = a.points.front();  // j = −2, i = −3
+  CHECK(max_abs_difference(first.p_c, 10.0 * grid_direction_c(-0.3, -0.2) / (std::cos(0.3) * std::cos(0.2))) < 1e-12);
+  CHECK(first.range_m == Approx(10.0 / (std::cos(0.3) * std::cos(0.2))));
+  CHECK(max_abs_difference(first.p_o, first.p_c + Vec3(1, 2, 3)) < 1e-12);
+  CHECK(a.points[1].p_c.x() > first.p_c.x());  // θ runs fastest
+  // A nearer wall in front of it wins; a wall beyond Z_max,F gives no point; no polygon leaves all out.
+  const ApproximatedPoints nearer = approximated_points({wall(10, -100, -100, 200, 200), wall(5, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
+  CHECK(nearer.points.front().polygon == 1);
+  CHECK(nearer.points.front().p_c.z() == Approx(5.0));
+  const ApproximatedPoints far = approximated_points({wall(40, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
+  CHECK(far.points.empty());
+  CHECK(far.far == 35);
+  CHECK(approximated_points({}, camera, T_o_from_c, parameters).no_polygon == 35);
+  // A floor 1.5 m below, every 0.02 rad: 31 columns (|θ| ≤ 0.30). The row φ = 0.02 meets it at less than
+  // 2° (sin 0.02 < sin 2°), the row φ = 0.04 at 1.5/sin 0.04 = 37.5 m > 30 m, the row φ = 0.06 at 25 m.
+  SurfacePolygon floor = wall(10, -100, -100, 200, 200);
+  floor.plane = Plane{Vec3(0, 1.5, 10), Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, -1, 0)};
+  SamplingParameters fine;
+  fine.step_rad = 0.02;
+  const ApproximatedPoints on_floor = approximated_points({floor}, camera, T_o_from_c, fine);
+  CHECK(on_floor.grazing == 31);
+  CHECK(on_floor.far == 31);
+  REQUIRE_FALSE(on_floor.points.empty());
+  CHECK(on_floor.points.front().range_m == Approx(1.5 / std::sin(0.06)).epsilon(1e-12));  // θ = −0.30, φ = 0.06
+  parameters.step_rad = -0.1;
+  CHECK_THROWS_WITH(approximated_points({}, camera, T_o_from_c, parameters), Catch::Contains("step_rad"));
+}
+
+TEST_CASE("every approximated point lies on its polygon's plane, inside its quadrilateral, and no polygon is nearer", "[ALG-approximated-points][property]") {
+  rc::prop("random walls in front of a small camera", [] {
+    const Camera camera = test::pinhole_camera(64, 48, 100.0);
+    std::vector<SurfacePolygon> polygons;
+    for (int k = *rc::gen::inRange(1, 4); k > 0; --k) {
+      const double u0 = *test::uniform(-10, 50), v0 = *test::uniform(-10, 40);
+      SurfacePolygon p = wall(*test::uniform(2, 25), u0, v0, u0 + *test::uniform(1, 40), v0 + *test::uniform(1, 30));
+      // Tilted by up to 55°, facing the camera (walls seen edge-on are the grazing case, tested by hand).
+      p.plane.normal = -Vec3(*test::uniform(-1, 1), *test::uniform(-1, 1), 1.0).normalized();
+      polygons.push_back(p);
+    }
+    SamplingParameters parameters;
+    parameters.step_rad = *test::uniform(0.005, 0.05);
+    const ApproximatedPoints a = approximated_points(polygons, camera, Transform<frame::o, frame::c>(), parameters);
+    RC_ASSERT(static_cast<long long>(a.points.size()) + a.no_polygon + a.grazing + a.far == a.directions);
+    for (const ApproximatedPoint& p : a.points) {
+      const SurfacePolygon& polygon = polygons[static_cast<std::size_t>(p.polygon)];
+      RC_ASSERT(std::abs(polygon.plane.normal.dot(p.p_c - polygon.plane.centroid)) < 1e-9);
+      RC_ASSERT(std::abs(p.range_m - p.p_c.norm()) < 1e-12);
+      const Vec3 d = p.p_c.normalized();
+      const Vec3 projected = camera.camera_matrix() * d;
+      const Vec2 q(projected.x() / projected.z(), projected.y() / projected.z());
+      RC_ASSERT(polygon_range_m(polygon, q, d).has_value());
+      for (const SurfacePolygon& other : polygons) {
+        const auto r = polygon_range_m(other, q, d);
+        if (r) RC_ASSERT(*r >= p.range_m - 1e-9);
+      }
+    }
+  });
+}
