@@ -8,15 +8,16 @@ docs/img/approximated_point_model.png and docs/img/significance_by_range.png.
 Run from the repository root after a build:  /usr/bin/python3 tools/plots/significance.py [path/to/fovx]
 Needs Debian's python3-matplotlib.
 """
-import json
 import math
-import subprocess
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+import fovx_eval  # noqa: E402
+from fovx_eval import linspace  # noqa: E402
 
 FOVX = sys.argv[1] if len(sys.argv) > 1 else "build/release/src/fovx"
 SIGMA_L, P_FREE, P_UNKNOWN, Z_MAX = 0.03, 0.4, 0.5, 30.0
@@ -25,14 +26,7 @@ LASER = {"p_free": P_FREE, "p_unknown": P_UNKNOWN, "sigma_m": SIGMA_L, "eta": ET
 
 
 def evaluate_many(spec_id, inputs):
-    """One fovx process for a list of evaluations (`fovx eval --jsonl`)."""
-    text = "\n".join(json.dumps(i) for i in inputs) + "\n"
-    result = subprocess.run([FOVX, "eval", "--jsonl", spec_id], input=text, capture_output=True, text=True, check=True)
-    return [json.loads(line) for line in result.stdout.splitlines()]
-
-
-def linspace(a, b, n):
-    return [a + (b - a) * i / (n - 1) for i in range(n)]
+    return fovx_eval.evaluate_many(FOVX, spec_id, inputs)
 
 
 def model_plot():
