@@ -14,6 +14,7 @@
 #include "cli/fuse_pictures.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/require.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "dataset/true_range_image.hpp"
@@ -53,13 +54,6 @@ struct FrameResult {
   cv::Mat true_range_m;
   std::optional<RangeComparison> truth;
 };
-
-SnapshotParameters fusion_parameters() {
-  SnapshotParameters p;
-  p.merge.sigma_l_m = inverse_model_presets::laser_hit_p08().sigma_m;
-  p.merge.threshold_m2 = p.merge.sigma_l_m * p.merge.sigma_l_m;
-  return p;
-}
 
 const char* snapshot_status(SnapshotStatus status) {
   switch (status) {
@@ -240,10 +234,16 @@ json frame_record_json(const FrameResult& r) {
   return record;
 }
 
+// A stream's writes succeeded only if closing (and so flushing) it did too.
+void close_checked(std::ofstream& out, const fs::path& file) {
+  out.close();
+  if (out.fail()) throw FileError(file, 0, "", "cannot be written");
+}
+
 void write_json(const fs::path& file, const json& j) {
   std::ofstream out(file);
   out << j.dump(2) << "\n";
-  if (!out) throw FileError(file, 0, "", "cannot be written");
+  close_checked(out, file);
 }
 
 void write_png(const fs::path& file, const cv::Mat& image) {
@@ -301,13 +301,12 @@ void add_to(DatasetTotals& totals, const FrameResult& r) {
   totals.truth.errors.add(r.truth->errors);
 }
 
+// One row of truth_comparison.csv; frames without a comparison leave its columns empty.
 void write_truth_row(std::ostream& csv, const FrameResult& r) {
   csv << r.frame << "," << r.t_c_s << "," << r.status;
-  if (r.truth) {
-    const json t = truth_json(*r.truth);
-    for (const char* key : {"coverage", "beyond_laser", "against_sky", "error_median_m", "error_p90_m", "within_0_25_m", "within_0_5_m"}) {
-      csv << "," << (t[key].is_null() ? std::string() : t[key].dump());
-    }
+  const json t = r.truth ? truth_json(*r.truth) : json::object();
+  for (const char* key : {"coverage", "beyond_laser", "against_sky", "error_median_m", "error_p90_m", "within_0_25_m", "within_0_5_m"}) {
+    csv << "," << (t.contains(key) && !t[key].is_null() ? t[key].dump() : std::string());
   }
   csv << "\n";
 }
@@ -328,7 +327,8 @@ int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> pic
     if (picture_frame && *picture_frame == k) write_frame_details(r, dir, f.parameters.polygon.max_range_m, out);
     if ((k + 1) % 50 == 0 || k + 1 == frames) err << "fovx fuse: " << k + 1 << "/" << frames << " frames\n";
   }
-  if (!jsonl || !csv) throw FileError(dir, 0, "", "frames.jsonl or truth_comparison.csv cannot be written");
+  close_checked(jsonl, dir / "frames.jsonl");
+  close_checked(csv, dir / "truth_comparison.csv");
   const RayCounts& c = f.readings;
   const json readings{{"used", c.used},       {"no_echo", c.no_echo}, {"too_close", c.too_close},
                       {"invalid", c.invalid}, {"before_navigation", c.before_navigation}};
@@ -363,6 +363,7 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
   if (!request.frame && !request.time_s && !request.all) throw InvalidArgument("frame", "give --frame N, --time T or --all");
   if (request.frame && request.time_s) throw InvalidArgument("frame", "give --frame or --time, not both");
   if (request.scans < 1) throw InvalidArgument("scans", "must be at least 1");
+  if (request.time_s) require_finite(*request.time_s, "time");
   if (!fs::is_directory(request.dataset_dir)) throw FileError(request.dataset_dir, 0, "", "is not a directory");
   dataset::DatasetReport report;
   const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
@@ -373,7 +374,7 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
   RayCounts readings;
   std::vector<ScanRays> scans = dataset_scan_rays(data, readings);
   Fusion f{data, readings, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
-           std::move(scans), pixel_grid(data.manifest.camera), fusion_parameters(), LaserBufferParameters{request.scans}};
+           std::move(scans), pixel_grid(data.manifest.camera), snapshot_parameters_for(inverse_model_presets::laser_hit_p08()), LaserBufferParameters{request.scans}};
   fs::create_directories(request.output_dir);
   const std::optional<int> picture_frame =
       request.frame || request.time_s ? std::optional<int>(chosen_frame(request, data)) : std::nullopt;

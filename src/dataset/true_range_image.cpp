@@ -23,9 +23,11 @@ cv::Mat true_range_png(const cv::Mat& range_m) {
         out[u] = 0;
         continue;
       }
-      const long centimetres = std::lround(in[u] / kTrueRangeUnitM);
-      if (!(in[u] > 0.0f) || centimetres > 65535) throw InvalidArgument("range_m", "must lie in (0, 655.35] m or be NaN");
-      out[u] = static_cast<std::uint16_t>(std::max(1L, centimetres));
+      // Checked before rounding: lround of an infinite range is undefined.
+      if (!(in[u] > 0.0f) || !(in[u] / kTrueRangeUnitM < 65535.5)) {
+        throw InvalidArgument("range_m", "must lie in (0, 655.35] m or be NaN");
+      }
+      out[u] = static_cast<std::uint16_t>(std::max(1L, std::lround(in[u] / kTrueRangeUnitM)));
     }
   }
   return png;

@@ -4,6 +4,13 @@
 
 namespace fovx {
 
+SnapshotParameters snapshot_parameters_for(const InverseSensorModel& laser) {
+  SnapshotParameters p;
+  p.merge.sigma_l_m = laser.sigma_m;
+  p.merge.threshold_m2 = laser.sigma_m * laser.sigma_m;
+  return p;
+}
+
 Vec2 search_coordinates(const Vec2& q_px, SearchAxis axis) {
   return axis == SearchAxis::columns ? q_px : Vec2(q_px.y(), q_px.x());
 }

@@ -13,6 +13,7 @@
 #include "fusion/polygon_backprojection.hpp"
 #include "fusion/pseudo_measurements.hpp"
 #include "fusion/trapezoids.hpp"
+#include "sensors/inverse_sensor_model.hpp"
 
 namespace fovx {
 
@@ -22,6 +23,9 @@ struct SnapshotParameters {
   MergeParameters merge;                      ///< plane conditions, σ_l and τ_merge
   PolygonParameters polygon;
 };
+
+/// The defaults with σ_l of the laser model and τ_merge = σ_l² (ALG-plane-merging, ERR-4.8).
+SnapshotParameters snapshot_parameters_for(const InverseSensorModel& laser);
 
 /// The segmentation of §4.4.1–4.4.2, in search coordinates (transposed image coordinates for rows).
 struct Segmentation {

@@ -93,7 +93,7 @@ sed -i '3,$d' "$tmp/no_frames/camera/frames.csv" "$tmp/no_frames/truth/exposure_
 expect_failure "fuse: a dataset without camera frames" "has no camera frame" "" fuse "$tmp/no_frames" -o "$tmp/fused" --all
 summary=$("$fovx" fuse "$tmp/sim" -o "$tmp/fused" --all --time 0.2 2>/dev/null)
 if [ $? -ne 0 ] || [[ "$summary" != "frame 6 (t_c = 0.213 s): made"*"frames: 9, made 8, no_scan 1"*"over all frames: coverage"* ]] ||
-   [ "$(wc -l < "$tmp/fused/frames.jsonl")" -ne 9 ] || grep -q -w -i "nan\|inf\|infinity" "$tmp/fused/frames.jsonl" "$tmp/fused/frame_000006.json" ||
+   [ "$(wc -l < "$tmp/fused/frames.jsonl")" -ne 9 ] || awk -F, 'NF != 10 { bad = 1 } END { exit !bad }' "$tmp/fused/truth_comparison.csv" || grep -q -w -i "nan\|inf\|infinity" "$tmp/fused/frames.jsonl" "$tmp/fused/frame_000006.json" ||
    [ ! -s "$tmp/fused/frame_000006_range.png" ] || [ ! -s "$tmp/fused/frame_000006_range_error.png" ]; then
   echo "FAIL: fovx fuse on meadow-short: $summary"; failures=$((failures + 1))
 fi

@@ -111,4 +111,6 @@ TEST_CASE("the true range image: the distance to the ground along each ray, NaN 
   CHECK(png.at<std::uint16_t>(47, 10) == std::lround(e.range_m.at<float>(47, 10) * 100.0));
   cv::Mat too_far(1, 1, CV_32FC1, cv::Scalar(700.0));
   CHECK_THROWS_WITH(dataset::true_range_png(too_far), Catch::Contains("range_m"));
+  cv::Mat infinite(1, 1, CV_32FC1, cv::Scalar(INFINITY));
+  CHECK_THROWS_WITH(dataset::true_range_png(infinite), Catch::Contains("range_m"));
 }

@@ -60,9 +60,7 @@ int main(int argc, char** argv) {
   const fovx::Camera& camera = data.manifest.camera;
   const fovx::Camera edge_camera = fovx::camera_at_pyramid_level(camera, 1);
   const auto T_b_from_c = fovx::Transform<fovx::frame::b, fovx::frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c");
-  fovx::SnapshotParameters parameters;
-  parameters.merge.sigma_l_m = fovx::inverse_model_presets::laser_hit_p08().sigma_m;
-  parameters.merge.threshold_m2 = parameters.merge.sigma_l_m * parameters.merge.sigma_l_m;
+  const fovx::SnapshotParameters parameters = fovx::snapshot_parameters_for(fovx::inverse_model_presets::laser_hit_p08());
 
   StageTimes t;
   int planes = 0, snapshots = 0;
