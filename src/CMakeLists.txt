@@ -77,6 +77,9 @@ add_library(fovx
   fusion/significance.cpp
   fusion/laser_trapezoid.cpp
   fusion/approximated_points.cpp
+  fusion/laser_distance.cpp
+  fusion/fused_integration.cpp
+  fusion/dataset_fusion.cpp
   conformance/calibration_evaluators.cpp
   conformance/fusion_evaluators.cpp
   conformance/sensor_evaluators.cpp
@@ -102,6 +105,9 @@ add_executable(fovx_cli
   cli/edges_command.cpp
   cli/simulate_command.cpp
   cli/map_command.cpp
+  cli/map_outputs.cpp
+  cli/output_files.cpp
+  cli/fused_map_command.cpp
   cli/calibrate_command.cpp
   cli/fuse_command.cpp
   cli/fuse_pictures.cpp

@@ -48,6 +48,8 @@ add_executable(fovx_tests
   fusion/polygon_backprojection_test.cpp
   fusion/plane_merging_test.cpp
   fusion/snapshot_test.cpp
+  fusion/laser_distance_test.cpp
+  fusion/fused_integration_test.cpp
   fusion/range_comparison_test.cpp
   fusion/significance_test.cpp
   fusion/laser_trapezoid_test.cpp

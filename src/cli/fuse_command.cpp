@@ -12,13 +12,14 @@
 #include <sstream>
 
 #include "cli/fuse_pictures.hpp"
+#include "cli/output_files.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "dataset/true_range_image.hpp"
-#include "edges/preprocessing.hpp"
+#include "fusion/dataset_fusion.hpp"
 #include "fusion/range_comparison.hpp"
 #include "map/dataset_rays.hpp"
 #include "sensors/inverse_sensor_model.hpp"
@@ -35,12 +36,8 @@ constexpr int kLaserReachRadiusPx = 2;  // one edge-image pixel about each proje
 struct Fusion {
   const dataset::Dataset& data;
   RayCounts readings;
-  NavigationHistory navigation;
-  Transform<frame::b, frame::c> T_b_from_c;
-  std::vector<ScanRays> scans;
+  DatasetFusionInputs inputs;
   PixelGrid grid;
-  SnapshotParameters parameters;
-  LaserBufferParameters buffer;
 };
 
 struct FrameResult {
@@ -55,15 +52,6 @@ struct FrameResult {
   std::optional<RangeComparison> truth;
 };
 
-const char* snapshot_status(SnapshotStatus status) {
-  switch (status) {
-    case SnapshotStatus::made: return "made";
-    case SnapshotStatus::no_scan: return "no_scan";
-    case SnapshotStatus::tail_too_short: return "tail_too_short";
-  }
-  return "";
-}
-
 cv::Mat laser_reach(const ProjectedBuffer& projected, int width_px, int height_px) {
   cv::Mat reach(height_px, width_px, CV_8UC1, cv::Scalar(0));
   for (const ProjectedBeam& beam : projected.buffer) {
@@ -74,36 +62,20 @@ cv::Mat laser_reach(const ProjectedBuffer& projected, int width_px, int height_p
   return reach;
 }
 
-std::vector<SurfacePolygon> polygons_of(const Snapshot& snapshot) {
-  std::vector<SurfacePolygon> polygons;
-  for (const SnapshotSegment& s : snapshot.approximation.segments) {
-    if (s.plane >= 0) polygons.push_back(s.polygon);
-  }
-  return polygons;
-}
-
 FrameResult fused_frame(const Fusion& f, const dataset::CameraFrame& frame) {
   FrameResult r;
   r.frame = frame.index;
   r.t_c_s = frame.t_exposure_s;
   r.grey = cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE);
   if (r.grey.empty()) throw FileError(frame.image, 0, "", "cannot be read as an image");
-  if (!image_usability(r.grey).usable) {
-    r.status = "unusable_image";
-    return r;
-  }
-  if (f.navigation.solution_for(r.t_c_s) == nullptr) {
-    r.status = "no_navigation";
-    return r;
-  }
+  const ExposureSnapshot e = exposure_snapshot(f.inputs, frame, r.grey);
+  r.status = exposure_status_name(e.status);
+  if (e.status == ExposureStatus::unusable_image || e.status == ExposureStatus::no_navigation) return r;
+  r.snapshot = e.snapshot;
+  r.T_o_from_c = e.T_o_from_c;
   const Camera& camera = f.data.manifest.camera;
-  const cv::Mat edges = preprocess_camera_image(r.grey).canny.edges;
-  const auto T_c_from_o = transform_c_from_o_at(f.navigation, f.T_b_from_c, r.t_c_s);
-  r.T_o_from_c = T_c_from_o.inverse();
-  r.snapshot = make_snapshot(edges, buffered_scans_at(f.scans, r.t_c_s, f.buffer), T_c_from_o, camera, f.parameters);
-  r.status = snapshot_status(r.snapshot.status);
-  r.range_m = polygon_range_image(polygons_of(r.snapshot), f.grid, camera.width_px, camera.height_px,
-                                  f.parameters.polygon.max_range_m);
+  r.range_m = polygon_range_image(snapshot_polygons(r.snapshot.approximation).polygons, f.grid, camera.width_px, camera.height_px,
+                                  f.inputs.snapshot.polygon.max_range_m);
   if (f.data.truth) {
     r.true_range_m = dataset::read_true_range_image(f.data.directory / dataset::true_range_image_path(frame.index),
                                                     camera.width_px, camera.height_px);
@@ -234,22 +206,6 @@ json frame_record_json(const FrameResult& r) {
   return record;
 }
 
-// A stream's writes succeeded only if closing (and so flushing) it did too.
-void close_checked(std::ofstream& out, const fs::path& file) {
-  out.close();
-  if (out.fail()) throw FileError(file, 0, "", "cannot be written");
-}
-
-void write_json(const fs::path& file, const json& j) {
-  std::ofstream out(file);
-  out << j.dump(2) << "\n";
-  close_checked(out, file);
-}
-
-void write_png(const fs::path& file, const cv::Mat& image) {
-  if (!cv::imwrite(file.string(), image)) throw FileError(file, 0, "", "cannot be written");
-}
-
 std::string frame_stem(int frame) {
   return "frame_" + fs::path(dataset::frame_image_name(frame)).stem().string();
 }
@@ -324,7 +280,7 @@ int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> pic
     jsonl << frame_record_json(r).dump() << "\n";
     write_truth_row(csv, r);
     add_to(totals, r);
-    if (picture_frame && *picture_frame == k) write_frame_details(r, dir, f.parameters.polygon.max_range_m, out);
+    if (picture_frame && *picture_frame == k) write_frame_details(r, dir, f.inputs.snapshot.polygon.max_range_m, out);
     if ((k + 1) % 50 == 0 || k + 1 == frames) err << "fovx fuse: " << k + 1 << "/" << frames << " frames\n";
   }
   close_checked(jsonl, dir / "frames.jsonl");
@@ -332,7 +288,7 @@ int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> pic
   const RayCounts& c = f.readings;
   const json readings{{"used", c.used},       {"no_echo", c.no_echo}, {"too_close", c.too_close},
                       {"invalid", c.invalid}, {"before_navigation", c.before_navigation}};
-  json summary{{"dataset", f.data.manifest.name}, {"frames", frames},           {"scans_buffered", f.buffer.scans},
+  json summary{{"dataset", f.data.manifest.name}, {"frames", frames},           {"scans_buffered", f.inputs.buffer.scans},
                {"laser_readings", readings},    {"status", totals.status}};
   if (f.data.truth) summary["truth"] = truth_json(totals.truth);
   write_json(dir / "summary.json", summary);
@@ -372,15 +328,18 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
   std::optional<NavigationHistory> navigation = navigation_history(data);
   if (!navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
   RayCounts readings;
-  std::vector<ScanRays> scans = dataset_scan_rays(data, readings);
-  Fusion f{data, readings, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
-           std::move(scans), pixel_grid(data.manifest.camera), snapshot_parameters_for(inverse_model_presets::laser_hit_p08()), LaserBufferParameters{request.scans}};
+  const std::vector<ScanRays> scans = dataset_scan_rays(data, readings);
+  const Fusion f{data, readings,
+                 DatasetFusionInputs{data, scans, *navigation,
+                                     Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+                                     snapshot_parameters_for(inverse_model_presets::laser_hit_p08()), LaserBufferParameters{request.scans}},
+                 pixel_grid(data.manifest.camera)};
   fs::create_directories(request.output_dir);
   const std::optional<int> picture_frame =
       request.frame || request.time_s ? std::optional<int>(chosen_frame(request, data)) : std::nullopt;
   if (request.all) return fuse_all(f, request, picture_frame, out, err);
   write_frame_details(fused_frame(f, data.frames[static_cast<std::size_t>(*picture_frame)]), request.output_dir,
-                      f.parameters.polygon.max_range_m, out);
+                      f.inputs.snapshot.polygon.max_range_m, out);
   return 0;
 }
 

@@ -154,6 +154,16 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   bool map_no_clamping = false;
   map->add_flag("--no-clamping", map_no_clamping, "Switch OctoMap's clamping off (pure Bayes sums)");
+  bool map_fusion = false;
+  fovx::cli::FusionRequest fusion_request;
+  map->add_flag("--fusion", map_fusion, "The fused map OT_F of §4.5: laser and approximated points (MAP_laser.bt beside it)");
+  map->add_option("--fusion-step", fusion_request.step_rad, "--fusion: the sampling step Δ_s in rad (0: d_m/Z_max,F)")->capture_default_str();
+  map->add_option("--z-min", fusion_request.z_min_m, "--fusion: Z_min of eq. 4.14 in metres")->capture_default_str();
+  map->add_option("--combination", fusion_request.combination, "--fusion: how η_d and η(Z) combine, product or minimum")
+      ->capture_default_str();
+  map->add_option("--point-rule", fusion_request.point_rule, "--fusion: the approximated points' rule, C (the map's tolerances) or plain")
+      ->capture_default_str();
+  map->add_option("--fusion-scans", fusion_request.buffered_scans, "--fusion: scans in the laser buffer (n_buf)")->capture_default_str();
   map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
 
   fovx::cli::CalibrateRequest calibrate_request;
@@ -182,6 +192,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   map_request.clamping = !map_no_clamping;
+  if (map_fusion) map_request.fusion = fusion_request;
   demo_request.out_dir = demo_out;
   if (*demo_short) demo_request.scans = demo_scans;
   if (*seed) simulate_request.options.seed = simulate_seed;

@@ -1,7 +1,5 @@
 #include "cli/map_command.hpp"
 
-#include <sys/resource.h>
-
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -9,46 +7,19 @@
 #include <opencv2/imgcodecs.hpp>
 #include <ostream>
 
+#include "cli/fused_map_command.hpp"
+#include "cli/map_outputs.hpp"
+#include "cli/output_files.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
-#include "map/map_view.hpp"
 
 namespace fovx::cli {
-namespace {
 
 namespace fs = std::filesystem;
-
-double peak_rss_mib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
-
-nlohmann::ordered_json approach_json(const ApproachConfig& a) {
-  nlohmann::ordered_json j{{"name", a.name}};
-  if (a.approach == FreeMarkingApproach::A) j["extra_levels"] = a.a_extra_levels;
-  if (a.approach == FreeMarkingApproach::B) j["buffered_scans"] = a.b_buffered_scans;
-  if (a.approach == FreeMarkingApproach::C) {
-    j["th_free"] = a.c_tolerances.th_free;
-    j["th_occ"] = a.c_tolerances.th_occ;
-  }
-  return j;
-}
-
-bool write_view(const octomap::OcTree& map, const fs::path& png) {
-  return cv::imwrite(png.string(), occupancy_views(map));
-}
-
-// .ot keeps every node's log-odds (OctoMap's full format); .bt only each leaf's occupancy state.
-bool write_map(const octomap::OcTree& map, const fs::path& file) {
-  return file.extension() == ".ot" ? map.write(file.string()) : map.writeBinaryConst(file.string());
-}
-
-}  // namespace
 
 ApproachConfig chosen_approach(const ApproachChoice& c) {
   if (!c.preset.empty()) {
@@ -79,6 +50,7 @@ ApproachConfig chosen_approach(const ApproachChoice& c) {
 }
 
 int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
+  if (request.fusion) return run_fused_map(request, out, err);
   dataset::DatasetReport report;
   const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
   for (const auto& problem : report.problems) err << problem << "\n";
@@ -109,8 +81,7 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
       {"clamping", request.clamping},
       {"scans", mapper.statistics().scans},
       {"rays", mapper.statistics().rays},
-      {"readings_skipped", {{"no_echo", rays.no_echo}, {"too_close", rays.too_close}, {"invalid", rays.invalid},
-                            {"before_navigation", rays.before_navigation}}},
+      {"readings_skipped", readings_json(rays)},
       {"cell_updates", mapper.statistics().cell_updates},
       {"occupied_leaves", leaves.occupied},
       {"free_leaves", leaves.free},
@@ -125,7 +96,7 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   }
   const fs::path json_file = fs::path(bt).replace_extension(".json");
   const fs::path png_file = fs::path(bt).replace_extension(".png");
-  std::ofstream(json_file) << summary.dump(2) << "\n";
+  write_json(json_file, summary);
   if (!write_view(*map, png_file)) {
     err << "fovx map: " << png_file.string() << ": cannot be written\n";
     return 2;

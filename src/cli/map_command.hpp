@@ -2,11 +2,21 @@
 // `fovx map DATASET -o MAP.bt` (laser-only mapping with a remedy of §3.2) and `fovx map --view MAP.bt`.
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 #include "map/free_marking_approaches.hpp"
 
 namespace fovx::cli {
+
+/// `--fusion`: the fused map OT_F of §4.5 (ALG-fused-integration) beside the laser-only one.
+struct FusionRequest {
+  double step_rad = 0.0;   ///< Δ_s; 0: the map's cell seen at Z_max,F, d_m/Z_max,F (spec/4.5, "Sampling for the map")
+  double z_min_m = 10.0;   ///< Z_min of EQ-4.14
+  std::string combination = "product";  ///< or "minimum" (ERR-4.16)
+  int buffered_scans = 9;  ///< n_buf of the laser buffer
+  std::string point_rule = "C";  ///< the p̃ rays' free-marking rule: C with the map's tolerances (ERR-4.19), or plain
+};
 
 struct MapRequest {
   std::string dataset_dir;
@@ -14,6 +24,7 @@ struct MapRequest {
   ApproachConfig approach = approach_preset("C4");
   double resolution_m = 0.5;  ///< §3.2.5: d_m = 0.5 m
   bool clamping = true;
+  std::optional<FusionRequest> fusion;
 };
 
 /// The approach of --preset, or of --integration with its parameters (the defaults of A3, B4 and C4).
@@ -27,7 +38,9 @@ struct ApproachChoice {
 };
 ApproachConfig chosen_approach(const ApproachChoice& choice);
 
-/// Maps, writes MAP.bt, MAP.json (the summary) and MAP.png (the views), prints the summary.
+/// Maps, writes MAP.bt, MAP.json (the summary) and MAP.png (the views), prints the summary. With fusion,
+/// MAP.bt is OT_F, and MAP_laser.bt/.png (the laser-only map of the same run) and MAP_added.png (the cells
+/// occupied in OT_F but not in it) come beside it.
 int run_map(const MapRequest& request, std::ostream& out, std::ostream& err);
 
 /// Renders the views of an existing .bt.

@@ -8,6 +8,8 @@
 #include "fusion/approximated_points.hpp"
 #include "core/invalid_argument.hpp"
 #include "fusion/edge_pixels.hpp"
+#include "fusion/fused_integration.hpp"
+#include "fusion/laser_distance.hpp"
 #include "fusion/laser_buffer.hpp"
 #include "fusion/laser_trapezoid.hpp"
 #include "fusion/line_subsets.hpp"
@@ -306,6 +308,39 @@ json approximated_points_eval(Inputs& in) {
               {"no_polygon", a.no_polygon}, {"grazing", a.grazing}, {"far", a.far}};
 }
 
+SearchAxis axis_from(Inputs& in) {
+  const std::string axis = in.text("axis");
+  if (axis != "columns" && axis != "rows") throw InvalidArgument("axis", "must be \"columns\" or \"rows\", not \"" + axis + "\"");
+  return axis == "columns" ? SearchAxis::columns : SearchAxis::rows;
+}
+
+json laser_distance_eval(Inputs& in) {
+  const Camera camera = distorted_camera_from(in);
+  require_valid_camera(camera, "camera");
+  const SnapshotView view{camera, axis_from(in), PolygonParameters{in.number("grazing_angle_rad"), in.number("max_range_m")}};
+  LaserTrapezoid t;
+  t.u_min = in.number("u_min");
+  t.u_max = in.number("u_max");
+  t.upper = Line2{in.vector<2>("upper_point_px"), in.vector<2>("upper_direction")};
+  t.lower = Line2{in.vector<2>("lower_point_px"), in.vector<2>("lower_direction")};
+  Plane plane;
+  plane.centroid = in.vec3("plane_centroid_m");
+  plane.normal = in.vec3("plane_normal");
+  const auto d = laser_distance_on_plane(t, plane, in.vec3("p_c_m"), view);
+  if (!d) return json{{"defined", false}};
+  return json{{"defined", true}, {"kl_m", d->kl_m}, {"kp_m", d->kp_m}, {"k_c_m", to_json(d->k_c)}, {"l_c_m", to_json(d->l_c)}};
+}
+
+json fused_integration_eval(Inputs& in) {
+  const std::vector<double> scans = in.numbers("scan_end_times_s"), exposures = in.numbers("exposure_times_s");
+  json kinds = json::array(), indices = json::array();
+  for (const FusionEvent& e : fusion_events(scans, exposures)) {
+    kinds.push_back(e.kind == FusionEventKind::scan ? "scan" : "exposure");
+    indices.push_back(e.index);
+  }
+  return json{{"kinds", kinds}, {"indices", indices}};
+}
+
 json fused_significance_eval(Inputs& in) {
   const double eta_l = in.number("eta_l"), eta_d = in.number("eta_d"), eta_z = in.number("eta_z");
   const std::string combination = in.text("combination");
@@ -345,6 +380,8 @@ std::vector<Evaluator> fusion_evaluators() {
       {"ALG-fused-significance", fused_significance_eval},
       {"ALG-laser-trapezoid", laser_trapezoid_eval},
       {"ALG-approximated-points", approximated_points_eval},
+      {"ALG-laser-distance", laser_distance_eval},
+      {"ALG-fused-integration", fused_integration_eval},
   };
 }
 

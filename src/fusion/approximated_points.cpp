@@ -14,9 +14,32 @@ struct Meeting {
   double range_m = INFINITY;
 };
 
-Meeting nearest_meeting(const std::vector<SurfacePolygon>& polygons, const Vec2& q_ideal_px, const Vec3& d) {
+// The ideal-pixel box of a polygon's corners: a direction outside it cannot belong to the polygon, which
+// spares most of the exact tests (the boundary counts inside for both).
+struct PixelBox {
+  Vec2 lo = Vec2::Zero();
+  Vec2 hi = Vec2::Zero();
+  bool holds(const Vec2& q) const { return q.x() >= lo.x() && q.x() <= hi.x() && q.y() >= lo.y() && q.y() <= hi.y(); }
+};
+
+std::vector<PixelBox> pixel_boxes(const std::vector<SurfacePolygon>& polygons) {
+  std::vector<PixelBox> boxes;
+  for (const SurfacePolygon& p : polygons) {
+    PixelBox box{p.corners[0].q_ideal_px, p.corners[0].q_ideal_px};
+    for (const PolygonCorner& c : p.corners) {
+      box.lo = box.lo.cwiseMin(c.q_ideal_px);
+      box.hi = box.hi.cwiseMax(c.q_ideal_px);
+    }
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
+Meeting nearest_meeting(const std::vector<SurfacePolygon>& polygons, const std::vector<PixelBox>& boxes, const Vec2& q_ideal_px,
+                        const Vec3& d) {
   Meeting best;
   for (std::size_t k = 0; k < polygons.size(); ++k) {
+    if (!boxes[k].holds(q_ideal_px)) continue;
     const std::optional<double> r = polygon_range_m(polygons[k], q_ideal_px, d);
     if (r && *r < best.range_m) best = Meeting{static_cast<int>(k), *r};
   }
@@ -48,6 +71,7 @@ ApproximatedPoints approximated_points(const std::vector<SurfacePolygon>& polygo
   const double extent_px = std::max({camera.cx_px + 0.5, camera.width_px - camera.cx_px, camera.cy_px + 0.5,
                                      camera.height_px - camera.cy_px}) + std::abs(camera.skew_px);
   const int i_bound = index_bound(extent_px, std::min(camera.fx_px, camera.fy_px), step);
+  const std::vector<PixelBox> boxes = pixel_boxes(polygons);
   ApproximatedPoints out;
   for (int j = -i_bound; j <= i_bound; ++j) {
     for (int i = -i_bound; i <= i_bound; ++i) {
@@ -57,7 +81,7 @@ ApproximatedPoints approximated_points(const std::vector<SurfacePolygon>& polygo
       const Vec2 q(projected.x() / projected.z(), projected.y() / projected.z());
       if (!inside_image(camera, q)) continue;
       ++out.directions;
-      const Meeting m = nearest_meeting(polygons, q, d);
+      const Meeting m = nearest_meeting(polygons, boxes, q, d);
       if (m.polygon < 0) {
         ++out.no_polygon;
         continue;

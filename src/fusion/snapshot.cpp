@@ -103,4 +103,14 @@ Snapshot make_snapshot(const cv::Mat& edges, const std::vector<const ScanRays*>&
   return snapshot;
 }
 
+SnapshotPolygons snapshot_polygons(const SurfaceApproximation& approximation) {
+  SnapshotPolygons out;
+  for (std::size_t k = 0; k < approximation.segments.size(); ++k) {
+    if (approximation.segments[k].plane < 0) continue;
+    out.polygons.push_back(approximation.segments[k].polygon);
+    out.segments.push_back(static_cast<int>(k));
+  }
+  return out;
+}
+
 }  // namespace fovx

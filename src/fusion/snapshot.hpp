@@ -82,6 +82,13 @@ struct Snapshot {
   SurfaceApproximation approximation;
 };
 
+/// The polygons Ê_O of the segments that kept a plane, in segment order, with the segment of each.
+struct SnapshotPolygons {
+  std::vector<SurfacePolygon> polygons;
+  std::vector<int> segments;  ///< index into SurfaceApproximation::segments, per polygon
+};
+SnapshotPolygons snapshot_polygons(const SurfaceApproximation& approximation);
+
 /// The whole snapshot of one exposure from its edge image and the buffer (ALG-laser-buffer) seen from c
 /// at t_c; camera is the full-resolution camera, the edge image its pyramid level 1 (gaussian).
 Snapshot make_snapshot(const cv::Mat& edges, const std::vector<const ScanRays*>& buffer,

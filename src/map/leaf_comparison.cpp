@@ -71,4 +71,26 @@ KnownCellCounts known_cell_counts(const octomap::OcTree& tree) {
   return counts;
 }
 
+std::unique_ptr<octomap::OcTree> occupied_only_in(const octomap::OcTree& a, const octomap::OcTree& b) {
+  auto out = std::make_unique<octomap::OcTree>(a.getResolution());
+  for_each_known_region(a, b, [&](const CellRegion& r) {
+    if (!r.log_odds_a || *r.log_odds_a < a.getOccupancyThresLog()) return;
+    if (r.log_odds_b && *r.log_odds_b >= b.getOccupancyThresLog()) return;
+    // A node of depth d covers the leaf keys key − 2^(15−d) … key + 2^(15−d) − 1 on each axis.
+    const int half = r.depth < 16 ? 1 << (15 - r.depth) : 0;
+    const int span = r.depth < 16 ? 2 * half : 1;
+    for (int x = 0; x < span; ++x) {
+      for (int y = 0; y < span; ++y) {
+        for (int z = 0; z < span; ++z) {
+          const octomap::OcTreeKey key(static_cast<octomap::key_type>(r.key[0] - half + x), static_cast<octomap::key_type>(r.key[1] - half + y),
+                                       static_cast<octomap::key_type>(r.key[2] - half + z));
+          out->setNodeValue(key, *r.log_odds_a, true);
+        }
+      }
+    }
+  });
+  out->updateInnerOccupancy();
+  return out;
+}
+
 }  // namespace fovx

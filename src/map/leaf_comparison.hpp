@@ -4,6 +4,7 @@
 // the two trees pruned.
 
 #include <functional>
+#include <memory>
 #include <octomap/OcTree.h>
 #include <optional>
 
@@ -33,5 +34,9 @@ struct KnownCellCounts {
 };
 
 KnownCellCounts known_cell_counts(const octomap::OcTree& tree);
+
+/// The cells occupied in a (log-odds at or above a's threshold) that b does not hold occupied, with a's
+/// log-odds, in a tree of a's resolution: what a knows beyond b (the fused map beyond the laser-only one).
+std::unique_ptr<octomap::OcTree> occupied_only_in(const octomap::OcTree& a, const octomap::OcTree& b);
 
 }  // namespace fovx

@@ -42,11 +42,12 @@ std::vector<CellUpdate> ray_update(const Vec3& origin, const Vec3& end, double r
   const RayCells ray = ray_cells(origin, cut, resolution_m);
   std::vector<CellUpdate> updates;
   updates.reserve(ray.traversed.size() + 1);
+  // peak_probability checked the model; every z lies in [0, length] ⊆ [0, Z_max], and so does z_p for a hit.
   for (const CellIndex& key : ray.traversed) {
     const double z = std::min(chord_midpoint_m(key, origin, direction, length, resolution_m), length);
-    updates.push_back(CellUpdate{key, z, beyond_range ? model.p_free : *inverse_sensor_probability(model, z, z_p)});
+    updates.push_back(CellUpdate{key, z, beyond_range ? model.p_free : hit_probability_checked_by_caller(model, z, z_p)});
   }
-  if (!beyond_range) updates.push_back(CellUpdate{ray.end, z_p, *inverse_sensor_probability(model, z_p, z_p)});
+  if (!beyond_range) updates.push_back(CellUpdate{ray.end, z_p, hit_probability_checked_by_caller(model, z_p, z_p)});
   return updates;
 }
 

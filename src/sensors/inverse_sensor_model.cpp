@@ -29,10 +29,15 @@ double base_of(const InverseSensorModel& model, double z_m, double z_p_m) {
   return z_m < z_p_m ? model.p_free : model.p_unknown;
 }
 
+// Beyond this exponent exp underflows to exactly 0 (below about −745.13); returning 0 there gives the
+// same value without libm's slow underflow path, which most cells of a long ray take.
+constexpr double kExpUnderflow = 745.2;
+
 double object_of(const InverseSensorModel& model, double z_m, double z_p_m) {
   const double d = (z_m - z_p_m) / model.sigma_m;
-  return (model.eta / (model.sigma_m * kSqrtTwoPi) + model.p_unknown - base_of(model, z_m, z_p_m)) *
-         std::exp(-0.5 * d * d);
+  const double exponent = 0.5 * d * d;
+  if (exponent > kExpUnderflow) return 0.0;
+  return (model.eta / (model.sigma_m * kSqrtTwoPi) + model.p_unknown - base_of(model, z_m, z_p_m)) * std::exp(-exponent);
 }
 
 void require_model_and_hit(const InverseSensorModel& model, double z_m, double z_p_m) {
@@ -73,6 +78,10 @@ std::optional<double> inverse_sensor_probability(const InverseSensorModel& model
     if (z_m < model.z_max_m) return model.p_free;
     return std::nullopt;
   }
+  return hit_probability_checked_by_caller(model, z_m, z_p_m);
+}
+
+double hit_probability_checked_by_caller(const InverseSensorModel& model, double z_m, double z_p_m) {
   // EQ-2.26 keeps the exact value in [0, 1]; the clamp only removes rounding at the admissible limit.
   return std::clamp(base_of(model, z_m, z_p_m) + object_of(model, z_m, z_p_m), 0.0, 1.0);
 }

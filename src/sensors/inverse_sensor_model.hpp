@@ -31,6 +31,11 @@ double object_probability(const InverseSensorModel& model, double z_m, double z_
 /// spec: EQ-2.23, EQ-2.27
 std::optional<double> inverse_sensor_probability(const InverseSensorModel& model, double z_m, double z_p_m);
 
+/// inverse_sensor_probability of a hit without its checks, for a caller that evaluates one model along a
+/// whole ray and has checked the model (require_admissible) and 0 ≤ z_m ≤ Z_max, 0 ≤ z_p_m ≤ Z_max once.
+/// spec: EQ-2.23
+double hit_probability_checked_by_caller(const InverseSensorModel& model, double z_m, double z_p_m);
+
 /// p(Z_p, Z_p) = p_unknown + η_l/(σ_l√(2π)), the model's maximum.
 /// spec: EQ-2.23
 double peak_probability(const InverseSensorModel& model);

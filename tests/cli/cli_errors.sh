@@ -98,5 +98,22 @@ if [ $? -ne 0 ] || [[ "$summary" != "frame 6 (t_c = 0.213 s): made"*"frames: 9, 
   echo "FAIL: fovx fuse on meadow-short: $summary"; failures=$((failures + 1))
 fi
 
-echo "$((34 - failures)) passed, $failures failed"
+expect_failure "map --fusion: a negative step" "argument 'fusion_step'" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --fusion-step -0.1
+expect_failure "map --fusion: Z_min of 0" "argument 'z_min'" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --z-min 0
+expect_failure "map --fusion: an unknown combination" "argument 'combination': must be product or minimum" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --combination sum
+expect_failure "map --fusion: an unknown point rule" "argument 'point_rule': must be plain or C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --point-rule A
+expect_failure "map --fusion: rule C on a plain map" "C needs the map's approach C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --preset plain
+expect_failure "map --fusion: not a dataset" "none: is not a directory" "" map "$tmp/none" -o "$tmp/f.bt" --fusion
+summary=$("$fovx" map "$tmp/sim" -o "$tmp/fused_map/f.bt" --fusion 2>/dev/null)
+if [ $? -ne 0 ] || [[ "$summary" != "fused "*" scans and 9 frames (8 snapshots): "*"approximated points"* ]] ||
+   grep -q -w -i "nan\|inf\|infinity" "$tmp/fused_map/f.json" || [ ! -s "$tmp/fused_map/f_laser.bt" ] || [ ! -s "$tmp/fused_map/f_added.png" ]; then
+  echo "FAIL: fovx map --fusion on meadow-short: $summary"; failures=$((failures + 1))
+fi
+# The bypass end to end: without camera frames the fused map is the laser-only map, byte for byte.
+if ! "$fovx" map "$tmp/no_frames" -o "$tmp/fused_map/none.bt" --fusion > /dev/null 2>&1 ||
+   ! cmp -s "$tmp/fused_map/none.bt" "$tmp/fused_map/none_laser.bt"; then
+  echo "FAIL: fovx map --fusion without camera frames differs from the laser-only map"; failures=$((failures + 1))
+fi
+
+echo "$((42 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -7,39 +7,20 @@
 #include "fusion/snapshot.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/wall_scene.hpp"
 
 using namespace fovx;
+using fovx::test::band_edges;
+using fovx::test::box_corner;
 using fovx::test::max_abs_difference;
+using fovx::test::scan_on;
+using fovx::test::wall;
 
 namespace {
 
 constexpr double kF = 500.0;
 
 Camera scene_camera() { return test::pinhole_camera(640, 480, kF); }
-
-// The edge image of a band painted across the scene: edges on rows 40 and 200 of the 320 × 240 image,
-// and optionally a vertical edge (a box's corner) in one column between them.
-cv::Mat band_edges(std::optional<int> vertical_column = std::nullopt) {
-  cv::Mat edges(240, 320, CV_8UC1, cv::Scalar(0));
-  edges.row(40).setTo(255);
-  edges.row(200).setTo(255);
-  if (vertical_column) edges(cv::Rect(*vertical_column, 40, 1, 161)).setTo(255);
-  return edges;
-}
-
-// One scan line at height y_c on the surface depth(x): points every 2 cm for x in [−6, 6], in c (= o).
-ScanRays scan_on(int index, double y_c, const std::function<double(double)>& depth) {
-  ScanRays scan{index, {}, 0.1 * index};
-  int beam = 0;
-  for (double x = -6.0; x <= 6.0; x += 0.02) {
-    const Vec3 p(x, y_c, depth(x));
-    scan.rays.push_back(LaserRay{Vec3::Zero(), p, 0.1 * index, p.norm(), beam++});
-  }
-  return scan;
-}
-
-double wall(double) { return 10.0; }
-double box_corner(double x) { return 10.0 + 0.5 * std::abs(x); }
 
 Snapshot snapshot_of(const std::vector<ScanRays>& scans, const cv::Mat& edges,
                      const Transform<frame::c, frame::o>& T_c_from_o = {}) {

@@ -139,3 +139,15 @@ TEST_CASE("the named parameter sets put the peak where their names say", "[EQ-2.
   CHECK(peak_probability(laser_hit_p08()) == Approx(0.8).epsilon(1e-14));
   CHECK(laser_hit_p08().eta == Approx(0.3 * 0.03 * kSqrtTwoPi).epsilon(1e-14));
 }
+
+TEST_CASE("the per-cell path of a ray gives the checked model's value bit for bit, far tails included", "[EQ-2.23][EQ-2.25][property]") {
+  rc::prop("hit_probability_checked_by_caller == inverse_sensor_probability; the object term == its formula with std::exp", [] {
+    const InverseSensorModel m = *any_admissible_model();
+    const double z_p = *uniform(0, 1) * m.z_max_m, z = *uniform(0, 1) * m.z_max_m;
+    RC_ASSERT(hit_probability_checked_by_caller(m, z, z_p) == p(m, z, z_p));
+    const double d = (z - z_p) / m.sigma_m;
+    const double base = z < z_p ? m.p_free : m.p_unknown;
+    const double printed = (m.eta / (m.sigma_m * kSqrtTwoPi) + m.p_unknown - base) * std::exp(-0.5 * d * d);
+    RC_ASSERT(object_probability(m, z, z_p) == printed);
+  });
+}

@@ -22,3 +22,11 @@ target_compile_definitions(fovx_bench_edge_hits PRIVATE FOVX_SOURCE_DIR="${PROJE
 
 add_executable(fovx_bench_fuse fuse_bench.cpp)
 target_link_libraries(fovx_bench_fuse PRIVATE fovx fovx_options opencv_core opencv_imgcodecs)
+
+add_executable(fovx_bench_sculpting sculpting_study.cpp)
+target_link_libraries(fovx_bench_sculpting PRIVATE fovx fovx_options opencv_core opencv_imgcodecs)
+target_compile_definitions(fovx_bench_sculpting PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(fovx_bench_fused_map fused_map_bench.cpp)
+target_link_libraries(fovx_bench_fused_map PRIVATE fovx fovx_options opencv_core opencv_imgcodecs)
+target_compile_definitions(fovx_bench_fused_map PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -20,7 +20,7 @@
 #include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
-#include "sim/simulation.hpp"
+#include "simulated_dataset.hpp"
 
 namespace {
 
@@ -36,14 +36,7 @@ struct Result {
 };
 
 fs::path dataset_directory(const std::vector<std::string>& args) {
-  if (!args.empty()) return args[0];
-  const fs::path dir = fs::temp_directory_path() / "fovx_bench_meadow";
-  if (!fs::exists(dir / "manifest.json")) {
-    std::printf("simulating meadow into %s …\n", dir.c_str());
-    const auto s = sim::prepared_scenario(sim::load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/meadow.json"), {});
-    sim::simulate_dataset(s, {}, dir);
-  }
-  return dir;
+  return args.empty() ? bench::simulated_dataset("meadow") : fs::path(args[0]);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Conformance vectors for the significance of approximated points (spec/4.5-competitive-fusion.md):
-EQ-4.10 … EQ-4.14 and ALG-fused-significance.
+EQ-4.10 … EQ-4.14, ALG-fused-significance, ALG-laser-trapezoid, ALG-approximated-points, ALG-laser-distance
+and the event order of ALG-fused-integration.
 
 The expected outputs are computed here, independently of fovx: the Gaussian of eq. 2.25 as scipy's
 normal density, the reductions written out from the spec's formulas.
@@ -10,6 +11,7 @@ Needs Debian's python3-numpy and python3-scipy. Deterministic: fixed seed, short
 """
 import math
 
+import cv2
 import numpy as np
 from scipy.stats import norm
 
@@ -173,11 +175,94 @@ emit("ALG-approximated-points", dict(small, polygons=[], step_rad=-0.1, grazing_
                                      T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
      error="parameters.step_rad")
 
+# ALG-laser-distance: p̃ into the edge image (cv2.projectPoints with the pyramid level's K, the same
+# distortion), the line through it along the search axis, clamped to the bases, meets the legs; the
+# meetings go to full resolution (2·q), are undistorted (cv2.undistortPointsIter) and met with the plane.
+def leg_row(point, direction, u):
+    return point[1] + (u - point[0]) * direction[1] / direction[0]
+
+
+def on_plane(camera, K, D, q_edge, centroid, normal, graze, z_max):
+    q_full = 2.0 * np.asarray(q_edge, dtype=float)
+    criteria = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 200, 1e-15)
+    x, y = cv2.undistortPointsIter(q_full.reshape(1, 1, 2), K, D, None, None, criteria).reshape(2)
+    d = np.array([x, y, 1.0])
+    along = normal @ d
+    if along == 0 or (normal @ centroid) / along <= 0:
+        return None
+    if math.asin(min(1.0, abs(along) / np.linalg.norm(d))) < graze:
+        return None
+    return d * (normal @ centroid) / along
+
+
+def laser_distance(c, trapezoid, axis, centroid, normal, p_c, graze, z_max):
+    K = np.array([[c["fx_px"], 0, c["cx_px"]], [0, c["fy_px"], c["cy_px"]], [0, 0, 1.0]])
+    K_edge = np.array([[c["fx_px"] / 2, 0, c["cx_px"] / 2], [0, c["fy_px"] / 2, c["cy_px"] / 2], [0, 0, 1.0]])
+    D = np.array([c["k1"], c["k2"], c["p1"], c["p2"], c["k3"]])
+    if p_c[2] <= 0:
+        return {"defined": False}
+    q, _ = cv2.projectPoints(np.asarray(p_c, dtype=float).reshape(1, 3), np.zeros(3), np.zeros(3), K_edge, D)
+    q = q.reshape(2)
+    s = q if axis == "columns" else q[::-1]
+    u = min(max(s[0], trapezoid["u_min"]), trapezoid["u_max"])
+    ends = []
+    for leg in ("upper", "lower"):
+        meeting = np.array([u, leg_row(trapezoid[leg + "_point_px"], trapezoid[leg + "_direction"], u)])
+        p = on_plane(c, K, D, meeting if axis == "columns" else meeting[::-1], centroid, normal, graze, z_max)
+        if p is None:
+            return {"defined": False}
+        ends.append(p)
+    a, b = ends
+    k, l = (a, b) if np.linalg.norm(a - p_c) >= np.linalg.norm(b - p_c) else (b, a)
+    return {"defined": True, "kl_m": float(np.linalg.norm(k - l)), "kp_m": float(np.linalg.norm(k - p_c)),
+            "k_c_m": [float(x) for x in k], "l_c_m": [float(x) for x in l]}
+
+
+DISTANCE = {"abs": 1e-8, "why": "iterative undistortion (cv2 and ours) and ray-plane meetings at up to 30 m"}
+lens = {"width_px": 640, "height_px": 480, "fx_px": 580.0, "fy_px": 580.0, "cx_px": 319.5, "cy_px": 239.5,
+        "k1": -0.08, "k2": 0.02, "p1": 0.0005, "p2": -0.0003, "k3": 0.0}
+for case in range(6):
+    axis = "columns" if case % 2 == 0 else "rows"
+    depth = float(rng.uniform(4, 20))
+    tilt = rng.uniform(-0.5, 0.5, 2)
+    n = -np.array([math.sin(tilt[0]), math.sin(tilt[1]), 1.0])
+    n = n / np.linalg.norm(n)
+    centroid = np.array([float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1)), depth])
+    u_min = float(rng.uniform(40, 140))
+    slope = float(rng.uniform(-0.2, 0.2))
+    v_upper = float(rng.uniform(40, 110))
+    trapezoid = {"u_min": u_min, "u_max": u_min + float(rng.uniform(0, 120)),
+                 "upper_point_px": [u_min, v_upper], "upper_direction": [1.0, slope],
+                 "lower_point_px": [u_min, v_upper + float(rng.uniform(2, 50))], "lower_direction": [1.0, slope + float(rng.uniform(-0.05, 0.05))]}
+    # p̃: on the plane, along the ray of a random full-resolution pixel.
+    ray = np.array([(rng.uniform(0, 640) - 319.5) / 580.0, (rng.uniform(0, 480) - 239.5) / 580.0, 1.0])
+    p_c = ray * (n @ centroid) / (n @ ray)
+    inputs = dict(lens, axis=axis, **trapezoid, plane_centroid_m=[float(x) for x in centroid], plane_normal=[float(x) for x in n],
+                  p_c_m=[float(x) for x in p_c], grazing_angle_rad=math.radians(2.0), max_range_m=30.0)
+    emit("ALG-laser-distance", inputs, laser_distance(lens, trapezoid, axis, centroid, n, p_c, math.radians(2.0), 30.0), DISTANCE)
+floor_n, floor_m = np.array([0.0, -1.0, 0.0]), np.array([0.0, 1.0, 10.0])
+legs_above = {"u_min": 100.0, "u_max": 220.0, "upper_point_px": [100.0, 60.0], "upper_direction": [1.0, 0.0],
+              "lower_point_px": [100.0, 150.0], "lower_direction": [1.0, 0.0]}
+emit("ALG-laser-distance", dict(lens, axis="columns", **legs_above, plane_centroid_m=list(floor_m), plane_normal=list(floor_n),
+                                p_c_m=[0.0, 1.0, 10.0], grazing_angle_rad=math.radians(2.0), max_range_m=30.0),
+     laser_distance(lens, legs_above, "columns", floor_m, floor_n, np.array([0.0, 1.0, 10.0]), math.radians(2.0), 30.0), EXACT,
+     note="a floor 1 m below: the upper leg lies above the horizon and meets it behind the camera")
+emit("ALG-laser-distance", dict(lens, axis="diagonal", **legs_above, plane_centroid_m=list(floor_m), plane_normal=list(floor_n),
+                                p_c_m=[0.0, 1.0, 10.0], grazing_angle_rad=0.03, max_range_m=30.0), error="axis")
+
+# ALG-fused-integration: the events in time order, scans first at equal times, stable within a kind.
+for scans, exposures in (([0.1, 0.2, 0.3], [0.05, 0.2, 0.35]), ([0.5, 0.5, 1.0], [0.5, 0.0, 0.5]), ([], [0.3, 0.1]),
+                         ([0.2, 0.1], [])):
+    order = sorted([(t, 0, k) for k, t in enumerate(scans)] + [(t, 1, k) for k, t in enumerate(exposures)])
+    emit("ALG-fused-integration", {"scan_end_times_s": scans, "exposure_times_s": exposures},
+         {"kinds": ["scan" if kind == 0 else "exposure" for _, kind, _ in order], "indices": [k for _, _, k in order]}, EXACT)
+emit("ALG-fused-integration", {"scan_end_times_s": [0.1, "NaN"], "exposure_times_s": []}, error="scan_end_times_s")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/competitive_4_5.py: scipy's normal density for eq. 2.25, "
               "the reductions written out from the spec, a brute force over point pairs for the laser trapezoid, the "
               "sampling grid enumerated afresh with shapely's covers for the polygons",
     "generator": "tools/vectors/competitive_4_5.py", "seed": SEED,
     "oracles": {"numpy": np.__version__, "scipy": __import__("scipy").__version__,
-                "shapely": __import__("shapely").__version__},
+                "shapely": __import__("shapely").__version__, "opencv": cv2.__version__},
     "spec": "spec/4.5-competitive-fusion.md"})

@@ -1,0 +1,54 @@
+#include "cli/map_outputs.hpp"
+
+#include <sys/resource.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "map/map_measures.hpp"
+#include "map/map_view.hpp"
+
+namespace fovx::cli {
+
+double peak_rss_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+nlohmann::ordered_json approach_json(const ApproachConfig& a) {
+  nlohmann::ordered_json j{{"name", a.name}};
+  if (a.approach == FreeMarkingApproach::A) j["extra_levels"] = a.a_extra_levels;
+  if (a.approach == FreeMarkingApproach::B) j["buffered_scans"] = a.b_buffered_scans;
+  if (a.approach == FreeMarkingApproach::C) {
+    j["th_free"] = a.c_tolerances.th_free;
+    j["th_occ"] = a.c_tolerances.th_occ;
+  }
+  return j;
+}
+
+bool write_map(const octomap::OcTree& map, const std::filesystem::path& file) {
+  return file.extension() == ".ot" ? map.write(file.string()) : map.writeBinaryConst(file.string());
+}
+
+bool write_view(const octomap::OcTree& map, const std::filesystem::path& png) {
+  return cv::imwrite(png.string(), occupancy_views(map));
+}
+
+nlohmann::ordered_json tree_json(const octomap::OcTree& map, const dataset::Dataset& data) {
+  const LeafCounts leaves = leaf_counts(map);
+  nlohmann::ordered_json j{{"occupied_leaves", leaves.occupied}, {"free_leaves", leaves.free},
+                           {"tree_memory_bytes", map.memoryUsage()}};
+  if (data.truth) {
+    const HoleCounts holes = hole_counts(map, true_hit_points_o(data));
+    j["true_surface_cells"] = holes.surface_cells;
+    j["holes"] = holes.holes;
+  }
+  return j;
+}
+
+nlohmann::ordered_json readings_json(const RayCounts& rays) {
+  return {{"no_echo", rays.no_echo}, {"too_close", rays.too_close}, {"invalid", rays.invalid},
+          {"before_navigation", rays.before_navigation}};
+}
+
+}  // namespace fovx::cli

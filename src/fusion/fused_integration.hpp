@@ -1,0 +1,84 @@
+#pragma once
+// spec: ALG-fused-integration (spec/4.5-competitive-fusion.md) — §4.2 and §4.5.2: the raw laser and the
+// approximated points of every snapshot in one OcTree, OT_F. The scans keep flowing into the map as in
+// the laser-only one (the bypass); each approximated point is one more ray, from the camera, with its
+// own inverse sensor model (EQ-4.10, ALG-fused-significance).
+
+#include <vector>
+
+#include "fusion/approximated_points.hpp"
+#include "fusion/laser_distance.hpp"
+#include "fusion/significance.hpp"
+#include "fusion/snapshot.hpp"
+#include "map/occupancy_map.hpp"
+
+namespace fovx {
+
+/// The parameters of the approximated points' models (FusionModelParameters of the spec).
+struct FusionModelParameters {
+  double step_rad = 0.0;  ///< Δ_s of ALG-approximated-points; 0: 1/f_x
+  double z_min_m = 10.0;  ///< Z_min of EQ-4.14 (ERR-4.11)
+  SignificanceCombination combination = SignificanceCombination::product;
+  bool reduce_by_distance = true;  ///< η_d of EQ-4.11; off only to ablate it (the sculpting study): the
+                                   ///< points without k and l are skipped all the same
+  bool reduce_by_range = true;     ///< η(Z) of EQ-4.14; likewise
+  /// The p̃ rays' rule: approach C(4) as for the laser (ERR-4.19); plain is the option that frees every
+  /// cell a ray crosses. C needs a map that tracks its occupied cells.
+  FreeMarkingRule point_rule = FreeMarkingRule::approach_c(approach_c_preset(4));
+};
+
+enum class FusionEventKind { scan, exposure };
+
+struct FusionEvent {
+  FusionEventKind kind = FusionEventKind::scan;
+  int index = 0;     ///< into the scans or the exposures
+  double t_s = 0.0;  ///< a scan's t_end, an exposure's t_c
+};
+
+/// Every scan at its t_end and every exposure at its t_c in time order, a scan first at equal times, and
+/// in input order among equals of one kind. A non-finite time is an InvalidArgument naming it.
+/// spec: ALG-fused-integration
+std::vector<FusionEvent> fusion_events(const std::vector<double>& scan_end_times_s, const std::vector<double>& exposure_times_s);
+
+/// One approximated point as a measurement: the ray from the camera origin to p̃ and its model.
+struct PointRay {
+  Vec3 origin_o = Vec3::Zero();
+  Vec3 end_o = Vec3::Zero();
+  InverseSensorModel model;
+  double eta_d = 0.0;  ///< the reductions that made model.eta
+  double eta_z = 0.0;
+};
+
+struct SnapshotRays {
+  std::vector<PointRay> rays;
+  ApproximatedPoints sampling;     ///< the grid's counts (its points are the rays' ends)
+  long long no_laser_distance = 0; ///< points skipped: no k and l on the plane (ALG-laser-distance), EQ-4.11 undefined
+};
+
+/// Where the snapshot was seen from and with which laser model: the full-resolution camera, its pose at
+/// t_c, L (whose η_l and σ_l the points' models reduce and widen) and the snapshot's parameters.
+struct SnapshotSetting {
+  Camera camera;
+  Transform<frame::o, frame::c> T_o_from_c;
+  InverseSensorModel laser;
+  SnapshotParameters snapshot;
+};
+
+/// The approximated points of a made snapshot (ALG-approximated-points) with their models: σ_E of their
+/// polygon's plane (EQ-4.9), η_d from the segment's laser trapezoid (ALG-laser-trapezoid,
+/// ALG-laser-distance, EQ-4.11), η(Z) of their range (EQ-4.14), one η (ALG-fused-significance) and the
+/// model of EQ-4.10 with Z_max,F. A snapshot that was not made gives no ray.
+/// spec: ALG-fused-integration
+SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotSetting& setting,
+                                     const FusionModelParameters& parameters);
+
+/// Δ_s for a map of cells d_m: the angle one cell subtends at Z_max,F, d_m/Z_max,F, so that neighbouring
+/// rays are one cell apart there and closer nearer by (ERR-4.20). Both > 0.
+/// spec: ALG-fused-integration
+double map_sampling_step_rad(double resolution_m, double z_max_f_m);
+
+/// Every point ray into the map through its owner, with the points' rule.
+/// spec: ALG-fused-integration
+void integrate_point_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule);
+
+}  // namespace fovx

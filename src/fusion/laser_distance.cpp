@@ -1,0 +1,30 @@
+#include "fusion/laser_distance.hpp"
+
+#include <algorithm>
+
+#include "core/require.hpp"
+#include "fusion/snapshot.hpp"
+
+namespace fovx {
+
+std::optional<LaserDistance> laser_distance_on_plane(const LaserTrapezoid& trapezoid, const Plane& plane_c, const Vec3& p_c,
+                                                     const SnapshotView& view) {
+  require_finite(p_c, "p_c");
+  const ImageProjection q = project_camera_frame_point(camera_at_pyramid_level(view.camera, 1), p_c);
+  if (q.status == ProjectionStatus::behind_camera) return std::nullopt;
+  // The legs end at the bases: beside the trapezoid the nearest base stands in for q's line.
+  const double u = std::clamp(search_coordinates(q.q_px, view.axis).x(), trapezoid.u_min, trapezoid.u_max);
+  const auto on_plane = [&](const Line2& leg) {
+    return backprojected_corner(view.camera, plane_c, search_coordinates(Vec2(u, leg_row_px(leg, u)), view.axis), view.polygon);
+  };
+  const PolygonCorner a = on_plane(trapezoid.upper);
+  const PolygonCorner b = on_plane(trapezoid.lower);
+  const auto placed = [](const PolygonCorner& c) { return c.status == CornerStatus::valid || c.status == CornerStatus::far; };
+  if (!placed(a) || !placed(b)) return std::nullopt;
+  const bool a_farther = (a.p_c - p_c).norm() >= (b.p_c - p_c).norm();
+  const Vec3& k = a_farther ? a.p_c : b.p_c;
+  const Vec3& l = a_farther ? b.p_c : a.p_c;
+  return LaserDistance{(k - l).norm(), (k - p_c).norm(), k, l};
+}
+
+}  // namespace fovx
