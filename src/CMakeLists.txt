@@ -80,8 +80,13 @@ add_library(fovx
   fusion/laser_distance.cpp
   fusion/fused_integration.cpp
   fusion/dataset_fusion.cpp
+  validation/cell_plane_cut.cpp
+  validation/contingency_table.cpp
+  validation/detection_measures.cpp
+  validation/ground_plane.cpp
   conformance/calibration_evaluators.cpp
   conformance/fusion_evaluators.cpp
+  conformance/validation_evaluators.cpp
   conformance/sensor_evaluators.cpp
   conformance/edge_evaluators.cpp
   conformance/map_evaluators.cpp

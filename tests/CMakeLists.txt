@@ -54,6 +54,10 @@ add_executable(fovx_tests
   fusion/significance_test.cpp
   fusion/laser_trapezoid_test.cpp
   fusion/approximated_points_test.cpp
+  validation/cell_plane_cut_test.cpp
+  validation/contingency_table_test.cpp
+  validation/detection_measures_test.cpp
+  validation/ground_plane_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp

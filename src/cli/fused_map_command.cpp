@@ -59,6 +59,25 @@ void write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::pat
   if (!write_view(map, png)) throw FileError(png, 0, "", "cannot be written");
 }
 
+struct MapFiles {
+  fs::path fused_bt, laser_bt, added_png;
+  long long added_occupied = 0;
+};
+
+// OT_F at bt, the laser-only map beside it as _laser, each with its views, and the view of what OT_F
+// adds as _added.png.
+MapFiles write_maps_and_views(const octomap::OcTree& fused, const octomap::OcTree& laser_only, const fs::path& bt) {
+  if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
+  const fs::path stem = fs::path(bt).replace_extension();
+  MapFiles files{bt, stem.string() + "_laser" + bt.extension().string(), stem.string() + "_added.png"};
+  write_checked(fused, bt, fs::path(bt).replace_extension(".png"));
+  write_checked(laser_only, files.laser_bt, fs::path(files.laser_bt).replace_extension(".png"));
+  const auto added = occupied_only_in(fused, laser_only);
+  if (!write_view(*added, files.added_png)) throw FileError(files.added_png, 0, "", "cannot be written");
+  files.added_occupied = leaf_counts(*added).occupied;
+  return files;
+}
+
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 json fusion_json(const FusionRequest& r, const FusionModelParameters& p, const FusedMapStatistics& s) {
@@ -115,16 +134,7 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
 
   const auto map_f = fused.map_at_resolution();
   const auto map_l = laser_only.map_at_resolution();
-  const fs::path bt = request.output_bt;
-  if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
-  const fs::path stem = fs::path(bt).replace_extension();
-  const fs::path laser_bt = stem.string() + "_laser" + bt.extension().string();
-  write_checked(*map_f, bt, fs::path(bt).replace_extension(".png"));
-  write_checked(*map_l, laser_bt, fs::path(laser_bt).replace_extension(".png"));
-  const auto added = occupied_only_in(*map_f, *map_l);
-  const fs::path added_png = stem.string() + "_added.png";
-  if (!write_view(*added, added_png)) throw FileError(added_png, 0, "", "cannot be written");
-
+  const MapFiles files = write_maps_and_views(*map_f, *map_l, request.output_bt);
   const double fused_s = s.times.laser_s + s.times.cooperative_s + s.times.competitive_s;
   const double duration_s = data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
   json summary{{"dataset", request.dataset_dir},
@@ -143,8 +153,9 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
                {"fused", tree_json(*map_f, data)},
                {"laser_only", tree_json(*map_l, data)},
                {"laser_only_mapping_time_s", laser_only_s},
-               {"occupied_beyond_laser_only", leaf_counts(*added).occupied},
+               {"occupied_beyond_laser_only", files.added_occupied},
                {"peak_rss_mib", peak_rss_mib()}};
+  const fs::path& bt = files.fused_bt;
   const fs::path json_file = fs::path(bt).replace_extension(".json");
   write_json(json_file, summary);
   const auto made = s.exposures.count("made") ? s.exposures.at("made") : 0;
@@ -153,8 +164,8 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
       << summary["fused"]["occupied_leaves"].get<long long>() << " occupied leaves (laser only "
       << summary["laser_only"]["occupied_leaves"].get<long long>() << "), " << summary["occupied_beyond_laser_only"].get<long long>()
       << " beyond it; " << fused_s << " s for " << duration_s << " s of data (" << duration_s / fused_s << "× real time)\n"
-      << "  wrote " << bt.string() << ", " << json_file.string() << ", the views beside them, " << laser_bt.string() << " and "
-      << added_png.string() << "\n";
+      << "  wrote " << bt.string() << ", " << json_file.string() << ", the views beside them, " << files.laser_bt.string() << " and "
+      << files.added_png.string() << "\n";
   return 0;
 }
 

@@ -12,6 +12,7 @@ const std::vector<Evaluator>& all_evaluators() {
     for (const Evaluator& e : map_evaluators()) all.push_back(e);
     for (const Evaluator& e : calibration_evaluators()) all.push_back(e);
     for (const Evaluator& e : fusion_evaluators()) all.push_back(e);
+    for (const Evaluator& e : validation_evaluators()) all.push_back(e);
     std::sort(all.begin(), all.end(), [](const Evaluator& a, const Evaluator& b) { return a.id < b.id; });
     return all;
   }();

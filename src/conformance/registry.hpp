@@ -25,6 +25,7 @@ std::vector<Evaluator> edge_evaluators();
 std::vector<Evaluator> map_evaluators();
 std::vector<Evaluator> calibration_evaluators();
 std::vector<Evaluator> fusion_evaluators();
+std::vector<Evaluator> validation_evaluators();
 
 /// All evaluators of the library, sorted by ID.
 const std::vector<Evaluator>& all_evaluators();

@@ -1,0 +1,88 @@
+// The conformance evaluators of §4.6 (spec/4.6-validation.md).
+#include <nlohmann/json.hpp>
+
+#include "conformance/registry.hpp"
+#include "core/invalid_argument.hpp"
+#include "validation/cell_plane_cut.hpp"
+#include "validation/contingency_table.hpp"
+#include "validation/detection_measures.hpp"
+#include "validation/ground_plane.hpp"
+
+namespace fovx::conformance {
+namespace {
+
+using nlohmann::json;
+
+json cell_plane_cut_eval(Inputs& in) {
+  const Vec3 centre = in.vec3("centre"), point = in.vec3("plane_point");
+  const double edge = in.number("edge_m");
+  return json{{"cut", plane_cuts_cell(centre, edge, point, in.vec3("plane_normal"))}};
+}
+
+// A tree from flat quadruples x, y, z (a point in the cell) and log-odds.
+octomap::OcTree tree_from(Inputs& in, const std::string& name, double resolution_m) {
+  const std::vector<double> flat = in.numbers(name);
+  if (flat.size() % 4 != 0) throw ProtocolError("'" + name + "' must hold x, y, z, log-odds quadruples");
+  octomap::OcTree tree(resolution_m);
+  for (std::size_t k = 0; k < flat.size(); k += 4) {
+    tree.setNodeValue(octomap::point3d(static_cast<float>(flat[k]), static_cast<float>(flat[k + 1]), static_cast<float>(flat[k + 2])),
+                      static_cast<float>(flat[k + 3]));
+  }
+  tree.updateInnerOccupancy();
+  return tree;
+}
+
+json contingency_table_eval(Inputs& in) {
+  const double resolution = in.number("resolution_m");
+  if (!(resolution > 0.0)) throw InvalidArgument("resolution_m", "must be > 0");
+  const octomap::OcTree test = tree_from(in, "test_cells", resolution);
+  const octomap::OcTree signal = tree_from(in, "signal_cells", resolution);
+  const std::string volume = in.text("volume");
+  if (volume != "tree_leaves" && volume != "known_volume") throw InvalidArgument("volume", "must be \"tree_leaves\" or \"known_volume\"");
+  const TableOptions options{volume == "tree_leaves" ? TableVolume::tree_leaves : TableVolume::known_volume, in.integer("tree_height")};
+  const ContingencyTable t = contingency_table(test, signal, options);
+  return json{{"n_hi", t.n_hi}, {"n_fa", t.n_fa}, {"n_tr", t.n_tr}, {"n_occ", t.n_occ()}, {"n", t.n}};
+}
+
+ContingencyTable table_from(Inputs& in) {
+  ContingencyTable t;
+  t.n_hi = in.integer("n_hi");
+  t.n_fa = in.integer("n_fa");
+  t.n_tr = in.integer("n_tr");
+  t.n = static_cast<long long>(in.number("n"));  // beyond 10⁹ (8^12): a whole number as a JSON number
+  if (static_cast<double>(t.n) != in.number("n")) throw InvalidArgument("n", "must be a whole number");
+  return t;
+}
+
+json eq_4_16(Inputs& in) { return json{{"value", hit_rate_minus_false_alarm_rate(table_from(in))}}; }
+
+json sensitivity_index_eval(Inputs& in) {
+  const ContingencyTable t = table_from(in);
+  const double d_prime = sensitivity_index(t);
+  const double h = (static_cast<double>(t.n_hi) + 0.5) / (static_cast<double>(t.n_tr) + 1.0);
+  return json{{"d_prime", d_prime}, {"z_hit_rate", standard_normal_quantile(h)}};
+}
+
+json ground_plane_eval(Inputs& in) {
+  const std::vector<double> flat = in.numbers("ground_hits_o_m");
+  if (flat.size() % 3 != 0) throw ProtocolError("'ground_hits_o_m' must hold x, y, z triples");
+  std::vector<Vec3> hits;
+  for (std::size_t k = 0; k < flat.size(); k += 3) hits.emplace_back(flat[k], flat[k + 1], flat[k + 2]);
+  const GroundPlaneFit fit = ground_plane_fit(hits, in.integer("total_hits"));
+  return json{{"centroid_m", to_json(fit.plane.centroid)}, {"count", fit.count}, {"share", fit.share},
+              {"max_m", fit.max_m}, {"median_m", fit.median_m}, {"upper_quartile_m", fit.upper_quartile_m}};
+}
+
+}  // namespace
+
+std::vector<Evaluator> validation_evaluators() {
+  return {
+      {"ALG-cell-plane-cut", cell_plane_cut_eval},
+      {"ALG-contingency-table", contingency_table_eval},
+      {"EQ-4.16", eq_4_16},
+      {"ALG-sensitivity-index", sensitivity_index_eval},
+      {"ALG-ground-plane", ground_plane_eval},
+  };
+}
+
+}  // namespace fovx::conformance
