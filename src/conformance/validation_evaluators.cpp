@@ -1,4 +1,5 @@
 // The conformance evaluators of §4.6 (spec/4.6-validation.md).
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "conformance/registry.hpp"
@@ -49,8 +50,11 @@ ContingencyTable table_from(Inputs& in) {
   t.n_hi = in.integer("n_hi");
   t.n_fa = in.integer("n_fa");
   t.n_tr = in.integer("n_tr");
-  t.n = static_cast<long long>(in.number("n"));  // beyond 10⁹ (8^12): a whole number as a JSON number
-  if (static_cast<double>(t.n) != in.number("n")) throw InvalidArgument("n", "must be a whole number");
+  // n reaches 8^12, beyond the integers of the protocol: a whole JSON number up to 2^53, checked before
+  // the conversion (a double out of range has no long long).
+  const double n = in.number("n");
+  if (!(n >= 0.0 && n <= 9007199254740992.0) || n != std::floor(n)) throw InvalidArgument("n", "must be a whole number in [0, 2^53]");
+  t.n = static_cast<long long>(n);
   return t;
 }
 

@@ -11,11 +11,9 @@
 #include <chrono>
 #include <cstdio>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
-#include "dataset/dataset_reader.hpp"
 #include "fusion/dataset_fusion.hpp"
-#include "map/dataset_rays.hpp"
+#include "fusion_dataset.hpp"
 #include "simulated_dataset.hpp"
 
 namespace {
@@ -36,17 +34,11 @@ double peak_rss_mib() {
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
   const std::filesystem::path dir = argc > 1 ? std::filesystem::path(argv[1]) : bench::simulated_dataset("meadow");
-  dataset::DatasetReport report;
-  const dataset::Dataset data = dataset::read_dataset(dir, report);
-  const auto navigation = navigation_history(data);
-  if (!report.ok() || !navigation || data.scans.empty()) {
-    std::fprintf(stderr, "fovx_bench_fused_map: %s: not a dataset with scans and navigation\n", dir.c_str());
-    return 2;
-  }
-  RayCounts counts;
-  const std::vector<ScanRays> scans = dataset_scan_rays(data, counts);
-  std::vector<cv::Mat> images;
-  for (const dataset::CameraFrame& f : data.frames) images.push_back(cv::imread(f.image.string(), cv::IMREAD_GRAYSCALE));
+  const auto loaded = bench::fusion_dataset(dir, "fovx_bench_fused_map");
+  if (!loaded) return 2;
+  const dataset::Dataset& data = loaded->data;
+  const std::vector<ScanRays>& scans = loaded->scans;
+  const std::vector<cv::Mat>& images = loaded->images;
   const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
   const double duration_s = data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
 
@@ -55,7 +47,7 @@ int main(int argc, char** argv) {
   for (const ScanRays& scan : scans) laser_only.add_scan(scan);
   const double laser_only_s = seconds_since(laser_started);
 
-  const DatasetFusionInputs inputs{data, scans, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+  const DatasetFusionInputs inputs{data, scans, *loaded->navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
                                    snapshot_parameters_for(laser), LaserBufferParameters{}};
   FusionModelParameters model;
   model.step_rad = map_sampling_step_rad(0.5, inputs.snapshot.polygon.max_range_m);

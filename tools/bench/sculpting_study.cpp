@@ -17,13 +17,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
-#include "dataset/dataset_reader.hpp"
 #include "fusion/dataset_fusion.hpp"
-#include "map/dataset_rays.hpp"
+#include "fusion_dataset.hpp"
 #include "simulated_dataset.hpp"
 
 namespace {
@@ -116,28 +114,22 @@ int main(int argc, char** argv) {
   const fs::path dir = argc > 1 ? fs::path(argv[1]) : bench::simulated_dataset("sculpting");
   const fs::path out_dir = argc > 2 ? fs::path(argv[2]) : fs::path(".");
   fs::create_directories(out_dir);
-  dataset::DatasetReport report;
-  const dataset::Dataset data = dataset::read_dataset(dir, report);
-  const auto navigation = navigation_history(data);
-  if (!report.ok() || !navigation || data.frames.empty()) {
-    std::fprintf(stderr, "fovx_bench_sculpting: %s: not a dataset with frames and navigation\n", dir.c_str());
-    return 2;
-  }
-  RayCounts counts;
-  const std::vector<ScanRays> scans = dataset_scan_rays(data, counts);
+  const auto loaded = bench::fusion_dataset(dir, "fovx_bench_sculpting");
+  if (!loaded) return 2;
+  const dataset::Dataset& data = loaded->data;
+  const NavigationHistory& navigation = *loaded->navigation;
+  const std::vector<ScanRays>& scans = loaded->scans;
   const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
-  const DatasetFusionInputs inputs{data, scans, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+  const DatasetFusionInputs inputs{data, scans, navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
                                    snapshot_parameters_for(laser), LaserBufferParameters{}};
   std::vector<Vec3> cameras;
   for (const dataset::CameraFrame& f : data.frames) {
-    if (navigation->solution_for(f.t_exposure_s) != nullptr) {
-      cameras.push_back(transform_c_from_o_at(*navigation, inputs.T_b_from_c, f.t_exposure_s).inverse().translation());
+    if (navigation.solution_for(f.t_exposure_s) != nullptr) {
+      cameras.push_back(transform_c_from_o_at(navigation, inputs.T_b_from_c, f.t_exposure_s).inverse().translation());
     }
   }
   const std::vector<Cell> cells = region_cells(cameras);
-  std::vector<cv::Mat> images;
-  for (const dataset::CameraFrame& f : data.frames) images.push_back(cv::imread(f.image.string(), cv::IMREAD_GRAYSCALE));
-  const auto image_of = [&](const dataset::CameraFrame& f) { return images[static_cast<std::size_t>(f.index)]; };
+  const auto image_of = [&](const dataset::CameraFrame& f) { return loaded->images[static_cast<std::size_t>(f.index)]; };
 
   std::ofstream csv(out_dir / "sculpting_study.csv");
   csv << "variant,frame,t_c_s,point_rays,occupied,on_surface,visible_surface,visible_occupied,precision,recall\n";

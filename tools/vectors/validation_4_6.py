@@ -83,6 +83,7 @@ for n_hi, n_fa, n_tr, n in ((90, 10, 100, 1100), (4831, 8716, 4831, 8 ** 12), (0
     emit("EQ-4.16", {"n_hi": n_hi, "n_fa": n_fa, "n_tr": n_tr, "n": n}, {"value": float(value)},
          {"abs": 2e-16, "why": "two quotients and a difference"})
 emit("EQ-4.16", {"n_hi": 0, "n_fa": 0, "n_tr": 0, "n": 10}, error="n_tr", note="no signal: no hit rate")
+emit("EQ-4.16", {"n_hi": 1, "n_fa": 0, "n_tr": 1, "n": 1e300}, error="n", note="n beyond any count of cells")
 
 # ALG-sensitivity-index with the log-linear correction, scipy's norm.ppf.
 for n_hi, n_fa, n_tr, n in ((19, 0, 19, 38), (90, 10, 100, 1100), (4831, 8716, 4831, 8 ** 12), (0, 0, 0, 10), (250, 3, 400, 100000),
