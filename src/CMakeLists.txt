@@ -84,6 +84,11 @@ add_library(fovx
   validation/contingency_table.cpp
   validation/detection_measures.cpp
   validation/ground_plane.cpp
+  validation/occupied_cells.cpp
+  validation/validation_trees.cpp
+  validation/detection_curves.cpp
+  report/line_chart.cpp
+  report/html_report.cpp
   conformance/calibration_evaluators.cpp
   conformance/fusion_evaluators.cpp
   conformance/validation_evaluators.cpp
@@ -107,12 +112,15 @@ target_link_libraries(fovx
 add_executable(fovx_cli
   cli/main.cpp
   cli/demo_command.cpp
+  cli/demo_report.cpp
   cli/edges_command.cpp
   cli/simulate_command.cpp
   cli/map_command.cpp
   cli/map_outputs.cpp
   cli/output_files.cpp
+  cli/fusion_setup.cpp
   cli/fused_map_command.cpp
+  cli/validate_command.cpp
   cli/calibrate_command.cpp
   cli/fuse_command.cpp
   cli/fuse_pictures.cpp

@@ -58,6 +58,9 @@ add_executable(fovx_tests
   validation/contingency_table_test.cpp
   validation/detection_measures_test.cpp
   validation/ground_plane_test.cpp
+  validation/occupied_cells_test.cpp
+  validation/validation_trees_test.cpp
+  report/line_chart_test.cpp
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp
@@ -87,6 +90,8 @@ add_test(NAME conformance_vectors COMMAND fovx_cli conform ${PROJECT_SOURCE_DIR}
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:fovx_cli>
                                     ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME demo_runs COMMAND fovx_cli demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --scans 40)
+add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.sh $<TARGET_FILE:fovx_cli>
+         ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
 add_test(NAME edge_hits_smoke COMMAND fovx_bench_edge_hits --out ${CMAKE_CURRENT_BINARY_DIR}/edge_hits)
 add_test(NAME calibration_study_smoke COMMAND fovx_bench_calibration --runs 3 --min-views 6 --max-views 7
                                              --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_study)

@@ -2,31 +2,69 @@
 
 #include <ostream>
 
+#include "cli/demo_report.hpp"
+#include "cli/fuse_command.hpp"
 #include "cli/map_command.hpp"
 #include "cli/simulate_command.hpp"
+#include "cli/validate_command.hpp"
 
 namespace fovx::cli {
+namespace {
 
-int run_demo(const DemoRequest& request, std::ostream& out, std::ostream& err) {
-  out << "fovx demo: the meadow overflight of §3.2.5/§4.6.2, simulated (docs/simulator.md) and mapped laser-only\n"
-      << "with the remedy C(4) of §3.2.4 and, for comparison, plain insertion (docs/mapping.md)\n\n";
+// A scenario simulated (docs/simulator.md), with the pictures of one camera frame.
+int simulate_scenario(const DemoRequest& request, const std::string& scenario, const std::string& dataset, int picture_frame,
+                      std::ostream& out, std::ostream& err) {
   SimulateRequest simulate;
-  simulate.scenario = "meadow";
-  simulate.output_dir = (request.out_dir / "meadow").string();
+  simulate.scenario = scenario;
+  simulate.output_dir = dataset;
   simulate.options.max_scans = request.scans;
-  simulate.options.picture_frame = request.scans ? 0 : 240;
-  if (const int status = run_simulate(simulate, out, err); status != 0) return status;
+  simulate.options.picture_frame = request.scans ? 0 : picture_frame;
+  return run_simulate(simulate, out, err);
+}
+
+int map_laser_only(const DemoRequest& request, const std::string& dataset, std::ostream& out, std::ostream& err) {
   for (const char* preset : {"C4", "plain"}) {
     out << "\n";
     MapRequest map;
-    map.dataset_dir = simulate.output_dir;
+    map.dataset_dir = dataset;
     map.output_bt = (request.out_dir / ("meadow_" + std::string(preset) + ".bt")).string();
     map.approach = approach_preset(preset);
     if (const int status = run_map(map, out, err); status != 0) return status;
   }
-  out << "\nOpen the maps with octovis; the .json files hold the summaries, the .png files the views, "
-      << (request.out_dir / "meadow" / "pictures").string() << " a camera frame with its scan and a top view.\n";
   return 0;
+}
+
+}  // namespace
+
+int run_demo(const DemoRequest& request, std::ostream& out, std::ostream& err) {
+  out << "fovx demo: the meadow overflight of §3.2.5/§4.6.2, simulated (docs/simulator.md), mapped laser-only with the\n"
+      << "remedy C(4) of §3.2.4 and with plain insertion (docs/mapping.md), one snapshot of the cooperative fusion\n"
+      << "(docs/fusion.md), and the validation of §4.6.2 with the fused map (docs/validation.md); then the same\n"
+      << "validation on a second scenario, a facade with an overhang, a tree trunk and a wire fence\n\n";
+  DemoOutputs o{request.out_dir, request.out_dir / "meadow", request.out_dir / "fuse", request.out_dir / "validation",
+                request.scans ? *request.scans * 3 / 8 : 240, request.out_dir / "facade", request.out_dir / "facade_validation"};
+  const std::string dataset = o.dataset.string();
+  if (const int status = simulate_scenario(request, "meadow", dataset, 240, out, err); status != 0) return status;
+  if (const int status = map_laser_only(request, dataset, out, err); status != 0) return status;
+  out << "\n";
+  FuseRequest fuse;
+  fuse.dataset_dir = dataset;
+  fuse.output_dir = o.fuse_dir.string();
+  fuse.frame = o.fused_frame;
+  if (const int status = run_fuse(fuse, out, err); status != 0) return status;
+  out << "\n";
+  const int validated = run_validate(ValidateRequest{dataset, o.validation}, out, err);
+  if (validated > 1) return validated;
+  out << "\nThe second scenario, with structure above and below the scan plane:\n";
+  if (const int status = simulate_scenario(request, "facade", o.second_dataset.string(), 120, out, err); status != 0) return status;
+  out << "\n";
+  const int second = run_validate(ValidateRequest{o.second_dataset.string(), o.second_validation}, out, err);
+  if (second > 1) return second;
+  const auto report = write_demo_report(o);
+  out << "\nThe report: " << report.string() << " (self-contained; open it in a browser).\n"
+      << "Open the maps (.bt) with octovis; the .json files hold the summaries, " << (o.dataset / "pictures").string()
+      << " a camera frame with its scan and a top view.\n";
+  return validated != 0 ? validated : second;
 }
 
 }  // namespace fovx::cli

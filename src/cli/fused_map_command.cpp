@@ -5,17 +5,13 @@
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <ostream>
 
+#include "cli/fusion_setup.hpp"
 #include "cli/map_outputs.hpp"
 #include "cli/output_files.hpp"
 #include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "dataset/dataset_reader.hpp"
 #include "fusion/dataset_fusion.hpp"
-#include "map/dataset_rays.hpp"
 #include "map/leaf_comparison.hpp"
 #include "map/map_measures.hpp"
 
@@ -25,34 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
-
-SignificanceCombination combination_of(const std::string& name) {
-  if (name == "product") return SignificanceCombination::product;
-  if (name == "minimum") return SignificanceCombination::minimum;
-  throw InvalidArgument("combination", "must be product or minimum, not '" + name + "'");
-}
-
-// The points' parameters of the request; a step of 0 becomes the cell at Z_max,F (ERR-4.20).
-FreeMarkingRule point_rule_of(const std::string& name, const ApproachConfig& approach) {
-  if (name == "plain") return FreeMarkingRule::plain();
-  if (name != "C") throw InvalidArgument("point_rule", "must be plain or C, not '" + name + "'");
-  if (approach.approach != FreeMarkingApproach::C) throw InvalidArgument("point_rule", "C needs the map's approach C (its tolerances)");
-  return FreeMarkingRule::approach_c(approach.c_tolerances);
-}
-
-FusionModelParameters model_parameters(const FusionRequest& r, const MapRequest& map, double z_max_f_m) {
-  const double resolution_m = map.resolution_m;
-  require_finite(r.step_rad, "fusion_step");
-  if (r.step_rad < 0.0) throw InvalidArgument("fusion_step", "must be ≥ 0 (0: the map's cell at Z_max,F)");
-  require_positive(r.z_min_m, "z_min");
-  if (r.buffered_scans < 1) throw InvalidArgument("fusion_scans", "must be at least 1");
-  FusionModelParameters p;
-  p.step_rad = r.step_rad > 0.0 ? r.step_rad : map_sampling_step_rad(resolution_m, z_max_f_m);
-  p.z_min_m = r.z_min_m;
-  p.combination = combination_of(r.combination);
-  p.point_rule = point_rule_of(r.point_rule, map.approach);
-  return p;
-}
 
 void write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::path& png) {
   if (!write_map(map, bt)) throw FileError(bt, 0, "", "cannot be written");
@@ -96,47 +64,31 @@ json fusion_json(const FusionRequest& r, const FusionModelParameters& p, const F
 
 int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const FusionRequest& fusion = *request.fusion;
-  if (!fs::is_directory(request.dataset_dir)) throw FileError(request.dataset_dir, 0, "", "is not a directory");
-  dataset::DatasetReport report;
-  const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
-  for (const auto& problem : report.problems) err << problem << "\n";
-  if (data.scans.empty()) throw FileError(request.dataset_dir, 0, "", "has no scan that could be read: nothing to map");
-  const std::optional<NavigationHistory> navigation = navigation_history(data);
-  if (!navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
-  const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
-  const SnapshotParameters snapshot = snapshot_parameters_for(laser);
-  const FusionModelParameters model = model_parameters(fusion, request, snapshot.polygon.max_range_m);
-  RayCounts rays;
-  const std::vector<ScanRays> scans = dataset_scan_rays(data, rays);
-  const DatasetFusionInputs inputs{data, scans, *navigation,
-                                   Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"), snapshot,
-                                   LaserBufferParameters{fusion.buffered_scans}};
+  const std::unique_ptr<FusionSetup> setup = fusion_setup(request, err);
+  const dataset::Dataset& data = setup->data;
+  const std::vector<ScanRays>& scans = setup->scans;
+  const FusionModelParameters& model = setup->model;
   const int frames = static_cast<int>(data.frames.size());
   if (frames == 0) err << "fovx map: " << request.dataset_dir << " has no camera frame: the fused map is the laser-only map\n";
 
   const auto laser_started = Clock::now();
-  FreeMarkingMapper laser_only(request.resolution_m, request.approach, laser, request.clamping);
+  FreeMarkingMapper laser_only(request.resolution_m, request.approach, setup->laser, request.clamping);
   for (const ScanRays& scan : scans) laser_only.add_scan(scan);
   const double laser_only_s = seconds_since(laser_started);
 
-  FreeMarkingMapper fused(request.resolution_m, request.approach, laser, request.clamping);
+  FreeMarkingMapper fused(request.resolution_m, request.approach, setup->laser, request.clamping);
   int done = 0;
-  const auto image_of = [](const dataset::CameraFrame& frame) {
-    cv::Mat grey = cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE);
-    if (grey.empty()) throw FileError(frame.image, 0, "", "cannot be read as an image");
-    return grey;
-  };
   const auto progress = [&](const dataset::CameraFrame&, const ExposureSnapshot&, const SnapshotRays&, const OccupancyMap&) {
     ++done;
     if (done % 50 == 0 || done == frames) err << "fovx map: " << done << "/" << frames << " frames fused\n";
   };
-  const FusedMapStatistics s = fuse_dataset_into_map(inputs, FusedMapSetting{laser, model}, image_of, fused, progress);
+  const FusedMapStatistics s = fuse_dataset_into_map(setup->inputs(), setup->setting(), frame_image, fused, FusionObservers{progress, {}});
 
   const auto map_f = fused.map_at_resolution();
   const auto map_l = laser_only.map_at_resolution();
   const MapFiles files = write_maps_and_views(*map_f, *map_l, request.output_bt);
   const double fused_s = s.times.laser_s + s.times.cooperative_s + s.times.competitive_s;
-  const double duration_s = data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
+  const double duration_s = setup->data_duration_s();
   json summary{{"dataset", request.dataset_dir},
                {"approach", approach_json(request.approach)},
                {"resolution_m", request.resolution_m},
@@ -144,7 +96,7 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
                {"fusion", fusion_json(fusion, model, s)},
                {"scans", fused.statistics().scans},
                {"rays", fused.statistics().rays},
-               {"readings_skipped", readings_json(rays)},
+               {"readings_skipped", readings_json(setup->rays)},
                {"cell_updates", fused.statistics().cell_updates},
                {"data_duration_s", duration_s},
                {"mapping_time_s", {{"laser", s.times.laser_s}, {"cooperative", s.times.cooperative_s},

@@ -13,6 +13,7 @@
 #include "cli/fuse_command.hpp"
 #include "cli/map_command.hpp"
 #include "cli/simulate_command.hpp"
+#include "cli/validate_command.hpp"
 #include "conformance/registry.hpp"
 #include "conformance/vector_runner.hpp"
 #include "core/invalid_argument.hpp"
@@ -190,7 +191,18 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
 
+  fovx::cli::ValidateRequest validate_request;
+  std::string validate_out;
+  auto* validate = app.add_subcommand("validate", "Validation of §4.6.2 on a simulated dataset: Table 4.3 after every scan, Figs. 4.36-4.38");
+  validate->add_option("dataset", validate_request.dataset_dir, "Simulated dataset directory (with truth/)")->required();
+  validate->add_option("-o,--output", validate_out, "Directory for curves.csv, summary.json, the figures and the trees")->required();
+  validate->add_option("--camera-step", validate_request.camera_step_px, "OT_G: sample every this many pixels of the true range images")
+      ->capture_default_str();
+  validate->add_option("--tree-height", validate_request.tree_height, "h of n = 8^h in eq. 4.16 (ERR-4.14), 1 to 16")
+      ->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
+  validate_request.out_dir = validate_out;
   map_request.clamping = !map_no_clamping;
   if (map_fusion) map_request.fusion = fusion_request;
   demo_request.out_dir = demo_out;
@@ -218,6 +230,7 @@ int main(int argc, char** argv) {
     if (*dataset_check) return fovx::cli::run_dataset_check(dataset_dir, std::cout, std::cerr);
     if (*calibrate) return fovx::cli::run_calibrate(calibrate_request, std::cout, std::cerr);
     if (*fuse) return fovx::cli::run_fuse(fuse_request, std::cout, std::cerr);
+    if (*validate) return fovx::cli::run_validate(validate_request, std::cout, std::cerr);
     if (*map) {
       if (!map_view.empty()) return fovx::cli::run_map_view(map_view, map_request.output_bt, std::cout);
       if (map_request.dataset_dir.empty()) {

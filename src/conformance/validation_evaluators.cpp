@@ -1,13 +1,17 @@
 // The conformance evaluators of §4.6 (spec/4.6-validation.md).
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "conformance/registry.hpp"
 #include "core/invalid_argument.hpp"
 #include "validation/cell_plane_cut.hpp"
 #include "validation/contingency_table.hpp"
+#include "validation/detection_curves.hpp"
 #include "validation/detection_measures.hpp"
 #include "validation/ground_plane.hpp"
+#include "validation/validation_trees.hpp"
 
 namespace fovx::conformance {
 namespace {
@@ -77,6 +81,55 @@ json ground_plane_eval(Inputs& in) {
               {"max_m", fit.max_m}, {"median_m", fit.median_m}, {"upper_quartile_m", fit.upper_quartile_m}};
 }
 
+// Flat x, y, z triples of points in o.
+std::vector<Vec3> points_from(Inputs& in, const std::string& name) {
+  const std::vector<double> flat = in.numbers(name);
+  if (flat.size() % 3 != 0) throw ProtocolError("'" + name + "' must hold x, y, z triples");
+  std::vector<Vec3> points;
+  for (std::size_t k = 0; k < flat.size(); k += 3) points.emplace_back(flat[k], flat[k + 1], flat[k + 2]);
+  return points;
+}
+
+double positive_resolution(Inputs& in) {
+  const double resolution = in.number("resolution_m");
+  if (!(resolution > 0.0)) throw InvalidArgument("resolution_m", "must be > 0");
+  return resolution;
+}
+
+// The cells the ground plane cuts in the columns whose centres lie in north_m × east_m, as their centres
+// sorted by north, east, down.
+json validation_trees_eval(Inputs& in) {
+  const double resolution = positive_resolution(in);
+  const std::vector<double> north = in.numbers("north_m"), east = in.numbers("east_m");
+  if (north.size() != 2 || east.size() != 2) throw ProtocolError("'north_m' and 'east_m' must each hold a minimum and a maximum");
+  const octomap::OcTree tree(resolution);
+  const CellColumns region{tree.coordToKey(north[0]), tree.coordToKey(north[1]), tree.coordToKey(east[0]), tree.coordToKey(east[1])};
+  Plane plane;
+  plane.centroid = in.vec3("plane_point");
+  plane.normal = in.vec3("plane_normal");
+  const OccupiedCells cells = ground_plane_cells(plane, region, resolution);
+  std::vector<octomap::point3d> centres;
+  for (const std::uint64_t k : cells.keys) centres.push_back(tree.keyToCoord(unpacked_key(k)));
+  std::sort(centres.begin(), centres.end(), [](const octomap::point3d& a, const octomap::point3d& b) {
+    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+  });
+  std::vector<double> flat;
+  for (const octomap::point3d& c : centres) flat.insert(flat.end(), {c.x(), c.y(), c.z()});
+  return json{{"count", cells.count()}, {"centres_m", flat}};
+}
+
+// One increment against the three signals, each tree given by points in its occupied cells.
+json detection_curves_eval(Inputs& in) {
+  const double resolution = positive_resolution(in);
+  const auto cells = [&](const std::string& name) { return cells_of_points(points_from(in, name), resolution); };
+  const IncrementCells increment{0, 0.0, cells("laser_cells"), cells("fused_cells")};
+  const ValidationSignals signals{cells("ot_t_cells"), cells("ot_s_cells"), cells("ot_g_cells")};
+  const DetectionRow r = detection_curves({increment}, signals, in.integer("tree_height")).front();
+  return json{{"t_l_n_hi", r.t_l.n_hi}, {"t_l_n_fa", r.t_l.n_fa}, {"t_f_n_hi", r.t_f.n_hi}, {"t_f_n_fa", r.t_f.n_fa},
+              {"s_f_n_hi", r.s_f.n_hi}, {"s_f_n_fa", r.s_f.n_fa}, {"s_f_n_tr", r.s_f.n_tr}, {"g_f_n_hi", r.g_f->n_hi},
+              {"n_pl", r.n_pl()}, {"d_s_f_printed", printed_d_prime_s_f(r)}};
+}
+
 }  // namespace
 
 std::vector<Evaluator> validation_evaluators() {
@@ -86,6 +139,8 @@ std::vector<Evaluator> validation_evaluators() {
       {"EQ-4.16", eq_4_16},
       {"ALG-sensitivity-index", sensitivity_index_eval},
       {"ALG-ground-plane", ground_plane_eval},
+      {"ALG-validation-trees", validation_trees_eval},
+      {"ALG-detection-curves", detection_curves_eval},
   };
 }
 

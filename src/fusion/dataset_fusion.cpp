@@ -58,7 +58,7 @@ void add_sampling(FusedMapStatistics& s, const SnapshotRays& rays) {
 
 FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, const FusedMapSetting& setting,
                                          const FrameImageSource& image_of, FreeMarkingMapper& mapper,
-                                         const ExposureObserver& observer) {
+                                         const FusionObservers& observers) {
   std::vector<double> scan_ends, exposures;
   for (const ScanRays& scan : inputs.scans) scan_ends.push_back(scan.t_end_s);
   for (const dataset::CameraFrame& frame : inputs.data.frames) exposures.push_back(frame.t_exposure_s);
@@ -66,8 +66,10 @@ FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, cons
   for (const FusionEvent& event : fusion_events(scan_ends, exposures)) {
     const auto started = Clock::now();
     if (event.kind == FusionEventKind::scan) {
-      mapper.add_scan(inputs.scans[static_cast<std::size_t>(event.index)]);
+      const ScanRays& scan = inputs.scans[static_cast<std::size_t>(event.index)];
+      mapper.add_scan(scan);
       s.times.laser_s += seconds_since(started);
+      if (observers.after_scan) observers.after_scan(scan, mapper.map());
       continue;
     }
     const dataset::CameraFrame& frame = inputs.data.frames[static_cast<std::size_t>(event.index)];
@@ -83,7 +85,7 @@ FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, cons
       add_sampling(s, rays);
     }
     s.times.competitive_s += seconds_since(competitive);
-    if (observer) observer(frame, e, rays, mapper.map());
+    if (observers.after_exposure) observers.after_exposure(frame, e, rays, mapper.map());
   }
   return s;
 }

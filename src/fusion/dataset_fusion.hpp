@@ -60,6 +60,15 @@ using FrameImageSource = std::function<cv::Mat(const dataset::CameraFrame&)>;
 using ExposureObserver = std::function<void(const dataset::CameraFrame&, const ExposureSnapshot&, const SnapshotRays&,
                                             const OccupancyMap&)>;
 
+/// Called after each scan with the scan and the map after it.
+using ScanObserver = std::function<void(const ScanRays&, const OccupancyMap&)>;
+
+/// What is called back during fusion; either may be empty.
+struct FusionObservers {
+  ExposureObserver after_exposure;
+  ScanObserver after_scan;
+};
+
 /// The laser's model and the points' parameters of one fused map.
 struct FusedMapSetting {
   InverseSensorModel laser;
@@ -67,10 +76,10 @@ struct FusedMapSetting {
 };
 
 /// Every scan into mapper (its approach, the laser-only map's rule) and every exposure's point rays into
-/// mapper's map, in the order of fusion_events (ALG-fused-integration). observer may be empty.
+/// mapper's map, in the order of fusion_events (ALG-fused-integration), calling the observers after each.
 /// spec: ALG-fused-integration
 FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, const FusedMapSetting& setting,
                                          const FrameImageSource& image_of, FreeMarkingMapper& mapper,
-                                         const ExposureObserver& observer = {});
+                                         const FusionObservers& observers = {});
 
 }  // namespace fovx

@@ -71,16 +71,22 @@ std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts&
   return scans;
 }
 
+std::optional<Vec3> true_hit_point_o(const dataset::Dataset& data, const dataset::BeamTruth& beam) {
+  if (!data.truth || !std::isfinite(beam.true_range_m)) return std::nullopt;
+  if (beam.beam < 0 || beam.beam >= data.manifest.laser.beam_count) return std::nullopt;
+  const Mat4 T_b_from_l = data.truth->T_b_from_c * data.truth->T_c_from_l;
+  const Mat4 T_o_from_l = transform_o_from_b(beam.pose_b) * T_b_from_l;
+  return transform_point(T_o_from_l, point_l_line_scanner(beam.true_range_m, beam_angle(data.manifest.laser, beam.beam)));
+}
+
 std::vector<Vec3> true_hit_points_o(const dataset::Dataset& data) {
   std::vector<Vec3> points;
   if (!data.truth) return points;
-  const Mat4 T_b_from_l = data.truth->T_b_from_c * data.truth->T_c_from_l;
   for (const dataset::BeamTruth& b : data.truth->beams) {
     const auto scan = static_cast<std::size_t>(b.scan), beam = static_cast<std::size_t>(b.beam);
     if (scan >= data.scans.size() || beam >= data.scans[scan].ranges_m.size()) continue;
-    if (!std::isfinite(data.scans[scan].ranges_m[beam]) || !std::isfinite(b.true_range_m)) continue;
-    const Mat4 T_o_from_l = transform_o_from_b(b.pose_b) * T_b_from_l;
-    points.push_back(transform_point(T_o_from_l, point_l_line_scanner(b.true_range_m, beam_angle(data.manifest.laser, beam))));
+    if (!std::isfinite(data.scans[scan].ranges_m[beam])) continue;
+    if (const auto p = true_hit_point_o(data, b)) points.push_back(*p);
   }
   return points;
 }

@@ -28,6 +28,10 @@ std::optional<NavigationHistory> navigation_history(const dataset::Dataset& data
 /// solution valid last before each beam (an offline map may use solutions published after the beam).
 std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts& counts);
 
+/// The true surface point of one beam's central ray (true pose, true mounting, true range), in o;
+/// nullopt without truth, with an infinite true range or a beam the laser does not have.
+std::optional<Vec3> true_hit_point_o(const dataset::Dataset& data, const dataset::BeamTruth& beam);
+
 /// The true surface points the laser hit (truth/: true pose, true mounting, true range of each beam
 /// with a finite reading), in o. Empty without truth.
 std::vector<Vec3> true_hit_points_o(const dataset::Dataset& data);

@@ -62,6 +62,21 @@ void for_each_known_region(const octomap::OcTree& a, const octomap::OcTree& b,
   walk.region(walk.side(a, a.getRoot()), walk.side(b, b.getRoot()), root, 0);
 }
 
+void for_each_cell_key(const CellRegion& region, const std::function<void(const octomap::OcTreeKey&)>& visit) {
+  // A node of depth d covers the leaf keys key − 2^(15−d) … key + 2^(15−d) − 1 on each axis.
+  const int half = region.depth < 16 ? 1 << (15 - region.depth) : 0;
+  const int span = region.depth < 16 ? 2 * half : 1;
+  for (int x = 0; x < span; ++x) {
+    for (int y = 0; y < span; ++y) {
+      for (int z = 0; z < span; ++z) {
+        visit(octomap::OcTreeKey(static_cast<octomap::key_type>(region.key[0] - half + x),
+                                 static_cast<octomap::key_type>(region.key[1] - half + y),
+                                 static_cast<octomap::key_type>(region.key[2] - half + z)));
+      }
+    }
+  }
+}
+
 KnownCellCounts known_cell_counts(const octomap::OcTree& tree) {
   KnownCellCounts counts;
   for_each_known_region(tree, tree, [&](const CellRegion& r) {
@@ -76,18 +91,7 @@ std::unique_ptr<octomap::OcTree> occupied_only_in(const octomap::OcTree& a, cons
   for_each_known_region(a, b, [&](const CellRegion& r) {
     if (!r.log_odds_a || *r.log_odds_a < a.getOccupancyThresLog()) return;
     if (r.log_odds_b && *r.log_odds_b >= b.getOccupancyThresLog()) return;
-    // A node of depth d covers the leaf keys key − 2^(15−d) … key + 2^(15−d) − 1 on each axis.
-    const int half = r.depth < 16 ? 1 << (15 - r.depth) : 0;
-    const int span = r.depth < 16 ? 2 * half : 1;
-    for (int x = 0; x < span; ++x) {
-      for (int y = 0; y < span; ++y) {
-        for (int z = 0; z < span; ++z) {
-          const octomap::OcTreeKey key(static_cast<octomap::key_type>(r.key[0] - half + x), static_cast<octomap::key_type>(r.key[1] - half + y),
-                                       static_cast<octomap::key_type>(r.key[2] - half + z));
-          out->setNodeValue(key, *r.log_odds_a, true);
-        }
-      }
-    }
+    for_each_cell_key(r, [&](const octomap::OcTreeKey& key) { out->setNodeValue(key, *r.log_odds_a, true); });
   });
   out->updateInnerOccupancy();
   return out;

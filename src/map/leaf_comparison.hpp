@@ -26,6 +26,9 @@ struct CellRegion {
 void for_each_known_region(const octomap::OcTree& a, const octomap::OcTree& b,
                            const std::function<void(const CellRegion&)>& visit);
 
+/// Calls visit with the key of every leaf-depth cell of the region.
+void for_each_cell_key(const CellRegion& region, const std::function<void(const octomap::OcTreeKey&)>& visit);
+
 /// The number of leaf-depth cells a tree knows (pruned leaves expanded), and of those occupied (as
 /// OctoMap's isNodeOccupied: log-odds at or above the tree's threshold, l(0.5) = 0 by default).
 struct KnownCellCounts {

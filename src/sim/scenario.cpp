@@ -315,6 +315,11 @@ Scenario variant_from(const fs::path& file, const JsonField& root) {
 
 }  // namespace
 
+Scene load_scene(const fs::path& file) {
+  const LocatedJson doc = read_located_json(file);
+  return scene_from(JsonField::root_of(doc));
+}
+
 Scenario load_scenario(const fs::path& file) {
   const LocatedJson doc = read_located_json(file);
   const JsonField root = JsonField::root_of(doc);

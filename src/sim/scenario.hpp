@@ -61,6 +61,10 @@ struct Scenario {
 /// the base's.
 Scenario load_scenario(const std::filesystem::path& file);
 
+/// Reads a scene file (truth/scene.json of a simulated dataset: the scenario's "scene" member); throws
+/// FileError naming file, line and field.
+Scene load_scene(const std::filesystem::path& file);
+
 /// The scenario file for a name ("meadow") or a path (anything with a '/' or ending in .json).
 std::filesystem::path scenario_path(const std::string& name_or_path, const std::filesystem::path& scenario_dir);
 

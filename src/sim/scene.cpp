@@ -262,4 +262,28 @@ BoxGroup fence_boxes(const FenceLayout& f) {
   return group;
 }
 
+std::vector<ObjectBounds> object_bounds(const Scene& scene) {
+  const auto named = [&](const char* kind, int material) { return std::string(kind) + " (" + scene.materials[static_cast<std::size_t>(material)].name + ")"; };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<ObjectBounds> bounds;
+  for (const GroundPlane& g : scene.grounds) bounds.push_back({named("ground", g.material), Vec3(-inf, -inf, g.down_m), Vec3(inf, inf, g.down_m)});
+  for (const Box& b : scene.boxes) {
+    const double c = std::abs(std::cos(b.yaw_rad)), s = std::abs(std::sin(b.yaw_rad));
+    const Vec3 half(c * b.half_size_m.x() + s * b.half_size_m.y(), s * b.half_size_m.x() + c * b.half_size_m.y(), b.half_size_m.z());
+    bounds.push_back({named("box", b.material), b.center_o_m - half, b.center_o_m + half});
+  }
+  for (const BoxGroup& g : scene.box_groups) {
+    bounds.push_back({named("fence", g.boxes.empty() ? 0 : g.boxes.front().material), g.bound_min_o_m, g.bound_max_o_m});
+  }
+  for (const VerticalCylinder& c : scene.cylinders) {
+    const Vec3 r(c.radius_m, c.radius_m, 0.0);
+    bounds.push_back({named("cylinder", c.material), c.base_o_m - r - Vec3(0, 0, c.height_m), c.base_o_m + r});
+  }
+  for (const Patch& p : scene.patches) {
+    const Vec3 half = p.half_u_o_m.cwiseAbs() + p.half_v_o_m.cwiseAbs();
+    bounds.push_back({named("patch", p.material), p.center_o_m - half, p.center_o_m + half});
+  }
+  return bounds;
+}
+
 }  // namespace fovx::sim

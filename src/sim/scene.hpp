@@ -129,6 +129,18 @@ double shaded_grey(const Scene& scene, const SurfaceHit& hit);
 /// Camera grey level in [0, 1] of the sky in direction d (unit, o).
 double sky_grey(const Sky& sky, const Vec3& direction_o);
 
+/// An axis-aligned box around one object of a scene, named by its kind and material ("box (plaster)").
+/// A ground is the slab of zero thickness at its height, unbounded north and east.
+struct ObjectBounds {
+  std::string name;
+  Vec3 min_o_m = Vec3::Zero();
+  Vec3 max_o_m = Vec3::Zero();
+};
+
+/// The bounds of every ground, box, fence, cylinder and patch of the scene, in that order (targets are
+/// left out: they belong to calibration).
+std::vector<ObjectBounds> object_bounds(const Scene& scene);
+
 /// The boxes of a fence from start to end: posts every post_spacing_m and bar_count horizontal bars.
 struct FenceLayout {
   Vec3 start_o_m = Vec3::Zero();  ///< on the ground

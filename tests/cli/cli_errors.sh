@@ -85,6 +85,9 @@ expect_failure "calibrate: not a dataset" "none: is not a directory" "" calibrat
 expect_failure "fuse: no frame chosen" "give --frame N, --time T or --all" "" fuse "$tmp/sim" -o "$tmp/fused"
 expect_failure "fuse: a frame beyond the last" "argument 'frame': must lie in [0, 9)" "" fuse "$tmp/sim" -o "$tmp/fused" --frame 9
 expect_failure "fuse: not a dataset" "none: is not a directory" "" fuse "$tmp/none" -o "$tmp/fused" --all
+expect_failure "validate: not a dataset" "none: is not a directory" "" validate "$tmp/none" -o "$tmp/validation"
+expect_failure "validate: a camera step of 0" "argument 'camera_step': must be at least 1" "" validate "$tmp/sim" -o "$tmp/validation" --camera-step 0
+expect_failure "validate: a tree of height 17" "argument 'tree_height': must lie in [1, 16]" "" validate "$tmp/sim" -o "$tmp/validation" --tree-height 17
 cp -r "$tmp/sim" "$tmp/no_range"
 rm -r "$tmp/no_range/truth/range"
 expect_failure "fuse: no true range image" "truth/range/000003.png: is missing" "" fuse "$tmp/no_range" -o "$tmp/fused" --frame 3
@@ -114,6 +117,13 @@ if ! "$fovx" map "$tmp/no_frames" -o "$tmp/fused_map/none.bt" --fusion > /dev/nu
    ! cmp -s "$tmp/fused_map/none.bt" "$tmp/fused_map/none_laser.bt"; then
   echo "FAIL: fovx map --fusion without camera frames differs from the laser-only map"; failures=$((failures + 1))
 fi
+# fovx validate fuses with the defaults of fovx map --fusion, scan by scan: the same trees, byte for byte.
+"$fovx" map "$tmp/sim" -o "$tmp/fused_map/sim.bt" --fusion > /dev/null 2>&1
+"$fovx" validate "$tmp/sim" -o "$tmp/validation" > /dev/null 2>&1
+if [ ! -s "$tmp/validation/curves.csv" ] || ! cmp -s "$tmp/fused_map/sim.bt" "$tmp/validation/OT_F.bt" ||
+   ! cmp -s "$tmp/fused_map/sim_laser.bt" "$tmp/validation/OT_T.bt"; then
+  echo "FAIL: fovx validate's OT_F or OT_T differs from fovx map --fusion's maps"; failures=$((failures + 1))
+fi
 
-echo "$((42 - failures)) passed, $failures failed"
+echo "$((46 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

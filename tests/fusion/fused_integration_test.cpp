@@ -218,7 +218,7 @@ octomap::OcTree laser_only_map(const std::vector<ScanRays>& scans) {
 FusedMapStatistics fused_map(const StillDataset& d, const FrameImageSource& image_of, FreeMarkingMapper& mapper,
                              const ExposureObserver& observer = {}) {
   const DatasetFusionInputs inputs{d.data, d.scans, d.navigation, {}, snapshot_parameters_for(kLaser), LaserBufferParameters{}};
-  return fuse_dataset_into_map(inputs, FusedMapSetting{kLaser, coarse(0.02)}, image_of, mapper, observer);
+  return fuse_dataset_into_map(inputs, FusedMapSetting{kLaser, coarse(0.02)}, image_of, mapper, FusionObservers{observer, {}});
 }
 
 // The band of the wall painted on a grey background, as the camera sees it.

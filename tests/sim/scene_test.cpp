@@ -1,6 +1,7 @@
 // The scene's ray casts against hand-derived intersections, and the first hit as the nearest of all.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
@@ -183,4 +184,24 @@ TEST_CASE("a texture modulates the grey level within its contrast", "[sim][prope
     RC_ASSERT(f >= 1.0 - t.contrast - 1e-12);
     RC_ASSERT(f <= 1.0 + t.contrast + 1e-12);
   });
+}
+
+TEST_CASE("object bounds by hand: a box turned by 90°, a cylinder standing on the ground, a slab for the ground",
+          "[sim][analytic]") {
+  Scene scene;
+  scene.materials = {Material{"grass", 0.3, 0.45, {}, {}, 0}, Material{"plaster", 0.7, 0.75, {}, {}, 1}};
+  scene.grounds.push_back(GroundPlane{0.5, 0});
+  scene.boxes.push_back(Box{Vec3(10, 0, -1), Vec3(1, 2, 1), std::numbers::pi / 2, 1});
+  scene.cylinders.push_back(VerticalCylinder{Vec3(3, 4, 0), 0.5, 2.0, 1});
+  const std::vector<ObjectBounds> b = object_bounds(scene);
+  REQUIRE(b.size() == 3);
+  CHECK(b[0].name == "ground (grass)");
+  CHECK(b[0].min_o_m.z() == 0.5);
+  CHECK(b[0].max_o_m.z() == 0.5);
+  CHECK(std::isinf(b[0].min_o_m.x()));
+  CHECK(b[1].name == "box (plaster)");
+  CHECK((b[1].min_o_m - Vec3(8, -1, -2)).norm() < 1e-12);  // turned by 90°: 2 north, 1 east
+  CHECK((b[1].max_o_m - Vec3(12, 1, 0)).norm() < 1e-12);
+  CHECK((b[2].min_o_m - Vec3(2.5, 3.5, -2)).norm() < 1e-12);  // NED: its top is 2 m up
+  CHECK((b[2].max_o_m - Vec3(3.5, 4.5, 0)).norm() < 1e-12);
 }

@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
           << s.visible << "," << s.visible_occupied << "," << s.precision() << "," << s.recall() << "\n";
     };
     if (v.fused) {
-      fuse_dataset_into_map(inputs, FusedMapSetting{laser, v.model}, image_of, mapper, observe);
+      fuse_dataset_into_map(inputs, FusedMapSetting{laser, v.model}, image_of, mapper, FusionObservers{observe, {}});
     } else {
       // The laser alone, scored at the same exposure times: scans complete by t_c are in the map.
       std::size_t next = 0;

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Conformance vectors for the validation of §4.6 (spec/4.6-validation.md): ALG-cell-plane-cut,
-ALG-contingency-table, EQ-4.16, ALG-sensitivity-index and ALG-ground-plane.
+ALG-contingency-table, EQ-4.16, ALG-sensitivity-index, ALG-ground-plane, ALG-validation-trees (the ground
+plane's cells) and ALG-detection-curves (one increment's tables).
 
 The expected outputs are computed here, independently of fovx: the cut from the signs at the cube's eight
 corners, the table from Python sets of integer cell indices, eq. 4.16 in exact fractions, d' with
@@ -113,9 +114,58 @@ for case in range(4):
          {"abs": 1e-9, "why": "SVD against Eigen's eigen-solver of the scatter matrix, distances over 30 m"})
 emit("ALG-ground-plane", {"ground_hits_o_m": [0, 0, 0, 1, 1, 1, 2, 2, 2], "total_hits": 3}, error="ground_hits_o", note="on one line")
 
+# ALG-validation-trees: the cells a ground plane cuts, by the signs at each candidate cube's corners, over
+# columns whose centres lie in the box; well clear of touching, so that rounding decides nothing.
+for case in range(4):
+    m = np.array([rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.6, 0.6)])
+    n = np.array([rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), 1.0])
+    unit = n / np.linalg.norm(n)
+    centres, clear = [], True
+    for i, j in itertools.product(range(-4, 4), range(-3, 3)):
+        for k in range(-12, 12):
+            c = np.array([RES * i + 0.25, RES * j + 0.25, RES * k + 0.25])
+            sides = [unit @ (c + 0.5 * RES * np.array(s_) - m) for s_ in itertools.product((-1, 1), repeat=3)]
+            clear = clear and min(abs(min(sides)), abs(max(sides))) > 1e-6
+            if min(sides) <= 0 <= max(sides):
+                centres.append((float(c[0]), float(c[1]), float(c[2])))
+    if not clear:
+        continue
+    centres.sort()
+    emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [float(x) for x in m], "plane_normal": [float(x) for x in n],
+                                  "north_m": [-1.75, 1.75], "east_m": [-1.25, 1.25]},
+         {"count": len(centres), "centres_m": [x for c in centres for x in c]}, {"abs": 1e-12, "why": "cell centres on the 0.5 m grid"})
+emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [0, 0, 0], "plane_normal": [1, 0, 0.2],
+                              "north_m": [0, 1], "east_m": [0, 1]}, error="plane", note="a wall is no ground plane")
+
+# ALG-detection-curves: one increment against OT_T, OT_S = OT_T + plane cells, OT_G, by Python sets.
+def points_of(cells):
+    return [RES * x + 0.25 for cell in sorted(cells) for x in cell]
+
+
+for case in range(4):
+    box = list(itertools.product(range(-3, 3), range(-3, 3), range(0, 2)))
+    pick = lambda p: {c for c in box if rng.uniform() < p}
+    ot_t = pick(0.2)
+    ot_s = ot_t | pick(0.3)
+    ot_g = pick(0.4)
+    laser, fused = pick(0.2), pick(0.35)
+    n = 8 ** 12
+    n_pl = len(fused & (ot_s - ot_t))
+    s_hi, s_fa = len(fused & ot_s), len(fused - ot_s)
+    emit("ALG-detection-curves", {"resolution_m": RES, "laser_cells": points_of(laser), "fused_cells": points_of(fused),
+                                  "ot_t_cells": points_of(ot_t), "ot_s_cells": points_of(ot_s), "ot_g_cells": points_of(ot_g),
+                                  "tree_height": 12},
+         {"t_l_n_hi": len(laser & ot_t), "t_l_n_fa": len(laser - ot_t), "t_f_n_hi": len(fused & ot_t), "t_f_n_fa": len(fused - ot_t),
+          "s_f_n_hi": s_hi, "s_f_n_fa": s_fa, "s_f_n_tr": len(ot_s), "g_f_n_hi": len(fused & ot_g), "n_pl": n_pl,
+          "d_s_f_printed": float(Fraction(s_hi, len(ot_t)) - Fraction(s_fa, n - len(ot_t)))},
+         {"abs": 2e-16, "why": "counts, and two quotients and a difference"})
+emit("ALG-detection-curves", {"resolution_m": RES, "laser_cells": [], "fused_cells": [], "ot_t_cells": [0.25, 0.25, 0.25],
+                              "ot_s_cells": [0.75, 0.25, 0.25], "ot_g_cells": [], "tree_height": 12},
+     error="signals.ot_s", note="OT_S must hold OT_T")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/validation_4_6.py: corner signs for the cut, Python sets "
-              "for the contingency table, exact fractions for eq. 4.16, scipy's normal quantile for d', numpy's SVD and percentile for the ground plane",
+              "for the contingency table and the curves, exact fractions for eq. 4.16, scipy's normal quantile for d', numpy's SVD and percentile for the ground plane, corner signs for its cells",
     "generator": "tools/vectors/validation_4_6.py", "seed": SEED,
     "oracles": {"numpy": np.__version__, "scipy": __import__("scipy").__version__},
     "spec": "spec/4.6-validation.md"})

@@ -1,0 +1,79 @@
+#include "cli/fusion_setup.hpp"
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <ostream>
+
+#include "core/file_error.hpp"
+#include "core/invalid_argument.hpp"
+#include "core/require.hpp"
+#include "dataset/dataset_reader.hpp"
+
+namespace fovx::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+SignificanceCombination combination_of(const std::string& name) {
+  if (name == "product") return SignificanceCombination::product;
+  if (name == "minimum") return SignificanceCombination::minimum;
+  throw InvalidArgument("combination", "must be product or minimum, not '" + name + "'");
+}
+
+FreeMarkingRule point_rule_of(const std::string& name, const ApproachConfig& approach) {
+  if (name == "plain") return FreeMarkingRule::plain();
+  if (name != "C") throw InvalidArgument("point_rule", "must be plain or C, not '" + name + "'");
+  if (approach.approach != FreeMarkingApproach::C) throw InvalidArgument("point_rule", "C needs the map's approach C (its tolerances)");
+  return FreeMarkingRule::approach_c(approach.c_tolerances);
+}
+
+// The points' parameters of the request; a step of 0 becomes the cell at Z_max,F (ERR-4.20).
+FusionModelParameters model_parameters(const FusionRequest& r, const MapRequest& map, double z_max_f_m) {
+  require_finite(r.step_rad, "fusion_step");
+  if (r.step_rad < 0.0) throw InvalidArgument("fusion_step", "must be ≥ 0 (0: the map's cell at Z_max,F)");
+  require_positive(r.z_min_m, "z_min");
+  if (r.buffered_scans < 1) throw InvalidArgument("fusion_scans", "must be at least 1");
+  FusionModelParameters p;
+  p.step_rad = r.step_rad > 0.0 ? r.step_rad : map_sampling_step_rad(map.resolution_m, z_max_f_m);
+  p.z_min_m = r.z_min_m;
+  p.combination = combination_of(r.combination);
+  p.point_rule = point_rule_of(r.point_rule, map.approach);
+  return p;
+}
+
+}  // namespace
+
+DatasetFusionInputs FusionSetup::inputs() const {
+  return DatasetFusionInputs{data, scans, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+                             snapshot, LaserBufferParameters{buffered_scans}};
+}
+
+double FusionSetup::data_duration_s() const {
+  return data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
+}
+
+std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, std::ostream& err) {
+  const FusionRequest& fusion = *request.fusion;
+  if (!fs::is_directory(request.dataset_dir)) throw FileError(request.dataset_dir, 0, "", "is not a directory");
+  auto s = std::make_unique<FusionSetup>();
+  dataset::DatasetReport report;
+  s->data = dataset::read_dataset(request.dataset_dir, report);
+  for (const auto& problem : report.problems) err << problem << "\n";
+  if (s->data.scans.empty()) throw FileError(request.dataset_dir, 0, "", "has no scan that could be read: nothing to map");
+  s->navigation = navigation_history(s->data);
+  if (!s->navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
+  s->laser = inverse_model_presets::laser_hit_p08();
+  s->snapshot = snapshot_parameters_for(s->laser);
+  s->model = model_parameters(fusion, request, s->snapshot.polygon.max_range_m);
+  s->buffered_scans = fusion.buffered_scans;
+  s->scans = dataset_scan_rays(s->data, s->rays);
+  return s;
+}
+
+cv::Mat frame_image(const dataset::CameraFrame& frame) {
+  cv::Mat grey = cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE);
+  if (grey.empty()) throw FileError(frame.image, 0, "", "cannot be read as an image");
+  return grey;
+}
+
+}  // namespace fovx::cli

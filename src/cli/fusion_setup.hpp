@@ -1,0 +1,41 @@
+#pragma once
+// What a fused run of the command line reads and derives before it maps: the dataset, its scans as rays,
+// the navigation, the laser's model and the points' parameters of the request. `fovx map --fusion` and
+// `fovx validate` start from it.
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+
+#include "cli/map_command.hpp"
+#include "fusion/dataset_fusion.hpp"
+#include "map/dataset_rays.hpp"
+
+namespace fovx::cli {
+
+struct FusionSetup {
+  dataset::Dataset data;
+  std::optional<NavigationHistory> navigation;
+  RayCounts rays;
+  std::vector<ScanRays> scans;
+  InverseSensorModel laser;
+  SnapshotParameters snapshot;
+  FusionModelParameters model;
+  int buffered_scans = 9;
+
+  DatasetFusionInputs inputs() const;
+  /// The laser's model and the points' parameters.
+  FusedMapSetting setting() const { return FusedMapSetting{laser, model}; }
+  /// The duration of the scans, first start to last end.
+  double data_duration_s() const;
+};
+
+/// Reads request.dataset_dir (its problems to err) and checks the request's fusion parameters: a
+/// FileError for a dataset without a directory, scans or navigation, an InvalidArgument naming the
+/// parameter otherwise. Held by pointer: the inputs refer to it.
+std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, std::ostream& err);
+
+/// The CV_8UC1 image of a frame, read from its file (a FileError naming it when it cannot be).
+cv::Mat frame_image(const dataset::CameraFrame& frame);
+
+}  // namespace fovx::cli
