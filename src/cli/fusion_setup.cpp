@@ -22,9 +22,9 @@ SignificanceCombination combination_of(const std::string& name) {
 
 FreeMarkingRule point_rule_of(const std::string& name, const ApproachConfig& approach) {
   if (name == "plain") return FreeMarkingRule::plain();
-  if (name != "C") throw InvalidArgument("point_rule", "must be plain or C, not '" + name + "'");
-  if (approach.approach != FreeMarkingApproach::C) throw InvalidArgument("point_rule", "C needs the map's approach C (its tolerances)");
-  return FreeMarkingRule::approach_c(approach.c_tolerances);
+  if (name != "C" && name != "keep") throw InvalidArgument("point_rule", "must be plain, C or keep, not '" + name + "'");
+  if (approach.approach != FreeMarkingApproach::C) throw InvalidArgument("point_rule", name + " needs the map's approach C (its tolerances)");
+  return name == "C" ? FreeMarkingRule::approach_c(approach.c_tolerances) : FreeMarkingRule::approach_c_keeping_occupied(approach.c_tolerances);
 }
 
 // The points' parameters of the request; a step of 0 becomes the cell at Z_max,F (ERR-4.20).

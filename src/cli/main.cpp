@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
   map->add_option("--z-min", fusion_request.z_min_m, "--fusion: Z_min of eq. 4.14 in metres")->capture_default_str();
   map->add_option("--combination", fusion_request.combination, "--fusion: how η_d and η(Z) combine, product or minimum")
       ->capture_default_str();
-  map->add_option("--point-rule", fusion_request.point_rule, "--fusion: the approximated points' rule, C (the map's tolerances) or plain")
+  map->add_option("--point-rule", fusion_request.point_rule, "--fusion: the approximated points' rule, C (the map's tolerances), keep (C, never lowering an occupied cell) or plain")
       ->capture_default_str();
   map->add_option("--fusion-scans", fusion_request.buffered_scans, "--fusion: scans in the laser buffer (n_buf)")->capture_default_str();
   map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
@@ -199,6 +199,8 @@ int main(int argc, char** argv) {
   validate->add_option("--camera-step", validate_request.camera_step_px, "OT_G: sample every this many pixels of the true range images")
       ->capture_default_str();
   validate->add_option("--tree-height", validate_request.tree_height, "h of n = 8^h in eq. 4.16 (ERR-4.14), 1 to 16")
+      ->capture_default_str();
+  validate->add_option("--point-rule", validate_request.point_rule, "The approximated points' rule: C, keep or plain (as fovx map)")
       ->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);

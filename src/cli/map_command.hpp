@@ -15,7 +15,7 @@ struct FusionRequest {
   double z_min_m = 10.0;   ///< Z_min of EQ-4.14
   std::string combination = "product";  ///< or "minimum" (ERR-4.16)
   int buffered_scans = 9;  ///< n_buf of the laser buffer
-  std::string point_rule = "C";  ///< the p̃ rays' free-marking rule: C with the map's tolerances (ERR-4.19), or plain
+  std::string point_rule = "C";  ///< the p̃ rays' free-marking rule: C with the map's tolerances (ERR-4.19), keep, or plain
 };
 
 struct MapRequest {

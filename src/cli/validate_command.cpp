@@ -302,6 +302,7 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
   MapRequest map_request;
   map_request.dataset_dir = request.dataset_dir;
   map_request.fusion = FusionRequest{};
+  map_request.fusion->point_rule = request.point_rule;
   const std::unique_ptr<FusionSetup> setup = fusion_setup(map_request, err);
   if (!setup->data.truth) throw FileError(request.dataset_dir, 0, "", "has no truth/: validation needs the simulator's ground truth");
   fs::create_directories(request.out_dir);

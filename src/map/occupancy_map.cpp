@@ -63,7 +63,9 @@ void OccupancyMap::integrate_ray(const Vec3& origin_o, const Vec3& end_o, const 
   std::vector<CellUpdate> applied;
   applied.reserve(updates.size());
   for (std::size_t k = 0; k < updates.size(); ++k) {
-    if (outcome.applied[k]) applied.push_back(updates[k]);
+    if (!outcome.applied[k]) continue;
+    if (rule.keep_occupied && updates[k].p < p_unknown_ && is_occupied(octree_key(updates[k].key))) continue;
+    applied.push_back(updates[k]);
   }
   integrate_updates(applied);
 }

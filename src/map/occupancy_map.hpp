@@ -18,9 +18,13 @@ namespace fovx {
 struct FreeMarkingRule {
   bool conditional = false;           ///< false: every update (plain); true: the automaton of approach C
   FreeMarkingTolerances tolerances;   ///< approach C's th_free, th_occ
+  bool keep_occupied = false;         ///< also drop every update below p_unknown on a cell occupied before the ray
 
   static FreeMarkingRule plain() { return {}; }
-  static FreeMarkingRule approach_c(FreeMarkingTolerances tolerances) { return {true, tolerances}; }
+  static FreeMarkingRule approach_c(FreeMarkingTolerances tolerances) { return {true, tolerances, false}; }
+  /// Approach C whose rays never lower a cell the map holds occupied: the approximated points of §4.5
+  /// cannot overrule what is there (ERR-4.19's option "keep").
+  static FreeMarkingRule approach_c_keeping_occupied(FreeMarkingTolerances tolerances) { return {true, tolerances, true}; }
 };
 
 /// Whether the map keeps the set of its occupied cells (approach C needs it; plain mapping does not pay for it).

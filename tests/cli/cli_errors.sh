@@ -104,7 +104,7 @@ fi
 expect_failure "map --fusion: a negative step" "argument 'fusion_step'" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --fusion-step -0.1
 expect_failure "map --fusion: Z_min of 0" "argument 'z_min'" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --z-min 0
 expect_failure "map --fusion: an unknown combination" "argument 'combination': must be product or minimum" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --combination sum
-expect_failure "map --fusion: an unknown point rule" "argument 'point_rule': must be plain or C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --point-rule A
+expect_failure "map --fusion: an unknown point rule" "argument 'point_rule': must be plain, C or keep" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --point-rule A
 expect_failure "map --fusion: rule C on a plain map" "C needs the map's approach C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --preset plain
 expect_failure "map --fusion: not a dataset" "none: is not a directory" "" map "$tmp/none" -o "$tmp/f.bt" --fusion
 summary=$("$fovx" map "$tmp/sim" -o "$tmp/fused_map/f.bt" --fusion 2>/dev/null)

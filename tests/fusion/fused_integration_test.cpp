@@ -175,6 +175,25 @@ TEST_CASE("with approach C a point ray that ends just behind a laser-occupied ce
   }
 }
 
+TEST_CASE("a point ray running far beyond a laser-occupied cell lowers it with approach C, not with keep", "[ALG-fused-integration][ERR-4.19][analytic]") {
+  // As above, but the point ray ends in [8, 8.5): five free cells behind the occupied one, more than
+  // th_free = 2, so approach C(4) applies p_free = 0.4 there; keep drops that update and still adds the
+  // ray's own hit at its end.
+  const octomap::OcTree grid(0.5);
+  const octomap::OcTreeKey key = grid.coordToKey(5.25, 0.25, 0.25), end = grid.coordToKey(8.25, 0.25, 0.25);
+  const InverseSensorModel point = approximated_point_model(kLaser, 0.03, 0.5 * kLaser.eta, 30.0);
+  const double l08 = std::log(0.8 / 0.2), l04 = std::log(0.4 / 0.6);
+  for (const bool keep : {false, true}) {
+    OccupancyMap map(0.5, true, OccupiedCellTracking::on);
+    for (int k = 0; k < 2; ++k) map.integrate_ray(Vec3(0, 0.25, 0.25), Vec3(5.25, 0.25, 0.25), kLaser, FreeMarkingRule::approach_c(approach_c_preset(4)));
+    const FreeMarkingRule rule = keep ? FreeMarkingRule::approach_c_keeping_occupied(approach_c_preset(4)) : FreeMarkingRule::approach_c(approach_c_preset(4));
+    integrate_point_rays(map, {PointRay{Vec3(0, 0.25, 0.25), Vec3(8.2, 0.25, 0.25), point, 0, 0}}, rule);
+    CHECK(map.tree().search(key)->getLogOdds() == Approx(keep ? 2 * l08 : 2 * l08 + l04).epsilon(1e-6));
+    REQUIRE(map.tree().search(end) != nullptr);
+    CHECK(map.tree().search(end)->getLogOdds() > 0.0f);
+  }
+}
+
 TEST_CASE("the map's sampling step is the cell seen at Z_max,F", "[ALG-fused-integration][ERR-4.20][analytic]") {
   CHECK(map_sampling_step_rad(0.5, 30.0) == 0.5 / 30.0);
   CHECK_THROWS_WITH(map_sampling_step_rad(0.0, 30.0), Catch::Contains("resolution_m"));

@@ -95,7 +95,8 @@ std::vector<Variant> variants() {
   FusionModelParameters full;
   full.step_rad = kResolution / 30.0;
   full.point_rule = FreeMarkingRule::approach_c(approach_preset("C4").c_tolerances);
-  FusionModelParameters no_d = full, no_z = full, none = full, plain = full;
+  FusionModelParameters no_d = full, no_z = full, none = full, plain = full, keep = full;
+  keep.point_rule = FreeMarkingRule::approach_c_keeping_occupied(approach_preset("C4").c_tolerances);
   no_d.reduce_by_distance = false;
   no_z.reduce_by_range = false;
   none.reduce_by_distance = none.reduce_by_range = false;
@@ -104,7 +105,7 @@ std::vector<Variant> variants() {
   plain_none.point_rule = FreeMarkingRule::plain();
   return {{"laser_only", false, full},      {"fused", true, full},        {"without_eta_d", true, no_d},
           {"without_eta_z", true, no_z},    {"without_both", true, none}, {"plain_points", true, plain},
-          {"plain_points_without_both", true, plain_none}};
+          {"plain_points_without_both", true, plain_none}, {"keep_occupied", true, keep}};
 }
 
 }  // namespace

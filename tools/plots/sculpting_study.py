@@ -29,7 +29,7 @@ with open(out_dir / "sculpting_study.csv") as f:
 
 style = {"laser_only": ("black", "--"), "fused": ("tab:red", "-"), "without_eta_d": ("tab:blue", "-"),
          "without_eta_z": ("tab:orange", ":"), "without_both": ("tab:purple", "-"), "plain_points": ("tab:green", "-."),
-         "plain_points_without_both": ("tab:olive", ":")}
+         "plain_points_without_both": ("tab:olive", ":"), "keep_occupied": ("tab:brown", "--")}
 fig, axes = plt.subplots(1, 2, figsize=(13, 4.5))
 for name, s in series.items():
     colour, line = style.get(name, ("grey", "-"))
