@@ -101,6 +101,7 @@ add_library(fovx
   conformance/vector_runner.cpp
   trace/spec_index.cpp
   trace/coverage.cpp
+  trace/id_dossier.cpp
 )
 target_include_directories(fovx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fovx SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})

@@ -86,6 +86,8 @@ endif()
 catch_discover_tests(fovx_tests EXTRA_ARGS --warn NoTests)
 
 add_test(NAME traceability COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR})
+add_test(NAME trace_EQ-2.20 COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR} EQ-2.20)
+add_test(NAME trace_EQ-3.6 COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR} EQ-3.6)
 add_test(NAME conformance_vectors COMMAND fovx_cli conform ${PROJECT_SOURCE_DIR}/fixtures/vectors)
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:fovx_cli>
                                     ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -18,6 +18,7 @@
 #include "conformance/vector_runner.hpp"
 #include "core/invalid_argument.hpp"
 #include "trace/coverage.hpp"
+#include "trace/id_dossier.hpp"
 
 namespace {
 
@@ -68,6 +69,16 @@ int run_conform(const std::vector<std::string>& files) {
   return counts.failed == 0 ? 0 : 1;
 }
 
+int run_trace_id(const std::string& root, const std::string& id) {
+  const auto dossier = fovx::trace::id_dossier(root, id);
+  if (!dossier) {
+    std::cerr << "fovx trace: " << root << "/spec defines no entry '" << id << "'\n";
+    return 2;
+  }
+  fovx::trace::print_dossier(*dossier, root, std::cout);
+  return dossier->missing.empty() ? 0 : 1;
+}
+
 int run_trace(const std::string& root) {
   const auto report = fovx::trace::coverage_of(root);
   fovx::trace::print_coverage(report, std::cout);
@@ -102,6 +113,8 @@ int main(int argc, char** argv) {
   std::string trace_root = FOVX_SOURCE_DIR;
   auto* trace = app.add_subcommand("trace", "Print the spec coverage table; fails when traceability is broken");
   trace->add_option("--root", trace_root, "Project root holding spec/, src/, tests/, fixtures/")->capture_default_str();
+  std::string trace_id;
+  trace->add_option("id", trace_id, "An EQ- or ALG- ID: its spec entry, errata, functions, tests and vectors on one screen");
 
   fovx::cli::EdgesRequest edges_request;
   double edges_low = 0.0, edges_high = 0.0;
@@ -227,7 +240,7 @@ int main(int argc, char** argv) {
     }
     if (*conform) return run_conform(vector_files);
     if (*edges) return fovx::cli::run_edges(edges_request, std::cout, std::cerr);
-    if (*trace) return run_trace(trace_root);
+    if (*trace) return trace_id.empty() ? run_trace(trace_root) : run_trace_id(trace_root, trace_id);
     if (*simulate) return fovx::cli::run_simulate(simulate_request, std::cout, std::cerr);
     if (*dataset_check) return fovx::cli::run_dataset_check(dataset_dir, std::cout, std::cerr);
     if (*calibrate) return fovx::cli::run_calibrate(calibrate_request, std::cout, std::cerr);

@@ -85,6 +85,7 @@ expect_failure "calibrate: not a dataset" "none: is not a directory" "" calibrat
 expect_failure "fuse: no frame chosen" "give --frame N, --time T or --all" "" fuse "$tmp/sim" -o "$tmp/fused"
 expect_failure "fuse: a frame beyond the last" "argument 'frame': must lie in [0, 9)" "" fuse "$tmp/sim" -o "$tmp/fused" --frame 9
 expect_failure "fuse: not a dataset" "none: is not a directory" "" fuse "$tmp/none" -o "$tmp/fused" --all
+expect_failure "trace: an unknown ID" "spec defines no entry 'EQ-9.99'" "" trace EQ-9.99
 expect_failure "validate: not a dataset" "none: is not a directory" "" validate "$tmp/none" -o "$tmp/validation"
 expect_failure "validate: a camera step of 0" "argument 'camera_step': must be at least 1" "" validate "$tmp/sim" -o "$tmp/validation" --camera-step 0
 expect_failure "validate: a tree of height 17" "argument 'tree_height': must lie in [1, 16]" "" validate "$tmp/sim" -o "$tmp/validation" --tree-height 17
@@ -125,5 +126,5 @@ if [ ! -s "$tmp/validation/curves.csv" ] || ! cmp -s "$tmp/fused_map/sim.bt" "$t
   echo "FAIL: fovx validate's OT_F or OT_T differs from fovx map --fusion's maps"; failures=$((failures + 1))
 fi
 
-echo "$((46 - failures)) passed, $failures failed"
+echo "$((47 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "trace/coverage.hpp"
+#include "trace/id_dossier.hpp"
 #include "trace/spec_index.hpp"
 
 namespace fs = std::filesystem;
@@ -107,4 +108,36 @@ TEST_CASE("traceability: planned errata are listed, not checked, and an empty ro
   CHECK(report.planned[0].rfind("EQ-9.3 — later (spec/9.1-demo.md:", 0) == 0);
   const auto empty = fovx::trace::coverage_of(fs::temp_directory_path() / "fovx_trace_test_no_such_project");
   CHECK(has_problem(empty, "no spec section files found"));
+}
+
+TEST_CASE("fovx trace ID: the entry, its errata, functions, tests and vectors, and what is missing", "[trace]") {
+  const fs::path root = synthetic_project("dossier");
+  const auto complete = fovx::trace::id_dossier(root, "EQ-9.1");
+  REQUIRE(complete.has_value());
+  CHECK(complete->entry.title == "complete");
+  CHECK(complete->spec_text == std::vector<std::string>{"see ERR-9.1"});
+  CHECK(complete->errata == std::vector<std::string>{"ERR-9.1 — something"});
+  REQUIRE(complete->functions.size() == 1);
+  CHECK(complete->functions[0].signature == "int f()");
+  CHECK(complete->functions[0].where.line == 1);
+  REQUIRE(complete->tests.size() == 2);
+  CHECK(complete->tests[0].title == "a");
+  CHECK(complete->tests[0].kind == "analytic");
+  CHECK(complete->tests[1].kind == "property");
+  REQUIRE(complete->vectors.size() == 1);
+  CHECK(complete->vectors[0].vectors == 3);
+  CHECK(complete->vectors[0].source == "test");
+  CHECK(complete->eval_call == "fovx eval EQ-9.1 <<< '{}'");
+  CHECK(complete->missing.empty());
+  std::ostringstream screen;
+  fovx::trace::print_dossier(*complete, root, screen);
+  CHECK(screen.str().find("src/m/f.hpp:1  int f()") != std::string::npos);
+  CHECK(screen.str().find("traceability: complete") != std::string::npos);
+
+  const auto partial = fovx::trace::id_dossier(root, "EQ-9.2");
+  REQUIRE(partial.has_value());
+  CHECK(partial->missing == std::vector<std::string>{"a [property] test", "3 conformance vectors"});
+  CHECK(partial->errata.empty());
+  CHECK(fovx::trace::id_dossier(root, "EQ-9.3")->missing.front() == "everything: the entry is planned");
+  CHECK_FALSE(fovx::trace::id_dossier(root, "EQ-9.7").has_value());
 }
