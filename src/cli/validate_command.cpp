@@ -207,9 +207,8 @@ json fit_json(const GroundPlaneFit& f) {
 
 // The cells OT_T holds occupied and the final OT_F does not, each with what the fused map holds there and
 // whether it lies on E_G or a true surface: the explanation the check n_Hi = n_Tr asks for.
-json missing_cells(const fs::path& file, const ValidationMaps& maps, const OccupiedCells& ot_t, const GroundSignal& ground,
-                   const OccupiedCells& ot_g) {
-  const OccupiedCells fused = occupied_cells(*maps.ot_f);
+json missing_cells(const fs::path& file, const ValidationMaps& maps, const OccupiedCells& ot_t, const OccupiedCells& fused,
+                   const GroundSignal& ground, const OccupiedCells& ot_g) {
   std::ofstream csv(file);
   csv << std::setprecision(10) << "north_m,east_m,down_m,fused_state,fused_log_odds,on_ground_plane,on_true_surface\n";
   long long free_cells = 0, unknown = 0, on_plane = 0, on_truth = 0, count = 0;
@@ -309,7 +308,7 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
 
   const sim::Scene scene = sim::load_scene(setup->data.truth->scene_file);
   const ValidationMaps maps = validation_maps(*setup, err);
-  const OccupiedCells ot_t = occupied_cells(*maps.ot_t);
+  const OccupiedCells ot_t = occupied_cells(*maps.ot_t), ot_f = occupied_cells(*maps.ot_f);
   const GroundSignal ground = ground_signal(*setup, scene, maps, ot_t);
   const OccupiedCells ot_g = truth_signal(*setup, request.camera_step_px, ot_t.resolution_m);
   const std::vector<DetectionRow> rows = detection_curves(maps.increments, ValidationSignals{ot_t, ground.ot_s, ot_g}, request.tree_height);
@@ -343,8 +342,8 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
                      {"end", {{"t_s", end.t_s}, {"t_l", table_json(end.t_l)}, {"t_f", table_json(end.t_f)}, {"s_f", table_json(end.s_f)},
                               {"n_pl", end.n_pl()}, {"d_s_f_printed", printed_d_prime_s_f(end)},
                               {"g_l", table_json(*end.g_l)}, {"g_f", table_json(*end.g_f)}}},
-                     {"objects", objects_json(scene, ot_g, ot_t, occupied_cells(*maps.ot_f), end.t_l.n)},
-                     {"missing_laser_cells", missing_cells(dir / "missing_laser_cells.csv", maps, ot_t, ground, ot_g)},
+                     {"objects", objects_json(scene, ot_g, ot_t, ot_f, end.t_l.n)},
+                     {"missing_laser_cells", missing_cells(dir / "missing_laser_cells.csv", maps, ot_t, ot_f, ground, ot_g)},
                      {"checks", checks_json},
                      {"figures", figures_json},
                      {"fusion", {{"point_rays", maps.fusion.point_rays}, {"exposures", maps.fusion.exposures}}},

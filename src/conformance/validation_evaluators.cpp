@@ -37,9 +37,23 @@ octomap::OcTree tree_from(Inputs& in, const std::string& name, double resolution
   return tree;
 }
 
-json contingency_table_eval(Inputs& in) {
+// Flat x, y, z triples of points in o.
+std::vector<Vec3> points_from(Inputs& in, const std::string& name) {
+  const std::vector<double> flat = in.numbers(name);
+  if (flat.size() % 3 != 0) throw ProtocolError("'" + name + "' must hold x, y, z triples");
+  std::vector<Vec3> points;
+  for (std::size_t k = 0; k < flat.size(); k += 3) points.emplace_back(flat[k], flat[k + 1], flat[k + 2]);
+  return points;
+}
+
+double positive_resolution(Inputs& in) {
   const double resolution = in.number("resolution_m");
   if (!(resolution > 0.0)) throw InvalidArgument("resolution_m", "must be > 0");
+  return resolution;
+}
+
+json contingency_table_eval(Inputs& in) {
+  const double resolution = positive_resolution(in);
   const octomap::OcTree test = tree_from(in, "test_cells", resolution);
   const octomap::OcTree signal = tree_from(in, "signal_cells", resolution);
   const std::string volume = in.text("volume");
@@ -72,28 +86,9 @@ json sensitivity_index_eval(Inputs& in) {
 }
 
 json ground_plane_eval(Inputs& in) {
-  const std::vector<double> flat = in.numbers("ground_hits_o_m");
-  if (flat.size() % 3 != 0) throw ProtocolError("'ground_hits_o_m' must hold x, y, z triples");
-  std::vector<Vec3> hits;
-  for (std::size_t k = 0; k < flat.size(); k += 3) hits.emplace_back(flat[k], flat[k + 1], flat[k + 2]);
-  const GroundPlaneFit fit = ground_plane_fit(hits, in.integer("total_hits"));
+  const GroundPlaneFit fit = ground_plane_fit(points_from(in, "ground_hits_o_m"), in.integer("total_hits"));
   return json{{"centroid_m", to_json(fit.plane.centroid)}, {"count", fit.count}, {"share", fit.share},
               {"max_m", fit.max_m}, {"median_m", fit.median_m}, {"upper_quartile_m", fit.upper_quartile_m}};
-}
-
-// Flat x, y, z triples of points in o.
-std::vector<Vec3> points_from(Inputs& in, const std::string& name) {
-  const std::vector<double> flat = in.numbers(name);
-  if (flat.size() % 3 != 0) throw ProtocolError("'" + name + "' must hold x, y, z triples");
-  std::vector<Vec3> points;
-  for (std::size_t k = 0; k < flat.size(); k += 3) points.emplace_back(flat[k], flat[k + 1], flat[k + 2]);
-  return points;
-}
-
-double positive_resolution(Inputs& in) {
-  const double resolution = in.number("resolution_m");
-  if (!(resolution > 0.0)) throw InvalidArgument("resolution_m", "must be > 0");
-  return resolution;
 }
 
 // The cells the ground plane cuts in the columns whose centres lie in north_m × east_m, as their centres
