@@ -102,6 +102,7 @@ add_library(fovx
   trace/spec_index.cpp
   trace/coverage.cpp
   trace/id_dossier.cpp
+  trace/trace_site.cpp
 )
 target_include_directories(fovx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(fovx SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
@@ -122,6 +123,7 @@ add_executable(fovx_cli
   cli/fusion_setup.cpp
   cli/fused_map_command.cpp
   cli/validate_command.cpp
+  cli/trace_command.cpp
   cli/calibrate_command.cpp
   cli/fuse_command.cpp
   cli/fuse_pictures.cpp

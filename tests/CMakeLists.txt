@@ -13,6 +13,7 @@ add_executable(fovx_tests
   geometry/principal_components_test.cpp
   conformance/vector_runner_test.cpp
   trace/coverage_test.cpp
+  trace/trace_site_test.cpp
   sensors/laser_physics_test.cpp
   sensors/beam_model_test.cpp
   sensors/inverse_sensor_model_test.cpp
@@ -88,6 +89,11 @@ catch_discover_tests(fovx_tests EXTRA_ARGS --warn NoTests)
 add_test(NAME traceability COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR})
 add_test(NAME trace_EQ-2.20 COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR} EQ-2.20)
 add_test(NAME trace_EQ-3.6 COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR} EQ-3.6)
+# An equation number as the dissertation prints it finds its entry.
+add_test(NAME trace_tag_4.13 COMMAND fovx_cli trace --root ${PROJECT_SOURCE_DIR} "\\tag{4.13}")
+set_tests_properties(trace_tag_4.13 PROPERTIES PASS_REGULAR_EXPRESSION "EQ-4.13 — pixels per metre")
+add_test(NAME trace_site_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/trace_site_browser.sh $<TARGET_FILE:fovx_cli>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/trace_site_browser)
 add_test(NAME conformance_vectors COMMAND fovx_cli conform ${PROJECT_SOURCE_DIR}/fixtures/vectors)
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:fovx_cli>
                                     ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -13,12 +13,11 @@
 #include "cli/fuse_command.hpp"
 #include "cli/map_command.hpp"
 #include "cli/simulate_command.hpp"
+#include "cli/trace_command.hpp"
 #include "cli/validate_command.hpp"
 #include "conformance/registry.hpp"
 #include "conformance/vector_runner.hpp"
 #include "core/invalid_argument.hpp"
-#include "trace/coverage.hpp"
-#include "trace/id_dossier.hpp"
 
 namespace {
 
@@ -69,22 +68,6 @@ int run_conform(const std::vector<std::string>& files) {
   return counts.failed == 0 ? 0 : 1;
 }
 
-int run_trace_id(const std::string& root, const std::string& id) {
-  const auto dossier = fovx::trace::id_dossier(root, id);
-  if (!dossier) {
-    std::cerr << "fovx trace: " << root << "/spec defines no entry '" << id << "'\n";
-    return 2;
-  }
-  fovx::trace::print_dossier(*dossier, root, std::cout);
-  return dossier->missing.empty() ? 0 : 1;
-}
-
-int run_trace(const std::string& root) {
-  const auto report = fovx::trace::coverage_of(root);
-  fovx::trace::print_coverage(report, std::cout);
-  return report.problems.empty() ? 0 : 1;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,11 +93,15 @@ int main(int argc, char** argv) {
   auto* conform = app.add_subcommand("conform", "Run conformance vector files (.jsonl) or directories of them");
   conform->add_option("files", vector_files, "Vector files or directories")->required();
 
-  std::string trace_root = FOVX_SOURCE_DIR;
+  fovx::cli::TraceRequest trace_request;
+  std::string trace_root = FOVX_SOURCE_DIR, trace_html, trace_seed;
   auto* trace = app.add_subcommand("trace", "Print the spec coverage table; fails when traceability is broken");
   trace->add_option("--root", trace_root, "Project root holding spec/, src/, tests/, fixtures/")->capture_default_str();
-  std::string trace_id;
-  trace->add_option("id", trace_id, "An EQ- or ALG- ID: its spec entry, errata, functions, tests and vectors on one screen");
+  trace->add_option("query", trace_request.query,
+                    "An EQ- or ALG- ID, or an equation number as printed ((2.20), \\tag{4.13}, eq. 4.13): its dissertation "
+                    "lines, spec entry, errata, functions, tests and vectors on one screen");
+  trace->add_option("--html", trace_html, "Write the whole trace as a static site into this directory (index.html)");
+  trace->add_option("--seed", trace_seed, "The dissertation's text (default: ROOT/../shared/seed/000_512325ba376726f9.txt when it exists)");
 
   fovx::cli::EdgesRequest edges_request;
   double edges_low = 0.0, edges_high = 0.0;
@@ -240,7 +227,12 @@ int main(int argc, char** argv) {
     }
     if (*conform) return run_conform(vector_files);
     if (*edges) return fovx::cli::run_edges(edges_request, std::cout, std::cerr);
-    if (*trace) return trace_id.empty() ? run_trace(trace_root) : run_trace_id(trace_root, trace_id);
+    if (*trace) {
+      trace_request.root = trace_root;
+      trace_request.html_dir = trace_html;
+      trace_request.seed = trace_seed;
+      return fovx::cli::run_trace(trace_request, std::cout, std::cerr);
+    }
     if (*simulate) return fovx::cli::run_simulate(simulate_request, std::cout, std::cerr);
     if (*dataset_check) return fovx::cli::run_dataset_check(dataset_dir, std::cout, std::cerr);
     if (*calibrate) return fovx::cli::run_calibrate(calibrate_request, std::cout, std::cerr);

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <regex>
+#include <set>
 
 #include "trace/coverage.hpp"
 
@@ -12,13 +13,6 @@ namespace fovx::trace {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> lines_of(const fs::path& file) {
-  std::vector<std::string> lines;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 bool is_heading(const std::string& line) { return line.rfind("#", 0) == 0; }
 
@@ -43,35 +37,42 @@ std::string section_reference(const SpecEntry& e) {
   return reference;
 }
 
-bool names_id(const std::string& text, const std::string& id) {
-  const std::regex whole("(^|[^A-Za-z0-9.-])" + std::regex_replace(id, std::regex(R"([.])"), R"(\.)") + "([^A-Za-z0-9-]|\\.?$|\\.[^0-9])");
-  return std::regex_search(text, whole);
+// The ID as a whole word: EQ-2.2 is not found in EQ-2.20, nor ERR-4.1 in ERR-4.10.
+std::regex whole_id_pattern(const std::string& id) {
+  return std::regex("(^|[^A-Za-z0-9.-])" + std::regex_replace(id, std::regex(R"([.])"), R"(\.)") + "([^A-Za-z0-9-]|\\.?$|\\.[^0-9])");
+}
+
+std::vector<ErratumText> read_errata(const fs::path& errata_file) {
+  const std::regex heading(R"(^## (ERR-\d+\.\d+)\s*(?:—\s*)?(.*)$)");
+  std::vector<ErratumText> errata;
+  for (const std::string& line : lines_of(errata_file)) {
+    std::smatch m;
+    if (std::regex_search(line, m, heading)) {
+      errata.push_back(ErratumText{m[1], m[2], {}});
+    } else if (line.rfind("## ", 0) == 0 || line.rfind("# ", 0) == 0) {
+      errata.push_back(ErratumText{});
+    } else if (!errata.empty()) {
+      errata.back().lines.push_back(line);
+    }
+  }
+  std::erase_if(errata, [](const ErratumText& e) { return e.id.empty(); });
+  return errata;
 }
 
 // The errata the entry cites, and those whose own text names the ID.
-std::vector<std::string> touching_errata(const fs::path& spec_dir, const std::vector<std::string>& text, const std::string& id) {
-  const std::regex heading(R"(^## (ERR-\d+\.\d+)\s*(?:—\s*)?(.*)$)");
-  std::string joined;
-  for (const std::string& line : text) joined += line + "\n";
-  std::vector<std::string> errata;
-  std::string current, title;
-  bool named = false;
-  const auto close = [&] {
-    if (!current.empty() && (named || names_id(joined, current))) errata.push_back(current + " — " + title);
-  };
-  for (const std::string& line : lines_of(spec_dir / "errata.md")) {
-    std::smatch m;
-    if (std::regex_search(line, m, heading)) {
-      close();
-      current = m[1];
-      title = m[2];
-      named = false;
-    } else if (!current.empty() && names_id(line, id)) {
-      named = true;
-    }
+std::vector<std::string> touching_errata(const std::vector<ErratumText>& errata, const std::vector<std::string>& text, const std::string& id) {
+  static const std::regex erratum_id(R"(ERR-\d+\.\d+)");
+  std::set<std::string> cited;
+  for (const std::string& line : text) {
+    for (std::sregex_iterator it(line.begin(), line.end(), erratum_id), end; it != end; ++it) cited.insert((*it)[0]);
   }
-  close();
-  return errata;
+  const std::regex self = whole_id_pattern(id);
+  std::vector<std::string> touching;
+  for (const ErratumText& e : errata) {
+    const bool named = std::any_of(e.lines.begin(), e.lines.end(), [&](const std::string& line) { return std::regex_search(line, self); });
+    if (named || cited.contains(e.id)) touching.push_back(e.id + " — " + e.title);
+  }
+  return touching;
 }
 
 // The declaration after a "/// spec:" line: the next lines that are not comments, up to ';' or '{'.
@@ -108,8 +109,7 @@ double largest_number(const nlohmann::json& tol) {
   return largest;
 }
 
-std::vector<VectorFileSummary> vector_files(const fs::path& vectors_dir, const std::string& id, std::string& eval_call) {
-  std::vector<VectorFileSummary> files;
+std::vector<VectorFileRecords> read_vector_records(const fs::path& vectors_dir) {
   std::vector<fs::path> paths;
   if (fs::is_directory(vectors_dir)) {
     for (const auto& entry : fs::directory_iterator(vectors_dir)) {
@@ -117,30 +117,50 @@ std::vector<VectorFileSummary> vector_files(const fs::path& vectors_dir, const s
     }
   }
   std::sort(paths.begin(), paths.end());
+  std::vector<VectorFileRecords> files;
   for (const fs::path& path : paths) {
-    VectorFileSummary s;
-    s.file = path.string();
+    VectorFileRecords f{path.string(), "", {}};
     for (const std::string& line : lines_of(path)) {
       const nlohmann::json v = nlohmann::json::parse(line, nullptr, false);
       if (!v.is_object()) continue;
-      if (v.contains("header") && v["header"].is_object()) s.source = v["header"].value("source", "");
-      if (v.value("id", "") != id) continue;
+      if (v.contains("header") && v["header"].is_object()) f.source = v["header"].value("source", "");
+      if (!v.contains("id") || !v["id"].is_string()) continue;
+      VectorRecord r{v["id"], v.contains("error"), v.contains("in") ? v["in"].dump() : "", 0.0, ""};
+      if (v.contains("tol") && v["tol"].is_object()) {
+        r.largest_tolerance = largest_number(v["tol"]);
+        r.tolerance_why = v["tol"].value("why", "");
+      }
+      f.vectors.push_back(std::move(r));
+    }
+    files.push_back(std::move(f));
+  }
+  return files;
+}
+
+std::vector<VectorFileSummary> vector_files(const std::vector<VectorFileRecords>& files, const std::string& id, std::string& eval_call) {
+  std::vector<VectorFileSummary> summaries;
+  for (const VectorFileRecords& f : files) {
+    VectorFileSummary s;
+    s.file = f.file;
+    s.source = f.source;
+    for (const VectorRecord& v : f.vectors) {
+      if (v.id != id) continue;
       ++s.vectors;
-      if (v.contains("error")) {
+      if (v.error) {
         ++s.error_vectors;
         continue;
       }
       // The shortest value vector makes the call to try.
-      const std::string call = v.contains("in") ? "fovx eval " + id + " <<< '" + v["in"].dump() + "'" : "";
+      const std::string call = v.in_json.empty() ? "" : "fovx eval " + id + " <<< '" + v.in_json + "'";
       if (!call.empty() && (eval_call.empty() || call.size() < eval_call.size())) eval_call = call;
-      if (v.contains("tol") && v["tol"].is_object() && largest_number(v["tol"]) >= s.largest_tolerance) {
-        s.largest_tolerance = largest_number(v["tol"]);
-        s.largest_tolerance_why = v["tol"].value("why", "");
+      if (v.largest_tolerance >= s.largest_tolerance) {
+        s.largest_tolerance = v.largest_tolerance;
+        s.largest_tolerance_why = v.tolerance_why;
       }
     }
-    if (s.vectors > 0) files.push_back(s);
+    if (s.vectors > 0) summaries.push_back(s);
   }
-  return files;
+  return summaries;
 }
 
 std::string kind_of(const Citation& c) {
@@ -165,34 +185,95 @@ std::vector<std::string> missing_of(const IdDossier& d) {
   return missing;
 }
 
+// At most max_bytes of text, not cutting a UTF-8 sequence.
+std::string utf8_prefix(const std::string& text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes) return text;
+  std::size_t end = max_bytes;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+  return text.substr(0, end);
+}
+
 std::string relative(const std::string& file, const fs::path& root) { return fs::relative(file, root).string(); }
 
 }  // namespace
 
-std::optional<IdDossier> id_dossier(const fs::path& root, const std::string& id) {
-  const SpecIndex spec = read_spec(root / "spec");
-  const auto entry = std::find_if(spec.entries.begin(), spec.entries.end(), [&](const SpecEntry& e) { return e.id == id; });
-  if (entry == spec.entries.end()) return std::nullopt;
+TraceSources read_trace_sources(const fs::path& root, const fs::path& seed_file) {
+  TraceSources sources;
+  sources.root = root;
+  sources.spec = read_spec(root / "spec");
+  sources.errata = read_errata(root / "spec" / "errata.md");
+  sources.code = read_code_citations(root / "src");
+  sources.tests = read_test_citations(root / "tests");
+  sources.vectors = read_vector_records(root / "fixtures" / "vectors");
+  if (!seed_file.empty() && fs::is_regular_file(seed_file)) {
+    sources.seed_file = seed_file;
+    sources.seed_lines = lines_of(seed_file);
+  }
+  return sources;
+}
+
+std::optional<IdDossier> id_dossier(const TraceSources& sources, const std::string& id) {
+  const std::vector<SpecEntry>& entries = sources.spec.entries;
+  const auto entry = std::find_if(entries.begin(), entries.end(), [&](const SpecEntry& e) { return e.id == id; });
+  if (entry == entries.end()) return std::nullopt;
   IdDossier d;
   d.entry = *entry;
   d.section_reference = section_reference(*entry);
   d.spec_text = entry_text(*entry);
-  d.errata = touching_errata(root / "spec", d.spec_text, id);
-  for (const Citation& c : read_code_citations(root / "src")) {
+  if (id.rfind("EQ-", 0) == 0) d.printed = seed_lines_printing(sources.seed_lines, id.substr(3));
+  d.errata = touching_errata(sources.errata, d.spec_text, id);
+  for (const Citation& c : sources.code) {
     if (c.id == id && c.implements) d.functions.push_back(FunctionSite{c.where, signature_after(c.where)});
   }
-  for (const Citation& c : read_test_citations(root / "tests")) {
+  for (const Citation& c : sources.tests) {
     if (c.id == id) d.tests.push_back(TestSite{c.where, test_title(c.where), kind_of(c)});
   }
-  d.vectors = vector_files(root / "fixtures" / "vectors", id, d.eval_call);
+  d.vectors = vector_files(sources.vectors, id, d.eval_call);
   d.missing = missing_of(d);
   return d;
+}
+
+std::optional<IdDossier> id_dossier(const fs::path& root, const std::string& id) { return id_dossier(read_trace_sources(root), id); }
+
+std::optional<std::string> equation_number_of(const std::string& query) {
+  static const std::regex forms(R"(^\s*(?:EQ-|(?:eqn?|equation|Gl|Gleichung)\.?\s*|\\tag\{|\()?\s*(\d+\.\d+)\s*[)}]?\s*$)",
+                                std::regex::icase);
+  std::smatch m;
+  if (!std::regex_match(query, m, forms)) return std::nullopt;
+  return std::string(m[1]);
+}
+
+std::vector<std::string> errata_naming_equation(const std::vector<ErratumText>& errata, const std::string& number) {
+  const std::regex whole("(^|[^0-9.])" + std::regex_replace(number, std::regex(R"([.])"), R"(\.)") + "([^0-9]|\\.?$|\\.[^0-9])");
+  std::vector<std::string> naming;
+  for (const ErratumText& e : errata) {
+    const bool named = std::regex_search(e.title, whole) ||
+                       std::any_of(e.lines.begin(), e.lines.end(), [&](const std::string& line) { return std::regex_search(line, whole); });
+    if (named) naming.push_back(e.id + " — " + e.title);
+  }
+  return naming;
+}
+
+std::vector<SeedLine> seed_lines_printing(const std::vector<std::string>& seed_lines, const std::string& number) {
+  const std::string parenthesised = "(" + number + ")", tagged = "\\tag{" + number + "}";
+  std::vector<SeedLine> display, prose;
+  for (std::size_t k = 0; k < seed_lines.size(); ++k) {
+    const std::string& line = seed_lines[k];
+    if (line.find(parenthesised) == std::string::npos && line.find(tagged) == std::string::npos) continue;
+    (line.rfind("$$", 0) == 0 ? display : prose).push_back(SeedLine{static_cast<int>(k) + 1, line});
+  }
+  display.insert(display.end(), prose.begin(), prose.end());
+  return display;
 }
 
 void print_dossier(const IdDossier& d, const fs::path& root, std::ostream& out) {
   const SpecEntry& e = d.entry;
   out << e.id << " — " << e.title << "\n";
   if (!d.section_reference.empty()) out << "  " << d.section_reference << "\n";
+  for (const SeedLine& printed : d.printed) {
+    const std::string shown = utf8_prefix(printed.text, 160);
+    out << "  printed (seed line " << printed.line << "): " << shown << (shown.size() < printed.text.size() ? " …" : "") << "\n";
+  }
   out << "spec: " << relative(e.where.file, root) << ":" << e.where.line << (e.planned ? " (planned)" : "") << "\n";
   for (const std::string& line : d.spec_text) out << "  | " << line << "\n";
   out << "errata (" << d.errata.size() << "):\n";

@@ -76,6 +76,12 @@ void read_section(const fs::path& file, SpecIndex& index) {
 
 }  // namespace
 
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::vector<std::string> lines;
+  for_each_line(file, [&](const std::string& line, int) { lines.push_back(line); });
+  return lines;
+}
+
 SpecIndex read_spec(const fs::path& spec_dir) {
   SpecIndex index;
   for (const fs::path& file : files_under(spec_dir, {".md"})) {

@@ -41,6 +41,9 @@ struct Citation {
   bool implements = false;  ///< code only: a "/// spec:" doc comment (not a header's "// spec:" line)
 };
 
+/// A text file's lines (none when it cannot be read).
+std::vector<std::string> lines_of(const std::filesystem::path& file);
+
 SpecIndex read_spec(const std::filesystem::path& spec_dir);
 std::vector<Citation> read_code_citations(const std::filesystem::path& src_dir);
 std::vector<Citation> read_test_citations(const std::filesystem::path& tests_dir);

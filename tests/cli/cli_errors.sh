@@ -4,11 +4,13 @@ set -u
 fovx="$1"
 data="$2"
 failures=0
+cases=0
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
 expect_failure() {  # expect_failure DESCRIPTION EXPECTED_TEXT STDIN ARGS...
   local description="$1" expected="$2" input="$3"
+  cases=$((cases + 1))
   shift 3
   local stderr status
   stderr=$(printf '%s' "$input" | "$fovx" "$@" 2>&1 >/dev/null)
@@ -32,6 +34,7 @@ expect_failure "latitude beyond 90" "argument 'lat_deg'" '{"lat0_deg": 0, "lon0_
 expect_failure "matrix of wrong shape" "must be a 3x3 array" '{"R_b_from_s": [[1, 0], [0, 1]]}' eval ALG-euler-from-rotation
 
 output=$("$fovx" eval EQ-2.4 <<<"$angles")
+cases=$((cases + 1))
 if [ "$output" != '{"R_b_from_s":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]],"R_printed":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]}' ]; then
   echo "FAIL: eval EQ-2.4 at zero angles printed: $output"; failures=$((failures + 1))
 fi
@@ -39,6 +42,7 @@ fi
 expect_failure "batch line out of domain" "stdin line 2: rejected: argument 'beam_diameter_m'" \
   $'{"beam_diameter_m": 1}\n{"beam_diameter_m": -2}\n' eval --jsonl EQ-2.21
 batch=$(printf '{"beam_diameter_m": 2}\n\n{"beam_diameter_m": 0}\n' | "$fovx" eval --jsonl EQ-2.21)
+cases=$((cases + 1))
 if [ "$batch" != $'{"spot_area_m2":3.141592653589793}\n{"spot_area_m2":0.0}' ]; then
   echo "FAIL: eval --jsonl printed: $batch"; failures=$((failures + 1))
 fi
@@ -46,12 +50,14 @@ fi
 expect_failure "edges: unreadable image" "cannot read an image from" "" edges "$data/no_such_image.png" -o "$tmp/x.png"
 expect_failure "edges: half a manual threshold pair" "give both --low and --high" "" edges "$data/step_and_disc_64x48.png" -o "$tmp/x.png" --low 5
 summary=$("$fovx" edges "$data/step_and_disc_64x48.png" -o "$tmp/edges.png" --stages "$tmp/stages")
+cases=$((cases + 1))
 if [ $? -ne 0 ] || [[ "$summary" != "T_l = "*"wrote $tmp/edges.png"* ]] || [ ! -s "$tmp/edges.png" ] || [ ! -s "$tmp/stages/7_threshold_histogram.png" ]; then
   echo "FAIL: fovx edges on a small image: $summary"; failures=$((failures + 1))
 fi
 
 report=$("$fovx" conform "$data/vectors-bad/mixed.jsonl")
 status=$?
+cases=$((cases + 1))
 if [ "$status" -eq 0 ] || [[ "$report" != *"mixed.jsonl:4: malformed vector"* ]] || [[ "$(tail -n 1 <<<"$report")" != "1 passed, 6 failed" ]]; then
   echo "FAIL: conform on a bad file: status $status, report: $report"; failures=$((failures + 1))
 fi
@@ -62,6 +68,7 @@ expect_failure "simulate: a variant of no scans" "zero.json:5: field 'scans': mu
 expect_failure "simulate: a picture frame beyond the last" "argument 'picture_frame': must lie in [0, 9)" "" simulate meadow-short -o "$tmp/sim" --picture-frame 9
 expect_failure "dataset check: no such directory" "is not a directory" "" dataset check "$tmp/none"
 summary=$("$fovx" simulate meadow-short -o "$tmp/meadow" --seed 3 2>&1)
+cases=$((cases + 1))
 if [ $? -ne 0 ] || [[ "$summary" != *"simulated meadow-short (seed 3)"*"12 scans"*"$tmp/meadow: ok"* ]]; then
   echo "FAIL: fovx simulate meadow-short: $summary"; failures=$((failures + 1))
 fi
@@ -74,6 +81,7 @@ expect_failure "map: no dataset" "give a dataset directory" "" map -o "$tmp/m.bt
 expect_failure "map --view: not a map" "cannot be read as an OctoMap .bt file" "" map --view "$tmp/zero.json" -o "$tmp/v.png"
 "$fovx" simulate meadow-short -o "$tmp/sim" > /dev/null 2>&1
 summary=$("$fovx" map "$tmp/sim" -o "$tmp/maps/short.bt" --preset C4 2>/dev/null)
+cases=$((cases + 1))
 if [ $? -ne 0 ] || [[ "$summary" != "mapped 12 scans"*"with C4 at 0.5 m"*"holes of"*"wrote $tmp/maps/short.bt"* ]] || [ ! -s "$tmp/maps/short.json" ] || [ ! -s "$tmp/maps/short.png" ]; then
   echo "FAIL: fovx map on meadow-short: $summary"; failures=$((failures + 1))
 fi
@@ -86,6 +94,8 @@ expect_failure "fuse: no frame chosen" "give --frame N, --time T or --all" "" fu
 expect_failure "fuse: a frame beyond the last" "argument 'frame': must lie in [0, 9)" "" fuse "$tmp/sim" -o "$tmp/fused" --frame 9
 expect_failure "fuse: not a dataset" "none: is not a directory" "" fuse "$tmp/none" -o "$tmp/fused" --all
 expect_failure "trace: an unknown ID" "spec defines no entry 'EQ-9.99'" "" trace EQ-9.99
+expect_failure "trace: an equation without an entry" "eq. 4.15 has no entry of its own; see ERR-4.1" "" trace '(4.15)'
+expect_failure "trace: a missing seed" "--seed $tmp/none.txt is not a readable file" "" trace EQ-2.20 --seed "$tmp/none.txt"
 expect_failure "validate: not a dataset" "none: is not a directory" "" validate "$tmp/none" -o "$tmp/validation"
 expect_failure "validate: a camera step of 0" "argument 'camera_step': must be at least 1" "" validate "$tmp/sim" -o "$tmp/validation" --camera-step 0
 expect_failure "validate: a tree of height 17" "argument 'tree_height': must lie in [1, 16]" "" validate "$tmp/sim" -o "$tmp/validation" --tree-height 17
@@ -96,6 +106,7 @@ cp -r "$tmp/sim" "$tmp/no_frames"
 sed -i '3,$d' "$tmp/no_frames/camera/frames.csv" "$tmp/no_frames/truth/exposure_poses.csv"
 expect_failure "fuse: a dataset without camera frames" "has no camera frame" "" fuse "$tmp/no_frames" -o "$tmp/fused" --all
 summary=$("$fovx" fuse "$tmp/sim" -o "$tmp/fused" --all --time 0.2 2>/dev/null)
+cases=$((cases + 1))
 if [ $? -ne 0 ] || [[ "$summary" != "frame 6 (t_c = 0.213 s): made"*"frames: 9, made 8, no_scan 1"*"over all frames: coverage"* ]] ||
    [ "$(wc -l < "$tmp/fused/frames.jsonl")" -ne 9 ] || awk -F, 'NF != 10 { bad = 1 } END { exit !bad }' "$tmp/fused/truth_comparison.csv" || grep -q -w -i "nan\|inf\|infinity" "$tmp/fused/frames.jsonl" "$tmp/fused/frame_000006.json" ||
    [ ! -s "$tmp/fused/frame_000006_range.png" ] || [ ! -s "$tmp/fused/frame_000006_range_error.png" ]; then
@@ -109,11 +120,13 @@ expect_failure "map --fusion: an unknown point rule" "argument 'point_rule': mus
 expect_failure "map --fusion: rule C on a plain map" "C needs the map's approach C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --preset plain
 expect_failure "map --fusion: not a dataset" "none: is not a directory" "" map "$tmp/none" -o "$tmp/f.bt" --fusion
 summary=$("$fovx" map "$tmp/sim" -o "$tmp/fused_map/f.bt" --fusion 2>/dev/null)
+cases=$((cases + 1))
 if [ $? -ne 0 ] || [[ "$summary" != "fused "*" scans and 9 frames (8 snapshots): "*"approximated points"* ]] ||
    grep -q -w -i "nan\|inf\|infinity" "$tmp/fused_map/f.json" || [ ! -s "$tmp/fused_map/f_laser.bt" ] || [ ! -s "$tmp/fused_map/f_added.png" ]; then
   echo "FAIL: fovx map --fusion on meadow-short: $summary"; failures=$((failures + 1))
 fi
 # The bypass end to end: without camera frames the fused map is the laser-only map, byte for byte.
+cases=$((cases + 1))
 if ! "$fovx" map "$tmp/no_frames" -o "$tmp/fused_map/none.bt" --fusion > /dev/null 2>&1 ||
    ! cmp -s "$tmp/fused_map/none.bt" "$tmp/fused_map/none_laser.bt"; then
   echo "FAIL: fovx map --fusion without camera frames differs from the laser-only map"; failures=$((failures + 1))
@@ -121,10 +134,11 @@ fi
 # fovx validate fuses with the defaults of fovx map --fusion, scan by scan: the same trees, byte for byte.
 "$fovx" map "$tmp/sim" -o "$tmp/fused_map/sim.bt" --fusion > /dev/null 2>&1
 "$fovx" validate "$tmp/sim" -o "$tmp/validation" > /dev/null 2>&1
+cases=$((cases + 1))
 if [ ! -s "$tmp/validation/curves.csv" ] || ! cmp -s "$tmp/fused_map/sim.bt" "$tmp/validation/OT_F.bt" ||
    ! cmp -s "$tmp/fused_map/sim_laser.bt" "$tmp/validation/OT_T.bt"; then
   echo "FAIL: fovx validate's OT_F or OT_T differs from fovx map --fusion's maps"; failures=$((failures + 1))
 fi
 
-echo "$((47 - failures)) passed, $failures failed"
+echo "$((cases - failures)) of $cases passed, $failures failed"
 [ "$failures" -eq 0 ]
