@@ -62,9 +62,9 @@ int run_eval(const std::string& id, bool list, bool jsonl) {
   return 0;
 }
 
-int run_conform(const std::vector<std::string>& files) {
+int run_conform(const std::vector<std::string>& files, const std::string& only_id) {
   std::vector<fs::path> paths(files.begin(), files.end());
-  const auto counts = fovx::conformance::run_vector_files(paths, std::cout);
+  const auto counts = fovx::conformance::run_vector_files(paths, std::cout, only_id);
   return counts.failed == 0 ? 0 : 1;
 }
 
@@ -92,6 +92,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> vector_files;
   auto* conform = app.add_subcommand("conform", "Run conformance vector files (.jsonl) or directories of them");
   conform->add_option("files", vector_files, "Vector files or directories")->required();
+  std::string conform_id;
+  conform->add_option("--id", conform_id, "Run only the vectors of this spec ID");
 
   fovx::cli::TraceRequest trace_request;
   std::string trace_root = FOVX_SOURCE_DIR, trace_html, trace_seed;
@@ -225,7 +227,7 @@ int main(int argc, char** argv) {
       }
       return run_eval(eval_id, eval_list, eval_jsonl);
     }
-    if (*conform) return run_conform(vector_files);
+    if (*conform) return run_conform(vector_files, conform_id);
     if (*edges) return fovx::cli::run_edges(edges_request, std::cout, std::cerr);
     if (*trace) {
       trace_request.root = trace_root;

@@ -144,7 +144,7 @@ void check_header(const json& line) {
   }
 }
 
-ConformanceCounts run_file(const fs::path& file, std::ostream& out) {
+ConformanceCounts run_file(const fs::path& file, std::ostream& out, const std::string& only_id) {
   ConformanceCounts counts;
   std::ifstream in(file);
   if (!in) {
@@ -164,6 +164,7 @@ ConformanceCounts run_file(const fs::path& file, std::ostream& out) {
         header_seen = true;
         continue;
       }
+      if (!only_id.empty() && parsed.is_object() && parsed.value("id", "") != only_id) continue;
       if (auto failure = run_vector(parsed)) {
         out << where << "FAIL " << *failure << "\n";
         ++counts.failed;
@@ -189,7 +190,7 @@ ConformanceCounts run_file(const fs::path& file, std::ostream& out) {
 
 }  // namespace
 
-ConformanceCounts run_vector_files(const std::vector<fs::path>& paths, std::ostream& out) {
+ConformanceCounts run_vector_files(const std::vector<fs::path>& paths, std::ostream& out, const std::string& only_id) {
   ConformanceCounts total;
   const std::vector<fs::path> files = vector_files(paths);
   if (files.empty()) {
@@ -197,9 +198,13 @@ ConformanceCounts run_vector_files(const std::vector<fs::path>& paths, std::ostr
     ++total.failed;
   }
   for (const fs::path& file : files) {
-    const ConformanceCounts counts = run_file(file, out);
+    const ConformanceCounts counts = run_file(file, out, only_id);
     total.passed += counts.passed;
     total.failed += counts.failed;
+  }
+  if (!only_id.empty() && total.passed + total.failed == 0) {
+    out << "no vector of " << only_id << " in these files\n";
+    ++total.failed;
   }
   out << total.passed << " passed, " << total.failed << " failed\n";
   return total;

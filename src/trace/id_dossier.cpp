@@ -120,12 +120,13 @@ std::vector<VectorFileRecords> read_vector_records(const fs::path& vectors_dir) 
   std::vector<VectorFileRecords> files;
   for (const fs::path& path : paths) {
     VectorFileRecords f{path.string(), "", {}};
-    for (const std::string& line : lines_of(path)) {
-      const nlohmann::json v = nlohmann::json::parse(line, nullptr, false);
+    const std::vector<std::string> lines = lines_of(path);
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      const nlohmann::json v = nlohmann::json::parse(lines[k], nullptr, false);
       if (!v.is_object()) continue;
       if (v.contains("header") && v["header"].is_object()) f.source = v["header"].value("source", "");
       if (!v.contains("id") || !v["id"].is_string()) continue;
-      VectorRecord r{v["id"], v.contains("error"), v.contains("in") ? v["in"].dump() : "", 0.0, ""};
+      VectorRecord r{v["id"], static_cast<int>(k) + 1, v.contains("error"), v.contains("in") ? v["in"].dump() : "", 0.0, ""};
       if (v.contains("tol") && v["tol"].is_object()) {
         r.largest_tolerance = largest_number(v["tol"]);
         r.tolerance_why = v["tol"].value("why", "");
@@ -137,7 +138,7 @@ std::vector<VectorFileRecords> read_vector_records(const fs::path& vectors_dir) 
   return files;
 }
 
-std::vector<VectorFileSummary> vector_files(const std::vector<VectorFileRecords>& files, const std::string& id, std::string& eval_call) {
+std::vector<VectorFileSummary> vector_files(const std::vector<VectorFileRecords>& files, const std::string& id, IdDossier& d) {
   std::vector<VectorFileSummary> summaries;
   for (const VectorFileRecords& f : files) {
     VectorFileSummary s;
@@ -152,7 +153,10 @@ std::vector<VectorFileSummary> vector_files(const std::vector<VectorFileRecords>
       }
       // The shortest value vector makes the call to try.
       const std::string call = v.in_json.empty() ? "" : "fovx eval " + id + " <<< '" + v.in_json + "'";
-      if (!call.empty() && (eval_call.empty() || call.size() < eval_call.size())) eval_call = call;
+      if (!call.empty() && (d.eval_call.empty() || call.size() < d.eval_call.size())) {
+        d.eval_call = call;
+        d.eval_vector = Location{f.file, v.line};
+      }
       if (v.largest_tolerance >= s.largest_tolerance) {
         s.largest_tolerance = v.largest_tolerance;
         s.largest_tolerance_why = v.tolerance_why;
@@ -228,7 +232,7 @@ std::optional<IdDossier> id_dossier(const TraceSources& sources, const std::stri
   for (const Citation& c : sources.tests) {
     if (c.id == id) d.tests.push_back(TestSite{c.where, test_title(c.where), kind_of(c)});
   }
-  d.vectors = vector_files(sources.vectors, id, d.eval_call);
+  d.vectors = vector_files(sources.vectors, id, d);
   d.missing = missing_of(d);
   return d;
 }
@@ -266,6 +270,12 @@ std::vector<SeedLine> seed_lines_printing(const std::vector<std::string>& seed_l
   return display;
 }
 
+std::string conform_command(const IdDossier& d, const fs::path& root) {
+  std::string command = "fovx conform";
+  for (const VectorFileSummary& v : d.vectors) command.append(" ").append(relative(v.file, root));
+  return command.append(" --id ").append(d.entry.id);
+}
+
 void print_dossier(const IdDossier& d, const fs::path& root, std::ostream& out) {
   const SpecEntry& e = d.entry;
   out << e.id << " — " << e.title << "\n";
@@ -290,7 +300,15 @@ void print_dossier(const IdDossier& d, const fs::path& root, std::ostream& out) 
         << v.largest_tolerance << (v.largest_tolerance_why.empty() ? "" : " (" + v.largest_tolerance_why + ")") << "\n"
         << "    oracle: " << v.source << "\n";
   }
-  if (!d.eval_call.empty()) out << "try: " << d.eval_call << "\n";
+  if (!d.vectors.empty()) out << "check: " << conform_command(d, root) << "\n";
+  // A call longer than a few lines would push the dossier off the screen; its vector is named instead.
+  constexpr std::size_t kLongestCallShown = 240;
+  if (d.eval_call.size() > kLongestCallShown) {
+    out << "try: fovx eval " << e.id << " with the inputs (\"in\") of " << relative(d.eval_vector.file, root) << ":" << d.eval_vector.line
+        << " on stdin (" << d.eval_call.size() << " characters; the --html page shows the whole call)\n";
+  } else if (!d.eval_call.empty()) {
+    out << "try: " << d.eval_call << "\n";
+  }
   if (d.missing.empty()) {
     out << "traceability: complete\n";
   } else {

@@ -48,7 +48,8 @@ struct IdDossier {
   std::vector<FunctionSite> functions;
   std::vector<TestSite> tests;
   std::vector<VectorFileSummary> vectors;
-  std::string eval_call;                     ///< a `fovx eval` call with the first value vector's inputs
+  std::string eval_call;                     ///< a `fovx eval` call with the shortest value vector's inputs
+  Location eval_vector;                      ///< that vector's file and line
   std::vector<std::string> missing;          ///< what traceability lacks: empty when complete
 };
 
@@ -62,6 +63,7 @@ struct ErratumText {
 /// One conformance vector, as much of it as a dossier shows.
 struct VectorRecord {
   std::string id;
+  int line = 0;
   bool error = false;       ///< must be rejected
   std::string in_json;      ///< its inputs, compact
   double largest_tolerance = 0.0;
@@ -104,6 +106,9 @@ std::vector<std::string> errata_naming_equation(const std::vector<ErratumText>& 
 /// The lines of the seed text that print equation `number` as "(2.20)" or "\tag{4.13}", display
 /// equations ("$$") first.
 std::vector<SeedLine> seed_lines_printing(const std::vector<std::string>& seed_lines, const std::string& number);
+
+/// The call that re-runs the ID's vectors, paths relative to root.
+std::string conform_command(const IdDossier& dossier, const std::filesystem::path& root);
 
 /// The dossier on one screen, paths relative to root.
 void print_dossier(const IdDossier& dossier, const std::filesystem::path& root, std::ostream& out);

@@ -154,6 +154,7 @@ std::string id_page(const IdDossier& d, const TraceSources& sources, ExcerptCach
       << "</td><td>" << html_escaped(v.source) << "</td></tr>\n";
   }
   b << "</table>\n";
+  if (!d.vectors.empty()) b << "<h2>Re-run its vectors</h2>\n<pre>" << html_escaped(conform_command(d, root)) << "</pre>\n";
   if (!d.eval_call.empty()) b << "<h2>Try it</h2>\n<pre>" << html_escaped(d.eval_call) << "</pre>\n";
   return page(e.id + " — fovx trace", "../", b.str());
 }

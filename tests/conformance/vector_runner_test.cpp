@@ -23,6 +23,17 @@ TEST_CASE("good vectors pass and the last line counts them", "[conformance]") {
   CHECK(out.str().ends_with("\n3 passed, 0 failed\n"));
 }
 
+TEST_CASE("--id runs one ID's vectors only, and none of it is a failure", "[conformance]") {
+  std::ostringstream out;
+  const ConformanceCounts counts = run_vector_files({kData / "vectors-good"}, out, "EQ-2.4");
+  INFO(out.str());
+  CHECK(counts.passed == 2);
+  CHECK(counts.failed == 0);
+  std::ostringstream none;
+  CHECK(run_vector_files({kData / "vectors-good"}, none, "EQ-9.9").failed == 1);
+  CHECK(none.str().find("no vector of EQ-9.9 in these files") != std::string::npos);
+}
+
 TEST_CASE("wrong, malformed and header-less vectors fail with file and line", "[conformance]") {
   std::ostringstream out;
   const ConformanceCounts counts = run_vector_files({kData / "vectors-bad" / "mixed.jsonl"}, out);

@@ -128,11 +128,13 @@ TEST_CASE("fovx trace ID: the entry, its errata, functions, tests and vectors, a
   CHECK(complete->vectors[0].vectors == 3);
   CHECK(complete->vectors[0].source == "test");
   CHECK(complete->eval_call == "fovx eval EQ-9.1 <<< '{}'");
+  CHECK(complete->eval_vector.line == 2);
   CHECK(complete->missing.empty());
   std::ostringstream screen;
   fovx::trace::print_dossier(*complete, root, screen);
   CHECK(screen.str().find("src/m/f.hpp:1  int f()") != std::string::npos);
   CHECK(screen.str().find("traceability: complete") != std::string::npos);
+  CHECK(screen.str().find("check: fovx conform fixtures/vectors/a.jsonl --id EQ-9.1\ntry: fovx eval EQ-9.1 <<< '{}'") != std::string::npos);
 
   const auto partial = fovx::trace::id_dossier(root, "EQ-9.2");
   REQUIRE(partial.has_value());

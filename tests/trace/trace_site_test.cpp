@@ -28,7 +28,7 @@ std::string read(const fs::path& file) {
 const std::string kVector = "{\"id\": \"EQ-9.1\", \"in\": {\"x\": 1}, \"out\": {}, \"tol\": {\"abs\": 0, \"why\": \"t\"}}\n";
 
 // EQ-9.1 complete and printed by the seed both as "(9.1)" and "\tag{9.1}"; ERR-9.1 names it. ALG-demo has
-// a function only.
+// a function and one vector only.
 fs::path project_with_seed(const std::string& name) {
   const fs::path root = fs::temp_directory_path() / ("fovx_trace_site_test_" + name);
   fs::remove_all(root);
@@ -37,7 +37,8 @@ fs::path project_with_seed(const std::string& name) {
   write(root / "src/m/f.hpp", "// spec: EQ-9.1\n/// Why f.\n/// spec: EQ-9.1\nint f(int a,\n      int b);\n/// spec: ALG-demo\ninline int g() {\n  return 1;\n}\n");
   write(root / "tests/t.cpp", "TEST_CASE(\"a\", \"[EQ-9.1][analytic][ERR-9.1]\") {\n  CHECK(f(1, 2) == 3);\n}\n"
                               "TEST_CASE(\"b\", \"[EQ-9.1][property]\") {\n  CHECK(true);\n}\n");
-  write(root / "fixtures/vectors/a.jsonl", "{\"header\": {\"source\": \"by hand\"}}\n" + kVector + kVector + kVector);
+  const std::string long_vector = "{\"id\": \"ALG-demo\", \"in\": {\"x\": \"" + std::string(300, 'x') + "\"}, \"out\": {}}\n";
+  write(root / "fixtures/vectors/a.jsonl", "{\"header\": {\"source\": \"by hand\"}}\n" + kVector + kVector + kVector + long_vector);
   write(root / "seed.txt", "Text that cites (9.1) in prose.\n$$x = y \\quad (9.1)$$\n$$z \\tag{9.1}$$\n$$w \\quad (9.10)$$\n");
   return root;
 }
@@ -108,6 +109,10 @@ TEST_CASE("fovx trace ID with a seed shows the printed equation", "[trace]") {
   print_dossier(*d, root, screen);
   CHECK(screen.str().find("printed (seed line 2): $$x = y \\quad (9.1)$$") != std::string::npos);
   CHECK(read_trace_sources(root, root / "no-such-seed.txt").seed_lines.empty());
+  // A call too long for the screen is named by its vector instead.
+  std::ostringstream long_call;
+  print_dossier(*id_dossier(sources, "ALG-demo"), root, long_call);
+  CHECK(long_call.str().find("try: fovx eval ALG-demo with the inputs (\"in\") of fixtures/vectors/a.jsonl:5 on stdin (") != std::string::npos);
 }
 
 TEST_CASE("fovx trace --html: one page per ID with its sources, the errata, and links that resolve", "[trace]") {
