@@ -22,6 +22,14 @@ int simulate_scenario(const DemoRequest& request, const std::string& scenario, c
   return run_simulate(simulate, out, err);
 }
 
+// The validation with the defaults of fovx validate.
+ValidateRequest validate_request(const std::string& dataset, const std::filesystem::path& out_dir) {
+  ValidateRequest v;
+  v.dataset_dir = dataset;
+  v.out_dir = out_dir;
+  return v;
+}
+
 int map_laser_only(const DemoRequest& request, const std::string& dataset, std::ostream& out, std::ostream& err) {
   for (const char* preset : {"C4", "plain"}) {
     out << "\n";
@@ -53,12 +61,12 @@ int run_demo(const DemoRequest& request, std::ostream& out, std::ostream& err) {
   fuse.frame = o.fused_frame;
   if (const int status = run_fuse(fuse, out, err); status != 0) return status;
   out << "\n";
-  const int validated = run_validate(ValidateRequest{dataset, o.validation}, out, err);
+  const int validated = run_validate(validate_request(dataset, o.validation), out, err);
   if (validated > 1) return validated;
   out << "\nThe second scenario, with structure above and below the scan plane:\n";
   if (const int status = simulate_scenario(request, "facade", o.second_dataset.string(), 120, out, err); status != 0) return status;
   out << "\n";
-  const int second = run_validate(ValidateRequest{o.second_dataset.string(), o.second_validation}, out, err);
+  const int second = run_validate(validate_request(o.second_dataset.string(), o.second_validation), out, err);
   if (second > 1) return second;
   const auto report = write_demo_report(o);
   out << "\nThe report: " << report.string() << " (self-contained; open it in a browser).\n"

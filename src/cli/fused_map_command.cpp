@@ -48,18 +48,6 @@ MapFiles write_maps_and_views(const octomap::OcTree& fused, const octomap::OcTre
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-json fusion_json(const FusionRequest& r, const FusionModelParameters& p, const FusedMapStatistics& s) {
-  return json{{"step_rad", p.step_rad},
-              {"z_min_m", p.z_min_m},
-              {"combination", r.combination},
-              {"buffered_scans", r.buffered_scans},
-              {"point_rule", r.point_rule},
-              {"exposures", s.exposures},
-              {"point_rays", s.point_rays},
-              {"sampling", {{"directions", s.directions}, {"no_polygon", s.no_polygon}, {"grazing", s.grazing},
-                            {"far", s.far}, {"no_laser_distance", s.no_laser_distance}}}};
-}
-
 }  // namespace
 
 int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& err) {

@@ -70,6 +70,19 @@ std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, std::ostrea
   return s;
 }
 
+nlohmann::ordered_json fusion_json(const FusionRequest& r, const FusionModelParameters& p, const FusedMapStatistics& s) {
+  return nlohmann::ordered_json{
+      {"step_rad", p.step_rad},
+      {"z_min_m", p.z_min_m},
+      {"combination", r.combination},
+      {"buffered_scans", r.buffered_scans},
+      {"point_rule", r.point_rule},
+      {"exposures", s.exposures},
+      {"point_rays", s.point_rays},
+      {"sampling", {{"directions", s.directions}, {"no_polygon", s.no_polygon}, {"grazing", s.grazing}, {"far", s.far},
+                    {"no_laser_distance", s.no_laser_distance}}}};
+}
+
 cv::Mat frame_image(const dataset::CameraFrame& frame) {
   cv::Mat grey = cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE);
   if (grey.empty()) throw FileError(frame.image, 0, "", "cannot be read as an image");

@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "cli/map_command.hpp"
@@ -34,6 +35,9 @@ struct FusionSetup {
 /// FileError for a dataset without a directory, scans or navigation, an InvalidArgument naming the
 /// parameter otherwise. Held by pointer: the inputs refer to it.
 std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, std::ostream& err);
+
+/// The parameters of a fused run and what its sampling counted, for the JSON summaries.
+nlohmann::ordered_json fusion_json(const FusionRequest& request, const FusionModelParameters& parameters, const FusedMapStatistics& statistics);
 
 /// The CV_8UC1 image of a frame, read from its file (a FileError naming it when it cannot be).
 cv::Mat frame_image(const dataset::CameraFrame& frame);

@@ -68,6 +68,17 @@ int run_conform(const std::vector<std::string>& files, const std::string& only_i
   return counts.failed == 0 ? 0 : 1;
 }
 
+// The options of the fused map, shared by fovx map --fusion and fovx validate.
+void add_fusion_options(CLI::App& command, fovx::cli::FusionRequest& fusion, const std::string& prefix) {
+  command.add_option("--fusion-step", fusion.step_rad, prefix + "the sampling step Δ_s in rad (0: d_m/Z_max,F)")->capture_default_str();
+  command.add_option("--z-min", fusion.z_min_m, prefix + "Z_min of eq. 4.14 in metres")->capture_default_str();
+  command.add_option("--combination", fusion.combination, prefix + "how η_d and η(Z) combine, product or minimum")->capture_default_str();
+  command.add_option("--point-rule", fusion.point_rule,
+                     prefix + "the approximated points' rule, C (the map's tolerances), keep (C, never lowering an occupied cell) or plain")
+      ->capture_default_str();
+  command.add_option("--fusion-scans", fusion.buffered_scans, prefix + "scans in the laser buffer (n_buf)")->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -160,13 +171,7 @@ int main(int argc, char** argv) {
   bool map_fusion = false;
   fovx::cli::FusionRequest fusion_request;
   map->add_flag("--fusion", map_fusion, "The fused map OT_F of §4.5: laser and approximated points (MAP_laser.bt beside it)");
-  map->add_option("--fusion-step", fusion_request.step_rad, "--fusion: the sampling step Δ_s in rad (0: d_m/Z_max,F)")->capture_default_str();
-  map->add_option("--z-min", fusion_request.z_min_m, "--fusion: Z_min of eq. 4.14 in metres")->capture_default_str();
-  map->add_option("--combination", fusion_request.combination, "--fusion: how η_d and η(Z) combine, product or minimum")
-      ->capture_default_str();
-  map->add_option("--point-rule", fusion_request.point_rule, "--fusion: the approximated points' rule, C (the map's tolerances), keep (C, never lowering an occupied cell) or plain")
-      ->capture_default_str();
-  map->add_option("--fusion-scans", fusion_request.buffered_scans, "--fusion: scans in the laser buffer (n_buf)")->capture_default_str();
+  add_fusion_options(*map, fusion_request, "--fusion: ");
   map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
 
   fovx::cli::CalibrateRequest calibrate_request;
@@ -202,8 +207,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   validate->add_option("--tree-height", validate_request.tree_height, "h of n = 8^h in eq. 4.16 (ERR-4.14), 1 to 16")
       ->capture_default_str();
-  validate->add_option("--point-rule", validate_request.point_rule, "The approximated points' rule: C, keep or plain (as fovx map)")
-      ->capture_default_str();
+  add_fusion_options(*validate, validate_request.fusion, "OT_F: ");
 
   CLI11_PARSE(app, argc, argv);
   validate_request.out_dir = validate_out;

@@ -300,8 +300,7 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
   if (request.tree_height < 1 || request.tree_height > 16) throw InvalidArgument("tree_height", "must lie in [1, 16]");
   MapRequest map_request;
   map_request.dataset_dir = request.dataset_dir;
-  map_request.fusion = FusionRequest{};
-  map_request.fusion->point_rule = request.point_rule;
+  map_request.fusion = request.fusion;
   const std::unique_ptr<FusionSetup> setup = fusion_setup(map_request, err);
   if (!setup->data.truth) throw FileError(request.dataset_dir, 0, "", "has no truth/: validation needs the simulator's ground truth");
   fs::create_directories(request.out_dir);
@@ -346,7 +345,7 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
                      {"missing_laser_cells", missing_cells(dir / "missing_laser_cells.csv", maps, ot_t, ot_f, ground, ot_g)},
                      {"checks", checks_json},
                      {"figures", figures_json},
-                     {"fusion", {{"point_rays", maps.fusion.point_rays}, {"exposures", maps.fusion.exposures}}},
+                     {"fusion", fusion_json(request.fusion, setup->model, maps.fusion)},
                      {"run_time_s", duration_s}};
   write_json(dir / "summary.json", summary);
 

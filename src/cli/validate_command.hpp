@@ -7,6 +7,8 @@
 #include <iosfwd>
 #include <string>
 
+#include "cli/map_command.hpp"
+
 namespace fovx::cli {
 
 struct ValidateRequest {
@@ -14,7 +16,7 @@ struct ValidateRequest {
   std::filesystem::path out_dir;
   int camera_step_px = 2;  ///< OT_G: every this many pixels of each true range image
   int tree_height = 12;    ///< h of n = 8^h (ERR-4.14)
-  std::string point_rule = "C";  ///< the approximated points' rule of the fused map (fovx map --point-rule)
+  FusionRequest fusion;    ///< the fused map's options, as fovx map --fusion takes them
 };
 
 /// Writes DIR/curves.csv, summary.json, the figures and the trees; prints the end values and the checks.
