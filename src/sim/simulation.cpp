@@ -1,5 +1,7 @@
 #include "sim/simulation.hpp"
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/file_error.hpp"
@@ -68,18 +70,60 @@ std::vector<dataset::NavigationRecord> navigation_records(const Scenario& s) {
   return out;
 }
 
-// A previous dataset in the directory is replaced whole (a shorter run must not leave old images);
-// anything else there is left alone and refused.
-void clear_output_directory(const fs::path& directory) {
+const char* const kPartialMarker = ".fovx-partial";
+const std::vector<std::string> kDatasetParts{"camera", "laser", "truth", "pictures", dataset::files::manifest, dataset::files::navigation};
+
+bool is_fovx_dataset(const fs::path& directory) {
+  std::ifstream in(directory / dataset::files::manifest);
+  const nlohmann::json manifest = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  return manifest.is_object() && manifest.contains("format") && manifest["format"] == "fovx-dataset";
+}
+
+// Only an empty directory or a fovx dataset (its manifest says so) may be replaced.
+void check_replaceable(const fs::path& directory) {
   if (!fs::exists(directory)) return;
   if (!fs::is_directory(directory)) throw FileError(directory, 0, "", "exists and is not a directory");
-  if (fs::is_empty(directory)) return;
-  if (!fs::exists(directory / dataset::files::manifest)) {
-    throw FileError(directory, 0, "", "is neither empty nor a dataset; refusing to write into it");
+  if (fs::is_empty(directory) || is_fovx_dataset(directory)) return;
+  throw FileError(directory, 0, "", "is neither empty nor a fovx dataset (no manifest.json with \"format\": \"fovx-dataset\"); refusing to write into it");
+}
+
+// The new dataset is built beside the old one, in a directory marked as ours so that a run that was
+// killed can be cleaned up by the next; the old dataset stays whole until the new one is complete.
+fs::path staging_directory(const fs::path& directory) {
+  fs::path absolute = fs::absolute(directory).lexically_normal();
+  if (!absolute.has_filename()) absolute = absolute.parent_path();  // "DIR/"
+  std::string name(1, '.');
+  name.append(absolute.filename().string()).append(".fovx-partial");
+  const fs::path staging = absolute.parent_path() / name;
+  if (fs::exists(staging)) {
+    if (!fs::is_directory(staging) || !fs::exists(staging / kPartialMarker)) {
+      throw FileError(staging, 0, "", "is in the way of the dataset being written and is not a partial fovx dataset; remove it");
+    }
+    fs::remove_all(staging);
   }
-  for (const char* part : {"camera", "laser", "truth", "pictures"}) fs::remove_all(directory / part);
-  fs::remove(directory / dataset::files::manifest);
-  fs::remove(directory / dataset::files::navigation);
+  fs::create_directories(staging);
+  std::ofstream(staging / kPartialMarker) << "a dataset being written by fovx simulate\n";
+  return staging;
+}
+
+// The staged dataset takes the directory's place; what else the old directory held moves along.
+void replace_with_staged(const fs::path& staging, const fs::path& directory) {
+  fs::remove(staging / kPartialMarker);
+  if (!fs::exists(directory)) {
+    fs::create_directories(fs::absolute(directory).parent_path());
+    fs::rename(staging, directory);
+    return;
+  }
+  for (const auto& entry : fs::directory_iterator(directory)) {
+    const std::string name = entry.path().filename().string();
+    const bool part = std::find(kDatasetParts.begin(), kDatasetParts.end(), name) != kDatasetParts.end();
+    if (!part && !fs::exists(staging / name)) fs::rename(entry.path(), staging / name);
+  }
+  const fs::path old = fs::path(staging).replace_extension(".fovx-replaced");
+  fs::remove_all(old);
+  fs::rename(directory, old);
+  fs::rename(staging, directory);
+  fs::remove_all(old);
 }
 
 }  // namespace
@@ -120,13 +164,12 @@ std::vector<SimulatedScan> simulate_scans(const Scenario& s, unsigned threads, c
   return scans;
 }
 
-SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& options, const fs::path& directory,
-                                   const Progress& progress) {
+namespace {
+
+// The whole dataset into staging; directory is where it will live (the pictures' paths name it).
+SimulationSummary write_simulation(const Scenario& s, const SimulationOptions& options, const fs::path& staging,
+                                   const fs::path& directory, const Progress& progress) {
   const std::vector<double> exposures = exposure_times(s);
-  if (options.picture_frame && (*options.picture_frame < 0 || *options.picture_frame >= static_cast<int>(exposures.size()))) {
-    throw InvalidArgument("picture_frame", "must lie in [0, " + std::to_string(exposures.size()) + ") for this scenario");
-  }
-  clear_output_directory(directory);
   dataset::Dataset data;
   data.manifest = manifest_of(s);
   dataset::Truth truth;
@@ -140,7 +183,7 @@ SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& o
   }
 
   const std::vector<Vec3> rays_c = pixel_rays_c(s.camera);
-  fs::create_directories(directory / "camera");
+  fs::create_directories(staging / "camera");
   const int total = static_cast<int>(exposures.size());
   parallel_for(
       total, options.threads,
@@ -148,9 +191,9 @@ SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& o
         Rng rng(derived_seed(s.seed, kFrames, static_cast<std::uint64_t>(k)));
         const Mat4 T_o_from_c = transform_o_from_b(true_pose_at(s.trajectory, exposures[k])) * s.truth.T_b_from_c;
         const RenderedExposure exposure = render_exposure(s.scene, s.camera, s.camera_sim, rays_c, T_o_from_c, rng);
-        const fs::path file = directory / "camera" / dataset::frame_image_name(k);
+        const fs::path file = staging / "camera" / dataset::frame_image_name(k);
         if (!cv::imwrite(file.string(), exposure.image)) throw FileError(file, 0, "", "cannot be written");
-        dataset::write_true_range_image(directory / dataset::true_range_image_path(k), exposure.range_m);
+        dataset::write_true_range_image(staging / dataset::true_range_image_path(k), exposure.range_m);
       },
       [&](int done) { report(progress, "camera frames", done, total); });
   for (int k = 0; k < total; ++k) {
@@ -160,14 +203,38 @@ SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& o
 
   data.navigation = navigation_records(s);
   report(progress, "writing tables", 0, 1);
-  dataset::write_dataset_tables(directory, data);
-  dataset::write_truth(directory, truth, s.scene_json);
+  dataset::write_dataset_tables(staging, data);
+  dataset::write_truth(staging, truth, s.scene_json);
   report(progress, "writing tables", 1, 1);
 
   SimulationSummary summary{static_cast<int>(data.scans.size()), total, static_cast<int>(data.navigation.size()),
                             s.seed, {}};
-  if (options.picture_frame) summary.pictures = write_pictures(s, scans, exposures, *options.picture_frame, directory);
+  if (options.picture_frame) {
+    for (const fs::path& p : write_pictures(s, scans, exposures, *options.picture_frame, staging)) {
+      summary.pictures.push_back(directory / fs::relative(p, staging));
+    }
+  }
   return summary;
+}
+
+}  // namespace
+
+SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& options, const fs::path& directory,
+                                   const Progress& progress) {
+  const std::size_t frames = exposure_times(s).size();
+  if (options.picture_frame && (*options.picture_frame < 0 || *options.picture_frame >= static_cast<int>(frames))) {
+    throw InvalidArgument("picture_frame", "must lie in [0, " + std::to_string(frames) + ") for this scenario");
+  }
+  check_replaceable(directory);
+  const fs::path staging = staging_directory(directory);
+  try {
+    const SimulationSummary summary = write_simulation(s, options, staging, directory, progress);
+    replace_with_staged(staging, directory);
+    return summary;
+  } catch (...) {
+    fs::remove_all(staging);
+    throw;
+  }
 }
 
 }  // namespace fovx::sim

@@ -89,6 +89,41 @@ TEST_CASE("simulating into a directory replaces an earlier dataset there, and re
   CHECK_THROWS_WITH(simulate("meadow", foreign.path, options), Catch::Contains("refusing to write into it"));
 }
 
+TEST_CASE("simulate never deletes what is not a fovx dataset, and keeps the old dataset until the new one is whole", "[sim][analytic]") {
+  SimulationOptions options;
+  options.max_scans = 2;
+  // A directory that merely has a file named manifest.json is not a dataset: nothing in it is touched.
+  const TempDir foreign("foreign_manifest");
+  fs::create_directories(foreign.path / "camera");
+  std::ofstream(foreign.path / "manifest.json") << "{\"name\": \"my project\"}";
+  std::ofstream(foreign.path / "camera" / "holiday.png") << "mine";
+  CHECK_THROWS_WITH(simulate("meadow", foreign.path, options), Catch::Contains("is neither empty nor a fovx dataset"));
+  CHECK(bytes_of(foreign.path / "camera" / "holiday.png") == "mine");
+  CHECK(bytes_of(foreign.path / "manifest.json") == "{\"name\": \"my project\"}");
+
+  // A failure while writing leaves the old dataset as it was: here the staging place is taken by a file.
+  const TempDir dir("staged");
+  simulate("meadow", dir.path, options);
+  std::ofstream(dir.path / "notes.txt") << "kept";
+  const auto before = contents(dir.path);
+  const fs::path staging = dir.path.parent_path() / ".fovx_simulation_test_staged.fovx-partial";
+  std::ofstream(staging) << "in the way";
+  CHECK_THROWS_WITH(simulate("meadow", dir.path, options), Catch::Contains("is not a partial fovx dataset"));
+  CHECK(contents(dir.path) == before);
+  fs::remove(staging);
+
+  // Re-simulated: the dataset is new, what else the directory held stays, and no staging is left.
+  options.max_scans = 1;
+  const auto summary = simulate("meadow", dir.path, options);
+  CHECK(bytes_of(dir.path / "notes.txt") == "kept");
+  CHECK_FALSE(fs::exists(staging));
+  dataset::DatasetReport report;
+  const auto data = dataset::read_dataset(dir.path, report, {true});
+  CHECK(report.ok());
+  CHECK(static_cast<int>(data.scans.size()) == summary.scans);
+  CHECK(contents(dir.path) != before);
+}
+
 TEST_CASE("the short meadow and calibration datasets pass the check and agree with their truth", "[sim][analytic]") {
   for (const std::string name : {"meadow-short", "calib-target-short"}) {
     INFO(name);
