@@ -42,6 +42,7 @@ add_library(fovx
   map/map_measures.cpp
   map/leaf_comparison.cpp
   map/map_view.cpp
+  map/bt_file_check.cpp
   dataset/dataset_writer.cpp
   dataset/dataset_reader.cpp
   dataset/true_range_image.cpp

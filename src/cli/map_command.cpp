@@ -13,6 +13,7 @@
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_reader.hpp"
+#include "map/bt_file_check.hpp"
 #include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
@@ -110,12 +111,10 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
 }
 
 int run_map_view(const std::string& bt_file, const std::string& png_file, std::ostream& out) {
-  // OctoMap reports a bad header on stderr itself; look at it first to give one message of ours.
-  std::string first_line;
-  std::ifstream in(bt_file);
-  std::getline(in, first_line);
-  octomap::OcTree map(0.1);
-  if (first_line.rfind("# Octomap OcTree binary file", 0) != 0 || !map.readBinary(bt_file)) {
+  // OctoMap's reader trusts the file (and reports on stderr itself): it reads only a checked one.
+  const BtFileSummary checked = checked_bt_file(bt_file);
+  octomap::OcTree map(checked.resolution_m);
+  if (!map.readBinary(bt_file)) {
     throw FileError(bt_file, 0, "", "cannot be read as an OctoMap .bt file");
   }
   if (!write_view(map, png_file)) throw FileError(png_file, 0, "", "cannot be written");

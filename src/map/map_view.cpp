@@ -62,7 +62,8 @@ cv::Mat occupancy_views(const octomap::OcTree& map) {
     e0 = std::min(e0, x.east - x.size), e1 = std::max(e1, x.east + x.size);
     u0 = std::min(u0, x.up - x.size), u1 = std::max(u1, x.up + x.size);
   }
-  const double scale = std::clamp(900.0 / std::max(n1 - n0, e1 - e0), 1.0, 200.0);
+  // At most 900 pixels along the largest extent, whatever the map's size.
+  const double scale = std::min(900.0 / std::max({n1 - n0, e1 - e0, u1 - u0}), 200.0);
   const int width = static_cast<int>((e1 - e0) * scale) + 1, height = static_cast<int>((n1 - n0) * scale) + 1;
   // Top view: east to the right, north up, the highest cell in front.
   const cv::Mat top = view(voxels, &Voxel::east, &Voxel::north, &Voxel::up, scale, e0, n0, width, height);

@@ -78,7 +78,7 @@ expect_failure "dataset check: a damaged scan" "scans.csv:3: field 't_start_s': 
 expect_failure "map: an unknown preset" "argument 'preset': 'D7' is none of plain" "" map "$tmp/sim" -o "$tmp/m.bt" --preset D7
 expect_failure "map: a negative tolerance" "argument 'th_free': must be ≥ 0" "" map "$tmp/sim" -o "$tmp/m.bt" --integration C --th-free -1
 expect_failure "map: no dataset" "give a dataset directory" "" map -o "$tmp/m.bt"
-expect_failure "map --view: not a map" "cannot be read as an OctoMap .bt file" "" map --view "$tmp/zero.json" -o "$tmp/v.png"
+expect_failure "map --view: not a map" "is not an OctoMap .bt file" "" map --view "$tmp/zero.json" -o "$tmp/v.png"
 "$fovx" simulate meadow-short -o "$tmp/sim" > /dev/null 2>&1
 summary=$("$fovx" map "$tmp/sim" -o "$tmp/maps/short.bt" --preset C4 2>/dev/null)
 cases=$((cases + 1))
@@ -94,6 +94,8 @@ expect_failure "fuse: no frame chosen" "give --frame N, --time T or --all" "" fu
 expect_failure "fuse: a frame beyond the last" "argument 'frame': must lie in [0, 9)" "" fuse "$tmp/sim" -o "$tmp/fused" --frame 9
 expect_failure "fuse: not a dataset" "none: is not a directory" "" fuse "$tmp/none" -o "$tmp/fused" --all
 expect_failure "trace: an unknown ID" "spec defines no entry 'EQ-9.99'" "" trace EQ-9.99
+{ printf '# Octomap OcTree binary file\nid OcTree\nsize 100001\nres 0.5\ndata\n'; printf '\x03\x00%.0s' $(seq 100000); } > "$tmp/deep.bt"
+expect_failure "map --view: a .bt deeper than a tree" "an inner node at depth 16" "" map --view "$tmp/deep.bt" -o "$tmp/deep.png"
 expect_failure "trace: an equation without an entry" "eq. 4.15 has no entry of its own; see ERR-4.1" "" trace '(4.15)'
 expect_failure "trace: a missing seed" "--seed $tmp/none.txt is not a readable file" "" trace EQ-2.20 --seed "$tmp/none.txt"
 expect_failure "validate: not a dataset" "none: is not a directory" "" validate "$tmp/none" -o "$tmp/validation"
