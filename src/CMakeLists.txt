@@ -12,6 +12,7 @@ add_library(fovx
   geometry/principal_components.cpp
   core/random.cpp
   core/file_error.cpp
+  core/atomic_file.cpp
   core/located_json.cpp
   core/text_table.cpp
   sensors/laser_beam.cpp

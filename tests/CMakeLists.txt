@@ -13,6 +13,7 @@ add_executable(fovx_tests
   geometry/principal_components_test.cpp
   conformance/vector_runner_test.cpp
   trace/coverage_test.cpp
+  core/atomic_file_test.cpp
   trace/trace_site_test.cpp
   sensors/laser_physics_test.cpp
   sensors/beam_model_test.cpp

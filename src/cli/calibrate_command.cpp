@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "calibration/calibration_errors.hpp"
+#include "cli/output_files.hpp"
 #include "calibration/dataset_calibration.hpp"
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_reader.hpp"
@@ -46,7 +47,7 @@ void write_overlay(const cv::Mat& grey, const CalibrationPair& pair, const datas
     if (seen.status == ProjectionStatus::behind_camera) continue;
     cv::circle(colour, cv::Point2d(seen.q_px.x(), seen.q_px.y()), 3, cv::Scalar(0, 0, 255), cv::FILLED, cv::LINE_AA);
   }
-  cv::imwrite(file.string(), colour);
+  write_png(file, colour);
 }
 
 }  // namespace
@@ -118,7 +119,7 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
   out.unsetf(std::ios::floatfield);
   const fs::path json_file =
       request.output_json.empty() ? fs::path(request.dataset_dir) / "calibration.json" : fs::path(request.output_json);
-  std::ofstream(json_file) << result.dump(2) << "\n";
+  write_json(json_file, result);
   out << "wrote " << json_file.string() << "\n";
   if (!request.overlays_dir.empty()) {
     fs::create_directories(request.overlays_dir);

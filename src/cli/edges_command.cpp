@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 
+#include "cli/output_files.hpp"
 #include "edges/preprocessing.hpp"
 
 namespace fovx::cli {
@@ -45,14 +46,14 @@ cv::Mat histogram_picture(const Histogram& h, const ConcavityThresholds& t) {
 
 void write_stages(const PreprocessingResult& r, const fs::path& dir) {
   fs::create_directories(dir);
-  cv::imwrite((dir / "0_input.png").string(), r.grey);
-  cv::imwrite((dir / "1_equalised.png").string(), r.equalised);
-  cv::imwrite((dir / "2_pyramid.png").string(), r.pyramid);
-  cv::imwrite((dir / "3_bilateral.png").string(), r.filtered);
-  cv::imwrite((dir / "4_gradient_magnitude.png").string(), visible_magnitude(r.canny.magnitude));
-  cv::imwrite((dir / "5_non_maximum_suppression.png").string(), visible_magnitude(r.canny.thinned));
-  cv::imwrite((dir / "6_edges.png").string(), r.canny.edges);
-  cv::imwrite((dir / "7_threshold_histogram.png").string(), histogram_picture(r.threshold_histogram, r.thresholds));
+  write_png(dir / "0_input.png", r.grey);
+  write_png(dir / "1_equalised.png", r.equalised);
+  write_png(dir / "2_pyramid.png", r.pyramid);
+  write_png(dir / "3_bilateral.png", r.filtered);
+  write_png(dir / "4_gradient_magnitude.png", visible_magnitude(r.canny.magnitude));
+  write_png(dir / "5_non_maximum_suppression.png", visible_magnitude(r.canny.thinned));
+  write_png(dir / "6_edges.png", r.canny.edges);
+  write_png(dir / "7_threshold_histogram.png", histogram_picture(r.threshold_histogram, r.thresholds));
 }
 
 }  // namespace
@@ -83,10 +84,7 @@ int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err)
     chosen = "given on the command line";
   }
   if (const fs::path parent = fs::path(request.output_path).parent_path(); !parent.empty()) fs::create_directories(parent);
-  if (!cv::imwrite(request.output_path, r.canny.edges)) {
-    err << "fovx edges: cannot write '" << request.output_path << "'\n";
-    return 2;
-  }
+  write_image(request.output_path, r.canny.edges);
   if (!request.stages_dir.empty()) write_stages(r, request.stages_dir);
   out << std::setprecision(6) << "T_l = " << r.thresholds.low << ", T_h = " << r.thresholds.high
       << ", E(T_h) = " << r.thresholds.balance_at_high << " (" << chosen << "); " << cv::countNonZero(r.canny.edges)

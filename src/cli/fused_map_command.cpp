@@ -23,27 +23,34 @@ using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
 void write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::path& png) {
-  if (!write_map(map, bt)) throw FileError(bt, 0, "", "cannot be written");
-  if (!write_view(map, png)) throw FileError(png, 0, "", "cannot be written");
+  write_map(map, bt);
+  write_view(map, png);
 }
 
+// OT_F at bt with its summary and views, the laser-only map beside it as _laser, and the view of what
+// OT_F adds as _added.png.
 struct MapFiles {
-  fs::path fused_bt, laser_bt, added_png;
-  long long added_occupied = 0;
+  fs::path fused_bt, laser_bt, added_png, json;
+
+  explicit MapFiles(const fs::path& bt)
+      : fused_bt(bt),
+        laser_bt(fs::path(bt).replace_extension().string() + "_laser" + bt.extension().string()),
+        added_png(fs::path(bt).replace_extension().string() + "_added.png"),
+        json(fs::path(bt).replace_extension(".json")) {}
+
+  std::vector<fs::path> all() const {
+    return {fused_bt, fs::path(fused_bt).replace_extension(".png"), laser_bt, fs::path(laser_bt).replace_extension(".png"), added_png, json};
+  }
 };
 
-// OT_F at bt, the laser-only map beside it as _laser, each with its views, and the view of what OT_F
-// adds as _added.png.
-MapFiles write_maps_and_views(const octomap::OcTree& fused, const octomap::OcTree& laser_only, const fs::path& bt) {
-  if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
-  const fs::path stem = fs::path(bt).replace_extension();
-  MapFiles files{bt, stem.string() + "_laser" + bt.extension().string(), stem.string() + "_added.png"};
-  write_checked(fused, bt, fs::path(bt).replace_extension(".png"));
+// The maps and their views; returns the count of cells occupied only in OT_F.
+long long write_maps_and_views(const octomap::OcTree& fused, const octomap::OcTree& laser_only, const MapFiles& files) {
+  if (files.fused_bt.has_parent_path()) fs::create_directories(files.fused_bt.parent_path());
+  write_checked(fused, files.fused_bt, fs::path(files.fused_bt).replace_extension(".png"));
   write_checked(laser_only, files.laser_bt, fs::path(files.laser_bt).replace_extension(".png"));
   const auto added = occupied_only_in(fused, laser_only);
-  if (!write_view(*added, files.added_png)) throw FileError(files.added_png, 0, "", "cannot be written");
-  files.added_occupied = leaf_counts(*added).occupied;
-  return files;
+  write_view(*added, files.added_png);
+  return leaf_counts(*added).occupied;
 }
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -52,6 +59,8 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const FusionRequest& fusion = *request.fusion;
+  const MapFiles files(request.output_bt);
+  check_output_paths(files.all());
   const std::unique_ptr<FusionSetup> setup = fusion_setup(request, err);
   const dataset::Dataset& data = setup->data;
   const std::vector<ScanRays>& scans = setup->scans;
@@ -74,7 +83,7 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
 
   const auto map_f = fused.map_at_resolution();
   const auto map_l = laser_only.map_at_resolution();
-  const MapFiles files = write_maps_and_views(*map_f, *map_l, request.output_bt);
+  const long long added_occupied = write_maps_and_views(*map_f, *map_l, files);
   const double fused_s = s.times.laser_s + s.times.cooperative_s + s.times.competitive_s;
   const double duration_s = setup->data_duration_s();
   json summary{{"dataset", request.dataset_dir},
@@ -93,10 +102,10 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
                {"fused", tree_json(*map_f, data)},
                {"laser_only", tree_json(*map_l, data)},
                {"laser_only_mapping_time_s", laser_only_s},
-               {"occupied_beyond_laser_only", files.added_occupied},
+               {"occupied_beyond_laser_only", added_occupied},
                {"peak_rss_mib", peak_rss_mib()}};
   const fs::path& bt = files.fused_bt;
-  const fs::path json_file = fs::path(bt).replace_extension(".json");
+  const fs::path& json_file = files.json;
   write_json(json_file, summary);
   const auto made = s.exposures.count("made") ? s.exposures.at("made") : 0;
   out << std::setprecision(3) << "fused " << fused.statistics().scans << " scans and " << frames << " frames (" << made

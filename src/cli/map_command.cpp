@@ -51,7 +51,15 @@ ApproachConfig chosen_approach(const ApproachChoice& c) {
 }
 
 int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
+  // The summary and the views are written beside the map under its name: any other ending would
+  // overwrite one of them with another.
+  const std::string ending = fs::path(request.output_bt).extension().string();
+  if (ending != ".bt" && ending != ".ot") throw InvalidArgument("output", "must end in .bt or .ot, not '" + request.output_bt + "'");
   if (request.fusion) return run_fused_map(request, out, err);
+  const fs::path bt = request.output_bt;
+  const fs::path json_file = fs::path(bt).replace_extension(".json");
+  const fs::path png_file = fs::path(bt).replace_extension(".png");
+  check_output_paths({bt, json_file, png_file});
   dataset::DatasetReport report;
   const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
   for (const auto& problem : report.problems) err << problem << "\n";
@@ -61,6 +69,11 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   }
   RayCounts rays;
   const auto scans = dataset_scan_rays(data, rays);
+  if (rays.used == 0) {
+    err << "fovx map: " << request.dataset_dir << ": no reading makes a ray (" << rays.before_navigation
+        << " before the first navigation solution, " << rays.no_echo << " without echo); nothing to map\n";
+    return 2;
+  }
   const auto started = std::chrono::steady_clock::now();
   FreeMarkingMapper mapper(request.resolution_m, request.approach, inverse_model_presets::laser_hit_p08(),
                            request.clamping);
@@ -68,12 +81,8 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const auto map = mapper.map_at_resolution();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  const fs::path bt = request.output_bt;
   if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
-  if (!write_map(*map, bt)) {
-    err << "fovx map: " << bt.string() << ": cannot be written\n";
-    return 2;
-  }
+  write_map(*map, bt);
   const LeafCounts leaves = leaf_counts(*map);
   nlohmann::ordered_json summary{
       {"dataset", request.dataset_dir},
@@ -95,13 +104,8 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
     summary["true_surface_cells"] = holes.surface_cells;
     summary["holes"] = holes.holes;
   }
-  const fs::path json_file = fs::path(bt).replace_extension(".json");
-  const fs::path png_file = fs::path(bt).replace_extension(".png");
   write_json(json_file, summary);
-  if (!write_view(*map, png_file)) {
-    err << "fovx map: " << png_file.string() << ": cannot be written\n";
-    return 2;
-  }
+  write_view(*map, png_file);
   out << "mapped " << mapper.statistics().scans << " scans (" << mapper.statistics().rays << " rays) with "
       << request.approach.name << " at " << request.resolution_m << " m in " << seconds << " s: "
       << leaves.occupied << " occupied, " << leaves.free << " free leaves";
@@ -117,7 +121,7 @@ int run_map_view(const std::string& bt_file, const std::string& png_file, std::o
   if (!map.readBinary(bt_file)) {
     throw FileError(bt_file, 0, "", "cannot be read as an OctoMap .bt file");
   }
-  if (!write_view(map, png_file)) throw FileError(png_file, 0, "", "cannot be written");
+  write_view(map, png_file);
   out << "wrote " << png_file << "\n";
   return 0;
 }

@@ -2,8 +2,11 @@
 
 #include <sys/resource.h>
 
-#include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
+#include "cli/output_files.hpp"
+#include "core/atomic_file.hpp"
+#include "core/file_error.hpp"
 #include "map/map_measures.hpp"
 #include "map/map_view.hpp"
 
@@ -26,13 +29,14 @@ nlohmann::ordered_json approach_json(const ApproachConfig& a) {
   return j;
 }
 
-bool write_map(const octomap::OcTree& map, const std::filesystem::path& file) {
-  return file.extension() == ".ot" ? map.write(file.string()) : map.writeBinaryConst(file.string());
+void write_map(const octomap::OcTree& map, const std::filesystem::path& file) {
+  std::ostringstream bytes;
+  const bool encoded = file.extension() == ".ot" ? map.write(bytes) : map.writeBinaryConst(bytes);
+  if (!encoded) throw FileError(file, 0, "", "cannot be written: OctoMap could not encode the map");
+  write_file_atomically(file, bytes.str());
 }
 
-bool write_view(const octomap::OcTree& map, const std::filesystem::path& png) {
-  return cv::imwrite(png.string(), occupancy_views(map));
-}
+void write_view(const octomap::OcTree& map, const std::filesystem::path& png) { write_png(png, occupancy_views(map)); }
 
 nlohmann::ordered_json tree_json(const octomap::OcTree& map, const dataset::Dataset& data) {
   const LeafCounts leaves = leaf_counts(map);

@@ -17,11 +17,12 @@ double peak_rss_mib();
 
 nlohmann::ordered_json approach_json(const ApproachConfig& approach);
 
-/// Writes .ot (every node's log-odds, OctoMap's full format) or .bt (each leaf's state); false on failure.
-bool write_map(const octomap::OcTree& map, const std::filesystem::path& file);
+/// Writes .ot (every node's log-odds, OctoMap's full format) or .bt (each leaf's state), atomically; a
+/// FileError naming the file on failure.
+void write_map(const octomap::OcTree& map, const std::filesystem::path& file);
 
-/// Writes occupancy_views of the map as PNG; false on failure.
-bool write_view(const octomap::OcTree& map, const std::filesystem::path& png);
+/// Writes occupancy_views of the map as PNG, atomically; a FileError naming the file on failure.
+void write_view(const octomap::OcTree& map, const std::filesystem::path& png);
 
 /// Occupied and free leaves, tree memory and, with truth, the holes among the cells the laser hit.
 nlohmann::ordered_json tree_json(const octomap::OcTree& map, const dataset::Dataset& data);

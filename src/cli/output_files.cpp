@@ -2,6 +2,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/atomic_file.hpp"
 #include "core/file_error.hpp"
 
 namespace fovx::cli {
@@ -11,14 +12,38 @@ void close_checked(std::ofstream& out, const std::filesystem::path& file) {
   if (out.fail()) throw FileError(file, 0, "", "cannot be written");
 }
 
-void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) {
-  std::ofstream out(file);
-  out << j.dump(2) << "\n";
-  close_checked(out, file);
+void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) { write_file_atomically(file, j.dump(2) + "\n"); }
+
+void check_output_paths(const std::vector<std::filesystem::path>& outputs) {
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    if (std::filesystem::is_directory(outputs[k])) throw FileError(outputs[k], 0, "", "cannot be written: it is a directory");
+    for (std::size_t j = 0; j < k; ++j) {
+      if (std::filesystem::absolute(outputs[j]).lexically_normal() == std::filesystem::absolute(outputs[k]).lexically_normal()) {
+        throw FileError(outputs[k], 0, "", "is named for two outputs; one would overwrite the other");
+      }
+    }
+  }
 }
 
-void write_png(const std::filesystem::path& file, const cv::Mat& image) {
-  if (!cv::imwrite(file.string(), image)) throw FileError(file, 0, "", "cannot be written");
+namespace {
+
+void write_encoded(const std::filesystem::path& file, const cv::Mat& image, const std::string& extension) {
+  check_output_paths({file});
+  std::vector<unsigned char> encoded;
+  bool ok = false;
+  try {
+    ok = !image.empty() && cv::imencode(extension, image, encoded);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw FileError(file, 0, "", "cannot be encoded as '" + extension + "'");
+  write_file_atomically(file, std::string(encoded.begin(), encoded.end()));
 }
+
+}  // namespace
+
+void write_png(const std::filesystem::path& file, const cv::Mat& image) { write_encoded(file, image, ".png"); }
+
+void write_image(const std::filesystem::path& file, const cv::Mat& image) { write_encoded(file, image, file.extension().string()); }
 
 }  // namespace fovx::cli

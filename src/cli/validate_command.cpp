@@ -265,9 +265,9 @@ json objects_json(const sim::Scene& scene, const OccupiedCells& ot_g, const Occu
 }
 
 void write_tree(const octomap::OcTree& tree, const fs::path& bt) {
-  if (!write_map(tree, bt)) throw FileError(bt, 0, "", "cannot be written");
+  write_map(tree, bt);
   const fs::path png = fs::path(bt).replace_extension(".png");
-  if (!write_view(tree, png)) throw FileError(png, 0, "", "cannot be written");
+  write_view(tree, png);
 }
 
 struct Check {

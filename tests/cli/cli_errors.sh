@@ -33,31 +33,31 @@ expect_failure "NaN angle" "argument 'theta_rad'" '{"phi_rad": 0, "theta_rad": "
 expect_failure "latitude beyond 90" "argument 'lat_deg'" '{"lat0_deg": 0, "lon0_deg": 0, "h0_m": 0, "lat_deg": 91, "lon_deg": 0, "h_m": 0}' eval ALG-ned-from-geodetic
 expect_failure "matrix of wrong shape" "must be a 3x3 array" '{"R_b_from_s": [[1, 0], [0, 1]]}' eval ALG-euler-from-rotation
 
-output=$("$fovx" eval EQ-2.4 <<<"$angles")
 cases=$((cases + 1))
+output=$("$fovx" eval EQ-2.4 <<<"$angles")
 if [ "$output" != '{"R_b_from_s":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]],"R_printed":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]}' ]; then
   echo "FAIL: eval EQ-2.4 at zero angles printed: $output"; failures=$((failures + 1))
 fi
 
 expect_failure "batch line out of domain" "stdin line 2: rejected: argument 'beam_diameter_m'" \
   $'{"beam_diameter_m": 1}\n{"beam_diameter_m": -2}\n' eval --jsonl EQ-2.21
-batch=$(printf '{"beam_diameter_m": 2}\n\n{"beam_diameter_m": 0}\n' | "$fovx" eval --jsonl EQ-2.21)
 cases=$((cases + 1))
+batch=$(printf '{"beam_diameter_m": 2}\n\n{"beam_diameter_m": 0}\n' | "$fovx" eval --jsonl EQ-2.21)
 if [ "$batch" != $'{"spot_area_m2":3.141592653589793}\n{"spot_area_m2":0.0}' ]; then
   echo "FAIL: eval --jsonl printed: $batch"; failures=$((failures + 1))
 fi
 
 expect_failure "edges: unreadable image" "cannot read an image from" "" edges "$data/no_such_image.png" -o "$tmp/x.png"
 expect_failure "edges: half a manual threshold pair" "give both --low and --high" "" edges "$data/step_and_disc_64x48.png" -o "$tmp/x.png" --low 5
-summary=$("$fovx" edges "$data/step_and_disc_64x48.png" -o "$tmp/edges.png" --stages "$tmp/stages")
 cases=$((cases + 1))
+summary=$("$fovx" edges "$data/step_and_disc_64x48.png" -o "$tmp/edges.png" --stages "$tmp/stages")
 if [ $? -ne 0 ] || [[ "$summary" != "T_l = "*"wrote $tmp/edges.png"* ]] || [ ! -s "$tmp/edges.png" ] || [ ! -s "$tmp/stages/7_threshold_histogram.png" ]; then
   echo "FAIL: fovx edges on a small image: $summary"; failures=$((failures + 1))
 fi
 
+cases=$((cases + 1))
 report=$("$fovx" conform "$data/vectors-bad/mixed.jsonl")
 status=$?
-cases=$((cases + 1))
 if [ "$status" -eq 0 ] || [[ "$report" != *"mixed.jsonl:4: malformed vector"* ]] || [[ "$(tail -n 1 <<<"$report")" != "1 passed, 6 failed" ]]; then
   echo "FAIL: conform on a bad file: status $status, report: $report"; failures=$((failures + 1))
 fi
@@ -67,8 +67,8 @@ printf '{\n  "scenario": "x",\n  "description": "y",\n  "variant_of": "meadow",\
 expect_failure "simulate: a variant of no scans" "zero.json:5: field 'scans': must lie in [1, 1000000]" "" simulate "$tmp/zero.json" -o "$tmp/sim"
 expect_failure "simulate: a picture frame beyond the last" "argument 'picture_frame': must lie in [0, 9)" "" simulate meadow-short -o "$tmp/sim" --picture-frame 9
 expect_failure "dataset check: no such directory" "is not a directory" "" dataset check "$tmp/none"
-summary=$("$fovx" simulate meadow-short -o "$tmp/meadow" --seed 3 2>&1)
 cases=$((cases + 1))
+summary=$("$fovx" simulate meadow-short -o "$tmp/meadow" --seed 3 2>&1)
 if [ $? -ne 0 ] || [[ "$summary" != *"simulated meadow-short (seed 3)"*"12 scans"*"$tmp/meadow: ok"* ]]; then
   echo "FAIL: fovx simulate meadow-short: $summary"; failures=$((failures + 1))
 fi
@@ -80,8 +80,21 @@ expect_failure "map: a negative tolerance" "argument 'th_free': must be ≥ 0" "
 expect_failure "map: no dataset" "give a dataset directory" "" map -o "$tmp/m.bt"
 expect_failure "map --view: not a map" "is not an OctoMap .bt file" "" map --view "$tmp/zero.json" -o "$tmp/v.png"
 "$fovx" simulate meadow-short -o "$tmp/sim" > /dev/null 2>&1
-summary=$("$fovx" map "$tmp/sim" -o "$tmp/maps/short.bt" --preset C4 2>/dev/null)
+expect_failure "map: an output that its summary would overwrite" "argument 'output': must end in .bt or .ot" "" map "$tmp/sim" -o "$tmp/m.json"
+mkdir -p "$tmp/occupied/m.png" "$tmp/occupied/f_laser.bt"
+expect_failure "map: a directory in the place of its view" "m.png: cannot be written: it is a directory" "" map "$tmp/sim" -o "$tmp/occupied/m.bt"
+expect_failure "map --fusion: a directory in the place of the laser-only map" "f_laser.bt: cannot be written: it is a directory" "" \
+  map "$tmp/sim" -o "$tmp/occupied/f.bt" --fusion
 cases=$((cases + 1))
+if [ -e "$tmp/occupied/m.bt" ] || [ -e "$tmp/occupied/f.bt" ]; then
+  echo "FAIL: a refused map left outputs behind"; failures=$((failures + 1))
+fi
+cp -r "$tmp/sim" "$tmp/no_navigation"
+sed -i '3,$d' "$tmp/no_navigation/navigation.csv"
+expect_failure "map: a dataset whose navigation holds no solution" "no reading makes a ray" "" map "$tmp/no_navigation" -o "$tmp/m.bt"
+expect_failure "edges: an output that is a directory" "cannot be written: it is a directory" "" edges "$data/step_and_disc_64x48.png" -o "$tmp/occupied"
+cases=$((cases + 1))
+summary=$("$fovx" map "$tmp/sim" -o "$tmp/maps/short.bt" --preset C4 2>/dev/null)
 if [ $? -ne 0 ] || [[ "$summary" != "mapped 12 scans"*"with C4 at 0.5 m"*"holes of"*"wrote $tmp/maps/short.bt"* ]] || [ ! -s "$tmp/maps/short.json" ] || [ ! -s "$tmp/maps/short.png" ]; then
   echo "FAIL: fovx map on meadow-short: $summary"; failures=$((failures + 1))
 fi
@@ -107,8 +120,8 @@ expect_failure "fuse: no true range image" "truth/range/000003.png: is missing" 
 cp -r "$tmp/sim" "$tmp/no_frames"
 sed -i '3,$d' "$tmp/no_frames/camera/frames.csv" "$tmp/no_frames/truth/exposure_poses.csv"
 expect_failure "fuse: a dataset without camera frames" "has no camera frame" "" fuse "$tmp/no_frames" -o "$tmp/fused" --all
-summary=$("$fovx" fuse "$tmp/sim" -o "$tmp/fused" --all --time 0.2 2>/dev/null)
 cases=$((cases + 1))
+summary=$("$fovx" fuse "$tmp/sim" -o "$tmp/fused" --all --time 0.2 2>/dev/null)
 if [ $? -ne 0 ] || [[ "$summary" != "frame 6 (t_c = 0.213 s): made"*"frames: 9, made 8, no_scan 1"*"over all frames: coverage"* ]] ||
    [ "$(wc -l < "$tmp/fused/frames.jsonl")" -ne 9 ] || awk -F, 'NF != 10 { bad = 1 } END { exit !bad }' "$tmp/fused/truth_comparison.csv" || grep -q -w -i "nan\|inf\|infinity" "$tmp/fused/frames.jsonl" "$tmp/fused/frame_000006.json" ||
    [ ! -s "$tmp/fused/frame_000006_range.png" ] || [ ! -s "$tmp/fused/frame_000006_range_error.png" ]; then
@@ -121,8 +134,8 @@ expect_failure "map --fusion: an unknown combination" "argument 'combination': m
 expect_failure "map --fusion: an unknown point rule" "argument 'point_rule': must be plain, C or keep" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --point-rule A
 expect_failure "map --fusion: rule C on a plain map" "C needs the map's approach C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --preset plain
 expect_failure "map --fusion: not a dataset" "none: is not a directory" "" map "$tmp/none" -o "$tmp/f.bt" --fusion
-summary=$("$fovx" map "$tmp/sim" -o "$tmp/fused_map/f.bt" --fusion 2>/dev/null)
 cases=$((cases + 1))
+summary=$("$fovx" map "$tmp/sim" -o "$tmp/fused_map/f.bt" --fusion 2>/dev/null)
 if [ $? -ne 0 ] || [[ "$summary" != "fused "*" scans and 9 frames (8 snapshots): "*"approximated points"* ]] ||
    grep -q -w -i "nan\|inf\|infinity" "$tmp/fused_map/f.json" || [ ! -s "$tmp/fused_map/f_laser.bt" ] || [ ! -s "$tmp/fused_map/f_added.png" ]; then
   echo "FAIL: fovx map --fusion on meadow-short: $summary"; failures=$((failures + 1))

@@ -23,7 +23,7 @@ TEST_CASE("good vectors pass and the last line counts them", "[conformance]") {
   CHECK(out.str().ends_with("\n3 passed, 0 failed\n"));
 }
 
-TEST_CASE("--id runs one ID's vectors only, and none of it is a failure", "[conformance]") {
+TEST_CASE("conform with --id runs only that ID's vectors, and finding none is a failure", "[conformance]") {
   std::ostringstream out;
   const ConformanceCounts counts = run_vector_files({kData / "vectors-good"}, out, "EQ-2.4");
   INFO(out.str());
