@@ -45,6 +45,13 @@ void require_in_range(double value, double lo, double hi, std::string_view argum
   }
 }
 
+void require_in_open_range(double value, double lo, double hi, std::string_view argument) {
+  require_finite(value, argument);
+  if (value <= lo || value >= hi) {
+    fail(argument, "must lie in (" + number_text(lo) + ", " + number_text(hi) + "), ends excluded (got " + number_text(value) + ")");
+  }
+}
+
 void require_non_negative(double value, std::string_view argument) {
   require_finite(value, argument);
   if (value < 0.0) fail(argument, "must be >= 0 (got " + number_text(value) + ")");

@@ -10,6 +10,8 @@ namespace fovx {
 void require_finite(double value, std::string_view argument);
 void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument);
 void require_in_range(double value, double lo, double hi, std::string_view argument);
+/// The open interval (lo, hi): a probability that must be neither certain nor impossible.
+void require_in_open_range(double value, double lo, double hi, std::string_view argument);
 void require_non_negative(double value, std::string_view argument);
 void require_positive(double value, std::string_view argument);
 

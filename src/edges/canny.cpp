@@ -1,6 +1,7 @@
 #include "edges/canny.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -46,7 +47,13 @@ cv::Mat non_maximum_suppression(const ImageGradient& gradient, const cv::Mat& ma
 
 cv::Mat hysteresis(const cv::Mat& thinned_magnitude, const HysteresisThresholds& thresholds) {
   if (thinned_magnitude.empty() || thinned_magnitude.type() != CV_64F) {
-    throw InvalidArgument("thinned_magnitude", "must be a non-empty CV_64F image");
+    throw InvalidArgument("thinned", "must be a non-empty CV_64F image");
+  }
+  // A magnitude is a norm: finite and ≥ 0. NaN would compare false everywhere and vanish silently.
+  cv::Point bad;
+  if (!cv::checkRange(thinned_magnitude, true, &bad, 0.0, std::numeric_limits<double>::max())) {
+    throw InvalidArgument("thinned", "pixel (u " + std::to_string(bad.x) + ", v " + std::to_string(bad.y) + ") must be finite and >= 0 (got " +
+                                         std::to_string(thinned_magnitude.at<double>(bad)) + ")");
   }
   require_non_negative(thresholds.low, "low");
   require_finite(thresholds.high, "high");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -121,6 +122,18 @@ ImageGradient image_gradient(const cv::Mat& image, DerivativeOperator op, Border
   return {correlate(grey, sobel_kernel_x(), border), correlate(grey, sobel_kernel_y(), border)};
 }
 
+namespace {
+
+// √(du² + dv²) where the squares neither overflow nor underflow (as fast as before and bit for bit the
+// same there), hypot where they would: the L2 norm of EQ-2.42 over all finite doubles.
+double l2_norm(double du, double dv) {
+  const double squares = du * du + dv * dv;
+  if (squares >= std::numeric_limits<double>::min() && squares <= std::numeric_limits<double>::max()) return std::sqrt(squares);
+  return std::hypot(du, dv);
+}
+
+}  // namespace
+
 cv::Mat gradient_magnitude(const ImageGradient& gradient) {
   require_same_size_gradient(gradient);
   cv::Mat out(gradient.du.size(), CV_64F);
@@ -128,7 +141,7 @@ cv::Mat gradient_magnitude(const ImageGradient& gradient) {
     const double* du = gradient.du.ptr<double>(v);
     const double* dv = gradient.dv.ptr<double>(v);
     double* m = out.ptr<double>(v);
-    for (int u = 0; u < out.cols; ++u) m[u] = std::sqrt(du[u] * du[u] + dv[u] * dv[u]);
+    for (int u = 0; u < out.cols; ++u) m[u] = l2_norm(du[u], dv[u]);
   }
   return out;
 }

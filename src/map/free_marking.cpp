@@ -28,9 +28,9 @@ struct KeyLess {
 }  // namespace
 
 double andert_cell_probability(std::optional<double> current, double measured) {
-  require_in_range(measured, 0.0, 1.0, "measured");
+  require_in_open_range(measured, 0.0, 1.0, "measured");
   if (!current) return measured;
-  require_in_range(*current, 0.0, 1.0, "current");
+  require_in_open_range(*current, 0.0, 1.0, "current");
   return std::max(*current, measured);
 }
 

@@ -93,20 +93,19 @@ double peak_probability(const InverseSensorModel& model) {
 
 double max_admissible_eta(double sigma_m, double p_unknown) {
   require_positive(sigma_m, "sigma_m");
-  require_in_range(p_unknown, 0.0, 1.0, "p_unknown");
+  require_in_open_range(p_unknown, 0.0, 1.0, "p_unknown");
   return (1.0 - p_unknown) * sigma_m * kSqrtTwoPi;
 }
 
 double eta_for_peak_probability(double peak_probability, double sigma_m, double p_unknown) {
   require_positive(sigma_m, "sigma_m");
-  require_in_range(p_unknown, 0.0, 1.0, "p_unknown");
+  require_in_open_range(p_unknown, 0.0, 1.0, "p_unknown");
   require_in_range(peak_probability, p_unknown, 1.0, "peak_probability");
   return (peak_probability - p_unknown) * sigma_m * kSqrtTwoPi;
 }
 
 void require_admissible(const InverseSensorModel& model) {
-  require_in_range(model.p_unknown, 0.0, 1.0, "p_unknown");
-  if (model.p_unknown == 0.0 || model.p_unknown == 1.0) throw InvalidArgument("p_unknown", "must lie strictly inside (0, 1)");
+  require_in_open_range(model.p_unknown, 0.0, 1.0, "p_unknown");
   require_in_range(model.p_free, 0.0, model.p_unknown, "p_free");
   if (model.p_free == 0.0 || model.p_free == model.p_unknown) {
     throw InvalidArgument("p_free", "must lie strictly between 0 and p_unknown");

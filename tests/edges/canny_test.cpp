@@ -1,5 +1,7 @@
 // spec: ALG-non-maximum-suppression, EQ-2.51, ALG-canny, ERR-2.19
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
 #include <rapidcheck/catch.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -85,6 +87,11 @@ TEST_CASE("hysteresis by hand: weak pixels survive only when connected to a stro
   // T_h itself counts as strong and T_l as weak (the print's "T_l ≥ h < T_h" cannot be meant).
   CHECK(hysteresis((cv::Mat_<double>(1, 2) << 15, 4), {4, 15}).at<uchar>(0, 1) == 255);
   CHECK(rejected_argument([&] { hysteresis(h, {10, 5}); }) == "high");
+  // A thinned magnitude is a norm: NaN, infinite or negative pixels are refused, not read as "no edge".
+  for (const double bad : {std::nan(""), -1.0, std::numeric_limits<double>::infinity()}) {
+    const cv::Mat with_bad = (cv::Mat_<double>(1, 3) << 20, bad, 5);
+    CHECK(rejected_argument([&] { hysteresis(with_bad, {4, 15}); }) == "thinned");
+  }
 }
 
 TEST_CASE("hysteresis keeps every strong pixel, never a sub-threshold one, and grows with a lower T_l", "[EQ-2.51][property]") {

@@ -148,6 +148,27 @@ TEST_CASE("magnitude and direction by hand", "[EQ-2.42][EQ-2.50][ERR-2.18][analy
   CHECK(theta.at<double>(0, 3) == 0.0);
 }
 
+TEST_CASE("the magnitude neither overflows for huge components nor underflows for tiny ones", "[EQ-2.42][analytic]") {
+  const ImageGradient g{(cv::Mat_<double>(1, 3) << 1e200, 3e-200, 3e-320), (cv::Mat_<double>(1, 3) << 1e200, 4e-200, 4e-320)};
+  const cv::Mat m = gradient_magnitude(g);
+  // √2·1e200 and 5·1e-200 by hand; 3e-320 and 4e-320 are subnormal, their norm is 5e-320 to a subnormal's step.
+  CHECK(m.at<double>(0, 0) == Approx(1.4142135623730951e200).epsilon(1e-15));
+  CHECK(m.at<double>(0, 1) == Approx(5e-200).epsilon(1e-15));
+  CHECK(std::abs(m.at<double>(0, 2) - 5e-320) <= 1e-323);
+}
+
+TEST_CASE("the magnitude scales with its components over the whole range of doubles", "[EQ-2.42][property]") {
+  rc::prop("|s·g| = s·|g| for s = 2^k, k in [-1000, 1000)", [] {
+    const double du = *rc::gen::inRange(-1000, 1000) / 7.0, dv = *rc::gen::inRange(-1000, 1000) / 3.0;
+    const int k = *rc::gen::inRange(-1000, 1000);
+    const double s = std::ldexp(1.0, k);
+    const ImageGradient g{(cv::Mat_<double>(1, 1) << du), (cv::Mat_<double>(1, 1) << dv)};
+    const ImageGradient scaled{(cv::Mat_<double>(1, 1) << du * s), (cv::Mat_<double>(1, 1) << dv * s)};
+    const double m = gradient_magnitude(g).at<double>(0, 0), ms = gradient_magnitude(scaled).at<double>(0, 0);
+    RC_ASSERT(std::abs(ms - s * m) <= 4e-16 * s * m);
+  });
+}
+
 TEST_CASE("magnitude and direction reconstruct the gradient and match cv::magnitude", "[EQ-2.42][EQ-2.50][property]") {
   rc::prop("(|g| cos Θ, |g| sin Θ) = g; |g| = cv::magnitude within 1e-9", [] {
     const ImageGradient g = image_gradient(*fovx::test::random_grey_image(16), DerivativeOperator::sobel);

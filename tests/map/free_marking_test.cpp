@@ -46,6 +46,9 @@ TEST_CASE("Andert's rule by hand: unknown takes the measurement, known only rise
   CHECK(andert_cell_probability(0.3, 0.4) == 0.4);
   CHECK(andert_cell_probability(0.8, 0.4) == 0.8);
   CHECK(test::rejected_argument([] { andert_cell_probability(0.5, 1.5); }) == "measured");
+  // (0, 1) with its ends excluded: a certain cell has infinite log-odds.
+  CHECK(test::rejected_argument([] { andert_cell_probability(std::nullopt, 0.0); }) == "measured");
+  CHECK(test::rejected_argument([] { andert_cell_probability(1.0, 0.7); }) == "current");
   const CellIndex a(1, 2, 3), b(1, 2, 4);
   const auto grid = andert_scan_updates({{{a, 1.0, 0.4}, {b, 2.0, 0.8}}, {{a, 1.5, 0.8}, {b, 1.0, 0.4}}});
   REQUIRE(grid.size() == 2);

@@ -103,6 +103,11 @@ TEST_CASE("admissible significance by hand and rejection of an inadmissible one"
   m.p_free = 0.5;
   CHECK(rejected_argument([&] { require_admissible(m); }) == "p_free");
   CHECK_NOTHROW(require_admissible(inverse_model_presets::laser_admissible_limit()));
+  // p_unknown lies in (0, 1), ends excluded, for the bound as for the model.
+  for (const double p_unknown : {0.0, 1.0}) {
+    CHECK(rejected_argument([&] { max_admissible_eta(0.03, p_unknown); }) == "p_unknown");
+    CHECK(rejected_argument([&] { eta_for_peak_probability(1.0, 0.03, p_unknown); }) == "p_unknown");
+  }
 }
 
 TEST_CASE("the admissible bound is tight: beyond it the model leaves [0, 1]", "[EQ-2.26][property]") {

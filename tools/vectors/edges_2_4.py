@@ -105,6 +105,10 @@ for du, dv in [(3.0, 4.0), (-5.0, 12.0), (0.0, 0.0), (-1.0, -0.0)]:
     emit("EQ-2.50", {"du": du, "dv": dv}, {"theta_rad": math.pi if theta == -math.pi else theta},
          {"abs": 1e-15, "why": "one atan2"})
 emit("EQ-2.42", {"du": "NaN", "dv": 0}, error="du")
+# Components whose squares overflow or underflow a double: math.hypot scales them.
+for du, dv in [(1e200, 1e200), (3e-200, 4e-200), (-1.5e300, 2e300)]:
+    emit("EQ-2.42", {"du": du, "dv": dv}, {"magnitude": math.hypot(du, dv)},
+         {"abs": 0, "rel": 1e-15, "why": "one square root of scaled squares"})
 
 # EQ-2.43 ... EQ-2.48: differences and kernels, by hand and by OpenCV's Gaussian kernel.
 for f, u in [([0, 1, 4, 9, 16], 2), ([5, 5, 5], 1), ([1.5, -2.0, 7.25, 0.5], 2)]:
@@ -135,6 +139,9 @@ for thinned, low, high in [(chain, 4, 15), (chain, 6, 15), (rng.integers(0, 30, 
     emit("EQ-2.51", {"thinned": rows(thinned), "low": low, "high": high},
          {"edges": rows(hysteresis_reference(thinned, low, high))}, EXACT)
 emit("EQ-2.51", {"thinned": rows(chain), "low": 10, "high": 5}, error="high")
+# A thinned magnitude is a norm: a NaN or negative pixel is refused.
+emit("EQ-2.51", {"thinned": [[20, "NaN", 5]], "low": 4, "high": 15}, error="thinned")
+emit("EQ-2.51", {"thinned": [[20, -1, 5]], "low": 4, "high": 15}, error="thinned")
 
 
 # ALG-non-maximum-suppression: a numpy re-implementation of the spec's rule on Sobel of replicated borders.

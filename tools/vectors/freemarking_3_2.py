@@ -21,6 +21,9 @@ for known, current, measured, p in [(False, 0.0, 0.4, 0.4), (True, 0.3, 0.4, 0.4
                                     (True, 0.4, 0.4, 0.4)]:
     vectors.emit("EQ-3.4", {"known": known, "current": current, "measured": measured}, {"p": p}, EXACT)
 vectors.emit("EQ-3.4", {"known": True, "current": 0.5, "measured": 1.5}, error="measured")
+# Probabilities in (0, 1), ends excluded: a certain cell has infinite log-odds.
+vectors.emit("EQ-3.4", {"known": False, "current": 0.5, "measured": 0.0}, error="measured")
+vectors.emit("EQ-3.4", {"known": True, "current": 1.0, "measured": 0.7}, error="current")
 
 # EQ-3.5: the rows of the table in spec/3.2-free-marking.md, (state, input, condition, next, counters, action).
 ROWS = [

@@ -164,6 +164,9 @@ for sigma, p_unknown, peak in [(0.03, 0.5, 0.8), (0.1, 0.5, 0.6), (0.05, 0.4, 0.
     emit("EQ-2.26", {"sigma_m": sigma, "p_unknown": p_unknown, "peak_probability": peak},
          {"eta_max": peak_eta(1.0, sigma, p_unknown), "eta_for_peak": peak_eta(peak, sigma, p_unknown)}, ROOT)
 emit("EQ-2.26", {"sigma_m": 0.03, "p_unknown": 0.5, "peak_probability": 1.2}, error="peak_probability")
+# p_unknown lies in the open interval (0, 1): at its ends the log-odds of the model are infinite.
+for p_unknown in (0.0, 1.0):
+    emit("EQ-2.26", {"sigma_m": 0.03, "p_unknown": p_unknown, "peak_probability": 1.0}, error="p_unknown")
 for model, z, z_p in [(inverse_models[0], 10.0, 31.0), (inverse_models[0], 29.999, 45.0), (inverse_models[2], 20.0, 20.5),
                       (inverse_models[2], 0.0, 21.0)]:
     emit("EQ-2.27", dict(model, z_m=z, z_p_m=z_p), realistic(model, z, z_p), {"abs": 0, "why": "a copy of p_free"})
