@@ -74,6 +74,7 @@ add_executable(fovx_tests
   sim/trajectory_test.cpp
   sim/scenario_test.cpp
   sim/simulation_test.cpp
+  sim/parallel_for_test.cpp
 )
 target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
                                          opencv_core opencv_calib3d opencv_imgproc opencv_imgcodecs ${OCTOMAP_LIBRARIES})

@@ -68,6 +68,17 @@ int run_conform(const std::vector<std::string>& files, const std::string& only_i
   return counts.failed == 0 ? 0 : 1;
 }
 
+// CLI11 reports a mistyped command as "A subcommand is required"; this names it and the commands.
+std::string unknown_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return "";
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (command->get_name() == argv[1]) return "";
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  return std::string("fovx: unknown command '") + argv[1] + "' (the commands: " + names + ")";
+}
+
 // The options of the fused map, shared by fovx map --fusion and fovx validate.
 void add_fusion_options(CLI::App& command, fovx::cli::FusionRequest& fusion, const std::string& prefix) {
   command.add_option("--fusion-step", fusion.step_rad, prefix + "the sampling step Δ_s in rad (0: d_m/Z_max,F)")->capture_default_str();
@@ -209,6 +220,10 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   add_fusion_options(*validate, validate_request.fusion, "OT_F: ");
 
+  if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
+    std::cerr << unknown << "\n";
+    return 2;
+  }
   CLI11_PARSE(app, argc, argv);
   validate_request.out_dir = validate_out;
   map_request.clamping = !map_no_clamping;

@@ -8,6 +8,7 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -16,6 +17,8 @@ namespace fovx::sim {
 inline void parallel_for(int count, unsigned threads, const std::function<void(int)>& body,
                          const std::function<void(int done)>& on_progress = {}) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  // More threads than indices do nothing; asked for thousands, the system may refuse them.
+  threads = std::min(threads, static_cast<unsigned>(std::max(1, count)));
   std::atomic<int> next{0}, done{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
@@ -32,7 +35,13 @@ inline void parallel_for(int count, unsigned threads, const std::function<void(i
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  for (unsigned t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(work);
+    } catch (const std::system_error&) {
+      break;  // fewer threads: the same results, later
+    }
+  }
   std::thread reporter;
   std::atomic<bool> finished{false};
   if (on_progress) {

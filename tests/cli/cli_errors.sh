@@ -25,6 +25,7 @@ expect_failure() {  # expect_failure DESCRIPTION EXPECTED_TEXT STDIN ARGS...
 }
 
 angles='{"phi_rad": 0, "theta_rad": 0, "psi_rad": 0}'
+expect_failure "a mistyped command" "unknown command 'mapp' (the commands: demo, eval" "" mapp x
 expect_failure "unknown ID" "unknown spec ID 'EQ-9.99'" "$angles" eval EQ-9.99
 expect_failure "missing input" "missing input 'psi_rad'" '{"phi_rad": 0, "theta_rad": 0}' eval EQ-2.4
 expect_failure "extra input" "unexpected input 'chi_rad'" '{"phi_rad": 0, "theta_rad": 0, "psi_rad": 0, "chi_rad": 0}' eval EQ-2.4
