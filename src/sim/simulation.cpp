@@ -106,23 +106,30 @@ fs::path staging_directory(const fs::path& directory) {
   return staging;
 }
 
-// The staged dataset takes the directory's place; what else the old directory held moves along.
+// The staged dataset takes the directory's place, then what else the old directory held moves into it.
+// Until the swap the old directory is untouched; a failed swap puts it back.
 void replace_with_staged(const fs::path& staging, const fs::path& directory) {
   fs::remove(staging / kPartialMarker);
   if (!fs::exists(directory)) {
-    fs::create_directories(fs::absolute(directory).parent_path());
     fs::rename(staging, directory);
     return;
-  }
-  for (const auto& entry : fs::directory_iterator(directory)) {
-    const std::string name = entry.path().filename().string();
-    const bool part = std::find(kDatasetParts.begin(), kDatasetParts.end(), name) != kDatasetParts.end();
-    if (!part && !fs::exists(staging / name)) fs::rename(entry.path(), staging / name);
   }
   const fs::path old = fs::path(staging).replace_extension(".fovx-replaced");
   fs::remove_all(old);
   fs::rename(directory, old);
-  fs::rename(staging, directory);
+  try {
+    fs::rename(staging, directory);
+  } catch (...) {
+    fs::rename(old, directory);
+    throw;
+  }
+  std::vector<fs::path> kept;
+  for (const auto& entry : fs::directory_iterator(old)) {
+    const std::string name = entry.path().filename().string();
+    const bool part = std::find(kDatasetParts.begin(), kDatasetParts.end(), name) != kDatasetParts.end();
+    if (!part && !fs::exists(directory / name)) kept.push_back(entry.path());
+  }
+  for (const fs::path& p : kept) fs::rename(p, directory / p.filename());
   fs::remove_all(old);
 }
 

@@ -1,11 +1,10 @@
 #include "trace/trace_site.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <sstream>
 
-#include "core/file_error.hpp"
+#include "core/atomic_file.hpp"
 #include "report/html_report.hpp"
 #include "trace/coverage.hpp"
 
@@ -70,13 +69,6 @@ std::string page(const std::string& title, const std::string& up, const std::str
        << up << "index.html\">coverage and search</a> · <a href=\"" << up << "errata.html\">errata</a></nav>\n"
        << body << "</body></html>\n";
   return html.str();
-}
-
-void write_file(const fs::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw FileError(file, 0, "", "cannot be written");
 }
 
 std::string id_page_name(const std::string& id) { return id + ".html"; }
@@ -269,10 +261,10 @@ SiteSummary write_trace_site(const TraceSources& sources, const fs::path& dir) {
   std::vector<IdDossier> dossiers;
   for (const SpecEntry& e : sources.spec.entries) dossiers.push_back(*id_dossier(sources, e.id));
   ExcerptCache cache;
-  for (const IdDossier& d : dossiers) write_file(dir / "id" / id_page_name(d.entry.id), id_page(d, sources, cache));
+  for (const IdDossier& d : dossiers) write_file_atomically(dir / "id" / id_page_name(d.entry.id), id_page(d, sources, cache));
   const CoverageReport report = coverage_of(sources.root);
-  write_file(dir / "index.html", index_page(dossiers, report, sources));
-  write_file(dir / "errata.html", errata_page(dossiers, sources));
+  write_file_atomically(dir / "index.html", index_page(dossiers, report, sources));
+  write_file_atomically(dir / "errata.html", errata_page(dossiers, sources));
   return SiteSummary{static_cast<int>(dossiers.size()), static_cast<int>(sources.errata.size()), static_cast<int>(report.problems.size())};
 }
 
