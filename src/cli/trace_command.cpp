@@ -43,6 +43,11 @@ int unknown_query(const TraceSources& sources, const std::string& query, std::os
 fs::path default_seed_file(const fs::path& root) { return root / ".." / "shared" / "seed" / "000_512325ba376726f9.txt"; }
 
 int run_trace(const TraceRequest& request, std::ostream& out, std::ostream& err) {
+  if (request.query.empty() && request.html_dir.empty()) {
+    const CoverageReport report = coverage_of(request.root);
+    print_coverage(report, out);
+    return report.problems.empty() ? 0 : 1;
+  }
   const fs::path seed = request.seed.empty() ? default_seed_file(request.root) : request.seed;
   if (!request.seed.empty() && !fs::is_regular_file(seed)) {
     err << "fovx trace: --seed " << seed.string() << " is not a readable file\n";
@@ -55,11 +60,6 @@ int run_trace(const TraceRequest& request, std::ostream& out, std::ostream& err)
         << (sources.seed_file.empty() ? " (no seed text: the printed equations are left out; --seed FILE)" : "") << "; traceability: "
         << (site.problems == 0 ? "complete" : std::to_string(site.problems) + " problem(s)") << "\n";
     return site.problems == 0 ? 0 : 1;
-  }
-  if (request.query.empty()) {
-    const CoverageReport report = coverage_of(request.root);
-    print_coverage(report, out);
-    return report.problems.empty() ? 0 : 1;
   }
   const auto dossier = id_dossier(sources, entry_id_of(sources, request.query));
   if (!dossier) return unknown_query(sources, request.query, err);
