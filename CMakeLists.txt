@@ -11,6 +11,7 @@ endif()
 option(FOVX_WERROR "Treat compiler warnings as errors" OFF)
 option(FOVX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOVX_BUILD_TESTS "Build the test suite" ON)
+option(FOVX_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only) instead of the test suite" OFF)
 
 # Warnings and sanitizers apply to our own targets only, never to the Debian libraries.
 add_library(fovx_options INTERFACE)
@@ -22,8 +23,19 @@ if(FOVX_SANITIZE)
   # -O1: Eigen and the simulator at -O0 make the sanitized tests ten times slower. GCC 12 reports
   # -Wmaybe-uninitialized false positives inside libstdc++'s <regex> at -O1 with the sanitizers; the
   # release build keeps that warning.
-  target_compile_options(fovx_options INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-                                           -O1 -Wno-maybe-uninitialized)
+  # GCC leaves float-cast-overflow (a double beyond int cast to int) out of "undefined"; clang has it.
+  target_compile_options(fovx_options INTERFACE -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                                           -fno-omit-frame-pointer -O1 -Wno-maybe-uninitialized)
+  target_link_options(fovx_options INTERFACE -fsanitize=address,undefined,float-cast-overflow)
+endif()
+
+if(FOVX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "FOVX_FUZZ needs clang (libFuzzer); configure with CXX=clang++-14")
+  endif()
+  # The library is instrumented for coverage-guided fuzzing; each harness links libFuzzer's main.
+  target_compile_options(fovx_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                                           -fno-omit-frame-pointer -O1)
   target_link_options(fovx_options INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -37,6 +49,13 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(src)
+
+if(FOVX_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(tools/bench)
 
 if(FOVX_BUILD_TESTS)

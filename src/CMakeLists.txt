@@ -113,6 +113,10 @@ target_link_libraries(fovx
          opencv_imgcodecs ${OCTOMAP_LIBRARIES} Threads::Threads
   PRIVATE fovx_options)
 
+if(FOVX_FUZZ)
+  return()  # the harnesses need the library only
+endif()
+
 add_executable(fovx_cli
   cli/main.cpp
   cli/demo_command.cpp
@@ -123,6 +127,7 @@ add_executable(fovx_cli
   cli/map_outputs.cpp
   cli/output_files.cpp
   cli/fusion_setup.cpp
+  cli/dataset_input.cpp
   cli/fused_map_command.cpp
   cli/validate_command.cpp
   cli/trace_command.cpp

@@ -53,15 +53,11 @@ void write_overlay(const cv::Mat& grey, const CalibrationPair& pair, const datas
 }  // namespace
 
 int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostream& err) {
-  dataset::DatasetReport report;
-  const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
+  const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx calibrate", request.damaged_rows, err);
   if (data.scans.empty() || data.frames.empty()) {
-    err << "fovx calibrate: "
-        << (report.problems.empty() ? request.dataset_dir + ": needs laser scans and camera frames" : report.problems.front())
-        << "\n";
+    err << "fovx calibrate: " << request.dataset_dir << ": needs laser scans and camera frames\n";
     return 2;
   }
-  for (const auto& problem : report.problems) err << problem << "\n";
   std::vector<cv::Mat> images;
   for (const auto& frame : data.frames) images.push_back(cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE));
   DatasetCalibrationOptions options;

@@ -1,6 +1,7 @@
 #pragma once
 // `fovx calibrate DATASET`: the extrinsic camera–laser calibration of §3.1 on a calibration dataset.
 
+#include "cli/dataset_input.hpp"
 #include <iosfwd>
 #include <string>
 
@@ -8,6 +9,7 @@ namespace fovx::cli {
 
 struct CalibrateRequest {
   std::string dataset_dir;
+  DamagedRows damaged_rows = DamagedRows::refuse;  ///< --skip-bad-rows
   std::string output_json;   ///< empty: DATASET/calibration.json
   std::string overlays_dir;  ///< empty: no overlay pictures
   std::string ef_rule = "projection";  ///< E, F by eq. 3.3 as printed, or "beam-on-line" (ERR-3.5)

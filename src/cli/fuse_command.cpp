@@ -320,10 +320,7 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
   if (request.frame && request.time_s) throw InvalidArgument("frame", "give --frame or --time, not both");
   if (request.scans < 1) throw InvalidArgument("scans", "must be at least 1");
   if (request.time_s) require_finite(*request.time_s, "time");
-  if (!fs::is_directory(request.dataset_dir)) throw FileError(request.dataset_dir, 0, "", "is not a directory");
-  dataset::DatasetReport report;
-  const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
-  for (const auto& problem : report.problems) err << problem << "\n";
+  const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx fuse", request.damaged_rows, err);
   if (data.frames.empty()) throw FileError(request.dataset_dir, 0, "", "has no camera frame: nothing to fuse");
   std::optional<NavigationHistory> navigation = navigation_history(data);
   if (!navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");

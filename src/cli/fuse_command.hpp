@@ -2,6 +2,7 @@
 // `fovx fuse DATASET -o DIR`: the cooperative fusion of §4.3–4.4, one snapshot per camera frame, with the
 // dissertation's pictures and, on simulated data, the comparison with the true range images.
 
+#include "cli/dataset_input.hpp"
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -10,6 +11,7 @@ namespace fovx::cli {
 
 struct FuseRequest {
   std::string dataset_dir;
+  DamagedRows damaged_rows = DamagedRows::refuse;  ///< --skip-bad-rows
   std::string output_dir;
   std::optional<int> frame;      ///< pictures and the full record for this frame
   std::optional<double> time_s;  ///< … or for the frame nearest this exposure time

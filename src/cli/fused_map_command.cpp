@@ -61,7 +61,7 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
   const FusionRequest& fusion = *request.fusion;
   const MapFiles files(request.output_bt);
   check_output_paths(files.all());
-  const std::unique_ptr<FusionSetup> setup = fusion_setup(request, err);
+  const std::unique_ptr<FusionSetup> setup = fusion_setup(request, "fovx map", err);
   const dataset::Dataset& data = setup->data;
   const std::vector<ScanRays>& scans = setup->scans;
   const FusionModelParameters& model = setup->model;

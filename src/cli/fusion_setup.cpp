@@ -52,13 +52,10 @@ double FusionSetup::data_duration_s() const {
   return data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
 }
 
-std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, std::ostream& err) {
+std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, const std::string& command, std::ostream& err) {
   const FusionRequest& fusion = *request.fusion;
-  if (!fs::is_directory(request.dataset_dir)) throw FileError(request.dataset_dir, 0, "", "is not a directory");
   auto s = std::make_unique<FusionSetup>();
-  dataset::DatasetReport report;
-  s->data = dataset::read_dataset(request.dataset_dir, report);
-  for (const auto& problem : report.problems) err << problem << "\n";
+  s->data = consumed_dataset(request.dataset_dir, command, request.damaged_rows, err);
   if (s->data.scans.empty()) throw FileError(request.dataset_dir, 0, "", "has no scan that could be read: nothing to map");
   s->navigation = navigation_history(s->data);
   if (!s->navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");

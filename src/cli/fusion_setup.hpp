@@ -34,7 +34,7 @@ struct FusionSetup {
 /// Reads request.dataset_dir (its problems to err) and checks the request's fusion parameters: a
 /// FileError for a dataset without a directory, scans or navigation, an InvalidArgument naming the
 /// parameter otherwise. Held by pointer: the inputs refer to it.
-std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, std::ostream& err);
+std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, const std::string& command, std::ostream& err);
 
 /// The parameters of a fused run and what its sampling counted, for the JSON summaries.
 nlohmann::ordered_json fusion_json(const FusionRequest& request, const FusionModelParameters& parameters, const FusedMapStatistics& statistics);

@@ -90,6 +90,13 @@ void add_fusion_options(CLI::App& command, fovx::cli::FusionRequest& fusion, con
   command.add_option("--fusion-scans", fusion.buffered_scans, prefix + "scans in the laser buffer (n_buf)")->capture_default_str();
 }
 
+// A dataset whose check fails is refused unless the user takes the rows that could be read.
+void add_skip_bad_rows(CLI::App& command, fovx::cli::DamagedRows& rows) {
+  command.add_flag_function(
+      "--skip-bad-rows", [&rows](std::int64_t) { rows = fovx::cli::DamagedRows::skip; },
+      "Use a dataset whose check reports problems: skip the bad rows (each named with file and line) and count them");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -184,6 +191,7 @@ int main(int argc, char** argv) {
   map->add_flag("--fusion", map_fusion, "The fused map OT_F of §4.5: laser and approximated points (MAP_laser.bt beside it)");
   add_fusion_options(*map, fusion_request, "--fusion: ");
   map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
+  add_skip_bad_rows(*map, map_request.damaged_rows);
 
   fovx::cli::CalibrateRequest calibrate_request;
   auto* calibrate = app.add_subcommand("calibrate", "Camera-laser calibration of a calibration dataset (§3.1)");
@@ -194,6 +202,7 @@ int main(int argc, char** argv) {
                         "E, F from the laser's line: projection (eq. 3.3 as printed) or beam-on-line (ERR-3.5)")
       ->capture_default_str()
       ->check(CLI::IsMember({"projection", "beam-on-line"}));
+  add_skip_bad_rows(*calibrate, calibrate_request.damaged_rows);
 
   fovx::cli::FuseRequest fuse_request;
   int fuse_frame = 0;
@@ -208,6 +217,7 @@ int main(int argc, char** argv) {
   fuse->add_option("--scans", fuse_request.scans, "Scans in the laser buffer (n_buf: the latest and n_buf - 1 older)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  add_skip_bad_rows(*fuse, fuse_request.damaged_rows);
 
   fovx::cli::ValidateRequest validate_request;
   std::string validate_out;
@@ -219,6 +229,7 @@ int main(int argc, char** argv) {
   validate->add_option("--tree-height", validate_request.tree_height, "h of n = 8^h in eq. 4.16 (ERR-4.14), 1 to 16")
       ->capture_default_str();
   add_fusion_options(*validate, validate_request.fusion, "OT_F: ");
+  add_skip_bad_rows(*validate, validate_request.damaged_rows);
 
   if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <ostream>
 
+#include "cli/dataset_input.hpp"
 #include "cli/fused_map_command.hpp"
 #include "cli/map_outputs.hpp"
 #include "cli/output_files.hpp"
@@ -60,9 +61,7 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const fs::path json_file = fs::path(bt).replace_extension(".json");
   const fs::path png_file = fs::path(bt).replace_extension(".png");
   check_output_paths({bt, json_file, png_file});
-  dataset::DatasetReport report;
-  const dataset::Dataset data = dataset::read_dataset(request.dataset_dir, report);
-  for (const auto& problem : report.problems) err << problem << "\n";
+  const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx map", request.damaged_rows, err);
   if (data.scans.empty()) {
     err << "fovx map: " << request.dataset_dir << ": no scan could be read\n";
     return 2;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/dataset_input.hpp"
 #include "map/free_marking_approaches.hpp"
 
 namespace fovx::cli {
@@ -25,6 +26,7 @@ struct MapRequest {
   double resolution_m = 0.5;  ///< §3.2.5: d_m = 0.5 m
   bool clamping = true;
   std::optional<FusionRequest> fusion;
+  DamagedRows damaged_rows = DamagedRows::refuse;  ///< --skip-bad-rows
 };
 
 /// The approach of --preset, or of --integration with its parameters (the defaults of A3, B4 and C4).

@@ -301,7 +301,8 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
   MapRequest map_request;
   map_request.dataset_dir = request.dataset_dir;
   map_request.fusion = request.fusion;
-  const std::unique_ptr<FusionSetup> setup = fusion_setup(map_request, err);
+  map_request.damaged_rows = request.damaged_rows;
+  const std::unique_ptr<FusionSetup> setup = fusion_setup(map_request, "fovx validate", err);
   if (!setup->data.truth) throw FileError(request.dataset_dir, 0, "", "has no truth/: validation needs the simulator's ground truth");
   fs::create_directories(request.out_dir);
 

@@ -3,6 +3,7 @@
 // and OT_G (ALG-validation-trees), Table 4.3 after every scan and the curves of Figs. 4.36–4.38
 // (ALG-detection-curves), as CSV, JSON and pictures (docs/validation.md).
 
+#include "cli/dataset_input.hpp"
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -13,6 +14,7 @@ namespace fovx::cli {
 
 struct ValidateRequest {
   std::string dataset_dir;
+  DamagedRows damaged_rows = DamagedRows::refuse;  ///< --skip-bad-rows
   std::filesystem::path out_dir;
   int camera_step_px = 2;  ///< OT_G: every this many pixels of each true range image
   int tree_height = 12;    ///< h of n = 8^h (ERR-4.14)

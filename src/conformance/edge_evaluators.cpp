@@ -27,13 +27,13 @@ DerivativeOperator operator_from(Inputs& in) {
 json binary(const cv::Mat& edges) { return image_to_json(edges / 255); }
 
 json eq_2_39(Inputs& in) {
-  const cv::Size size(static_cast<int>(in.number("width")), static_cast<int>(in.number("height")));
+  const cv::Size size(in.integer("width"), in.integer("height"));
   Segments segments;
   for (Inputs& segment : in.objects("segments")) {
     std::vector<cv::Point> pixels;
     const std::vector<double> u = segment.numbers("u"), v = segment.numbers("v");
     if (u.size() != v.size()) throw ProtocolError("a segment's 'u' and 'v' must have one length");
-    for (std::size_t i = 0; i < u.size(); ++i) pixels.emplace_back(static_cast<int>(u[i]), static_cast<int>(v[i]));
+    for (std::size_t i = 0; i < u.size(); ++i) pixels.emplace_back(whole_number(u[i], "u"), whole_number(v[i], "v"));
     segment.finish();
     segments.push_back(pixels);
   }
@@ -49,7 +49,7 @@ json eq_2_40(Inputs& in) {
 
 json eq_2_41(Inputs& in) {
   const cv::Mat image = in.image("image");
-  const int u = static_cast<int>(in.number("u")), v = static_cast<int>(in.number("v"));
+  const int u = in.integer("u"), v = in.integer("v");
   if (u < 0 || u >= image.cols) throw InvalidArgument("u", "must lie inside the image");
   if (v < 0 || v >= image.rows) throw InvalidArgument("v", "must lie inside the image");
   const ImageGradient g = image_gradient(image, DerivativeOperator::central_difference);
@@ -58,7 +58,8 @@ json eq_2_41(Inputs& in) {
 
 ImageGradient pixel_gradient(Inputs& in) {
   ImageGradient g{cv::Mat(1, 1, CV_64F, cv::Scalar(in.number("du"))), cv::Mat(1, 1, CV_64F, cv::Scalar(in.number("dv")))};
-  if (!cv::checkRange(g.du) || !cv::checkRange(g.dv)) throw InvalidArgument("du", "du and dv must be finite");
+  if (!cv::checkRange(g.du)) throw InvalidArgument("du", "must be finite");
+  if (!cv::checkRange(g.dv)) throw InvalidArgument("dv", "must be finite");
   return g;
 }
 
@@ -67,7 +68,7 @@ json eq_2_50(Inputs& in) { return json{{"theta_rad", gradient_direction(pixel_gr
 
 json eq_2_43(Inputs& in) {
   const std::vector<double> f = in.numbers("f");
-  return json{{"derivative", central_difference(f, static_cast<int>(in.number("u")))}};
+  return json{{"derivative", central_difference(f, in.integer("u"))}};
 }
 
 json eq_2_44(Inputs&) { return kernel_pair(central_difference_kernel_x(), central_difference_kernel_y()); }
@@ -77,7 +78,7 @@ json eq_2_48(Inputs&) { return kernel_pair(sobel_kernel_x(), sobel_kernel_y()); 
 
 json eq_2_46(Inputs& in) {
   const double sigma = in.number("sigma_px");
-  return json{{"kernel", image_to_json(gaussian_kernel(sigma, static_cast<int>(in.number("radius_px"))))}};
+  return json{{"kernel", image_to_json(gaussian_kernel(sigma, in.integer("radius_px")))}};
 }
 
 json eq_2_49(Inputs& in) {

@@ -62,8 +62,7 @@ json column_search_eval(Inputs& in) {
   values.convertTo(edges, CV_8U);
   std::vector<Pixel> seeds;
   for (const Vec2& s : points_from(in, "seeds")) {
-    if (s.x() != std::floor(s.x()) || s.y() != std::floor(s.y())) throw InvalidArgument("seeds", "must be whole pixels");
-    seeds.push_back(Pixel{static_cast<int>(s.x()), static_cast<int>(s.y())});
+    seeds.push_back(Pixel{whole_number(s.x(), "seeds"), whole_number(s.y(), "seeds")});
   }
   const ColumnSearchResult r = column_search(edges, seeds);
   return json{{"U", boundary_json(r.U)}, {"D", boundary_json(r.D)}, {"seeds_on_edges", r.seeds_on_edges}};
@@ -85,8 +84,7 @@ json pseudo_measurements_eval(Inputs& in) {
 std::vector<BoundaryPixel> boundary_from(Inputs& in, const std::string& name) {
   std::vector<BoundaryPixel> pixels;
   for (const Vec2& p : points_from(in, name)) {
-    if (p.x() != std::floor(p.x()) || p.y() != std::floor(p.y())) throw InvalidArgument(name, "must be whole pixels");
-    pixels.push_back(BoundaryPixel{static_cast<int>(p.x()), static_cast<int>(p.y()), false});
+    pixels.push_back(BoundaryPixel{whole_number(p.x(), name), whole_number(p.y(), name), false});
   }
   return pixels;
 }

@@ -37,11 +37,12 @@ const nlohmann::json& Inputs::take(const std::string& name) {
 
 double Inputs::number(const std::string& name) { return number_from(take(name), where(name)); }
 
-int Inputs::integer(const std::string& name) {
-  const double value = number(name);
-  if (!(std::abs(value) < 1e9) || value != std::floor(value)) throw InvalidArgument(name, "must be a whole number");
+int whole_number(double value, const std::string& argument) {
+  if (!(std::abs(value) < 1e9) || value != std::floor(value)) throw InvalidArgument(argument, "must be a whole number within ±10⁹");
   return static_cast<int>(value);
 }
+
+int Inputs::integer(const std::string& name) { return whole_number(number(name), name); }
 
 std::vector<double> Inputs::numbers(const std::string& name) {
   const nlohmann::json& value = take(name);

@@ -24,6 +24,10 @@ public:
 /// A JSON number (or "NaN", "Infinity", "-Infinity") as a double; where names it in the error.
 double number_from(const nlohmann::json& value, const std::string& where);
 
+/// value as an int when it is a whole number within ±10⁹; fovx::InvalidArgument naming argument otherwise
+/// (a cast of anything else is undefined).
+int whole_number(double value, const std::string& argument);
+
 /// Named inputs of one evaluation; every input must be read exactly once (finish() rejects extras).
 class Inputs {
 public:

@@ -20,13 +20,6 @@ using nlohmann::json;
 
 json cell_json(const CellIndex& c) { return json::array({c.x(), c.y(), c.z()}); }
 
-int integer_from(double value, const char* argument) {
-  if (!std::isfinite(value) || value != std::floor(value) || std::abs(value) > 2e9) {
-    throw InvalidArgument(argument, "must be an integer");
-  }
-  return static_cast<int>(value);
-}
-
 json eq_2_54(Inputs& in) {
   const Vec3 p = in.vec3("p_i"), t = in.vec3("t_mi");
   return json{{"p_m", cell_json(cell_index(p, t, in.number("d_m")))}};
@@ -34,7 +27,7 @@ json eq_2_54(Inputs& in) {
 
 json eq_2_55(Inputs& in) {
   const Vec3 m = in.vec3("p_m");
-  const CellIndex index(integer_from(m.x(), "p_m"), integer_from(m.y(), "p_m"), integer_from(m.z(), "p_m"));
+  const CellIndex index(whole_number(m.x(), "p_m"), whole_number(m.y(), "p_m"), whole_number(m.z(), "p_m"));
   const Vec3 t = in.vec3("t_mi");
   return json{{"p_i", to_json(cell_centre(index, t, in.number("d_m")))}};
 }
@@ -65,14 +58,14 @@ json eq_3_5(Inputs& in) {
     if (c != 'F' && c != 'O' && c != 'E') throw InvalidArgument("symbols", "holds only F, O and E");
     symbols.push_back(c == 'F' ? CellSymbol::free_or_unknown : c == 'O' ? CellSymbol::occupied : CellSymbol::end);
   }
-  const FreeMarkingTolerances t{integer_from(in.number("th_free"), "th_free"), integer_from(in.number("th_occ"), "th_occ")};
+  const FreeMarkingTolerances t{in.integer("th_free"), in.integer("th_occ")};
   const FreeMarkingOutcome outcome = conditional_free_marking(symbols, t);
   json applied = json::array();
   for (const bool a : outcome.applied) applied.push_back(a);
   return json{{"applied", applied}, {"final_state", std::string(state_name(outcome.final_state))}};
 }
 
-json eq_2_56(Inputs& in) { return json{{"o_m", require_binary_state(integer_from(in.number("o_m"), "o_m"))}}; }
+json eq_2_56(Inputs& in) { return json{{"o_m", require_binary_state(in.integer("o_m"))}}; }
 json eq_2_57(Inputs& in) { return json{{"p_m", require_occupancy_probability(in.number("p_m"))}}; }
 
 json eq_2_58(Inputs& in) {
@@ -107,8 +100,8 @@ json eq_2_62(Inputs& in) { return json{{"mean", parent_log_odds_mean(children_fr
 json eq_2_63(Inputs& in) { return json{{"max", parent_log_odds_max(children_from(in))}}; }
 
 json eq_3_6(Inputs& in) {
-  const int height = integer_from(in.number("height"), "height");
-  const int n = integer_from(in.number("children_per_node"), "children_per_node");
+  const int height = in.integer("height");
+  const int n = in.integer("children_per_node");
   return json{{"nodes", complete_tree_node_count(height, n)}};
 }
 
@@ -136,9 +129,12 @@ json octree_integration_eval(Inputs& in) {
   for (Inputs& query : in.objects("query")) {
     const Vec3 k = query.vec3("key");
     query.finish();
-    const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(
-        static_cast<octomap::key_type>(integer_from(k.x(), "key")), static_cast<octomap::key_type>(integer_from(k.y(), "key")),
-        static_cast<octomap::key_type>(integer_from(k.z(), "key"))));
+    const auto key_part = [](double value) {
+      const int part = whole_number(value, "key");
+      if (part < 0 || part > 65535) throw InvalidArgument("key", "an OctoMap key lies in [0, 65535]");
+      return static_cast<octomap::key_type>(part);
+    };
+    const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(key_part(k.x()), key_part(k.y()), key_part(k.z())));
     cells.push_back(node ? json{{"known", true}, {"log_odds", node->getLogOdds()}} : json{{"known", false}});
   }
   return json{{"cells", cells}};

@@ -6,6 +6,7 @@
 
 #include "conformance/registry.hpp"
 #include "core/invalid_argument.hpp"
+#include "map/octree_integration.hpp"
 #include "validation/cell_plane_cut.hpp"
 #include "validation/contingency_table.hpp"
 #include "validation/detection_curves.hpp"
@@ -25,12 +26,24 @@ json cell_plane_cut_eval(Inputs& in) {
 }
 
 // A tree from flat quadruples x, y, z (a point in the cell) and log-odds.
+// OctoMap keys a coordinate by casting coordinate / resolution to int unchecked: only the tree's cube
+// of 2^16 cells a side may reach it (found by fuzz_eval with an infinite coordinate).
+double tree_coordinate(double value, double resolution_m, const std::string& name) {
+  if (!inside_octree_cube(value, resolution_m)) {
+    throw InvalidArgument(name, "a cell centre must lie inside the tree's cube, |x| < 32768 · resolution_m");
+  }
+  return value;
+}
+
 octomap::OcTree tree_from(Inputs& in, const std::string& name, double resolution_m) {
   const std::vector<double> flat = in.numbers(name);
   if (flat.size() % 4 != 0) throw ProtocolError("'" + name + "' must hold x, y, z, log-odds quadruples");
   octomap::OcTree tree(resolution_m);
   for (std::size_t k = 0; k < flat.size(); k += 4) {
-    tree.setNodeValue(octomap::point3d(static_cast<float>(flat[k]), static_cast<float>(flat[k + 1]), static_cast<float>(flat[k + 2])),
+    if (!(std::abs(flat[k + 3]) < 1e30)) throw InvalidArgument(name, "a log-odds value must be finite (|l| < 1e30)");
+    tree.setNodeValue(octomap::point3d(static_cast<float>(tree_coordinate(flat[k], resolution_m, name)),
+                                       static_cast<float>(tree_coordinate(flat[k + 1], resolution_m, name)),
+                                       static_cast<float>(tree_coordinate(flat[k + 2], resolution_m, name))),
                       static_cast<float>(flat[k + 3]));
   }
   tree.updateInnerOccupancy();
@@ -48,7 +61,8 @@ std::vector<Vec3> points_from(Inputs& in, const std::string& name) {
 
 double positive_resolution(Inputs& in) {
   const double resolution = in.number("resolution_m");
-  if (!(resolution > 0.0)) throw InvalidArgument("resolution_m", "must be > 0");
+  // OctoMap takes its reciprocal: a subnormal resolution would make it infinite.
+  if (!(resolution >= 1e-4 && resolution <= 1e4)) throw InvalidArgument("resolution_m", "must lie in [1e-4, 1e4] m");
   return resolution;
 }
 
@@ -98,7 +112,10 @@ json validation_trees_eval(Inputs& in) {
   const std::vector<double> north = in.numbers("north_m"), east = in.numbers("east_m");
   if (north.size() != 2 || east.size() != 2) throw ProtocolError("'north_m' and 'east_m' must each hold a minimum and a maximum");
   const octomap::OcTree tree(resolution);
-  const CellColumns region{tree.coordToKey(north[0]), tree.coordToKey(north[1]), tree.coordToKey(east[0]), tree.coordToKey(east[1])};
+  const CellColumns region{tree.coordToKey(tree_coordinate(north[0], resolution, "north_m")),
+                           tree.coordToKey(tree_coordinate(north[1], resolution, "north_m")),
+                           tree.coordToKey(tree_coordinate(east[0], resolution, "east_m")),
+                           tree.coordToKey(tree_coordinate(east[1], resolution, "east_m"))};
   Plane plane;
   plane.centroid = in.vec3("plane_point");
   plane.normal = in.vec3("plane_normal");

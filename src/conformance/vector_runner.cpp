@@ -110,6 +110,7 @@ std::optional<std::string> run_vector(const json& vector) {
   }
   const Tolerance tol = tolerance_from(vector);
   const json& expected = field(vector, "out");
+  if (!expected.is_object() || expected.empty()) throw MalformedVector("'out' must name at least one output");
   try {
     if (auto d = difference(expected, evaluate(id_text, in), tol, "out")) return id_text + ": " + *d;
   } catch (const InvalidArgument& e) {
@@ -182,6 +183,9 @@ ConformanceCounts run_file(const fs::path& file, std::ostream& out, const std::s
   }
   if (!header_seen) {
     out << file.string() << ": holds no header and no vectors\n";
+    ++counts.failed;
+  } else if (only_id.empty() && counts.passed + counts.failed == 0) {
+    out << file.string() << ": holds a header but no vector\n";
     ++counts.failed;
   }
   out << file.string() << ": " << counts.passed << " passed, " << counts.failed << " failed\n";

@@ -53,7 +53,12 @@ private:
   int* token_line_;
 };
 
-// Builds the pointer → line map from the SAX events.
+// Deeper than any fovx file needs (a scenario nests six levels); it bounds the cost of the pointers,
+// which grows with depth, and is documented in docs/dataset.md.
+constexpr std::size_t kMaxJsonDepth = 64;
+
+// Builds the pointer → line map from the SAX events; stops at a duplicate member name (which a JSON
+// reader would silently resolve to the last one) or a nesting deeper than kMaxJsonDepth.
 class LineRecorder : public json::json_sax_t {
 public:
   LineRecorder(const int* token_line, std::map<std::string, int>* lines) : token_line_(token_line), lines_(lines) {}
@@ -71,10 +76,15 @@ public:
   bool end_array() override { return close(); }
   bool key(json::string_t& name) override {
     stack_.back().key = escaped_token(name);
-    (*lines_)[pointer_here()] = *token_line_;
+    if (!lines_->emplace(pointer_here(), *token_line_).second) {
+      problem_ = "member '" + name + "' appears twice in one object";
+      return false;
+    }
     return true;
   }
   bool parse_error(std::size_t, const std::string&, const json::exception&) override { return false; }
+  /// Why the events stopped before the end, if they stopped for a reason of ours.
+  const std::string& problem() const { return problem_; }
 
 private:
   struct Level {
@@ -100,6 +110,10 @@ private:
     return true;
   }
   bool open(bool is_array) {
+    if (stack_.size() == kMaxJsonDepth) {
+      problem_ = "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
+      return false;
+    }
     record_array_element();
     if (stack_.empty()) (*lines_)[""] = *token_line_;
     stack_.push_back(Level{is_array, 0, ""});
@@ -113,6 +127,7 @@ private:
   const int* token_line_;
   std::map<std::string, int>* lines_;
   std::vector<Level> stack_;
+  std::string problem_;
 };
 
 int line_at_offset(const std::string& text, std::size_t offset) {
@@ -127,6 +142,14 @@ std::string type_name(const json& v) { return v.type_name(); }
 LocatedJson parse_located_json(const std::string& text, const std::filesystem::path& file) {
   LocatedJson doc;
   doc.file = file;
+  // The line-recording pass comes first: it refuses what the full parse would cost too much for
+  // (nesting) or resolve silently (duplicate members).
+  int line = 1, token_line = 1;
+  LineRecorder recorder(&token_line, &doc.line_of_pointer);
+  const char* begin = text.data();
+  const bool well_formed = json::sax_parse(LineCountingIterator(begin, &line, &token_line),
+                                           LineCountingIterator(begin + text.size(), &line, &token_line), &recorder);
+  if (!recorder.problem().empty()) throw FileError(file, token_line, "", recorder.problem());
   try {
     doc.root = json::parse(text);
   } catch (const json::parse_error& e) {
@@ -134,12 +157,14 @@ LocatedJson parse_located_json(const std::string& text, const std::filesystem::p
     const auto colon = reason.find("syntax error");
     if (colon != std::string::npos) reason = reason.substr(colon);
     throw FileError(file, line_at_offset(text, e.byte == 0 ? 0 : e.byte - 1), "", "not valid JSON: " + reason);
+  } catch (const json::exception& e) {
+    // A number beyond double's range (1e400) is no syntax error to the parser but an out_of_range.
+    std::string reason = e.what();
+    if (const auto bracket = reason.find("] "); bracket != std::string::npos) reason = reason.substr(bracket + 2);
+    if (reason.size() > 200) reason = reason.substr(0, 200) + "…";
+    throw FileError(file, token_line, "", "not valid JSON: " + reason);
   }
-  int line = 1, token_line = 1;
-  LineRecorder recorder(&token_line, &doc.line_of_pointer);
-  const char* begin = text.data();
-  json::sax_parse(LineCountingIterator(begin, &line, &token_line),
-                  LineCountingIterator(begin + text.size(), &line, &token_line), &recorder);
+  if (!well_formed) throw FileError(file, token_line, "", "not valid JSON");
   return doc;
 }
 
@@ -233,6 +258,12 @@ double JsonField::number_in(double lo, double hi) const {
 double JsonField::positive() const {
   const double v = number();
   if (!(v > 0.0)) fail("must be > 0, got " + value().dump());
+  return v;
+}
+
+double JsonField::positive_at_most(double hi) const {
+  const double v = positive();
+  if (v > hi) fail("must be ≤ " + json(hi).dump() + ", got " + value().dump());
   return v;
 }
 

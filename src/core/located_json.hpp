@@ -43,6 +43,7 @@ public:
   double number() const;                                ///< finite
   double number_in(double lo, double hi) const;         ///< finite and within [lo, hi]
   double positive() const;
+  double positive_at_most(double hi) const;             ///< finite, > 0 and ≤ hi
   double non_negative() const;
   int integer_in(int lo, int hi) const;
   std::string text() const;

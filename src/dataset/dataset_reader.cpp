@@ -108,7 +108,7 @@ public:
   int integer(std::size_t column) {
     const double v = finite(column);
     if (ok_ && (v != std::floor(v) || std::abs(v) > 1e9)) problem(table_.header[column], "must be an integer");
-    return static_cast<int>(v);
+    return ok_ ? static_cast<int>(v) : 0;
   }
   void problem(const std::string& field, const std::string& reason) {
     report_.problems.push_back(file_error_message(table_.file, row_.line, field, reason));
@@ -211,8 +211,12 @@ std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, 
     if (cells.ok() && !frames.empty() && f.t_exposure_s <= frames.back().t_exposure_s) {
       cells.problem("t_exposure_s", "must increase from frame to frame");
     }
+    const fs::path name = cells.ok() ? fs::path(row.cells[2]) : fs::path();
+    if (cells.ok() && (name.empty() || name != name.filename() || name == "." || name == "..")) {
+      cells.problem("image", "'" + row.cells[2] + "' must be a file name inside camera/, not a path");
+    }
     if (cells.ok()) {
-      f.image = dir / "camera" / row.cells[2];
+      f.image = dir / "camera" / name;
       if (!fs::is_regular_file(f.image)) cells.problem("image", f.image.string() + " does not exist");
       else if (options.verify_images) {
         verify_image(f, camera, cells);
@@ -246,6 +250,8 @@ std::vector<NavigationRecord> navigation_from(const fs::path& dir, const Geodeti
     }
     if (cells.ok() && std::abs(v[2]) > 90.0) cells.problem("lat_deg", "must lie in [-90, 90]");
     if (cells.ok() && std::abs(v[3]) > 180.0) cells.problem("lon_deg", "must lie in [-180, 180]");
+    // From the deepest sea floor to the edge of space: a height beyond puts o's coordinates out of any map.
+    if (cells.ok() && (v[4] < -11000.0 || v[4] > 100000.0)) cells.problem("h_m", "must lie in [-11000, 100000] m");
     if (!cells.ok()) {
       ++report.skipped_rows;
       continue;
@@ -271,8 +277,19 @@ PoseAtTime pose_from(RowCells& cells, std::size_t first) {
   return p;
 }
 
+// The beam poses are listed scan by scan and beam by beam: row k is beam k mod N of the (k div N)-th
+// scan (checked when every scan could be read: a skipped scan shifts the rows it would have named).
+void check_beam_order(const BeamTruth& b, std::size_t k, const Dataset& data, RowCells& cells) {
+  const auto n = static_cast<std::size_t>(data.manifest.laser.beam_count);
+  if (n == 0 || k / n >= data.scans.size()) return;  // the count check below reports the surplus
+  const int scan = data.scans[k / n].index, beam = static_cast<int>(k % n);
+  if (b.scan != scan) cells.problem("scan", "must be " + std::to_string(scan) + " (one row per beam, scan by scan)");
+  else if (b.beam != beam) cells.problem("beam", "must be " + std::to_string(beam) + " (one row per beam, in beam order)");
+}
+
 Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report) {
   Truth truth;
+  const bool other_rows_read = report.skipped_rows == 0;
   const LocatedJson extrinsics = read_located_json(dir / files::truth_extrinsics);
   truth.T_b_from_c = transform_from(JsonField::root_of(extrinsics)["T_b_from_c"]);
   truth.T_c_from_l = transform_from(JsonField::root_of(extrinsics)["T_c_from_l"]);
@@ -283,7 +300,9 @@ Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report
     for (const TextRow& row : beams.rows) {
       RowCells cells(beams, row, report);
       BeamTruth b{cells.integer(0), cells.integer(1), cells.finite(2), pose_from(cells, 3), cells.number(9)};
+      if (cells.ok() && other_rows_read) check_beam_order(b, truth.beams.size(), data, cells);
       if (cells.ok()) truth.beams.push_back(b);
+      else ++report.skipped_rows;
     }
   }
   const TextTable exposures = read_text_table(dir / files::truth_exposures);
@@ -292,11 +311,17 @@ Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report
     for (const TextRow& row : exposures.rows) {
       RowCells cells(exposures, row, report);
       ExposureTruth e{cells.integer(0), cells.finite(1), pose_from(cells, 2)};
+      const std::size_t k = truth.exposures.size();
+      if (cells.ok() && other_rows_read && k < data.frames.size() && e.frame != data.frames[k].index) {
+        cells.problem("frame", "must be " + std::to_string(data.frames[k].index) + ", the frame of camera/frames.csv's row " +
+                                   std::to_string(k + 1) + " (one row per frame, in their order)");
+      }
       if (cells.ok()) truth.exposures.push_back(e);
+      else ++report.skipped_rows;
     }
   }
   // The counts must match the other files when all their rows could be read (else they cannot).
-  const bool all_rows_read = report.skipped_rows == 0;
+  const bool all_rows_read = report.skipped_rows == 0;  // the truth's own rows too
   const std::size_t expected_beams = data.scans.size() * static_cast<std::size_t>(data.manifest.laser.beam_count);
   if (all_rows_read && truth.beams.size() != expected_beams) {
     report.problems.push_back(file_error_message(beams.file, 0, "", "holds " + std::to_string(truth.beams.size()) +

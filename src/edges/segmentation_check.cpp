@@ -33,6 +33,10 @@ bool is_connected(const std::vector<cv::Point>& segment, const cv::Mat& owner, i
 
 SegmentationCheck check_segmentation(const Segments& segments, cv::Size image_size) {
   if (image_size.width <= 0 || image_size.height <= 0) throw InvalidArgument("image_size", "must be positive");
+  // One owner label per pixel: the limit keeps a declared size from allocating more than 400 MB.
+  if (static_cast<double>(image_size.width) * image_size.height > 1e8) {
+    throw InvalidArgument("image_size", "must hold at most 10⁸ pixels");
+  }
   SegmentationCheck check;
   cv::Mat owner(image_size, CV_32S, cv::Scalar(-1));
   std::vector<bool> listed_twice(segments.size(), false);

@@ -50,9 +50,12 @@ bool inside_image(const Camera& camera, const Vec2& q) {
   return q.x() >= -0.5 && q.x() < camera.width_px - 0.5 && q.y() >= -0.5 && q.y() < camera.height_px - 0.5;
 }
 
-// The largest index i with |i·Δ| below the half-angle that reaches past the image's farthest border.
+// The largest index i with |i·Δ| below the half-angle that reaches past the image's farthest border;
+// bounded, so that a tiny step neither overflows the int nor asks for billions of rays.
 int index_bound(double extent_px, double focal_px, double step_rad) {
-  return static_cast<int>(std::ceil(std::atan(extent_px / focal_px) / step_rad)) + 1;
+  const double bound = std::ceil(std::atan(extent_px / focal_px) / step_rad) + 1.0;
+  if (!(bound <= 20000.0)) throw InvalidArgument("parameters.step_rad", "is too fine: more than 40 001 rays along a side of the grid");
+  return static_cast<int>(bound);
 }
 
 }  // namespace

@@ -40,10 +40,11 @@ std::vector<Seed> column_seeds(const std::vector<TailPoint>& tail, const SpotPro
     const double w = beam_diameter_far_field_m(spot.divergence_full_angle_rad, tail[i].range_m);
     const double rho = spot.focal_length_px * w / (2.0 * tail[i].z_c_m);
     offer(by_column, Seed{*pixel, tail[i].range_m, true});
+    // Clamped to the image before the conversion to int: a far spot may reach beyond int's range.
     const double q_u = tail[i].q_px.x();
-    const int first = std::max(0, static_cast<int>(std::ceil(q_u - rho)));
-    const int last = std::min(spot.width_px - 1, static_cast<int>(std::floor(q_u + rho)));
-    for (int u = first; u <= last; ++u) {
+    const double first = std::max(0.0, std::ceil(q_u - rho)), last = std::min(spot.width_px - 1.0, std::floor(q_u + rho));
+    if (first > last) continue;
+    for (int u = static_cast<int>(first); u <= static_cast<int>(last); ++u) {
       if (u != pixel->u) offer(by_column, Seed{Pixel{u, pixel->v}, tail[i].range_m, false});
     }
   }

@@ -2,6 +2,8 @@
 
 #include <unordered_set>
 
+#include "map/octree_integration.hpp"
+
 namespace fovx {
 
 LeafCounts leaf_counts(const octomap::OcTree& map) {
@@ -17,7 +19,7 @@ HoleCounts hole_counts(const octomap::OcTree& map, const std::vector<Vec3>& true
   std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> cells;
   for (const Vec3& p : true_hit_points_o) {
     octomap::OcTreeKey key;
-    if (map.coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), key)) {
+    if (inside_octree_cube(p, map.getResolution()) && map.coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), key)) {
       cells.insert(key);
     }
   }

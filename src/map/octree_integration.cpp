@@ -1,5 +1,7 @@
 #include "map/octree_integration.hpp"
 
+#include <cmath>
+
 #include "core/invalid_argument.hpp"
 #include "map/occupancy.hpp"
 
@@ -13,6 +15,15 @@ void configure_clamping(octomap::OcTree& tree, bool clamping) {
 octomap::OcTreeKey octree_key(const CellIndex& key) {
   return octomap::OcTreeKey(static_cast<octomap::key_type>(key.x()), static_cast<octomap::key_type>(key.y()),
                             static_cast<octomap::key_type>(key.z()));
+}
+
+bool inside_octree_cube(double coordinate_m, double resolution_m) {
+  return std::abs(coordinate_m) < 32768.0 * resolution_m;  // false for NaN and ±inf too
+}
+
+bool inside_octree_cube(const Vec3& p_m, double resolution_m) {
+  return inside_octree_cube(p_m.x(), resolution_m) && inside_octree_cube(p_m.y(), resolution_m) &&
+         inside_octree_cube(p_m.z(), resolution_m);
 }
 
 void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options) {

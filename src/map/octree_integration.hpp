@@ -23,6 +23,12 @@ void configure_clamping(octomap::OcTree& tree, bool clamping);
 /// The OctoMap key of a cell index.
 octomap::OcTreeKey octree_key(const CellIndex& key);
 
+/// Whether OctoMap may key the coordinate: finite and inside the tree's cube of 2¹⁶ cells a side.
+/// OctoMap's own check (coordToKeyChecked) first casts coordinate / resolution to int, which is
+/// undefined beyond int's range; a coordinate must pass this before OctoMap sees it.
+bool inside_octree_cube(double coordinate_m, double resolution_m);
+bool inside_octree_cube(const Vec3& p_m, double resolution_m);
+
 /// Adds l(p) − l(p_0) to each cell's log-odds (eq. 2.61), in order, and calls after_each(key, node) with
 /// the node as the update left it (a template, so that the per-cell call costs nothing on the hot path).
 /// spec: ALG-octree-integration

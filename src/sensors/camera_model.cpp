@@ -57,7 +57,13 @@ Mat34 projection_matrix(const Mat3& K, const Mat4& T_o_from_c) {
 std::optional<Vec2> project_world_point(const Mat34& P, const Vec3& p_o) {
   require_finite(P, "P");
   require_finite(p_o, "p_o");
-  return dehomogenised(P * p_o.homogeneous());
+  // P is defined up to a scale of either sign: the point is in front when w·sign(det M) > 0 (ERR-2.23).
+  const double det_m = P.leftCols<3>().determinant();
+  if (!(std::abs(det_m) > 1e-12 * std::pow(P.leftCols<3>().norm(), 3))) {
+    throw InvalidArgument("P", "its left 3×3 block is singular: not the matrix of a finite camera");
+  }
+  const Vec3 q = P * p_o.homogeneous();
+  return dehomogenised(det_m > 0.0 ? q : Vec3(-q));
 }
 
 std::optional<Vec2> project_camera_point(const Mat3& K, const Vec3& p_c) {

@@ -31,6 +31,8 @@ Mat3 camera_matrix(const CameraIntrinsics& intrinsics);
 Mat34 projection_matrix(const Mat3& K, const Mat4& T_o_from_c);
 
 /// q = P·[p_o; 1], dehomogenised; nullopt for a point on or behind the camera plane (no image point).
+/// P counts only up to scale, of either sign: in front means w·sign(det M) > 0 for P = [M | p₄] (ERR-2.23).
+/// A singular M (no finite camera) is rejected, naming P.
 /// spec: EQ-2.28
 std::optional<Vec2> project_world_point(const Mat34& P, const Vec3& p_o);
 

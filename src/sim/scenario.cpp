@@ -95,6 +95,9 @@ public:
                          f["post_spacing_m"].positive(), f["post_width_m"].positive(), f["bar_count"].integer_in(0, 100),
                          f["bar_thickness_m"].positive(), material(f["material"])};
       if ((layout.end_o_m - layout.start_o_m).norm() <= 0.0) f["end_o_m"].fail("must differ from start_o_m");
+      if (!(std::ceil((layout.end_o_m - layout.start_o_m).norm() / layout.post_spacing_m) <= kMaxFenceSpans)) {
+        f["post_spacing_m"].fail("gives more than 100 000 spans between posts");
+      }
       scene_.box_groups.push_back(fence_boxes(layout));
     } else if (type == "triangle_target") {
       target(f);
@@ -158,6 +161,11 @@ BeamModel beam_model_from(const JsonField& f, double max_range_m) {
   return m;
 }
 
+// The limits of docs/simulator.md ("Limits"): a scenario describes at most an hour of flight or of a
+// station's dwell, sampled at most at 1 kHz, so that no file of a few bytes asks for an endless run.
+constexpr double kMaxDurationS = 3600.0;
+constexpr double kMaxRateHz = 1000.0;
+
 double optional_number(const JsonField& f, const std::string& key, double fallback, double lo, double hi) {
   return f.has(key) ? f[key].number_in(lo, hi) : fallback;
 }
@@ -172,7 +180,7 @@ LaserSimulatorConfig laser_from(const JsonField& f, std::string& model) {
   const double fov = optional_number(f, "field_of_view_deg", p.field_of_view_rad / kDeg, 1e-3, 360) * kDeg;
   LaserSimulatorConfig c;
   c.beam_count = f.has("beam_count") ? f["beam_count"].integer_in(1, 100000) : p.beam_count;
-  c.scan_rate_hz = f.has("scan_rate_hz") ? f["scan_rate_hz"].positive() : p.scan_rate_hz;
+  c.scan_rate_hz = f.has("scan_rate_hz") ? f["scan_rate_hz"].positive_at_most(kMaxRateHz) : p.scan_rate_hz;
   c.max_range_m = f.has("max_range_m") ? f["max_range_m"].positive() : p.max_range_m;
   c.min_range_m = optional_number(f, "min_range_m", 0.1, 0, c.max_range_m);
   c.angular_step_rad = c.beam_count > 1 ? fov / (c.beam_count - 1) : 0.0;
@@ -206,7 +214,7 @@ SimulatedCamera camera_from(const JsonField& f, std::string& model) {
   const int width_px = f.has("width_px") ? f["width_px"].integer_in(1, 20000) : p.width_px;
   const int height_px = f.has("height_px") ? f["height_px"].integer_in(1, 20000) : p.height_px;
   const double focal_length_px = f.has("focal_length_px") ? f["focal_length_px"].positive() : p.focal_length_px;
-  e.frame_rate_hz = f.has("frame_rate_hz") ? f["frame_rate_hz"].positive() : p.frame_rate_hz;
+  e.frame_rate_hz = f.has("frame_rate_hz") ? f["frame_rate_hz"].positive_at_most(kMaxRateHz) : p.frame_rate_hz;
   OpenCvDistortion distortion;
   e.first_exposure_s = f["first_exposure_s"].non_negative();
   e.pixel_noise_grey = f["pixel_noise_grey"].number_in(0, 128);
@@ -229,7 +237,7 @@ SimulatedCamera camera_from(const JsonField& f, std::string& model) {
 NavigationNoise navigation_from(const JsonField& f) {
   f.require_only_keys({"rate_hz", "latency_s", "sigma_position_m", "sigma_velocity_m_s", "sigma_acceleration_m_s2",
                        "sigma_attitude_deg", "sigma_attitude_rate_deg_s"});
-  return NavigationNoise{f["rate_hz"].positive(),
+  return NavigationNoise{f["rate_hz"].positive_at_most(kMaxRateHz),
                          f["latency_s"].number_in(0, 10),
                          f["sigma_position_m"].non_negative(),
                          f["sigma_velocity_m_s"].non_negative(),
@@ -255,7 +263,7 @@ Trajectory flight_from(const JsonField& f) {
   f.require_only_keys({"kind", "duration_s", "start_o_m", "velocity_o_m_s", "attitude_deg", "oscillations"});
   Trajectory t;
   t.is_flight = true;
-  t.duration_s = f["duration_s"].positive();
+  t.duration_s = f["duration_s"].positive_at_most(kMaxDurationS);
   t.flight.start_o_m = f["start_o_m"].vec3();
   t.flight.velocity_o_m_s = f["velocity_o_m_s"].vec3();
   t.flight.mean_attitude = euler_deg_from(f["attitude_deg"]);
@@ -269,7 +277,7 @@ Trajectory stations_from(const JsonField& f) {
   f.require_only_keys({"kind", "dwell_s", "stations"});
   Trajectory t;
   t.is_flight = false;
-  t.station_dwell_s = f["dwell_s"].positive();
+  t.station_dwell_s = f["dwell_s"].positive_at_most(kMaxDurationS);
   for (const JsonField& s : f["stations"].elements()) {
     s.require_only_keys({"position_o_m", "attitude_deg"});
     const double begin = t.station_dwell_s * static_cast<double>(t.stations.size());
@@ -286,7 +294,7 @@ TargetViews target_views_from(const JsonField& f, const Scene& scene) {
   if (scene.targets.empty()) f.fail("target_views needs a triangle_target in the scene");
   TargetViews v;
   v.count = f["count"].integer_in(1, 10000);
-  v.dwell_s = f["dwell_s"].positive();
+  v.dwell_s = f["dwell_s"].positive_at_most(kMaxDurationS);
   const auto distance = f["distance_m"].elements();
   if (distance.size() != 2) f["distance_m"].fail("must be [min, max]");
   v.min_distance_m = distance[0].positive();

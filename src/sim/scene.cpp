@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/invalid_argument.hpp"
 #include "core/random.hpp"
 
 
@@ -240,7 +241,9 @@ BoxGroup fence_boxes(const FenceLayout& f) {
   const Vec3 along = f.end_o_m - f.start_o_m;
   const double length = along.norm();
   const double yaw = std::atan2(along.y(), along.x());
-  const int posts = std::max(2, 1 + static_cast<int>(std::ceil(length / f.post_spacing_m)));
+  const double spans = std::ceil(length / f.post_spacing_m);
+  if (!(spans <= kMaxFenceSpans)) throw InvalidArgument("post_spacing_m", "gives more than 100 000 spans between posts");
+  const int posts = std::max(2, 1 + static_cast<int>(spans));
   for (int i = 0; i < posts; ++i) {
     const Vec3 foot = f.start_o_m + along * (static_cast<double>(i) / (posts - 1));
     group.boxes.push_back(Box{foot - Vec3(0, 0, 0.5 * f.height_m),

@@ -152,6 +152,9 @@ struct FenceLayout {
   double bar_thickness_m = 0.03;
   int material = 0;
 };
+/// The most spans (posts − 1) a fence may have: a spacing far below its length is refused.
+constexpr double kMaxFenceSpans = 100000.0;
+/// The fence's boxes; more than kMaxFenceSpans spans are an InvalidArgument naming post_spacing_m.
 BoxGroup fence_boxes(const FenceLayout& layout);
 
 }  // namespace fovx::sim

@@ -6,6 +6,7 @@
 
 #include "core/invalid_argument.hpp"
 #include "map/leaf_comparison.hpp"
+#include "map/octree_integration.hpp"
 
 namespace fovx {
 namespace {
@@ -51,7 +52,7 @@ OccupiedCells cells_of_points(const std::vector<Vec3>& points_o, double resoluti
   for (std::size_t i = 0; i < points_o.size(); ++i) {
     const Vec3& p = points_o[i];
     octomap::OcTreeKey key;
-    if (!p.allFinite() || !tree.coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
+    if (!inside_octree_cube(p, resolution_m) || !tree.coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                                                    static_cast<float>(p.z())), key)) {
       throw InvalidArgument("points_o", "point " + std::to_string(i) + " is not finite or outside the tree");
     }

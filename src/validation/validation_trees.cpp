@@ -8,6 +8,7 @@
 #include "geometry/rigid_transform.hpp"
 #include "map/dataset_rays.hpp"
 #include "map/leaf_comparison.hpp"
+#include "map/octree_integration.hpp"
 #include "validation/cell_plane_cut.hpp"
 
 namespace fovx {
@@ -74,6 +75,7 @@ OccupiedCells ground_plane_cells(const Plane& plane, const CellColumns& region, 
       const double x = tree.keyToCoord(static_cast<octomap::key_type>(kn));
       const double y = tree.keyToCoord(static_cast<octomap::key_type>(ke));
       const double z = plane.centroid.z() - (n.x() * (x - plane.centroid.x()) + n.y() * (y - plane.centroid.y())) / n.z();
+      if (!inside_octree_cube(z - spread_m, d) || !inside_octree_cube(z + spread_m, d)) continue;  // no cell of the tree
       const int k_lo = tree.coordToKey(z - spread_m), k_hi = tree.coordToKey(z + spread_m);
       for (int kd = k_lo; kd <= k_hi; ++kd) {
         const Vec3 centre(x, y, tree.keyToCoord(static_cast<octomap::key_type>(kd)));

@@ -8,6 +8,7 @@
 #include "support/calibration_views.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 
@@ -26,9 +27,9 @@ TEST_CASE("the cost of one view by hand", "[EQ-3.2][analytic]") {
   const CalibrationView v{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(0, 0, 2), Vec3(0, 0, 4)};
   const Eigen::VectorXd r = calibration_residuals({v}, K, Mat4::Identity());
   // (b − a) × (e − a) = (0, 300) × (100, 150) = 0·150 − 300·100 = −30000, over |ab| = 300: −100 px.
-  CHECK(r(0) == Approx(-100.0));
+  CHECK(r(0) == fovx::test::near_exact(-100.0));
   CHECK(r(1) == Approx(0.0).margin(1e-9));  // f lies on ac
-  CHECK(calibration_cost_printed({v}, K, Mat4::Identity()) == Approx(100.0 * 100.0));
+  CHECK(calibration_cost_printed({v}, K, Mat4::Identity()) == fovx::test::near_exact(100.0 * 100.0));
   const CalibrationView behind{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(0, 0, -2), Vec3(0, 0, 4)};
   CHECK(test::rejected_argument([&] { calibration_residuals({behind}, K, Mat4::Identity()); }) == "T_c_from_l");
 }

@@ -7,6 +7,7 @@
 
 #include "calibration/leg_pairing.hpp"
 #include "support/calibration_views.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 
@@ -54,10 +55,10 @@ TEST_CASE("a view given base-first is paired back by hand", "[ALG-leg-pairing][a
   CHECK(p->rms_px == Approx(0.0).margin(1e-9));
   // Every corner lies 100 px from the row v = 150; the legs cross it at e and f exactly (parameters 0
   // and 1 along e→f), the other way round 1 + 1 parameters off, i.e. half of 2 × |ef| = 100 px.
-  CHECK(p->apex_margin_px == Approx(100.0));
-  CHECK(p->leg_margin_px == Approx(100.0));
+  CHECK(p->apex_margin_px == fovx::test::near_exact(100.0));
+  CHECK(p->leg_margin_px == fovx::test::near_exact(100.0));
   // e→f is horizontal, both legs rise at atan(200/100) = 63.43°.
-  CHECK(p->crossing_angle_deg == Approx(std::atan(2.0) * 180.0 / M_PI));
+  CHECK(p->crossing_angle_deg == fovx::test::near_exact(std::atan(2.0) * 180.0 / M_PI));
   LegPairingOptions o;
   CHECK(pairing_is_unambiguous(*p, o));
   const CalibrationView behind{given.a_px, given.b_px, given.c_px, Vec3(-1, 0, -2), Vec3(1, 0, 2)};
@@ -132,7 +133,7 @@ TEST_CASE("a view whose legs the scan meets at a grazing angle is skipped as deg
   REQUIRE(c.result);
   const PairedViewOutcome& grazing = c.views.back();
   REQUIRE(grazing.pairing);
-  CHECK(grazing.pairing->crossing_angle_deg == Approx(std::atan(30.0 / 290.0) * 180.0 / M_PI));
+  CHECK(grazing.pairing->crossing_angle_deg == fovx::test::near_exact(std::atan(30.0 / 290.0) * 180.0 / M_PI));
   CHECK_FALSE(grazing.used);
   CHECK(grazing.why_not.find("degenerate view") != std::string::npos);
   for (std::size_t i = 0; i + 1 < c.views.size(); ++i) CHECK(c.views[i].used);

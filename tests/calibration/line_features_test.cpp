@@ -7,6 +7,7 @@
 #include "calibration/line_features.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 using fovx::test::uniform;
@@ -21,11 +22,11 @@ rc::Gen<Vec2> vec2_in(double lo, double hi) {
 }  // namespace
 
 TEST_CASE("a point's distance from an image line by hand", "[EQ-3.1][analytic]") {
-  CHECK(point_line_distance_px(Vec2(0, 0), Vec2(10, 0), Vec2(3, 4)) == Approx(4.0));
-  CHECK(signed_point_line_distance_px(Vec2(0, 0), Vec2(10, 0), Vec2(3, 4)) == Approx(4.0));   // below: right of a→b
-  CHECK(signed_point_line_distance_px(Vec2(10, 0), Vec2(0, 0), Vec2(3, 4)) == Approx(-4.0));
+  CHECK(point_line_distance_px(Vec2(0, 0), Vec2(10, 0), Vec2(3, 4)) == fovx::test::near_exact(4.0));
+  CHECK(signed_point_line_distance_px(Vec2(0, 0), Vec2(10, 0), Vec2(3, 4)) == fovx::test::near_exact(4.0));   // below: right of a→b
+  CHECK(signed_point_line_distance_px(Vec2(10, 0), Vec2(0, 0), Vec2(3, 4)) == fovx::test::near_exact(-4.0));
   // The 3-4-5 line through (0, 0) and (4, 3): the point (3, -4) lies 5 px off it.
-  CHECK(point_line_distance_px(Vec2(0, 0), Vec2(4, 3), Vec2(3, -4)) == Approx(5.0));
+  CHECK(point_line_distance_px(Vec2(0, 0), Vec2(4, 3), Vec2(3, -4)) == fovx::test::near_exact(5.0));
   CHECK(point_line_distance_px(Vec2(1, 1), Vec2(2, 2), Vec2(5, 5)) == Approx(0.0).margin(1e-12));
   CHECK(test::rejected_argument([] { point_line_distance_px(Vec2(1, 1), Vec2(1, 1), Vec2(0, 0)); }) == "b");
 }

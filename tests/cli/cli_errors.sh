@@ -59,7 +59,7 @@ fi
 cases=$((cases + 1))
 report=$("$fovx" conform "$data/vectors-bad/mixed.jsonl")
 status=$?
-if [ "$status" -eq 0 ] || [[ "$report" != *"mixed.jsonl:4: malformed vector"* ]] || [[ "$(tail -n 1 <<<"$report")" != "1 passed, 6 failed" ]]; then
+if [ "$status" -eq 0 ] || [[ "$report" != *"mixed.jsonl:4: malformed vector"* ]] || [[ "$(tail -n 1 <<<"$report")" != "1 passed, 7 failed" ]]; then
   echo "FAIL: conform on a bad file: status $status, report: $report"; failures=$((failures + 1))
 fi
 
@@ -75,6 +75,26 @@ if [ $? -ne 0 ] || [[ "$summary" != *"simulated meadow-short (seed 3)"*"12 scans
 fi
 sed -i '3s/^0,0,/0,zero,/' "$tmp/meadow/laser/scans.csv"
 expect_failure "dataset check: a damaged scan" "scans.csv:3: field 't_start_s': 'zero' is not a number" "" dataset check "$tmp/meadow"
+# A consuming command refuses a dataset whose check fails (map used to map it and exit 0), naming every
+# problem; --skip-bad-rows goes on with the rest and counts what it skipped.
+for command in "map $tmp/meadow -o $tmp/damaged.bt" "fuse $tmp/meadow -o $tmp/damaged_fuse --all" \
+               "validate $tmp/meadow -o $tmp/damaged_validation" "calibrate $tmp/meadow -o $tmp/damaged.json"; do
+  cases=$((cases + 1))
+  # shellcheck disable=SC2086
+  refusal=$("$fovx" $command 2>&1 >/dev/null)
+  status=$?
+  if [ "$status" -eq 0 ] || [[ "$refusal" != *"scans.csv:3: field 't_start_s'"*"the dataset check found 1 problem (above)"*"--skip-bad-rows"* ]] ||
+     [ -e "$tmp/damaged.bt" ] || [ -e "$tmp/damaged.json" ]; then
+    echo "FAIL: ${command%% *} on a damaged dataset: exit $status: $refusal"; failures=$((failures + 1))
+  else
+    echo "ok: ${command%% *} refuses a damaged dataset"
+  fi
+done
+cases=$((cases + 1))
+skipped=$("$fovx" map "$tmp/meadow" -o "$tmp/damaged.bt" --skip-bad-rows 2>&1 >/dev/null)
+if [ $? -ne 0 ] || [[ "$skipped" != *"1 problem; skipped 1 row, using the rest (--skip-bad-rows)"* ]] || [ ! -s "$tmp/damaged.bt" ]; then
+  echo "FAIL: map --skip-bad-rows: $skipped"; failures=$((failures + 1))
+fi
 
 expect_failure "map: an unknown preset" "argument 'preset': 'D7' is none of plain" "" map "$tmp/sim" -o "$tmp/m.bt" --preset D7
 expect_failure "map: a negative tolerance" "argument 'th_free': must be ≥ 0" "" map "$tmp/sim" -o "$tmp/m.bt" --integration C --th-free -1

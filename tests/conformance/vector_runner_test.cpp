@@ -40,16 +40,22 @@ TEST_CASE("wrong, malformed and header-less vectors fail with file and line", "[
   const std::string report = out.str();
   INFO(report);
   CHECK(counts.passed == 1);
-  CHECK(counts.failed == 6);
+  CHECK(counts.failed == 7);
   CHECK(report.find("mixed.jsonl:3: FAIL EQ-2.5: out.T_b_from_s[0][3]") != std::string::npos);
   CHECK(report.find("mixed.jsonl:4: malformed vector") != std::string::npos);
   CHECK(report.find("mixed.jsonl:5: malformed vector: 'tol' must say 'why'") != std::string::npos);
   CHECK(report.find("mixed.jsonl:6: FAIL unknown spec ID 'EQ-9.99'") != std::string::npos);
   CHECK(report.find("mixed.jsonl:7: FAIL EQ-2.4: expected rejection of argument 'phi_rad'") != std::string::npos);
   CHECK(report.find("mixed.jsonl:8: FAIL unexpected input 'extra'") != std::string::npos);
+  // An empty 'out' compared nothing and passed.
+  CHECK(report.find("mixed.jsonl:9: malformed vector: 'out' must name at least one output") != std::string::npos);
   std::ostringstream no_header;
   CHECK(run_vector_files({kData / "vectors-bad" / "no_header.jsonl"}, no_header).failed == 1);
   CHECK(no_header.str().find("no_header.jsonl:1: malformed vector: the first line must be") != std::string::npos);
+  // A file of a header alone passed with "0 passed, 0 failed".
+  std::ostringstream header_only;
+  CHECK(run_vector_files({kData / "vectors-bad" / "header_only.jsonl"}, header_only).failed == 1);
+  CHECK(header_only.str().find("header_only.jsonl: holds a header but no vector") != std::string::npos);
 }
 
 TEST_CASE("evaluate rejects unknown IDs, missing and extra inputs, and names rejected values", "[conformance]") {

@@ -60,3 +60,24 @@ TEST_CASE("a syntax error names its line", "[core][analytic]") {
             .rfind("bad.json:3: not valid JSON", 0) == 0);
   CHECK(message_of([] { read_located_json("/nonexistent/x.json"); }) == "/nonexistent/x.json: cannot be read");
 }
+
+TEST_CASE("a member named twice in one object is an error at its second line", "[core][analytic]") {
+  CHECK(message_of([] { parse_located_json("{\n  \"a\": 1,\n  \"b\": {\"c\": 2,\n  \"c\": 3}\n}\n", "dup.json"); }) ==
+        "dup.json:4: member 'c' appears twice in one object");
+  // The same name in different objects, and equal values in an array, are no duplicates.
+  CHECK_NOTHROW(parse_located_json("{\"a\": {\"c\": 1}, \"b\": {\"c\": 1}, \"l\": [1, 1]}", "ok.json"));
+}
+
+TEST_CASE("values nest at most 64 levels deep", "[core][analytic]") {
+  const auto nested = [](int levels) { return std::string(static_cast<std::size_t>(levels), '[') + std::string(static_cast<std::size_t>(levels), ']'); };
+  CHECK_NOTHROW(parse_located_json(nested(64), "deep.json"));
+  CHECK(message_of([&] { parse_located_json(nested(65), "deep.json"); }) == "deep.json:1: nested deeper than 64 levels");
+  // 100 000 levels (a crash or gigabytes in the line-tracking reader before the limit) end as quickly.
+  CHECK(message_of([&] { parse_located_json(nested(100000), "deep.json"); }) == "deep.json:1: nested deeper than 64 levels");
+}
+
+TEST_CASE("a number beyond a double's range is invalid JSON at its line", "[core][analytic]") {
+  // nlohmann reports it as out_of_range, not as a parse error; it escaped as an uncaught exception.
+  CHECK(message_of([] { parse_located_json("{\n  \"a\":\n    1e400\n}\n", "big.json"); }) ==
+        "big.json:3: not valid JSON: number overflow parsing '1e400'");
+}

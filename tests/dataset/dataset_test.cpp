@@ -125,6 +125,13 @@ TEST_CASE("damaged files are reported with file and line, the other rows are sti
     CHECK(mentions(report.problems, ":4: range in column 6 is outside [0, max_range_m]: 31"));
     CHECK(report.skipped_rows == 2);
   }
+  SECTION("an index beyond int") {
+    const WrittenDataset written(d, "index");
+    const fs::path& dir = written.dir;
+    // The reader cast 1e98 to int after finding it no integer (undefined; found by fuzz_dataset_truth).
+    replace_in(dir / scans, "1,0.025,", "1e98,0.025,");
+    CHECK(mentions(problems_of(dir), ":4: field 'scan': must be an integer"));
+  }
   SECTION("scan times that go back") {
     const WrittenDataset written(d, "times");
     const fs::path& dir = written.dir;
@@ -136,6 +143,13 @@ TEST_CASE("damaged files are reported with file and line, the other rows are sti
     const fs::path& dir = written.dir;
     replace_in(dir / "navigation.csv", "0,0.03,", "0,-0.03,");
     CHECK(mentions(problems_of(dir), "navigation.csv:3: field 't_publish_s': a solution cannot be published"));
+  }
+  SECTION("a height beyond the atmosphere") {
+    const WrittenDataset written(d, "height");
+    const fs::path& dir = written.dir;
+    // The check used to accept it; mapping then failed far from any file and line.
+    replace_in(dir / "navigation.csv", ",86,", ",1e300,");
+    CHECK(mentions(problems_of(dir), "navigation.csv:3: field 'h_m': must lie in [-11000, 100000] m"));
   }
   SECTION("a missing image and an image of the wrong size") {
     const WrittenDataset written(d, "images");
@@ -169,5 +183,45 @@ TEST_CASE("damaged files are reported with file and line, the other rows are sti
     replace_in(dir / scans, "range_2_m", "range_two");
     CHECK(mentions(problems_of(dir), "laser/scans.csv: the header must be: scan,t_start_s,beam_dt_s,range_0_m"));
   }
+  SECTION("an image name that leaves camera/") {
+    const WrittenDataset written(d, "escape");
+    const fs::path& dir = written.dir;
+    // Before the check the reader opened any path a row named (a probe read ../../etc/passwd).
+    fs::copy_file(dir / "camera" / frame_image_name(0), dir / "outside.png");
+    replace_in(dir / "camera/frames.csv", frame_image_name(0), "../outside.png");
+    const auto problems = problems_of(dir);
+    CHECK(mentions(problems, "camera/frames.csv:3: field 'image': '../outside.png' must be a file name inside camera/"));
+    replace_in(dir / "camera/frames.csv", "../outside.png", "..");
+    CHECK(mentions(problems_of(dir), "field 'image': '..' must be a file name inside camera/"));
+  }
   SECTION("not a directory") { CHECK(mentions(problems_of("/nonexistent/fovx"), "is not a directory")); }
+}
+
+TEST_CASE("each truth row names the beam or frame it stands for, in order", "[dataset][analytic]") {
+  // The fuzz template is a simulated dataset with truth: 2 scans of 11 beams, 2 frames.
+  const fs::path dir = fs::temp_directory_path() / "fovx_dataset_test_truth";
+  const auto fresh_copy = [&] {
+    fs::remove_all(dir);
+    fs::copy(fs::path(FOVX_SOURCE_DIR) / "fixtures/fuzz/dataset-template", dir, fs::copy_options::recursive);
+  };
+  fresh_copy();
+  REQUIRE(problems_of(dir).empty());
+  const fs::path beams = dir / "truth/beam_poses.csv", exposures = dir / "truth/exposure_poses.csv";
+  SECTION("a beam index out of order") {
+    replace_in(beams, "\n0,1,", "\n0,7,");
+    CHECK(mentions(problems_of(dir), beams.string() + ":4: field 'beam': must be 1"));
+  }
+  SECTION("a scan index that is not the scan's") {
+    replace_in(beams, "\n1,0,", "\n5,0,");
+    CHECK(mentions(problems_of(dir), beams.string() + ":14: field 'scan': must be 1"));
+  }
+  SECTION("a negative beam index") {
+    replace_in(beams, "\n0,1,", "\n0,-1,");
+    CHECK(mentions(problems_of(dir), ":4: field 'beam': must be 1"));
+  }
+  SECTION("an exposure of another frame") {
+    replace_in(exposures, "\n1,", "\n4,");
+    CHECK(mentions(problems_of(dir), exposures.string() + ":4: field 'frame': must be 1"));
+  }
+  fs::remove_all(dir);
 }

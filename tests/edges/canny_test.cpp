@@ -140,10 +140,8 @@ TEST_CASE("Canny agrees with cv::Canny on synthetic scenes (IoU >= 0.95)", "[ALG
 
 TEST_CASE("Canny agrees with cv::Canny on skimage's photographs (IoU >= 0.95)", "[ALG-canny][oracle]") {
   const auto dir = fovx::test::skimage_data_dir();
-  if (!dir) {
-    WARN("python3-skimage is not installed (tools/setup-deps installs it): the photograph oracle is skipped");
-    return;
-  }
+  // A missing oracle fails the test: passing without it would claim a comparison that was not made.
+  if (!dir) FAIL("python3-skimage's photographs are missing (tools/setup-deps installs them): no oracle to compare with");
   for (const std::string& name : fovx::test::skimage_photographs()) {
     const cv::Mat grey = cv::imread((*dir / name).string(), cv::IMREAD_GRAYSCALE);
     REQUIRE_FALSE(grey.empty());

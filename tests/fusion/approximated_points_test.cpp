@@ -7,6 +7,7 @@
 #include "fusion/approximated_points.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 using fovx::test::max_abs_difference;
@@ -36,13 +37,13 @@ TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand"
   CHECK(a.no_polygon == 0);
   const ApproximatedPoint& first = a.points.front();  // j = −2, i = −3
   CHECK(max_abs_difference(first.p_c, 10.0 * grid_direction_c(-0.3, -0.2) / (std::cos(0.3) * std::cos(0.2))) < 1e-12);
-  CHECK(first.range_m == Approx(10.0 / (std::cos(0.3) * std::cos(0.2))));
+  CHECK(first.range_m == fovx::test::near_exact(10.0 / (std::cos(0.3) * std::cos(0.2))));
   CHECK(max_abs_difference(first.p_o, first.p_c + Vec3(1, 2, 3)) < 1e-12);
   CHECK(a.points[1].p_c.x() > first.p_c.x());  // θ runs fastest
   // A nearer wall in front of it wins; a wall beyond Z_max,F gives no point; no polygon leaves all out.
   const ApproximatedPoints nearer = approximated_points({wall(10, -100, -100, 200, 200), wall(5, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
   CHECK(nearer.points.front().polygon == 1);
-  CHECK(nearer.points.front().p_c.z() == Approx(5.0));
+  CHECK(nearer.points.front().p_c.z() == fovx::test::near_exact(5.0));
   const ApproximatedPoints far = approximated_points({wall(40, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
   CHECK(far.points.empty());
   CHECK(far.far == 35);
@@ -60,6 +61,9 @@ TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand"
   CHECK(on_floor.points.front().range_m == Approx(1.5 / std::sin(0.06)).epsilon(1e-12));  // θ = −0.30, φ = 0.06
   parameters.step_rad = -0.1;
   CHECK_THROWS_WITH(approximated_points({}, camera, T_o_from_c, parameters), Catch::Contains("step_rad"));
+  // A tiny step reached a cast to int beyond its range (undefined) and asked for ~10^600 rays.
+  parameters.step_rad = 1e-300;
+  CHECK_THROWS_WITH(approximated_points({}, camera, T_o_from_c, parameters), Catch::Contains("too fine"));
 }
 
 TEST_CASE("every approximated point lies on its polygon's plane, inside its quadrilateral, and no polygon is nearer", "[ALG-approximated-points][property]") {

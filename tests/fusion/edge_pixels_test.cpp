@@ -7,6 +7,7 @@
 #include "fusion/edge_pixels.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 using fovx::test::uniform;
@@ -48,11 +49,11 @@ TEST_CASE("the search runs along the image axis farther from the projected scan,
   const auto flat = search_axis(points_along(Vec2(10, 100), Vec2(2, 1), 20));  // 26.6° to u: search columns
   REQUIRE(flat);
   CHECK(flat->axis == SearchAxis::columns);
-  CHECK(flat->beta_rad == Approx(std::atan(0.5)));
+  CHECK(flat->beta_rad == fovx::test::near_exact(std::atan(0.5)));
   const auto steep = search_axis(points_along(Vec2(10, 10), Vec2(1, -2), 20));  // 63.4° to u: search rows
   REQUIRE(steep);
   CHECK(steep->axis == SearchAxis::rows);
-  CHECK(steep->beta_rad == Approx(std::atan(2.0)));
+  CHECK(steep->beta_rad == fovx::test::near_exact(std::atan(2.0)));
   CHECK(search_axis(points_along(Vec2(0, 5), Vec2(1, 0), 3))->beta_rad == Approx(0.0).margin(1e-12));
   CHECK_FALSE(search_axis({Vec2(3, 4)}));
   CHECK_FALSE(search_axis({Vec2(3, 4), Vec2(3, 4)}));

@@ -144,7 +144,8 @@ TEST_CASE("no approximated point outweighs a laser hit, and nothing non-finite e
     const Snapshot s = snapshot_of(scans, band_edges(*rc::gen::inRange(100, 220)));
     const SnapshotRays r = approximated_point_rays(s, SnapshotSetting{scene_camera(), {}, kLaser, snapshot_parameters_for(kLaser)},
                                                    coarse(*test::uniform(0.005, 0.03)));
-    OccupancyMap map(0.5, true, OccupiedCellTracking::on);
+    // Without clamping, so that an infinite update would stay infinite for the check below.
+    OccupancyMap map(0.5, /*clamping=*/false, OccupiedCellTracking::on);
     for (const PointRay& ray : r.rays) {
       RC_ASSERT(ray.end_o.allFinite());
       RC_ASSERT(ray.model.eta <= kLaser.eta);

@@ -7,6 +7,7 @@
 #include "fusion/laser_trapezoid.hpp"
 #include "fusion/trapezoids.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 
@@ -17,10 +18,10 @@ TEST_CASE("the least trapezoid around five points, by hand", "[ALG-laser-trapezo
   REQUIRE(t);
   CHECK(t->u_min == 0);
   CHECK(t->u_max == 10);
-  CHECK(leg_row_px(t->upper, 4.0) == Approx(1.0));
-  CHECK(leg_row_px(t->upper, 10.0) == Approx(3.0));
-  CHECK(leg_row_px(t->lower, 0.0) == Approx(6.0));
-  CHECK(leg_row_px(t->lower, 10.0) == Approx(8.0));
+  CHECK(leg_row_px(t->upper, 4.0) == fovx::test::near_exact(1.0));
+  CHECK(leg_row_px(t->upper, 10.0) == fovx::test::near_exact(3.0));
+  CHECK(leg_row_px(t->lower, 0.0) == fovx::test::near_exact(6.0));
+  CHECK(leg_row_px(t->lower, 10.0) == fovx::test::near_exact(8.0));
   // All on one column: horizontal legs through the extremes.
   const auto column = minimal_laser_trapezoid({{3, 5}, {3, 1}, {3, 4}});
   REQUIRE(column);

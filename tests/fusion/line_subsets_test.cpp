@@ -6,6 +6,7 @@
 #include "fusion/line_subsets.hpp"
 #include "geometry/principal_components.hpp"
 #include "support/rejection.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 
@@ -40,7 +41,7 @@ TEST_CASE("a row of edge pixels, a step and a lone pixel, by hand", "[EQ-4.3][an
   CHECK(first_columns(split) == std::vector<int>{0, 3});
   CHECK(split.subsets[0].pixels.size() == 3);
   CHECK(split.subsets[1].pixels.size() == 3);
-  CHECK(split.subsets[0].line.point.y() == Approx(10.0));
+  CHECK(split.subsets[0].line.point.y() == fovx::test::near_exact(10.0));
   CHECK(std::abs(split.subsets[0].line.direction.y()) < 1e-12);
   CHECK(split.singletons == 1);
   // A digital line of slope ½: its first two pixels fix a level line, from which the third stands 1 px

@@ -6,6 +6,7 @@
 #include "fusion/polygon_backprojection.hpp"
 #include "sensors/camera_model.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 using fovx::test::max_abs_difference;
@@ -48,8 +49,8 @@ TEST_CASE("corners of a wall 10 m ahead, behind it, grazing and far, by hand", "
   const Vec2 corners[4] = {{220, 140}, {420, 140}, {420, 340}, {220, 340}};
   for (int k = 0; k < 4; ++k) square.corners[static_cast<std::size_t>(k)] = PolygonCorner{corners[k], Vec3::UnitZ(), Vec3::Zero(), CornerStatus::valid};
   const auto ray = [&](const Vec2& q) { return ray_c_from_pixel(camera.camera_matrix(), q); };
-  CHECK(polygon_range_m(square, Vec2(320, 240), ray(Vec2(320, 240))).value() == Approx(10.0));
-  CHECK(polygon_range_m(square, Vec2(420, 240), ray(Vec2(420, 240))).value() == Approx(std::hypot(10.0, 2.0)));
+  CHECK(polygon_range_m(square, Vec2(320, 240), ray(Vec2(320, 240))).value() == fovx::test::near_exact(10.0));
+  CHECK(polygon_range_m(square, Vec2(420, 240), ray(Vec2(420, 240))).value() == fovx::test::near_exact(std::hypot(10.0, 2.0)));
   CHECK_FALSE(polygon_range_m(square, Vec2(421, 240), ray(Vec2(421, 240))));
 }
 

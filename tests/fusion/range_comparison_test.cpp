@@ -6,6 +6,7 @@
 #include "fusion/range_comparison.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 
@@ -14,17 +15,17 @@ TEST_CASE("quantiles and shares of range errors in millimetre bins, by hand", "[
   CHECK(std::isnan(h.quantile_m(0.5)));
   for (const double e : {0.0, -0.0104, 0.02, 0.3, -0.6, 250.0}) h.add(e);
   CHECK(h.count() == 6);
-  CHECK(h.quantile_m(0.5) == Approx(0.02));    // the third of six
+  CHECK(h.quantile_m(0.5) == fovx::test::near_exact(0.02));    // the third of six
   CHECK(h.quantile_m(0.0) == 0.0);
-  CHECK(h.quantile_m(0.8) == Approx(0.6));     // the fifth
+  CHECK(h.quantile_m(0.8) == fovx::test::near_exact(0.6));     // the fifth
   CHECK(std::isinf(h.quantile_m(1.0)));        // beyond 100 m
-  CHECK(h.share_within(0.25) == Approx(3.0 / 6));
-  CHECK(h.share_within(0.5) == Approx(4.0 / 6));
+  CHECK(h.share_within(0.25) == fovx::test::near_exact(3.0 / 6));
+  CHECK(h.share_within(0.5) == fovx::test::near_exact(4.0 / 6));
   RangeErrorHistogram g;
   g.add(0.0105);
   g.add(h);
   CHECK(g.count() == 7);
-  CHECK(g.quantile_m(0.3) == Approx(0.011));  // 0.0104 and 0.0105 both fall in (0.010, 0.011]
+  CHECK(g.quantile_m(0.3) == fovx::test::near_exact(0.011));  // 0.0104 and 0.0105 both fall in (0.010, 0.011]
 }
 
 TEST_CASE("coverage, the part beyond the laser and the errors of three pixels, by hand", "[fusion][analytic]") {
@@ -42,7 +43,7 @@ TEST_CASE("coverage, the part beyond the laser and the errors of three pixels, b
   CHECK(c.covered_beyond_laser == 2);
   CHECK(c.against_sky == 1);
   CHECK(c.errors.count() == 2);
-  CHECK(c.errors.share_within(0.25) == Approx(0.5));
+  CHECK(c.errors.share_within(0.25) == fovx::test::near_exact(0.5));
   CHECK_THROWS_WITH(compare_ranges(approximated, cv::Mat(3, 2, CV_32FC1), reach), Catch::Contains("true_m"));
 }
 

@@ -10,6 +10,7 @@
 #include "core/invalid_argument.hpp"
 #include "fusion/significance.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 
@@ -55,7 +56,7 @@ TEST_CASE("an approximated point never gets more significance than a raw hit at 
 TEST_CASE("η_d inside, at and outside the laser trapezoid, by hand", "[EQ-4.11][ERR-4.10][analytic]") {
   CHECK(eta_by_distance(0.06, 2.0, 1.5) == 0.06);  // inside: |kp̃| ≤ |kl|
   CHECK(eta_by_distance(0.06, 2.0, 2.0) == 0.06);  // on the far leg
-  CHECK(eta_by_distance(0.06, 2.0, 4.0) == Approx(0.03));
+  CHECK(eta_by_distance(0.06, 2.0, 4.0) == fovx::test::near_exact(0.03));
   CHECK(eta_by_distance(0.06, 0.0, 0.0) == 0.06);
   CHECK(eta_by_distance(0.06, 0.0, 1.0) == 0.0);  // a trapezoid of no width supports nothing beside it
   CHECK_THROWS_WITH(eta_by_distance(0.06, -1.0, 1.0), Catch::Contains("kl_m"));
@@ -73,9 +74,9 @@ TEST_CASE("η_d is continuous at the leg, never above η_l, and falls with the d
 }
 
 TEST_CASE("the intercept theorem and the camera's pixels per metre, by hand", "[EQ-4.12][EQ-4.13][analytic]") {
-  CHECK(intercept_size_m(0.5, 0.008, 20.0) == Approx(0.0002));  // 0.5 m at 20 m on an 8 mm image distance
-  CHECK(pixels_per_metre(290.0, 10.0) == Approx(29.0));          // the edge image's camera at 10 m
-  CHECK(pixels_per_metre(580.0, 29.0) == Approx(20.0));
+  CHECK(intercept_size_m(0.5, 0.008, 20.0) == fovx::test::near_exact(0.0002));  // 0.5 m at 20 m on an 8 mm image distance
+  CHECK(pixels_per_metre(290.0, 10.0) == fovx::test::near_exact(29.0));          // the edge image's camera at 10 m
+  CHECK(pixels_per_metre(580.0, 29.0) == fovx::test::near_exact(20.0));
   CHECK_THROWS_WITH(pixels_per_metre(580.0, 0.0), Catch::Contains("z_m"));
   CHECK_THROWS_WITH(intercept_size_m(1.0, 0.01, -2.0), Catch::Contains("z_b_m"));
 }
@@ -92,8 +93,8 @@ TEST_CASE("an object's image shrinks as it recedes: a·Z_b is constant, and n(Z)
 TEST_CASE("η(Z) is η_l up to Z_min and η_l·Z_min/Z beyond, by hand", "[EQ-4.14][ERR-4.11][analytic]") {
   CHECK(eta_by_range(0.06, 5.0, 10.0) == 0.06);
   CHECK(eta_by_range(0.06, 10.0, 10.0) == 0.06);
-  CHECK(eta_by_range(0.06, 20.0, 10.0) == Approx(0.03));
-  CHECK(eta_by_range(0.06, 40.0, 10.0) == Approx(0.015));
+  CHECK(eta_by_range(0.06, 20.0, 10.0) == fovx::test::near_exact(0.03));
+  CHECK(eta_by_range(0.06, 40.0, 10.0) == fovx::test::near_exact(0.015));
   CHECK_THROWS_WITH(eta_by_range(0.06, 20.0, 0.0), Catch::Contains("z_min_m"));
   CHECK_THROWS_WITH(eta_by_range(0.06, -1.0, 10.0), Catch::Contains("z_m"));
 }
@@ -109,7 +110,7 @@ TEST_CASE("η(Z) never rises with the range and is continuous at Z_min", "[EQ-4.
 }
 
 TEST_CASE("the reductions combined as a product and as a minimum, by hand", "[ALG-fused-significance][ERR-4.16][analytic]") {
-  CHECK(fused_significance(0.06, 0.03, 0.015, SignificanceCombination::product) == Approx(0.0075));
+  CHECK(fused_significance(0.06, 0.03, 0.015, SignificanceCombination::product) == fovx::test::near_exact(0.0075));
   CHECK(fused_significance(0.06, 0.03, 0.015, SignificanceCombination::minimum) == 0.015);
   CHECK(fused_significance(0.06, 0.06, 0.06, SignificanceCombination::product) == 0.06);
   CHECK(fused_significance(0.0, 0.0, 0.0, SignificanceCombination::product) == 0.0);

@@ -8,6 +8,7 @@
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/wall_scene.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 using fovx::test::band_edges;
@@ -51,8 +52,8 @@ TEST_CASE("a painted wall seen by two scans gives the wall's plane and the band'
   CHECK(plane.components.count == static_cast<int>(s.projected.buffer.size()));  // both scans lie inside the band
   const SnapshotSegment& segment = s.approximation.segments.front();
   // The trapezoid spans the seed columns between the band's edges; its corners land on the wall.
-  CHECK(segment.corners_px[0].y() == Approx(40.0));
-  CHECK(segment.corners_px[2].y() == Approx(200.0));
+  CHECK(segment.corners_px[0].y() == fovx::test::near_exact(40.0));
+  CHECK(segment.corners_px[2].y() == fovx::test::near_exact(200.0));
   for (std::size_t k = 0; k < 4; ++k) {
     const PolygonCorner& c = segment.polygon.corners[k];
     CHECK(c.status == CornerStatus::valid);

@@ -5,6 +5,7 @@
 
 #include "fusion/trapezoids.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 using fovx::test::max_abs_difference;
@@ -48,7 +49,7 @@ TEST_CASE("two upper legs over one lower leg make two trapezoids, by hand", "[AL
   const TrapezoidSplit crossed = trapezoids_from(split_into_lines(falling, 0.5).subsets, split_into_lines(row(0, 3, 10), 0.5).subsets);
   CHECK(crossed.trapezoids.empty());
   CHECK(crossed.crossed_legs == 1);
-  CHECK(leg_row_px(Line2{Vec2(1, 1), Vec2(1, 1).normalized()}, 3.0) == Approx(3.0));
+  CHECK(leg_row_px(Line2{Vec2(1, 1), Vec2(1, 1).normalized()}, 3.0) == fovx::test::near_exact(3.0));
 }
 
 TEST_CASE("segments lie within their legs' columns, do not overlap, and keep the upper leg above", "[ALG-trapezoids][property]") {

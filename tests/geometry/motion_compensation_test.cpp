@@ -1,5 +1,6 @@
 // spec: EQ-2.20
 #include <catch2/catch.hpp>
+#include <Eigen/Geometry>
 #include <rapidcheck/catch.h>
 
 #include "core/invalid_argument.hpp"
@@ -71,7 +72,15 @@ TEST_CASE("motion compensation of a moving scanner's scan of a static wall repro
     for (int i = 0; i < 200; ++i) {
       const double t = 0.001 + 0.03 * i / 200.0;
       const NavigationSolution pose = motion.at(t);
-      const Mat4 T_o_from_l = compose(transform_o_from_b(PoseAtTime{pose.t_o_b_m, pose.euler}), platform.T_b_from_l);
+      // The truth is built with Eigen's AngleAxis (z-y'-x'': R_o_from_b = Rz(ψ)·Ry(θ)·Rx(φ)) and a plain
+      // product, not with the frame functions that motion compensation itself calls.
+      Mat4 T_o_from_b = Mat4::Identity();
+      T_o_from_b.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(pose.euler.psi_rad, Vec3::UnitZ()) *
+                                          Eigen::AngleAxisd(pose.euler.theta_rad, Vec3::UnitY()) *
+                                          Eigen::AngleAxisd(pose.euler.phi_rad, Vec3::UnitX()))
+                                             .toRotationMatrix();
+      T_o_from_b.topRightCorner<3, 1>() = pose.t_o_b_m;
+      const Mat4 T_o_from_l = T_o_from_b * platform.T_b_from_l;
       const double phi = -2.3 + 4.6 * i / 200.0;
       const Vec3 direction_l(std::sin(phi), 0.0, std::cos(phi));
       const Vec3 origin_o = T_o_from_l.topRightCorner<3, 1>();

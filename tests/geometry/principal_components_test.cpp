@@ -5,6 +5,7 @@
 #include "geometry/principal_components.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 using fovx::test::max_abs_difference;
@@ -18,16 +19,16 @@ TEST_CASE("principal components of a cross in the x-y plane, by hand", "[ALG-pri
   CHECK(max_abs_difference(pca.centroid, c) == 0.0);
   CHECK(max_abs_difference(pca.scatter, Vec3(2, 8, 0).asDiagonal().toDenseMatrix()) == 0.0);
   CHECK(max_abs_difference(pca.eigenvalues, Vec3(8, 2, 0)) < 1e-14);
-  CHECK(std::abs(pca.eigenvectors.col(0).dot(Vec3::UnitY())) == Approx(1.0));
-  CHECK(std::abs(pca.eigenvectors.col(1).dot(Vec3::UnitX())) == Approx(1.0));
-  CHECK(std::abs(pca.eigenvectors.col(2).dot(Vec3::UnitZ())) == Approx(1.0));
-  CHECK(pca.spread(0) == Approx(std::sqrt(2.0)));  // √(8/4)
+  CHECK(std::abs(pca.eigenvectors.col(0).dot(Vec3::UnitY())) == fovx::test::near_exact(1.0));
+  CHECK(std::abs(pca.eigenvectors.col(1).dot(Vec3::UnitX())) == fovx::test::near_exact(1.0));
+  CHECK(std::abs(pca.eigenvectors.col(2).dot(Vec3::UnitZ())) == fovx::test::near_exact(1.0));
+  CHECK(pca.spread(0) == fovx::test::near_exact(std::sqrt(2.0)));  // √(8/4)
   CHECK(pca.condition_ratio == 0.0);
   // In 2-D: (0, 0), (4, 0), (0, 2), (4, 2): S = diag(16, 4), λ2/λ1 = 1/4.
   const auto flat = principal_components(std::vector<Eigen::Vector2d>{{0, 0}, {4, 0}, {0, 2}, {4, 2}});
   CHECK(max_abs_difference(flat.centroid, Eigen::Vector2d(2, 1)) == 0.0);
   CHECK(max_abs_difference(flat.eigenvalues, Eigen::Vector2d(16, 4)) < 1e-13);
-  CHECK(flat.condition_ratio == Approx(0.25));
+  CHECK(flat.condition_ratio == fovx::test::near_exact(0.25));
   CHECK(fovx::test::rejected_argument([] { principal_components(std::vector<Vec3>{}); }) == "points");
   CHECK(fovx::test::rejected_argument([] { principal_components(std::vector<Vec3>{Vec3(0, NAN, 0)}); }) == "points");
 }
@@ -40,7 +41,7 @@ TEST_CASE("collinear and coplanar points give a singular scatter matrix", "[ERR-
     plane.push_back(Vec3(k % 3, k / 3, 0.5 * (k % 3) - 2.0 * (k / 3)));
   }
   const auto l = principal_components(line), p = principal_components(plane);
-  CHECK(l.eigenvalues(0) == Approx(6.0 * 17.5));  // Σ (k − 2.5)² · |(1, 2, −1)|² = 17.5 · 6
+  CHECK(l.eigenvalues(0) == fovx::test::near_exact(6.0 * 17.5));  // Σ (k − 2.5)² · |(1, 2, −1)|² = 17.5 · 6
   CHECK(l.eigenvalues(1) < 1e-12);
   CHECK(l.eigenvalues(2) < 1e-12);
   CHECK(p.eigenvalues(1) > 0.1);

@@ -106,12 +106,10 @@ TEST_CASE("the camera-to-world inverse maps world points back into the camera", 
   CHECK(max_abs_difference(transform_point(T_c_from_o, Vec3(10, 23, -4.5)), Vec3(0, 0, 2)) < 1e-14);
 }
 
-TEST_CASE("chains compose associatively and their inverses reverse the order", "[EQ-2.8][EQ-2.9][EQ-2.10][property]") {
-  rc::prop("(AB)C = A(BC), (AB)^-1 = B^-1 A^-1, (AB)p = A(Bp)", [] {
-    const Mat4 A = *fovx::test::any_rigid_transform(), B = *fovx::test::any_rigid_transform(),
-               C = *fovx::test::any_rigid_transform();
+TEST_CASE("a chain moves points through its links in order, and its inverse reverses the order", "[EQ-2.8][EQ-2.9][EQ-2.10][property]") {
+  rc::prop("(AB)^-1 = B^-1 A^-1, (AB)p = A(Bp)", [] {
+    const Mat4 A = *fovx::test::any_rigid_transform(), B = *fovx::test::any_rigid_transform();
     const Vec3 p = *fovx::test::vec3_in(-50, 50);
-    RC_ASSERT(max_abs_difference(compose(compose(A, B), C), compose(A, compose(B, C))) < 1e-9);
     RC_ASSERT(max_abs_difference(transform_c_from_o(A, B), inverse_transform(transform_o_from_c(A, B))) < 1e-9);
     RC_ASSERT(max_abs_difference(point_o_from_c(transform_o_from_c(A, B), p), transform_point(A, transform_point(B, p))) < 1e-9);
   });

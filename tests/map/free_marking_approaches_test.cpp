@@ -10,6 +10,7 @@
 #include "map/occupancy.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
+#include "support/tolerances.hpp"
 
 namespace {
 
@@ -99,7 +100,7 @@ TEST_CASE("approach A's presets insert one and two levels finer and read out at 
       }
     }
     REQUIRE(any);
-    CHECK(it->getLogOdds() == Approx(maximum));
+    CHECK(it->getLogOdds() == fovx::test::near_exact(maximum));
   }
   CHECK(checked > 10);
 }
@@ -125,7 +126,8 @@ TEST_CASE("whatever the approach, only finite log-odds enter the tree", "[map][p
   rc::prop("random rays, some beyond the range", [] {
     const auto names = approach_preset_names();
     const std::string preset = names[static_cast<std::size_t>(*rc::gen::inRange(0, static_cast<int>(names.size())))];
-    FreeMarkingMapper mapper(0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08());
+    // Without clamping: OctoMap's clamping would turn an infinite update into a finite value.
+    FreeMarkingMapper mapper(0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08(), /*clamping=*/false);
     for (int k = 0; k < 3; ++k) {
       ScanRays scan;
       for (int b = 0; b < 5; ++b) {

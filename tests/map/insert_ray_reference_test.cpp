@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <octomap/OcTree.h>
 
-#include "core/random.hpp"
 #include "map/free_marking_approaches.hpp"
 
 namespace {
@@ -15,7 +14,8 @@ using namespace fovx;
 
 const char* const kScanDat = "/usr/share/doc/liboctomap-dev/examples/data/scan.dat.bz2";
 
-// The first points of scan.dat (sensor at the origin), or a seeded stand-in where the file is absent.
+// The first points of scan.dat (sensor at the origin). Without them the test fails: a stand-in would
+// claim a comparison on real data that was not made.
 std::vector<Vec3> reference_points(std::size_t count) {
   std::vector<Vec3> points;
   if (std::filesystem::exists(kScanDat)) {
@@ -25,14 +25,7 @@ std::vector<Vec3> reference_points(std::size_t count) {
       pclose(in);
     }
   }
-  if (points.size() < count) {
-    WARN("scan.dat is not available here; the comparison uses seeded random points instead");
-    Rng rng(5);
-    points.clear();
-    while (points.size() < count) {
-      points.emplace_back(20 * rng.uniform01() - 10, 20 * rng.uniform01() - 10, 4 * rng.uniform01() - 2);
-    }
-  }
+  if (points.size() < count) FAIL(kScanDat << " holds fewer than " << count << " points (liboctomap-dev and bzip2 provide it)");
   return points;
 }
 

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "report/line_chart.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx::report;
 
@@ -12,7 +13,7 @@ TEST_CASE("round ticks: the multiples inside the range of the least 1, 2 or 5 ×
   const std::vector<double> fine = round_ticks(-0.3, 1.0, 6);  // 0.217 → 0.5
   REQUIRE(fine.size() == 3);
   CHECK(fine.front() == 0.0);
-  CHECK(fine.back() == Approx(1.0));
+  CHECK(fine.back() == fovx::test::near_exact(1.0));
   CHECK(round_ticks(1.0, 1.0, 6) == std::vector<double>{1.0});
 }
 

@@ -6,6 +6,7 @@
 #include "sensors/presets.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 using fovx::test::kPi;
@@ -86,6 +87,25 @@ TEST_CASE("projecting through P equals moving into c and applying K", "[EQ-2.28]
   });
 }
 
+TEST_CASE("a projection matrix counts only up to scale, of either sign", "[EQ-2.28][ERR-2.23][property]") {
+  // Before ERR-2.23, −P saw exactly the points behind the camera.
+  rc::prop("λ·P sees the same points at the same pixels as P, for λ of either sign", [] {
+    const Mat34 P = projection_matrix(dmk_camera_matrix(), *fovx::test::any_rigid_transform());
+    const double lambda = *uniform(0.01, 100) * (*rc::gen::arbitrary<bool>() ? 1.0 : -1.0);
+    const Vec3 p_o = Vec3(*uniform(-50, 50), *uniform(-50, 50), *uniform(-50, 50));
+    const auto direct = project_world_point(P, p_o), scaled = project_world_point(lambda * P, p_o);
+    RC_ASSERT(direct.has_value() == scaled.has_value());
+    if (direct) RC_ASSERT(max_abs_difference(*direct, *scaled) < 1e-9 * (1.0 + direct->norm()));
+  });
+}
+
+TEST_CASE("a projection matrix whose left block is singular is no camera", "[EQ-2.28][ERR-2.23][analytic]") {
+  Mat34 P = Mat34::Zero();
+  P(0, 0) = P(1, 1) = 1.0;  // third row zero: M has rank 2
+  P(2, 3) = 1.0;
+  CHECK(rejected_argument([&] { project_world_point(P, Vec3(1, 2, 3)); }) == "P");
+}
+
 TEST_CASE("pixel rays by hand", "[ALG-pixel-ray][analytic]") {
   const Mat3 K = dmk_camera_matrix();
   CHECK(max_abs_difference(ray_c_from_pixel(K, Vec2(319.5, 239.5)), Vec3(0, 0, 1)) < 1e-15);
@@ -108,7 +128,7 @@ TEST_CASE("a pixel's ray projects back onto the pixel", "[ALG-pixel-ray][propert
 
 TEST_CASE("the DMK 21F04 preset: 580 px over 640 × 480 px is 57.8° × 45.0°, not the printed 70° × 48°", "[ERR-2.14][analytic]") {
   const CameraPreset camera = imagingsource_dmk_21f04();
-  CHECK(camera.horizontal_field_of_view_rad() * 180 / kPi == Approx(2 * std::atan(320.0 / 580.0) * 180 / kPi));
+  CHECK(camera.horizontal_field_of_view_rad() * 180 / kPi == fovx::test::near_exact(2 * std::atan(320.0 / 580.0) * 180 / kPi));
   CHECK(camera.horizontal_field_of_view_rad() * 180 / kPi == Approx(57.77).margin(0.01));
   CHECK(camera.vertical_field_of_view_rad() * 180 / kPi == Approx(44.96).margin(0.01));
   CHECK(dmk_camera_matrix()(0, 0) == Approx(580.0).epsilon(1e-12));

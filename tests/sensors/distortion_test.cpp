@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
+#include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
@@ -85,13 +86,30 @@ TEST_CASE("distortion components by hand", "[EQ-2.34][EQ-2.35][EQ-2.36][EQ-2.37]
   CHECK(observed_centred_point(q, Vec2(1, -2)) == Vec2(301, 398));
 }
 
-TEST_CASE("the components add up and each vanishes with its coefficients", "[EQ-2.34][EQ-2.35][EQ-2.36][EQ-2.37][EQ-2.38][property]") {
-  rc::prop("Δq = Δq_sym + Δq_asym + Δq_aff; zero coefficients give zero; radial is along q", [] {
+TEST_CASE("each group of coefficients acts alone and linearly, and radial distortion turns with the image", "[EQ-2.34][EQ-2.35][EQ-2.36][EQ-2.37][EQ-2.38][property]") {
+  // Through distortion_px only: a component reading another group's coefficients, a coefficient
+  // entering squared, or a radial term that is not symmetric about H fails here (adding the three
+  // component functions, as before, only restated eq. 2.38's definition).
+  rc::prop("Δq(k) = Δq(k_A) + Δq(k_B) + Δq(k_C); Δq(λ·k_B) = λ·Δq(k_B); Δq_sym(R·q) = R·Δq_sym(q)", [] {
     const DistortionCoefficients k{*uniform(-1e-6, 1e-6), *uniform(-1e-12, 1e-12), *uniform(-1e-18, 1e-18), *uniform(0, 300),
                                    *uniform(-1e-5, 1e-5), *uniform(-1e-5, 1e-5), *uniform(-1e-3, 1e-3), *uniform(-1e-3, 1e-3)};
     const Vec2 q = centred_image_point(*pixel_in_dmk_image(), kPrincipal);
-    const Vec2 sum = radial_distortion_px(k, q) + decentering_distortion_px(k, q) + affine_distortion_px(k, q);
-    RC_ASSERT(max_abs_difference(distortion_px(k, q), sum) < 1e-12);
+    DistortionCoefficients radial_only, decentering_only, affine_only;
+    radial_only.A1 = k.A1, radial_only.A2 = k.A2, radial_only.A3 = k.A3, radial_only.r0_px = k.r0_px;
+    decentering_only.B1 = k.B1, decentering_only.B2 = k.B2;
+    affine_only.C1 = k.C1, affine_only.C2 = k.C2;
+    const Vec2 parts = distortion_px(radial_only, q) + distortion_px(decentering_only, q) + distortion_px(affine_only, q);
+    RC_ASSERT(max_abs_difference(distortion_px(k, q), parts) < 1e-12);
+    const double lambda = *uniform(-3, 3);
+    DistortionCoefficients scaled = decentering_only;
+    scaled.B1 *= lambda, scaled.B2 *= lambda;
+    RC_ASSERT(max_abs_difference(distortion_px(scaled, q), lambda * distortion_px(decentering_only, q)) < 1e-12);
+    scaled = affine_only;
+    scaled.C1 *= lambda, scaled.C2 *= lambda;
+    RC_ASSERT(max_abs_difference(distortion_px(scaled, q), lambda * distortion_px(affine_only, q)) < 1e-12);
+    const double turn = *uniform(-3.1, 3.1);
+    const Eigen::Rotation2Dd R(turn);
+    RC_ASSERT(max_abs_difference(distortion_px(radial_only, R * q), R * distortion_px(radial_only, q)) < 1e-9);
     RC_ASSERT(distortion_px(DistortionCoefficients{}, q) == Vec2::Zero());
     const Vec2 radial = radial_distortion_px(k, q);
     RC_ASSERT(std::abs(radial.x() * q.y() - radial.y() * q.x()) < 1e-9);

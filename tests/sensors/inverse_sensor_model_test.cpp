@@ -110,14 +110,16 @@ TEST_CASE("admissible significance by hand and rejection of an inadmissible one"
   }
 }
 
-TEST_CASE("the admissible bound is tight: beyond it the model leaves [0, 1]", "[EQ-2.26][property]") {
-  rc::prop("η = η_max gives p(Z_p) = 1; a larger η would give p(Z_p) > 1", [] {
+TEST_CASE("the admissible bound is tight: η_max reaches p = 1 at the hit, and more is refused", "[EQ-2.26][property]") {
+  // The model itself is evaluated at the bound, and the check is asked beyond it (the earlier version
+  // only repeated the bound's formula with 1.001 in it).
+  rc::prop("η = η_max gives p(Z_p) = 1 within rounding; η = 1.001·η_max is rejected naming eta", [] {
     const double sigma = *uniform(0.005, 1), p_unknown = *uniform(0.2, 0.8);
-    const double eta_max = max_admissible_eta(sigma, p_unknown);
-    RC_ASSERT(std::abs(p_unknown + eta_max / (sigma * kSqrtTwoPi) - 1.0) < 1e-15);
-    const InverseSensorModel limit{0.5 * p_unknown, p_unknown, sigma, eta_max, 30.0};
-    RC_ASSERT(p(limit, 15.0, 15.0) <= 1.0);
-    RC_ASSERT(p_unknown + 1.001 * eta_max / (sigma * kSqrtTwoPi) > 1.0);
+    InverseSensorModel m{0.5 * p_unknown, p_unknown, sigma, max_admissible_eta(sigma, p_unknown), 30.0};
+    RC_ASSERT(p(m, 15.0, 15.0) <= 1.0);
+    RC_ASSERT(p(m, 15.0, 15.0) >= 1.0 - 1e-12);
+    m.eta *= 1.001;
+    RC_ASSERT(rejected_argument([&] { require_admissible(m); }) == "eta");
   });
 }
 

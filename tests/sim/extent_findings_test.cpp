@@ -7,6 +7,7 @@
 
 #include "sim/extent_study.hpp"
 #include "sim/simulation.hpp"
+#include "support/tolerances.hpp"
 
 namespace {
 
@@ -75,7 +76,7 @@ TEST_CASE("every plate is measured at every distance, 0.5 m wide, 1 to 10 m away
     CHECK(s.distances_m().back() == 10.0);
     for (const auto& [distance, views] : s.views_at_distance) {
       CHECK(views.size() == 4);
-      for (const auto& v : views) CHECK(v.true_width_m == Approx(0.5));
+      for (const auto& v : views) CHECK(v.true_width_m == fovx::test::near_exact(0.5));
     }
   }
 }

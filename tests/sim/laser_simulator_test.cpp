@@ -12,6 +12,7 @@
 #include "sim/laser_simulator.hpp"
 #include "sim/trajectory.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 namespace {
 
@@ -59,14 +60,14 @@ TEST_CASE("one ray on a wall: its range and k·ρ·cos Θ / Z² (EQ-2.18)", "[si
   const auto pattern = footprint_pattern(0, 1.5);
   const Echo straight = first_echo(wall_scene(4.0, 0.8), c, pattern, kAlongX, Vec3::UnitY());
   REQUIRE(straight.detected);
-  CHECK(straight.range_m == Approx(4.0));
-  CHECK(straight.intensity == Approx(1000.0 * 0.8 / 16.0));
+  CHECK(straight.range_m == fovx::test::near_exact(4.0));
+  CHECK(straight.intensity == fovx::test::near_exact(1000.0 * 0.8 / 16.0));
   const double angle = 60.0 * test::kPi / 180.0;  // the wall seen at 60° incidence, 4/cos 60° = 8 m away
   const Echo oblique = first_echo(wall_scene(4.0, 0.8), c, pattern, Ray{Vec3::Zero(), Vec3(std::cos(angle), std::sin(angle), 0)},
                                   Vec3::UnitZ());
   REQUIRE(oblique.detected);
-  CHECK(oblique.range_m == Approx(8.0));
-  CHECK(oblique.intensity == Approx(1000.0 * 0.8 * 0.5 / 64.0));
+  CHECK(oblique.range_m == fovx::test::near_exact(8.0));
+  CHECK(oblique.intensity == fovx::test::near_exact(1000.0 * 0.8 * 0.5 / 64.0));
   CHECK_FALSE(first_echo(wall_scene(40.0, 0.8), c, pattern, kAlongX, Vec3::UnitY()).detected);  // beyond 30 m
   CHECK_FALSE(first_echo(wall_scene(4.0, 0.01), c, pattern, kAlongX, Vec3::UnitY()).detected);  // 0.625 < 1
 }

@@ -118,6 +118,13 @@ TEST_CASE("impossible parameters are rejected with file, line and field", "[sim]
       {"\"w_hit\": 0.985", "\"w_hit\": 0.9", "laser/beam_model", "must sum to 1"},
       {"\"period_s\": 2.3", "\"periode_s\": 2.3", "trajectory/oscillations/0/periode_s", "unknown member"},
       {"\"duration_s\": 16.15", "\"duration_s\": \"long\"", "trajectory/duration_s", "must be a number"},
+      // The limits of docs/simulator.md: before them a few bytes asked for a run without end.
+      {"\"duration_s\": 16.15", "\"duration_s\": 3600.5", "trajectory/duration_s", "must be ≤ 3600"},
+      {"\"post_spacing_m\": 2.5", "\"post_spacing_m\": 1e-300", "scene/objects/6/post_spacing_m", "more than 100 000 spans"},
+      {"\"preset\": \"hokuyo_utm_30lx\",", "\"preset\": \"hokuyo_utm_30lx\", \"scan_rate_hz\": 1e9,",
+       "laser/scan_rate_hz", "must be ≤ 1000"},
+      {"\"preset\": \"imagingsource_dmk_21f04\",", "\"preset\": \"imagingsource_dmk_21f04\", \"frame_rate_hz\": 1000.5,",
+       "camera/frame_rate_hz", "must be ≤ 1000"},
   };
   for (const Case& c : cases) {
     const EditedScenario edited = meadow_with(c.from, c.to);

@@ -7,6 +7,7 @@
 
 #include "sim/scene.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 namespace {
 
@@ -32,7 +33,7 @@ TEST_CASE("a ray meets the ground at h / cos of its angle from the vertical", "[
   const Ray ray{Vec3(0, 0, -h), Vec3(std::sin(angle), 0, std::cos(angle))};
   const auto hit = first_hit(scene, ray, 100.0);
   REQUIRE(hit);
-  CHECK(hit->range_m == Approx(h / std::cos(angle)));
+  CHECK(hit->range_m == fovx::test::near_exact(h / std::cos(angle)));
   CHECK(hit->material == 1);
   CHECK(hit->normal_o.isApprox(Vec3(0, 0, -1)));
   CHECK_FALSE(first_hit(scene, ray, 0.99 * h / std::cos(angle)));
@@ -45,30 +46,30 @@ TEST_CASE("boxes, cylinders and patches by hand", "[sim][analytic]") {
     scene.boxes.push_back(Box{Vec3(10, 0, 0), Vec3(1, 2, 3), 0.0, 2});
     const auto hit = first_hit(scene, Ray{Vec3::Zero(), Vec3::UnitX()}, 100.0);
     REQUIRE(hit);
-    CHECK(hit->range_m == Approx(9.0));
+    CHECK(hit->range_m == fovx::test::near_exact(9.0));
     CHECK(hit->normal_o.isApprox(Vec3(-1, 0, 0)));
   }
   SECTION("a box turned by 90° swaps its sides") {
     scene.boxes.push_back(Box{Vec3(10, 0, 0), Vec3(1, 2, 3), test::kPi / 2, 2});
     const auto hit = first_hit(scene, Ray{Vec3::Zero(), Vec3::UnitX()}, 100.0);
     REQUIRE(hit);
-    CHECK(hit->range_m == Approx(8.0));
+    CHECK(hit->range_m == fovx::test::near_exact(8.0));
   }
   SECTION("a vertical cylinder is met at its radius, above its top it is missed, from above on its cap") {
     scene.cylinders.push_back(VerticalCylinder{Vec3(5, 0, 0), 0.5, 2.0, 3});
     const auto side = first_hit(scene, Ray{Vec3(0, 0, -1), Vec3::UnitX()}, 100.0);
     REQUIRE(side);
-    CHECK(side->range_m == Approx(4.5));
+    CHECK(side->range_m == fovx::test::near_exact(4.5));
     CHECK(side->normal_o.isApprox(Vec3(-1, 0, 0)));
     CHECK_FALSE(first_hit(scene, Ray{Vec3(0, 0, -2.5), Vec3::UnitX()}, 100.0));
     const auto cap = first_hit(scene, Ray{Vec3(5, 0.2, -10), Vec3::UnitZ()}, 100.0);
     REQUIRE(cap);
-    CHECK(cap->range_m == Approx(8.0));
+    CHECK(cap->range_m == fovx::test::near_exact(8.0));
   }
   SECTION("a patch is seen from both sides inside its half extents only") {
     scene.patches.push_back(Patch{Vec3(3, 0, 0), Vec3(0, 0.5, 0), Vec3(0, 0, 0.25), 1});
-    CHECK(first_hit(scene, Ray{Vec3::Zero(), Vec3::UnitX()}, 10.0)->range_m == Approx(3.0));
-    CHECK(first_hit(scene, Ray{Vec3(6, 0, 0), -Vec3::UnitX()}, 10.0)->range_m == Approx(3.0));
+    CHECK(first_hit(scene, Ray{Vec3::Zero(), Vec3::UnitX()}, 10.0)->range_m == fovx::test::near_exact(3.0));
+    CHECK(first_hit(scene, Ray{Vec3(6, 0, 0), -Vec3::UnitX()}, 10.0)->range_m == fovx::test::near_exact(3.0));
     CHECK_FALSE(first_hit(scene, ray_towards(Vec3::Zero(), Vec3(3, 0.51, 0)), 10.0));
     CHECK_FALSE(first_hit(scene, ray_towards(Vec3::Zero(), Vec3(3, 0, 0.26)), 10.0));
   }
@@ -131,7 +132,7 @@ TEST_CASE("a ray starting inside a fence's bounds still meets its posts", "[sim]
   scene.box_groups.push_back(fence_boxes(f));
   const auto hit = first_hit(scene, Ray{Vec3(0, -2, -0.5), Vec3::UnitY()}, 100.0);
   REQUIRE(hit);
-  CHECK(hit->range_m == Approx(2.0 - 0.04));
+  CHECK(hit->range_m == fovx::test::near_exact(2.0 - 0.04));
 }
 
 TEST_CASE("the first hit is the nearest of the hits of the single primitives", "[sim][property]") {

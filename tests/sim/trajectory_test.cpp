@@ -6,6 +6,7 @@
 
 #include "sim/navigation_simulator.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/tolerances.hpp"
 
 namespace {
 
@@ -70,8 +71,8 @@ TEST_CASE("navigation solutions come at their rate, a latency after their validi
   REQUIRE(solutions.size() == 101);  // 0, 0.02, …, 2.0
   double mean_error = 0.0, mean_square = 0.0;
   for (std::size_t k = 0; k < solutions.size(); ++k) {
-    CHECK(solutions[k].solution.t_nav_s == Approx(0.02 * static_cast<double>(k)));
-    CHECK(solutions[k].t_publish_s - solutions[k].solution.t_nav_s == Approx(0.03));
+    CHECK(solutions[k].solution.t_nav_s == fovx::test::near_exact(0.02 * static_cast<double>(k)));
+    CHECK(solutions[k].t_publish_s - solutions[k].solution.t_nav_s == fovx::test::near_exact(0.03));
     const double error = solutions[k].solution.t_o_b_m.x() - 2.0 * solutions[k].solution.t_nav_s;
     mean_error += error / 101.0;
     mean_square += error * error / 101.0;

@@ -45,6 +45,10 @@ TEST_CASE("points in one cell give one cell, and bad points are named", "[ALG-co
   const OccupiedCells cells = cells_of_points({Vec3(0.1, 0.1, 0.1), Vec3(0.4, 0.2, 0.3), Vec3(0.6, 0.1, 0.1)}, 0.5);
   CHECK(cells.count() == 2);
   CHECK_THROWS_WITH(cells_of_points({Vec3(std::nan(""), 0, 0)}, 0.5), Catch::Contains("points_o"));
+  // Far beyond the tree: OctoMap's own check would cast 2e300 to int first (undefined).
+  CHECK_THROWS_WITH(cells_of_points({Vec3(0, 1e300, 0)}, 0.5), Catch::Contains("points_o"));
+  CHECK_THROWS_WITH(cells_of_points({Vec3(0, 0, 16384.0)}, 0.5), Catch::Contains("points_o"));
+  CHECK(cells_of_points({Vec3(0, 0, 16383.9)}, 0.5).count() == 1);
   CHECK_THROWS_WITH(cells_of_points({}, 0.0), Catch::Contains("resolution_m"));
   CHECK_THROWS_WITH(union_of(cells, cells_of_points({}, 0.25)), Catch::Contains("b"));
 }

@@ -5,6 +5,7 @@
 
 #include "validation/cell_plane_cut.hpp"
 #include "validation/validation_trees.hpp"
+#include "support/tolerances.hpp"
 
 using namespace fovx;
 
@@ -28,7 +29,7 @@ TEST_CASE("a horizontal plane inside a cell row cuts one cell per column, one on
   const CellColumns region{n0, n0 + 1, e0, e0 + 2};  // 2 × 3 columns
   const OccupiedCells inside = ground_plane_cells(horizontal_plane(0.1), region, 0.5);
   REQUIRE(inside.count() == 6);
-  for (const std::uint64_t k : inside.keys) CHECK(cell_centre_z(tree, k) == Approx(0.25));
+  for (const std::uint64_t k : inside.keys) CHECK(cell_centre_z(tree, k) == fovx::test::near_exact(0.25));
   // z = 0 is the border of the rows [−0.5, 0] and [0, 0.5]: the plane touches both (ALG-cell-plane-cut).
   CHECK(ground_plane_cells(horizontal_plane(0.0), region, 0.5).count() == 12);
   CHECK(ground_plane_cells(horizontal_plane(0.1), CellColumns{}, 0.5).count() == 0);

@@ -76,6 +76,8 @@ for labels, extra in [(two_regions, None), (split, None), (gap, None), (two_regi
     inputs, outputs = segmentation_case(labels, extra)
     emit("EQ-2.39", inputs, outputs, {"abs": 0, "why": "booleans"})
 emit("EQ-2.39", {"width": 0, "height": 3, "segments": []}, error="image_size")
+emit("EQ-2.39", {"width": 100000, "height": 100000, "segments": []}, error="image_size",
+     note="10^10 pixels: beyond the 10^8 the check allocates for")
 
 # EQ-2.40, EQ-2.41, EQ-2.49: derivatives by correlation with OpenCV (BORDER_REFLECT_101).
 for _ in range(3):
@@ -105,6 +107,7 @@ for du, dv in [(3.0, 4.0), (-5.0, 12.0), (0.0, 0.0), (-1.0, -0.0)]:
     emit("EQ-2.50", {"du": du, "dv": dv}, {"theta_rad": math.pi if theta == -math.pi else theta},
          {"abs": 1e-15, "why": "one atan2"})
 emit("EQ-2.42", {"du": "NaN", "dv": 0}, error="du")
+emit("EQ-2.50", {"du": 0, "dv": "NaN"}, error="dv", note="the bad component is named, not always du")
 # Components whose squares overflow or underflow a double: math.hypot scales them.
 for du, dv in [(1e200, 1e200), (3e-200, 4e-200), (-1.5e300, 2e300)]:
     emit("EQ-2.42", {"du": du, "dv": dv}, {"magnitude": math.hypot(du, dv)},

@@ -74,6 +74,8 @@ for case in range(5):
 emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [1, 0, 1, 1]}, error="seeds",
      note="two seeds in one column would put the edge between them in U and in D (ERR-4.13)")
 emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [2, 0]}, error="seeds")
+emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [0, 61308843212509]}, error="seeds",
+     note="found by the fuzzer: a seed beyond int reached a cast to int (undefined)")
 
 
 # ALG-pseudo-measurements: each spot covers the columns within rho of its continuous centre; per column
@@ -106,6 +108,11 @@ for case in range(4):
          {"abs": 0, "why": "pixels, flags and ranges copied from the input"})
 emit("ALG-pseudo-measurements", {"tail": [{"q_px": [1, 1], "range_m": -1.0, "z_c_m": 1.0}], "divergence_full_angle_rad": 0.0044,
                                  "focal_length_px": 290.0, "width_px": 320, "height_px": 240}, error="tail[0].range_m")
+# Found by the fuzzer: a spot of 10^11 px reaches beyond int; it covers the row and no more.
+far = [([3.5, 2.0], 2.5e10, 3.0), ([1.0, 4.0], 12.0, 11.0)]
+emit("ALG-pseudo-measurements", {"tail": [{"q_px": q, "range_m": r, "z_c_m": z} for q, r, z in far],
+                                 "divergence_full_angle_rad": 0.0044, "focal_length_px": 290.0, "width_px": 8, "height_px": 6},
+     {"seeds": column_seeds(far, 0.0044, 290.0, 8, 6)}, {"abs": 0, "why": "pixels, flags and ranges copied from the input"})
 
 
 # EQ-4.3: the boundary pixels split into straight runs; lines by numpy's SVD of the centred pixels.

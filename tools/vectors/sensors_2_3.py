@@ -214,6 +214,12 @@ for _ in range(3):
          {"abs": 1e-15, "why": "a unit vector from a triangular solve"})
 emit("EQ-2.28", {"P": m(K @ np.hstack([np.eye(3), np.zeros((3, 1))])), "p_o": [0, 0, -1]}, {"visible": False},
      {"abs": 0, "why": "behind the camera: no image point"})
+# ERR-2.23: P counts only up to scale, of either sign (Hartley & Zisserman's depth sign(det M)·w).
+emit("EQ-2.28", {"P": m(-2.5 * P), "p_o": v(p_o)}, {"visible": True, "q_px": v(image)},
+     {"abs": 1e-6, "why": "OpenCV's projection of the point through the unscaled camera; the scale -2.5 changes nothing"})
+emit("EQ-2.28", {"P": m(-K @ np.hstack([np.eye(3), np.zeros((3, 1))])), "p_o": [0, 0, -1]}, {"visible": False},
+     {"abs": 0, "why": "behind the camera whatever the sign of P"})
+emit("EQ-2.28", {"P": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1]], "p_o": [1, 2, 3]}, error="P")
 emit("EQ-2.31", {"K": m(K), "p_c": [1, 2, 0]}, {"visible": False}, {"abs": 0, "why": "in the camera plane"})
 emit("EQ-2.30", {"K": m(K), "T_o_from_c": m(2 * np.eye(4))}, error="T_o_from_c")
 emit("ALG-pixel-ray", {"K": m(K), "q_px": ["NaN", 0]}, error="q_px")

@@ -77,6 +77,12 @@ for case in range(5):
           "n_tr": len(occupied_signal), "n_occ": len(occupied_test), "n": n}, EXACT)
 emit("ALG-contingency-table", {"resolution_m": RES, "test_cells": [], "signal_cells": [], "volume": "tree_leaves", "tree_height": 0},
      error="options.tree_height")
+# Found by the fuzzer: OctoMap casts coordinate / resolution to int unchecked (undefined beyond int).
+emit("ALG-contingency-table", {"resolution_m": RES, "test_cells": [0.25, 0.25, "-Infinity", 1.0], "signal_cells": [],
+                               "volume": "tree_leaves", "tree_height": 12}, error="test_cells")
+emit("ALG-contingency-table", {"resolution_m": RES, "test_cells": [], "signal_cells": [20000.25, 0.25, 0.25, 1.0],
+                               "volume": "tree_leaves", "tree_height": 12}, error="signal_cells",
+     note="beyond the tree's cube of 32768 cells of 0.5 m around the origin")
 
 # EQ-4.16 in exact fractions.
 for n_hi, n_fa, n_tr, n in ((90, 10, 100, 1100), (4831, 8716, 4831, 8 ** 12), (0, 0, 5, 6), (3, 2, 7, 9), (7, 0, 7, 8)):

@@ -1,0 +1,7 @@
+// Fuzz target dataset_truth: the dataset reader with truth/beam_poses.csv replaced by the input.
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fovx::fuzz::read_dataset_with("truth/beam_poses.csv", data, size, /*verify_images=*/false);
+  return 0;
+}
