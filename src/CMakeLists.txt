@@ -15,6 +15,7 @@ add_library(fovx
   core/atomic_file.cpp
   core/located_json.cpp
   core/text_table.cpp
+  core/heap_policy.cpp
   sensors/laser_beam.cpp
   sensors/time_of_flight.cpp
   sensors/intensity.cpp

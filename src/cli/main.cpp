@@ -17,6 +17,7 @@
 #include "cli/validate_command.hpp"
 #include "conformance/registry.hpp"
 #include "conformance/vector_runner.hpp"
+#include "core/heap_policy.hpp"
 #include "core/invalid_argument.hpp"
 
 namespace {
@@ -100,6 +101,7 @@ void add_skip_bad_rows(CLI::App& command, fovx::cli::DamagedRows& rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fovx::keep_freed_memory_for_reuse();
   CLI::App app{"fovx: reference implementation of Krause (2016), camera-extended field of view of a laser scanner"};
   app.require_subcommand(1);
 

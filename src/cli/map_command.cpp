@@ -67,18 +67,22 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
     return 2;
   }
   RayCounts rays;
-  const auto scans = dataset_scan_rays(data, rays);
-  if (rays.used == 0) {
-    err << "fovx map: " << request.dataset_dir << ": no reading makes a ray (" << rays.before_navigation
-        << " before the first navigation solution, " << rays.no_echo << " without echo); nothing to map\n";
-    return 2;
-  }
-  const auto started = std::chrono::steady_clock::now();
   FreeMarkingMapper mapper(request.resolution_m, request.approach, inverse_model_presets::laser_hit_p08(),
                            request.clamping);
-  for (const ScanRays& scan : scans) mapper.add_scan(scan);
-  const auto map = mapper.map_at_resolution();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::unique_ptr<octomap::OcTree> map;
+  double seconds = 0.0;
+  {  // the rays are freed before the holes are counted: they are the largest thing after the dataset
+    const auto scans = dataset_scan_rays(data, rays);
+    if (rays.used == 0) {
+      err << "fovx map: " << request.dataset_dir << ": no reading makes a ray (" << rays.before_navigation
+          << " before the first navigation solution, " << rays.no_echo << " without echo); nothing to map\n";
+      return 2;
+    }
+    const auto started = std::chrono::steady_clock::now();
+    for (const ScanRays& scan : scans) mapper.add_scan(scan);
+    map = mapper.map_at_resolution();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  }
 
   if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
   write_map(*map, bt);

@@ -1,5 +1,6 @@
 #include "core/text_table.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -10,18 +11,22 @@
 namespace fovx {
 namespace {
 
-std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells;
+// The cells of line, without surrounding blanks, into cells (whose strings keep their storage).
+void split_cells(std::string_view line, std::vector<std::string>& cells) {
+  std::size_t count = 0;
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = line.find(',', start);
-    std::string cell = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::string_view cell = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
     const auto first = cell.find_first_not_of(" \t");
     const auto last = cell.find_last_not_of(" \t\r");
-    cells.push_back(first == std::string::npos ? std::string() : cell.substr(first, last - first + 1));
-    if (comma == std::string::npos) return cells;
+    cell = first == std::string_view::npos ? std::string_view() : cell.substr(first, last - first + 1);
+    if (count == cells.size()) cells.emplace_back();
+    cells[count++].assign(cell);
+    if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
+  cells.resize(count);
 }
 
 bool is_blank_or_comment(const std::string& line) {
@@ -31,33 +36,31 @@ bool is_blank_or_comment(const std::string& line) {
 
 }  // namespace
 
-std::optional<std::size_t> TextTable::column(std::string_view name) const {
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name) return i;
-  }
-  return std::nullopt;
+TextTableReader::TextTableReader(const std::filesystem::path& file) : file_(file), in_(file) {
+  if (!in_) throw FileError(file, 0, "", "cannot be read");
+  TextRow header;
+  if (!next_row(header)) throw FileError(file, 0, "", "is empty (no header line naming the columns)");
+  header_ = std::move(header.cells);
 }
 
-TextTable read_text_table(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw FileError(file, 0, "", "cannot be read");
-  TextTable table;
-  table.file = file;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (is_blank_or_comment(line)) continue;
-    if (table.header.empty()) {
-      table.header = split_cells(line);
-    } else {
-      table.rows.push_back(TextRow{number, split_cells(line)});
-    }
+bool TextTableReader::next_row(TextRow& row) {
+  while (std::getline(in_, line_)) {
+    ++line_number_;
+    if (is_blank_or_comment(line_)) continue;
+    row.line = line_number_;
+    split_cells(line_, row.cells);
+    return true;
   }
-  if (table.header.empty()) throw FileError(file, 0, "", "is empty (no header line naming the columns)");
-  return table;
+  return false;
 }
 
 std::optional<double> parse_number(std::string_view cell) {
   if (cell.empty()) return std::nullopt;
+  // from_chars is four times faster than strtod and rounds as correctly; strtod stays the definition
+  // for everything from_chars refuses or reads differently ('+', hexadecimal, overflow, NaN payloads).
+  double fast = 0.0;
+  const auto [end_of_number, error] = std::from_chars(cell.data(), cell.data() + cell.size(), fast);
+  if (error == std::errc() && end_of_number == cell.data() + cell.size() && !std::isnan(fast)) return fast;
   const std::string text(cell);
   if (text == "nan" || text == "NaN") return std::nan("");
   char* end = nullptr;

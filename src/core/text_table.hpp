@@ -4,6 +4,7 @@
 // written and read in the C locale; "nan", "inf" and "-inf" are numbers (REP-117 readings).
 
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -16,16 +17,24 @@ struct TextRow {
   std::vector<std::string> cells;
 };
 
-struct TextTable {
-  std::filesystem::path file;
-  std::vector<std::string> header;
-  std::vector<TextRow> rows;
-  /// Index of a named column, or nullopt.
-  std::optional<std::size_t> column(std::string_view name) const;
-};
+/// Reads a table row by row: a dataset's tables (700 000 rows of truth) are never held whole, only
+/// what the caller keeps of each row.
+class TextTableReader {
+public:
+  /// Opens file and reads up to its header; an unreadable file or one without a header is a FileError.
+  explicit TextTableReader(const std::filesystem::path& file);
+  const std::filesystem::path& file() const { return file_; }
+  const std::vector<std::string>& header() const { return header_; }
+  /// The next row into row, reusing its cells' storage; false after the last row.
+  bool next_row(TextRow& row);
 
-/// Reads a table; an unreadable or empty file is a FileError.
-TextTable read_text_table(const std::filesystem::path& file);
+private:
+  std::filesystem::path file_;
+  std::ifstream in_;
+  std::vector<std::string> header_;
+  std::string line_;
+  int line_number_ = 0;
+};
 
 /// A whole cell as a double, "nan"/"inf"/"-inf" included; nullopt when the cell is not a number.
 std::optional<double> parse_number(std::string_view cell);

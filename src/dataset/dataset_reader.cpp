@@ -86,47 +86,47 @@ Manifest manifest_from(const LocatedJson& doc) {
 // The cells of one row, read with the column names for messages; any problem marks the row bad.
 class RowCells {
 public:
-  RowCells(const TextTable& table, const TextRow& row, DatasetReport& report)
+  RowCells(const TextTableReader& table, const TextRow& row, DatasetReport& report)
       : table_(table), row_(row), report_(report) {
-    if (row.cells.size() != table.header.size()) {
+    if (row.cells.size() != table.header().size()) {
       problem("", "has " + std::to_string(row.cells.size()) + " cells, the header names " +
-                      std::to_string(table.header.size()));
+                      std::to_string(table.header().size()));
     }
   }
   bool ok() const { return ok_; }
   double number(std::size_t column) {
     if (!ok_) return 0.0;
     const auto v = parse_number(row_.cells[column]);
-    if (!v) problem(table_.header[column], "'" + row_.cells[column] + "' is not a number");
+    if (!v) problem(table_.header()[column], "'" + row_.cells[column] + "' is not a number");
     return v.value_or(0.0);
   }
   double finite(std::size_t column) {
     const double v = number(column);
-    if (ok_ && !std::isfinite(v)) problem(table_.header[column], "must be finite");
+    if (ok_ && !std::isfinite(v)) problem(table_.header()[column], "must be finite");
     return v;
   }
   int integer(std::size_t column) {
     const double v = finite(column);
-    if (ok_ && (v != std::floor(v) || std::abs(v) > 1e9)) problem(table_.header[column], "must be an integer");
+    if (ok_ && (v != std::floor(v) || std::abs(v) > 1e9)) problem(table_.header()[column], "must be an integer");
     return ok_ ? static_cast<int>(v) : 0;
   }
   void problem(const std::string& field, const std::string& reason) {
-    report_.problems.push_back(file_error_message(table_.file, row_.line, field, reason));
+    report_.problems.push_back(file_error_message(table_.file(), row_.line, field, reason));
     ok_ = false;
   }
 
 private:
-  const TextTable& table_;
+  const TextTableReader& table_;
   const TextRow& row_;
   DatasetReport& report_;
   bool ok_ = true;
 };
 
-bool header_is(const TextTable& table, const std::vector<std::string>& expected, DatasetReport& report) {
-  if (table.header == expected) return true;
+bool header_is(const TextTableReader& table, const std::vector<std::string>& expected, DatasetReport& report) {
+  if (table.header() == expected) return true;
   std::string list;
   for (const auto& e : expected) list += (list.empty() ? "" : ",") + e;
-  report.problems.push_back(file_error_message(table.file, 0, "", "the header must be: " + list));
+  report.problems.push_back(file_error_message(table.file(), 0, "", "the header must be: " + list));
   return false;
 }
 
@@ -148,11 +148,11 @@ void count_reading(double r, const LaserDescription& laser, RowCells& cells, std
 }
 
 std::vector<LaserScan> scans_from(const fs::path& dir, const LaserDescription& laser, DatasetReport& report) {
-  const TextTable table = read_text_table(dir / files::scans);
+  TextTableReader table(dir / files::scans);
   std::vector<LaserScan> scans;
   if (!header_is(table, scan_header(laser.beam_count), report)) return scans;
   const auto n = static_cast<std::size_t>(laser.beam_count);
-  for (const TextRow& row : table.rows) {
+  for (TextRow row; table.next_row(row);) {
     RowCells cells(table, row, report);
     LaserScan s;
     s.index = cells.integer(0);
@@ -163,6 +163,8 @@ std::vector<LaserScan> scans_from(const fs::path& dir, const LaserDescription& l
       cells.problem("t_start_s", "must increase from scan to scan");
     }
     ReadingCounts counts;
+    s.ranges_m.reserve(n);
+    s.intensities.reserve(n);
     for (std::size_t i = 0; i < n && cells.ok(); ++i) {
       const double r = cells.number(3 + i);
       count_reading(r, laser, cells, 3 + i, counts);
@@ -170,7 +172,7 @@ std::vector<LaserScan> scans_from(const fs::path& dir, const LaserDescription& l
     }
     for (std::size_t i = 0; i < n && cells.ok(); ++i) {
       const double intensity = cells.finite(3 + n + i);
-      if (cells.ok() && intensity < 0.0) cells.problem(table.header[3 + n + i], "must be ≥ 0");
+      if (cells.ok() && intensity < 0.0) cells.problem(table.header()[3 + n + i], "must be ≥ 0");
       s.intensities.push_back(intensity);
     }
     if (!cells.ok()) {
@@ -183,7 +185,7 @@ std::vector<LaserScan> scans_from(const fs::path& dir, const LaserDescription& l
     report.readings.too_close_neg_inf += counts.too_close_neg_inf;
     scans.push_back(std::move(s));
   }
-  if (scans.empty() && report.problems.empty()) report.problems.push_back(file_error_message(table.file, 0, "", "holds no scan"));
+  if (scans.empty() && report.problems.empty()) report.problems.push_back(file_error_message(table.file(), 0, "", "holds no scan"));
   return scans;
 }
 
@@ -200,10 +202,10 @@ void verify_image(const CameraFrame& frame, const Camera& camera, RowCells& cell
 
 std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, const ReadOptions& options,
                                      DatasetReport& report) {
-  const TextTable table = read_text_table(dir / files::frames);
+  TextTableReader table(dir / files::frames);
   std::vector<CameraFrame> frames;
   if (!header_is(table, {"frame", "t_exposure_s", "image"}, report)) return frames;
-  for (const TextRow& row : table.rows) {
+  for (TextRow row; table.next_row(row);) {
     RowCells cells(table, row, report);
     CameraFrame f;
     f.index = cells.integer(0);
@@ -233,14 +235,14 @@ std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, 
 }
 
 std::vector<NavigationRecord> navigation_from(const fs::path& dir, const Geodetic& origin, DatasetReport& report) {
-  const TextTable table = read_text_table(dir / files::navigation);
+  TextTableReader table(dir / files::navigation);
   std::vector<NavigationRecord> records;
   const std::vector<std::string> header{
       "t_valid_s",   "t_publish_s", "lat_deg",     "lon_deg",     "h_m",         "v_north_m_s",
       "v_east_m_s",  "v_down_m_s",  "a_north_m_s2", "a_east_m_s2", "a_down_m_s2", "roll_rad",
       "pitch_rad",   "yaw_rad",     "roll_rate_rad_s", "pitch_rate_rad_s", "yaw_rate_rad_s"};
   if (!header_is(table, header, report)) return records;
-  for (const TextRow& row : table.rows) {
+  for (TextRow row; table.next_row(row);) {
     RowCells cells(table, row, report);
     double v[17] = {};
     for (std::size_t i = 0; i < 17; ++i) v[i] = cells.finite(i);
@@ -293,11 +295,13 @@ Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report
   const LocatedJson extrinsics = read_located_json(dir / files::truth_extrinsics);
   truth.T_b_from_c = transform_from(JsonField::root_of(extrinsics)["T_b_from_c"]);
   truth.T_c_from_l = transform_from(JsonField::root_of(extrinsics)["T_c_from_l"]);
-  const TextTable beams = read_text_table(dir / files::truth_beams);
+  const std::size_t expected_beams = data.scans.size() * static_cast<std::size_t>(data.manifest.laser.beam_count);
+  TextTableReader beams(dir / files::truth_beams);
   if (header_is(beams, {"scan", "beam", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad",
                         "true_range_m"},
                 report)) {
-    for (const TextRow& row : beams.rows) {
+    truth.beams.reserve(expected_beams);
+    for (TextRow row; beams.next_row(row);) {
       RowCells cells(beams, row, report);
       BeamTruth b{cells.integer(0), cells.integer(1), cells.finite(2), pose_from(cells, 3), cells.number(9)};
       if (cells.ok() && other_rows_read) check_beam_order(b, truth.beams.size(), data, cells);
@@ -305,10 +309,10 @@ Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report
       else ++report.skipped_rows;
     }
   }
-  const TextTable exposures = read_text_table(dir / files::truth_exposures);
+  TextTableReader exposures(dir / files::truth_exposures);
   if (header_is(exposures, {"frame", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad"},
                 report)) {
-    for (const TextRow& row : exposures.rows) {
+    for (TextRow row; exposures.next_row(row);) {
       RowCells cells(exposures, row, report);
       ExposureTruth e{cells.integer(0), cells.finite(1), pose_from(cells, 2)};
       const std::size_t k = truth.exposures.size();
@@ -322,14 +326,13 @@ Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report
   }
   // The counts must match the other files when all their rows could be read (else they cannot).
   const bool all_rows_read = report.skipped_rows == 0;  // the truth's own rows too
-  const std::size_t expected_beams = data.scans.size() * static_cast<std::size_t>(data.manifest.laser.beam_count);
   if (all_rows_read && truth.beams.size() != expected_beams) {
-    report.problems.push_back(file_error_message(beams.file, 0, "", "holds " + std::to_string(truth.beams.size()) +
+    report.problems.push_back(file_error_message(beams.file(), 0, "", "holds " + std::to_string(truth.beams.size()) +
                                                                         " beams, the scans " +
                                                                         std::to_string(expected_beams)));
   }
   if (all_rows_read && truth.exposures.size() != data.frames.size()) {
-    report.problems.push_back(file_error_message(exposures.file, 0, "",
+    report.problems.push_back(file_error_message(exposures.file(), 0, "",
                                                  "holds " + std::to_string(truth.exposures.size()) +
                                                      " exposures, camera/frames.csv " +
                                                      std::to_string(data.frames.size())));

@@ -4,9 +4,7 @@
 //
 // Usage: fovx_bench_edges [runs]   (default 30). Uses skimage's camera.png scaled to 640×480 when
 // python3-skimage is installed, otherwise a synthetic 640×480 scene; also prints the edge-set IoU
-// against cv::Canny for skimage's five photographs. Single thread; freed memory is kept (mallopt).
-
-#include <malloc.h>
+// against cv::Canny for skimage's five photographs. Single thread; freed memory is kept (core/heap_policy.hpp).
 
 #include <algorithm>
 #include <chrono>
@@ -20,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/heap_policy.hpp"
 #include "edges/canny.hpp"
 #include "edges/preprocessing.hpp"
 
@@ -86,15 +85,14 @@ int main(int argc, char** argv) {
   cv::setNumThreads(1);
   // Keep freed memory in the process: on this sandbox every fresh page costs a slow fault, which would
   // otherwise dominate both sides' timings with allocation instead of arithmetic.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  fovx::keep_freed_memory_for_reuse();
   const cv::Mat grey = input_image();
   const fovx::HysteresisThresholds t = automatic_thresholds(grey);
   cv::Mat sink;
   const double chain = median_ms(runs, [&] { sink = fovx::preprocess_camera_image(grey).canny.edges; });
   const double ours = median_ms(runs, [&] { sink = fovx::canny(grey, t, fovx::CannyOptions{false}).edges; });
   const double opencv = median_ms(runs, [&] { cv::Canny(grey, sink, t.low, t.high, 3, true); });
-  std::printf("runs %d, one thread (cv::setNumThreads(1)), freed memory kept in the process (mallopt)\n", runs);
+  std::printf("runs %d, one thread (cv::setNumThreads(1)), freed memory kept in the process (core/heap_policy.hpp)\n", runs);
   std::printf("preprocessing chain, 640x480: median %.2f ms per image\n", chain);
   std::printf("Canny 640x480, ours: median %.2f ms; cv::Canny: median %.2f ms; ratio ours/OpenCV %.1f\n", ours, opencv,
               ours / opencv);

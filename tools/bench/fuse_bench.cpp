@@ -6,8 +6,6 @@
 // Usage: fovx_bench_fuse DATASET [every]   (every: use every k-th frame, default 1)
 //   e.g. build/release/src/fovx simulate meadow -o /tmp/meadow && build/release/tools/bench/fovx_bench_fuse /tmp/meadow
 
-#include <malloc.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
+#include "core/heap_policy.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "edges/preprocessing.hpp"
 #include "fusion/snapshot.hpp"
@@ -46,8 +45,7 @@ int main(int argc, char** argv) {
   }
   const int every = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
   cv::setNumThreads(1);
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  fovx::keep_freed_memory_for_reuse();
   fovx::dataset::DatasetReport report;
   const fovx::dataset::Dataset data = fovx::dataset::read_dataset(argv[1], report);
   const auto navigation = fovx::navigation_history(data);

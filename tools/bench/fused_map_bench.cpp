@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <opencv2/core.hpp>
 
+#include "core/heap_policy.hpp"
 #include "fusion/dataset_fusion.hpp"
 #include "fusion_dataset.hpp"
 #include "simulated_dataset.hpp"
@@ -32,6 +33,7 @@ double peak_rss_mib() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fovx::keep_freed_memory_for_reuse();
   cv::setNumThreads(1);
   const std::filesystem::path dir = argc > 1 ? std::filesystem::path(argv[1]) : bench::simulated_dataset("meadow");
   const auto loaded = bench::fusion_dataset(dir, "fovx_bench_fused_map");
