@@ -16,6 +16,7 @@ add_library(fovx
   core/located_json.cpp
   core/text_table.cpp
   core/heap_policy.cpp
+  core/stderr_silenced.cpp
   sensors/laser_beam.cpp
   sensors/time_of_flight.cpp
   sensors/intensity.cpp

@@ -108,3 +108,9 @@ add_test(NAME calibration_study_smoke COMMAND fovx_bench_calibration --runs 3 --
                                              --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_study)
 add_test(NAME vectors_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vectors/regenerate.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors_regenerate PROPERTIES SKIP_RETURN_CODE 77)
+# Every benchmark answers --help (CLI11) with exit status 0 and does no work.
+foreach(bench IN ITEMS fovx_bench_edges fovx_bench_simulate fovx_bench_free_marking fovx_bench_scan_dat
+                       fovx_bench_calibration fovx_bench_edge_hits fovx_bench_fuse fovx_bench_sculpting
+                       fovx_bench_fused_map)
+  add_test(NAME ${bench}_help COMMAND ${bench} --help)
+endforeach()

@@ -44,6 +44,12 @@ int run_eval(const std::string& id, bool list, bool jsonl) {
     for (const auto& e : fovx::conformance::all_evaluators()) std::cout << e.id << "\n";
     return 0;
   }
+  try {
+    fovx::conformance::evaluator_of(id);  // an unknown ID is said before stdin is waited for
+  } catch (const fovx::conformance::ProtocolError& e) {
+    std::cerr << "fovx eval " << id << ": " << e.what() << "\n";
+    return 2;
+  }
   if (!jsonl) {
     const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
     const std::string failure = evaluate_to(id, text, std::cout);
@@ -237,7 +243,12 @@ int main(int argc, char** argv) {
     std::cerr << unknown << "\n";
     return 2;
   }
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // CLI11 prints help (status 0) or the usage error; every usage error exits 2, as input errors do.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   validate_request.out_dir = validate_out;
   map_request.clamping = !map_no_clamping;
   if (map_fusion) map_request.fusion = fusion_request;

@@ -13,6 +13,7 @@
 #include "cli/output_files.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/stderr_silenced.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "map/bt_file_check.hpp"
 #include "map/dataset_rays.hpp"
@@ -121,9 +122,12 @@ int run_map_view(const std::string& bt_file, const std::string& png_file, std::o
   // OctoMap's reader trusts the file (and reports on stderr itself): it reads only a checked one.
   const BtFileSummary checked = checked_bt_file(bt_file);
   octomap::OcTree map(checked.resolution_m);
-  if (!map.readBinary(bt_file)) {
-    throw FileError(bt_file, 0, "", "cannot be read as an OctoMap .bt file");
+  bool read = false;
+  {
+    const StderrSilenced quiet;
+    read = map.readBinary(bt_file);
   }
+  if (!read) throw FileError(bt_file, 0, "", "cannot be read as an OctoMap .bt file");
   write_view(map, png_file);
   out << "wrote " << png_file << "\n";
   return 0;

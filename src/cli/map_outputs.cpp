@@ -7,6 +7,7 @@
 #include "cli/output_files.hpp"
 #include "core/atomic_file.hpp"
 #include "core/file_error.hpp"
+#include "core/stderr_silenced.hpp"
 #include "map/map_measures.hpp"
 #include "map/map_view.hpp"
 
@@ -31,7 +32,11 @@ nlohmann::ordered_json approach_json(const ApproachConfig& a) {
 
 void write_map(const octomap::OcTree& map, const std::filesystem::path& file) {
   std::ostringstream bytes;
-  const bool encoded = file.extension() == ".ot" ? map.write(bytes) : map.writeBinaryConst(bytes);
+  bool encoded = false;
+  {
+    const StderrSilenced quiet;
+    encoded = file.extension() == ".ot" ? map.write(bytes) : map.writeBinaryConst(bytes);
+  }
   if (!encoded) throw FileError(file, 0, "", "cannot be written: OctoMap could not encode the map");
   write_file_atomically(file, bytes.str());
 }

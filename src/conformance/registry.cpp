@@ -19,14 +19,19 @@ const std::vector<Evaluator>& all_evaluators() {
   return table;
 }
 
-nlohmann::json evaluate(std::string_view id, const nlohmann::json& inputs) {
+const Evaluator& evaluator_of(std::string_view id) {
   const auto& table = all_evaluators();
   const auto it = std::find_if(table.begin(), table.end(), [&](const Evaluator& e) { return e.id == id; });
   if (it == table.end()) {
     throw ProtocolError("unknown spec ID '" + std::string(id) + "' (`fovx eval --list` shows the known ones)");
   }
+  return *it;
+}
+
+nlohmann::json evaluate(std::string_view id, const nlohmann::json& inputs) {
+  const Evaluator& evaluator = evaluator_of(id);
   Inputs in(inputs);
-  nlohmann::json out = it->evaluate(in);
+  nlohmann::json out = evaluator.evaluate(in);
   in.finish();
   return out;
 }

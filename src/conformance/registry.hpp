@@ -30,6 +30,9 @@ std::vector<Evaluator> validation_evaluators();
 /// All evaluators of the library, sorted by ID.
 const std::vector<Evaluator>& all_evaluators();
 
+/// The evaluator of spec entry id; throws ProtocolError for an unknown ID.
+const Evaluator& evaluator_of(std::string_view id);
+
 /// Evaluates spec entry id on a JSON object of inputs. Throws ProtocolError for an unknown ID or
 /// missing/extra inputs and fovx::InvalidArgument when the library rejects a value.
 nlohmann::json evaluate(std::string_view id, const nlohmann::json& inputs);

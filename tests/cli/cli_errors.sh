@@ -27,6 +27,7 @@ expect_failure() {  # expect_failure DESCRIPTION EXPECTED_TEXT STDIN ARGS...
 angles='{"phi_rad": 0, "theta_rad": 0, "psi_rad": 0}'
 expect_failure "a mistyped command" "unknown command 'mapp' (the commands: demo, eval" "" mapp x
 expect_failure "unknown ID" "unknown spec ID 'EQ-9.99'" "$angles" eval EQ-9.99
+expect_failure "unknown ID, with nothing on stdin" "fovx eval NOPE: unknown spec ID 'NOPE'" "" eval NOPE
 expect_failure "missing input" "missing input 'psi_rad'" '{"phi_rad": 0, "theta_rad": 0}' eval EQ-2.4
 expect_failure "extra input" "unexpected input 'chi_rad'" '{"phi_rad": 0, "theta_rad": 0, "psi_rad": 0, "chi_rad": 0}' eval EQ-2.4
 expect_failure "malformed JSON" "not one valid JSON object" '{"phi_rad": 0,' eval EQ-2.4
@@ -175,6 +176,35 @@ if [ ! -s "$tmp/validation/curves.csv" ] || ! cmp -s "$tmp/fused_map/sim.bt" "$t
    ! cmp -s "$tmp/fused_map/sim_laser.bt" "$tmp/validation/OT_T.bt"; then
   echo "FAIL: fovx validate's OT_F or OT_T differs from fovx map --fusion's maps"; failures=$((failures + 1))
 fi
+
+# Exit status: 0 success (help included), 1 a check failed, 2 a usage or input error — CLI11's own
+# usage errors too (they used to exit 105 and 106).
+expect_status() {  # expect_status DESCRIPTION STATUS ARGS...
+  local description="$1" expected="$2"
+  cases=$((cases + 1))
+  shift 2
+  "$fovx" "$@" > /dev/null 2>&1 < /dev/null
+  local status=$?
+  if [ "$status" -ne "$expected" ]; then
+    echo "FAIL: $description: exited $status, not $expected"; failures=$((failures + 1)); return
+  fi
+  echo "ok: $description: exit $status"
+}
+# OctoMap's own progress lines (" done.", "Reading binary octree type OcTree") stay off stderr.
+cases=$((cases + 1))
+noise=$("$fovx" map "$tmp/sim" -o "$tmp/quiet.bt" 2>&1 >/dev/null; "$fovx" map --view "$tmp/quiet.bt" -o "$tmp/quiet_view.png" 2>&1 >/dev/null)
+if [ -n "$noise" ] || [ ! -s "$tmp/quiet_view.png" ]; then
+  echo "FAIL: fovx map and map --view printed on stderr: $noise"; failures=$((failures + 1))
+fi
+expect_status "help" 0 --help
+expect_status "a command's help" 0 map --help
+expect_status "no command" 2
+expect_status "a required option missing" 2 map "$tmp/sim"
+expect_status "an unknown option" 2 map "$tmp/sim" -o "$tmp/x.bt" --no-such-option
+expect_status "a value out of its range" 2 demo --scans 0
+expect_status "a number that is not one" 2 map "$tmp/sim" -o "$tmp/x.bt" --resolution half
+expect_status "a damaged dataset's check" 1 dataset check "$tmp/meadow"
+expect_status "a clean dataset's check" 0 dataset check "$tmp/sim"
 
 echo "$((cases - failures)) of $cases passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -14,7 +14,7 @@
 // absolute errors of the translation's and of the three Euler angles' components; averaged over the runs;
 // ε_t and ε_Φ the means of the three components.
 //
-// Usage: fovx_bench_calibration [--runs N] [--min-views N] [--max-views N] [--gaussian] [--out DIR]
+// Usage: fovx_bench_calibration [--runs N] [--min-views N] [--max-views N] [--gaussian] --out DIR
 // Plot with: /usr/bin/python3 tools/plots/calibration_study.py DIR
 
 #include <chrono>
@@ -32,6 +32,7 @@
 #include "sensors/camera.hpp"
 #include "sensors/scan_geometry.hpp"
 #include "sim/parallel_for.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -51,7 +52,7 @@ struct Configuration {
 struct StudyOptions {
   int runs = 500, min_views = 6, max_views = 30;
   bool gaussian_range_noise = false;
-  std::filesystem::path out = ".";
+  std::filesystem::path out;
 };
 
 struct Errors {
@@ -146,24 +147,23 @@ Errors run_once(const Configuration& c, int views_wanted, std::uint64_t seed, bo
   return Errors{e.translation_m, e.rotation_deg, diverged};
 }
 
-StudyOptions options_from(int argc, char** argv) {
-  StudyOptions o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string("0"); };
-    if (a == "--runs") o.runs = std::stoi(next());
-    else if (a == "--min-views") o.min_views = std::stoi(next());
-    else if (a == "--max-views") o.max_views = std::stoi(next());
-    else if (a == "--gaussian") o.gaussian_range_noise = true;
-    else if (a == "--out") o.out = next();
-  }
-  return o;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const StudyOptions o = options_from(argc, argv);
+  StudyOptions o;
+  std::string out_arg;
+  CLI::App app{"The Monte Carlo study of Fig. 3.10: calibration error against the number of views"};
+  app.add_option("--runs", o.runs, "Runs per configuration and number of views")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--min-views", o.min_views, "Fewest views")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--max-views", o.max_views, "Most views")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_flag("--gaussian", o.gaussian_range_noise, "Normal laser range noise instead of the uniform noise of the thesis");
+  app.add_option("--out", out_arg, "Directory for calibration_study.csv")->required();
+  if (const auto status = fovx::bench::parse_failure(app, argc, argv)) return *status;
+  if (o.max_views < o.min_views) {
+    std::fprintf(stderr, "fovx_bench_calibration: --max-views must be at least --min-views\n");
+    return 2;
+  }
+  o.out = out_arg;
   using F = Configuration::LaserFeature;
   const std::vector<Configuration> configurations{
       {"sim. VGA", pinhole(640, 480, 580.0), 1.0, F::single_point},

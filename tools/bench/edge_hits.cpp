@@ -4,7 +4,7 @@
 // steps). Not a test: it measures and prints; the [finding] tests in tests/sim/extent_findings_test.cpp
 // check the thesis's statements on the same measurement.
 //
-// Usage: fovx_bench_edge_hits [--out DIR]   (default: edge_hits/)
+// Usage: fovx_bench_edge_hits --out DIR
 // Writes DIR/edge_hits.csv: material, distance_m, views, mean width error by ranges and by intensities (m).
 // Plot with: /usr/bin/python3 tools/plots/edge_hits.py DIR
 // Timing: the measurement against the simulation of the scans it measures, both in this run.
@@ -21,6 +21,7 @@
 
 #include "sim/extent_study.hpp"
 #include "sim/simulation.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -40,15 +41,11 @@ struct Sums {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::filesystem::path out = "edge_hits";
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--out" && i + 1 < argc) {
-      out = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: fovx_bench_edge_hits [--out DIR]\n");
-      return 2;
-    }
-  }
+  std::string out_arg;
+  CLI::App app{"The edge-hit experiment of §3.1.3 (Figs. 3.4, 3.6) on the extent scenario"};
+  app.add_option("--out", out_arg, "Directory for edge_hits.csv")->required();
+  if (const auto status = fovx::bench::parse_failure(app, argc, argv)) return *status;
+  const std::filesystem::path out = out_arg;
   const Scenario s = prepared_scenario(load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/extent.json"), {});
   std::vector<SimulatedScan> scans;
   const double simulation_s = seconds_of([&] {

@@ -21,6 +21,7 @@
 #include "core/heap_policy.hpp"
 #include "edges/canny.hpp"
 #include "edges/preprocessing.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -81,7 +82,10 @@ void print_photograph_iou() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 30;
+  int runs = 30;
+  CLI::App app{"The camera preprocessing chain (§4.3.1) and our Canny against cv::Canny, single thread"};
+  app.add_option("runs", runs, "Repetitions; each figure is their median")->check(CLI::PositiveNumber)->capture_default_str();
+  if (const auto status = fovx::bench::parse_failure(app, argc, argv)) return *status;
   cv::setNumThreads(1);
   // Keep freed memory in the process: on this sandbox every fresh page costs a slow fault, which would
   // otherwise dominate both sides' timings with allocation instead of arithmetic.

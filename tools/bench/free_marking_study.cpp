@@ -3,9 +3,9 @@
 // the time and the tree's memory; at the end the occupied and free leaves and the holes against the
 // simulator's truth. Ratios are measured in this run: time C(4)/plain and B(4)/C(4).
 //
-// Usage: fovx_bench_free_marking [--all] [DATASET] [OUT_DIR]
+// Usage: fovx_bench_free_marking [--all] [DATASET] --out OUT_DIR
 //   DATASET: a dataset directory (default: meadow simulated into a temporary directory)
-//   OUT_DIR: where free_marking_study.csv and free_marking_summary.csv go (default: .)
+//   OUT_DIR: where free_marking_study.csv and free_marking_summary.csv go
 // Plot with: /usr/bin/python3 tools/plots/free_marking_study.py OUT_DIR
 
 #include <chrono>
@@ -21,6 +21,7 @@
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
 #include "simulated_dataset.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -35,21 +36,18 @@ struct Result {
   std::size_t memory_bytes = 0;
 };
 
-fs::path dataset_directory(const std::vector<std::string>& args) {
-  return args.empty() ? bench::simulated_dataset("meadow") : fs::path(args[0]);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   bool all = false;
-  std::vector<std::string> args;
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--all") all = true;
-    else args.emplace_back(argv[i]);
-  }
-  const fs::path dataset_dir = dataset_directory(args);
-  const fs::path out_dir = args.size() > 1 ? fs::path(args[1]) : fs::path(".");
+  std::string dataset_arg, out_arg;
+  CLI::App app{"The study of §3.2.5 (Fig. 3.19): laser-only mapping with plain, A(3), B(4) and C(4), one core"};
+  app.add_flag("--all", all, "Every preset of Table 3.1");
+  app.add_option("dataset", dataset_arg, "Dataset directory (default: meadow simulated into a temporary directory)");
+  app.add_option("--out", out_arg, "Directory for free_marking_study.csv and free_marking_summary.csv")->required();
+  if (const auto status = bench::parse_failure(app, argc, argv)) return *status;
+  const fs::path dataset_dir = dataset_arg.empty() ? bench::simulated_dataset("meadow") : fs::path(dataset_arg);
+  const fs::path out_dir = out_arg;
   fs::create_directories(out_dir);
   dataset::DatasetReport report;
   const auto data = dataset::read_dataset(dataset_dir, report);

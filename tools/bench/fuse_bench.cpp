@@ -19,6 +19,7 @@
 #include "fusion/snapshot.hpp"
 #include "map/dataset_rays.hpp"
 #include "sensors/inverse_sensor_model.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -39,18 +40,19 @@ struct StageTimes {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: fovx_bench_fuse DATASET [every]\n");
-    return 2;
-  }
-  const int every = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
+  std::string dataset_dir;
+  int every = 1;
+  CLI::App app{"The cooperative fusion's time per camera frame, by stage, single thread"};
+  app.add_option("dataset", dataset_dir, "Dataset directory")->required();
+  app.add_option("every", every, "Use every k-th frame")->check(CLI::PositiveNumber)->capture_default_str();
+  if (const auto status = fovx::bench::parse_failure(app, argc, argv)) return *status;
   cv::setNumThreads(1);
   fovx::keep_freed_memory_for_reuse();
   fovx::dataset::DatasetReport report;
-  const fovx::dataset::Dataset data = fovx::dataset::read_dataset(argv[1], report);
+  const fovx::dataset::Dataset data = fovx::dataset::read_dataset(dataset_dir, report);
   const auto navigation = fovx::navigation_history(data);
   if (!report.ok() || !navigation || data.frames.empty()) {
-    std::fprintf(stderr, "fovx_bench_fuse: %s: not a dataset with frames and navigation\n", argv[1]);
+    std::fprintf(stderr, "fovx_bench_fuse: %s: not a dataset with frames and navigation\n", dataset_dir.c_str());
     return 2;
   }
   fovx::RayCounts counts;
@@ -89,7 +91,7 @@ int main(int argc, char** argv) {
     t.surfaces.push_back(surfacing);
     t.total.push_back(preprocessing + projection + segmenting + surfacing);
   }
-  std::printf("dataset %s: %d snapshots (every %d. frame), %.1f planes per snapshot, single thread\n", argv[1], snapshots,
+  std::printf("dataset %s: %d snapshots (every %d. frame), %.1f planes per snapshot, single thread\n", dataset_dir.c_str(), snapshots,
               every, snapshots > 0 ? static_cast<double>(planes) / snapshots : 0.0);
   std::printf("median ms per frame: preprocessing (§4.3.1) %.2f, buffer+projection %.2f, segmentation %.2f, "
               "points+planes+polygons %.2f; whole snapshot %.2f (target 10 ms at 640x480)\n",

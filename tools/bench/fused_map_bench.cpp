@@ -16,6 +16,7 @@
 #include "fusion/dataset_fusion.hpp"
 #include "fusion_dataset.hpp"
 #include "simulated_dataset.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -35,7 +36,11 @@ double peak_rss_mib() {
 int main(int argc, char** argv) {
   fovx::keep_freed_memory_for_reuse();
   cv::setNumThreads(1);
-  const std::filesystem::path dir = argc > 1 ? std::filesystem::path(argv[1]) : bench::simulated_dataset("meadow");
+  std::string dataset_dir;
+  CLI::App app{"The real-time factor of fused mapping on one core, against the laser-only map in the same run"};
+  app.add_option("dataset", dataset_dir, "Dataset directory (default: meadow simulated into a temporary directory)");
+  if (const auto status = bench::parse_failure(app, argc, argv)) return *status;
+  const std::filesystem::path dir = dataset_dir.empty() ? bench::simulated_dataset("meadow") : std::filesystem::path(dataset_dir);
   const auto loaded = bench::fusion_dataset(dir, "fovx_bench_fused_map");
   if (!loaded) return 2;
   const dataset::Dataset& data = loaded->data;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "map/free_marking_approaches.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -50,7 +51,10 @@ long long occupied_only_in(const octomap::OcTree& a, const octomap::OcTree& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string file = argc > 1 ? argv[1] : "/usr/share/doc/liboctomap-dev/examples/data/scan.dat.bz2";
+  std::string file = "/usr/share/doc/liboctomap-dev/examples/data/scan.dat.bz2";
+  CLI::App app{"OctoMap's scan.dat inserted by ours (plain, C(4)), insertRay and insertPointCloud, in one run"};
+  app.add_option("file", file, "The scan (.bz2)")->check(CLI::ExistingFile)->capture_default_str();
+  if (const auto status = fovx::bench::parse_failure(app, argc, argv)) return *status;
   FILE* in = popen(("bzcat " + file).c_str(), "r");
   std::vector<Vec3> points;
   double x, y, z;

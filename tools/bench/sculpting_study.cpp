@@ -8,9 +8,9 @@
 // R + 2 m of the axis horizontally; on the surface when the centre is within d_m/√2 of the cylinder's
 // mantle; visible when the mantle's outward normal there points to the camera of at least one exposure.
 //
-// Usage: fovx_bench_sculpting [DATASET] [OUT_DIR]
+// Usage: fovx_bench_sculpting [DATASET] --out OUT_DIR
 //   DATASET: a dataset of the scenario sculpting (default: simulated into a temporary directory)
-//   OUT_DIR: where sculpting_study.csv goes (default: .)
+//   OUT_DIR: where sculpting_study.csv goes
 // Plot with: /usr/bin/python3 tools/plots/sculpting_study.py OUT_DIR/sculpting_study.csv docs/img/sculpting_study.png
 
 #include <cmath>
@@ -23,6 +23,7 @@
 #include "fusion/dataset_fusion.hpp"
 #include "fusion_dataset.hpp"
 #include "simulated_dataset.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -112,8 +113,13 @@ std::vector<Variant> variants() {
 
 int main(int argc, char** argv) {
   cv::setNumThreads(1);
-  const fs::path dir = argc > 1 ? fs::path(argv[1]) : bench::simulated_dataset("sculpting");
-  const fs::path out_dir = argc > 2 ? fs::path(argv[2]) : fs::path(".");
+  std::string dataset_arg, out_arg;
+  CLI::App app{"The sculpting study of §4.5.2: a cylinder mapped laser-only and fused, in variants, scored after every exposure"};
+  app.add_option("dataset", dataset_arg, "Dataset directory (default: the sculpting scenario simulated into a temporary directory)");
+  app.add_option("--out", out_arg, "Directory for sculpting_study.csv")->required();
+  if (const auto status = bench::parse_failure(app, argc, argv)) return *status;
+  const fs::path dir = dataset_arg.empty() ? bench::simulated_dataset("sculpting") : fs::path(dataset_arg);
+  const fs::path out_dir = out_arg;
   fs::create_directories(out_dir);
   const auto loaded = bench::fusion_dataset(dir, "fovx_bench_sculpting");
   if (!loaded) return 2;

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "sim/simulation.hpp"
+#include "bench_cli.hpp"
 
 namespace {
 
@@ -31,7 +32,11 @@ double seconds_of(const std::function<void()>& work) {
 
 int main(int argc, char** argv) {
   SimulationOptions options;
-  if (argc > 1) options.max_scans = std::stoi(argv[1]);
+  int max_scans = 0;
+  CLI::App app{"Simulating meadow on one core and on all, into a temporary directory"};
+  auto* scans = app.add_option("scans", max_scans, "Only the first K scans (default: the whole scenario)")->check(CLI::PositiveNumber);
+  if (const auto status = fovx::bench::parse_failure(app, argc, argv)) return *status;
+  if (*scans) options.max_scans = max_scans;
   const Scenario scenario = prepared_scenario(load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/meadow.json"), options);
   const fs::path dir = fs::temp_directory_path() / "fovx_bench_simulate";
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
