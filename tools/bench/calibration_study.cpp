@@ -15,7 +15,7 @@
 // ε_t and ε_Φ the means of the three components.
 //
 // Usage: fovx_bench_calibration [--runs N] [--min-views N] [--max-views N] [--gaussian] --out DIR
-// Plot with: /usr/bin/python3 tools/plots/calibration_study.py DIR
+// Plot with: /usr/bin/python3 tools/plots/calibration_study.py DIR --img-dir docs/img
 
 #include <chrono>
 #include <cmath>

@@ -6,7 +6,7 @@
 //
 // Usage: fovx_bench_edge_hits --out DIR
 // Writes DIR/edge_hits.csv: material, distance_m, views, mean width error by ranges and by intensities (m).
-// Plot with: /usr/bin/python3 tools/plots/edge_hits.py DIR
+// Plot with: /usr/bin/python3 tools/plots/edge_hits.py DIR --img-dir docs/img
 // Timing: the measurement against the simulation of the scans it measures, both in this run.
 
 #include <chrono>

@@ -6,7 +6,7 @@
 // Usage: fovx_bench_free_marking [--all] [DATASET] --out OUT_DIR
 //   DATASET: a dataset directory (default: meadow simulated into a temporary directory)
 //   OUT_DIR: where free_marking_study.csv and free_marking_summary.csv go
-// Plot with: /usr/bin/python3 tools/plots/free_marking_study.py OUT_DIR
+// Plot with: /usr/bin/python3 tools/plots/free_marking_study.py OUT_DIR --img-dir docs/img
 
 #include <chrono>
 #include <cstdio>

@@ -11,7 +11,7 @@
 // Usage: fovx_bench_sculpting [DATASET] --out OUT_DIR
 //   DATASET: a dataset of the scenario sculpting (default: simulated into a temporary directory)
 //   OUT_DIR: where sculpting_study.csv goes
-// Plot with: /usr/bin/python3 tools/plots/sculpting_study.py OUT_DIR/sculpting_study.csv docs/img/sculpting_study.png
+// Plot with: /usr/bin/python3 tools/plots/sculpting_study.py OUT_DIR --img-dir docs/img
 
 #include <cmath>
 #include <cstdio>

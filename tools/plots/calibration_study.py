@@ -2,24 +2,24 @@
 """Fig. 3.10 for our own run: ε_t and ε_Φ over the number of views for the simulated configurations.
 
 Reads OUT_DIR/calibration_study.csv written by build/release/tools/bench/fovx_bench_calibration and writes
-docs/img/calibration_study.png.
+IMG_DIR/calibration_study.png.
 
-Run from the repository root:  /usr/bin/python3 tools/plots/calibration_study.py [OUT_DIR]
+Run from the repository root:  /usr/bin/python3 tools/plots/calibration_study.py [OUT_DIR] --img-dir IMG_DIR
 Needs Debian's python3-matplotlib.
 """
 import csv
-import sys
 from collections import defaultdict
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-out_dir = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
+from plot_args import parsed_arguments, study_directory  # noqa: E402
+
+args = parsed_arguments(__doc__, study_directory("calibration_study.csv"))
 series = defaultdict(lambda: defaultdict(list))
-with open(out_dir / "calibration_study.csv") as f:
+with open(args.study_dir / "calibration_study.csv") as f:
     for row in csv.DictReader(f):
         s = series[row["configuration"]]
         s["n"].append(int(row["views"]))
@@ -36,6 +36,5 @@ for ax in axes:
     ax.set_yscale("log")
     ax.legend(fontsize=8)
 fig.tight_layout()
-Path("docs/img").mkdir(parents=True, exist_ok=True)
-fig.savefig("docs/img/calibration_study.png", dpi=70)
-print("wrote docs/img/calibration_study.png")
+fig.savefig(args.img_dir / "calibration_study.png", dpi=70)
+print(f"wrote {args.img_dir / 'calibration_study.png'}")

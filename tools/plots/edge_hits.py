@@ -3,26 +3,25 @@
 
 Run from the repository root:
   build/release/tools/bench/fovx_bench_edge_hits --out /tmp/edge_hits
-  /usr/bin/python3 tools/plots/edge_hits.py /tmp/edge_hits      (writes DIR/edge_hits.png and docs/img/edge_hits.png)
+  /usr/bin/python3 tools/plots/edge_hits.py /tmp/edge_hits --img-dir IMG_DIR      (writes IMG_DIR/edge_hits.png)
 Needs Debian's python3-matplotlib.
 """
 import csv
-import shutil
-import sys
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_args import parsed_arguments, study_directory  # noqa: E402
+
 COLOURS = {"matt_black": "black", "matt_white": "grey", "reflector_foil": "tab:blue"}
 
 
 def main():
-    directory = Path(sys.argv[1] if len(sys.argv) > 1 else "edge_hits")
+    args = parsed_arguments(__doc__, study_directory("edge_hits.csv"))
     series = {}
-    with open(directory / "edge_hits.csv") as f:
+    with open(args.study_dir / "edge_hits.csv") as f:
         for row in csv.DictReader(f):
             s = series.setdefault(row["material"], {"d": [], "range": [], "intensity": []})
             s["d"].append(float(row["distance_m"]))
@@ -43,10 +42,8 @@ def main():
         ax.legend()
     axes[0].set_ylabel("error of the 0.5 m width [cm]")
     fig.tight_layout()
-    fig.savefig(directory / "edge_hits.png", dpi=80)
-    Path("docs/img").mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(directory / "edge_hits.png", "docs/img/edge_hits.png")
-    print(f"wrote {directory / 'edge_hits.png'} and docs/img/edge_hits.png")
+    fig.savefig(args.img_dir / "edge_hits.png", dpi=80)
+    print(f"wrote {args.img_dir / 'edge_hits.png'}")
 
 
 if __name__ == "__main__":

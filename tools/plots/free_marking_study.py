@@ -2,24 +2,24 @@
 """Fig. 3.19 for our own run: inserts, time and tree memory per scan for each approach of §3.2.5.
 
 Reads OUT_DIR/free_marking_study.csv written by build/release/tools/bench/fovx_bench_free_marking and
-writes docs/img/free_marking_study.png.
+writes IMG_DIR/free_marking_study.png.
 
-Run from the repository root:  /usr/bin/python3 tools/plots/free_marking_study.py [OUT_DIR]
+Run from the repository root:  /usr/bin/python3 tools/plots/free_marking_study.py [OUT_DIR] --img-dir IMG_DIR
 Needs Debian's python3-matplotlib.
 """
 import csv
-import sys
 from collections import defaultdict
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-out_dir = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
+from plot_args import parsed_arguments, study_directory  # noqa: E402
+
+args = parsed_arguments(__doc__, study_directory("free_marking_study.csv"))
 series = defaultdict(lambda: defaultdict(list))
-with open(out_dir / "free_marking_study.csv") as f:
+with open(args.study_dir / "free_marking_study.csv") as f:
     for row in csv.DictReader(f):
         s = series[row["approach"]]
         s["scan"].append(int(row["scan"]))
@@ -40,6 +40,5 @@ for ax, title, unit in zip(axes, ["cell updates per scan", "time per scan", "tre
     ax.set_yscale("log")
     ax.legend(fontsize=8)
 fig.tight_layout()
-Path("docs/img").mkdir(parents=True, exist_ok=True)
-fig.savefig("docs/img/free_marking_study.png", dpi=70)
-print("wrote docs/img/free_marking_study.png")
+fig.savefig(args.img_dir / "free_marking_study.png", dpi=70)
+print(f"wrote {args.img_dir / 'free_marking_study.png'}")

@@ -3,24 +3,24 @@
 after every exposure, for the laser-only map and the fused variants.
 
 Reads OUT_DIR/sculpting_study.csv written by build/release/tools/bench/fovx_bench_sculpting and writes
-docs/img/sculpting_study.png.
+IMG_DIR/sculpting_study.png.
 
-Run from the repository root:  /usr/bin/python3 tools/plots/sculpting_study.py [OUT_DIR]
+Run from the repository root:  /usr/bin/python3 tools/plots/sculpting_study.py [OUT_DIR] --img-dir IMG_DIR
 Needs Debian's python3-matplotlib.
 """
 import csv
-import sys
 from collections import defaultdict
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-out_dir = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
+from plot_args import parsed_arguments, study_directory  # noqa: E402
+
+args = parsed_arguments(__doc__, study_directory("sculpting_study.csv"))
 series = defaultdict(lambda: defaultdict(list))
-with open(out_dir / "sculpting_study.csv") as f:
+with open(args.study_dir / "sculpting_study.csv") as f:
     for row in csv.DictReader(f):
         s = series[row["variant"]]
         s["t"].append(float(row["t_c_s"]))
@@ -44,5 +44,5 @@ for ax in axes:
 axes[1].legend(loc="lower right", fontsize=8)
 fig.suptitle("Sculpting study (scenario sculpting): a cylinder r = 1.5 m passed by the UAV; cells d_m = 0.5 m around it")
 fig.tight_layout()
-fig.savefig("docs/img/sculpting_study.png", dpi=110)
-print("wrote docs/img/sculpting_study.png")
+fig.savefig(args.img_dir / "sculpting_study.png", dpi=110)
+print(f"wrote {args.img_dir / 'sculpting_study.png'}")

@@ -3,13 +3,12 @@
 
 Every plotted value comes from `fovx eval` (EQ-2.23 for the inverse model, ALG-beam-model for the
 forward model), so the pictures show what the implementation does, like Figs. 2.8 and 2.10 of the
-dissertation. Writes docs/img/inverse_sensor_model.png and docs/img/forward_beam_model.png.
+dissertation. Writes IMG_DIR/inverse_sensor_model.png and IMG_DIR/forward_beam_model.png.
 
-Run from the repository root after a build:  /usr/bin/python3 tools/plots/sensor_models.py [path/to/fovx]
+Run from the repository root after a build:  /usr/bin/python3 tools/plots/sensor_models.py [path/to/fovx] --img-dir IMG_DIR
 Needs Debian's python3-matplotlib.
 """
 import math
-import sys
 
 import matplotlib
 
@@ -18,8 +17,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import fovx_eval  # noqa: E402
 from fovx_eval import linspace  # noqa: E402
+from plot_args import fovx_binary, parsed_arguments  # noqa: E402
 
-FOVX = sys.argv[1] if len(sys.argv) > 1 else "build/release/src/fovx"
+ARGS = parsed_arguments(__doc__, fovx_binary)
+FOVX = ARGS.fovx
 
 
 def evaluate_many(spec_id, inputs):
@@ -50,7 +51,7 @@ def inverse_model_plot():
     axes[1].set_title("around the hit")
     axes[0].legend(loc="lower left", fontsize=8)
     fig.tight_layout()
-    fig.savefig("docs/img/inverse_sensor_model.png", dpi=110)
+    fig.savefig(ARGS.img_dir / "inverse_sensor_model.png", dpi=110)
 
 
 def forward_model_plot():
@@ -70,9 +71,9 @@ def forward_model_plot():
         f"{k} = {v}" for k, v in model.items()), fontsize=9)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig("docs/img/forward_beam_model.png", dpi=110)
+    fig.savefig(ARGS.img_dir / "forward_beam_model.png", dpi=110)
 
 
 inverse_model_plot()
 forward_model_plot()
-print("wrote docs/img/inverse_sensor_model.png and docs/img/forward_beam_model.png")
+print(f"wrote {ARGS.img_dir / 'inverse_sensor_model.png'} and {ARGS.img_dir / 'forward_beam_model.png'}")

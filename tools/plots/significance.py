@@ -3,13 +3,12 @@
 
 Every plotted value comes from `fovx eval` (EQ-4.10 for the model of an approximated point, EQ-4.14 and
 ALG-fused-significance for the reduction by range), like Figs. 4.17 and 4.19 of the dissertation. Writes
-docs/img/approximated_point_model.png and docs/img/significance_by_range.png.
+IMG_DIR/approximated_point_model.png and IMG_DIR/significance_by_range.png.
 
-Run from the repository root after a build:  /usr/bin/python3 tools/plots/significance.py [path/to/fovx]
+Run from the repository root after a build:  /usr/bin/python3 tools/plots/significance.py [path/to/fovx] --img-dir IMG_DIR
 Needs Debian's python3-matplotlib.
 """
 import math
-import sys
 
 import matplotlib
 
@@ -18,8 +17,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import fovx_eval  # noqa: E402
 from fovx_eval import linspace  # noqa: E402
+from plot_args import fovx_binary, parsed_arguments  # noqa: E402
 
-FOVX = sys.argv[1] if len(sys.argv) > 1 else "build/release/src/fovx"
+ARGS = parsed_arguments(__doc__, fovx_binary)
+FOVX = ARGS.fovx
 SIGMA_L, P_FREE, P_UNKNOWN, Z_MAX = 0.03, 0.4, 0.5, 30.0
 ETA_L = 0.3 * SIGMA_L * math.sqrt(2 * math.pi)  # laser_hit_p08: p = 0.8 at the hit
 LASER = {"p_free": P_FREE, "p_unknown": P_UNKNOWN, "sigma_m": SIGMA_L, "eta": ETA_L, "z_max_m": Z_MAX}
@@ -44,7 +45,7 @@ def model_plot():
     ax.set_ylim(0.35, 0.85)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig("docs/img/approximated_point_model.png", dpi=110)
+    fig.savefig(ARGS.img_dir / "approximated_point_model.png", dpi=110)
 
 
 def range_plot():
@@ -65,8 +66,9 @@ def range_plot():
     ax.set_ylim(0, 1.05)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig("docs/img/significance_by_range.png", dpi=110)
+    fig.savefig(ARGS.img_dir / "significance_by_range.png", dpi=110)
 
 
 model_plot()
 range_plot()
+print(f"wrote {ARGS.img_dir / 'approximated_point_model.png'} and {ARGS.img_dir / 'significance_by_range.png'}")

@@ -2,21 +2,23 @@
 """Pictures of the simulated scenarios for docs/simulator.md, made by `fovx simulate --picture-frame`.
 
 Simulates meadow (frame 240, mid-flight, posts in view) and calib-target (view 0) into a temporary
-directory and stores half-size copies of their pictures under docs/img/, small enough for the repository.
+directory and stores half-size copies of their pictures under IMG_DIR (docs/img: small enough for the repository).
 The extent scenario's curves (Figs. 3.4, 3.6) come from fovx_bench_edge_hits and tools/plots/edge_hits.py.
 
-Run from the repository root after a build:  /usr/bin/python3 tools/plots/simulator_pictures.py [path/to/fovx]
+Run from the repository root after a build:  /usr/bin/python3 tools/plots/simulator_pictures.py [path/to/fovx] --img-dir IMG_DIR
 Needs Debian's python3-opencv.
 """
 import subprocess
-import sys
 import tempfile
 from pathlib import Path
 
 import cv2
 
-FOVX = sys.argv[1] if len(sys.argv) > 1 else "build/release/src/fovx"
-IMG = Path("docs/img")
+from plot_args import fovx_binary, parsed_arguments
+
+ARGS = parsed_arguments(__doc__, fovx_binary)
+FOVX = ARGS.fovx
+IMG = ARGS.img_dir
 
 
 def simulate(scenario, out, frame):
@@ -31,7 +33,6 @@ def store_half_size(source, target):
 
 
 def main():
-    IMG.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
         simulate("meadow", tmp / "meadow", 240)
