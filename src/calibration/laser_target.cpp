@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/invalid_argument.hpp"
+#include "core/require.hpp"
 #include "sensors/scan_geometry.hpp"
 
 namespace fovx {
@@ -99,6 +100,13 @@ double line_rms(const Line3& line, const std::vector<Vec3>& points) {
 std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan, const TargetSearch& search,
                                                          std::string& why_not) {
   if (scan.ranges_m.size() != scan.intensities.size()) throw InvalidArgument("scan", "needs one intensity per range");
+  // A range may be any REP-117 reading (a non-finite one is skipped); an intensity is always measured.
+  for (const double intensity : scan.intensities) {
+    require_finite(intensity, "scan.intensities");
+    require_non_negative(intensity, "scan.intensities");
+  }
+  require_finite(scan.first_beam_angle_rad, "scan.first_beam_angle_rad");
+  require_finite(scan.angular_step_rad, "scan.angular_step_rad");
   const std::vector<int> peaks = peak_candidates(scan, search);
   if (peaks.size() < 2) {
     why_not = "fewer than two reflector peaks (" + std::to_string(peaks.size()) + " above the threshold)";

@@ -68,9 +68,7 @@ json laser_target_eval(Inputs& in) {
 }
 
 json image_corners_eval(Inputs& in) {
-  const cv::Mat values = in.image("image");
-  cv::Mat grey;
-  values.convertTo(grey, CV_8U);
+  const cv::Mat grey = in.grey_image("image");
   std::string why_not;
   const auto c = image_target_corners(grey, DistortionCoefficients{}, in.vector<2>("principal_point_px"), CornerSearch{}, why_not);
   if (!c) return json{{"found", false}, {"why_not", why_not}};

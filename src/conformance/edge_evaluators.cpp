@@ -116,25 +116,15 @@ json concavity_thresholds_eval(Inputs& in) {
   return json{{"low", t.low}, {"high", t.high}, {"balance_at_high", t.balance_at_high}, {"source", source_name(t.source)}};
 }
 
-cv::Mat eight_bit_image(Inputs& in) {
-  const cv::Mat values = in.image("image");
-  cv::Mat image;
-  values.convertTo(image, CV_8U);
-  cv::Mat back;
-  image.convertTo(back, CV_64F);
-  if (cv::norm(back, values, cv::NORM_INF) != 0.0) throw InvalidArgument("image", "must hold integers 0…255");
-  return image;
-}
-
 json preprocessing_eval(Inputs& in) {
-  const PreprocessingResult r = preprocess_camera_image(eight_bit_image(in));
+  const PreprocessingResult r = preprocess_camera_image(in.grey_image("image"));
   return json{{"width", r.canny.edges.cols}, {"height", r.canny.edges.rows},
               {"edge_pixels", cv::countNonZero(r.canny.edges)}, {"low", r.thresholds.low},
               {"high", r.thresholds.high}, {"usable", r.usability.usable}};
 }
 
 json usability_eval(Inputs& in) {
-  const ImageUsability u = image_usability(eight_bit_image(in));
+  const ImageUsability u = image_usability(in.grey_image("image"));
   return json{{"usable", u.usable}, {"saturated_fraction", u.saturated_fraction}};
 }
 

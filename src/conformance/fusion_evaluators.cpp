@@ -57,9 +57,7 @@ json search_axis_eval(Inputs& in) {
 }
 
 json column_search_eval(Inputs& in) {
-  const cv::Mat values = in.image("edges");
-  cv::Mat edges;
-  values.convertTo(edges, CV_8U);
+  const cv::Mat edges = in.grey_image("edges");
   std::vector<Pixel> seeds;
   for (const Vec2& s : points_from(in, "seeds")) {
     seeds.push_back(Pixel{whole_number(s.x(), "seeds"), whole_number(s.y(), "seeds")});
@@ -222,7 +220,6 @@ json polygon_backprojection_eval(Inputs& in) {
   Plane plane;
   plane.centroid = in.vec3("plane_centroid_m");
   plane.normal = in.vec3("plane_normal");
-  if (std::abs(plane.normal.norm() - 1.0) > 1e-9) throw InvalidArgument("plane_normal", "must be a unit vector");
   const PolygonParameters parameters{in.number("grazing_angle_rad"), in.number("max_range_m")};
   const PolygonCorner c = backprojected_corner(camera, plane, in.vector<2>("q_edge_px"), parameters);
   json out{{"status", corner_status(c.status)}, {"q_ideal_px", to_json(c.q_ideal_px)}};

@@ -66,6 +66,20 @@ cv::Mat Inputs::image(const std::string& name) {
   return m;
 }
 
+cv::Mat Inputs::grey_image(const std::string& name) {
+  const cv::Mat values = image(name);
+  for (int r = 0; r < values.rows; ++r) {
+    for (int c = 0; c < values.cols; ++c) {
+      const double v = values.at<double>(r, c);
+      // NaN fails every comparison, so it is caught here too.
+      if (!(v >= 0.0 && v <= 255.0 && v == std::floor(v))) throw InvalidArgument(name, "must hold integers 0…255");
+    }
+  }
+  cv::Mat grey;
+  values.convertTo(grey, CV_8U);
+  return grey;
+}
+
 bool Inputs::flag(const std::string& name) {
   const nlohmann::json& value = take(name);
   if (!value.is_boolean()) throw ProtocolError(where(name) + " must be true or false");

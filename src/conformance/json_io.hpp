@@ -49,6 +49,8 @@ public:
   std::vector<double> numbers(const std::string& name);
   /// A non-empty rectangular array of rows of numbers (an image), as CV_64F.
   cv::Mat image(const std::string& name);
+  /// The same holding only integers 0…255 (else InvalidArgument naming it), as CV_8U.
+  cv::Mat grey_image(const std::string& name);
   /// A boolean.
   bool flag(const std::string& name);
   /// A string.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <string>
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
@@ -67,6 +68,12 @@ Vec3 grid_direction_c(double theta_rad, double phi_rad) {
 ApproximatedPoints approximated_points(const std::vector<SurfacePolygon>& polygons, const Camera& camera,
                                        const Transform<frame::o, frame::c>& T_o_from_c, const SamplingParameters& parameters) {
   require_valid_camera(camera, "camera");
+  require_valid_polygon_parameters(parameters.polygon, "parameters.polygon");
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    const std::string polygon = "polygons[" + std::to_string(k) + "]";
+    require_valid_plane(polygons[k].plane, polygon + ".plane");
+    for (const PolygonCorner& corner : polygons[k].corners) require_finite(corner.q_ideal_px, polygon + ".corners.q_ideal_px");
+  }
   require_finite(parameters.step_rad, "parameters.step_rad");
   if (parameters.step_rad < 0.0) throw InvalidArgument("parameters.step_rad", "must be > 0 (or 0 for 1/f_x)");
   const double step = parameters.step_rad == 0.0 ? 1.0 / camera.fx_px : parameters.step_rad;

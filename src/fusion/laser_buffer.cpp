@@ -1,6 +1,9 @@
 #include "fusion/laser_buffer.hpp"
 
+#include <string>
+
 #include "core/invalid_argument.hpp"
+#include "core/require.hpp"
 
 namespace fovx {
 
@@ -10,6 +13,7 @@ std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scan
   require_finite(t_c_s, "t_c_s");
   std::size_t complete = 0;
   for (std::size_t k = 0; k < scans.size(); ++k) {
+    require_finite(scans[k].t_end_s, "scans[" + std::to_string(k) + "].t_end_s");
     if (k > 0 && scans[k].t_end_s < scans[k - 1].t_end_s) {
       throw InvalidArgument("scans", "must be ordered by t_end_s (scan " + std::to_string(k) + " ends earlier)");
     }

@@ -10,6 +10,9 @@ namespace fovx {
 std::optional<LaserDistance> laser_distance_on_plane(const LaserTrapezoid& trapezoid, const Plane& plane_c, const Vec3& p_c,
                                                      const SnapshotView& view) {
   require_finite(p_c, "p_c");
+  require_finite(trapezoid.u_min, "trapezoid.u_min");
+  require_finite(trapezoid.u_max, "trapezoid.u_max");
+  require_valid_plane(plane_c, "plane_c");
   const ImageProjection q = project_camera_frame_point(camera_at_pyramid_level(view.camera, 1), p_c);
   if (q.status == ProjectionStatus::behind_camera) return std::nullopt;
   // The legs end at the bases: beside the trapezoid the nearest base stands in for q's line.

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+
+#include "core/require.hpp"
 
 #include "sensors/camera_model.hpp"
 
@@ -30,7 +33,17 @@ bool quadrilateral_contains(const std::array<PolygonCorner, 4>& corners, const V
 
 }  // namespace
 
+void require_valid_polygon_parameters(const PolygonParameters& parameters, const std::string& argument) {
+  require_in_range(parameters.grazing_angle_rad, 0.0, std::numbers::pi / 2, argument + ".grazing_angle_rad");
+  require_finite(parameters.max_range_m, argument + ".max_range_m");
+  require_positive(parameters.max_range_m, argument + ".max_range_m");
+}
+
 PolygonCorner corner_on_plane(const Vec2& q_ideal_px, const Vec3& ray_c, const Plane& plane, const PolygonParameters& parameters) {
+  require_valid_plane(plane, "plane");
+  require_valid_polygon_parameters(parameters, "parameters");
+  require_finite(q_ideal_px, "q_ideal_px");
+  require_finite(ray_c, "ray_c");
   PolygonCorner corner{q_ideal_px, ray_c, Vec3::Zero(), CornerStatus::behind};
   const double t = meeting_parameter(plane, ray_c);
   if (!(t > 0.0)) return corner;

@@ -15,6 +15,10 @@ struct PolygonParameters {
   double max_range_m = 30.0;                        ///< Z_max,F, the laser's maximum range (spec/4.5)
 };
 
+/// Rejects θ_graze outside [0, π/2] and Z_max,F that is not positive and finite, naming
+/// argument.grazing_angle_rad or argument.max_range_m.
+void require_valid_polygon_parameters(const PolygonParameters& parameters, const std::string& argument);
+
 enum class CornerStatus {
   valid,
   behind,   ///< the ray meets the plane behind the camera (or never)
@@ -30,6 +34,7 @@ struct PolygonCorner {
 };
 
 /// The meeting of the ray along ray_c (any length, z > 0) with the plane, p = d·(n·m)/(n·d), and its status.
+/// Throws InvalidArgument for a plane or parameters that would make it non-finite.
 /// spec: ALG-polygon-backprojection
 PolygonCorner corner_on_plane(const Vec2& q_ideal_px, const Vec3& ray_c, const Plane& plane, const PolygonParameters& parameters);
 

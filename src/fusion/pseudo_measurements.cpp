@@ -33,6 +33,7 @@ std::vector<Seed> column_seeds(const std::vector<TailPoint>& tail, const SpotPro
   std::map<int, Seed> by_column;
   for (std::size_t i = 0; i < tail.size(); ++i) {
     const std::string name = "tail[" + std::to_string(i) + "]";
+    require_finite(tail[i].q_px, name + ".q_px");
     require_positive(tail[i].range_m, name + ".range_m");
     require_positive(tail[i].z_c_m, name + ".z_c_m");
     const auto pixel = edge_pixel(tail[i].q_px, spot.width_px, spot.height_px);

@@ -3,6 +3,8 @@
 // (spec/4.5-competitive-fusion.md) — §4.4.3: when a segment's point set defines a plane, the plane in
 // normalised form, and how well the points fit it.
 
+#include <string>
+
 #include "geometry/principal_components.hpp"
 #include "geometry/types.hpp"
 
@@ -31,6 +33,10 @@ struct Plane {
   Vec3 v2 = Vec3::UnitY();
   Vec3 normal = Vec3::UnitZ();
 };
+
+/// Rejects a plane whose centroid is not finite or whose normal is not a unit vector (within 1e-9),
+/// naming argument.centroid or argument.normal: what is computed on it would not be finite.
+void require_valid_plane(const Plane& plane, const std::string& argument);
 
 /// The plane of a point set in c from its principal components.
 /// spec: EQ-4.7

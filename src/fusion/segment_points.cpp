@@ -1,5 +1,9 @@
 #include "fusion/segment_points.hpp"
 
+#include <string>
+
+#include "core/require.hpp"
+
 namespace fovx {
 
 bool trapezoid_contains(const Trapezoid& trapezoid, const Vec2& q_px) {
@@ -10,6 +14,7 @@ bool trapezoid_contains(const Trapezoid& trapezoid, const Vec2& q_px) {
 
 std::vector<std::vector<int>> points_of_segments(const std::vector<Trapezoid>& trapezoids, const std::vector<Vec2>& q_px) {
   std::vector<std::vector<int>> members(trapezoids.size());
+  for (std::size_t i = 0; i < q_px.size(); ++i) require_finite(q_px[i], "q_px[" + std::to_string(i) + "]");
   for (std::size_t i = 0; i < q_px.size(); ++i) {
     for (std::size_t s = 0; s < trapezoids.size(); ++s) {
       if (trapezoid_contains(trapezoids[s], q_px[i])) {

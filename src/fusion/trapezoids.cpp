@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/invalid_argument.hpp"
+#include "core/require.hpp"
 
 namespace fovx {
 
@@ -12,6 +13,10 @@ double leg_row_px(const Line2& leg, double u) {
 }
 
 Trapezoid trapezoid_over(int first_u, int last_u, const Line2& upper, const Line2& lower) {
+  require_finite(upper.point, "upper.point");
+  require_finite(upper.direction, "upper.direction");
+  require_finite(lower.point, "lower.point");
+  require_finite(lower.direction, "lower.direction");
   const double left = first_u - 0.5, right = last_u + 0.5;
   return Trapezoid{first_u, last_u, upper, lower,
                    {Vec2(left, leg_row_px(upper, left)), Vec2(right, leg_row_px(upper, right)),

@@ -8,6 +8,7 @@
 #include "sensors/scan_geometry.hpp"
 #include "sim/simulation.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 
 using namespace fovx;
 
@@ -79,6 +80,22 @@ TEST_CASE("clutter and missing strips are told apart", "[ALG-target-laser-featur
   close.strip_right_m = -0.18;  // 2 cm apart: closer than the legs can be
   CHECK_FALSE(laser_target_features(synthetic_scan(close), TargetSearch{}, why));
   CHECK(why.find("no two peaks") == 0);
+}
+
+TEST_CASE("a non-finite or negative intensity is rejected, a non-finite range is a reading to skip", "[ALG-target-laser-features][analytic]") {
+  using fovx::test::rejected_argument;
+  std::string why;
+  for (const double bad : {static_cast<double>(NAN), static_cast<double>(INFINITY), -1.0}) {
+    TargetScan scan = synthetic_scan({});
+    scan.intensities[3] = bad;
+    CHECK(rejected_argument([&] { laser_target_features(scan, TargetSearch{}, why); }) == "scan.intensities");
+  }
+  TargetScan scan = synthetic_scan({});
+  scan.angular_step_rad = NAN;
+  CHECK(rejected_argument([&] { laser_target_features(scan, TargetSearch{}, why); }) == "scan.angular_step_rad");
+  TargetScan gap = synthetic_scan({});
+  gap.ranges_m[3] = NAN;  // REP-117: no valid measurement, far from the target
+  CHECK(laser_target_features(gap, TargetSearch{}, why));
 }
 
 TEST_CASE("on tilted targets E and F are the feet of U0 and U1 on a line through the points between",

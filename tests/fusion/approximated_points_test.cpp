@@ -1,12 +1,14 @@
 // spec: ALG-approximated-points
 // A snapshot's polygons sampled from the camera on an equal-angle grid (§4.5.1).
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <rapidcheck/catch.h>
 
 #include "core/invalid_argument.hpp"
 #include "fusion/approximated_points.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 #include "support/tolerances.hpp"
 
 using namespace fovx;
@@ -95,4 +97,24 @@ TEST_CASE("every approximated point lies on its polygon's plane, inside its quad
       }
     }
   });
+}
+
+TEST_CASE("polygons and parameters that would give non-finite points are rejected by name", "[ALG-approximated-points][analytic]") {
+  using fovx::test::rejected_argument;
+  const Camera camera = test::pinhole_camera(64, 48, 100.0);
+  const auto T_o_from_c = Transform<frame::o, frame::c>::from_rotation_translation(Mat3::Identity(), Vec3::Zero(), "T");
+  const auto sampled = [&](const std::vector<SurfacePolygon>& polygons, const SamplingParameters& parameters) {
+    return rejected_argument([&] { approximated_points(polygons, camera, T_o_from_c, parameters); });
+  };
+  SamplingParameters parameters;
+  parameters.step_rad = 0.1;
+  SurfacePolygon nan_corner = wall(10, -100, -100, 200, 200);
+  nan_corner.corners[2].q_ideal_px.x() = NAN;
+  SurfacePolygon nan_normal = wall(10, -100, -100, 200, 200);
+  nan_normal.plane.normal.z() = NAN;
+  CHECK(sampled({wall(10, -100, -100, 200, 200), nan_corner}, parameters) == "polygons[1].corners.q_ideal_px");
+  CHECK(sampled({nan_normal}, parameters) == "polygons[0].plane.normal");
+  SamplingParameters far_nan = parameters;
+  far_nan.polygon.max_range_m = NAN;
+  CHECK(sampled({wall(10, -100, -100, 200, 200)}, far_nan) == "parameters.polygon.max_range_m");
 }

@@ -2,6 +2,7 @@
 // The laser buffer of §4.3.2: beams in o at their own time, the last n_buf complete scans at an exposure,
 // projected into the edge image with the pose at the exposure time.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <rapidcheck/catch.h>
 
 #include "core/invalid_argument.hpp"
@@ -9,6 +10,7 @@
 #include "geometry/motion_compensation.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 
 using namespace fovx;
 using fovx::test::max_abs_difference;
@@ -42,6 +44,7 @@ TEST_CASE("the buffer holds the last n_buf scans complete by the exposure, by ha
   CHECK_THROWS_AS(at(0.1, 0), InvalidArgument);
   CHECK_THROWS_WITH(buffered_scans_at(scans_ending_at({0.05, 0.025}), 1.0, {}), Catch::Contains("scans"));
   CHECK_THROWS_WITH(buffered_scans_at(scans, NAN, {}), Catch::Contains("t_c_s"));
+  CHECK(fovx::test::rejected_argument([] { buffered_scans_at(scans_ending_at({0.025, NAN}), 1.0, {}); }) == "scans[1].t_end_s");
 }
 
 TEST_CASE("every buffered scan was complete before the exposure, and the tail is the newest", "[ALG-laser-buffer][property]") {

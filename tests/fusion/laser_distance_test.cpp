@@ -2,12 +2,14 @@
 // How far an approximated point lies from its segment's laser points, on a wall facing the camera whose
 // lengths follow from the pinhole by hand, and under random walls and legs.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <rapidcheck/catch.h>
 
 #include "fusion/laser_distance.hpp"
 #include "fusion/significance.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 
 using namespace fovx;
 
@@ -62,6 +64,19 @@ TEST_CASE("a point behind the camera or legs that meet the plane behind it give 
   const Vec3 p(0.0, 1.0, 10.0);  // edge row 119.75 + 250/10 = 144.75
   CHECK_FALSE(laser_distance_on_plane(horizontal_legs(60, 150), floor, p, view()));
   CHECK(laser_distance_on_plane(horizontal_legs(130, 150), floor, p, view()));
+}
+
+TEST_CASE("a trapezoid, plane or point that would give non-finite lengths is rejected by name", "[ALG-laser-distance][analytic]") {
+  using fovx::test::rejected_argument;
+  LaserTrapezoid nan_end = horizontal_legs(100, 140);
+  nan_end.u_max = NAN;
+  Plane tilted = wall_at(10);
+  tilted.normal = Vec3(0, 1, -1);
+  CHECK(rejected_argument([&] { laser_distance_on_plane(nan_end, wall_at(10), on_wall(160, 180), view()); }) == "trapezoid.u_max");
+  CHECK(rejected_argument([&] { laser_distance_on_plane(horizontal_legs(100, 140), tilted, on_wall(160, 180), view()); }) ==
+        "plane_c.normal");
+  CHECK(rejected_argument([&] { laser_distance_on_plane(horizontal_legs(100, 140), wall_at(10), Vec3(0, NAN, 10), view()); }) ==
+        "p_c");
 }
 
 TEST_CASE("k and l lie on the plane, and η_d falls as the point leaves the trapezoid", "[ALG-laser-distance][EQ-4.11][property]") {

@@ -1,11 +1,13 @@
 // spec: ALG-polygon-backprojection
 // A trapezoid's corners from the edge image onto the segment's plane, the polygon Ê_O (§4.4.3).
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <rapidcheck/catch.h>
 
 #include "fusion/polygon_backprojection.hpp"
 #include "sensors/camera_model.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 #include "support/tolerances.hpp"
 
 using namespace fovx;
@@ -68,4 +70,30 @@ TEST_CASE("a corner on its plane reprojects onto the trapezoid's corner", "[ALG-
     const ImageProjection back = project_camera_frame_point(camera_at_pyramid_level(camera, 1), corner.p_c);
     RC_ASSERT(max_abs_difference(back.q_px, q_edge) < 1e-6);
   });
+}
+
+TEST_CASE("a plane or parameters that would make a corner non-finite are rejected by name", "[ALG-polygon-backprojection][analytic]") {
+  using fovx::test::rejected_argument;
+  const Camera camera = full_camera();
+  const auto corner = [&](const Plane& plane, const PolygonParameters& parameters) {
+    return rejected_argument([&] { backprojected_corner(camera, plane, Vec2(160, 120), parameters); });
+  };
+  Plane nan_centroid = wall_at(10);
+  nan_centroid.centroid.y() = NAN;
+  Plane long_normal = wall_at(10);
+  long_normal.normal *= 2.0;
+  Plane nan_normal = wall_at(10);
+  nan_normal.normal.x() = NAN;
+  CHECK(corner(nan_centroid, {}) == "plane.centroid");
+  CHECK(corner(long_normal, {}) == "plane.normal");
+  CHECK(corner(nan_normal, {}) == "plane.normal");
+  CHECK(corner(wall_at(10), PolygonParameters{NAN, 30.0}) == "parameters.grazing_angle_rad");
+  CHECK(corner(wall_at(10), PolygonParameters{-0.1, 30.0}) == "parameters.grazing_angle_rad");
+  CHECK(corner(wall_at(10), PolygonParameters{2.0, 30.0}) == "parameters.grazing_angle_rad");
+  CHECK(corner(wall_at(10), PolygonParameters{0.03, NAN}) == "parameters.max_range_m");
+  CHECK(corner(wall_at(10), PolygonParameters{0.03, INFINITY}) == "parameters.max_range_m");
+  CHECK(corner(wall_at(10), PolygonParameters{0.03, 0.0}) == "parameters.max_range_m");
+  // The ends of θ_graze's interval are admissible.
+  CHECK(backprojected_corner(camera, wall_at(10), Vec2(160, 120), PolygonParameters{0.0, 30.0}).status == CornerStatus::valid);
+  CHECK(backprojected_corner(camera, wall_at(10), Vec2(160, 120), PolygonParameters{test::kPi / 2, 30.0}).status == CornerStatus::valid);
 }

@@ -35,6 +35,7 @@ TEST_CASE("a spot covers the columns whose centres its image covers, by hand", "
   using fovx::test::rejected_argument;
   CHECK(rejected_argument([] { column_seeds({TailPoint{Vec2(1, 1), 0.0, 1.0}}, utm_in_edge_image()); }) == "tail[0].range_m");
   CHECK(rejected_argument([] { column_seeds({}, SpotProjection{0.0044, 290.0, 0, 240}); }) == "width_px");
+  CHECK(rejected_argument([] { column_seeds({TailPoint{Vec2(1, NAN), 5.0, 5.0}}, utm_in_edge_image()); }) == "tail[0].q_px");
 }
 
 TEST_CASE("two seeds in one column would put an edge in U and in D, so the nearer one is kept", "[ERR-4.13][analytic]") {

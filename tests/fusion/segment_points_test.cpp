@@ -1,10 +1,12 @@
 // spec: ALG-segment-points
 // The buffered points inside a segment's trapezoid make its point set (§4.4.3).
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <rapidcheck/catch.h>
 
 #include "fusion/segment_points.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 
 using namespace fovx;
 
@@ -29,6 +31,11 @@ TEST_CASE("points inside, on the boundary and outside a trapezoid, and a shared 
   const auto members = points_of_segments(t, {Vec2(2, 5), Vec2(4.5, 7), Vec2(8, 2.5), Vec2(8, 9), Vec2(20, 5)});
   CHECK(members[0] == std::vector<int>{0, 1});  // (4.5, 7) lies on both: the first takes it
   CHECK(members[1] == std::vector<int>{3});
+  // A non-finite point would belong to no segment silently; non-finite legs would contain nothing.
+  using fovx::test::rejected_argument;
+  CHECK(rejected_argument([&] { points_of_segments(t, {Vec2(2, 5), Vec2(NAN, 5)}); }) == "q_px[1]");
+  CHECK(rejected_argument([] { trapezoid_over(0, 4, Line2{Vec2(0, NAN), Vec2::UnitX()}, kLevel10); }) == "upper.point");
+  CHECK(rejected_argument([] { trapezoid_over(0, 4, kLevel2, Line2{Vec2(0, 10), Vec2(INFINITY, 0)}); }) == "lower.direction");
 }
 
 TEST_CASE("every assigned point lies inside its trapezoid, in one set only, and no point inside is left out", "[ALG-segment-points][property]") {

@@ -1,6 +1,7 @@
 // spec: ALG-sensor-pose-at-time
 // The pose of a mounted sensor at any time: the solution chosen for it (valid, or published) and EQ-2.13.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <rapidcheck/catch.h>
 
 #include "geometry/navigation_history.hpp"
@@ -44,6 +45,17 @@ TEST_CASE("bad navigation histories and times are rejected by name", "[ALG-senso
         "navigation[1].t_nav_s");
   CHECK(rejected_argument([] { NavigationHistory({moving_north_at(1, 0, 0)}, {0.5}); }) == "navigation[0].t_publish_s");
   CHECK(rejected_argument([] { NavigationHistory({moving_north_at(1, 0, 0)}, {1.0, 2.0}); }) == "navigation");
+  // Every field EQ-2.13 extrapolates from must be finite, in every solution, used or not.
+  const auto spoiled = [](auto spoil) {
+    NavigationSolution second = moving_north_at(2, 0, 0);
+    spoil(second);
+    return rejected_argument([&] { NavigationHistory({moving_north_at(1, 0, 0), second}); });
+  };
+  CHECK(spoiled([](NavigationSolution& n) { n.t_o_b_m.y() = NAN; }) == "navigation[1].t_o_b_m");
+  CHECK(spoiled([](NavigationSolution& n) { n.v_o_b_m_s.z() = INFINITY; }) == "navigation[1].v_o_b_m_s");
+  CHECK(spoiled([](NavigationSolution& n) { n.a_o_b_m_s2.x() = NAN; }) == "navigation[1].a_o_b_m_s2");
+  CHECK(spoiled([](NavigationSolution& n) { n.euler.theta_rad = NAN; }) == "navigation[1].theta_rad");
+  CHECK(spoiled([](NavigationSolution& n) { n.euler_rates.psi_rad_s = -INFINITY; }) == "navigation[1].psi_rate_rad_s");
   const NavigationHistory navigation({moving_north_at(1.0, 0, 0)}, {1.5});
   CHECK(rejected_argument([&] { navigation.transform_o_from_b_at(0.5); }) == "t_s");
   CHECK(rejected_argument([&] { navigation.transform_o_from_b_at(1.2, NavigationChoice::published_by); }) == "t_s");

@@ -3,9 +3,10 @@
 #include <cmath>
 #include <rapidcheck/catch.h>
 
+#include "support/rejection.hpp"
+#include "support/tolerances.hpp"
 #include "validation/cell_plane_cut.hpp"
 #include "validation/validation_trees.hpp"
-#include "support/tolerances.hpp"
 
 using namespace fovx;
 
@@ -41,6 +42,9 @@ TEST_CASE("a steep plane is no ground", "[ALG-validation-trees][analytic]") {
   CHECK_NOTHROW(ground_plane_cells(wall, CellColumns{0, 0, 0, 0}, 0.5));
   wall.normal = Vec3(1.0, 0.0, 0.5);
   CHECK_THROWS_WITH(ground_plane_cells(wall, CellColumns{0, 0, 0, 0}, 0.5), Catch::Contains("plane"));
+  Plane nowhere = horizontal_plane(0.0);
+  nowhere.centroid.x() = NAN;
+  CHECK(fovx::test::rejected_argument([&] { ground_plane_cells(nowhere, CellColumns{0, 0, 0, 0}, 0.5); }) == "plane.centroid");
 }
 
 TEST_CASE("every cell a tilted plane cuts in the columns is found", "[ALG-validation-trees][property]") {
