@@ -12,6 +12,10 @@ std::optional<LaserDistance> laser_distance_on_plane(const LaserTrapezoid& trape
   require_finite(p_c, "p_c");
   require_finite(trapezoid.u_min, "trapezoid.u_min");
   require_finite(trapezoid.u_max, "trapezoid.u_max");
+  require_finite(trapezoid.upper.point, "trapezoid.upper.point");
+  require_finite(trapezoid.upper.direction, "trapezoid.upper.direction");
+  require_finite(trapezoid.lower.point, "trapezoid.lower.point");
+  require_finite(trapezoid.lower.direction, "trapezoid.lower.direction");
   require_valid_plane(plane_c, "plane_c");
   const ImageProjection q = project_camera_frame_point(camera_at_pyramid_level(view.camera, 1), p_c);
   if (q.status == ProjectionStatus::behind_camera) return std::nullopt;

@@ -73,6 +73,10 @@ TEST_CASE("a trapezoid, plane or point that would give non-finite lengths is rej
   Plane tilted = wall_at(10);
   tilted.normal = Vec3(0, 1, -1);
   CHECK(rejected_argument([&] { laser_distance_on_plane(nan_end, wall_at(10), on_wall(160, 180), view()); }) == "trapezoid.u_max");
+  LaserTrapezoid nan_leg = horizontal_legs(100, 140);
+  nan_leg.lower.direction.y() = NAN;
+  CHECK(rejected_argument([&] { laser_distance_on_plane(nan_leg, wall_at(10), on_wall(160, 180), view()); }) ==
+        "trapezoid.lower.direction");
   CHECK(rejected_argument([&] { laser_distance_on_plane(horizontal_legs(100, 140), tilted, on_wall(160, 180), view()); }) ==
         "plane_c.normal");
   CHECK(rejected_argument([&] { laser_distance_on_plane(horizontal_legs(100, 140), wall_at(10), Vec3(0, NAN, 10), view()); }) ==
