@@ -48,6 +48,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 
 if(FOVX_FUZZ)
@@ -56,6 +57,7 @@ if(FOVX_FUZZ)
   return()
 endif()
 
+include(cmake/install.cmake)
 add_subdirectory(tools/bench)
 
 if(FOVX_BUILD_TESTS)

@@ -108,7 +108,11 @@ add_library(fovx
   trace/id_dossier.cpp
   trace/trace_site.cpp
 )
-target_include_directories(fovx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Installed, the headers keep their module folders under include/fovx/: a consumer writes
+# #include <fovx/sensors/camera_model.hpp>, and the headers' own "core/…" includes resolve in include/fovx.
+target_include_directories(fovx PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fovx>
+                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(fovx SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(fovx
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES} opencv_core opencv_imgproc
@@ -134,9 +138,16 @@ add_executable(fovx_cli
   cli/validate_command.cpp
   cli/trace_command.cpp
   cli/calibrate_command.cpp
+  cli/data_directory.cpp
   cli/fuse_command.cpp
   cli/fuse_pictures.cpp
 )
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
-target_compile_definitions(fovx_cli PRIVATE FOVX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fovx_cli PRIVATE FOVX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fovx_cli PRIVATE fovx fovx_options CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs)
+
+# The tool's data beside its folder (cli/data_directory.hpp): in the build tree, links to the checkout.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/fovx)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/fixtures/scenarios ${PROJECT_BINARY_DIR}/share/fovx/scenarios SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/share/fovx/source SYMBOLIC)
+set_target_properties(fovx_cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/src)

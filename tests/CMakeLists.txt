@@ -106,6 +106,8 @@ add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rep
 add_test(NAME edge_hits_smoke COMMAND fovx_bench_edge_hits --out ${CMAKE_CURRENT_BINARY_DIR}/edge_hits)
 add_test(NAME calibration_study_smoke COMMAND fovx_bench_calibration --runs 3 --min-views 6 --max-views 7
                                              --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_study)
+add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.sh ${PROJECT_BINARY_DIR}
+                                          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
 add_test(NAME vectors_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vectors/regenerate.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors_regenerate PROPERTIES SKIP_RETURN_CODE 77)
 # Every benchmark answers --help (CLI11) with exit status 0 and does no work.

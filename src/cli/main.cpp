@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/calibrate_command.hpp"
+#include "cli/data_directory.hpp"
 #include "cli/demo_command.hpp"
 #include "cli/edges_command.hpp"
 #include "cli/fuse_command.hpp"
@@ -110,6 +111,7 @@ int main(int argc, char** argv) {
   fovx::keep_freed_memory_for_reuse();
   CLI::App app{"fovx: reference implementation of Krause (2016), camera-extended field of view of a laser scanner"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("fovx ") + FOVX_VERSION);
 
   fovx::cli::DemoRequest demo_request;
   std::string demo_out = demo_request.out_dir.string();
@@ -133,9 +135,10 @@ int main(int argc, char** argv) {
   conform->add_option("--id", conform_id, "Run only the vectors of this spec ID");
 
   fovx::cli::TraceRequest trace_request;
-  std::string trace_root = FOVX_SOURCE_DIR, trace_html, trace_seed;
+  std::string trace_root = fovx::cli::default_trace_root().string(), trace_html, trace_seed;
   auto* trace = app.add_subcommand("trace", "Print the spec coverage table; fails when traceability is broken");
-  trace->add_option("--root", trace_root, "Project root holding spec/, src/, tests/, fixtures/")->capture_default_str();
+  trace->add_option("--root", trace_root, "Project root holding spec/, src/, tests/, fixtures/ (default: the checkout of a build tree)")
+      ->capture_default_str();
   trace->add_option("query", trace_request.query,
                     "An EQ- or ALG- ID, or an equation number as printed ((2.20), \\tag{4.13}, eq. 4.13): its dissertation "
                     "lines, spec entry, errata, functions, tests and vectors on one screen");
@@ -160,8 +163,10 @@ int main(int argc, char** argv) {
   int simulate_scans = 0, simulate_picture = 0;
   auto* simulate = app.add_subcommand("simulate", "Simulate a scenario into a dataset (docs/simulator.md, docs/dataset.md)");
   simulate->add_option("scenario", simulate_request.scenario,
-                       "Scenario name under fixtures/scenarios/ (meadow, calib-target, extent, …) or a scenario file")
+                       "Scenario name (meadow, calib-target, extent, …: a file NAME.json in --scenario-dir) or a scenario file")
       ->required();
+  simulate->add_option("--scenario-dir", simulate_request.scenario_dir, "Where scenario names are looked up")
+      ->default_str(fovx::cli::scenario_directory().string());
   simulate->add_option("-o,--output", simulate_request.output_dir, "Dataset directory to write")->required();
   auto* seed = simulate->add_option("--seed", simulate_seed, "Random seed (default: the scenario's)");
   auto* scans = simulate->add_option("--scans", simulate_scans, "Keep only the first K scans (or target views)")
@@ -273,6 +278,10 @@ int main(int argc, char** argv) {
     if (*conform) return run_conform(vector_files, conform_id);
     if (*edges) return fovx::cli::run_edges(edges_request, std::cout, std::cerr);
     if (*trace) {
+      if (trace_root.empty()) {
+        std::cerr << "fovx trace: give --root DIR, a checkout holding spec/, src/ and tests/ (an installed fovx has no sources to trace)\n";
+        return 2;
+      }
       trace_request.root = trace_root;
       trace_request.html_dir = trace_html;
       trace_request.seed = trace_seed;

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <unistd.h>
 
+#include "cli/data_directory.hpp"
 #include "dataset/dataset_reader.hpp"
 
 namespace fovx::cli {
@@ -52,7 +53,7 @@ int run_dataset_check(const std::string& directory, std::ostream& out, std::ostr
 }
 
 int run_simulate(const SimulateRequest& request, std::ostream& out, std::ostream& err) {
-  const fs::path file = sim::scenario_path(request.scenario, fs::path(FOVX_SOURCE_DIR) / "fixtures" / "scenarios");
+  const fs::path file = sim::scenario_path(request.scenario, request.scenario_dir.empty() ? scenario_directory() : request.scenario_dir);
   const auto started = std::chrono::steady_clock::now();
   const sim::Scenario scenario = sim::prepared_scenario(sim::load_scenario(file), request.options);
   const auto summary = sim::simulate_dataset(scenario, request.options, request.output_dir, terminal_progress(err));

@@ -1,6 +1,7 @@
 #pragma once
 // `fovx simulate SCENARIO -o DIR` and `fovx dataset check DIR`.
 
+#include <filesystem>
 #include <iosfwd>
 #include <string>
 
@@ -9,7 +10,8 @@
 namespace fovx::cli {
 
 struct SimulateRequest {
-  std::string scenario;   ///< a name under fixtures/scenarios/ or a path to a scenario file
+  std::string scenario;   ///< a name under scenario_dir or a path to a scenario file
+  std::filesystem::path scenario_dir;  ///< empty: the tool's own (cli/data_directory.hpp)
   std::string output_dir;
   sim::SimulationOptions options;
 };
