@@ -21,6 +21,10 @@ std::string number_text(double value) {
   return out.str();
 }
 
+std::string member_name(std::string_view argument, std::string_view member) {
+  return std::string(argument).append(member);
+}
+
 }  // namespace
 
 void require_finite(double value, std::string_view argument) {
@@ -60,6 +64,22 @@ void require_non_negative(double value, std::string_view argument) {
 void require_positive(double value, std::string_view argument) {
   require_finite(value, argument);
   if (value <= 0.0) fail(argument, "must be > 0 (got " + number_text(value) + ")");
+}
+
+void require_finite(double value, std::string_view argument, std::string_view member) {
+  if (!std::isfinite(value)) require_finite(value, member_name(argument, member));
+}
+
+void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument, std::string_view member) {
+  if (!value.allFinite()) require_finite(value, member_name(argument, member));
+}
+
+void require_in_range(double value, double lo, double hi, std::string_view argument, std::string_view member) {
+  if (!(value >= lo && value <= hi)) require_in_range(value, lo, hi, member_name(argument, member));
+}
+
+void require_positive(double value, std::string_view argument, std::string_view member) {
+  if (!(std::isfinite(value) && value > 0.0)) require_positive(value, member_name(argument, member));
 }
 
 void require_rotation(const Eigen::Matrix3d& R, std::string_view argument) {

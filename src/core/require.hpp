@@ -15,6 +15,13 @@ void require_in_open_range(double value, double lo, double hi, std::string_view 
 void require_non_negative(double value, std::string_view argument);
 void require_positive(double value, std::string_view argument);
 
+/// The same checks on a member of an argument, named argument + member ("plane" + ".normal"). The name
+/// is put together only when the check fails: these run in the fusion's per-point loops.
+void require_finite(double value, std::string_view argument, std::string_view member);
+void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument, std::string_view member);
+void require_in_range(double value, double lo, double hi, std::string_view argument, std::string_view member);
+void require_positive(double value, std::string_view argument, std::string_view member);
+
 /// Tolerance on max|RᵀR − I| for a matrix to count as a rotation (spec/conventions.md).
 inline constexpr double kRotationTolerance = 1e-8;
 

@@ -33,10 +33,9 @@ bool quadrilateral_contains(const std::array<PolygonCorner, 4>& corners, const V
 
 }  // namespace
 
-void require_valid_polygon_parameters(const PolygonParameters& parameters, const std::string& argument) {
-  require_in_range(parameters.grazing_angle_rad, 0.0, std::numbers::pi / 2, argument + ".grazing_angle_rad");
-  require_finite(parameters.max_range_m, argument + ".max_range_m");
-  require_positive(parameters.max_range_m, argument + ".max_range_m");
+void require_valid_polygon_parameters(const PolygonParameters& parameters, std::string_view argument) {
+  require_in_range(parameters.grazing_angle_rad, 0.0, std::numbers::pi / 2, argument, ".grazing_angle_rad");
+  require_positive(parameters.max_range_m, argument, ".max_range_m");
 }
 
 PolygonCorner corner_on_plane(const Vec2& q_ideal_px, const Vec3& ray_c, const Plane& plane, const PolygonParameters& parameters) {

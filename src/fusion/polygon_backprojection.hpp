@@ -17,7 +17,7 @@ struct PolygonParameters {
 
 /// Rejects θ_graze outside [0, π/2] and Z_max,F that is not positive and finite, naming
 /// argument.grazing_angle_rad or argument.max_range_m.
-void require_valid_polygon_parameters(const PolygonParameters& parameters, const std::string& argument);
+void require_valid_polygon_parameters(const PolygonParameters& parameters, std::string_view argument);
 
 enum class CornerStatus {
   valid,

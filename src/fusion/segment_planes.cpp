@@ -18,10 +18,12 @@ PlaneCondition plane_condition(const PrincipalComponents<3>& components, double 
   return PlaneCondition::defined;
 }
 
-void require_valid_plane(const Plane& plane, const std::string& argument) {
-  require_finite(plane.centroid, argument + ".centroid");
-  require_finite(plane.normal, argument + ".normal");
-  if (std::abs(plane.normal.norm() - 1.0) > 1e-9) throw InvalidArgument(argument + ".normal", "must be a unit vector");
+void require_valid_plane(const Plane& plane, std::string_view argument) {
+  require_finite(plane.centroid, argument, ".centroid");
+  require_finite(plane.normal, argument, ".normal");
+  if (std::abs(plane.normal.norm() - 1.0) > 1e-9) {
+    throw InvalidArgument(std::string(argument) + ".normal", "must be a unit vector");
+  }
 }
 
 Plane approximating_plane(const PrincipalComponents<3>& components) {

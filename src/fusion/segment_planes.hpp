@@ -4,6 +4,7 @@
 // normalised form, and how well the points fit it.
 
 #include <string>
+#include <string_view>
 
 #include "geometry/principal_components.hpp"
 #include "geometry/types.hpp"
@@ -36,7 +37,7 @@ struct Plane {
 
 /// Rejects a plane whose centroid is not finite or whose normal is not a unit vector (within 1e-9),
 /// naming argument.centroid or argument.normal: what is computed on it would not be finite.
-void require_valid_plane(const Plane& plane, const std::string& argument);
+void require_valid_plane(const Plane& plane, std::string_view argument);
 
 /// The plane of a point set in c from its principal components.
 /// spec: EQ-4.7

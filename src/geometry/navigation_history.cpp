@@ -14,20 +14,6 @@ std::string solution_field(std::size_t i, const char* field) {
   return "navigation[" + std::to_string(i) + "]." + field;
 }
 
-// Every solution is extrapolated from (EQ-2.13): a non-finite field would put non-finite poses, and
-// through them non-finite points, into the map.
-void require_finite_motion(const NavigationSolution& nav, std::size_t i) {
-  require_finite(nav.t_o_b_m, solution_field(i, "t_o_b_m"));
-  require_finite(nav.v_o_b_m_s, solution_field(i, "v_o_b_m_s"));
-  require_finite(nav.a_o_b_m_s2, solution_field(i, "a_o_b_m_s2"));
-  require_finite(nav.euler.phi_rad, solution_field(i, "phi_rad"));
-  require_finite(nav.euler.theta_rad, solution_field(i, "theta_rad"));
-  require_finite(nav.euler.psi_rad, solution_field(i, "psi_rad"));
-  require_finite(nav.euler_rates.phi_rad_s, solution_field(i, "phi_rate_rad_s"));
-  require_finite(nav.euler_rates.theta_rad_s, solution_field(i, "theta_rate_rad_s"));
-  require_finite(nav.euler_rates.psi_rad_s, solution_field(i, "psi_rate_rad_s"));
-}
-
 }  // namespace
 
 NavigationHistory::NavigationHistory(std::vector<NavigationSolution> solutions, std::vector<double> t_publish_s)
@@ -38,8 +24,9 @@ NavigationHistory::NavigationHistory(std::vector<NavigationSolution> solutions, 
   }
   for (std::size_t i = 0; i < solutions_.size(); ++i) {
     const double t = solutions_[i].t_nav_s;
-    require_finite(t, solution_field(i, "t_nav_s"));
-    require_finite_motion(solutions_[i], i);
+    // Every solution is extrapolated from (EQ-2.13): a non-finite field would put non-finite poses, and
+    // through them non-finite points, into the map.
+    require_finite_navigation(solutions_[i], solution_field(i, ""));
     if (i > 0 && t <= solutions_[i - 1].t_nav_s) {
       throw InvalidArgument(solution_field(i, "t_nav_s"), "validity times must be strictly increasing");
     }

@@ -9,22 +9,18 @@
 #include "geometry/rotation.hpp"
 
 namespace fovx {
-namespace {
-
-void require_finite_navigation(const NavigationSolution& nav) {
-  require_finite(nav.t_nav_s, "t_nav_s");
-  require_finite(nav.t_o_b_m, "t_o_b_m");
-  require_finite(nav.v_o_b_m_s, "v_o_b_m_s");
-  require_finite(nav.a_o_b_m_s2, "a_o_b_m_s2");
-  require_finite(nav.euler.phi_rad, "phi_rad");
-  require_finite(nav.euler.theta_rad, "theta_rad");
-  require_finite(nav.euler.psi_rad, "psi_rad");
-  require_finite(nav.euler_rates.phi_rad_s, "phi_rate_rad_s");
-  require_finite(nav.euler_rates.theta_rad_s, "theta_rate_rad_s");
-  require_finite(nav.euler_rates.psi_rad_s, "psi_rate_rad_s");
+void require_finite_navigation(const NavigationSolution& nav, std::string_view prefix) {
+  require_finite(nav.t_nav_s, prefix, "t_nav_s");
+  require_finite(nav.t_o_b_m, prefix, "t_o_b_m");
+  require_finite(nav.v_o_b_m_s, prefix, "v_o_b_m_s");
+  require_finite(nav.a_o_b_m_s2, prefix, "a_o_b_m_s2");
+  require_finite(nav.euler.phi_rad, prefix, "phi_rad");
+  require_finite(nav.euler.theta_rad, prefix, "theta_rad");
+  require_finite(nav.euler.psi_rad, prefix, "psi_rad");
+  require_finite(nav.euler_rates.phi_rad_s, prefix, "phi_rate_rad_s");
+  require_finite(nav.euler_rates.theta_rad_s, prefix, "theta_rate_rad_s");
+  require_finite(nav.euler_rates.psi_rad_s, prefix, "psi_rate_rad_s");
 }
-
-}  // namespace
 
 PoseAtTime pose_extrapolated(const NavigationSolution& nav, double t_s) {
   require_finite_navigation(nav);

@@ -2,6 +2,8 @@
 // spec: EQ-2.13, ALG-attitude-body-rates (spec/2.2-frames.md)
 // The navigation filter's solution is valid at t_nav and is used for a measurement at t_s ≥ t_nav.
 
+#include <string_view>
+
 #include "geometry/types.hpp"
 
 namespace fovx {
@@ -21,6 +23,11 @@ struct PoseAtTime {
   Vec3 t_o_b_m = Vec3::Zero();
   EulerAngles euler;
 };
+
+/// Rejects a solution with a non-finite field that eq. 2.13 reads, naming prefix + the field
+/// ("navigation[3].v_o_b_m_s" for prefix "navigation[3]."); the name is built only on failure.
+/// spec: EQ-2.13
+void require_finite_navigation(const NavigationSolution& nav, std::string_view prefix = {});
 
 /// Eq. 2.13: position to second order, Euler angles to first order in Δt = t_s − t_nav ≥ 0.
 /// spec: EQ-2.13
