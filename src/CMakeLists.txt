@@ -9,6 +9,7 @@ add_library(fovx
   geometry/navigation_history.cpp
   geometry/motion_compensation.cpp
   geometry/local_frame.cpp
+  geometry/ros_frames.cpp
   geometry/principal_components.cpp
   core/random.cpp
   core/file_error.cpp
@@ -67,6 +68,7 @@ add_library(fovx
   calibration/synthetic_views.cpp
   calibration/leg_pairing.cpp
   calibration/calibration_errors.cpp
+  calibration/parameter_uncertainty.cpp
   fusion/edge_pixels.cpp
   fusion/pseudo_measurements.cpp
   fusion/line_subsets.cpp
@@ -138,6 +140,7 @@ add_executable(fovx_cli
   cli/validate_command.cpp
   cli/trace_command.cpp
   cli/calibrate_command.cpp
+  cli/calibration_formats.cpp
   cli/data_directory.cpp
   cli/fuse_command.cpp
   cli/fuse_pictures.cpp

@@ -3,6 +3,7 @@ include(Catch)
 add_executable(fovx_tests
   test_main.cpp
   geometry/rotation_test.cpp
+  geometry/ros_frames_test.cpp
   geometry/printed_forms_test.cpp
   geometry/rigid_transform_test.cpp
   geometry/pose_extrapolation_test.cpp
@@ -41,6 +42,7 @@ add_executable(fovx_tests
   calibration/dataset_calibration_test.cpp
   calibration/leg_pairing_test.cpp
   calibration/calibration_errors_test.cpp
+  calibration/parameter_uncertainty_test.cpp
   fusion/edge_pixels_test.cpp
   fusion/pseudo_measurements_test.cpp
   fusion/line_subsets_test.cpp
@@ -106,6 +108,8 @@ add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/rep
 add_test(NAME edge_hits_smoke COMMAND fovx_bench_edge_hits --out ${CMAKE_CURRENT_BINARY_DIR}/edge_hits)
 add_test(NAME calibration_study_smoke COMMAND fovx_bench_calibration --runs 3 --min-views 6 --max-views 7
                                              --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_study)
+add_test(NAME calibrate_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_formats.sh $<TARGET_FILE:fovx_cli>
+                                           ${CMAKE_CURRENT_BINARY_DIR}/calibrate_formats)
 add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.sh ${PROJECT_BINARY_DIR}
                                           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
 add_test(NAME vectors_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vectors/regenerate.sh ${PROJECT_SOURCE_DIR})

@@ -12,8 +12,6 @@
 namespace fovx {
 namespace {
 
-constexpr int kMinViews = 6;
-
 Vec2 projected_px(const Mat3& K, const Mat4& T_c_from_l, const Vec3& p_l, bool& behind) {
   const Vec3 p_c = T_c_from_l.topLeftCorner<3, 3>() * p_l + T_c_from_l.topRightCorner<3, 1>();
   behind = behind || !(p_c.z() > 1e-9);
@@ -79,6 +77,13 @@ Eigen::Matrix<double, 6, 1> rotation_vector_from_transform(const Mat4& T) {
   return x;
 }
 
+void require_enough_calibration_views(const std::vector<CalibrationView>& views) {
+  if (static_cast<int>(views.size()) < kMinCalibrationViews) {
+    throw InvalidArgument("views", "needs at least " + std::to_string(kMinCalibrationViews) +
+                                       " views for six unknowns, got " + std::to_string(views.size()));
+  }
+}
+
 double calibration_cost_printed(const std::vector<CalibrationView>& views, const Mat3& K, const Mat4& T_c_from_l) {
   require_views(views, K);
   require_rigid_transform(T_c_from_l, "T_c_from_l");
@@ -108,10 +113,7 @@ Eigen::VectorXd calibration_residuals(const std::vector<CalibrationView>& views,
 
 CalibrationResult solve_extrinsics(const std::vector<CalibrationView>& views, const Mat3& K, const Mat4& initial,
                                    const CalibrationSolverOptions& options) {
-  if (static_cast<int>(views.size()) < kMinViews) {
-    throw InvalidArgument("views", "needs at least " + std::to_string(kMinViews) + " views for six unknowns, got " +
-                                       std::to_string(views.size()));
-  }
+  require_enough_calibration_views(views);
   require_views(views, K);
   Residuals functor{&views, &K};
   Eigen::NumericalDiff<Residuals> numerical(functor);

@@ -33,6 +33,12 @@ Mat4 transform_from_rotation_vector(const Eigen::Matrix<double, 6, 1>& x);
 /// The inverse of transform_from_rotation_vector (|ω| ≤ π).
 Eigen::Matrix<double, 6, 1> rotation_vector_from_transform(const Mat4& T_c_from_l);
 
+/// Six unknowns need at least six views (two residuals each, §3.1.2).
+inline constexpr int kMinCalibrationViews = 6;
+
+/// Rejects fewer than kMinCalibrationViews views, naming views.
+void require_enough_calibration_views(const std::vector<CalibrationView>& views);
+
 struct CalibrationResult {
   Mat4 T_c_from_l = Mat4::Identity();
   double cost = 0.0;                ///< Σ r² at the solution, px²

@@ -9,8 +9,10 @@
 #include <ostream>
 
 #include "calibration/calibration_errors.hpp"
+#include "cli/calibration_formats.hpp"
 #include "cli/output_files.hpp"
 #include "calibration/dataset_calibration.hpp"
+#include "core/atomic_file.hpp"
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
@@ -53,6 +55,10 @@ void write_overlay(const cv::Mat& grey, const CalibrationPair& pair, const datas
 }  // namespace
 
 int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostream& err) {
+  const fs::path json_file =
+      request.output_json.empty() ? fs::path(request.dataset_dir) / "calibration.json" : fs::path(request.output_json);
+  const fs::path yaml_file = fs::path(json_file).replace_extension(".yaml");
+  check_output_paths({json_file, yaml_file});
   const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx calibrate", request.damaged_rows, err);
   if (data.scans.empty() || data.frames.empty()) {
     err << "fovx calibrate: " << request.dataset_dir << ": needs laser scans and camera frames\n";
@@ -113,10 +119,21 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
                                      {"eps_phi_deg", found.rotation_deg}};
   }
   out.unsetf(std::ios::floatfield);
-  const fs::path json_file =
-      request.output_json.empty() ? fs::path(request.dataset_dir) / "calibration.json" : fs::path(request.output_json);
+  std::vector<CalibrationView> views;
+  for (const auto& pair : calibration.pairs) {
+    if (pair.view) views.push_back(*pair.view);
+  }
+  const CalibrationReport report{r.T_c_from_l, calibration_uncertainty(views, data.manifest.camera.camera_matrix(), r.T_c_from_l),
+                                 r.rms_residual_px, used};
+  result.update(calibration_forms_json(report));
+  const auto& sigma = report.uncertainty;
+  out << std::setprecision(3) << "standard deviations: rotation vector (" << sigma.sigma_rotation_vector_rad.transpose() * 180 / M_PI
+      << ") deg, translation (" << sigma.sigma_translation_m.transpose() << ") m\n";
+  out.unsetf(std::ios::floatfield);
+  out << "ROS: " << result["ros"]["static_transform_publisher"].get<std::string>() << "\n";
   write_json(json_file, result);
-  out << "wrote " << json_file.string() << "\n";
+  write_file_atomically(yaml_file, calibration_yaml(report));
+  out << "wrote " << json_file.string() << " and " << yaml_file.string() << " (cv::FileStorage)\n";
   if (!request.overlays_dir.empty()) {
     fs::create_directories(request.overlays_dir);
     for (const auto& pair : calibration.pairs) {

@@ -6,6 +6,7 @@
 #include "calibration/laser_target.hpp"
 #include "calibration/leg_pairing.hpp"
 #include "calibration/line_features.hpp"
+#include "calibration/parameter_uncertainty.hpp"
 #include "conformance/registry.hpp"
 
 namespace fovx::conformance {
@@ -57,6 +58,14 @@ json solver_eval(Inputs& in) {
   return json{{"T_c_from_l", to_json(r.T_c_from_l)}, {"cost", r.cost}};
 }
 
+json uncertainty_eval(Inputs& in) {
+  const Mat3 K = in.mat3("K");
+  const Mat4 T = in.mat4("T_c_from_l");
+  const CalibrationUncertainty u = calibration_uncertainty(views_from(in), K, T);
+  return json{{"sigma_rotation_vector_rad", to_json(u.sigma_rotation_vector_rad)},
+              {"sigma_translation_m", to_json(u.sigma_translation_m)}};
+}
+
 json laser_target_eval(Inputs& in) {
   TargetScan scan{in.numbers("ranges_m"), in.numbers("intensities"), in.number("first_beam_angle_rad"),
                   in.number("angular_step_rad")};
@@ -105,6 +114,7 @@ std::vector<Evaluator> calibration_evaluators() {
       {"EQ-3.3", eq_3_3},
       {"ALG-regression-line", regression_line_eval},
       {"ALG-calibration-solver", solver_eval},
+      {"ALG-calibration-uncertainty", uncertainty_eval},
       {"ALG-target-laser-features", laser_target_eval},
       {"ALG-target-image-corners", image_corners_eval},
       {"ALG-leg-pairing", leg_pairing_eval},

@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Conformance vectors for spec/3.1-calibration.md: EQ-3.1, EQ-3.2, EQ-3.3, ALG-regression-line,
-ALG-calibration-solver, ALG-leg-pairing, ALG-calibration-errors, ALG-target-laser-features and
+ALG-calibration-solver, ALG-calibration-uncertainty, ALG-leg-pairing, ALG-calibration-errors, ALG-target-laser-features and
 ALG-target-image-corners.
 
 Computed independently of fovx: numpy for the distances (2D cross products), the projection and the
 cost; numpy's SVD for the regression line; scipy.optimize.least_squares (MINPACK's LM through scipy)
-on the same signed residuals for the solver, with target views generated here in numpy; the leg
+on the same signed residuals for the solver, with target views generated here in numpy; numpy central
+differences of those residuals for the solver's standard deviations; the leg
 pairing's rule and the laser rules transcribed in numpy; scipy's Euler angles for the error measures;
 targets drawn with known corners by OpenCV's Python bindings.
 
@@ -119,11 +120,17 @@ def solve(views, x0):
     return transform(fit.x[:3], fit.x[3:]), float(fit.cost * 2)
 
 
-for count, noise_px in ((8, 0.0), (12, 0.0), (15, 0.5)):
+def noisy_views(count, noise_px):
+    """count views of the truth, every corner moved by normal noise of noise_px in u and v."""
     views = [view(truth) for _ in range(count)]
     for v in views:
         for corner in "abc":
             v[corner] = (np.array(v[corner]) + rng.normal(0, noise_px, 2)).tolist()
+    return views
+
+
+for count, noise_px in ((8, 0.0), (12, 0.0), (15, 0.5)):
+    views = noisy_views(count, noise_px)
     T, cost = solve(views, np.zeros(6))
     vectors.emit("ALG-calibration-solver", {"K": K.tolist(), "initial": np.eye(4).tolist(), "views": views},
                  {"T_c_from_l": T.tolist(), "cost": cost},
@@ -357,10 +364,36 @@ vectors.emit("ALG-principal-components", {"points": collinear},
      note="ERR-4.5: a single scan's points on a plane are collinear; the scatter matrix is singular")
 vectors.emit("ALG-principal-components", {"points": []}, error="points")
 
+# ALG-calibration-uncertainty: Σ = s²(JᵀJ)⁻¹ at scipy's solution, J by numpy central differences.
+def uncertainty(views, T):
+    x0 = np.concatenate([Rotation.from_matrix(T[:3, :3]).as_rotvec(), T[:3, 3]])
+    r = residuals(T, views)
+    J = np.empty((len(r), 6))
+    for k in range(6):
+        step = np.zeros(6)
+        step[k] = 1e-6
+        J[:, k] = (residuals(transform(x0[:3] + step[:3], x0[3:] + step[3:]), views)
+                   - residuals(transform(x0[:3] - step[:3], x0[3:] - step[3:]), views)) / 2e-6
+    sigma = np.sqrt(np.diag(r @ r / (len(r) - 6) * np.linalg.inv(J.T @ J)))
+    return sigma[:3].tolist(), sigma[3:].tolist()
+
+
+for count, noise_px in ((10, 0.5), (15, 1.0), (20, 0.3)):
+    views = noisy_views(count, noise_px)
+    T, _ = solve(views, np.zeros(6))
+    omega, t = uncertainty(views, T)
+    vectors.emit("ALG-calibration-uncertainty", {"K": K.tolist(), "T_c_from_l": T.tolist(), "views": views},
+                 {"sigma_rotation_vector_rad": omega, "sigma_translation_m": t},
+                 {"abs": 1e-12, "rel": 1e-6, "why": "two central-difference Jacobians (step 1e-6) of the same residuals"},
+                 note=f"{noise_px} px corner noise, {count} views")
+vectors.emit("ALG-calibration-uncertainty", {"K": K.tolist(), "T_c_from_l": truth.tolist(),
+                                             "views": [view(truth) for _ in range(5)]}, error="views")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/calibration_3_1.py: numpy distances and projections, "
               "numpy's eigh for the principal components, "
-              "numpy's SVD for the regression line, scipy.optimize.least_squares (method lm) for the solver, "
+              "numpy's SVD for the regression line, scipy.optimize.least_squares (method lm) for the solver and numpy central "
+              "differences for its standard deviations, "
               "the spec's laser and leg-pairing rules transcribed in numpy, scipy's Euler angles for the error "
               "measures, and targets drawn with known corners by OpenCV's Python "
               "bindings",
