@@ -46,6 +46,7 @@ add_library(fovx
   map/map_measures.cpp
   map/leaf_comparison.cpp
   map/map_view.cpp
+  map/enu_tree.cpp
   map/bt_file_check.cpp
   dataset/dataset_writer.cpp
   dataset/dataset_reader.cpp

@@ -26,6 +26,7 @@ add_executable(fovx_tests
   edges/canny_test.cpp
   edges/concavity_test.cpp
   map/occupancy_test.cpp
+  map/enu_tree_test.cpp
   map/integration_test.cpp
   map/free_marking_test.cpp
   map/free_marking_approaches_test.cpp

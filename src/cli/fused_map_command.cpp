@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
-void write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::path& png) {
-  write_map(map, bt);
+void write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::path& png, MapFrame frame) {
+  write_map(map, bt, frame);
   write_view(map, png);
 }
 
@@ -31,12 +31,14 @@ void write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::pat
 // OT_F adds as _added.png.
 struct MapFiles {
   fs::path fused_bt, laser_bt, added_png, json;
+  MapFrame frame;
 
-  explicit MapFiles(const fs::path& bt)
+  MapFiles(const fs::path& bt, MapFrame map_frame)
       : fused_bt(bt),
         laser_bt(fs::path(bt).replace_extension().string() + "_laser" + bt.extension().string()),
         added_png(fs::path(bt).replace_extension().string() + "_added.png"),
-        json(fs::path(bt).replace_extension(".json")) {}
+        json(fs::path(bt).replace_extension(".json")),
+        frame(map_frame) {}
 
   std::vector<fs::path> all() const {
     return {fused_bt, fs::path(fused_bt).replace_extension(".png"), laser_bt, fs::path(laser_bt).replace_extension(".png"), added_png, json};
@@ -46,8 +48,8 @@ struct MapFiles {
 // The maps and their views; returns the count of cells occupied only in OT_F.
 long long write_maps_and_views(const octomap::OcTree& fused, const octomap::OcTree& laser_only, const MapFiles& files) {
   if (files.fused_bt.has_parent_path()) fs::create_directories(files.fused_bt.parent_path());
-  write_checked(fused, files.fused_bt, fs::path(files.fused_bt).replace_extension(".png"));
-  write_checked(laser_only, files.laser_bt, fs::path(files.laser_bt).replace_extension(".png"));
+  write_checked(fused, files.fused_bt, fs::path(files.fused_bt).replace_extension(".png"), files.frame);
+  write_checked(laser_only, files.laser_bt, fs::path(files.laser_bt).replace_extension(".png"), files.frame);
   const auto added = occupied_only_in(fused, laser_only);
   write_view(*added, files.added_png);
   return leaf_counts(*added).occupied;
@@ -59,7 +61,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 
 int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const FusionRequest& fusion = *request.fusion;
-  const MapFiles files(request.output_bt);
+  const MapFiles files(request.output_bt, request.frame);
   check_output_paths(files.all());
   const std::unique_ptr<FusionSetup> setup = fusion_setup(request, "fovx map", err);
   const dataset::Dataset& data = setup->data;
@@ -89,6 +91,7 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
   json summary{{"dataset", request.dataset_dir},
                {"approach", approach_json(request.approach)},
                {"resolution_m", request.resolution_m},
+               {"map_frame", map_frame_description(request.frame)},
                {"clamping", request.clamping},
                {"fusion", fusion_json(fusion, model, s)},
                {"scans", fused.statistics().scans},

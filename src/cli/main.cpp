@@ -203,6 +203,8 @@ int main(int argc, char** argv) {
   fovx::cli::FusionRequest fusion_request;
   map->add_flag("--fusion", map_fusion, "The fused map OT_F of §4.5: laser and approximated points (MAP_laser.bt beside it)");
   add_fusion_options(*map, fusion_request, "--fusion: ");
+  bool map_enu = false;
+  map->add_flag("--enu", map_enu, "Write the map files in ENU (x east, y north, z up) for z-up tools such as octovis; default o (NED)");
   map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
   add_skip_bad_rows(*map, map_request.damaged_rows);
 
@@ -256,6 +258,7 @@ int main(int argc, char** argv) {
   }
   validate_request.out_dir = validate_out;
   map_request.clamping = !map_no_clamping;
+  if (map_enu) map_request.frame = fovx::cli::MapFrame::enu;
   if (map_fusion) map_request.fusion = fusion_request;
   demo_request.out_dir = demo_out;
   if (*demo_short) demo_request.scans = demo_scans;

@@ -86,12 +86,13 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   }
 
   if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
-  write_map(*map, bt);
+  write_map(*map, bt, request.frame);
   const LeafCounts leaves = leaf_counts(*map);
   nlohmann::ordered_json summary{
       {"dataset", request.dataset_dir},
       {"approach", approach_json(request.approach)},
       {"resolution_m", request.resolution_m},
+      {"map_frame", map_frame_description(request.frame)},
       {"clamping", request.clamping},
       {"scans", mapper.statistics().scans},
       {"rays", mapper.statistics().rays},

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/dataset_input.hpp"
+#include "cli/map_outputs.hpp"
 #include "map/free_marking_approaches.hpp"
 
 namespace fovx::cli {
@@ -27,6 +28,7 @@ struct MapRequest {
   bool clamping = true;
   std::optional<FusionRequest> fusion;
   DamagedRows damaged_rows = DamagedRows::refuse;  ///< --skip-bad-rows
+  MapFrame frame = MapFrame::ned;                  ///< --enu
 };
 
 /// The approach of --preset, or of --integration with its parameters (the defaults of A3, B4 and C4).

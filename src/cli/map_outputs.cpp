@@ -8,6 +8,7 @@
 #include "core/atomic_file.hpp"
 #include "core/file_error.hpp"
 #include "core/stderr_silenced.hpp"
+#include "map/enu_tree.hpp"
 #include "map/map_measures.hpp"
 #include "map/map_view.hpp"
 
@@ -30,12 +31,19 @@ nlohmann::ordered_json approach_json(const ApproachConfig& a) {
   return j;
 }
 
-void write_map(const octomap::OcTree& map, const std::filesystem::path& file) {
+std::string map_frame_description(MapFrame frame) {
+  return frame == MapFrame::enu ? "ENU: x east, y north, z up (metres from the origin of o)"
+                                : "o (NED): x north, y east, z down";
+}
+
+void write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame) {
+  const std::unique_ptr<octomap::OcTree> enu = frame == MapFrame::enu ? tree_in_enu(map) : nullptr;
+  const octomap::OcTree& written = enu ? *enu : map;
   std::ostringstream bytes;
   bool encoded = false;
   {
     const StderrSilenced quiet;
-    encoded = file.extension() == ".ot" ? map.write(bytes) : map.writeBinaryConst(bytes);
+    encoded = file.extension() == ".ot" ? written.write(bytes) : written.writeBinaryConst(bytes);
   }
   if (!encoded) throw FileError(file, 0, "", "cannot be written: OctoMap could not encode the map");
   write_file_atomically(file, bytes.str());

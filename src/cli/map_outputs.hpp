@@ -3,6 +3,7 @@
 // the parts of its JSON summary that describe one tree.
 
 #include <filesystem>
+#include <string>
 #include <nlohmann/json.hpp>
 #include <octomap/OcTree.h>
 
@@ -17,9 +18,16 @@ double peak_rss_mib();
 
 nlohmann::ordered_json approach_json(const ApproachConfig& approach);
 
-/// Writes .ot (every node's log-odds, OctoMap's full format) or .bt (each leaf's state), atomically; a
-/// FileError naming the file on failure.
-void write_map(const octomap::OcTree& map, const std::filesystem::path& file);
+/// The frame a map file is written in: o itself (NED), or ENU for z-up tools such as octovis and RViz
+/// (map/enu_tree.hpp). Views and summaries stay in o.
+enum class MapFrame { ned, enu };
+
+/// The summary's "map_frame": what the file's x, y and z are.
+std::string map_frame_description(MapFrame frame);
+
+/// Writes .ot (every node's log-odds, OctoMap's full format) or .bt (each leaf's state) in frame,
+/// atomically; a FileError naming the file on failure.
+void write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame = MapFrame::ned);
 
 /// Writes occupancy_views of the map as PNG, atomically; a FileError naming the file on failure.
 void write_view(const octomap::OcTree& map, const std::filesystem::path& png);

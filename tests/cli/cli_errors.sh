@@ -97,6 +97,16 @@ if [ $? -ne 0 ] || [[ "$skipped" != *"1 problem; skipped 1 row, using the rest (
   echo "FAIL: map --skip-bad-rows: $skipped"; failures=$((failures + 1))
 fi
 
+# --enu writes the same tree turned to z up (every node moved, none added): as many bytes, other bytes.
+cases=$((cases + 1))
+"$fovx" map "$tmp/meadow" -o "$tmp/enu.bt" --skip-bad-rows --enu > /dev/null 2>&1
+if ! grep -q '"map_frame": "ENU: x east, y north, z up' "$tmp/enu.json" || ! grep -q '"map_frame": "o (NED)' "$tmp/damaged.json" ||
+   [ "$(stat -c %s "$tmp/enu.bt")" != "$(stat -c %s "$tmp/damaged.bt")" ] || cmp -s "$tmp/enu.bt" "$tmp/damaged.bt"; then
+  echo "FAIL: map --enu"; failures=$((failures + 1))
+else
+  echo "ok: map --enu writes the map turned to ENU and says so"
+fi
+
 expect_failure "map: an unknown preset" "argument 'preset': 'D7' is none of plain" "" map "$tmp/sim" -o "$tmp/m.bt" --preset D7
 expect_failure "map: a negative tolerance" "argument 'th_free': must be ≥ 0" "" map "$tmp/sim" -o "$tmp/m.bt" --integration C --th-free -1
 expect_failure "map: no dataset" "give a dataset directory" "" map -o "$tmp/m.bt"
