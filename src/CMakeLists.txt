@@ -135,6 +135,7 @@ add_executable(fovx_cli
   cli/map_command.cpp
   cli/map_outputs.cpp
   cli/output_files.cpp
+  cli/progress_report.cpp
   cli/fusion_setup.cpp
   cli/dataset_input.cpp
   cli/fused_map_command.cpp

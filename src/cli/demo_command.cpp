@@ -19,12 +19,14 @@ int simulate_scenario(const DemoRequest& request, const std::string& scenario, c
   simulate.output_dir = dataset;
   simulate.options.max_scans = request.scans;
   simulate.options.picture_frame = request.scans ? 0 : picture_frame;
+  simulate.quiet = request.quiet;
   return run_simulate(simulate, out, err);
 }
 
 // The validation with the defaults of fovx validate.
-ValidateRequest validate_request(const std::string& dataset, const std::filesystem::path& out_dir) {
+ValidateRequest validate_request(const std::string& dataset, const std::filesystem::path& out_dir, bool quiet) {
   ValidateRequest v;
+  v.quiet = quiet;
   v.dataset_dir = dataset;
   v.out_dir = out_dir;
   return v;
@@ -35,6 +37,7 @@ int map_laser_only(const DemoRequest& request, const std::string& dataset, std::
     out << "\n";
     MapRequest map;
     map.dataset_dir = dataset;
+    map.quiet = request.quiet;
     map.output_bt = (request.out_dir / ("meadow_" + std::string(preset) + ".bt")).string();
     map.approach = approach_preset(preset);
     if (const int status = run_map(map, out, err); status != 0) return status;
@@ -59,14 +62,15 @@ int run_demo(const DemoRequest& request, std::ostream& out, std::ostream& err) {
   fuse.dataset_dir = dataset;
   fuse.output_dir = o.fuse_dir.string();
   fuse.frame = o.fused_frame;
+  fuse.quiet = request.quiet;
   if (const int status = run_fuse(fuse, out, err); status != 0) return status;
   out << "\n";
-  const int validated = run_validate(validate_request(dataset, o.validation), out, err);
+  const int validated = run_validate(validate_request(dataset, o.validation, request.quiet), out, err);
   if (validated > 1) return validated;
   out << "\nThe second scenario, with structure above and below the scan plane:\n";
   if (const int status = simulate_scenario(request, "facade", o.second_dataset.string(), 120, out, err); status != 0) return status;
   out << "\n";
-  const int second = run_validate(validate_request(o.second_dataset.string(), o.second_validation), out, err);
+  const int second = run_validate(validate_request(o.second_dataset.string(), o.second_validation, request.quiet), out, err);
   if (second > 1) return second;
   const auto report = write_demo_report(o);
   out << "\nThe report: " << report.string() << " (self-contained; open it in a browser).\n"

@@ -11,6 +11,7 @@ namespace fovx::cli {
 struct DemoRequest {
   std::filesystem::path out_dir = "fovx-demo";
   std::optional<int> scans;  ///< a shorter flight (the tests use one)
+  bool quiet = false;        ///< no progress on stderr (--quiet), for every step
 };
 
 /// Runs the demo, writes into out_dir and reports on out; returns the exit code.

@@ -13,6 +13,7 @@
 
 #include "cli/fuse_pictures.hpp"
 #include "cli/output_files.hpp"
+#include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
@@ -275,13 +276,14 @@ int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> pic
   csv << "frame,t_c_s,status,coverage,beyond_laser,against_sky,error_median_m,error_p90_m,within_0_25_m,within_0_5_m\n";
   DatasetTotals totals;
   const int frames = static_cast<int>(f.data.frames.size());
+  ProgressReport progress(err, "fovx fuse", request.quiet);
   for (int k = 0; k < frames; ++k) {
     const FrameResult r = fused_frame(f, f.data.frames[static_cast<std::size_t>(k)]);
     jsonl << frame_record_json(r).dump() << "\n";
     write_truth_row(csv, r);
     add_to(totals, r);
     if (picture_frame && *picture_frame == k) write_frame_details(r, dir, f.inputs.snapshot.polygon.max_range_m, out);
-    if ((k + 1) % 50 == 0 || k + 1 == frames) err << "fovx fuse: " << k + 1 << "/" << frames << " frames\n";
+    progress("frames", k + 1, frames);
   }
   close_checked(jsonl, dir / "frames.jsonl");
   close_checked(csv, dir / "truth_comparison.csv");

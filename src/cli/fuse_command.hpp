@@ -17,6 +17,7 @@ struct FuseRequest {
   std::optional<double> time_s;  ///< … or for the frame nearest this exposure time
   bool all = false;              ///< a record and the truth comparison for every frame
   int scans = 9;                 ///< n_buf
+  bool quiet = false;            ///< no progress on stderr (--quiet)
 };
 
 /// Runs the fusion, writes into output_dir and reports on out (progress and problems on err); returns the

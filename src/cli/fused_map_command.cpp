@@ -10,6 +10,7 @@
 #include "cli/fusion_setup.hpp"
 #include "cli/map_outputs.hpp"
 #include "cli/output_files.hpp"
+#include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
 #include "fusion/dataset_fusion.hpp"
 #include "map/leaf_comparison.hpp"
@@ -77,9 +78,9 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
 
   FreeMarkingMapper fused(request.resolution_m, request.approach, setup->laser, request.clamping);
   int done = 0;
+  ProgressReport report(err, "fovx map", request.quiet);
   const auto progress = [&](const dataset::CameraFrame&, const ExposureSnapshot&, const SnapshotRays&, const OccupancyMap&) {
-    ++done;
-    if (done % 50 == 0 || done == frames) err << "fovx map: " << done << "/" << frames << " frames fused\n";
+    report("frames fused", ++done, frames);
   };
   const FusedMapStatistics s = fuse_dataset_into_map(setup->inputs(), setup->setting(), frame_image, fused, FusionObservers{progress, {}});
 

@@ -105,6 +105,11 @@ void add_skip_bad_rows(CLI::App& command, fovx::cli::DamagedRows& rows) {
       "Use a dataset whose check reports problems: skip the bad rows (each named with file and line) and count them");
 }
 
+// Long commands report progress on stderr (cli/progress_report.hpp) unless asked not to.
+void add_quiet(CLI::App& command, bool& quiet) {
+  command.add_flag("-q,--quiet", quiet, "No progress on stderr (results and problems are still reported)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -119,6 +124,7 @@ int main(int argc, char** argv) {
   auto* demo = app.add_subcommand("demo", "The main job on the default scenario: simulate the meadow, map it with C(4)");
   demo->add_option("--out", demo_out, "Directory for the dataset, maps and pictures")->capture_default_str();
   auto* demo_short = demo->add_option("--scans", demo_scans, "Only the first K scans (a quick run)")->check(CLI::PositiveNumber);
+  add_quiet(*demo, demo_request.quiet);
 
   std::string eval_id;
   bool eval_list = false;
@@ -175,6 +181,7 @@ int main(int argc, char** argv) {
                                        "Also write pictures/: this frame with its scan, and a top view")
                       ->check(CLI::NonNegativeNumber);
   simulate->add_option("--threads", simulate_request.options.threads, "Worker threads (default: all cores)");
+  add_quiet(*simulate, simulate_request.quiet);
 
   std::string dataset_dir;
   auto* dataset = app.add_subcommand("dataset", "Work with datasets (docs/dataset.md)");
@@ -207,6 +214,7 @@ int main(int argc, char** argv) {
   map->add_flag("--enu", map_enu, "Write the map files in ENU (x east, y north, z up) for z-up tools such as octovis; default o (NED)");
   map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
   add_skip_bad_rows(*map, map_request.damaged_rows);
+  add_quiet(*map, map_request.quiet);
 
   fovx::cli::CalibrateRequest calibrate_request;
   auto* calibrate = app.add_subcommand("calibrate", "Camera-laser calibration of a calibration dataset (§3.1)");
@@ -233,6 +241,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   add_skip_bad_rows(*fuse, fuse_request.damaged_rows);
+  add_quiet(*fuse, fuse_request.quiet);
 
   fovx::cli::ValidateRequest validate_request;
   std::string validate_out;
@@ -245,6 +254,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   add_fusion_options(*validate, validate_request.fusion, "OT_F: ");
   add_skip_bad_rows(*validate, validate_request.damaged_rows);
+  add_quiet(*validate, validate_request.quiet);
 
   if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";

@@ -11,6 +11,7 @@
 #include "cli/fused_map_command.hpp"
 #include "cli/map_outputs.hpp"
 #include "cli/output_files.hpp"
+#include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/stderr_silenced.hpp"
@@ -80,7 +81,11 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
       return 2;
     }
     const auto started = std::chrono::steady_clock::now();
-    for (const ScanRays& scan : scans) mapper.add_scan(scan);
+    ProgressReport progress(err, "fovx map", request.quiet);
+    for (const ScanRays& scan : scans) {
+      mapper.add_scan(scan);
+      progress("scans mapped", mapper.statistics().scans, static_cast<long long>(scans.size()));
+    }
     map = mapper.map_at_resolution();
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }

@@ -29,6 +29,7 @@ struct MapRequest {
   std::optional<FusionRequest> fusion;
   DamagedRows damaged_rows = DamagedRows::refuse;  ///< --skip-bad-rows
   MapFrame frame = MapFrame::ned;                  ///< --enu
+  bool quiet = false;                              ///< no progress on stderr (--quiet)
 };
 
 /// The approach of --preset, or of --integration with its parameters (the defaults of A3, B4 and C4).

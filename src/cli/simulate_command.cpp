@@ -1,27 +1,17 @@
 #include "cli/simulate_command.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <iomanip>
 #include <ostream>
-#include <unistd.h>
 
 #include "cli/data_directory.hpp"
+#include "cli/progress_report.hpp"
 #include "dataset/dataset_reader.hpp"
 
 namespace fovx::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A one-line progress display when stderr is a terminal, nothing otherwise (logs stay clean).
-sim::Progress terminal_progress(std::ostream& err) {
-  if (isatty(fileno(stderr)) == 0) return {};
-  return [&err](const std::string& stage, int done, int total) {
-    err << "\r  " << stage << ": " << done << " / " << total << "        " << std::flush;
-    if (done == total) err << "\n";
-  };
-}
 
 void print_report(const dataset::Dataset& data, const dataset::DatasetReport& report, std::ostream& out) {
   const auto& n = report.readings;
@@ -56,7 +46,9 @@ int run_simulate(const SimulateRequest& request, std::ostream& out, std::ostream
   const fs::path file = sim::scenario_path(request.scenario, request.scenario_dir.empty() ? scenario_directory() : request.scenario_dir);
   const auto started = std::chrono::steady_clock::now();
   const sim::Scenario scenario = sim::prepared_scenario(sim::load_scenario(file), request.options);
-  const auto summary = sim::simulate_dataset(scenario, request.options, request.output_dir, terminal_progress(err));
+  ProgressReport progress(err, "fovx simulate", request.quiet);
+  const auto summary = sim::simulate_dataset(scenario, request.options, request.output_dir,
+                                             [&progress](const std::string& stage, int done, int total) { progress(stage, done, total); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out << "simulated " << scenario.name << " (seed " << summary.seed << ") into " << request.output_dir << ": "
       << summary.scans << " scans, " << summary.frames << " frames, " << summary.navigation_solutions

@@ -14,6 +14,7 @@ struct SimulateRequest {
   std::filesystem::path scenario_dir;  ///< empty: the tool's own (cli/data_directory.hpp)
   std::string output_dir;
   sim::SimulationOptions options;
+  bool quiet = false;  ///< no progress on stderr (--quiet)
 };
 
 /// Simulates, writes the dataset, checks it and prints a summary; progress goes to err on a terminal.

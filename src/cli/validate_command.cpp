@@ -10,6 +10,7 @@
 #include "cli/fusion_setup.hpp"
 #include "cli/map_outputs.hpp"
 #include "cli/output_files.hpp"
+#include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "dataset/true_range_image.hpp"
@@ -38,7 +39,7 @@ struct ValidationMaps {
   FusedMapStatistics fusion;
 };
 
-ValidationMaps validation_maps(const FusionSetup& setup, std::ostream& err) {
+ValidationMaps validation_maps(const FusionSetup& setup, ProgressReport& progress) {
   const double resolution_m = 0.5;
   const ApproachConfig c4 = approach_preset("C4");
   ValidationMaps maps;
@@ -52,8 +53,7 @@ ValidationMaps validation_maps(const FusionSetup& setup, std::ostream& err) {
   const auto after_scan = [&](const ScanRays& scan, const OccupancyMap& map) {
     laser_only.add_scan(scan);
     maps.increments.push_back(IncrementCells{scan.scan, scan.t_end_s - t0_s, occupied_cells(laser_only.tree()), occupied_cells(map.tree())});
-    const auto done = maps.increments.size();
-    if (done % 100 == 0 || done == n) err << "fovx validate: " << done << "/" << n << " scans mapped and fused\n";
+    progress("scans mapped and fused", static_cast<long long>(maps.increments.size()), static_cast<long long>(n));
   };
   maps.fusion = fuse_dataset_into_map(setup.inputs(), setup.setting(), frame_image, fused, FusionObservers{{}, after_scan});
   maps.ot_f = fused.map_at_resolution();
@@ -307,7 +307,8 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
   fs::create_directories(request.out_dir);
 
   const sim::Scene scene = sim::load_scene(setup->data.truth->scene_file);
-  const ValidationMaps maps = validation_maps(*setup, err);
+  ProgressReport progress(err, "fovx validate", request.quiet);
+  const ValidationMaps maps = validation_maps(*setup, progress);
   const OccupiedCells ot_t = occupied_cells(*maps.ot_t), ot_f = occupied_cells(*maps.ot_f);
   const GroundSignal ground = ground_signal(*setup, scene, maps, ot_t);
   const OccupiedCells ot_g = truth_signal(*setup, request.camera_step_px, ot_t.resolution_m);

@@ -19,6 +19,7 @@ struct ValidateRequest {
   int camera_step_px = 2;  ///< OT_G: every this many pixels of each true range image
   int tree_height = 12;    ///< h of n = 8^h (ERR-4.14)
   FusionRequest fusion;    ///< the fused map's options, as fovx map --fusion takes them
+  bool quiet = false;      ///< no progress on stderr (--quiet)
 };
 
 /// Writes DIR/curves.csv, summary.json, the figures and the trees; prints the end values and the checks.

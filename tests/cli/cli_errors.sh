@@ -200,11 +200,21 @@ expect_status() {  # expect_status DESCRIPTION STATUS ARGS...
   fi
   echo "ok: $description: exit $status"
 }
-# OctoMap's own progress lines (" done.", "Reading binary octree type OcTree") stay off stderr.
+# OctoMap's own progress lines (" done.", "Reading binary octree type OcTree") stay off stderr, and so
+# does our progress with --quiet.
 cases=$((cases + 1))
-noise=$("$fovx" map "$tmp/sim" -o "$tmp/quiet.bt" 2>&1 >/dev/null; "$fovx" map --view "$tmp/quiet.bt" -o "$tmp/quiet_view.png" 2>&1 >/dev/null)
+noise=$("$fovx" map "$tmp/sim" -o "$tmp/quiet.bt" --quiet 2>&1 >/dev/null; "$fovx" map --view "$tmp/quiet.bt" -o "$tmp/quiet_view.png" 2>&1 >/dev/null)
 if [ -n "$noise" ] || [ ! -s "$tmp/quiet_view.png" ]; then
-  echo "FAIL: fovx map and map --view printed on stderr: $noise"; failures=$((failures + 1))
+  echo "FAIL: fovx map --quiet and map --view printed on stderr: $noise"; failures=$((failures + 1))
+fi
+# Without --quiet, and stderr not a terminal, progress comes as plain lines, at most one per tenth.
+cases=$((cases + 1))
+progress=$("$fovx" map "$tmp/sim" -o "$tmp/progress.bt" 2>&1 >/dev/null)
+if [[ "$(printf '%s\n' "$progress" | tail -n 1)" != "fovx map: scans mapped "*" / "* ]] || [[ "$progress" == *$'\r'* ]] ||
+   [ "$(printf '%s\n' "$progress" | wc -l)" -gt 10 ]; then
+  echo "FAIL: fovx map's progress in a log: $progress"; failures=$((failures + 1))
+else
+  echo "ok: fovx map's progress in a log: $(printf '%s\n' "$progress" | wc -l) plain lines"
 fi
 expect_status "help" 0 --help
 expect_status "a command's help" 0 map --help
