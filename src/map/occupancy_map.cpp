@@ -31,6 +31,14 @@ OccupancyMap::OccupancyMap(double resolution_m, bool clamping, OccupiedCellTrack
   configure_clamping(*tree_, clamping);
 }
 
+const octomap::OcTree& OccupancyMap::tree() const {
+  if (inner_nodes_stale_) {
+    settle_inner_nodes(*tree_);
+    inner_nodes_stale_ = false;
+  }
+  return *tree_;
+}
+
 bool OccupancyMap::is_occupied(const octomap::OcTreeKey& key) const {
   if (tracking_ != OccupiedCellTracking::on) throw InvalidArgument("tracking", "the map does not track its occupied cells");
   return occupied_.count(key) > 0;
@@ -38,12 +46,15 @@ bool OccupancyMap::is_occupied(const octomap::OcTreeKey& key) const {
 
 void OccupancyMap::integrate_updates(const std::vector<CellUpdate>& updates) {
   cell_updates_ += static_cast<long long>(updates.size());
+  inner_nodes_stale_ = inner_nodes_stale_ || !updates.empty();
+  IntegrationOptions lazy;
+  lazy.lazy_inner_nodes = true;
   if (tracking_ == OccupiedCellTracking::off) {
-    fovx::integrate_updates(*tree_, updates);
+    fovx::integrate_updates(*tree_, updates, lazy);
     return;
   }
   const double occupied_above = log_odds(p_unknown_);
-  integrate_updates_visiting(*tree_, updates, {}, [&](const octomap::OcTreeKey& key, const octomap::OcTreeNode& node) {
+  integrate_updates_visiting(*tree_, updates, lazy, [&](const octomap::OcTreeKey& key, const octomap::OcTreeNode& node) {
     if (node.getLogOdds() > occupied_above) occupied_.insert(key);
     else occupied_.erase(key);
   });

@@ -45,7 +45,8 @@ public:
   /// Integrates updates in order (Andert's one update per cell and scan, EQ-3.4).
   void integrate_updates(const std::vector<CellUpdate>& updates);
 
-  const octomap::OcTree& tree() const { return *tree_; }
+  /// The tree with its inner nodes settled (settle_inner_nodes), as eager updates would have left it.
+  const octomap::OcTree& tree() const;
   double resolution_m() const { return tree_->getResolution(); }
   /// The state approach C reads; requires tracking on.
   bool is_occupied(const octomap::OcTreeKey& key) const;
@@ -54,6 +55,9 @@ public:
 
 private:
   std::unique_ptr<octomap::OcTree> tree_;
+  /// The updates leave the inner nodes to the next read of tree(): OctoMap's upkeep of every ancestor
+  /// on every update was most of the time of mapping (docs/mapping.md, issue 16).
+  mutable bool inner_nodes_stale_ = false;
   OccupiedCellTracking tracking_;
   double p_unknown_;
   /// The keys whose log-odds exceed l(p_unknown), kept with every update, so that reading a cell's

@@ -26,6 +26,24 @@ bool inside_octree_cube(const Vec3& p_m, double resolution_m) {
          inside_octree_cube(p_m.z(), resolution_m);
 }
 
+namespace {
+
+// OctoMap's prune() stops at the first depth where it prunes nothing; this visits every node.
+void prune_from_leaves(octomap::OcTree& tree, octomap::OcTreeNode* node) {
+  if (!tree.nodeHasChildren(node)) return;
+  for (unsigned int child = 0; child < 8; ++child) {
+    if (tree.nodeChildExists(node, child)) prune_from_leaves(tree, tree.getNodeChild(node, child));
+  }
+  tree.pruneNode(node);
+}
+
+}  // namespace
+
+void settle_inner_nodes(octomap::OcTree& tree) {
+  tree.updateInnerOccupancy();
+  if (tree.getRoot() != nullptr) prune_from_leaves(tree, tree.getRoot());
+}
+
 void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options) {
   integrate_updates_visiting(tree, updates, options, [](const octomap::OcTreeKey&, const octomap::OcTreeNode&) {});
 }

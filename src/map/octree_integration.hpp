@@ -14,7 +14,15 @@ namespace fovx {
 /// How the tree is updated.
 struct IntegrationOptions {
   double prior = 0.5;  ///< p_0 of eq. 2.61; OctoMap starts every new cell at 0.5 regardless
+  /// Leave the inner nodes (EQ-2.63's maxima) and the pruning for settle_inner_nodes: OctoMap's
+  /// lazy_eval. The leaves are the same either way.
+  bool lazy_inner_nodes = false;
 };
+
+/// What the updates of lazy_inner_nodes left undone: every inner node at the maximum of its children
+/// and every node whose eight children are equal leaves pruned, from the leaves up. The tree is then the
+/// one eager updates give, node for node (tests/map/occupancy_map_test.cpp compares the bytes).
+void settle_inner_nodes(octomap::OcTree& tree);
 
 /// Configures clamping on the tree: OctoMap's defaults, or thresholds so wide (1e-12 … 1 − 1e-12) that
 /// nothing a test inserts reaches them.
@@ -38,7 +46,8 @@ void integrate_updates_visiting(octomap::OcTree& tree, const std::vector<CellUpd
   const double prior_log_odds = log_odds(options.prior);
   for (const CellUpdate& u : updates) {
     const octomap::OcTreeKey key = octree_key(u.key);
-    const octomap::OcTreeNode* node = tree.updateNode(key, static_cast<float>(log_odds(u.p) - prior_log_odds));
+    const octomap::OcTreeNode* node =
+        tree.updateNode(key, static_cast<float>(log_odds(u.p) - prior_log_odds), options.lazy_inner_nodes);
     after_each(key, *node);
   }
 }

@@ -3,7 +3,9 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 #include <set>
+#include <sstream>
 
+#include "core/stderr_silenced.hpp"
 #include "map/occupancy.hpp"
 #include "map/occupancy_map.hpp"
 #include "map/octree_integration.hpp"
@@ -78,5 +80,34 @@ TEST_CASE("the set of occupied cells is the tree's under any mix of writers", "[
                                    static_cast<octomap::key_type>(k[2]));
       RC_ASSERT(map.is_occupied(key) == occupied_in_tree(map, key));
     }
+  });
+}
+
+TEST_CASE("the map with its inner nodes settled on reading is, byte for byte, the tree of eager updates",
+          "[ALG-octree-integration][property]") {
+  rc::prop("random rays, the tree read between them", [] {
+    const bool clamping = *rc::gen::arbitrary<bool>();
+    OccupancyMap map(0.5, clamping, OccupiedCellTracking::off);
+    octomap::OcTree eager(0.5);  // OctoMap's own upkeep of every ancestor on every update: the oracle
+    configure_clamping(eager, clamping);
+    const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
+    const int rays = *rc::gen::inRange(1, 200);
+    for (int k = 0; k < rays; ++k) {
+      // Short rays from near the origin: cells reach the clamping bounds and whole octants prune.
+      const Vec3 origin = *fovx::test::vec3_in(-0.5, 0.5), end = *fovx::test::vec3_in(-4, 4);
+      map.integrate_ray(origin, end, laser, FreeMarkingRule::plain());
+      integrate_updates(eager, ray_update(origin, end, 0.5, laser));
+      if (*rc::gen::inRange(0, 10) == 0) RC_ASSERT(map.tree().size() == eager.size());  // settles, then more updates
+    }
+    std::ostringstream lazy_ot, eager_ot, lazy_bt, eager_bt;
+    {
+      const StderrSilenced quiet;  // OctoMap reports " done." for every tree it writes
+      map.tree().write(lazy_ot);
+      eager.write(eager_ot);
+    }
+    map.tree().writeBinaryConst(lazy_bt);
+    eager.writeBinaryConst(eager_bt);
+    RC_ASSERT(lazy_ot.str() == eager_ot.str());
+    RC_ASSERT(lazy_bt.str() == eager_bt.str());
   });
 }
