@@ -47,7 +47,8 @@ add_library(fovx
   map/leaf_comparison.cpp
   map/map_view.cpp
   map/enu_tree.cpp
-  map/bt_file_check.cpp
+  map/map_file_check.cpp
+  map/map_file_reader.cpp
   dataset/dataset_writer.cpp
   dataset/dataset_reader.cpp
   dataset/true_range_image.cpp

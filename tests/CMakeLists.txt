@@ -32,7 +32,8 @@ add_executable(fovx_tests
   map/free_marking_approaches_test.cpp
   map/dataset_rays_test.cpp
   map/insert_ray_reference_test.cpp
-  map/bt_file_check_test.cpp
+  map/map_file_check_test.cpp
+  map/map_view_test.cpp
   map/occupancy_map_test.cpp
   map/leaf_comparison_test.cpp
   map/map_fixtures_test.cpp

@@ -211,8 +211,8 @@ int main(int argc, char** argv) {
   map->add_flag("--fusion", map_fusion, "The fused map OT_F of §4.5: laser and approximated points (MAP_laser.bt beside it)");
   add_fusion_options(*map, fusion_request, "--fusion: ");
   bool map_enu = false;
-  map->add_flag("--enu", map_enu, "Write the map files in ENU (x east, y north, z up) for z-up tools such as octovis; default o (NED)");
-  map->add_option("--view", map_view, "Only render the views of this .bt into the -o file (.png)");
+  map->add_flag("--enu", map_enu, "Write the map files in ENU (x east, y north, z up) for z-up tools such as octovis; default o (NED). With --view: the file is in ENU");
+  map->add_option("--view", map_view, "Only render the views of this .bt or .ot into the -o file (.png); coloured by p from a .ot");
   add_skip_bad_rows(*map, map_request.damaged_rows);
   add_quiet(*map, map_request.quiet);
 
@@ -306,7 +306,7 @@ int main(int argc, char** argv) {
     if (*fuse) return fovx::cli::run_fuse(fuse_request, std::cout, std::cerr);
     if (*validate) return fovx::cli::run_validate(validate_request, std::cout, std::cerr);
     if (*map) {
-      if (!map_view.empty()) return fovx::cli::run_map_view(map_view, map_request.output_bt, std::cout);
+      if (!map_view.empty()) return fovx::cli::run_map_view(map_view, map_request.output_bt, map_request.frame, std::cout);
       if (map_request.dataset_dir.empty()) {
         std::cerr << "fovx map: give a dataset directory (or --view MAP.bt)\n";
         return 2;

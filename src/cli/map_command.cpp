@@ -14,12 +14,13 @@
 #include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
-#include "core/stderr_silenced.hpp"
 #include "dataset/dataset_reader.hpp"
-#include "map/bt_file_check.hpp"
 #include "map/dataset_rays.hpp"
+#include "map/enu_tree.hpp"
 #include "map/free_marking_approaches.hpp"
+#include "map/map_file_reader.hpp"
 #include "map/map_measures.hpp"
+#include "map/map_view.hpp"
 
 namespace fovx::cli {
 
@@ -124,18 +125,15 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-int run_map_view(const std::string& bt_file, const std::string& png_file, std::ostream& out) {
-  // OctoMap's reader trusts the file (and reports on stderr itself): it reads only a checked one.
-  const BtFileSummary checked = checked_bt_file(bt_file);
-  octomap::OcTree map(checked.resolution_m);
-  bool read = false;
-  {
-    const StderrSilenced quiet;
-    read = map.readBinary(bt_file);
-  }
-  if (!read) throw FileError(bt_file, 0, "", "cannot be read as an OctoMap .bt file");
-  write_view(map, png_file);
-  out << "wrote " << png_file << "\n";
+int run_map_view(const std::string& map_file, const std::string& png_file, MapFrame frame, std::ostream& out) {
+  MapFile map = read_map_file(map_file);
+  // ENU and o differ by a swap of x and y and a mirrored z, which undoes itself.
+  if (frame == MapFrame::enu) map.tree = tree_in_enu(*map.tree);
+  write_png(png_file, occupancy_views(*map.tree, map.has_probabilities() ? ViewColouring::by_probability
+                                                                        : ViewColouring::occupied_only));
+  out << "wrote " << png_file
+      << (map.has_probabilities() ? ": occupied cells coloured by p\n"
+                                  : ": occupied cells in one colour (a .bt holds no probabilities; a .ot does)\n");
   return 0;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// `fovx map DATASET -o MAP.bt` (laser-only mapping with a remedy of §3.2) and `fovx map --view MAP.bt`.
+// `fovx map DATASET -o MAP.bt` (laser-only mapping with a remedy of §3.2) and `fovx map --view MAP.bt|MAP.ot`.
 
 #include <iosfwd>
 #include <optional>
@@ -48,7 +48,8 @@ ApproachConfig chosen_approach(const ApproachChoice& choice);
 /// occupied in OT_F but not in it) come beside it.
 int run_map(const MapRequest& request, std::ostream& out, std::ostream& err);
 
-/// Renders the views of an existing .bt.
-int run_map_view(const std::string& bt_file, const std::string& png_file, std::ostream& out);
+/// Renders the views of an existing .bt or .ot (coloured by p only from a .ot, which holds it); frame
+/// is the one the file was written in (--enu).
+int run_map_view(const std::string& map_file, const std::string& png_file, MapFrame frame, std::ostream& out);
 
 }  // namespace fovx::cli

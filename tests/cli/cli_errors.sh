@@ -110,7 +110,7 @@ fi
 expect_failure "map: an unknown preset" "argument 'preset': 'D7' is none of plain" "" map "$tmp/sim" -o "$tmp/m.bt" --preset D7
 expect_failure "map: a negative tolerance" "argument 'th_free': must be ≥ 0" "" map "$tmp/sim" -o "$tmp/m.bt" --integration C --th-free -1
 expect_failure "map: no dataset" "give a dataset directory" "" map -o "$tmp/m.bt"
-expect_failure "map --view: not a map" "is not an OctoMap .bt file" "" map --view "$tmp/zero.json" -o "$tmp/v.png"
+expect_failure "map --view: not a map" "is not an OctoMap map file" "" map --view "$tmp/zero.json" -o "$tmp/v.png"
 "$fovx" simulate meadow-short -o "$tmp/sim" > /dev/null 2>&1
 expect_failure "map: an output that its summary would overwrite" "argument 'output': must end in .bt or .ot" "" map "$tmp/sim" -o "$tmp/m.json"
 mkdir -p "$tmp/occupied/m.png" "$tmp/occupied/f_laser.bt"
@@ -207,6 +207,26 @@ noise=$("$fovx" map "$tmp/sim" -o "$tmp/quiet.bt" --quiet 2>&1 >/dev/null; "$fov
 if [ -n "$noise" ] || [ ! -s "$tmp/quiet_view.png" ]; then
   echo "FAIL: fovx map --quiet and map --view printed on stderr: $noise"; failures=$((failures + 1))
 fi
+# --view colours by p only where the file holds it (.ot), says which it did, and reads an --enu file
+# back into the same picture as the file in o.
+cases=$((cases + 1))
+"$fovx" map "$tmp/sim" -o "$tmp/full.ot" --quiet > /dev/null
+"$fovx" map "$tmp/sim" -o "$tmp/enu.bt" --enu --quiet > /dev/null
+said_ot=$("$fovx" map --view "$tmp/full.ot" -o "$tmp/full_view.png")
+said_bt=$("$fovx" map --view "$tmp/quiet.bt" -o "$tmp/bt_view.png")
+"$fovx" map --view "$tmp/enu.bt" --enu -o "$tmp/enu_view.png" > /dev/null
+if [[ "$said_ot" != *"coloured by p"* ]] || [[ "$said_bt" != *"a .bt holds no probabilities"* ]] ||
+   cmp -s "$tmp/full_view.png" "$tmp/bt_view.png" || ! cmp -s "$tmp/bt_view.png" "$tmp/enu_view.png"; then
+  echo "FAIL: fovx map --view of .ot, .bt and ENU: '$said_ot' / '$said_bt'"; failures=$((failures + 1))
+fi
+python3 - "$tmp/full.ot" "$tmp/nan.ot" <<'PY'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+start = data.index(b"data\n") + 5
+open(sys.argv[2], "wb").write(data[:start] + struct.pack("<f", float("nan")) + data[start + 4:])
+PY
+expect_failure "map --view: a .ot with a NaN log-odds" "byte 0: a node's log-odds is nan" "" map --view "$tmp/nan.ot" -o "$tmp/nan.png"
+expect_failure "map --view: neither .bt nor .ot" "is not an OctoMap map file" "" map --view "$tmp/full_view.png" -o "$tmp/x.png"
 # Without --quiet, and stderr not a terminal, progress comes as plain lines, at most one per tenth.
 cases=$((cases + 1))
 progress=$("$fovx" map "$tmp/sim" -o "$tmp/progress.bt" 2>&1 >/dev/null)

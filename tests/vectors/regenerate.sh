@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Every committed vector file is what its generator (named in its header) prints today, byte for byte:
-# a vector edited by hand, or a generator changed without regenerating its file, fails here. Skipped
+# Every committed vector file is what its generator (named in its header) prints today, byte for byte or,
+# where numpy's CPU-dependent SIMD kernels change the last bits, number for number within 32 ulps
+# (same_vectors.py): a vector edited by hand, or a generator changed without regenerating its file, fails here. Skipped
 # (exit 77, counted by ctest) when the generators' Python packages are not installed.
 # Debian's /usr/bin/python3 runs them: its python3-* packages are the oracles.
 # Usage: regenerate.sh PROJECT_ROOT
@@ -23,13 +24,15 @@ for file in fixtures/vectors/*.jsonl; do
   if ! /usr/bin/python3 "$generator" > "$work/out.jsonl" 2> "$work/err"; then
     echo "FAIL: $generator failed:"; cat "$work/err"; failures=$((failures + 1)); continue
   fi
-  if ! cmp -s "$work/out.jsonl" "$file"; then
-    echo "FAIL: $file differs from what $generator prints (first difference below); regenerate it with"
+  if cmp -s "$work/out.jsonl" "$file"; then
+    echo "ok: $file = python3 $generator"
+  elif /usr/bin/python3 tests/vectors/same_vectors.py "$file" "$work/out.jsonl" > "$work/difference"; then
+    echo "ok: $file = python3 $generator, within 32 ulps (this CPU's numpy kernels)"
+  else
+    echo "FAIL: $file differs from what $generator prints: $(cat "$work/difference"); regenerate it with"
     echo "      python3 $generator > $file"
-    diff "$file" "$work/out.jsonl" | head -n 4 | cut -c1-300
-    failures=$((failures + 1)); continue
+    failures=$((failures + 1))
   fi
-  echo "ok: $file = python3 $generator"
 done
-echo "$((files - failures)) of $files vector files regenerate byte for byte"
+echo "$((files - failures)) of $files vector files regenerate"
 [ "$failures" -eq 0 ]
