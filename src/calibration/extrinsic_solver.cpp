@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <string>
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
@@ -51,15 +52,27 @@ struct Residuals {
   }
 };
 
+bool all_finite(const CalibrationView& v) {
+  return v.a_px.allFinite() && v.b_px.allFinite() && v.c_px.allFinite() && v.E_l_m.allFinite() && v.F_l_m.allFinite();
+}
+
+// Every view by its index; the name is made only for the view that fails.
 void require_views(const std::vector<CalibrationView>& views, const Mat3& K) {
   require_finite(K, "K");
-  for (const auto& v : views) {
-    require_finite(v.E_l_m, "views.E_l_m");
-    require_finite(v.F_l_m, "views.F_l_m");
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    if (!all_finite(views[i])) require_finite_view(views[i], "views[" + std::to_string(i) + "]");
   }
 }
 
 }  // namespace
+
+void require_finite_view(const CalibrationView& view, std::string_view argument) {
+  require_finite(view.a_px, argument, ".a_px");
+  require_finite(view.b_px, argument, ".b_px");
+  require_finite(view.c_px, argument, ".c_px");
+  require_finite(view.E_l_m, argument, ".E_l_m");
+  require_finite(view.F_l_m, argument, ".F_l_m");
+}
 
 Mat4 transform_from_rotation_vector(const Eigen::Matrix<double, 6, 1>& x) {
   const Vec3 omega = x.head<3>();
@@ -115,6 +128,7 @@ CalibrationResult solve_extrinsics(const std::vector<CalibrationView>& views, co
                                    const CalibrationSolverOptions& options) {
   require_enough_calibration_views(views);
   require_views(views, K);
+  require_rigid_transform(initial, "initial");
   Residuals functor{&views, &K};
   Eigen::NumericalDiff<Residuals> numerical(functor);
   Eigen::LevenbergMarquardt<Eigen::NumericalDiff<Residuals>> lm(numerical);

@@ -4,6 +4,7 @@
 // ac of the target's corners.
 
 #include <Eigen/Core>
+#include <string_view>
 #include <vector>
 
 #include "calibration/line_features.hpp"
@@ -16,6 +17,10 @@ struct CalibrationView {
   Vec2 a_px = Vec2::Zero(), b_px = Vec2::Zero(), c_px = Vec2::Zero();
   Vec3 E_l_m = Vec3::Zero(), F_l_m = Vec3::Zero();
 };
+
+/// Rejects a view whose corners or laser points are not finite, naming argument and the member
+/// ("views[3].c_px"): the distance of EQ-3.1 would name its own parameters, a corner c as its b.
+void require_finite_view(const CalibrationView& view, std::string_view argument);
 
 /// The printed cost ε = Σ_i [d(a_i b_i, e_i) + d(a_i c_i, f_i)]² with unsigned distances (ERR-3.4), for
 /// e, f the projections K·(T_c_from_l·E) (a point on or behind the camera plane is rejected, naming

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/require.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "sensors/camera_model.hpp"
 
@@ -80,6 +81,8 @@ bool same_pairing(const std::vector<PairedViewOutcome>& a, const std::vector<Pai
 }  // namespace
 
 std::optional<LegPairing> paired_legs(const CalibrationView& view, const Mat3& K, const Mat4& T_c_from_l) {
+  require_finite_view(view, "view");
+  require_rigid_transform(T_c_from_l, "T_c_from_l");
   const auto e = project_camera_point(K, transform_point(T_c_from_l, view.E_l_m));
   const auto f = project_camera_point(K, transform_point(T_c_from_l, view.F_l_m));
   if (!e || !f || !((*f - *e).norm() > 1e-9)) return std::nullopt;

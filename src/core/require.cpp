@@ -27,6 +27,10 @@ std::string member_name(std::string_view argument, std::string_view member) {
 
 }  // namespace
 
+std::string indexed_name(std::string_view argument, std::size_t index) {
+  return std::string(argument) + "[" + std::to_string(index) + "]";
+}
+
 void require_finite(double value, std::string_view argument) {
   if (!std::isfinite(value)) fail(argument, "must be finite (got " + number_text(value) + ")");
 }

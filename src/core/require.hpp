@@ -3,6 +3,8 @@
 // so that no NaN or out-of-domain value travels silently into a result.
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace fovx {
@@ -21,6 +23,18 @@ void require_finite(double value, std::string_view argument, std::string_view me
 void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument, std::string_view member);
 void require_in_range(double value, double lo, double hi, std::string_view argument, std::string_view member);
 void require_positive(double value, std::string_view argument, std::string_view member);
+
+/// argument[index], e.g. "tail_px[3]".
+std::string indexed_name(std::string_view argument, std::size_t index);
+
+/// Every point of a list finite; the first that is not is named argument[i] ("tail_px[3]"), so that a
+/// generic helper further down does not report its own parameter's name.
+template <typename Points>
+void require_finite_each(const Points& points, std::string_view argument) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) require_finite(points[i], indexed_name(argument, i));
+  }
+}
 
 /// Tolerance on max|RᵀR − I| for a matrix to count as a rotation (spec/conventions.md).
 inline constexpr double kRotationTolerance = 1e-8;

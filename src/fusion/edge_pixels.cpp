@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/invalid_argument.hpp"
+#include "core/require.hpp"
 #include "geometry/principal_components.hpp"
 
 namespace fovx {
@@ -17,6 +18,7 @@ std::optional<Pixel> edge_pixel(const Vec2& q_px, int width_px, int height_px) {
 }
 
 std::optional<SearchAxisChoice> search_axis(const std::vector<Vec2>& tail_px) {
+  require_finite_each(tail_px, "tail_px");
   if (tail_px.size() < 2) return std::nullopt;
   const PrincipalComponents<2> pca = principal_components(tail_px);
   if (!(pca.eigenvalues(0) > 0.0)) return std::nullopt;

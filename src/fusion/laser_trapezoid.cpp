@@ -30,10 +30,10 @@ Line2 chain_edge_over(const std::vector<Vec2>& chain, double u_mid) {
 
 }  // namespace
 
-std::optional<LaserTrapezoid> minimal_laser_trapezoid(const std::vector<Vec2>& q_px) {
-  if (q_px.empty()) return std::nullopt;
-  for (const Vec2& q : q_px) require_finite(q, "q_px");
-  std::vector<Vec2> sorted = q_px;
+std::optional<LaserTrapezoid> minimal_laser_trapezoid(const std::vector<Vec2>& points_px) {
+  if (points_px.empty()) return std::nullopt;
+  require_finite_each(points_px, "points_px");
+  std::vector<Vec2> sorted = points_px;
   std::sort(sorted.begin(), sorted.end(), [](const Vec2& a, const Vec2& b) { return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y(); });
   LaserTrapezoid t{sorted.front().x(), sorted.back().x(), {}, {}};
   if (t.u_min == t.u_max) {

@@ -22,8 +22,8 @@ struct LaserTrapezoid {
 /// The trapezoid of least area around the points: its area (u_max − u_min)·(lower − upper at u_mid) splits
 /// into two independent choices, each leg the edge of the points' convex hull that spans u_mid (at a hull
 /// vertex there, the edge to its left); horizontal legs through the extreme points when all points share
-/// one u. nullopt without points; a non-finite point is an InvalidArgument naming q_px.
+/// one u. nullopt without points; a non-finite point is an InvalidArgument naming it (points_px[i]).
 /// spec: ALG-laser-trapezoid
-std::optional<LaserTrapezoid> minimal_laser_trapezoid(const std::vector<Vec2>& q_px);
+std::optional<LaserTrapezoid> minimal_laser_trapezoid(const std::vector<Vec2>& points_px);
 
 }  // namespace fovx

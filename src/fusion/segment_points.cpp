@@ -12,12 +12,12 @@ bool trapezoid_contains(const Trapezoid& trapezoid, const Vec2& q_px) {
   return v >= leg_row_px(trapezoid.upper, u) && v <= leg_row_px(trapezoid.lower, u);
 }
 
-std::vector<std::vector<int>> points_of_segments(const std::vector<Trapezoid>& trapezoids, const std::vector<Vec2>& q_px) {
+std::vector<std::vector<int>> points_of_segments(const std::vector<Trapezoid>& trapezoids, const std::vector<Vec2>& points_px) {
   std::vector<std::vector<int>> members(trapezoids.size());
-  for (std::size_t i = 0; i < q_px.size(); ++i) require_finite(q_px[i], "q_px[" + std::to_string(i) + "]");
-  for (std::size_t i = 0; i < q_px.size(); ++i) {
+  require_finite_each(points_px, "points_px");
+  for (std::size_t i = 0; i < points_px.size(); ++i) {
     for (std::size_t s = 0; s < trapezoids.size(); ++s) {
-      if (trapezoid_contains(trapezoids[s], q_px[i])) {
+      if (trapezoid_contains(trapezoids[s], points_px[i])) {
         members[s].push_back(static_cast<int>(i));
         break;
       }

@@ -16,6 +16,6 @@ bool trapezoid_contains(const Trapezoid& trapezoid, const Vec2& q_px);
 /// For every trapezoid the indices of the points inside it, ascending; a point inside several (a shared
 /// base) belongs to the lowest-numbered one only.
 /// spec: ALG-segment-points
-std::vector<std::vector<int>> points_of_segments(const std::vector<Trapezoid>& trapezoids, const std::vector<Vec2>& q_px);
+std::vector<std::vector<int>> points_of_segments(const std::vector<Trapezoid>& trapezoids, const std::vector<Vec2>& points_px);
 
 }  // namespace fovx

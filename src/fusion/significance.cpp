@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
@@ -21,13 +22,22 @@ void require_reduction(double eta, double eta_l, const char* argument) {
 
 }  // namespace
 
-InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta, double z_max_f_m) {
+InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta_point,
+                                            double z_max_f_m) {
   require_admissible(laser);
   require_finite(sigma_e_m, "sigma_e_m");
   if (!(sigma_e_m >= laser.sigma_m)) throw InvalidArgument("sigma_e_m", "must be at least the laser's σ_l (EQ-4.9)");
+  // The point's η and Z_max,F by their own names: the laser's model has an eta and a z_max_m as well.
+  require_non_negative(eta_point, "eta_point");
+  require_positive(z_max_f_m, "z_max_f_m");
+  const double eta_max = max_admissible_eta(sigma_e_m, laser.p_unknown);
+  if (eta_point > eta_max) {
+    throw InvalidArgument("eta_point", "is not admissible (eq. 2.26): it must not exceed (1 - p_unknown)·sigma_e·sqrt(2π) = " +
+                                           std::to_string(eta_max));
+  }
   InverseSensorModel model = laser;
   model.sigma_m = sigma_e_m;
-  model.eta = eta;
+  model.eta = eta_point;
   model.z_max_m = z_max_f_m;
   require_admissible(model);
   return model;
@@ -48,10 +58,10 @@ double intercept_size_m(double b_m, double z_a_m, double z_b_m) {
   return b_m * z_a_m / z_b_m;
 }
 
-double pixels_per_metre(double focal_length_px, double z_m) {
-  require_positive(focal_length_px, "focal_length_px");
+double pixels_per_metre(double f_px, double z_m) {
+  require_positive(f_px, "f_px");
   require_positive(z_m, "z_m");
-  return focal_length_px / z_m;
+  return f_px / z_m;
 }
 
 double eta_by_range(double eta_l, double z_m, double z_min_m) {

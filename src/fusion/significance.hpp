@@ -10,9 +10,10 @@ namespace fovx {
 /// The inverse sensor model of an approximated point: the laser model with σ_E (EQ-4.9, ≥ σ_l of the
 /// laser) for σ_l, the combined η (ALG-fused-significance) for η_l and Z_max,F for Z_max; its object term
 /// is EQ-2.25 with these (object_probability). An InvalidArgument names sigma_e_m below the laser's σ_l,
-/// or the first parameter the model's admissibility (EQ-2.26) rejects.
+/// eta_point outside [0, η_max(σ_E)] of EQ-2.26, z_max_f_m not positive, or what the laser's model lacks.
 /// spec: EQ-4.10
-InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta, double z_max_f_m);
+InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta_point,
+                                            double z_max_f_m);
 
 /// η_d = η_l·min(1, |kl|/|kp̃|): η_l inside the laser trapezoid (|kp̃| ≤ |kl|), falling outside, never above
 /// η_l (ERR-4.10: k the leg point farther from p̃). Lengths ≥ 0 and finite, η_l ≥ 0.
@@ -25,7 +26,7 @@ double intercept_size_m(double b_m, double z_a_m, double z_b_m);
 
 /// n(Z) = f/Z, the camera's pixels per metre at range Z (f > 0 in pixels, Z > 0).
 /// spec: EQ-4.13
-double pixels_per_metre(double focal_length_px, double z_m);
+double pixels_per_metre(double f_px, double z_m);
 
 /// η(Z) = η_l for Z ≤ Z_min, η_l·n(Z)/n(Z_min) = η_l·Z_min/Z beyond (ERR-4.11); Z, Z_min > 0, η_l ≥ 0.
 /// spec: EQ-4.14

@@ -13,9 +13,9 @@ double in_half_open_pi_range(double angle_rad) { return angle_rad == -std::numbe
 
 }  // namespace
 
-Mat3 rotation_x(double angle_rad) {
-  require_finite(angle_rad, "angle_rad");
-  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+Mat3 rotation_x(double phi_rad) {
+  require_finite(phi_rad, "phi_rad");
+  const double c = std::cos(phi_rad), s = std::sin(phi_rad);
   Mat3 R;
   R << 1, 0, 0,
        0, c, -s,
@@ -23,9 +23,9 @@ Mat3 rotation_x(double angle_rad) {
   return R;
 }
 
-Mat3 rotation_y(double angle_rad) {
-  require_finite(angle_rad, "angle_rad");
-  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+Mat3 rotation_y(double theta_rad) {
+  require_finite(theta_rad, "theta_rad");
+  const double c = std::cos(theta_rad), s = std::sin(theta_rad);
   Mat3 R;
   R << c, 0, s,
        0, 1, 0,
@@ -33,9 +33,9 @@ Mat3 rotation_y(double angle_rad) {
   return R;
 }
 
-Mat3 rotation_z(double angle_rad) {
-  require_finite(angle_rad, "angle_rad");
-  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+Mat3 rotation_z(double psi_rad) {
+  require_finite(psi_rad, "psi_rad");
+  const double c = std::cos(psi_rad), s = std::sin(psi_rad);
   Mat3 R;
   R << c, -s, 0,
        s, c, 0,

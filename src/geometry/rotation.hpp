@@ -7,15 +7,15 @@
 
 namespace fovx {
 
-/// Active rotation by angle_rad about the x axis (the transpose of eq. 2.3's printed R_x; ERR-2.2).
+/// Active rotation by phi_rad = Φ about the x axis (the transpose of eq. 2.3's printed R_x(Φ); ERR-2.2).
 /// spec: EQ-2.3
-Mat3 rotation_x(double angle_rad);
-/// Active rotation by angle_rad about the y axis (the transpose of eq. 2.3's printed R_y; ERR-2.2).
+Mat3 rotation_x(double phi_rad);
+/// Active rotation by theta_rad = Θ about the y axis (the transpose of eq. 2.3's printed R_y(Θ); ERR-2.2).
 /// spec: EQ-2.3
-Mat3 rotation_y(double angle_rad);
-/// Active rotation by angle_rad about the z axis (the transpose of eq. 2.3's printed R_z; ERR-2.2).
+Mat3 rotation_y(double theta_rad);
+/// Active rotation by psi_rad = Ψ about the z axis (the transpose of eq. 2.3's printed R_z(Ψ); ERR-2.2).
 /// spec: EQ-2.3
-Mat3 rotation_z(double angle_rad);
+Mat3 rotation_z(double psi_rad);
 
 /// R_b_from_s = R_z(Ψ)·R_y(Θ)·R_x(Φ) for the intrinsic z-y'-x'' sequence (ERR-2.2).
 /// spec: EQ-2.4

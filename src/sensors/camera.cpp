@@ -40,7 +40,11 @@ void require_valid_camera(const Camera& camera, std::string_view argument) {
   require_finite(camera.cx_px, field(argument, "cx_px"));
   require_finite(camera.cy_px, field(argument, "cy_px"));
   const OpenCvDistortion& d = camera.distortion;
-  for (const double k : {d.k1, d.k2, d.p1, d.p2, d.k3}) require_finite(k, field(argument, "distortion"));
+  require_finite(d.k1, field(argument, "distortion.k1"));
+  require_finite(d.k2, field(argument, "distortion.k2"));
+  require_finite(d.p1, field(argument, "distortion.p1"));
+  require_finite(d.p2, field(argument, "distortion.p2"));
+  require_finite(d.k3, field(argument, "distortion.k3"));
 }
 
 Camera camera_at_pyramid_level(const Camera& camera, int level, PyramidDownsampling downsampling) {

@@ -82,11 +82,11 @@ struct ImageProjection {
 ImageProjection project_camera_frame_point(const Camera& camera, const Vec3& p_c);
 
 /// A point of any frame f (o for world points, l for the calibration's laser points): p_c = T_c_from_f·p_f,
-/// then project_camera_frame_point.
+/// then project_camera_frame_point. A non-finite point is rejected as p_o, p_l, … after its frame.
 /// spec: ALG-image-projection
 template <typename From>
 ImageProjection project_into_image(const Camera& camera, const Transform<frame::c, From>& T_c_from_f, const Vec3& p_f) {
-  require_finite(p_f, "p_f");
+  require_finite(p_f, From::point_name);
   return project_camera_frame_point(camera, T_c_from_f * p_f);
 }
 

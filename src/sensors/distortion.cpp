@@ -79,6 +79,7 @@ Vec2 distortion_px(const DistortionCoefficients& k, const Vec2& q_ideal_centred_
 
 Vec2 distort(const DistortionCoefficients& k, const Vec2& principal_point_px, const Vec2& q_ideal_px) {
   require_coefficients(k);
+  require_finite(q_ideal_px, "q_ideal_px");
   const Vec2 q = centred_image_point(q_ideal_px, principal_point_px);
   return principal_point_px + observed_centred_point(q, total_distortion(k, q));
 }
@@ -88,6 +89,7 @@ Vec2 undistort(const DistortionCoefficients& k, const Vec2& principal_point_px, 
   require_coefficients(k);
   require_positive(criterion.step_tolerance_px, "step_tolerance_px");
   if (criterion.max_iterations < 1) throw InvalidArgument("max_iterations", "must be at least 1");
+  require_finite(q_observed_px, "q_observed_px");
   const Vec2 observed = centred_image_point(q_observed_px, principal_point_px);
   Vec2 ideal = observed;
   for (int i = 0; i < criterion.max_iterations; ++i) {

@@ -65,6 +65,7 @@ CellColumns columns_union(const CellColumns& a, const CellColumns& b) {
 
 OccupiedCells ground_plane_cells(const Plane& plane, const CellColumns& region, double resolution_m) {
   require_finite(plane.centroid, "plane.centroid");
+  require_finite(plane.normal, "plane.normal");
   const Vec3 n = plane.normal.normalized();
   if (!n.allFinite() || std::abs(n.z()) < 0.5) throw InvalidArgument("plane", "is no ground: its normal is more than 60° from the vertical");
   const octomap::OcTree tree(resolution_m);

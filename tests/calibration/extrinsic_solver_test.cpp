@@ -1,5 +1,6 @@
 // The calibration cost (EQ-3.2) and the Levenberg–Marquardt solver on exact synthetic views.
 #include <catch2/catch.hpp>
+#include <functional>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 
@@ -34,6 +35,22 @@ TEST_CASE("the cost of one view by hand", "[EQ-3.2][analytic]") {
   CHECK(test::rejected_argument([&] { calibration_residuals({behind}, K, Mat4::Identity()); }) == "T_c_from_l");
 }
 
+TEST_CASE("a non-finite corner or point is rejected under its view's index and its own name", "[EQ-3.2][analytic]") {
+  Mat3 K;
+  K << 100, 0, 200, 0, 100, 150, 0, 0, 1;
+  const CalibrationView good{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(0, 0, 2), Vec3(0, 0, 4)};
+  const auto rejected_with = [&](const std::function<void(CalibrationView&)>& spoil) {
+    std::vector<CalibrationView> views{good, good};
+    spoil(views[1]);
+    return test::rejected_argument([&] { calibration_residuals(views, K, Mat4::Identity()); });
+  };
+  // c is the second point of the line ac, where the distance of EQ-3.1 would call it b.
+  CHECK(rejected_with([](CalibrationView& v) { v.c_px.x() = NAN; }) == "views[1].c_px");
+  CHECK(rejected_with([](CalibrationView& v) { v.a_px.y() = INFINITY; }) == "views[1].a_px");
+  CHECK(rejected_with([](CalibrationView& v) { v.b_px.x() = NAN; }) == "views[1].b_px");
+  CHECK(rejected_with([](CalibrationView& v) { v.F_l_m.z() = NAN; }) == "views[1].F_l_m");
+}
+
 TEST_CASE("the printed cost lies between our cost and twice it, and both vanish at the truth", "[ERR-3.4][analytic]") {
   Rng rng(3);
   const Mat3 K = test::vga_camera_matrix();
@@ -62,6 +79,15 @@ TEST_CASE("the cost does not depend on the order of the views", "[EQ-3.2][proper
     RC_ASSERT(std::abs(calibration_residuals(views, K, T).squaredNorm() - ours) <= 1e-9 * std::max(1.0, ours));
     RC_ASSERT(ours <= cost + 1e-9 && cost <= 2 * ours + 1e-9);
   });
+}
+
+TEST_CASE("a non-finite initial mounting is rejected as initial, not as the cost's T_c_from_l", "[ALG-calibration-solver][analytic]") {
+  Rng rng(11);
+  const Mat3 K = test::vga_camera_matrix();
+  const auto views = test::random_views(K, test::bracket_mounting(), 6, rng);
+  Mat4 initial = Mat4::Identity();
+  initial(1, 1) = NAN;
+  CHECK(test::rejected_argument([&] { solve_extrinsics(views, K, initial); }) == "initial");
 }
 
 TEST_CASE("exact views give the true mounting from the thesis's zero start", "[ALG-calibration-solver][analytic]") {

@@ -7,6 +7,7 @@
 
 #include "calibration/leg_pairing.hpp"
 #include "support/calibration_views.hpp"
+#include "support/rejection.hpp"
 #include "support/tolerances.hpp"
 
 using namespace fovx;
@@ -63,6 +64,26 @@ TEST_CASE("a view given base-first is paired back by hand", "[ALG-leg-pairing][a
   CHECK(pairing_is_unambiguous(*p, o));
   const CalibrationView behind{given.a_px, given.b_px, given.c_px, Vec3(-1, 0, -2), Vec3(1, 0, 2)};
   CHECK_FALSE(paired_legs(behind, hand_camera(), Mat4::Identity()));
+}
+
+TEST_CASE("a non-finite corner, point or mounting is rejected under its own name", "[ALG-leg-pairing][analytic]") {
+  const CalibrationView given{Vec2(100, 250), Vec2(300, 250), Vec2(200, 50), Vec3(-1, 0, 2), Vec3(1, 0, 2)};
+  const auto rejected_for = [&](CalibrationView view, const Mat4& T_c_from_l) {
+    return test::rejected_argument([&] { paired_legs(view, hand_camera(), T_c_from_l); });
+  };
+  // Before, the corners came out as the distance's point e and the laser points as the transform's p_b.
+  CalibrationView spoiled = given;
+  spoiled.a_px.x() = NAN;
+  CHECK(rejected_for(spoiled, Mat4::Identity()) == "view.a_px");
+  spoiled = given;
+  spoiled.c_px.y() = INFINITY;
+  CHECK(rejected_for(spoiled, Mat4::Identity()) == "view.c_px");
+  spoiled = given;
+  spoiled.E_l_m.z() = NAN;
+  CHECK(rejected_for(spoiled, Mat4::Identity()) == "view.E_l_m");
+  Mat4 T = Mat4::Identity();
+  T(0, 3) = NAN;
+  CHECK(rejected_for(given, T) == "T_c_from_l");
 }
 
 TEST_CASE("a pairing counts only when both margins reach the minimum", "[ALG-leg-pairing][analytic]") {

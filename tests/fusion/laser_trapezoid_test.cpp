@@ -28,7 +28,7 @@ TEST_CASE("the least trapezoid around five points, by hand", "[ALG-laser-trapezo
   CHECK(leg_row_px(column->upper, 3.0) == 1.0);
   CHECK(leg_row_px(column->lower, 3.0) == 5.0);
   CHECK_FALSE(minimal_laser_trapezoid({}));
-  CHECK_THROWS_WITH(minimal_laser_trapezoid({{0, 0}, {1, NAN}}), Catch::Contains("q_px"));
+  CHECK_THROWS_WITH(minimal_laser_trapezoid({{0, 0}, {1, NAN}}), Catch::Contains("'points_px[1]'"));
 }
 
 TEST_CASE("the legs hold every point, and no pair of points gives a narrower trapezoid at u_mid", "[ALG-laser-trapezoid][property]") {

@@ -33,7 +33,7 @@ TEST_CASE("points inside, on the boundary and outside a trapezoid, and a shared 
   CHECK(members[1] == std::vector<int>{3});
   // A non-finite point would belong to no segment silently; non-finite legs would contain nothing.
   using fovx::test::rejected_argument;
-  CHECK(rejected_argument([&] { points_of_segments(t, {Vec2(2, 5), Vec2(NAN, 5)}); }) == "q_px[1]");
+  CHECK(rejected_argument([&] { points_of_segments(t, {Vec2(2, 5), Vec2(NAN, 5)}); }) == "points_px[1]");
   CHECK(rejected_argument([] { trapezoid_over(0, 4, Line2{Vec2(0, NAN), Vec2::UnitX()}, kLevel10); }) == "upper.point");
   CHECK(rejected_argument([] { trapezoid_over(0, 4, kLevel2, Line2{Vec2(0, 10), Vec2(INFINITY, 0)}); }) == "lower.direction");
 }

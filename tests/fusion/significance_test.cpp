@@ -10,6 +10,7 @@
 #include "core/invalid_argument.hpp"
 #include "fusion/significance.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 #include "support/tolerances.hpp"
 
 using namespace fovx;
@@ -32,6 +33,23 @@ TEST_CASE("an approximated point's model: σ_E and η in the laser's, its peak b
   CHECK_THROWS_WITH(approximated_point_model(laser, 0.01, laser.eta, 30.0), Catch::Contains("sigma_e_m"));
   CHECK_THROWS_WITH(approximated_point_model(laser, 0.06, -0.1, 30.0), Catch::Contains("eta"));
   CHECK_THROWS_WITH(approximated_point_model(laser, NAN, laser.eta, 30.0), Catch::Contains("sigma_e_m"));
+}
+
+TEST_CASE("the point's η and Z_max,F are rejected by their own names, apart from the laser's eta and z_max_m", "[EQ-4.10][analytic]") {
+  const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
+  const auto rejected = [&](double eta_point, double z_max_f_m, InverseSensorModel l) {
+    return test::rejected_argument([&] { approximated_point_model(l, 0.06, eta_point, z_max_f_m); });
+  };
+  CHECK(rejected(NAN, 30.0, laser) == "eta_point");
+  CHECK(rejected(-0.01, 30.0, laser) == "eta_point");
+  // η_max(σ_E = 0.06 m) = (1 − 0.5)·0.06·√(2π) = 0.0752 (EQ-2.26): just above it is not admissible.
+  CHECK(rejected(0.5 * 0.06 * kSqrtTwoPi * (1 + 1e-9), 30.0, laser) == "eta_point");
+  CHECK(rejected(0.5 * 0.06 * kSqrtTwoPi, 30.0, laser) == "(nothing rejected)");
+  CHECK(rejected(laser.eta, NAN, laser) == "z_max_f_m");
+  CHECK(rejected(laser.eta, 0.0, laser) == "z_max_f_m");
+  InverseSensorModel broken = laser;
+  broken.eta = NAN;
+  CHECK(rejected(laser.eta, 30.0, broken) == "eta");
 }
 
 TEST_CASE("an approximated point never gets more significance than a raw hit at the same range", "[EQ-4.10][ALG-fused-significance][property]") {
@@ -78,6 +96,7 @@ TEST_CASE("the intercept theorem and the camera's pixels per metre, by hand", "[
   CHECK(pixels_per_metre(290.0, 10.0) == fovx::test::near_exact(29.0));          // the edge image's camera at 10 m
   CHECK(pixels_per_metre(580.0, 29.0) == fovx::test::near_exact(20.0));
   CHECK_THROWS_WITH(pixels_per_metre(580.0, 0.0), Catch::Contains("z_m"));
+  CHECK(test::rejected_argument([] { pixels_per_metre(NAN, 10.0); }) == "f_px");
   CHECK_THROWS_WITH(intercept_size_m(1.0, 0.01, -2.0), Catch::Contains("z_b_m"));
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/invalid_argument.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 
 using namespace fovx;
 using fovx::test::kPi;
@@ -68,6 +69,13 @@ TEST_CASE("non-finite Euler angles are rejected by name", "[EQ-2.4][analytic]") 
   } catch (const InvalidArgument& e) {
     CHECK(e.argument() == "theta_rad");
   }
+}
+
+TEST_CASE("a non-finite angle of an elementary rotation is rejected under its symbol, not a generic name", "[EQ-2.3][analytic]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CHECK(test::rejected_argument([&] { rotation_x(nan); }) == "phi_rad");
+  CHECK(test::rejected_argument([&] { rotation_y(nan); }) == "theta_rad");
+  CHECK(test::rejected_argument([&] { rotation_z(-nan); }) == "psi_rad");
 }
 
 TEST_CASE("Euler angles of hand-written rotations, including gimbal lock", "[ALG-euler-from-rotation][analytic]") {

@@ -59,6 +59,13 @@ TEST_CASE("pyramid cameras of a VGA camera, by hand", "[ALG-pyramid-camera][anal
   Camera bad = vga();
   bad.fy_px = 0;
   CHECK(fovx::test::rejected_argument([&] { camera_at_pyramid_level(bad, 1); }) == "camera.fy_px");
+  // Each distortion coefficient by its own name, not one name for all five.
+  bad = vga();
+  bad.distortion.p2 = NAN;
+  CHECK(fovx::test::rejected_argument([&] { camera_at_pyramid_level(bad, 1); }) == "camera.distortion.p2");
+  bad = vga();
+  bad.distortion.k3 = -INFINITY;
+  CHECK(fovx::test::rejected_argument([&] { camera_at_pyramid_level(bad, 1); }) == "camera.distortion.k3");
 }
 
 TEST_CASE("a pyramid level's pixel sits where OpenCV's downsampling puts it", "[ALG-pyramid-camera][property]") {
@@ -103,7 +110,10 @@ TEST_CASE("projections into a VGA image, by hand", "[ALG-image-projection][analy
       Transform<frame::o, frame::c>::from_rotation_translation(R_o_from_c, Vec3(2, 0, 0), "T_o_from_c").inverse();
   const ImageProjection north = project_into_image(vga(), T_c_from_o, Vec3(12, 1, 0.5));
   CHECK(max_abs_difference(north.p_c, Vec3(1, 0.5, 10)) < 1e-12);
-  CHECK(fovx::test::rejected_argument([&] { project_into_image(vga(), identity, Vec3(NAN, 0, 1)); }) == "p_f");
+  // The point is named after its frame, as the caller knows it.
+  CHECK(fovx::test::rejected_argument([&] { project_into_image(vga(), identity, Vec3(NAN, 0, 1)); }) == "p_o");
+  const Transform<frame::c, frame::l> laser_at_camera;
+  CHECK(fovx::test::rejected_argument([&] { project_into_image(vga(), laser_at_camera, Vec3(0, INFINITY, 1)); }) == "p_l");
 }
 
 TEST_CASE("the projection agrees with cv::projectPoints", "[ALG-image-projection][property]") {

@@ -137,6 +137,13 @@ TEST_CASE("distort and undistort by hand", "[ALG-distort][ALG-undistort][ERR-2.1
   CHECK(rejected_argument([&] { undistort(wild, kPrincipal, Vec2(639, 479)); }) == "q_observed_px");
 }
 
+TEST_CASE("a non-finite point is rejected under the name of the point given, ideal or observed", "[ALG-distort][ALG-undistort][analytic]") {
+  const DistortionCoefficients k;
+  CHECK(rejected_argument([&] { distort(k, kPrincipal, Vec2(NAN, 0)); }) == "q_ideal_px");
+  CHECK(rejected_argument([&] { undistort(k, kPrincipal, Vec2(0, -INFINITY)); }) == "q_observed_px");
+  CHECK(rejected_argument([&] { distort(k, Vec2(NAN, 0), Vec2(1, 1)); }) == "principal_point_px");
+}
+
 TEST_CASE("undistort inverts distort over the whole image", "[ALG-distort][ALG-undistort][property]") {
   rc::prop("|undistort(distort(q)) − q| < 1e-6 px for realistic coefficients", [] {
     const DistortionCoefficients k = distortion_from_opencv(*realistic_opencv_distortion(), kFocal);

@@ -3,9 +3,19 @@
 
 For each ID, the first value vector of fixtures/vectors/ gives the inputs; each number in it (the first
 two elements of arrays) is replaced by "NaN" and the evaluation must be rejected with a message naming
-the top-level input that was spoiled, or a part of it ('navigation[0].t_o_b_m'). Prints each case that
-is accepted (but those ACCEPTED_BY_DESIGN lists, with the reason why) or names another argument, then
-the counts. Usage: tools/sweeps/nan_inputs.py build/release/src/fovx [ROOT]
+the top-level input that was spoiled, or a part of it ('navigation[0].t_o_b_m'). A rejection is counted
+in one of three ways:
+  - by the JSON name: the input's key, or a part of it;
+  - in the library's spelling of the same input: where the protocol flattens a struct of the library
+    (`fx_px` for `camera.fx_px`, `plane_normal` for `plane.normal`) or names a unit the library's member
+    does not (`points_m` for `points`) or the frame (`E` for `view.E_l_m`), the name of that member, with
+    or without the struct's name and indices, or the library's name FLATTENED lists; such a name is as
+    good as the JSON key for finding the input;
+  - naming another argument: any other name, such as a generic helper's own parameter (`q_px` for the
+    ideal point of ALG-distort, `e` for a corner of ALG-leg-pairing). These are the defects.
+Prints each case that is accepted (but those ACCEPTED_BY_DESIGN lists, with the reason why), then each
+that names another argument, then the counts; exits 1 when a case is accepted or names another argument
+(the ctest nan_sweep). Usage: tools/sweeps/nan_inputs.py build/release/src/fovx [ROOT]
 """
 import copy
 import glob
@@ -58,25 +68,70 @@ ACCEPTED_BY_DESIGN = {
 }
 
 
+UNIT_SUFFIX = re.compile(r"_(px|m|rad|s|deg|m_s|m_s2|m2|rad_s)$")
+# The frame a value is given in, before its unit (E_l_m: E in l, in metres).
+FRAME_SUFFIX = re.compile(r"_[oblc]$")
+
+# Inputs the protocol flattens under other words than the library's struct members: (ID, JSON key) and
+# the start of the library's name. A leg [u0, v0, u1, v1] becomes a Line2 {point, direction}; the plane
+# of ALG-laser-distance is the camera's segment plane E_c; a plane's point is its centroid.
+FLATTENED = {
+    ("ALG-segment-points", "upper_px"): "upper.",
+    ("ALG-segment-points", "lower_px"): "lower.",
+    ("ALG-laser-distance", "plane_centroid_m"): "plane_c.centroid",
+    ("ALG-laser-distance", "plane_normal"): "plane_c.normal",
+    ("ALG-validation-trees", "plane_point"): "plane.centroid",
+}
+
+
+def words(name, without_frame):
+    """A name without indices and unit suffixes (and frame suffixes), as its dot- or underscore-separated words."""
+    parts = [UNIT_SUFFIX.sub("", part) for part in re.sub(r"\[\d*\]", "", name).split(".")]
+    if without_frame:
+        parts = [FRAME_SUFFIX.sub("", part) for part in parts]
+    return "_".join(part for part in parts if part).split("_")
+
+
+def same_input(id_, reported, path):
+    """Whether the reported name is the library's spelling of the input at path (see the docstring)."""
+    keys = [str(step) for step in path if not isinstance(step, int)]
+    if reported.startswith(FLATTENED.get((id_, keys[-1]), "\0")):
+        return True
+    for without_frame in (False, True):
+        reported_words = words(reported, without_frame)
+        for start in range(len(keys)):
+            wanted = words(".".join(keys[start:]), without_frame)
+            if reported_words[-len(wanted):] == wanted:
+                return True
+    return False
+
+
 def main():
     fovx = sys.argv[1]
     root = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(__file__), "..", "..")
-    accepted = misnamed = by_design = total = 0
+    accepted = by_key = by_library_name = by_design = total = 0
+    misnamed = []
     for id_, inputs in first_value_vectors(root).items():
         for path in number_paths(inputs):
             total += 1
             run = subprocess.run([fovx, "eval", id_], input=json.dumps(spoiled(inputs, path)), capture_output=True, text=True)
+            named = re.search(r"argument '([^']*)'", run.stderr)
             if run.returncode == 0 and (id_, path[0]) in ACCEPTED_BY_DESIGN:
                 by_design += 1
             elif run.returncode == 0:
                 print(f"{id_} {list(path)}: NaN accepted")
                 accepted += 1
-            elif not re.search(rf"'{re.escape(str(path[0]))}([\[.][^']*)?'", run.stderr):
-                print(f"{id_} {list(path)}: {run.stderr.strip()[:160]}")
-                misnamed += 1
-    print(f"{total} cases: {accepted} NaN accepted, {misnamed} rejected naming another argument, "
-          f"{by_design} accepted by design")
+            elif re.search(rf"'{re.escape(str(path[0]))}([\[.][^']*)?'", run.stderr):
+                by_key += 1
+            elif named and same_input(id_, named.group(1), path):
+                by_library_name += 1
+            else:
+                misnamed.append(f"{id_} {list(path)}: {run.stderr.strip()[:160]}")
+    print("\n".join(misnamed))
+    print(f"{total} cases: {accepted} NaN accepted, {by_key} rejected by the JSON name, {by_library_name} by the "
+          f"library's name of the same input, {len(misnamed)} naming another argument, {by_design} accepted by design")
+    return 1 if accepted or misnamed else 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -189,6 +189,10 @@ for order, T in (((0, 1, 2), truth), ((2, 0, 1), truth), ((1, 2, 0), nominal), (
     given = dict(v, **{k: v["abc"[i]] for k, i in zip("abc", order)})
     vectors.emit("ALG-leg-pairing", {"K": K.tolist(), "T_c_from_l": T.tolist(), **given}, leg_pairing(given, K, T),
                  PAIRING_TOL)
+vectors.emit("ALG-leg-pairing", {"K": hand_K.tolist(), "T_c_from_l": np.eye(4).tolist(), **dict(hand, c=["NaN", 50])},
+             error="view.c_px", note="the corner c by its own name, not as the distance's point e")
+vectors.emit("EQ-3.2", {"K": hand_K.tolist(), "T_c_from_l": np.eye(4).tolist(), "views": [hand, dict(hand, c=[200, "NaN"])]},
+             error="views[1].c_px", note="the second view's corner c, not the distance's b (ac is its line)")
 missed = dict(hand, c=[200, 160])
 vectors.emit("ALG-leg-pairing", {"K": hand_K.tolist(), "T_c_from_l": np.eye(4).tolist(), **missed}, {"paired": False},
              {"abs": 0, "why": "the row v = 150 leaves all corners below it"})

@@ -46,8 +46,10 @@ for case in range(6):
          {"p_obj": p_obj, "p": base + p_obj}, DENSITY)
 emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.01, eta_point=ETA_L, z_max_f_m=Z_MAX, z_m=5, z_p_m=5), error="sigma_e_m",
      note="σ_E below σ_l: EQ-4.9 makes σ_l the floor")
-emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.05, eta_point=1.0, z_max_f_m=Z_MAX, z_m=5, z_p_m=5), error="eta",
-     note="η beyond EQ-2.26's limit for σ_E")
+emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.05, eta_point=1.0, z_max_f_m=Z_MAX, z_m=5, z_p_m=5), error="eta_point",
+     note="the point's η beyond EQ-2.26's limit for σ_E, named apart from the laser's eta")
+emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.05, eta_point=ETA_L, z_max_f_m=0, z_m=5, z_p_m=5), error="z_max_f_m",
+     note="Z_max,F named apart from the laser's z_max_m")
 
 # EQ-4.11: η_l·min(1, |kl|/|kp̃|).
 for kl, kp in ((2.0, 1.0), (2.0, 2.0), (2.0, 5.0), (0.5, 40.0), (0.0, 0.0), (3.0, 0.0)):
@@ -61,6 +63,7 @@ emit("EQ-4.12", {"b_m": 1.0, "z_a_m": 0.01, "z_b_m": 0.0}, error="z_b_m")
 for f, z in ((290.0, 10.0), (580.0, 29.0), (580.0, 0.5)):
     emit("EQ-4.13", {"f_px": f, "z_m": z}, {"pixels_per_m": f / z}, {"abs": 1e-12, "why": "one quotient"})
 emit("EQ-4.13", {"f_px": 580.0, "z_m": -1.0}, error="z_m")
+emit("EQ-4.13", {"f_px": "NaN", "z_m": 10.0}, error="f_px")
 
 # EQ-4.14: constant up to Z_min, then Z_min/Z.
 for z, z_min in ((5.0, 10.0), (10.0, 10.0), (20.0, 10.0), (47.3, 10.0), (3.0, 2.0)):
@@ -107,7 +110,7 @@ emit("ALG-laser-trapezoid", {"points_px": [3, 5, 3, 1, 3, 4]},
      {"defined": True, "u_min": 3, "u_max": 3, "upper_rows_px": [1, 1], "lower_rows_px": [5, 5]}, EXACT,
      note="all points in one column: horizontal legs through the extremes")
 emit("ALG-laser-trapezoid", {"points_px": []}, {"defined": False}, EXACT)
-emit("ALG-laser-trapezoid", {"points_px": [0, 0, 1, "NaN"]}, error="q_px")
+emit("ALG-laser-trapezoid", {"points_px": [0, 0, 1, "NaN"]}, error="points_px[1]")
 
 # ALG-approximated-points: the grid enumerated afresh, shapely's covers for the quadrilaterals.
 from shapely.geometry import Point, Polygon  # noqa: E402

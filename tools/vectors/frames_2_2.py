@@ -102,8 +102,10 @@ for euler in [(math.pi / 2, math.pi / 2, math.pi / 2), (0.3, -1.1, 2.9), random_
          {"R_x": m(Rotation.from_euler("x", phi).as_matrix()), "R_y": m(Rotation.from_euler("y", theta).as_matrix()),
           "R_z": m(Rotation.from_euler("z", psi).as_matrix()), "R_x_printed": m(printed_rx(phi)),
           "R_y_printed": m(printed_ry(theta)), "R_z_printed": m(printed_rz(psi))}, EXACT)
-emit("EQ-2.3", {"phi_rad": "NaN", "theta_rad": 0, "psi_rad": 0}, error="angle_rad",
-     note="the elementary rotation names its own argument")
+emit("EQ-2.3", {"phi_rad": "NaN", "theta_rad": 0, "psi_rad": 0}, error="phi_rad",
+     note="R_x(Φ) names its argument by the spec's symbol")
+emit("EQ-2.3", {"phi_rad": 0, "theta_rad": 0, "psi_rad": "-Infinity"}, error="psi_rad",
+     note="R_z(Ψ) names its argument by the spec's symbol")
 
 # EQ-2.4: the z-y'-x'' composition, and the printed product for comparison.
 for euler in [(0.0, 0.0, math.pi / 2), (math.pi / 6, math.pi / 4, math.pi / 3), random_euler(), random_euler(),

@@ -414,6 +414,9 @@ for centroid, normal, q_edge in (
     emit("ALG-polygon-backprojection", dict(camera, plane_centroid_m=vec(centroid), plane_normal=vec(n), q_edge_px=q_edge,
                                             grazing_angle_rad=math.radians(2.0), max_range_m=30.0),
          backprojected(camera, np.asarray(centroid, dtype=float), n, q_edge, math.radians(2.0), 30.0), LENS)
+emit("ALG-polygon-backprojection", dict(camera, plane_centroid_m=[0, 0, 10], plane_normal=[0, 0, -1], q_edge_px=["NaN", 120],
+                                        grazing_angle_rad=math.radians(2.0), max_range_m=30.0),
+     error="q_edge_px", note="the edge pixel by its own name, not the pyramid helper's q_level_px")
 
 
 # ALG-plane-merging: transcribed from the spec with numpy.

@@ -298,6 +298,9 @@ for ideal in [np.array([600.0, 450.0]), np.array([10.0, 20.0])]:
     solved = optimize.fsolve(lambda q: q + total(full, q) - (observed - h), observed - h, xtol=1e-14)
     emit("ALG-undistort", dict(full, principal_point_px=v(h), q_observed_px=v(observed)), {"q_ideal_px": v(h + solved)},
          {"abs": 1e-8, "why": "fsolve to xtol 1e-14 on a well-conditioned 2x2 system"})
+emit("ALG-distort", dict(full, principal_point_px=v(h), q_ideal_px=["NaN", 20.0]), error="q_ideal_px",
+     note="the point by the name it is given under, not the centring helper's q_px")
+emit("ALG-undistort", dict(full, principal_point_px=v(h), q_observed_px=[10.0, "Infinity"]), error="q_observed_px")
 emit("ALG-undistort", dict(full, A1=1e-4, principal_point_px=v(h), q_observed_px=[639.0, 479.0]),
      error="q_observed_px", note="far beyond any lens: the iteration does not converge")
 
@@ -378,7 +381,7 @@ for case in range(6):
                                           "q_ideal_px": v(ideal), "q_px": v(q)}, PROJECT)
 emit("ALG-image-projection", {"width_px": 640, "height_px": 480, "fx_px": 580.0, "fy_px": 580.0, "cx_px": 319.5,
                               "cy_px": 239.5, "k1": 0, "k2": 0, "p1": 0, "p2": 0, "k3": 0, "T_c_from_o": m(np.eye(4)),
-                              "p_o": [0, 0, "NaN"]}, error="p_f")
+                              "p_o": [0, 0, "NaN"]}, error="p_o")
 
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/sensors_2_3.py: numpy closed forms, scipy brentq "
