@@ -57,6 +57,8 @@ TEST_CASE("the search runs along the image axis farther from the projected scan,
   CHECK(search_axis(points_along(Vec2(0, 5), Vec2(1, 0), 3))->beta_rad == Approx(0.0).margin(1e-12));
   CHECK_FALSE(search_axis({Vec2(3, 4)}));
   CHECK_FALSE(search_axis({Vec2(3, 4), Vec2(3, 4)}));
+  // A bad tail point by its index in tail_px, not as the principal components' points.
+  CHECK(fovx::test::rejected_argument([] { search_axis({Vec2(3, 4), Vec2(NAN, 5), Vec2(6, 7)}); }) == "tail_px[1]");
 }
 
 TEST_CASE("the axis follows the scan's direction and not its order or position", "[ALG-search-axis][property]") {

@@ -45,6 +45,10 @@ TEST_CASE("a steep plane is no ground", "[ALG-validation-trees][analytic]") {
   Plane nowhere = horizontal_plane(0.0);
   nowhere.centroid.x() = NAN;
   CHECK(fovx::test::rejected_argument([&] { ground_plane_cells(nowhere, CellColumns{0, 0, 0, 0}, 0.5); }) == "plane.centroid");
+  // A NaN normal is not finite, rather than "no ground".
+  Plane undefined = horizontal_plane(0.0);
+  undefined.normal.y() = NAN;
+  CHECK(fovx::test::rejected_argument([&] { ground_plane_cells(undefined, CellColumns{0, 0, 0, 0}, 0.5); }) == "plane.normal");
 }
 
 TEST_CASE("every cell a tilted plane cuts in the columns is found", "[ALG-validation-trees][property]") {
