@@ -116,12 +116,13 @@ add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/
                                           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
 add_test(NAME vectors_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vectors/regenerate.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors_regenerate PROPERTIES SKIP_RETURN_CODE 77)
-# Every numeric input of every eval ID set to NaN, one at a time: each must be rejected under its own name
-# (tools/sweeps/nan_inputs.py). 942 runs of fovx: about 2.5 min in the release build, several times that
-# under the sanitizers, whose share of bad input the fuzz harnesses cover; so in the release build only.
+# Every numeric input of every eval ID set to NaN, +Inf and -Inf, one at a time: each must be rejected under
+# its own name (tools/sweeps/nonfinite_inputs.py). 2826 runs of fovx: about 5 min in the release build,
+# several times that under the sanitizers, whose share of bad input the fuzz harnesses cover; so in the
+# release build only.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  add_test(NAME nan_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/nan_inputs.py $<TARGET_FILE:fovx_cli>
-                                  ${PROJECT_SOURCE_DIR})
+  add_test(NAME nonfinite_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/nonfinite_inputs.py
+                                        $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
 endif()
 # Every benchmark answers --help (CLI11) with exit status 0 and does no work.
 foreach(bench IN ITEMS fovx_bench_edges fovx_bench_simulate fovx_bench_free_marking fovx_bench_scan_dat

@@ -7,6 +7,7 @@
 #include "conformance/shared_inputs.hpp"
 #include "fusion/approximated_points.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/require.hpp"
 #include "fusion/edge_pixels.hpp"
 #include "fusion/fused_integration.hpp"
 #include "fusion/laser_distance.hpp"
@@ -121,6 +122,7 @@ json eq_4_1(Inputs& in) {
   const NavigationHistory history = navigation_history_from(in);
   const auto T_b_from_l = Transform<frame::b, frame::l>::from_matrix(in.mat4("T_b_from_l"), "T_b_from_l");
   const double t_m = in.number("t_m_s");
+  require_finite(t_m, "t_m_s");
   const Vec3 p_l = in.vec3("p_l_m");
   if (history.solution_for(t_m) == nullptr) return json{{"status", "before_navigation"}};
   return json{{"status", "placed"}, {"p_o_m", to_json(points_o_motion_compensated({{t_m, p_l}}, history, T_b_from_l).front())}};

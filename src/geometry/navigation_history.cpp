@@ -38,6 +38,8 @@ NavigationHistory::NavigationHistory(std::vector<NavigationSolution> solutions, 
 }
 
 const NavigationSolution* NavigationHistory::solution_for(double t_s, NavigationChoice choice) const {
+  // NaN compares false with every time and would be served the last solution, −∞ none: neither is a time.
+  require_finite(t_s, "t_s");
   const auto after = std::upper_bound(solutions_.begin(), solutions_.end(), t_s,
                                       [](double t, const NavigationSolution& nav) { return t < nav.t_nav_s; });
   auto k = static_cast<std::ptrdiff_t>(after - solutions_.begin()) - 1;

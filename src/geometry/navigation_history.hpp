@@ -27,7 +27,8 @@ public:
   const std::vector<NavigationSolution>& solutions() const { return solutions_; }
 
   /// The solution that serves t_s (valid_at: the latest with t_nav_s ≤ t_s; published_by: the latest of
-  /// those also published by t_s), or nullptr when there is none.
+  /// those also published by t_s), or nullptr when there is none; an InvalidArgument naming t_s when it is
+  /// not finite.
   /// spec: ALG-sensor-pose-at-time
   const NavigationSolution* solution_for(double t_s, NavigationChoice choice = NavigationChoice::valid_at) const;
 

@@ -36,6 +36,9 @@ TEST_CASE("the sensor's pose from the solution valid last, or published last, by
   CHECK(navigation.solution_for(1.3, NavigationChoice::published_by)->t_nav_s == 1.0);
   CHECK(navigation.solution_for(0.01, NavigationChoice::published_by) == nullptr);
   CHECK(navigation.solution_for(-0.01) == nullptr);
+  // NaN would fall through every comparison to the last solution, −∞ before all: neither is a time.
+  CHECK(fovx::test::rejected_argument([&] { navigation.solution_for(NAN); }) == "t_s");
+  CHECK(fovx::test::rejected_argument([&] { navigation.solution_for(-INFINITY, NavigationChoice::published_by); }) == "t_s");
 }
 
 TEST_CASE("bad navigation histories and times are rejected by name", "[ALG-sensor-pose-at-time][analytic]") {

@@ -279,6 +279,8 @@ navigation = random_navigation(2)
 emit("EQ-4.1", {"navigation": navigation, "T_b_from_l": mat(np.eye(4)), "t_m_s": -0.01, "p_l_m": [1, 2, 3]},
      {"status": "before_navigation"}, EXACT, note="measured before the first solution: skipped and counted")
 emit("EQ-4.1", {"navigation": navigation, "T_b_from_l": mat(np.eye(4)), "t_m_s": 0.01, "p_l_m": [1, "NaN", 3]}, error="points[0].p_l_m")
+emit("EQ-4.1", {"navigation": navigation, "T_b_from_l": mat(np.eye(4)), "t_m_s": "-Infinity", "p_l_m": [1, 2, 3]},
+     error="t_m_s", note="no time, rather than a time before the first solution")
 
 
 # EQ-4.2: the buffer into c at the exposure, projected with the lens by OpenCV.

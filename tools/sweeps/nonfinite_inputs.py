@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""The NaN sweep of issue 18: every numeric input of every `fovx eval` ID set to NaN, one at a time.
+"""The non-finite sweep of issue 18: every numeric input of every `fovx eval` ID set to NaN, +Infinity and
+-Infinity, one at a time.
 
 For each ID, the first value vector of fixtures/vectors/ gives the inputs; each number in it (the first
-two elements of arrays) is replaced by "NaN" and the evaluation must be rejected with a message naming
+two elements of arrays) is replaced by "NaN" (then "Infinity", "-Infinity") and the evaluation must be
+rejected with a message naming
 the top-level input that was spoiled, or a part of it ('navigation[0].t_o_b_m'). A rejection is counted
 in one of three ways:
   - by the JSON name: the input's key, or a part of it;
@@ -14,8 +16,8 @@ in one of three ways:
   - naming another argument: any other name, such as a generic helper's own parameter (`q_px` for the
     ideal point of ALG-distort, `e` for a corner of ALG-leg-pairing). These are the defects.
 Prints each case that is accepted (but those ACCEPTED_BY_DESIGN lists, with the reason why), then each
-that names another argument, then the counts; exits 1 when a case is accepted or names another argument
-(the ctest nan_sweep). Usage: tools/sweeps/nan_inputs.py build/release/src/fovx [ROOT]
+that names another argument, then the counts per value; exits 1 when a case is accepted or names another
+argument (the ctest nonfinite_sweep). Usage: tools/sweeps/nonfinite_inputs.py build/release/src/fovx [ROOT]
 """
 import copy
 import glob
@@ -39,12 +41,12 @@ def number_paths(value, prefix=()):
             yield from number_paths(inner, prefix + (index,))
 
 
-def spoiled(inputs, path):
+def spoiled(inputs, path, value):
     copied = copy.deepcopy(inputs)
     target = copied
     for step in path[:-1]:
         target = target[step]
-    target[path[-1]] = "NaN"
+    target[path[-1]] = value
     return copied
 
 
@@ -59,7 +61,7 @@ def first_value_vectors(root):
     return inputs
 
 
-# Inputs where NaN is accepted by design: (ID, top-level input) and why.
+# Inputs where a non-finite value is accepted by design: (ID, top-level input) and why.
 ACCEPTED_BY_DESIGN = {
     ("EQ-2.43", "f"): "only f[u-1] and f[u+1] enter; the vector's other values are not read",
     ("EQ-3.4", "current"): "with known = false there is no current value to read",
@@ -106,31 +108,44 @@ def same_input(id_, reported, path):
     return False
 
 
+def swept(fovx, vectors, value):
+    """The counts of one value over every case, and the lines of the cases that fail."""
+    counts = {"cases": 0, "accepted": 0, "by the JSON name": 0, "by the library's name of the same input": 0,
+              "naming another argument": 0, "accepted by design": 0}
+    failures = []
+    for id_, inputs in vectors.items():
+        for path in number_paths(inputs):
+            counts["cases"] += 1
+            run = subprocess.run([fovx, "eval", id_], input=json.dumps(spoiled(inputs, path, value)),
+                                 capture_output=True, text=True)
+            named = re.search(r"argument '([^']*)'", run.stderr)
+            if run.returncode == 0 and (id_, path[0]) in ACCEPTED_BY_DESIGN:
+                counts["accepted by design"] += 1
+            elif run.returncode == 0:
+                failures.append(f"{value} {id_} {list(path)}: accepted")
+                counts["accepted"] += 1
+            elif re.search(rf"'{re.escape(str(path[0]))}([\[.][^']*)?'", run.stderr):
+                counts["by the JSON name"] += 1
+            elif named and same_input(id_, named.group(1), path):
+                counts["by the library's name of the same input"] += 1
+            else:
+                failures.append(f"{value} {id_} {list(path)}: {run.stderr.strip()[:160]}")
+                counts["naming another argument"] += 1
+    return counts, failures
+
+
 def main():
     fovx = sys.argv[1]
     root = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(__file__), "..", "..")
-    accepted = by_key = by_library_name = by_design = total = 0
-    misnamed = []
-    for id_, inputs in first_value_vectors(root).items():
-        for path in number_paths(inputs):
-            total += 1
-            run = subprocess.run([fovx, "eval", id_], input=json.dumps(spoiled(inputs, path)), capture_output=True, text=True)
-            named = re.search(r"argument '([^']*)'", run.stderr)
-            if run.returncode == 0 and (id_, path[0]) in ACCEPTED_BY_DESIGN:
-                by_design += 1
-            elif run.returncode == 0:
-                print(f"{id_} {list(path)}: NaN accepted")
-                accepted += 1
-            elif re.search(rf"'{re.escape(str(path[0]))}([\[.][^']*)?'", run.stderr):
-                by_key += 1
-            elif named and same_input(id_, named.group(1), path):
-                by_library_name += 1
-            else:
-                misnamed.append(f"{id_} {list(path)}: {run.stderr.strip()[:160]}")
-    print("\n".join(misnamed))
-    print(f"{total} cases: {accepted} NaN accepted, {by_key} rejected by the JSON name, {by_library_name} by the "
-          f"library's name of the same input, {len(misnamed)} naming another argument, {by_design} accepted by design")
-    return 1 if accepted or misnamed else 0
+    vectors = first_value_vectors(root)
+    failed = False
+    for value in ("NaN", "Infinity", "-Infinity"):
+        counts, failures = swept(fovx, vectors, value)
+        for line in failures:
+            print(line)
+        print(f"{value}: " + ", ".join(f"{n} {what}" for what, n in counts.items()), flush=True)
+        failed = failed or bool(failures)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
