@@ -113,7 +113,8 @@ add_test(NAME calibration_study_smoke COMMAND fovx_bench_calibration --runs 3 --
 add_test(NAME calibrate_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_formats.sh $<TARGET_FILE:fovx_cli>
                                            ${CMAKE_CURRENT_BINARY_DIR}/calibrate_formats)
 add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.sh ${PROJECT_BINARY_DIR}
-                                          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
+                                          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                                          ${CMAKE_BUILD_TYPE})
 add_test(NAME vectors_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vectors/regenerate.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors_regenerate PROPERTIES SKIP_RETURN_CODE 77)
 # Every numeric input of every eval ID set to NaN, +Inf and -Inf, one at a time: each must be rejected under

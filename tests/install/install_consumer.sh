@@ -3,7 +3,7 @@
 # --version, finds its scenarios relative to itself, refuses to trace without a checkout, holds no path
 # of the source tree; and a project outside the tree builds against find_package(fovx) and runs.
 set -euo pipefail
-build=$1 source=$2 work=$3
+build=$1 source=$2 work=$3 build_type=${4:-Release}
 rm -rf "$work" && mkdir -p "$work"
 prefix=$work/prefix
 fail() { echo "FAILED: $*" >&2; exit 1; }
@@ -16,7 +16,11 @@ done
 
 version=$("$prefix/bin/fovx" --version)
 [[ $version =~ ^fovx\ [0-9]+\.[0-9]+\.[0-9]+$ ]] || fail "fovx --version printed '$version'"
-! grep -q -a -F "$source" "$prefix/bin/fovx" || fail "bin/fovx holds the source path $source"
+# Only an optimised build can keep that promise: a Debug build's debug information and UBSan's
+# diagnostics name every source file by its path.
+if [ "$build_type" = Release ]; then
+  ! grep -q -a -F "$source" "$prefix/bin/fovx" || fail "bin/fovx holds the source path $source"
+fi
 
 # Scenarios by name come from share/fovx beside the binary: this one exists only there.
 cp "$prefix/share/fovx/scenarios/calib-target-short.json" "$prefix/share/fovx/scenarios/only-installed.json"
