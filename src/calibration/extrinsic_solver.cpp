@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <string>
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
@@ -52,16 +51,10 @@ struct Residuals {
   }
 };
 
-bool all_finite(const CalibrationView& v) {
-  return v.a_px.allFinite() && v.b_px.allFinite() && v.c_px.allFinite() && v.E_l_m.allFinite() && v.F_l_m.allFinite();
-}
-
-// Every view by its index; the name is made only for the view that fails.
+// Every view by its index (views[i]); the calibration's few views need no lazier naming.
 void require_views(const std::vector<CalibrationView>& views, const Mat3& K) {
   require_finite(K, "K");
-  for (std::size_t i = 0; i < views.size(); ++i) {
-    if (!all_finite(views[i])) require_finite_view(views[i], "views[" + std::to_string(i) + "]");
-  }
+  for (std::size_t i = 0; i < views.size(); ++i) require_finite_view(views[i], indexed_name("views", i));
 }
 
 }  // namespace

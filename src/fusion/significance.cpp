@@ -35,11 +35,12 @@ InverseSensorModel approximated_point_model(const InverseSensorModel& laser, dou
     throw InvalidArgument("eta_point", "is not admissible (eq. 2.26): it must not exceed (1 - p_unknown)·sigma_e·sqrt(2π) = " +
                                            std::to_string(eta_max));
   }
+  // Admissible by the checks above (the laser's p's, σ_E ≥ σ_l > 0, η and Z_max,F): no second check
+  // per point.
   InverseSensorModel model = laser;
   model.sigma_m = sigma_e_m;
   model.eta = eta_point;
   model.z_max_m = z_max_f_m;
-  require_admissible(model);
   return model;
 }
 

@@ -90,6 +90,22 @@ std::ifstream opened(const fs::path& file) {
   return in;
 }
 
+struct OpenedMapFile {
+  std::ifstream in;  ///< at the first byte of the data
+  Header header;
+};
+
+// The file opened and read up to its data, refused unless its first line is the format's.
+OpenedMapFile opened_up_to_data(const fs::path& file, MapFileFormat format) {
+  OpenedMapFile f{opened(file), {}};
+  const bool bt = format == MapFileFormat::bt;
+  if (first_line(f.in).rfind(bt ? kBtFirstLine : kOtFirstLine, 0) != 0) {
+    throw FileError(file, 1, "", bt ? "is not an OctoMap .bt file (its first line)" : "is not an OctoMap .ot file (its first line)");
+  }
+  f.header = read_header(f.in, file, format);
+  return f;
+}
+
 void check_node_count(const fs::path& file, const Header& h, std::uint64_t nodes) {
   if (nodes != h.size) {
     throw FileError(file, 0, "size", "says " + std::to_string(h.size) + " nodes, the data hold " + std::to_string(nodes));
@@ -101,9 +117,7 @@ std::string data_byte(std::streamoff offset) { return "byte " + std::to_string(o
 }  // namespace
 
 MapFileSummary checked_bt_file(const fs::path& file) {
-  std::ifstream in = opened(file);
-  if (first_line(in).rfind(kBtFirstLine, 0) != 0) throw FileError(file, 1, "", "is not an OctoMap .bt file (its first line)");
-  Header h = read_header(in, file, MapFileFormat::bt);
+  auto [in, h] = opened_up_to_data(file, MapFileFormat::bt);
   if (h.size == 0) return h.summary;
   const std::streamoff data_start = in.tellg();
   // Depth first without recursion: per level, the inner children still to be read.
@@ -131,9 +145,7 @@ MapFileSummary checked_bt_file(const fs::path& file) {
 }
 
 MapFileSummary checked_ot_file(const fs::path& file) {
-  std::ifstream in = opened(file);
-  if (first_line(in).rfind(kOtFirstLine, 0) != 0) throw FileError(file, 1, "", "is not an OctoMap .ot file (its first line)");
-  Header h = read_header(in, file, MapFileFormat::ot);
+  auto [in, h] = opened_up_to_data(file, MapFileFormat::ot);
   if (h.size == 0) return h.summary;
   const std::streamoff data_start = in.tellg();
   // Depth first without recursion: per level, the children still to be read.
