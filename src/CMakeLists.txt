@@ -50,6 +50,7 @@ add_library(fovx
   map/map_file_check.cpp
   map/map_file_reader.cpp
   dataset/dataset_writer.cpp
+  dataset/dataset_directory.cpp
   dataset/dataset_reader.cpp
   dataset/true_range_image.cpp
   sim/scene.cpp
@@ -123,8 +124,16 @@ target_link_libraries(fovx
          opencv_imgcodecs ${OCTOMAP_LIBRARIES} Threads::Threads
   PRIVATE fovx_options)
 
+# ROS1 bags in and out (docs/rosbag.md): beside the library, so that fovx::fovx needs no ROS.
+add_library(fovx_rosbag STATIC
+  rosbag/bag_time.cpp
+  rosbag/bag_export.cpp
+  rosbag/bag_import.cpp
+)
+target_link_libraries(fovx_rosbag PUBLIC fovx fovx::ros_bag PRIVATE fovx_options)
+
 if(FOVX_FUZZ)
-  return()  # the harnesses need the library only
+  return()  # the harnesses need the libraries only
 endif()
 
 add_executable(fovx_cli
@@ -147,10 +156,11 @@ add_executable(fovx_cli
   cli/data_directory.cpp
   cli/fuse_command.cpp
   cli/fuse_pictures.cpp
+  cli/bag_commands.cpp
 )
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fovx_cli PRIVATE fovx fovx_options CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(fovx_cli PRIVATE fovx fovx_rosbag fovx_options CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs)
 
 # The tool's data beside its folder (cli/data_directory.hpp): in the build tree, links to the checkout.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/fovx)

@@ -79,8 +79,9 @@ add_executable(fovx_tests
   sim/scenario_test.cpp
   sim/simulation_test.cpp
   sim/parallel_for_test.cpp
+  rosbag/bag_round_trip_test.cpp
 )
-target_link_libraries(fovx_tests PRIVATE fovx fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
+target_link_libraries(fovx_tests PRIVATE fovx fovx_rosbag fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
                                          opencv_core opencv_calib3d opencv_imgproc opencv_imgcodecs ${OCTOMAP_LIBRARIES})
 target_include_directories(fovx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -112,6 +113,8 @@ add_test(NAME calibration_study_smoke COMMAND fovx_bench_calibration --runs 3 --
                                              --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_study)
 add_test(NAME calibrate_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_formats.sh $<TARGET_FILE:fovx_cli>
                                            ${CMAKE_CURRENT_BINARY_DIR}/calibrate_formats)
+add_test(NAME bag_round_trip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bag_round_trip.sh $<TARGET_FILE:fovx_cli>
+                                        ${CMAKE_CURRENT_BINARY_DIR}/bag_round_trip)
 add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.sh ${PROJECT_BINARY_DIR}
                                           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer
                                           ${CMAKE_BUILD_TYPE})

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "cli/bag_commands.hpp"
 #include "cli/calibrate_command.hpp"
 #include "cli/data_directory.hpp"
 #include "cli/demo_command.hpp"
@@ -103,6 +104,17 @@ void add_skip_bad_rows(CLI::App& command, fovx::cli::DamagedRows& rows) {
   command.add_flag_function(
       "--skip-bad-rows", [&rows](std::int64_t) { rows = fovx::cli::DamagedRows::skip; },
       "Use a dataset whose check reports problems: skip the bad rows (each named with file and line) and count them");
+}
+
+// The topics of fovx import-bag and export-bag (rosbag/bag_topics.hpp), each with its default.
+void add_bag_topic_options(CLI::App& command, fovx::rosbag_io::BagTopics& topics) {
+  command.add_option("--scan-topic", topics.scan, "sensor_msgs/LaserScan")->capture_default_str();
+  command.add_option("--image-topic", topics.image, "sensor_msgs/Image (mono8; rgb8, bgr8, rgba8, bgra8 converted to grey)")->capture_default_str();
+  command.add_option("--camera-info-topic", topics.camera_info, "sensor_msgs/CameraInfo (plumb_bob)")->capture_default_str();
+  command.add_option("--fix-topic", topics.fix, "sensor_msgs/NavSatFix")->capture_default_str();
+  command.add_option("--imu-topic", topics.imu, "sensor_msgs/Imu (orientation, body rates, specific force)")->capture_default_str();
+  command.add_option("--velocity-topic", topics.velocity, "geometry_msgs/TwistStamped, ENU velocity")->capture_default_str();
+  command.add_option("--dataset-topic", topics.dataset, "std_msgs/String: the manifest fovx export-bag records")->capture_default_str();
 }
 
 // Long commands report progress on stderr (cli/progress_report.hpp) unless asked not to.
@@ -256,6 +268,28 @@ int main(int argc, char** argv) {
   add_skip_bad_rows(*validate, validate_request.damaged_rows);
   add_quiet(*validate, validate_request.quiet);
 
+  fovx::cli::ImportBagRequest import_request;
+  auto* import_bag = app.add_subcommand("import-bag", "A ROS1 bag as a dataset (docs/rosbag.md): LaserScan, Image, CameraInfo, NavSatFix + Imu + TwistStamped");
+  import_bag->add_option("bag", import_request.bag, "The bag (.bag)")->required();
+  auto* import_out = import_bag->add_option("-o,--output", import_request.output_dir, "Dataset directory to write");
+  import_bag->add_flag("--list", import_request.list, "Only list the bag's topics, their types and message counts");
+  add_bag_topic_options(*import_bag, import_request.options.topics);
+  std::int64_t import_epoch = 0;
+  auto* import_epoch_option = import_bag->add_option("--epoch", import_epoch,
+      "ROS time (s) of the dataset's t = 0 (default: the one fovx export-bag recorded, else the earliest stamp's whole second)");
+  import_bag->add_option("--pairing-window", import_request.options.pairing_window_s,
+                         "How much older (s) than a fix its Imu and TwistStamped may be")->capture_default_str()->check(CLI::NonNegativeNumber);
+  add_quiet(*import_bag, import_request.quiet);
+
+  fovx::cli::ExportBagRequest export_request;
+  auto* export_bag = app.add_subcommand("export-bag", "A dataset as a ROS1 bag that plays in ROS tools (docs/rosbag.md)");
+  export_bag->add_option("dataset", export_request.dataset_dir, "Dataset directory (docs/dataset.md)")->required();
+  export_bag->add_option("-o,--output", export_request.output_bag, "The bag to write (.bag)")->required();
+  add_bag_topic_options(*export_bag, export_request.options.topics);
+  export_bag->add_option("--epoch", export_request.options.epoch_s, "ROS time (s) of the dataset's t = 0")
+      ->capture_default_str()->check(CLI::Range(std::int64_t{1}, std::int64_t{4000000000}));
+  add_quiet(*export_bag, export_request.quiet);
+
   if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {
     std::cerr << unknown << "\n";
     return 2;
@@ -266,6 +300,7 @@ int main(int argc, char** argv) {
     // CLI11 prints help (status 0) or the usage error; every usage error exits 2, as input errors do.
     return app.exit(e) == 0 ? 0 : 2;
   }
+  if (*import_epoch_option) import_request.options.epoch_s = import_epoch;
   validate_request.out_dir = validate_out;
   map_request.clamping = !map_no_clamping;
   if (map_enu) map_request.frame = fovx::cli::MapFrame::enu;
@@ -300,6 +335,14 @@ int main(int argc, char** argv) {
       trace_request.seed = trace_seed;
       return fovx::cli::run_trace(trace_request, std::cout, std::cerr);
     }
+    if (*import_bag) {
+      if (!import_request.list && !*import_out) {
+        std::cerr << "fovx import-bag: give the dataset directory with -o (or --list)\n";
+        return 2;
+      }
+      return fovx::cli::run_import_bag(import_request, std::cout, std::cerr);
+    }
+    if (*export_bag) return fovx::cli::run_export_bag(export_request, std::cout, std::cerr);
     if (*simulate) return fovx::cli::run_simulate(simulate_request, std::cout, std::cerr);
     if (*dataset_check) return fovx::cli::run_dataset_check(dataset_dir, std::cout, std::cerr);
     if (*calibrate) return fovx::cli::run_calibrate(calibrate_request, std::cout, std::cerr);

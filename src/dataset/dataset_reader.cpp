@@ -38,7 +38,9 @@ LaserDescription laser_from(const JsonField& f) {
   l.model = f.has("model") ? f["model"].text() : "";
   l.beam_count = f["beam_count"].integer_in(1, 100000);
   l.first_beam_angle_rad = f["first_beam_angle_rad"].number_in(-std::numbers::pi, std::numbers::pi);
-  l.angular_step_rad = f["angular_step_rad"].positive();
+  // Either sign: a scanner may turn from −x towards +x or back (a ROS LaserScan's positive increment).
+  l.angular_step_rad = f["angular_step_rad"].number_in(-std::numbers::pi, std::numbers::pi);
+  if (l.angular_step_rad == 0.0) f["angular_step_rad"].fail("must not be 0");
   l.beam_time_increment_s = f["beam_time_increment_s"].non_negative();
   l.scan_period_s = f["scan_period_s"].positive();
   l.min_range_m = f["min_range_m"].non_negative();
@@ -353,6 +355,10 @@ void guarded(DatasetReport& report, Part part) {
 }
 
 }  // namespace
+
+Manifest manifest_from_json_text(const std::string& text, const fs::path& source) {
+  return manifest_from(parse_located_json(text, source));
+}
 
 Dataset read_dataset(const fs::path& directory, DatasetReport& report, const ReadOptions& options) {
   Dataset data;

@@ -30,6 +30,10 @@ struct ReadOptions {
   bool verify_images = false;  ///< open every PNG and check its type and size
 };
 
+/// The manifest in text (the content of a manifest.json; source names it in errors). Throws FileError
+/// naming source and line.
+Manifest manifest_from_json_text(const std::string& text, const std::filesystem::path& source);
+
 /// Everything that could be read; report says what could not and why.
 Dataset read_dataset(const std::filesystem::path& directory, DatasetReport& report, const ReadOptions& options = {});
 

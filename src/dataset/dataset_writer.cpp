@@ -29,53 +29,6 @@ std::string pose_cells(const PoseAtTime& p) {
          n12(p.euler.theta_rad) + "," + n12(p.euler.psi_rad);
 }
 
-json manifest_json(const Manifest& m) {
-  const LaserDescription& l = m.laser;
-  const Camera& c = m.camera;
-  // The format describes rectangular pixels; what EQ-2.29 leaves of cot 90° in floating point is no shear.
-  if (std::abs(c.skew_px) > 1e-9) throw InvalidArgument("camera.skew_px", "the dataset format has no skew");
-  json j;
-  j["format"] = "fovx-dataset";
-  j["format_version"] = kFormatVersion;
-  j["name"] = m.name;
-  j["description"] = m.description;
-  j["frames"] = {{"o", "local North-East-Down, tangent to WGS84 at origin_wgs84"},
-                 {"b", "carrier body: x forward, y right, z down"},
-                 {"c", "camera: x right, y down, z along the optical axis"},
-                 {"l", "laser: scan plane x-z, z the viewing axis, beam angle from z towards +x"}};
-  j["origin_wgs84"] = {{"lat_deg", m.origin.lat_deg}, {"lon_deg", m.origin.lon_deg}, {"h_m", m.origin.h_m}};
-  j["laser"] = {{"model", l.model},
-                {"beam_count", l.beam_count},
-                {"first_beam_angle_rad", l.first_beam_angle_rad},
-                {"angular_step_rad", l.angular_step_rad},
-                {"beam_time_increment_s", l.beam_time_increment_s},
-                {"scan_period_s", l.scan_period_s},
-                {"min_range_m", l.min_range_m},
-                {"max_range_m", l.max_range_m},
-                {"invalid_readings", "REP-117: nan = invalid, inf = no echo within max_range_m, -inf = closer "
-                                     "than min_range_m"},
-                {"file", files::scans}};
-  j["camera"] = {{"model", m.camera_model},
-                 {"width_px", c.width_px},
-                 {"height_px", c.height_px},
-                 {"fx_px", c.fx_px},
-                 {"fy_px", c.fy_px},
-                 {"cx_px", c.cx_px},
-                 {"cy_px", c.cy_px},
-                 {"distortion_opencv",
-                  {{"k1", c.distortion.k1}, {"k2", c.distortion.k2}, {"p1", c.distortion.p1},
-                   {"p2", c.distortion.p2}, {"k3", c.distortion.k3}}},
-                 {"file", files::frames}};
-  j["extrinsics"] = {{"T_b_from_c", transform_json(m.T_b_from_c)}, {"T_c_from_l", transform_json(m.T_c_from_l)}};
-  j["navigation"] = {{"file", files::navigation}};
-  if (m.has_truth) {
-    j["truth"] = {{"extrinsics", files::truth_extrinsics},
-                  {"beam_poses", files::truth_beams},
-                  {"exposure_poses", files::truth_exposures},
-                  {"scene", files::truth_scene}};
-  }
-  return j;
-}
 
 void write_scans(const fs::path& directory, const std::vector<LaserScan>& scans, int beam_count) {
   auto out = open_for_writing(directory / files::scans);
@@ -146,6 +99,54 @@ std::string readable(const nlohmann::ordered_json& j) {
 }
 
 }  // namespace
+
+nlohmann::ordered_json manifest_json(const Manifest& m) {
+  const LaserDescription& l = m.laser;
+  const Camera& c = m.camera;
+  // The format describes rectangular pixels; what EQ-2.29 leaves of cot 90° in floating point is no shear.
+  if (std::abs(c.skew_px) > 1e-9) throw InvalidArgument("camera.skew_px", "the dataset format has no skew");
+  json j;
+  j["format"] = "fovx-dataset";
+  j["format_version"] = kFormatVersion;
+  j["name"] = m.name;
+  j["description"] = m.description;
+  j["frames"] = {{"o", "local North-East-Down, tangent to WGS84 at origin_wgs84"},
+                 {"b", "carrier body: x forward, y right, z down"},
+                 {"c", "camera: x right, y down, z along the optical axis"},
+                 {"l", "laser: scan plane x-z, z the viewing axis, beam angle from z towards +x"}};
+  j["origin_wgs84"] = {{"lat_deg", m.origin.lat_deg}, {"lon_deg", m.origin.lon_deg}, {"h_m", m.origin.h_m}};
+  j["laser"] = {{"model", l.model},
+                {"beam_count", l.beam_count},
+                {"first_beam_angle_rad", l.first_beam_angle_rad},
+                {"angular_step_rad", l.angular_step_rad},
+                {"beam_time_increment_s", l.beam_time_increment_s},
+                {"scan_period_s", l.scan_period_s},
+                {"min_range_m", l.min_range_m},
+                {"max_range_m", l.max_range_m},
+                {"invalid_readings", "REP-117: nan = invalid, inf = no echo within max_range_m, -inf = closer "
+                                     "than min_range_m"},
+                {"file", files::scans}};
+  j["camera"] = {{"model", m.camera_model},
+                 {"width_px", c.width_px},
+                 {"height_px", c.height_px},
+                 {"fx_px", c.fx_px},
+                 {"fy_px", c.fy_px},
+                 {"cx_px", c.cx_px},
+                 {"cy_px", c.cy_px},
+                 {"distortion_opencv",
+                  {{"k1", c.distortion.k1}, {"k2", c.distortion.k2}, {"p1", c.distortion.p1},
+                   {"p2", c.distortion.p2}, {"k3", c.distortion.k3}}},
+                 {"file", files::frames}};
+  j["extrinsics"] = {{"T_b_from_c", transform_json(m.T_b_from_c)}, {"T_c_from_l", transform_json(m.T_c_from_l)}};
+  j["navigation"] = {{"file", files::navigation}};
+  if (m.has_truth) {
+    j["truth"] = {{"extrinsics", files::truth_extrinsics},
+                  {"beam_poses", files::truth_beams},
+                  {"exposure_poses", files::truth_exposures},
+                  {"scene", files::truth_scene}};
+  }
+  return j;
+}
 
 std::string frame_image_name(int index) {
   char name[32];

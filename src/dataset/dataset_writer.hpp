@@ -12,6 +12,9 @@ namespace fovx::dataset {
 /// The image file name of frame index inside camera/.
 std::string frame_image_name(int index);
 
+/// The JSON form of manifest.json (docs/dataset.md); a "truth" member when m.has_truth.
+nlohmann::ordered_json manifest_json(const Manifest& m);
+
 /// The JSON form of a rigid transform: translation and rotation matrix (rows).
 nlohmann::ordered_json transform_json(const Mat4& T);
 

@@ -54,6 +54,19 @@ EulerRates euler_rates_from_body_rates(const EulerAngles& euler, const Vec3& ome
   return EulerRates{p + q_r_vertical * std::tan(euler.theta_rad), q * c_phi - r * s_phi, q_r_vertical / cos_theta};
 }
 
+Vec3 body_rates_from_euler_rates(const EulerAngles& euler, const EulerRates& rates) {
+  require_finite(euler.phi_rad, "phi_rad");
+  require_finite(euler.theta_rad, "theta_rad");
+  require_finite(euler.psi_rad, "psi_rad");
+  require_finite(rates.phi_rad_s, "phi_rate_rad_s");
+  require_finite(rates.theta_rad_s, "theta_rate_rad_s");
+  require_finite(rates.psi_rad_s, "psi_rate_rad_s");
+  const double s_phi = std::sin(euler.phi_rad), c_phi = std::cos(euler.phi_rad);
+  const double s_theta = std::sin(euler.theta_rad), c_theta = std::cos(euler.theta_rad);
+  return Vec3(rates.phi_rad_s - rates.psi_rad_s * s_theta, rates.theta_rad_s * c_phi + rates.psi_rad_s * s_phi * c_theta,
+              -rates.theta_rad_s * s_phi + rates.psi_rad_s * c_phi * c_theta);
+}
+
 Mat3 attitude_extrapolated_body_rates(const Mat3& R_o_from_b, const Vec3& omega_b_rad_s, double dt_s) {
   require_rotation(R_o_from_b, "R_o_from_b");
   require_finite(omega_b_rad_s, "omega_b_rad_s");

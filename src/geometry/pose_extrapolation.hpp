@@ -42,6 +42,11 @@ Mat4 transform_o_from_b(const PoseAtTime& pose);
 /// spec: ALG-attitude-body-rates
 EulerRates euler_rates_from_body_rates(const EulerAngles& euler, const Vec3& omega_b_rad_s);
 
+/// Body rates ω_b = (p, q, r) that the Euler-angle rates give at the given attitude: the inverse of
+/// euler_rates_from_body_rates, defined at every attitude.
+/// spec: ALG-attitude-body-rates
+Vec3 body_rates_from_euler_rates(const EulerAngles& euler, const EulerRates& rates);
+
 /// R_o_from_b(t_nav + Δt) = R_o_from_b(t_nav)·exp([ω_b]×·Δt): exact for a constant body rate.
 /// spec: ALG-attitude-body-rates
 Mat3 attitude_extrapolated_body_rates(const Mat3& R_o_from_b, const Vec3& omega_b_rad_s, double dt_s);

@@ -1,0 +1,52 @@
+#pragma once
+// The ROS1 message types fovx reads and writes, instantiated with an allocator that C++20 can build:
+// ROS1's generated messages and their serialisers ask every ContainerAllocator for a member template
+// rebind, which std::allocator lost in C++20. The types are ROS's own (same fields, same MD5 sums and
+// wire format: ROS's Python reader reads the bags, tests/cli/bag_round_trip.sh); only their containers
+// use RebindingAllocator. Strings in them are therefore not std::string: convert with text_of.
+
+#include <memory>
+#include <string>
+
+namespace fovx::rosbag_io {
+
+template <typename T>
+struct RebindingAllocator : std::allocator<T> {
+  using std::allocator<T>::allocator;
+  template <typename U>
+  struct rebind {
+    using other = RebindingAllocator<U>;
+  };
+};
+
+}  // namespace fovx::rosbag_io
+
+#include <geometry_msgs/TwistStamped.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/NavSatFix.h>
+#include <std_msgs/String.h>
+
+namespace fovx::rosbag_io::msg {
+
+using Allocator = RebindingAllocator<void>;
+using Header = std_msgs::Header_<Allocator>;
+using String = std_msgs::String_<Allocator>;
+using LaserScan = sensor_msgs::LaserScan_<Allocator>;
+using Image = sensor_msgs::Image_<Allocator>;
+using CameraInfo = sensor_msgs::CameraInfo_<Allocator>;
+using NavSatFix = sensor_msgs::NavSatFix_<Allocator>;
+using NavSatStatus = sensor_msgs::NavSatStatus_<Allocator>;
+using Imu = sensor_msgs::Imu_<Allocator>;
+using Vector3 = geometry_msgs::Vector3_<Allocator>;
+using TwistStamped = geometry_msgs::TwistStamped_<Allocator>;
+
+/// A message's string as a std::string.
+template <typename Text>
+std::string text_of(const Text& text) {
+  return std::string(text.begin(), text.end());
+}
+
+}  // namespace fovx::rosbag_io::msg

@@ -1,0 +1,337 @@
+// fovx's ROS1 bags (docs/rosbag.md): a dataset exported and imported again equals itself to the precision
+// of the ROS messages, a second round trip changes nothing, a bag from elsewhere is read with ROS's
+// conventions, and what cannot be imported is named with bag, topic and message.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <rosbag/bag.h>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "core/file_error.hpp"
+#include "dataset/dataset_reader.hpp"
+#include "rosbag/bag_export.hpp"
+#include "rosbag/bag_import.hpp"
+#include "rosbag/ros_messages.hpp"
+#include "sim/simulation.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace fovx;
+namespace msg = fovx::rosbag_io::msg;
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("fovx_bag_test_" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+std::string bytes_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+dataset::Dataset read_checked(const fs::path& dir) {
+  dataset::DatasetReport report;
+  dataset::Dataset data = dataset::read_dataset(dir, report, {true});
+  INFO((report.problems.empty() ? "" : report.problems.front()));
+  REQUIRE(report.ok());
+  return data;
+}
+
+// A short meadow: a few scans, frames and navigation solutions with their true ranges and noise.
+dataset::Dataset short_meadow(const fs::path& dir) {
+  sim::SimulationOptions options;
+  options.max_scans = 12;
+  const auto scenario = sim::load_scenario(fs::path(FOVX_SOURCE_DIR) / "fixtures" / "scenarios" / "meadow-short.json");
+  sim::simulate_dataset(sim::prepared_scenario(scenario, options), options, dir);
+  return read_checked(dir);
+}
+
+// The dataset's file holds the float's value printed with 7 significant digits, and those give the
+// original decimal back (docs/rosbag.md): the value read is the original's.
+bool same_reading(double imported, double original) {
+  return std::isnan(original) ? std::isnan(imported) : imported == original;
+}
+
+std::string failure_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const FileError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("a dataset exported to a bag and imported again equals it to the precision of the ROS messages", "[rosbag][analytic]") {
+  const TempDir dir("round_trip");
+  const dataset::Dataset original = short_meadow(dir.path / "original");
+  REQUIRE(original.scans.size() == 12);
+  REQUIRE_FALSE(original.frames.empty());
+  rosbag_io::export_bag(original, dir.path / "a.bag", {});
+  const auto summary = rosbag_io::import_bag(dir.path / "a.bag", dir.path / "imported", {});
+  CHECK(summary.manifest_from_bag);
+  CHECK(summary.epoch_s == 1'000'000'000);
+  CHECK(summary.readings_outside_limits == 0);
+  const dataset::Dataset imported = read_checked(dir.path / "imported");
+
+  // The manifest travels whole on the dataset topic; the truth stays behind.
+  CHECK(imported.manifest.name == original.manifest.name);
+  CHECK(imported.manifest.laser.first_beam_angle_rad == original.manifest.laser.first_beam_angle_rad);
+  CHECK(imported.manifest.laser.angular_step_rad == original.manifest.laser.angular_step_rad);
+  CHECK(imported.manifest.camera.fx_px == original.manifest.camera.fx_px);
+  CHECK(imported.manifest.camera.distortion.k1 == original.manifest.camera.distortion.k1);
+  CHECK(imported.manifest.T_c_from_l == original.manifest.T_c_from_l);
+  CHECK(imported.manifest.T_b_from_c == original.manifest.T_b_from_c);
+  CHECK(imported.manifest.origin.lat_deg == original.manifest.origin.lat_deg);
+  CHECK_FALSE(imported.manifest.has_truth);
+
+  // Times to the nanosecond (ROS time); ranges and intensities went through float32 (LaserScan).
+  REQUIRE(imported.scans.size() == original.scans.size());
+  for (std::size_t k = 0; k < original.scans.size(); ++k) {
+    const auto &a = imported.scans[k], &b = original.scans[k];
+    CHECK(std::abs(a.t_start_s - b.t_start_s) <= 0.5e-9);
+    CHECK(a.beam_dt_s == b.beam_dt_s);
+    REQUIRE(a.ranges_m.size() == b.ranges_m.size());
+    for (std::size_t i = 0; i < b.ranges_m.size(); ++i) {
+      if (!same_reading(a.ranges_m[i], b.ranges_m[i])) FAIL("scan " << k << " beam " << i << ": " << a.ranges_m[i] << " against " << b.ranges_m[i]);
+      if (!same_reading(a.intensities[i], b.intensities[i])) FAIL("scan " << k << " intensity " << i);
+    }
+  }
+  // Seven significant digits survive float32 for every range in [1e-3 m, 8.3e6 m) (docs/rosbag.md), so
+  // the scans' file is byte for byte the original when the times are whole nanoseconds, as the
+  // simulated scans' are (40 Hz). The camera's 30 Hz exposures are not: they come back to 0.5 ns.
+  CHECK(bytes_of(dir.path / "imported" / dataset::files::scans) == bytes_of(dir.path / "original" / dataset::files::scans));
+  // The navigation's round-trip errors (about 1e-15) lie far below half of its last printed digit.
+  CHECK(bytes_of(dir.path / "imported" / dataset::files::navigation) ==
+        bytes_of(dir.path / "original" / dataset::files::navigation));
+
+  REQUIRE(imported.frames.size() == original.frames.size());
+  for (std::size_t k = 0; k < original.frames.size(); ++k) {
+    CHECK(std::abs(imported.frames[k].t_exposure_s - original.frames[k].t_exposure_s) <= 0.5e-9);
+    const cv::Mat a = cv::imread(imported.frames[k].image.string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat b = cv::imread(original.frames[k].image.string(), cv::IMREAD_UNCHANGED);
+    CHECK(cv::countNonZero(a != b) == 0);
+  }
+
+  // Attitude through a quaternion, Euler rates through body rates, acceleration through specific force:
+  // equal up to rounding.
+  REQUIRE(imported.navigation.size() == original.navigation.size());
+  for (std::size_t k = 0; k < original.navigation.size(); ++k) {
+    const auto &a = imported.navigation[k], &b = original.navigation[k];
+    CHECK(std::abs(a.solution.t_nav_s - b.solution.t_nav_s) <= 0.5e-9);
+    CHECK(std::abs(a.t_publish_s - b.t_publish_s) <= 0.5e-9);
+    CHECK(a.position.lat_deg == b.position.lat_deg);
+    CHECK(a.position.h_m == b.position.h_m);
+    CHECK(std::abs(a.solution.euler.psi_rad - b.solution.euler.psi_rad) < 1e-12);
+    CHECK(std::abs(a.solution.euler.theta_rad - b.solution.euler.theta_rad) < 1e-12);
+    CHECK(std::abs(a.solution.euler.phi_rad - b.solution.euler.phi_rad) < 1e-12);
+    CHECK(std::abs(a.solution.euler_rates.psi_rad_s - b.solution.euler_rates.psi_rad_s) < 1e-12);
+    CHECK((a.solution.v_o_b_m_s - b.solution.v_o_b_m_s).norm() < 1e-12);
+    CHECK((a.solution.a_o_b_m_s2 - b.solution.a_o_b_m_s2).norm() < 1e-12);
+  }
+}
+
+TEST_CASE("a second round trip through a bag changes no byte of the dataset", "[rosbag][analytic]") {
+  const TempDir dir("second_trip");
+  const dataset::Dataset original = short_meadow(dir.path / "original");
+  rosbag_io::export_bag(original, dir.path / "a.bag", {});
+  rosbag_io::import_bag(dir.path / "a.bag", dir.path / "first", {});
+  rosbag_io::export_bag(read_checked(dir.path / "first"), dir.path / "b.bag", {});
+  rosbag_io::import_bag(dir.path / "b.bag", dir.path / "second", {});
+  std::size_t files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir.path / "first")) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path relative = fs::relative(entry.path(), dir.path / "first");
+    INFO(relative.string());
+    CHECK(bytes_of(entry.path()) == bytes_of(dir.path / "second" / relative));
+    ++files;
+  }
+  CHECK(files == 4 + original.frames.size());
+}
+
+namespace {
+
+msg::Header header_at(double t_s, const char* frame) {
+  msg::Header h;
+  h.stamp = ros::Time(t_s);
+  h.frame_id = frame;
+  return h;
+}
+
+// A bag as a ROS system records it: no dataset topic, a scanner whose angles increase (φ decreases),
+// a colour camera, an IMU faster than the fix.
+struct ForeignBag {
+  msg::LaserScan scan;
+  msg::Image image;
+  msg::CameraInfo info;
+  std::string image_topic = "/camera/image_raw";
+
+  ForeignBag() {
+    scan.header = header_at(100.0, "laser");
+    scan.angle_min = -1.0f;
+    scan.angle_increment = 0.5f;
+    scan.angle_max = 1.0f;
+    scan.time_increment = 0.001f;
+    scan.scan_time = 0.025f;
+    scan.range_min = 0.1f;
+    scan.range_max = 30.0f;
+    scan.ranges = {1.5f, 0.0f, 50.0f, std::numeric_limits<float>::infinity(), std::nanf("")};
+    image.header = header_at(100.01, "camera");
+    image.width = 2;
+    image.height = 1;
+    image.encoding = "rgb8";
+    image.step = 6;
+    image.data = {255, 0, 0, 0, 0, 255};
+    info.header = image.header;
+    info.width = 2;
+    info.height = 1;
+    info.distortion_model = "plumb_bob";
+    info.D = {0.1, -0.2, 0.001, 0.002, 0.03};
+    info.K = {500.0, 0.0, 0.5, 0.0, 510.0, 0.25, 0.0, 0.0, 1.0};
+  }
+
+  void write(const fs::path& file) const {
+    rosbag::Bag bag(file.string(), rosbag::bagmode::Write);
+    bag.write("/scan", scan.header.stamp, scan);
+    bag.write(image_topic, image.header.stamp, image);
+    bag.write("/camera/camera_info", info.header.stamp, info);
+    for (const double t : {99.995, 100.0, 100.05, 100.095}) {
+      msg::Imu imu;
+      imu.header = header_at(t, "imu");
+      imu.orientation.w = 1.0;  // base_link along ENU: heading east, level
+      imu.linear_acceleration.z = 9.80665;  // at rest: the accelerometer feels the ground's push, up
+      bag.write("/imu/data", imu.header.stamp, imu);
+    }
+    for (const double t : {100.0, 100.1}) {
+      msg::TwistStamped v;
+      v.header = header_at(t, "gps");
+      v.twist.linear.x = 1.0;  // east
+      v.twist.linear.y = 2.0;  // north
+      v.twist.linear.z = 3.0;  // up
+      bag.write("/vel", ros::Time(t + 0.03), v);
+    }
+    for (const double t : {100.0, 100.1, 100.2}) {
+      msg::NavSatFix fix;
+      fix.header = header_at(t, "gps");
+      fix.status.status = t < 100.15 ? msg::NavSatStatus::STATUS_FIX : msg::NavSatStatus::STATUS_NO_FIX;
+      fix.latitude = 52.3;
+      fix.longitude = 10.5;
+      fix.altitude = 80.0 + t - 100.0;
+      bag.write("/fix", ros::Time(t + 0.03), fix);
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a bag from a ROS system is read with ROS's frames, times and range semantics", "[rosbag][analytic]") {
+  const TempDir dir("foreign");
+  ForeignBag().write(dir.path / "f.bag");
+  const auto summary = rosbag_io::import_bag(dir.path / "f.bag", dir.path / "d", {});
+  const dataset::Dataset data = read_checked(dir.path / "d");
+  CHECK_FALSE(summary.manifest_from_bag);
+  CHECK(summary.epoch_s == 100);  // the earliest stamp's whole second
+  // α = −1 + 0.5 i is φ = 1 − 0.5 i (spec/conventions.md).
+  CHECK(data.manifest.laser.first_beam_angle_rad == 1.0);
+  CHECK(data.manifest.laser.angular_step_rad == -0.5);
+  CHECK(data.manifest.laser.beam_count == 5);
+  // REP-117: readings below range_min or above range_max are invalid; ±inf and nan stay what they are.
+  CHECK(summary.readings_outside_limits == 2);
+  const auto& r = data.scans.at(0).ranges_m;
+  CHECK(r[0] == 1.5);
+  CHECK(std::isnan(r[1]));
+  CHECK(std::isnan(r[2]));
+  CHECK(r[3] == std::numeric_limits<double>::infinity());
+  CHECK(std::isnan(r[4]));
+  CHECK(data.scans[0].intensities == std::vector<double>(5, 0.0));
+  CHECK(data.scans[0].t_start_s == 0.0);
+  // CameraInfo's K and plumb_bob D are our camera.
+  CHECK(data.manifest.camera.fx_px == 500.0);
+  CHECK(data.manifest.camera.fy_px == 510.0);
+  CHECK(data.manifest.camera.cy_px == 0.25);
+  CHECK(data.manifest.camera.distortion.k3 == 0.03);
+  // rgb8 to grey with OpenCV's weights: 0.299·255 = 76.2 and 0.114·255 = 29.1.
+  const cv::Mat grey = cv::imread(data.frames.at(0).image.string(), cv::IMREAD_UNCHANGED);
+  REQUIRE(grey.type() == CV_8UC1);
+  CHECK(grey.at<std::uint8_t>(0, 0) == 76);
+  CHECK(grey.at<std::uint8_t>(0, 1) == 29);
+  // Two fixes with a solution; the one without is skipped. Each takes the latest Imu at or before it.
+  CHECK(summary.fixes_without_solution == 1);
+  REQUIRE(data.navigation.size() == 2);
+  const auto& nav = data.navigation[1];
+  CHECK(std::abs(nav.solution.t_nav_s - 0.1) < 1e-9);
+  CHECK(std::abs(nav.t_publish_s - 0.13) < 1e-9);  // the bag's time: when the fix arrived
+  CHECK(nav.position.h_m == Approx(80.1).epsilon(1e-12));
+  // base_link along ENU's axes is b heading east, level: Ψ = π/2.
+  // (read back from navigation.csv, which prints 12 significant digits)
+  CHECK(std::abs(nav.solution.euler.psi_rad - M_PI / 2) < 5e-12);
+  CHECK(std::abs(nav.solution.euler.theta_rad) < 1e-15);
+  CHECK(std::abs(nav.solution.euler.phi_rad) < 1e-15);
+  CHECK(nav.solution.a_o_b_m_s2.norm() < 1e-14);
+  CHECK(nav.solution.v_o_b_m_s == Vec3(2.0, 1.0, -3.0));
+  CHECK(data.manifest.origin.lat_deg == 52.3);
+}
+
+TEST_CASE("what a bag cannot give is named with the bag, the topic and the message", "[rosbag][analytic]") {
+  const TempDir dir("errors");
+  const fs::path good = dir.path / "good.bag";
+  ForeignBag().write(good);
+
+  rosbag_io::ImportOptions other_scan;
+  other_scan.topics.scan = "/nope";
+  const std::string missing = failure_of([&] { rosbag_io::import_bag(good, dir.path / "d1", other_scan); });
+  CHECK_THAT(missing, Catch::Contains("good.bag") && Catch::Contains("no topic /nope") && Catch::Contains("--scan-topic") &&
+                          Catch::Contains("/scan (sensor_msgs/LaserScan)"));
+
+  rosbag_io::ImportOptions wrong_type;
+  wrong_type.topics.scan = "/vel";
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(good, dir.path / "d2", wrong_type); }),
+             Catch::Contains("/vel holds geometry_msgs/TwistStamped, not sensor_msgs/LaserScan"));
+
+  ForeignBag mono16;
+  mono16.image.encoding = "mono16";
+  mono16.write(dir.path / "mono16.bag");
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "mono16.bag", dir.path / "d3", {}); }),
+             Catch::Contains("/camera/image_raw message 0: has encoding 'mono16'"));
+
+  ForeignBag short_image;
+  short_image.image.data = {255, 0, 0, 0, 0};
+  short_image.write(dir.path / "short.bag");
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "short.bag", dir.path / "d4", {}); }),
+             Catch::Contains("holds 5 bytes"));
+
+  const std::string bytes = bytes_of(good);
+  std::ofstream(dir.path / "truncated.bag", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "truncated.bag", dir.path / "d5", {}); }),
+             Catch::Contains("truncated.bag") && Catch::Contains("ROS1 bag"));
+
+  std::ofstream(dir.path / "text.bag") << "not a bag\n";
+  CHECK_THAT(failure_of([&] { rosbag_io::bag_topics(dir.path / "text.bag"); }), Catch::Contains("is not a readable ROS1 bag"));
+  CHECK_THAT(failure_of([&] { rosbag_io::bag_topics(dir.path / "absent.bag"); }), Catch::Contains("does not exist"));
+  // Nothing was written for a bag that could not be imported.
+  for (const char* d : {"d1", "d2", "d3", "d4", "d5"}) CHECK_FALSE(fs::exists(dir.path / d));
+}
+
+TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
+  const TempDir dir("list");
+  ForeignBag().write(dir.path / "f.bag");
+  std::map<std::string, std::pair<std::string, std::uint32_t>> topics;
+  for (const auto& t : rosbag_io::bag_topics(dir.path / "f.bag")) topics[t.topic] = {t.type, t.messages};
+  CHECK(topics.at("/imu/data") == std::make_pair(std::string("sensor_msgs/Imu"), 4u));
+  CHECK(topics.at("/fix") == std::make_pair(std::string("sensor_msgs/NavSatFix"), 3u));
+  CHECK(topics.size() == 6);
+}
