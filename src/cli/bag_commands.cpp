@@ -12,7 +12,7 @@ namespace {
 void print_topics(const std::string& bag, std::ostream& out) {
   out << bag << ":\n";
   for (const rosbag_io::TopicListing& t : rosbag_io::bag_topics(bag)) {
-    out << "  " << t.topic << "  " << t.type << "  " << t.messages << " messages\n";
+    out << "  " << t.topic << "  " << t.type << "  " << t.messages << (t.messages == 1 ? " message\n" : " messages\n");
   }
 }
 
