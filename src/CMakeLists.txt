@@ -127,6 +127,7 @@ target_link_libraries(fovx
 # ROS1 bags in and out (docs/rosbag.md): beside the library, so that fovx::fovx needs no ROS.
 add_library(fovx_rosbag STATIC
   rosbag/bag_time.cpp
+  rosbag/bag_file_check.cpp
   rosbag/bag_export.cpp
   rosbag/bag_import.cpp
 )

@@ -32,6 +32,13 @@ PoseAtTime pose_extrapolated(const NavigationSolution& nav, double t_s) {
   pose.euler.phi_rad = nav.euler.phi_rad + dt * nav.euler_rates.phi_rad_s;
   pose.euler.theta_rad = nav.euler.theta_rad + dt * nav.euler_rates.theta_rad_s;
   pose.euler.psi_rad = nav.euler.psi_rad + dt * nav.euler_rates.psi_rad_s;
+  // Finite inputs can still overflow: Δt² alone does beyond 1.3e154 s.
+  const bool finite = pose.t_o_b_m.allFinite() && std::isfinite(pose.euler.phi_rad) &&
+                      std::isfinite(pose.euler.theta_rad) && std::isfinite(pose.euler.psi_rad);
+  if (!finite) {
+    throw InvalidArgument("t_s", "lies so far after t_nav_s that the pose extrapolated with the velocity, acceleration "
+                                 "and rates of the solution overflows");
+  }
   return pose;
 }
 

@@ -29,7 +29,8 @@ struct PoseAtTime {
 /// spec: EQ-2.13
 void require_finite_navigation(const NavigationSolution& nav, std::string_view prefix = {});
 
-/// Eq. 2.13: position to second order, Euler angles to first order in Δt = t_s − t_nav ≥ 0.
+/// Eq. 2.13: position to second order, Euler angles to first order in Δt = t_s − t_nav ≥ 0. An InvalidArgument
+/// names t_s when it lies before t_nav_s, or so far after it that the extrapolated pose overflows.
 /// spec: EQ-2.13
 PoseAtTime pose_extrapolated(const NavigationSolution& nav, double t_s);
 

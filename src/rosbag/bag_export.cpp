@@ -169,6 +169,7 @@ ExportSummary export_bag(const dataset::Dataset& data, const fs::path& bag_file,
   fs::path partial = bag_file;
   partial += ".partial";
   ExportSummary summary;
+  silence_rosbag_console();
   try {
     rosbag::Bag bag(partial.string(), rosbag::bagmode::Write);
     write_messages(bag, data, options, summary, progress);

@@ -21,6 +21,7 @@
 #include "dataset/dataset_writer.hpp"
 #include "geometry/local_frame.hpp"
 #include "geometry/ros_frames.hpp"
+#include "rosbag/bag_file_check.hpp"
 #include "rosbag/bag_time.hpp"
 #include "rosbag/ros_messages.hpp"
 
@@ -74,6 +75,8 @@ auto read_translating(const fs::path& file, Read read) {
 
 void open_bag(rosbag::Bag& bag, const fs::path& file) {
   if (!fs::is_regular_file(file)) throw FileError(file, 0, "", fs::exists(file) ? "is not a regular file" : "does not exist");
+  silence_rosbag_console();
+  check_bag_structure(file);
   read_translating(file, [&] { bag.open(file.string(), rosbag::bagmode::Read); });
 }
 

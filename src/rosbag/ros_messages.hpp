@@ -5,10 +5,15 @@
 // wire format: ROS's Python reader reads the bags, tests/cli/bag_round_trip.sh); only their containers
 // use RebindingAllocator. Strings in them are therefore not std::string: convert with text_of.
 
+#include <console_bridge/console.h>
 #include <memory>
 #include <string>
 
 namespace fovx::rosbag_io {
+
+/// rosbag_storage reports through console_bridge on stderr as well as by exception; fovx says what went
+/// wrong once, in its own message, so the library's own lines are switched off.
+inline void silence_rosbag_console() { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); }
 
 template <typename T>
 struct RebindingAllocator : std::allocator<T> {

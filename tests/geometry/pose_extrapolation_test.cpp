@@ -5,6 +5,7 @@
 #include "core/invalid_argument.hpp"
 #include "geometry/pose_extrapolation.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 
 using namespace fovx;
 using fovx::test::kPi;
@@ -51,6 +52,17 @@ TEST_CASE("a measurement before the navigation solution is rejected", "[EQ-2.13]
   } catch (const InvalidArgument& e) {
     CHECK(e.argument() == "v_o_b_m_s");
   }
+}
+
+TEST_CASE("finite inputs whose extrapolation overflows are rejected as a t_s too far away", "[EQ-2.13][analytic]") {
+  NavigationSolution nav;
+  nav.a_o_b_m_s2.x() = 1.0;
+  // ½·Δt²·a: (1e155)² overflows a double although Δt and a are finite.
+  CHECK(test::rejected_argument([&] { pose_extrapolated(nav, 1e155); }) == "t_s");
+  CHECK_NOTHROW(pose_extrapolated(nav, 1e150));
+  nav.a_o_b_m_s2.x() = 0.0;
+  nav.euler_rates.psi_rad_s = 1e300;  // Δt·Ψ̇ beyond the largest double
+  CHECK(test::rejected_argument([&] { pose_extrapolated(nav, 1e10); }) == "t_s");
 }
 
 TEST_CASE("extrapolation is exact for constant acceleration and constant Euler rates", "[EQ-2.13][property]") {

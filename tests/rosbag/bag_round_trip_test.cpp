@@ -14,6 +14,7 @@
 #include "core/file_error.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "rosbag/bag_export.hpp"
+#include "rosbag/bag_file_check.hpp"
 #include "rosbag/bag_import.hpp"
 #include "rosbag/ros_messages.hpp"
 #include "sim/simulation.hpp"
@@ -324,6 +325,27 @@ TEST_CASE("what a bag cannot give is named with the bag, the topic and the messa
   CHECK_THAT(failure_of([&] { rosbag_io::bag_topics(dir.path / "absent.bag"); }), Catch::Contains("does not exist"));
   // Nothing was written for a bag that could not be imported.
   for (const char* d : {"d1", "d2", "d3", "d4", "d5"}) CHECK_FALSE(fs::exists(dir.path / d));
+}
+
+TEST_CASE("a bag whose lengths point past its records is refused before rosbag allocates them", "[rosbag][analytic]") {
+  const TempDir dir("structure");
+  ForeignBag().write(dir.path / "good.bag");
+  CHECK_NOTHROW(rosbag_io::check_bag_structure(dir.path / "good.bag"));
+  const std::string good = bytes_of(dir.path / "good.bag");
+  const auto spoiled = [&](std::size_t at, const std::string& bytes) {
+    std::string copy = good;
+    copy.replace(at, bytes.size(), bytes);
+    std::ofstream(dir.path / "spoiled.bag", std::ios::binary) << copy;
+    return failure_of([&] { rosbag_io::import_bag(dir.path / "spoiled.bag", dir.path / "d", {}); });
+  };
+  // The first record (the bag header) starts after the 13 bytes of "#ROSBAG V2.0\n" with its header's length:
+  // 4 GiB there is what made rosbag_storage allocate past the fuzzer's limit.
+  CHECK_THAT(spoiled(13, std::string(4, '\xff')), Catch::Contains("at byte 13: the record's header runs past its end"));
+  CHECK_THAT(spoiled(0, "#ROSBAG V1.2"), Catch::Contains("does not open with"));
+  // The fuzzer's input that found it (fixtures/fuzz/bag/).
+  const fs::path found = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "fuzz" / "bag" / "regression-oom-record-length";
+  CHECK_THAT(failure_of([&] { rosbag_io::check_bag_structure(found); }), Catch::Contains("is not a readable ROS1 bag (at byte"));
+  CHECK_FALSE(fs::exists(dir.path / "d"));
 }
 
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {

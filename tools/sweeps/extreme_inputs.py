@@ -7,6 +7,8 @@ Unlike NaN and infinity, these are numbers: a function may take them. Each case 
   - accepted, every output finite;
   - rejected under the input's own name (the JSON key or the library's spelling of it, as the
     non-finite sweep counts them);
+  - rejected under another argument of a relation whose message names the input too ('t_s lies before
+    t_nav_s' for a huge t_nav_s; 'the weights w_hit + w_short + … must sum to 1' for a huge w_short);
   - rejected naming another argument: a defect (the message does not say which input is wrong);
   - accepted with a non-finite output (NaN or ±inf in the answer to finite input): a finding;
   - anything else (a crash, another exit status): a finding.
@@ -50,6 +52,9 @@ def outcome(fovx, id_, inputs, path, value):
         named = re.search(r"argument '([^']*)'", run.stderr)
         if re.search(rf"'{re.escape(str(path[0]))}([\[.][^']*)?'", run.stderr) or (named and same_input(id_, named.group(1), path)):
             return "rejected under its own name", ""
+        key = str([step for step in path if not isinstance(step, int)][-1])
+        if re.search(rf"\b{re.escape(key)}\b", run.stderr.split("rejected:", 1)[-1]):
+            return "rejected under a relation that names it", ""
         return "naming another argument", run.stderr.strip()[:160]
     return f"exit status {run.returncode}", run.stderr.strip()[:160]
 
