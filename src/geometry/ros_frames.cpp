@@ -29,6 +29,12 @@ Mat3 rotation_enu_from_ned() {
 
 Mat3 rotation_b_from_ros_body() { return Vec3(1.0, -1.0, -1.0).asDiagonal(); }
 
+namespace {
+
+Vec3 gravity_o() { return Vec3(0.0, 0.0, kStandardGravity_m_s2); }
+
+}  // namespace
+
 RosNavigationState ros_navigation_from_solution(const NavigationSolution& solution) {
   require_finite_navigation(solution);
   const Mat3 R_o_from_b = rotation_b_from_s(solution.euler);
@@ -36,8 +42,7 @@ RosNavigationState ros_navigation_from_solution(const NavigationSolution& soluti
   RosNavigationState ros;
   ros.orientation = Eigen::Quaterniond(rotation_enu_from_ned() * R_o_from_b * rotation_b_from_ros_body());
   ros.angular_velocity_rad_s = R_flu_from_b * body_rates_from_euler_rates(solution.euler, solution.euler_rates);
-  const Vec3 gravity_o(0.0, 0.0, kStandardGravity_m_s2);
-  ros.linear_acceleration_m_s2 = R_flu_from_b * R_o_from_b.transpose() * (solution.a_o_b_m_s2 - gravity_o);
+  ros.linear_acceleration_m_s2 = R_flu_from_b * R_o_from_b.transpose() * (solution.a_o_b_m_s2 - gravity_o());
   ros.velocity_enu_m_s = rotation_enu_from_ned() * solution.v_o_b_m_s;
   return ros;
 }
@@ -57,8 +62,7 @@ NavigationSolution solution_from_ros_navigation(const RosNavigationState& ros, d
   s.t_o_b_m = t_o_b_m;
   s.euler = euler_from_rotation(R_o_from_b).euler;
   s.euler_rates = euler_rates_from_body_rates(s.euler, rotation_b_from_ros_body() * ros.angular_velocity_rad_s);
-  const Vec3 gravity_o(0.0, 0.0, kStandardGravity_m_s2);
-  s.a_o_b_m_s2 = R_o_from_b * rotation_b_from_ros_body() * ros.linear_acceleration_m_s2 + gravity_o;
+  s.a_o_b_m_s2 = R_o_from_b * rotation_b_from_ros_body() * ros.linear_acceleration_m_s2 + gravity_o();
   s.v_o_b_m_s = rotation_enu_from_ned() * ros.velocity_enu_m_s;
   return s;
 }

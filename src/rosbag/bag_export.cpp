@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 #include <rosbag/bag.h>
-#include <rosbag/exceptions.h>
+#include <ros/exception.h>
 #include <sensor_msgs/image_encodings.h>
 
 #include "core/file_error.hpp"

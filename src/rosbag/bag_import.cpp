@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <rosbag/bag.h>
-#include <rosbag/exceptions.h>
+#include <ros/exception.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/image_encodings.h>
 
@@ -342,7 +342,7 @@ std::vector<dataset::NavigationRecord> navigation_of(const BagContent& c, const 
     try {
       r.solution = solution_from_ros_navigation(ros, t_valid_s, Vec3::Zero());
     } catch (const InvalidArgument& e) {
-      error.fail(options.topics.imu, k, std::string("paired with fix ") + std::to_string(k) + ": " + e.what());
+      error.fail(options.topics.fix, k, std::string("its Imu and TwistStamped give no navigation solution: ") + e.what());
     }
     r.t_publish_s = dataset_time_of(c.fixes[k].bag_time, epoch_s);
     if (r.t_publish_s < t_valid_s) {
