@@ -94,6 +94,7 @@ add_library(fovx
   validation/detection_measures.cpp
   validation/ground_plane.cpp
   validation/occupied_cells.cpp
+  validation/cylinder_cells.cpp
   validation/validation_trees.cpp
   validation/detection_curves.cpp
   report/line_chart.cpp

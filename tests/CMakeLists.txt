@@ -66,6 +66,7 @@ add_executable(fovx_tests
   validation/detection_measures_test.cpp
   validation/ground_plane_test.cpp
   validation/occupied_cells_test.cpp
+  validation/cylinder_cells_test.cpp
   validation/validation_trees_test.cpp
   report/line_chart_test.cpp
   core/located_json_test.cpp

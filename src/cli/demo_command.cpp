@@ -32,14 +32,33 @@ ValidateRequest validate_request(const std::string& dataset, const std::filesyst
   return v;
 }
 
+MapRequest map_request(const DemoRequest& request, const std::string& dataset, const std::string& name, const char* preset) {
+  MapRequest map;
+  map.dataset_dir = dataset;
+  map.quiet = request.quiet;
+  map.output_bt = (request.out_dir / (name + ".bt")).string();
+  map.approach = approach_preset(preset);
+  return map;
+}
+
 int map_laser_only(const DemoRequest& request, const std::string& dataset, std::ostream& out, std::ostream& err) {
   for (const char* preset : {"C4", "plain"}) {
     out << "\n";
-    MapRequest map;
-    map.dataset_dir = dataset;
-    map.quiet = request.quiet;
-    map.output_bt = (request.out_dir / ("meadow_" + std::string(preset) + ".bt")).string();
-    map.approach = approach_preset(preset);
+    if (const int status = run_map(map_request(request, dataset, "meadow_" + std::string(preset), preset), out, err); status != 0) {
+      return status;
+    }
+  }
+  return 0;
+}
+
+// OT_F of §4.5 with C(4), and with A(3), whose fine cells keep the goal posts that C(4) frees
+// (docs/validation.md); the approximated points' rule C needs approach C, so A(3) takes plain.
+int map_fused(const DemoRequest& request, const std::string& dataset, std::ostream& out, std::ostream& err) {
+  for (const char* preset : {"C4", "A3"}) {
+    out << "\n";
+    MapRequest map = map_request(request, dataset, "meadow_fused_" + std::string(preset), preset);
+    map.fusion = FusionRequest{};
+    if (map.approach.approach != FreeMarkingApproach::C) map.fusion->point_rule = "plain";
     if (const int status = run_map(map, out, err); status != 0) return status;
   }
   return 0;
@@ -49,14 +68,15 @@ int map_laser_only(const DemoRequest& request, const std::string& dataset, std::
 
 int run_demo(const DemoRequest& request, std::ostream& out, std::ostream& err) {
   out << "fovx demo: the meadow overflight of §3.2.5/§4.6.2, simulated (docs/simulator.md), mapped laser-only with the\n"
-      << "remedy C(4) of §3.2.4 and with plain insertion (docs/mapping.md), one snapshot of the cooperative fusion\n"
-      << "(docs/fusion.md), and the validation of §4.6.2 with the fused map (docs/validation.md); then the same\n"
+      << "remedy C(4) of §3.2.4 and with plain insertion (docs/mapping.md), fused with the camera (§4.5) with C(4)\n"
+      << "and with A(3), one snapshot of the cooperative fusion (docs/fusion.md), and the validation of §4.6.2 with the fused map (docs/validation.md); then the same\n"
       << "validation on a second scenario, a facade with an overhang, a tree trunk and a wire fence\n\n";
   DemoOutputs o{request.out_dir, request.out_dir / "meadow", request.out_dir / "fuse", request.out_dir / "validation",
                 request.scans ? *request.scans * 3 / 8 : 240, request.out_dir / "facade", request.out_dir / "facade_validation"};
   const std::string dataset = o.dataset.string();
   if (const int status = simulate_scenario(request, "meadow", dataset, 240, out, err); status != 0) return status;
   if (const int status = map_laser_only(request, dataset, out, err); status != 0) return status;
+  if (const int status = map_fused(request, dataset, out, err); status != 0) return status;
   out << "\n";
   FuseRequest fuse;
   fuse.dataset_dir = dataset;

@@ -76,6 +76,36 @@ ReportSection snapshot_section(const DemoOutputs& o) {
   return s;
 }
 
+// The fused maps of §4.5 with C(4) and A(3), and what each keeps of the goal posts (docs/validation.md).
+ReportSection fused_map_section(const DemoOutputs& o) {
+  ReportSection s{"Competitive fusion: the fused map OT_F of every scan and frame (§4.5), and the goal posts", {}, {}, {}, {}};
+  s.paragraphs.push_back("The laser's rays (with the map's remedy) and the approximated points' rays, each with its own "
+                         "significance, go into one OcTree. C(4) frees most cells of the thin goal posts: beams passing beside a "
+                         "post end more than th_free cells behind it. A(3) inserts at 0.125 m and reads out the maximum of the fine "
+                         "cells, and keeps them.");
+  ReportTable t{"The cells with a true laser hit on each post (above the ground's cells) that a map holds occupied",
+                {"map", "occupied leaves", "holes", "left post", "right post", "real-time factor"}, {}};
+  const auto post = [](const json& tree, std::size_t k) {
+    const json& c = tree["cylinders"];
+    return k < c.size() ? count(c[k]["occupied"]) + " of " + count(c[k]["seen_cells"]) : std::string("-");
+  };
+  for (const char* preset : {"C4", "A3"}) {
+    const std::string name = "meadow_fused_" + std::string(preset);
+    const json m = read_json(o.dir / (name + ".json"));
+    for (const std::string tree : {"laser_only", "fused"}) {
+      const bool fused = tree == "fused";
+      const json& j = m[tree];
+      t.rows.push_back({(fused ? "OT_F, " : "laser only, ") + std::string(preset), count(j["occupied_leaves"]), count(j["holes"]),
+                        post(j, 0), post(j, 1), fused ? number(m["real_time_factor"].get<double>(), "%.2f") : ""});
+    }
+    s.images.push_back(image(o.dir / (name + ".png"), std::string("OT_F with ") + preset + " (the posts stand at 20 m north)"));
+  }
+  s.tables.push_back(t);
+  s.commands = {"fovx map " + o.dataset.string() + " --fusion -o meadow_fused_C4.bt",
+                "fovx map " + o.dataset.string() + " --fusion --preset A3 --point-rule plain -o meadow_fused_A3.bt"};
+  return s;
+}
+
 // Per object of the scene: its true cells and what each map found there.
 ReportTable objects_table(const json& v) {
   ReportTable t{"Per object: the true cells the sensors saw (OT_G) and what each map holds of them",
@@ -179,7 +209,7 @@ fs::path write_demo_report(const DemoOutputs& o) {
   r.paragraphs = {"Made by fovx demo: the meadow overflight of §3.2.5/§4.6.2 simulated with ground truth, mapped laser-only and "
                   "fused, and validated. Every number below is read from the files beside this page.",
                   "Simulate the dataset: fovx simulate meadow -o " + o.dataset.string()};
-  r.sections = {free_marking_section(o), snapshot_section(o), validation_section(o, v), second_scenario_section(o)};
+  r.sections = {free_marking_section(o), snapshot_section(o), fused_map_section(o), validation_section(o, v), second_scenario_section(o)};
   const fs::path file = o.dir / "report.html";
   std::ofstream out(file);
   out << report::report_html(r);

@@ -11,6 +11,8 @@
 #include "map/enu_tree.hpp"
 #include "map/map_measures.hpp"
 #include "map/map_view.hpp"
+#include "sim/scenario.hpp"
+#include "validation/cylinder_cells.hpp"
 
 namespace fovx::cli {
 
@@ -51,14 +53,31 @@ void write_map(const octomap::OcTree& map, const std::filesystem::path& file, Ma
 
 void write_view(const octomap::OcTree& map, const std::filesystem::path& png) { write_png(png, occupancy_views(map)); }
 
+namespace {
+
+// Per vertical cylinder of the scene (meadow's goal posts): the cells of its true laser hits and how
+// many of them the map holds occupied (docs/validation.md, the goal posts).
+nlohmann::ordered_json cylinders_json(const octomap::OcTree& map, const dataset::Dataset& data, const std::vector<Vec3>& truth_o) {
+  const OccupiedCells occupied = occupied_cells(map);
+  nlohmann::ordered_json cylinders = nlohmann::ordered_json::array();
+  for (const CylinderCells& c : seen_cylinder_cells(sim::load_scene(data.truth->scene_file), truth_o, map.getResolution())) {
+    cylinders.push_back({{"object", c.name}, {"seen_cells", c.seen.count()}, {"occupied", occupied_count(c.seen, occupied)}});
+  }
+  return cylinders;
+}
+
+}  // namespace
+
 nlohmann::ordered_json tree_json(const octomap::OcTree& map, const dataset::Dataset& data) {
   const LeafCounts leaves = leaf_counts(map);
   nlohmann::ordered_json j{{"occupied_leaves", leaves.occupied}, {"free_leaves", leaves.free},
                            {"tree_memory_bytes", map.memoryUsage()}};
   if (data.truth) {
-    const HoleCounts holes = hole_counts(map, true_hit_points_o(data));
+    const std::vector<Vec3> truth_o = true_hit_points_o(data);
+    const HoleCounts holes = hole_counts(map, truth_o);
     j["true_surface_cells"] = holes.surface_cells;
     j["holes"] = holes.holes;
+    j["cylinders"] = cylinders_json(map, data, truth_o);
   }
   return j;
 }

@@ -34,6 +34,46 @@ std::vector<ScanRays> grazing_scans(int count, std::vector<Vec3>& hits) {
   return scans;
 }
 
+// Meadow's goal post in miniature (docs/validation.md): a post of r = 5 cm, 2 m tall, in the middle of
+// a 0.125 m cell (and so inside one 0.5 m column), seen by a sensor 6 m above the ground that approaches
+// from 16.5 m to 11 m while its scan line climbs the post from 0.05 m to 1.95 m. Each scan's 15 beams,
+// 6.5 cm apart at the post (0.25° at 15 m), cross the post's plane at the scan's height: the middle one
+// ends on the post, the others pass beside it and end on the ground behind, more than th_free = 2 cells
+// further for every crossing above about 0.4 m.
+struct PostScene {
+  Vec3 axis_o{20.3125, -2.1875, 0.0};
+  double radius_m = 0.05, height_m = 2.0, sensor_down_m = -6.0;
+};
+
+std::vector<ScanRays> post_scans(const PostScene& post) {
+  std::vector<ScanRays> scans;
+  const int count = 39;
+  for (int k = 0; k < count; ++k) {
+    const double up_m = 0.05 + 0.05 * k, distance_m = 16.5 - 5.5 * k / (count - 1);
+    const Vec3 origin(post.axis_o.x() - distance_m, 0.0, post.sensor_down_m);
+    ScanRays scan;
+    for (int j = -7; j <= 7; ++j) {
+      const Vec3 crossing(post.axis_o.x(), post.axis_o.y() + 0.065 * j, -up_m);
+      const bool on_post = std::abs(crossing.y() - post.axis_o.y()) <= post.radius_m;
+      // Beyond the post the beam runs on to the ground (down = 0).
+      const Vec3 end = on_post ? crossing : origin + (crossing - origin) * (-origin.z() / (crossing.z() - origin.z()));
+      scan.rays.push_back(LaserRay{origin, end});
+    }
+    scans.push_back(scan);
+  }
+  return scans;
+}
+
+// The post's 0.5 m cells above the ground's layer: 0.5 to 2 m up.
+int occupied_post_cells(const octomap::OcTree& map, const PostScene& post) {
+  int occupied = 0;
+  for (double up_m = 0.75; up_m < post.height_m; up_m += 0.5) {
+    const octomap::OcTreeNode* node = map.search(post.axis_o.x(), post.axis_o.y(), -up_m);
+    occupied += node != nullptr && map.isNodeOccupied(node);
+  }
+  return occupied;
+}
+
 FreeMarkingMapper mapped(const std::string& preset, const std::vector<ScanRays>& scans) {
   FreeMarkingMapper mapper(0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08());
   for (const auto& s : scans) mapper.add_scan(s);
@@ -103,6 +143,20 @@ TEST_CASE("approach A's presets insert one and two levels finer and read out at 
     CHECK(it->getLogOdds() == fovx::test::near_exact(maximum));
   }
   CHECK(checked > 10);
+}
+
+TEST_CASE("a thin post in a coarse cell is freed by C4 as printed and kept by A3", "[map][analytic]") {
+  const PostScene post;
+  const auto scans = post_scans(post);
+  const auto c4 = mapped("C4", scans), a3 = mapped("A3", scans);
+  const int c4_kept = occupied_post_cells(*c4.map_at_resolution(), post);
+  const int a3_kept = occupied_post_cells(*a3.map_at_resolution(), post);
+  INFO("of the post's 3 cells above the ground layer: C4 keeps " << c4_kept << ", A3 " << a3_kept);
+  // In 0.5 m cells one hit a scan meets six passing beams that end beyond th_free: C(4) applies their
+  // free updates. At 0.125 m the passing beams mostly miss the post's column, and A reads out the
+  // maximum of the fine cells (EQ-2.63).
+  CHECK(c4_kept <= 1);
+  CHECK(a3_kept == 3);
 }
 
 TEST_CASE("approach B reinserts: the more scans it buffers, the more updates", "[map][analytic]") {

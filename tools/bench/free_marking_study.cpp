@@ -1,7 +1,9 @@
 // The study of §3.2.5 (Fig. 3.19) as a benchmark: laser-only mapping of meadow with plain, A(3), B(4)
 // and C(4) (or every preset with --all), one core. Per scan it records the cell updates ("inserts"),
 // the time and the tree's memory; at the end the occupied and free leaves and the holes against the
-// simulator's truth. Ratios are measured in this run: time C(4)/plain and B(4)/C(4).
+// simulator's truth, and for each vertical cylinder of the scene (meadow's goal posts) how many of the
+// cells holding a true hit on it stay occupied (the cells touching the ground left out: they count for
+// the ground). Ratios are measured in this run: time C(4)/plain and B(4)/C(4).
 //
 // Usage: fovx_bench_free_marking [--all] [DATASET] --out OUT_DIR
 //   DATASET: a dataset directory (default: meadow simulated into a temporary directory)
@@ -20,7 +22,9 @@
 #include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
+#include "sim/scenario.hpp"
 #include "simulated_dataset.hpp"
+#include "validation/cylinder_cells.hpp"
 #include "bench_cli.hpp"
 
 namespace {
@@ -34,6 +38,7 @@ struct Result {
   LeafCounts leaves;
   HoleCounts holes;
   std::size_t memory_bytes = 0;
+  std::vector<long long> cylinder_cells_occupied;
 };
 
 }  // namespace
@@ -58,6 +63,8 @@ int main(int argc, char** argv) {
   RayCounts counts;
   const auto scans = dataset_scan_rays(data, counts);
   const auto truth = true_hit_points_o(data);
+  const std::vector<CylinderCells> cylinders =
+      data.truth ? seen_cylinder_cells(sim::load_scene(data.truth->scene_file), truth, 0.5) : std::vector<CylinderCells>{};
   const std::vector<std::string> presets = all ? approach_preset_names() : std::vector<std::string>{"plain", "A3", "B4", "C4"};
 
   std::ofstream per_scan(out_dir / "free_marking_study.csv");
@@ -80,15 +87,25 @@ int main(int argc, char** argv) {
     r.leaves = leaf_counts(*map);
     r.holes = hole_counts(*map, truth);
     r.memory_bytes = mapper.tree().memoryUsage();
-    std::printf("%-7s %7.2f s  %10lld updates  %6lld occupied  %6lld free  %5lld holes of %lld  %8.1f KiB\n",
-                preset.c_str(), r.seconds, r.updates, r.leaves.occupied, r.leaves.free, r.holes.holes,
-                r.holes.surface_cells, r.memory_bytes / 1024.0);
+    const OccupiedCells occupied = occupied_cells(*map);
+    for (const CylinderCells& c : cylinders) r.cylinder_cells_occupied.push_back(occupied_count(c.seen, occupied));
+    std::printf("%-7s %7.2f s  %10lld updates  %6lld occupied  %6lld free  %5lld holes of %lld  %8.1f KiB", preset.c_str(),
+                r.seconds, r.updates, r.leaves.occupied, r.leaves.free, r.holes.holes, r.holes.surface_cells,
+                r.memory_bytes / 1024.0);
+    for (std::size_t k = 0; k < cylinders.size(); ++k) {
+      std::printf("  cylinder %zu: %lld of %lld", k + 1, r.cylinder_cells_occupied[k], cylinders[k].seen.count());
+    }
+    std::printf("\n");
   }
   std::ofstream summary(out_dir / "free_marking_summary.csv");
-  summary << "approach,seconds,updates,occupied_leaves,free_leaves,holes,surface_cells,tree_memory_bytes\n";
+  summary << "approach,seconds,updates,occupied_leaves,free_leaves,holes,surface_cells,tree_memory_bytes";
+  for (std::size_t k = 0; k < cylinders.size(); ++k) summary << ",cylinder" << k + 1 << "_occupied,cylinder" << k + 1 << "_seen";
+  summary << "\n";
   for (const auto& [preset, r] : results) {
     summary << preset << "," << r.seconds << "," << r.updates << "," << r.leaves.occupied << "," << r.leaves.free << ","
-            << r.holes.holes << "," << r.holes.surface_cells << "," << r.memory_bytes << "\n";
+            << r.holes.holes << "," << r.holes.surface_cells << "," << r.memory_bytes;
+    for (std::size_t k = 0; k < cylinders.size(); ++k) summary << "," << r.cylinder_cells_occupied[k] << "," << cylinders[k].seen.count();
+    summary << "\n";
   }
   const double duration = data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
   const auto& plain = results.at("plain");
