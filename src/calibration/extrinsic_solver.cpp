@@ -25,6 +25,8 @@ struct Distances {
 
 Distances view_distances(const CalibrationView& v, const Mat3& K, const Mat4& T, bool& behind) {
   const Vec2 e = projected_px(K, T, v.E_l_m, behind), f = projected_px(K, T, v.F_l_m, behind);
+  require_finite_result(e, "views", "K, T_c_from_l and a view's E_l_m");
+  require_finite_result(f, "views", "K, T_c_from_l and a view's F_l_m");
   return {signed_point_line_distance_px(v.a_px, v.b_px, e), signed_point_line_distance_px(v.a_px, v.c_px, f)};
 }
 

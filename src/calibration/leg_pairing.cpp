@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <string>
 
 #include "core/require.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -78,13 +79,24 @@ bool same_pairing(const std::vector<PairedViewOutcome>& a, const std::vector<Pai
   });
 }
 
+// A laser point's image, checked before it is projected: E or F with K and T_c_from_l can overflow
+// together, and the message is to name the view's point, not a projection helper's parameter. A point
+// behind the camera has no image, however far it lies.
+std::optional<Vec2> laser_point_image(const Mat3& K, const Mat4& T_c_from_l, const Vec3& p_l, const char* member) {
+  require_finite(K, "K");
+  const Vec3 p_c = transform_point(T_c_from_l, p_l);
+  const Vec3 q = K * p_c;
+  if (!(q.z() <= 0.0)) require_finite_result(q, std::string("view.") + member, std::string("K, T_c_from_l and view.") + member);
+  return project_camera_point(K, p_c);
+}
+
 }  // namespace
 
 std::optional<LegPairing> paired_legs(const CalibrationView& view, const Mat3& K, const Mat4& T_c_from_l) {
   require_finite_view(view, "view");
   require_rigid_transform(T_c_from_l, "T_c_from_l");
-  const auto e = project_camera_point(K, transform_point(T_c_from_l, view.E_l_m));
-  const auto f = project_camera_point(K, transform_point(T_c_from_l, view.F_l_m));
+  const auto e = laser_point_image(K, T_c_from_l, view.E_l_m, "E_l_m");
+  const auto f = laser_point_image(K, T_c_from_l, view.F_l_m, "F_l_m");
   if (!e || !f || !((*f - *e).norm() > 1e-9)) return std::nullopt;
   const Vec2 scan = *f - *e;
   const std::array<Vec2, 3> corners{view.a_px, view.b_px, view.c_px};

@@ -38,6 +38,7 @@ CalibrationUncertainty calibration_uncertainty(const std::vector<CalibrationView
     J.col(k) = (calibration_residuals(views, K, transform_from_rotation_vector(x + step)) -
                 calibration_residuals(views, K, transform_from_rotation_vector(x - step))) / (2 * kStep);
   }
+  require_finite_result(J, "J", "K, T_c_from_l and the views' corners a, b, c and points E, F");
   CalibrationUncertainty u;
   u.covariance = least_squares_covariance(J, r);
   const Eigen::Matrix<double, 6, 1> sigma = u.covariance.diagonal().cwiseSqrt();

@@ -274,8 +274,8 @@ json laser_trapezoid_eval(Inputs& in) {
   return json{{"defined", true},
               {"u_min", t->u_min},
               {"u_max", t->u_max},
-              {"upper_rows_px", json{leg_row_px(t->upper, t->u_min), leg_row_px(t->upper, t->u_max)}},
-              {"lower_rows_px", json{leg_row_px(t->lower, t->u_min), leg_row_px(t->lower, t->u_max)}}};
+              {"upper_rows_px", json{leg_row_px(t->upper, t->u_min, "upper.direction"), leg_row_px(t->upper, t->u_max, "upper.direction")}},
+              {"lower_rows_px", json{leg_row_px(t->lower, t->u_min, "lower.direction"), leg_row_px(t->lower, t->u_max, "lower.direction")}}};
 }
 
 json approximated_points_eval(Inputs& in) {

@@ -34,7 +34,8 @@ const std::vector<Evaluator>& all_evaluators();
 const Evaluator& evaluator_of(std::string_view id);
 
 /// Evaluates spec entry id on a JSON object of inputs. Throws ProtocolError for an unknown ID or
-/// missing/extra inputs and fovx::InvalidArgument when the library rejects a value.
+/// missing/extra inputs and fovx::InvalidArgument when the library rejects a value, or when accepted
+/// inputs give an output that is not finite (named by the inputs: they overflow it together).
 nlohmann::json evaluate(std::string_view id, const nlohmann::json& inputs);
 
 }  // namespace fovx::conformance

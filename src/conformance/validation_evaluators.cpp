@@ -134,11 +134,10 @@ json validation_trees_eval(Inputs& in) {
 // One increment against the three signals, each tree given by points in its occupied cells.
 json detection_curves_eval(Inputs& in) {
   const double resolution = positive_resolution(in);
-  // Each set checked under its own name: cells_of_points knows its argument only as points_o.
   const auto cells = [&](const std::string& name) {
     const auto points = points_from(in, name);
     require_finite_each(points, name);
-    return cells_of_points(points, resolution);
+    return cells_of_points(points, resolution, name);
   };
   const IncrementCells increment{0, 0.0, cells("laser_cells"), cells("fused_cells")};
   const ValidationSignals signals{cells("ot_t_cells"), cells("ot_s_cells"), cells("ot_g_cells")};

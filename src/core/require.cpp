@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -21,6 +22,24 @@ std::string number_text(double value) {
   return out.str();
 }
 
+struct NonFiniteElement {
+  std::string position;  // "(r,c)"
+  double value;
+};
+
+std::optional<NonFiniteElement> first_non_finite(const Eigen::Ref<const Eigen::MatrixXd>& value) {
+  if (value.allFinite()) return std::nullopt;  // the common case, vectorised: these checks run per point
+  for (Eigen::Index r = 0; r < value.rows(); ++r) {
+    for (Eigen::Index c = 0; c < value.cols(); ++c) {
+      if (std::isfinite(value(r, c))) continue;
+      std::ostringstream position;
+      position << "(" << r << "," << c << ")";
+      return NonFiniteElement{position.str(), value(r, c)};
+    }
+  }
+  return std::nullopt;
+}
+
 std::string member_name(std::string_view argument, std::string_view member) {
   return std::string(argument).append(member);
 }
@@ -36,13 +55,8 @@ void require_finite(double value, std::string_view argument) {
 }
 
 void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument) {
-  for (Eigen::Index r = 0; r < value.rows(); ++r) {
-    for (Eigen::Index c = 0; c < value.cols(); ++c) {
-      if (!std::isfinite(value(r, c))) {
-        fail(argument, "element (" + std::to_string(r) + "," + std::to_string(c) + ") must be finite (got " +
-                           number_text(value(r, c)) + ")");
-      }
-    }
+  if (const auto e = first_non_finite(value)) {
+    fail(argument, "element " + e->position + " must be finite (got " + number_text(e->value) + ")");
   }
 }
 
@@ -50,6 +64,21 @@ void require_in_range(double value, double lo, double hi, std::string_view argum
   require_finite(value, argument);
   if (value < lo || value > hi) {
     fail(argument, "must lie in [" + number_text(lo) + ", " + number_text(hi) + "] (got " + number_text(value) + ")");
+  }
+}
+
+void require_in_range(double value, double lo, NamedBound hi, std::string_view argument) {
+  require_finite(value, argument);
+  if (value < lo || value > hi.value) {
+    fail(argument, "must lie in [" + number_text(lo) + ", " + std::string(hi.name) + "] = [" + number_text(lo) + ", " +
+                       number_text(hi.value) + "] (got " + number_text(value) + ")");
+  }
+}
+
+void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view quantity, std::string_view inputs) {
+  if (const auto e = first_non_finite(value)) {
+    fail(quantity, "element " + e->position + " is " + number_text(e->value) + " although its inputs (" + std::string(inputs) +
+                       ") are finite: they overflow");
   }
 }
 

@@ -12,6 +12,19 @@ namespace fovx {
 void require_finite(double value, std::string_view argument);
 void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument);
 void require_in_range(double value, double lo, double hi, std::string_view argument);
+
+/// An interval end that is another input ("z_max_m"): the message names it beside its value, so that
+/// a bad bound is found by its name although the check fails on the value it bounds.
+struct NamedBound {
+  std::string_view name;
+  double value;
+};
+void require_in_range(double value, double lo, NamedBound hi, std::string_view argument);
+
+/// A quantity computed from finite inputs must be finite: when it is not, the inputs overflow (or
+/// divide by a subnormal) together and no single one is to blame, so the message names them all
+/// ("distortion_px" from "A1, A2, A3, B1, B2, C1, C2, r0_px and q_ideal_px").
+void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view quantity, std::string_view inputs);
 /// The open interval (lo, hi): a probability that must be neither certain nor impossible.
 void require_in_open_range(double value, double lo, double hi, std::string_view argument);
 void require_non_negative(double value, std::string_view argument);

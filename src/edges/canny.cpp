@@ -95,6 +95,12 @@ CannyStages canny_gradient_stages(const cv::Mat& image, const CannyOptions& opti
                                             : (shares_input ? grey.clone() : grey);
   stages.gradient = image_gradient(stages.smoothed, DerivativeOperator::sobel, Border::replicate);
   stages.magnitude = gradient_magnitude(stages.gradient);
+  // Finite grey values near ±1.8e308 overflow in the smoothing and Sobel sums: named as the image's.
+  cv::Point bad;
+  if (!cv::checkRange(stages.magnitude, true, &bad)) {
+    throw InvalidArgument("image", "its gradient magnitude overflows at pixel (u " + std::to_string(bad.x) + ", v " +
+                                       std::to_string(bad.y) + "): its finite values are too large for the operator's sums");
+  }
   stages.thinned = non_maximum_suppression(stages.gradient, stages.magnitude);
   return stages;
 }

@@ -21,11 +21,14 @@ std::optional<LaserDistance> laser_distance_on_plane(const LaserTrapezoid& trape
   if (q.status == ProjectionStatus::behind_camera) return std::nullopt;
   // The legs end at the bases: beside the trapezoid the nearest base stands in for q's line.
   const double u = std::clamp(search_coordinates(q.q_px, view.axis).x(), trapezoid.u_min, trapezoid.u_max);
-  const auto on_plane = [&](const Line2& leg) {
-    return backprojected_corner(view.camera, plane_c, search_coordinates(Vec2(u, leg_row_px(leg, u)), view.axis), view.polygon);
+  // The leg's pixel at u, named by the leg: a huge leg point overflows on its way to full resolution.
+  const auto on_plane = [&](const Line2& leg, const char* point, const char* direction) {
+    const Vec2 q_leg_px = search_coordinates(Vec2(u, leg_row_px(leg, u, direction)), view.axis);
+    require_finite_result(full_resolution_pixel(q_leg_px, 1), point, "the leg's point and direction, at full resolution");
+    return backprojected_corner(view.camera, plane_c, q_leg_px, view.polygon);
   };
-  const PolygonCorner a = on_plane(trapezoid.upper);
-  const PolygonCorner b = on_plane(trapezoid.lower);
+  const PolygonCorner a = on_plane(trapezoid.upper, "trapezoid.upper.point", "trapezoid.upper.direction");
+  const PolygonCorner b = on_plane(trapezoid.lower, "trapezoid.lower.point", "trapezoid.lower.direction");
   const auto placed = [](const PolygonCorner& c) { return c.status == CornerStatus::valid || c.status == CornerStatus::far; };
   if (!placed(a) || !placed(b)) return std::nullopt;
   const bool a_farther = (a.p_c - p_c).norm() >= (b.p_c - p_c).norm();

@@ -9,7 +9,7 @@ namespace fovx {
 bool trapezoid_contains(const Trapezoid& trapezoid, const Vec2& q_px) {
   const double u = q_px.x(), v = q_px.y();
   if (!(u >= trapezoid.first_u - 0.5 && u <= trapezoid.last_u + 0.5)) return false;
-  return v >= leg_row_px(trapezoid.upper, u) && v <= leg_row_px(trapezoid.lower, u);
+  return v >= leg_row_px(trapezoid.upper, u, "upper.direction") && v <= leg_row_px(trapezoid.lower, u, "lower.direction");
 }
 
 std::vector<std::vector<int>> points_of_segments(const std::vector<Trapezoid>& trapezoids, const std::vector<Vec2>& points_px) {

@@ -17,7 +17,7 @@ void require_length(double length_m, const char* argument) {
 
 void require_reduction(double eta, double eta_l, const char* argument) {
   require_finite(eta, argument);
-  require_in_range(eta, 0.0, eta_l, argument);
+  require_in_range(eta, 0.0, NamedBound{"eta_l", eta_l}, argument);
 }
 
 }  // namespace

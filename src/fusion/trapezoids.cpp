@@ -1,14 +1,16 @@
 #include "fusion/trapezoids.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 
 namespace fovx {
 
-double leg_row_px(const Line2& leg, double u) {
-  if (leg.direction.x() == 0.0) throw InvalidArgument("leg", "is vertical: it has no row at a column");
+double leg_row_px(const Line2& leg, double u, std::string_view argument) {
+  // Also a leg whose points are so far apart that the normalised direction's u underflows to 0.
+  if (leg.direction.x() == 0.0) throw InvalidArgument(std::string(argument), "is vertical: the leg has no row at a column");
   return leg.point.y() + (u - leg.point.x()) * leg.direction.y() / leg.direction.x();
 }
 
@@ -19,8 +21,8 @@ Trapezoid trapezoid_over(int first_u, int last_u, const Line2& upper, const Line
   require_finite(lower.direction, "lower.direction");
   const double left = first_u - 0.5, right = last_u + 0.5;
   return Trapezoid{first_u, last_u, upper, lower,
-                   {Vec2(left, leg_row_px(upper, left)), Vec2(right, leg_row_px(upper, right)),
-                    Vec2(right, leg_row_px(lower, right)), Vec2(left, leg_row_px(lower, left))}};
+                   {Vec2(left, leg_row_px(upper, left, "upper.direction")), Vec2(right, leg_row_px(upper, right, "upper.direction")),
+                    Vec2(right, leg_row_px(lower, right, "lower.direction")), Vec2(left, leg_row_px(lower, left, "lower.direction"))}};
 }
 
 TrapezoidSplit trapezoids_from(const std::vector<LineSubset>& upper, const std::vector<LineSubset>& lower) {

@@ -3,6 +3,7 @@
 // over the same columns make one trapezoidal segment whose bases run along the search axis.
 
 #include <array>
+#include <string_view>
 #include <vector>
 
 #include "fusion/line_subsets.hpp"
@@ -25,8 +26,9 @@ struct TrapezoidSplit {
   int crossed_legs = 0;               ///< pairs whose legs meet or cross within their columns
 };
 
-/// The leg's row at column u (the line is not vertical: its pixels lie in distinct columns).
-double leg_row_px(const Line2& leg, double u);
+/// The leg's row at column u (the line is not vertical: its pixels lie in distinct columns); a vertical
+/// leg is an InvalidArgument naming argument, the leg's direction ("upper.direction").
+double leg_row_px(const Line2& leg, double u, std::string_view argument = "leg.direction");
 
 /// The trapezoid over columns first_u … last_u between the legs, its corners at the bases u = first_u − ½
 /// and last_u + ½.

@@ -21,7 +21,7 @@ void require_valid(const BeamModel& m, double z_exp_m) {
     throw InvalidArgument("w_hit", "the weights w_hit + w_short + w_max + w_rand must sum to 1");
   }
   require_positive(z_exp_m, "z_exp_m");
-  require_in_range(z_exp_m, 0.0, m.z_max_m, "z_exp_m");
+  require_in_range(z_exp_m, 0.0, NamedBound{"z_max_m", m.z_max_m}, "z_exp_m");
 }
 
 double standard_normal_cdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
@@ -47,7 +47,7 @@ double hit_sample(const BeamModel& m, double z_exp_m, double u) {
 
 double beam_model_density(const BeamModel& model, double z_exp_m, double z_m) {
   require_valid(model, z_exp_m);
-  require_in_range(z_m, 0.0, model.z_max_m, "z_m");
+  require_in_range(z_m, 0.0, NamedBound{"z_max_m", model.z_max_m}, "z_m");
   const double x = (z_m - z_exp_m) / model.sigma_hit_m;
   const double gaussian = std::exp(-0.5 * x * x) / (model.sigma_hit_m * std::sqrt(2.0 * std::numbers::pi));
   const double hit = gaussian / hit_mass_below(model, z_exp_m, model.z_max_m);
@@ -63,7 +63,7 @@ double beam_model_max_range_probability(const BeamModel& model) {
 
 double beam_model_cdf(const BeamModel& model, double z_exp_m, double z_m) {
   require_valid(model, z_exp_m);
-  require_in_range(z_m, 0.0, model.z_max_m, "z_m");
+  require_in_range(z_m, 0.0, NamedBound{"z_max_m", model.z_max_m}, "z_m");
   if (z_m == model.z_max_m) return 1.0;
   const double hit = hit_mass_below(model, z_exp_m, z_m) / hit_mass_below(model, z_exp_m, model.z_max_m);
   const double unexpected =

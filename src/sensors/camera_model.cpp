@@ -69,13 +69,17 @@ std::optional<Vec2> project_world_point(const Mat34& P, const Vec3& p_o) {
 std::optional<Vec2> project_camera_point(const Mat3& K, const Vec3& p_c) {
   require_camera_matrix(K);
   require_finite(p_c, "p_c");
-  return dehomogenised(K * p_c);
+  const auto q_px = dehomogenised(K * p_c);
+  if (q_px) require_finite_result(*q_px, "q_px", "K, i.e. fx_px, fy_px, cx_px, cy_px, and p_c");
+  return q_px;
 }
 
 Vec3 ray_c_from_pixel(const Mat3& K, const Vec2& q_px) {
   require_camera_matrix(K);
   require_finite(q_px, "q_px");
-  return (K.inverse() * q_px.homogeneous()).normalized();
+  const Vec3 ray_c = (K.inverse() * q_px.homogeneous()).normalized();
+  require_finite_result(ray_c, "ray_c", "K, i.e. fx_px, fy_px, cx_px, cy_px, and q_px");
+  return ray_c;
 }
 
 }  // namespace fovx

@@ -74,14 +74,21 @@ Vec2 affine_distortion_px(const DistortionCoefficients& k, const Vec2& q_centred
 Vec2 distortion_px(const DistortionCoefficients& k, const Vec2& q_ideal_centred_px) {
   require_coefficients(k);
   require_finite(q_ideal_centred_px, "q_ideal_centred_px");
-  return total_distortion(k, q_ideal_centred_px);
+  const Vec2 d = total_distortion(k, q_ideal_centred_px);
+  require_finite_result(d, "distortion_px", "A1, A2, A3, B1, B2, C1, C2, r0_px and q_ideal_centred_px");
+  return d;
 }
 
 Vec2 distort(const DistortionCoefficients& k, const Vec2& principal_point_px, const Vec2& q_ideal_px) {
   require_coefficients(k);
   require_finite(q_ideal_px, "q_ideal_px");
   const Vec2 q = centred_image_point(q_ideal_px, principal_point_px);
-  return principal_point_px + observed_centred_point(q, total_distortion(k, q));
+  require_finite_result(q, "q_ideal_px - principal_point_px", "q_ideal_px and principal_point_px");
+  const Vec2 d = total_distortion(k, q);
+  require_finite_result(d, "distortion_px", "A1, A2, A3, B1, B2, C1, C2, r0_px, for a camera its k1, k2, k3, p1, p2 over powers of fx_px, and q_ideal_px");
+  const Vec2 q_observed = principal_point_px + observed_centred_point(q, d);
+  require_finite_result(q_observed, "q_observed_px", "principal_point_px, q_ideal_px and its distortion");
+  return q_observed;
 }
 
 Vec2 undistort(const DistortionCoefficients& k, const Vec2& principal_point_px, const Vec2& q_observed_px,
@@ -101,7 +108,8 @@ Vec2 undistort(const DistortionCoefficients& k, const Vec2& principal_point_px, 
   }
   std::ostringstream reason;
   reason << "undistortion did not converge to " << criterion.step_tolerance_px << " px within "
-         << criterion.max_iterations << " iterations (the distortion is too strong this far from H)";
+         << criterion.max_iterations << " iterations (the distortion by A1, A2, A3, B1, B2, C1, C2 and r0_px is too strong this far from H, the"
+         << " principal_point_px)";
   throw InvalidArgument("q_observed_px", reason.str());
 }
 

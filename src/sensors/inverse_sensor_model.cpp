@@ -15,7 +15,7 @@ const double kSqrtTwoPi = std::sqrt(2.0 * std::numbers::pi);
 
 void require_range_pair(double z_m, double z_p_m, double z_max_m) {
   require_positive(z_max_m, "z_max_m");
-  require_in_range(z_m, 0.0, z_max_m, "z_m");
+  require_in_range(z_m, 0.0, NamedBound{"z_max_m", z_max_m}, "z_m");
   require_non_negative(z_p_m, "z_p_m");
 }
 
@@ -106,7 +106,7 @@ double eta_for_peak_probability(double peak_probability, double sigma_m, double 
 
 void require_admissible(const InverseSensorModel& model) {
   require_in_open_range(model.p_unknown, 0.0, 1.0, "p_unknown");
-  require_in_range(model.p_free, 0.0, model.p_unknown, "p_free");
+  require_in_range(model.p_free, 0.0, NamedBound{"p_unknown", model.p_unknown}, "p_free");
   if (model.p_free == 0.0 || model.p_free == model.p_unknown) {
     throw InvalidArgument("p_free", "must lie strictly between 0 and p_unknown");
   }

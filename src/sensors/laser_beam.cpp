@@ -25,7 +25,8 @@ double beam_diameter_far_field_m(double divergence_full_angle_rad, double range_
   require_positive(divergence_full_angle_rad, "divergence_full_angle_rad");
   require_in_range(divergence_full_angle_rad, 0.0, std::nextafter(std::numbers::pi, 0.0), "divergence_full_angle_rad");
   require_non_negative(range_m, "range_m");
-  return 2.0 * range_m * std::tan(0.5 * divergence_full_angle_rad);
+  // 2·tan(γ/2) first: 2·range would overflow before the small factor brings it back (range 1e308 m).
+  return range_m * (2.0 * std::tan(0.5 * divergence_full_angle_rad));
 }
 
 double divergence_full_angle_rad(double waist_radius_m, double wavelength_m) {

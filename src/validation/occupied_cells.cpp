@@ -44,7 +44,7 @@ OccupiedCells occupied_cells(const octomap::OcTree& tree) {
   return cells;
 }
 
-OccupiedCells cells_of_points(const std::vector<Vec3>& points_o, double resolution_m) {
+OccupiedCells cells_of_points(const std::vector<Vec3>& points_o, double resolution_m, std::string_view argument) {
   if (!(resolution_m > 0.0) || !std::isfinite(resolution_m)) throw InvalidArgument("resolution_m", "must be finite and > 0");
   const octomap::OcTree tree(resolution_m);
   OccupiedCells cells{resolution_m, {}};
@@ -54,7 +54,7 @@ OccupiedCells cells_of_points(const std::vector<Vec3>& points_o, double resoluti
     octomap::OcTreeKey key;
     if (!inside_octree_cube(p, resolution_m) || !tree.coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
                                                                    static_cast<float>(p.z())), key)) {
-      throw InvalidArgument("points_o", "point " + std::to_string(i) + " is not finite or outside the tree");
+      throw InvalidArgument(std::string(argument), "point " + std::to_string(i) + " is not finite or outside the tree");
     }
     cells.keys.push_back(packed_key(key));
   }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <octomap/OcTree.h>
+#include <string_view>
 #include <vector>
 
 #include "geometry/types.hpp"
@@ -27,8 +28,8 @@ octomap::OcTreeKey unpacked_key(std::uint64_t packed);
 OccupiedCells occupied_cells(const octomap::OcTree& tree);
 
 /// The cells holding at least one of the points (finite, inside the tree's range: an InvalidArgument
-/// naming points_o otherwise); resolution_m > 0.
-OccupiedCells cells_of_points(const std::vector<Vec3>& points_o, double resolution_m);
+/// naming argument otherwise, the caller's name of the points); resolution_m > 0.
+OccupiedCells cells_of_points(const std::vector<Vec3>& points_o, double resolution_m, std::string_view argument = "points_o");
 
 /// The cells of a or b (one resolution: an InvalidArgument naming b otherwise).
 OccupiedCells union_of(const OccupiedCells& a, const OccupiedCells& b);

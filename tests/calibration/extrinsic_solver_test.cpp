@@ -123,3 +123,12 @@ TEST_CASE("exact views give the true mounting from any start within 15° and 0.1
     RC_ASSERT(rotation_error_deg(r.T_c_from_l, truth) < 1e-4);
   });
 }
+
+TEST_CASE("a laser point whose image overflows is named as one of the views", "[EQ-3.2][bad-input]") {
+  Mat3 K;
+  K << 100, 0, 200, 0, 100, 150, 0, 0, 1;
+  const CalibrationView huge{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(1e308, 0, 2), Vec3(0, 0, 4)};
+  // Before, the projected point overflowed into the distance helper and was named by its parameter e.
+  const std::string message = test::rejection_message([&] { calibration_residuals({huge}, K, Mat4::Identity()); });
+  CHECK_THAT(message, Catch::StartsWith("argument 'views'") && Catch::Contains("E_l_m"));
+}

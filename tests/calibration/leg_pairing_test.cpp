@@ -168,3 +168,15 @@ TEST_CASE("fewer than six usable views: no result, and the reason", "[ALG-leg-pa
   CHECK_FALSE(c.result);
   CHECK(c.why_not.find("only 5 views") != std::string::npos);
 }
+
+TEST_CASE("a laser point that overflows with the camera and the mounting is named as the view's point", "[ALG-leg-pairing][bad-input]") {
+  // Before, E = 1e308 came out as the distance helper's parameter a: K·p_c overflows to inf.
+  CalibrationView view{Vec2(100, 250), Vec2(300, 250), Vec2(200, 50), Vec3(1e308, 0, 2), Vec3(1, 0, 2)};
+  CHECK(test::rejected_argument([&] { paired_legs(view, hand_camera(), Mat4::Identity()); }) == "view.E_l_m");
+  view.E_l_m = Vec3(-1, 0, 2);
+  view.F_l_m = Vec3(0, -1e308, 2);
+  CHECK(test::rejected_argument([&] { paired_legs(view, hand_camera(), Mat4::Identity()); }) == "view.F_l_m");
+  // Behind the camera a point has no image however far it lies: no pairing, no overflow.
+  view.F_l_m = Vec3(1e308, 0, -2);
+  CHECK_FALSE(paired_legs(view, hand_camera(), Mat4::Identity()));
+}

@@ -115,3 +115,14 @@ TEST_CASE("the standard deviations of one calibration match the spread of 200 ca
     CHECK(ratio < 1.5);
   }
 }
+
+TEST_CASE("a Jacobian that overflows names the inputs it comes from", "[ALG-calibration-uncertainty][bad-input]") {
+  Rng rng(5);
+  const Mat3 K = test::vga_camera_matrix();
+  const Mat4 truth = test::bracket_mounting();
+  auto views = test::random_views(K, truth, 10, rng);
+  views[3].a_px = Vec2(1e308, 0.0);  // finite, but the distance's cross product overflows
+  // Before: "argument 'J': element (0,0) must be finite", an intermediate the caller never passed.
+  const std::string message = test::rejection_message([&] { calibration_uncertainty(views, K, truth); });
+  CHECK_THAT(message, Catch::StartsWith("argument 'J'") && Catch::Contains("corners a, b, c"));
+}

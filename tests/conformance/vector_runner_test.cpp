@@ -75,3 +75,17 @@ TEST_CASE("evaluate rejects unknown IDs, missing and extra inputs, and names rej
   }
   CHECK(evaluate("EQ-2.4", angles)["R_b_from_s"] == nlohmann::json({{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}));
 }
+
+TEST_CASE("an answer that overflows is refused naming every input, never written as null", "[conformance][bad-input]") {
+  // A 3 rad beam at 1e308 m is 2·tan(1.5)·1e308 ≈ 2.8e309 wide, beyond the largest double; before, the
+  // answer was {"beam_diameter_m": null}, which a reader takes for an absent value.
+  const nlohmann::json inputs = {{"divergence_full_angle_rad", 3.0}, {"range_m", 1e308}};
+  try {
+    evaluate("EQ-2.15", inputs);
+    FAIL("no exception");
+  } catch (const fovx::InvalidArgument& e) {
+    CHECK(e.argument() == "divergence_full_angle_rad, range_m");
+    CHECK(std::string(e.what()).find("beam_diameter_m") != std::string::npos);
+  }
+  CHECK(evaluate("EQ-2.15", {{"divergence_full_angle_rad", 0.02}, {"range_m", 30.0}})["beam_diameter_m"].is_number());
+}

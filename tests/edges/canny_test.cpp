@@ -151,3 +151,10 @@ TEST_CASE("Canny agrees with cv::Canny on skimage's photographs (IoU >= 0.95)", 
     CHECK(iou >= 0.95);
   }
 }
+
+TEST_CASE("grey values so large that the gradient overflows are named as the image's", "[ALG-canny][bad-input]") {
+  cv::Mat image(8, 8, CV_64F, cv::Scalar(0.0));
+  image.colRange(4, 8).setTo(1e308);  // a step of 1e308: the Sobel sums reach 4e308
+  // Before, the overflow surfaced in hysteresis as its parameter thinned.
+  CHECK(fovx::test::rejected_argument([&] { canny(image, HysteresisThresholds{1.0, 2.0}, CannyOptions{false}); }) == "image");
+}

@@ -41,6 +41,8 @@ TEST_CASE("corners of a wall 10 m ahead, behind it, grazing and far, by hand", "
   CHECK(backprojected_corner(camera, wall_at(40), Vec2(160, 120), parameters).status == CornerStatus::far);
   // The edge pixel by its own name, not as the pyramid helper's q_level_px.
   CHECK(test::rejected_argument([&] { backprojected_corner(camera, wall_at(10), Vec2(NAN, 120), parameters); }) == "q_edge_px");
+  // And one that overflows when doubled to full resolution (before: the undistortion's q_observed_px).
+  CHECK(test::rejected_argument([&] { backprojected_corner(camera, wall_at(10), Vec2(1.5e308, 120), parameters); }) == "q_edge_px");
   // The ground 1.5 m below the camera (normal −y_c) seen 1° below the axis: grazing; 10° below: valid.
   const Plane ground{Vec3(0, 1.5, 10), Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, -1, 0)};
   const double one_degree_px = 500.0 * std::tan(test::kPi / 180) / 2, ten_degrees_px = 500.0 * std::tan(test::kPi / 18) / 2;

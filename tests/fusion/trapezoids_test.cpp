@@ -5,6 +5,7 @@
 
 #include "fusion/trapezoids.hpp"
 #include "support/geometry_generators.hpp"
+#include "support/rejection.hpp"
 #include "support/tolerances.hpp"
 
 using namespace fovx;
@@ -85,4 +86,11 @@ TEST_CASE("segments lie within their legs' columns, do not overlap, and keep the
       RC_ASSERT(z.corners_px[1].x() == z.last_u + 0.5);
     }
   });
+}
+
+TEST_CASE("a vertical leg is named as the upper or lower leg's direction", "[ALG-trapezoids][bad-input]") {
+  const Line2 vertical{Vec2(5, 0), Vec2(0, 1)}, level{Vec2(0, 10), Vec2(1, 0)};
+  // Before, both were named 'leg', the row helper's own parameter.
+  CHECK(fovx::test::rejected_argument([&] { trapezoid_over(2, 6, vertical, level); }) == "upper.direction");
+  CHECK(fovx::test::rejected_argument([&] { trapezoid_over(2, 6, level, vertical); }) == "lower.direction");
 }

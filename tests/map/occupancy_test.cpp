@@ -206,3 +206,11 @@ TEST_CASE("a complete tree has one root plus N times the nodes of a tree one lev
     RC_ASSERT(complete_tree_node_count(h, n) == 1 + static_cast<std::uint64_t>(n) * complete_tree_node_count(h - 1, n));
   });
 }
+
+TEST_CASE("a cell size so small that every point lies too far is named in the message", "[ALG-octomap-key][EQ-2.54][bad-input]") {
+  // 1 m over a subnormal cell size is beyond every int: the point is rejected, and the reason names
+  // what made it too far (before: "lies too far from the grid origin").
+  CHECK_THAT(fovx::test::rejection_message([] { octomap_key(Vec3(1.0, 0, 0), 5e-324); }), Catch::Contains("resolution_m"));
+  CHECK_THAT(fovx::test::rejection_message([] { cell_index(Vec3(1.0, 0, 0), Vec3::Zero(), 5e-324); }), Catch::Contains("d_m"));
+  CHECK_THAT(fovx::test::rejection_message([] { cell_index(Vec3::Zero(), Vec3(1e308, 0, 0), 0.5); }), Catch::Contains("t_mi"));
+}

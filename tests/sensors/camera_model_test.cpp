@@ -143,3 +143,11 @@ TEST_CASE("the UTM-30LX preset: 1081 beams 0.25° apart over 270°, 40 scans per
   CHECK(laser.beam_time_increment_s() == Approx(1.0 / (40 * 1440)).epsilon(1e-12));
   CHECK(rejected_argument([&] { laser.beam_angle_rad(1081); }) == "beam_index");
 }
+
+TEST_CASE("a pixel ray that overflows is named with the camera matrix it comes from", "[EQ-2.31][bad-input]") {
+  Mat3 K;
+  K << 1e308, 0, 320, 0, 500, 240, 0, 0, 1;  // fx·fy overflows: K's inverse is not finite
+  // Before, the non-finite ray was returned and rejected further on as the caller's ray_c.
+  const std::string message = fovx::test::rejection_message([&] { ray_c_from_pixel(K, Vec2(100, 100)); });
+  CHECK_THAT(message, Catch::StartsWith("argument 'ray_c'") && Catch::Contains("K"));
+}

@@ -187,3 +187,12 @@ TEST_CASE("distort agrees with cv::projectPoints and undistort with cv::undistor
     RC_ASSERT(max_abs_difference(undistort(k, kPrincipal, observed), Vec2(undistorted[0].x, undistorted[0].y)) < 1e-6);
   });
 }
+
+TEST_CASE("a distortion that overflows names the coefficients and the point it comes from", "[ALG-distort][bad-input]") {
+  DistortionCoefficients k;
+  k.A1 = 1e308;  // A1·r²·q for q = (−310, −220) px is beyond the largest double
+  const std::string message = test::rejection_message([&] { distort(k, Vec2(320, 240), Vec2(10, 20)); });
+  CHECK_THAT(message, Catch::StartsWith("argument 'distortion_px'") && Catch::Contains("A1") && Catch::Contains("q_ideal_px"));
+  const std::string centred = test::rejection_message([&] { distortion_px(k, Vec2(-310, -220)); });
+  CHECK_THAT(centred, Catch::Contains("A1") && Catch::Contains("q_ideal_centred_px"));
+}

@@ -158,3 +158,11 @@ TEST_CASE("the per-cell path of a ray gives the checked model's value bit for bi
     RC_ASSERT(object_probability(m, z, z_p) == printed);
   });
 }
+
+TEST_CASE("a bound that is another input is named beside its value", "[EQ-2.25][bad-input]") {
+  InverseSensorModel model = inverse_model_presets::laser_hit_p08();
+  model.p_unknown = 5e-324;  // the smallest subnormal: the default p_free = 0.4 lies above it
+  const std::string message = test::rejection_message([&] { require_admissible(model); });
+  // Before: "must lie in [0, 4.9406564584124654e-324]", which does not say that p_unknown is the bound.
+  CHECK_THAT(message, Catch::StartsWith("argument 'p_free'") && Catch::Contains("p_unknown"));
+}

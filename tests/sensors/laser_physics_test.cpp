@@ -1,5 +1,6 @@
 // spec: EQ-2.14 … EQ-2.19, EQ-2.21, ALG-far-field-range, ALG-line-scanner-point, ERR-2.9, ERR-2.10, ERR-2.11
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <rapidcheck/catch.h>
 
 #include "sensors/intensity.hpp"
@@ -158,4 +159,11 @@ TEST_CASE("the spot area of the Gaussian beam uses its diameter, twice the radiu
     RC_ASSERT(std::abs(spot_area_m2(2 * w) - kPi * w * w) <= 1e-14 * kPi * w * w);
     RC_ASSERT(std::abs(spot_area_m2(a * 2 * w) - a * a * spot_area_m2(2 * w)) <= 1e-13 * (1 + a * a) * w * w);
   });
+}
+
+TEST_CASE("the far-field diameter at the largest ranges is finite while its value is", "[EQ-2.15][bad-input]") {
+  // 2·tan(0.01)·1e308 ≈ 2.0001e306: representable, although 2·range is not (before: inf).
+  const double d = beam_diameter_far_field_m(0.02, 1e308);
+  CHECK(std::isfinite(d));
+  CHECK(d == Approx(2.0 * std::tan(0.01) * 1e306 * 100.0).epsilon(1e-14));
 }

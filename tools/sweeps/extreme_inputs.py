@@ -29,6 +29,10 @@ VALUES = (1e308, -1e308, 5e-324, -0.0)
 
 
 def numbers_in(value):
+    """The numbers of an answer; null is one that is not finite (nlohmann::json writes NaN and ±inf as
+    null, and no eval answer holds null otherwise)."""
+    if value is None:
+        yield math.nan
     if isinstance(value, bool):
         return
     if isinstance(value, (int, float)):
