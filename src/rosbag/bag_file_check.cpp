@@ -1,9 +1,12 @@
 #include "rosbag/bag_file_check.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "core/file_error.hpp"
 
@@ -107,17 +110,42 @@ void check_counts(const Record& r, std::uint64_t offset, BagBytes& bag) {
   }
 }
 
-void check_chunk(const Record& chunk, std::uint64_t offset, BagBytes& bag) {
+// Where a chunk's messages start, relative to its data: the index records after it point there, and
+// rosbag_storage parses a message's header at an index's offset without checking it.
+struct ChunkMessages {
+  bool walked = false;  // an uncompressed chunk, whose records were walked
+  std::uint32_t size = 0;
+  std::vector<std::uint64_t> starts;  // ascending
+};
+
+ChunkMessages check_chunk(const Record& chunk, std::uint64_t offset, BagBytes& bag) {
   const auto compression = chunk.fields.find("compression");
   if (compression == chunk.fields.end()) bag.fail(offset, "a chunk names no compression");
-  const std::uint32_t size = field_u32(chunk.fields, "size", offset, bag);
-  if (size > kMaxChunkBytes) bag.fail(offset, "a chunk claims " + std::to_string(size) + " bytes uncompressed");
-  if (compression->second != "none") return;  // rosbag's decompressors check their own streams
-  if (size != chunk.data_length) bag.fail(offset, "an uncompressed chunk's size is not its data's");
+  ChunkMessages messages;
+  messages.size = field_u32(chunk.fields, "size", offset, bag);
+  if (messages.size > kMaxChunkBytes) bag.fail(offset, "a chunk claims " + std::to_string(messages.size) + " bytes uncompressed");
+  if (compression->second != "none") return messages;  // rosbag's decompressors check their own streams
+  if (messages.size != chunk.data_length) bag.fail(offset, "an uncompressed chunk's size is not its data's");
+  messages.walked = true;
   for (std::uint64_t at = chunk.data_offset; at < chunk.end;) {
     const Record inner = record_at(at, chunk.end, bag);
     if (inner.op != kMessage && inner.op != kConnection) bag.fail(at, "a chunk holds a record that is no message or connection");
+    if (inner.op == kMessage) messages.starts.push_back(at - chunk.data_offset);
     at = inner.end;
+  }
+  return messages;
+}
+
+// Each entry of an index (time, then the offset in the chunk before it) must point at one of that
+// chunk's messages; in a compressed chunk, whose records are not walked, at least inside it.
+void check_index_offsets(const Record& index, std::uint64_t offset, const std::optional<ChunkMessages>& chunk, BagBytes& bag) {
+  if (!chunk) bag.fail(offset, "an index comes before any chunk");
+  const std::string entries = bag.read(index.data_offset, index.data_length);
+  for (std::size_t at = 0; at + 12 <= entries.size(); at += 12) {
+    const std::uint32_t in_chunk = le32(entries, at + 8);
+    const bool points_at_message = chunk->walked ? std::binary_search(chunk->starts.begin(), chunk->starts.end(), in_chunk)
+                                                 : in_chunk < chunk->size;
+    if (!points_at_message) bag.fail(offset, "an index entry points at no message of its chunk");
   }
 }
 
@@ -128,6 +156,7 @@ void check_bag_structure(const fs::path& file) {
   if (bag.size() < kMagicLength || bag.read(0, kMagicLength) != kMagic) {
     bag.fail(0, "it does not open with \"#ROSBAG V2.0\"");
   }
+  std::optional<ChunkMessages> last_chunk;
   for (std::uint64_t at = kMagicLength; at < bag.size();) {
     const Record r = record_at(at, bag.size(), bag);
     if (r.op == kBagHeader) {
@@ -137,8 +166,9 @@ void check_bag_structure(const fs::path& file) {
       std::memcpy(&index_pos, index->second.data(), 8);  // little-endian, as this machine
       if (index_pos > bag.size()) bag.fail(at, "the index lies past the end of the file");
     }
-    if (r.op == kChunk) check_chunk(r, at, bag);
+    if (r.op == kChunk) last_chunk = check_chunk(r, at, bag);
     check_counts(r, at, bag);
+    if (r.op == kIndex) check_index_offsets(r, at, last_chunk, bag);
     at = r.end;
   }
 }

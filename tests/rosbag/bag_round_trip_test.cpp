@@ -348,6 +348,17 @@ TEST_CASE("a bag whose lengths point past its records is refused before rosbag a
   CHECK_FALSE(fs::exists(dir.path / "d"));
 }
 
+TEST_CASE("a bag whose index points between its chunk's messages is refused before rosbag parses there", "[rosbag][analytic]") {
+  // The fuzzer's input (fixtures/fuzz/bag/): the index after the chunk at byte 31070 points 4121 bytes
+  // into the chunk, inside a message; rosbag_storage parsed a header there and read past its buffer.
+  const fs::path found = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "fuzz" / "bag" / "regression-index-offset";
+  CHECK_THAT(failure_of([&] { rosbag_io::check_bag_structure(found); }),
+             Catch::Contains("at byte 31070: an index entry points at no message of its chunk"));
+  const TempDir dir("index");
+  ForeignBag().write(dir.path / "good.bag");
+  CHECK_NOTHROW(rosbag_io::check_bag_structure(dir.path / "good.bag"));
+}
+
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
   const TempDir dir("list");
   ForeignBag().write(dir.path / "f.bag");
