@@ -3,8 +3,11 @@
 #include <rapidcheck/catch.h>
 
 #include <map>
+#include <memory>
+#include <sstream>
 #include <octomap/OcTree.h>
 
+#include "core/stderr_silenced.hpp"
 #include "map/occupancy.hpp"
 #include "map/octree_integration.hpp"
 #include "map/ray_update.hpp"
@@ -115,5 +118,50 @@ TEST_CASE("without clamping the OcTree holds exactly the Bayes sums of the pure 
     }
     for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) RC_ASSERT(std::isfinite(it->getLogOdds()));
     RC_ASSERT(tree.getNumLeafNodes() <= expected.size());
+  });
+}
+
+TEST_CASE("one descent updates a leaf as OctoMap's lazy updateNode does, node for node", "[ALG-octree-integration][property]") {
+  rc::prop("random updates in a few cells, blocks filled, the trees settled and pruned between them", [] {
+    octomap::OcTree ours(0.5), octomaps(0.5);  // OctoMap's search and recursive descent: the oracle
+    const bool clamping = *rc::gen::arbitrary<bool>();
+    configure_clamping(ours, clamping);
+    configure_clamping(octomaps, clamping);
+    auto lazy = std::make_unique<LazyLeafUpdates>(ours);
+    const auto update_both = [&](const octomap::OcTreeKey& key, float u) {
+      const octomap::OcTreeNode* ours_node = lazy->updated_leaf(key, u);
+      const octomap::OcTreeNode* octomaps_node = octomaps.updateNode(key, u, true);
+      RC_ASSERT(ours_node->getLogOdds() == octomaps_node->getLogOdds());
+      RC_ASSERT(ours.size() == octomaps.size());
+    };
+    // Four cells a side around the tree's centre, two octants of the leaves' parents: updates meet and clamp.
+    const auto coordinate = rc::gen::inRange<int>(32766, 32770);
+    const auto update = rc::gen::element(0.0F, 0.85F, -0.4F, 2.5F, -2.5F);
+    const int steps = *rc::gen::inRange(1, 300);
+    for (int k = 0; k < steps; ++k) {
+      const int step = *rc::gen::inRange(0, 20);
+      if (step == 0) {
+        settle_inner_nodes(ours);
+        settle_inner_nodes(octomaps);
+        lazy = std::make_unique<LazyLeafUpdates>(ours);  // the pruning deleted nodes of its path
+      } else if (step == 1) {
+        // A parent's eight leaves twice the same update: with clamping they become equal and prune when settled.
+        const auto base = [] { return 32766 + 2 * *rc::gen::inRange(0, 2); };
+        const int x = base(), y = base(), z = base();
+        const float u = *update;
+        for (int twice = 0; twice < 2; ++twice) {
+          for (int child = 0; child < 8; ++child) update_both(octomap::OcTreeKey(x + (child & 1), y + (child >> 1 & 1), z + (child >> 2)), u);
+        }
+      } else {
+        update_both(octomap::OcTreeKey(*coordinate, *coordinate, *coordinate), *update);
+      }
+    }
+    std::ostringstream ours_ot, octomaps_ot;
+    {
+      const StderrSilenced quiet;  // OctoMap reports " done." for every tree it writes
+      ours.write(ours_ot);
+      octomaps.write(octomaps_ot);
+    }
+    RC_ASSERT(ours_ot.str() == octomaps_ot.str());
   });
 }
