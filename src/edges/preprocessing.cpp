@@ -1,6 +1,7 @@
 #include "edges/preprocessing.hpp"
 
 #include <cmath>
+#include <string>
 #include <opencv2/imgproc.hpp>
 
 #include "core/invalid_argument.hpp"
@@ -34,11 +35,14 @@ ImageUsability image_usability(const cv::Mat& grey8, const PreprocessingParamete
 
 Histogram threshold_histogram(const CannyStages& stages, const cv::Mat& filtered, ThresholdHistogram which) {
   if (which == ThresholdHistogram::grey_level) return unit_bin_histogram(filtered);
+  if (stages.thinned.type() != CV_64F) throw InvalidArgument("stages.thinned", "must be CV_64F");
   Histogram h(1, 0.0);
   for (int v = 0; v < stages.thinned.rows; ++v) {
+    const double* row = stages.thinned.ptr<double>(v);
     for (int u = 0; u < stages.thinned.cols; ++u) {
-      const double m = stages.thinned.at<double>(v, u);
+      const double m = row[u];
       if (m <= 0.0) continue;
+      if (!std::isfinite(m)) throw InvalidArgument("stages.thinned", "pixel (u " + std::to_string(u) + ", v " + std::to_string(v) + ") must be finite");
       const auto bin = static_cast<std::size_t>(std::floor(m));
       if (bin >= h.size()) h.resize(bin + 1, 0.0);
       h[bin] += 1.0;

@@ -11,11 +11,15 @@ std::vector<Vec3> joined(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
   return all;
 }
 
+// ΔVar with Var(C_A) from the components the plane already holds: they are those of its points.
+double variance_change_m2(const MergedPlane& plane, const std::vector<Vec3>& segment_points_c) {
+  return plane_variance_m2(principal_components_of_union(plane.points_c, segment_points_c)) - plane_variance_m2(plane.components);
+}
+
 }  // namespace
 
 double variance_change_m2(const std::vector<Vec3>& plane_points_c, const std::vector<Vec3>& segment_points_c) {
-  return plane_variance_m2(principal_components(joined(plane_points_c, segment_points_c))) -
-         plane_variance_m2(principal_components(plane_points_c));
+  return variance_change_m2(MergedPlane{{}, plane_points_c, principal_components(plane_points_c)}, segment_points_c);
 }
 
 MergeResult merged_planes(const std::vector<std::vector<Vec3>>& segment_points_c, const MergeParameters& parameters) {
@@ -25,24 +29,28 @@ MergeResult merged_planes(const std::vector<std::vector<Vec3>>& segment_points_c
   std::vector<int> waiting;
   for (std::size_t s = 0; s < segment_points_c.size(); ++s) {
     const std::vector<Vec3>& points = segment_points_c[s];
-    const PlaneCondition condition = points.empty()
-                                         ? PlaneCondition::too_few_points
-                                         : plane_condition(principal_components(points), parameters.sigma_l_m, parameters.plane);
+    if (points.empty()) {
+      result.condition_of_segment.push_back(PlaneCondition::too_few_points);
+      ++result.too_few_points;
+      continue;
+    }
+    const PrincipalComponents<3> components = principal_components(points);
+    const PlaneCondition condition = plane_condition(components, parameters.sigma_l_m, parameters.plane);
     result.condition_of_segment.push_back(condition);
     if (condition == PlaneCondition::defined) {
       result.plane_of_segment[s] = static_cast<int>(result.planes.size());
-      result.planes.push_back(MergedPlane{{static_cast<int>(s)}, points, principal_components(points)});
+      result.planes.push_back(MergedPlane{{static_cast<int>(s)}, points, components});
       continue;
     }
     ++(condition == PlaneCondition::collinear ? result.collinear : result.too_few_points);
-    if (!points.empty()) waiting.push_back(static_cast<int>(s));
+    waiting.push_back(static_cast<int>(s));
   }
   for (const int s : waiting) {
     const std::vector<Vec3>& points = segment_points_c[static_cast<std::size_t>(s)];
     int best = -1;
     double best_change = parameters.threshold_m2;
     for (std::size_t p = 0; p < result.planes.size(); ++p) {
-      const double change = variance_change_m2(result.planes[p].points_c, points);
+      const double change = variance_change_m2(result.planes[p], points);
       if (change < best_change || (best < 0 && change == best_change)) {
         best = static_cast<int>(p);
         best_change = change;

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 #include "core/invalid_argument.hpp"
@@ -11,18 +12,36 @@
 namespace fovx {
 namespace {
 
+// The points of every list, list after list, without joining them: the same sums in the same order.
 template <int N>
-PrincipalComponents<N> components_of(const std::vector<Eigen::Matrix<double, N, 1>>& points) {
+using PointLists = std::initializer_list<const std::vector<Eigen::Matrix<double, N, 1>>*>;
+
+template <int N>
+PrincipalComponents<N> components_of(PointLists<N> lists) {
   using Result = PrincipalComponents<N>;
-  if (points.empty()) throw InvalidArgument("points", "needs at least one point");
   Result r;
-  r.count = static_cast<int>(points.size());
-  for (const auto& p : points) {
-    require_finite(p, "points");
-    r.centroid += p;
+  for (const auto* points : lists) r.count += static_cast<int>(points->size());
+  if (r.count == 0) throw InvalidArgument("points", "needs at least one point");
+  for (const auto* points : lists) {
+    for (const auto& p : *points) {
+      if (!p.allFinite()) require_finite(p, "points");
+      r.centroid += p;
+    }
   }
-  r.centroid /= static_cast<double>(points.size());
-  for (const auto& p : points) r.scatter += (p - r.centroid) * (p - r.centroid).transpose();
+  r.centroid /= static_cast<double>(r.count);
+  // The upper triangle, then mirrored: d_i·d_j and d_j·d_i are one product, so every entry is the sum
+  // of the full outer products (p − m)(p − m)ᵀ to the bit, for about half the work.
+  for (const auto* points : lists) {
+    for (const auto& p : *points) {
+      const typename Result::Vector d = p - r.centroid;
+      for (int i = 0; i < N; ++i) {
+        for (int j = i; j < N; ++j) r.scatter(i, j) += d(i) * d(j);
+      }
+    }
+  }
+  for (int i = 1; i < N; ++i) {
+    for (int j = 0; j < i; ++j) r.scatter(i, j) = r.scatter(j, i);
+  }
   // Eigen orders ascending; the spec orders descending.
   const Eigen::SelfAdjointEigenSolver<typename Result::Matrix> eigen(r.scatter);
   for (int i = 0; i < N; ++i) {
@@ -44,7 +63,10 @@ double PrincipalComponents<N>::spread(int i) const {
 template struct PrincipalComponents<2>;
 template struct PrincipalComponents<3>;
 
-PrincipalComponents<2> principal_components(const std::vector<Eigen::Vector2d>& points) { return components_of<2>(points); }
-PrincipalComponents<3> principal_components(const std::vector<Eigen::Vector3d>& points) { return components_of<3>(points); }
+PrincipalComponents<2> principal_components(const std::vector<Eigen::Vector2d>& points) { return components_of<2>({&points}); }
+PrincipalComponents<3> principal_components(const std::vector<Eigen::Vector3d>& points) { return components_of<3>({&points}); }
+PrincipalComponents<3> principal_components_of_union(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  return components_of<3>({&a, &b});
+}
 
 }  // namespace fovx

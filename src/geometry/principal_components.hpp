@@ -33,5 +33,9 @@ PrincipalComponents<2> principal_components(const std::vector<Eigen::Vector2d>& 
 /// For a segment's point set this is §4.4.3's centroid m, centred points V and scatter V·Vᵀ.
 /// spec: ALG-principal-components, EQ-4.4, EQ-4.5, EQ-4.6
 PrincipalComponents<3> principal_components(const std::vector<Eigen::Vector3d>& points);
+/// The components of a's points followed by b's, bit for bit those of the joined list, without joining
+/// it: the plane merging of §4.4.3 tries every segment against every plane.
+/// spec: ALG-principal-components
+PrincipalComponents<3> principal_components_of_union(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b);
 
 }  // namespace fovx

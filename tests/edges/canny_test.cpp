@@ -79,6 +79,35 @@ TEST_CASE("non-maximum suppression keeps only local maxima along the gradient", 
   });
 }
 
+TEST_CASE("non-maximum suppression keeps exactly the pixels above both neighbours across the edge", "[ALG-non-maximum-suppression][property]") {
+  rc::prop("for every pixel, borders included: kept ⇔ m > 0, above the neighbour before it in raster order, not below the one after it (above it on a diagonal)", [] {
+    // Random pixels, or blocks of a few grey levels: straight steps give equal magnitudes side by side,
+    // the ties where the rule is subtle.
+    const int side = *rc::gen::inRange(3, 24), block = *rc::gen::element(1, 3, 4);
+    cv::Mat image;
+    cv::resize(*fovx::test::random_grey_image(side) / 64 * 64, image, cv::Size(), block, block, cv::INTER_NEAREST);
+    const CannyStages s = canny_gradient_stages(image, CannyOptions{*rc::gen::arbitrary<bool>()});
+    const auto magnitude_at = [&](int v, int u) {  // outside the image the magnitude counts as 0
+      return (v < 0 || u < 0 || v >= s.magnitude.rows || u >= s.magnitude.cols) ? 0.0 : s.magnitude.at<double>(v, u);
+    };
+    for (int v = 0; v < s.thinned.rows; ++v) {
+      for (int u = 0; u < s.thinned.cols; ++u) {
+        const double m = s.magnitude.at<double>(v, u);
+        // The gradient direction rounded to the nearest multiple of 45°, as a step (du, dv) that points
+        // forward in raster order: dv > 0, or dv = 0 and du > 0.
+        const double angle = std::atan2(s.gradient.dv.at<double>(v, u), s.gradient.du.at<double>(v, u));
+        const double sector = std::round(angle / (fovx::test::kPi / 4)) * (fovx::test::kPi / 4);
+        int du = static_cast<int>(std::lround(std::cos(sector))), dv = static_cast<int>(std::lround(std::sin(sector)));
+        if (dv < 0 || (dv == 0 && du < 0)) du = -du, dv = -dv;
+        const double before = magnitude_at(v - dv, u - du), after = magnitude_at(v + dv, u + du);
+        const bool diagonal = du != 0 && dv != 0;
+        const bool kept = m > 0.0 && m > before && (diagonal ? m > after : m >= after);
+        RC_ASSERT(s.thinned.at<double>(v, u) == (kept ? m : 0.0));
+      }
+    }
+  });
+}
+
 TEST_CASE("hysteresis by hand: weak pixels survive only when connected to a strong one", "[EQ-2.51][ERR-2.19][analytic]") {
   const cv::Mat h = (cv::Mat_<double>(2, 6) << 10, 5, 5, 20, 3, 0, 0, 0, 0, 0, 0, 9);
   const cv::Mat edges = hysteresis(h, {4, 15});
@@ -110,6 +139,32 @@ TEST_CASE("hysteresis keeps every strong pixel, never a sub-threshold one, and g
           RC_ASSERT(value >= low);
           RC_ASSERT(more.at<uchar>(v, u) == 255);
         }
+      }
+    }
+  });
+}
+
+TEST_CASE("hysteresis keeps exactly the 8-connected components of weak pixels that hold a strong one, as cv::connectedComponents finds them",
+          "[EQ-2.51][property]") {
+  rc::prop("edges = ⋃ {components of h ≥ T_l, h > 0 with some h ≥ T_h}", [] {
+    cv::Mat h;
+    (*fovx::test::random_grey_image(*rc::gen::inRange(1, 30))).convertTo(h, CV_64F);
+    const double high = *fovx::test::uniform(1, 255), low = *fovx::test::uniform(0, 1) * high;
+    const cv::Mat weak = (h >= low) & (h > 0.0), strong = (h >= high) & (h > 0.0);
+    cv::Mat labels;
+    const int count = cv::connectedComponents(weak, labels, 8, CV_32S);
+    std::vector<bool> holds_strong(static_cast<std::size_t>(count), false);
+    for (int v = 0; v < h.rows; ++v) {
+      for (int u = 0; u < h.cols; ++u) {
+        if (strong.at<uchar>(v, u)) holds_strong[static_cast<std::size_t>(labels.at<int>(v, u))] = true;
+      }
+    }
+    const cv::Mat edges = hysteresis(h, {low, high});
+    for (int v = 0; v < h.rows; ++v) {
+      for (int u = 0; u < h.cols; ++u) {
+        const int label = labels.at<int>(v, u);
+        const bool expected = label > 0 && holds_strong[static_cast<std::size_t>(label)];
+        RC_ASSERT(edges.at<uchar>(v, u) == (expected ? 255 : 0));
       }
     }
   });

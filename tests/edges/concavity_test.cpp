@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -203,4 +204,20 @@ TEST_CASE("the chain is deterministic, binary, half-sized, and its usability is 
     RC_ASSERT(a.usability.saturated_fraction >= 0.0);
     RC_ASSERT(a.usability.saturated_fraction <= 1.0);
   });
+}
+
+TEST_CASE("the histogram of ridge magnitudes refuses a ridge that is not a finite double, naming stages.thinned",
+          "[ALG-preprocessing-chain][analytic]") {
+  CannyStages stages;
+  stages.thinned = cv::Mat(3, 3, CV_64F, cv::Scalar(0.0));
+  stages.thinned.at<double>(1, 2) = 2.5;
+  const Histogram counted = threshold_histogram(stages, cv::Mat(), ThresholdHistogram::gradient_magnitude);
+  CHECK(counted == Histogram{0.0, 0.0, 1.0});  // one ridge, in bin ⌊2.5⌋ = 2
+  for (const double bad : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    stages.thinned.at<double>(1, 2) = bad;
+    CHECK(fovx::test::rejection_message([&] { threshold_histogram(stages, cv::Mat(), ThresholdHistogram::gradient_magnitude); }) ==
+          "argument 'stages.thinned': pixel (u 2, v 1) must be finite");
+  }
+  stages.thinned = cv::Mat(3, 3, CV_32F, cv::Scalar(1.0F));
+  CHECK(rejected_argument([&] { threshold_histogram(stages, cv::Mat(), ThresholdHistogram::gradient_magnitude); }) == "stages.thinned");
 }

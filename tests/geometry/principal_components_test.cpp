@@ -79,3 +79,38 @@ TEST_CASE("the decomposition reconstructs the scatter and moves with the points"
     RC_ASSERT(pca.eigenvalues(2) <= along_other + 1e-9 * scale);
   });
 }
+
+TEST_CASE("the components of a union of two lists are bit for bit those of the joined list", "[ALG-principal-components][property]") {
+  rc::prop("random lists, either of them possibly empty", [] {
+    const auto a = *rc::gen::container<std::vector<Vec3>>(fovx::test::vec3_in(-100, 100));
+    const auto b = *rc::gen::container<std::vector<Vec3>>(fovx::test::vec3_in(-100, 100));
+    RC_PRE(!a.empty() || !b.empty());
+    std::vector<Vec3> joined = a;
+    joined.insert(joined.end(), b.begin(), b.end());
+    const PrincipalComponents<3> of_union = principal_components_of_union(a, b), of_joined = principal_components(joined);
+    RC_ASSERT(of_union.count == of_joined.count);
+    RC_ASSERT(of_union.centroid == of_joined.centroid);
+    RC_ASSERT(of_union.scatter == of_joined.scatter);
+    RC_ASSERT(of_union.eigenvalues == of_joined.eigenvalues);
+    RC_ASSERT(of_union.eigenvectors == of_joined.eigenvectors);
+    RC_ASSERT(of_union.condition_ratio == of_joined.condition_ratio);
+  });
+  CHECK(fovx::test::rejected_argument([] { principal_components_of_union({}, {}); }) == "points");
+  CHECK(fovx::test::rejected_argument([] { principal_components_of_union({Vec3::Zero()}, {Vec3(0, std::nan(""), 0)}); }) == "points");
+}
+
+TEST_CASE("the scatter matrix is to the bit the sum of the outer products (p - m)(p - m)^T, in the points' order", "[ALG-principal-components][EQ-4.6][property]") {
+  rc::prop("random clouds, in 2 and 3 dimensions", [] {
+    const auto points = *rc::gen::nonEmpty(rc::gen::container<std::vector<Vec3>>(fovx::test::vec3_in(-100, 100)));
+    const PrincipalComponents<3> pca = principal_components(points);
+    Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+    for (const Vec3& p : points) sum += (p - pca.centroid) * (p - pca.centroid).transpose();
+    RC_ASSERT(pca.scatter == sum);
+    std::vector<Eigen::Vector2d> flat;
+    for (const Vec3& p : points) flat.push_back(p.head<2>());
+    const PrincipalComponents<2> pca2 = principal_components(flat);
+    Eigen::Matrix2d sum2 = Eigen::Matrix2d::Zero();
+    for (const Eigen::Vector2d& p : flat) sum2 += (p - pca2.centroid) * (p - pca2.centroid).transpose();
+    RC_ASSERT(pca2.scatter == sum2);
+  });
+}
