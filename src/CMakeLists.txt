@@ -39,6 +39,7 @@ add_library(fovx
   map/occupancy.cpp
   map/ray_update.cpp
   map/octree_integration.cpp
+  map/octree_path.cpp
   map/occupancy_map.cpp
   map/free_marking.cpp
   map/free_marking_approaches.cpp

@@ -23,7 +23,7 @@ struct FusionModelParameters {
                                    ///< points without k and l are skipped all the same
   bool reduce_by_range = true;     ///< η(Z) of EQ-4.14; likewise
   /// The p̃ rays' rule: approach C(4) as for the laser (ERR-4.19); plain is the option that frees every
-  /// cell a ray crosses. C needs a map that tracks its occupied cells.
+  /// cell a ray crosses.
   FreeMarkingRule point_rule = FreeMarkingRule::approach_c(approach_c_preset(4));
 };
 

@@ -47,9 +47,7 @@ FreeMarkingMapper::FreeMarkingMapper(double resolution_m, ApproachConfig config,
     : resolution_m_(resolution_m),
       config_(std::move(config)),
       model_(model),
-      map_(insert_resolution(resolution_m, config_), clamping,
-           config_.approach == FreeMarkingApproach::C ? OccupiedCellTracking::on : OccupiedCellTracking::off,
-           model.p_unknown) {}
+      map_(insert_resolution(resolution_m, config_), clamping, model.p_unknown) {}
 
 MapStatistics FreeMarkingMapper::statistics() const {
   MapStatistics s = statistics_;

@@ -4,26 +4,46 @@
 #include "core/require.hpp"
 #include "map/occupancy.hpp"
 #include "map/octree_integration.hpp"
+#include "map/octree_path.hpp"
 
 namespace fovx {
 namespace {
 
-std::vector<CellSymbol> symbols_before(const std::vector<CellUpdate>& updates, bool hit, const OccupancyMap& map) {
+// A cell is occupied when its leaf's log-odds exceed l(p_unknown) (EQ-3.5's symbol O); a cell the tree
+// does not hold is unknown.
+bool is_occupied_leaf(const octomap::OcTreeNode* leaf, double occupied_above_log_odds) {
+  return leaf != nullptr && leaf->getLogOdds() > occupied_above_log_odds;
+}
+
+// EQ-3.5's symbols of the ray's cells before the ray, and each cell's leaf where the tree holds one at
+// the leaves' depth. The cells are neighbours in the tree: one path walks them all.
+struct CellsBefore {
   std::vector<CellSymbol> symbols;
-  symbols.reserve(updates.size());
+  std::vector<bool> occupied;
+  std::vector<octomap::OcTreeNode*> leaves;
+};
+
+CellsBefore cells_before(const std::vector<CellUpdate>& updates, bool hit, octomap::OcTree& tree, double occupied_above_log_odds) {
+  OctreePath path(tree);
+  CellsBefore before;
+  before.symbols.reserve(updates.size());
+  before.occupied.reserve(updates.size());
+  before.leaves.reserve(updates.size());
   for (std::size_t k = 0; k < updates.size(); ++k) {
-    const bool occupied = map.is_occupied(octree_key(updates[k].key));
-    symbols.push_back(hit && k + 1 == updates.size() ? CellSymbol::end
-                      : occupied                      ? CellSymbol::occupied
-                                                      : CellSymbol::free_or_unknown);
+    octomap::OcTreeNode* leaf = path.search(octree_key(updates[k].key));
+    const bool occupied = is_occupied_leaf(leaf, occupied_above_log_odds);
+    before.occupied.push_back(occupied);
+    before.leaves.push_back(path.end_depth() == OctreePath::kLeafDepth ? leaf : nullptr);
+    before.symbols.push_back(hit && k + 1 == updates.size() ? CellSymbol::end
+                             : occupied                      ? CellSymbol::occupied
+                                                             : CellSymbol::free_or_unknown);
   }
-  return symbols;
+  return before;
 }
 
 }  // namespace
 
-OccupancyMap::OccupancyMap(double resolution_m, bool clamping, OccupiedCellTracking tracking, double p_unknown)
-    : tracking_(tracking), p_unknown_(p_unknown) {
+OccupancyMap::OccupancyMap(double resolution_m, bool clamping, double p_unknown) : p_unknown_(p_unknown) {
   require_positive(resolution_m, "resolution_m");
   require_in_range(p_unknown, 0.0, 1.0, "p_unknown");
   if (p_unknown == 0.0 || p_unknown == 1.0) throw InvalidArgument("p_unknown", "must lie strictly inside (0, 1)");
@@ -40,24 +60,18 @@ const octomap::OcTree& OccupancyMap::tree() const {
 }
 
 bool OccupancyMap::is_occupied(const octomap::OcTreeKey& key) const {
-  if (tracking_ != OccupiedCellTracking::on) throw InvalidArgument("tracking", "the map does not track its occupied cells");
-  return occupied_.count(key) > 0;
+  OctreePath path(*tree_);
+  return is_occupied_leaf(path.search(key), log_odds(p_unknown_));
 }
 
-void OccupancyMap::integrate_updates(const std::vector<CellUpdate>& updates) {
+void OccupancyMap::integrate_updates(const std::vector<CellUpdate>& updates) { integrate_updates(updates, {}); }
+
+void OccupancyMap::integrate_updates(const std::vector<CellUpdate>& updates, const std::vector<octomap::OcTreeNode*>& known_leaves) {
   cell_updates_ += static_cast<long long>(updates.size());
   inner_nodes_stale_ = inner_nodes_stale_ || !updates.empty();
   IntegrationOptions lazy;
   lazy.lazy_inner_nodes = true;
-  if (tracking_ == OccupiedCellTracking::off) {
-    fovx::integrate_updates(*tree_, updates, lazy);
-    return;
-  }
-  const double occupied_above = log_odds(p_unknown_);
-  integrate_updates_visiting(*tree_, updates, lazy, [&](const octomap::OcTreeKey& key, const octomap::OcTreeNode& node) {
-    if (node.getLogOdds() > occupied_above) occupied_.insert(key);
-    else occupied_.erase(key);
-  });
+  fovx::integrate_updates(*tree_, updates, lazy, known_leaves);
 }
 
 void OccupancyMap::integrate_ray(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model,
@@ -67,18 +81,22 @@ void OccupancyMap::integrate_ray(const Vec3& origin_o, const Vec3& end_o, const 
     integrate_updates(updates);
     return;
   }
-  if (tracking_ != OccupiedCellTracking::on) throw InvalidArgument("rule", "approach C needs a map that tracks its occupied cells");
   if (model.p_unknown != p_unknown_) throw InvalidArgument("model.p_unknown", "must be the map's p_unknown for approach C");
   const bool hit = (end_o - origin_o).norm() <= model.z_max_m;
-  const FreeMarkingOutcome outcome = conditional_free_marking(symbols_before(updates, hit, *this), rule.tolerances);
+  const double occupied_above = log_odds(p_unknown_);
+  const CellsBefore before = cells_before(updates, hit, *tree_, occupied_above);
+  const FreeMarkingOutcome outcome = conditional_free_marking(before.symbols, rule.tolerances);
   std::vector<CellUpdate> applied;
+  std::vector<octomap::OcTreeNode*> applied_leaves;
   applied.reserve(updates.size());
+  applied_leaves.reserve(updates.size());
   for (std::size_t k = 0; k < updates.size(); ++k) {
     if (!outcome.applied[k]) continue;
-    if (rule.keep_occupied && updates[k].p < p_unknown_ && is_occupied(octree_key(updates[k].key))) continue;
+    if (rule.keep_occupied && updates[k].p < p_unknown_ && before.occupied[k]) continue;
     applied.push_back(updates[k]);
+    applied_leaves.push_back(before.leaves[k]);
   }
-  integrate_updates(applied);
+  integrate_updates(applied, applied_leaves);
 }
 
 }  // namespace fovx

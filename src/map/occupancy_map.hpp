@@ -1,12 +1,11 @@
 #pragma once
 // spec: ALG-octree-integration, EQ-3.5 (spec/3.2-free-marking.md, "The map owner") — the one owner of
 // an OcTree: every writer hands it a ray with its own inverse sensor model and free-marking rule (the
-// raw laser with C(4), the approximated points of §4.5 with theirs), and it keeps the set of occupied
-// cells that approach C reads true under all of them. Outside code sees the tree read-only.
+// raw laser with C(4), the approximated points of §4.5 with theirs), and approach C reads the cells'
+// states from the tree before each ray, whoever wrote them. Outside code sees the tree read-only.
 
 #include <memory>
 #include <octomap/OcTree.h>
-#include <unordered_set>
 #include <vector>
 
 #include "map/free_marking.hpp"
@@ -27,18 +26,16 @@ struct FreeMarkingRule {
   static FreeMarkingRule approach_c_keeping_occupied(FreeMarkingTolerances tolerances) { return {true, tolerances, true}; }
 };
 
-/// Whether the map keeps the set of its occupied cells (approach C needs it; plain mapping does not pay for it).
-enum class OccupiedCellTracking { off, on };
-
 class OccupancyMap {
 public:
-  /// A map of cells of resolution_m; clamping as configure_clamping. With tracking on, a cell counts as
-  /// occupied when its log-odds exceed l(p_unknown) (EQ-3.5's symbol O).
-  OccupancyMap(double resolution_m, bool clamping, OccupiedCellTracking tracking, double p_unknown = 0.5);
+  /// A map of cells of resolution_m; clamping as configure_clamping. A cell counts as occupied when its
+  /// log-odds exceed l(p_unknown) (EQ-3.5's symbol O).
+  OccupancyMap(double resolution_m, bool clamping, double p_unknown = 0.5);
 
   /// Integrates one measurement from origin to end (ALG-ray-update with model), its updates filtered by
-  /// rule (approach C reads every cell's state before this ray). A conditional rule needs tracking on
-  /// and a model with the map's p_unknown (InvalidArgument naming rule or model otherwise).
+  /// rule (approach C reads every cell's state before this ray, walking the ray's cells down the tree
+  /// once: OctreePath). A conditional rule needs a model with the map's p_unknown (InvalidArgument
+  /// naming model.p_unknown otherwise).
   void integrate_ray(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model,
                      const FreeMarkingRule& rule);
 
@@ -48,21 +45,20 @@ public:
   /// The tree with its inner nodes settled (settle_inner_nodes), as eager updates would have left it.
   const octomap::OcTree& tree() const;
   double resolution_m() const { return tree_->getResolution(); }
-  /// The state approach C reads; requires tracking on.
+  /// The state approach C reads: the cell's leaf exceeds l(p_unknown); unknown cells are not occupied.
   bool is_occupied(const octomap::OcTreeKey& key) const;
   /// Updates written into the tree so far ("inserts"), reinsertions included.
   long long cell_updates() const { return cell_updates_; }
 
 private:
+  /// With each update's leaf where a search before the ray found one at the leaves' depth.
+  void integrate_updates(const std::vector<CellUpdate>& updates, const std::vector<octomap::OcTreeNode*>& known_leaves);
+
   std::unique_ptr<octomap::OcTree> tree_;
   /// The updates leave the inner nodes to the next read of tree(): OctoMap's upkeep of every ancestor
   /// on every update was most of the time of mapping (docs/mapping.md, issue 16).
   mutable bool inner_nodes_stale_ = false;
-  OccupiedCellTracking tracking_;
   double p_unknown_;
-  /// The keys whose log-odds exceed l(p_unknown), kept with every update, so that reading a cell's
-  /// symbol is a hash lookup instead of a second walk down the tree.
-  std::unordered_set<octomap::OcTreeKey, octomap::OcTreeKey::KeyHash> occupied_;
   long long cell_updates_ = 0;
 };
 

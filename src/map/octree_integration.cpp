@@ -1,7 +1,5 @@
 #include "map/octree_integration.hpp"
 
-#include <algorithm>
-#include <bit>
 #include <cmath>
 
 #include "core/invalid_argument.hpp"
@@ -46,37 +44,17 @@ bool is_clamped_towards(const octomap::OcTree& tree, const octomap::OcTreeNode& 
 
 }  // namespace
 
-LazyLeafUpdates::LazyLeafUpdates(octomap::OcTree& tree) : tree_(tree) {
-  if (tree.getTreeDepth() != kMaxDepth) throw InvalidArgument("tree", "must have OctoMap's depth of 16");
-}
+LazyLeafUpdates::LazyLeafUpdates(octomap::OcTree& tree) : tree_(tree), path_(tree) {}
 
 octomap::OcTreeNode* LazyLeafUpdates::updated_leaf(const octomap::OcTreeKey& key, float log_odds_update) {
   // OctoMap creates the root itself (it is protected), and its change detection is not ours to replicate.
-  if (tree_.getRoot() == nullptr || tree_.isChangeDetectionEnabled()) {
-    path_end_ = -1;
-    return tree_.updateNode(key, log_odds_update, true);
-  }
-  if (path_end_ < 0) {
-    path_[0] = tree_.getRoot();
-    path_end_ = 0;
-  }
-  const unsigned int differing_bits = (key[0] ^ last_key_[0]) | (key[1] ^ last_key_[1]) | (key[2] ^ last_key_[2]);
-  int depth = std::min(path_end_, kMaxDepth - static_cast<int>(std::bit_width(differing_bits)));
-  octomap::OcTreeNode* node = path_[depth];
-  last_key_ = key;
-  for (; depth < kMaxDepth; ++depth) {
-    const unsigned int child = octomap::computeChildIdx(key, kMaxDepth - 1 - depth);
-    if (!tree_.nodeChildExists(node, child)) break;
-    node = path_[depth + 1] = tree_.getNodeChild(node, child);
-  }
-  path_end_ = depth;
-  // As OctoMap's search: the path ends in a leaf (a pruned one above the leaves' depth too), or in a
-  // node with other children, where nothing is found.
-  const bool found = depth == kMaxDepth || !tree_.nodeHasChildren(node);
-  if (found && is_clamped_towards(tree_, *node, log_odds_update)) return node;
+  if (tree_.getRoot() == nullptr || tree_.isChangeDetectionEnabled()) return tree_.updateNode(key, log_odds_update, true);
+  octomap::OcTreeNode* found = path_.search(key);
+  if (found != nullptr && is_clamped_towards(tree_, *found, log_odds_update)) return found;
+  octomap::OcTreeNode* node = path_.end_node();
   bool just_created = false;
-  for (; depth < kMaxDepth; ++depth) {
-    const unsigned int child = octomap::computeChildIdx(key, kMaxDepth - 1 - depth);
+  for (int depth = path_.end_depth(); depth < OctreePath::kLeafDepth; ++depth) {
+    const unsigned int child = octomap::computeChildIdx(key, OctreePath::kLeafDepth - 1 - depth);
     bool created = false;
     if (!tree_.nodeChildExists(node, child)) {
       if (!tree_.nodeHasChildren(node) && !just_created) {
@@ -87,11 +65,16 @@ octomap::OcTreeNode* LazyLeafUpdates::updated_leaf(const octomap::OcTreeKey& key
       }
     }
     just_created = created;
-    node = path_[depth + 1] = tree_.getNodeChild(node, child);
+    node = tree_.getNodeChild(node, child);
+    path_.extend(node);
   }
-  path_end_ = kMaxDepth;
   tree_.updateNodeLogOdds(node, log_odds_update);
   return node;
+}
+
+octomap::OcTreeNode* LazyLeafUpdates::updated_known_leaf(octomap::OcTreeNode& leaf, float log_odds_update) {
+  if (!is_clamped_towards(tree_, leaf, log_odds_update)) tree_.updateNodeLogOdds(&leaf, log_odds_update);
+  return &leaf;
 }
 
 void settle_inner_nodes(octomap::OcTree& tree) {
@@ -99,8 +82,25 @@ void settle_inner_nodes(octomap::OcTree& tree) {
   if (tree.getRoot() != nullptr) prune_from_leaves(tree, tree.getRoot());
 }
 
-void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options) {
-  integrate_updates_visiting(tree, updates, options, [](const octomap::OcTreeKey&, const octomap::OcTreeNode&) {});
+void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options,
+                       const std::vector<octomap::OcTreeNode*>& known_leaves) {
+  if (!known_leaves.empty() && (!options.lazy_inner_nodes || known_leaves.size() != updates.size())) {
+    throw InvalidArgument("known_leaves", "needs lazy_inner_nodes (eager updates prune) and one entry per update");
+  }
+  const double prior_log_odds = log_odds(options.prior);
+  LazyLeafUpdates lazy(tree);
+  for (std::size_t k = 0; k < updates.size(); ++k) {
+    const octomap::OcTreeKey key = octree_key(updates[k].key);
+    const auto update = static_cast<float>(log_odds(updates[k].p) - prior_log_odds);
+    octomap::OcTreeNode* known = known_leaves.empty() ? nullptr : known_leaves[k];
+    if (!options.lazy_inner_nodes) {
+      tree.updateNode(key, update, false);
+    } else if (known != nullptr) {
+      lazy.updated_known_leaf(*known, update);
+    } else {
+      lazy.updated_leaf(key, update);
+    }
+  }
 }
 
 }  // namespace fovx

@@ -4,10 +4,10 @@
 
 #include <octomap/OcTree.h>
 
-#include <array>
 #include <vector>
 
 #include "map/occupancy.hpp"
+#include "map/octree_path.hpp"
 #include "map/ray_update.hpp"
 
 namespace fovx {
@@ -39,47 +39,32 @@ bool inside_octree_cube(double coordinate_m, double resolution_m);
 bool inside_octree_cube(const Vec3& p_m, double resolution_m);
 
 /// OctoMap's updateNode(key, log_odds_update, lazy_eval = true), node for node, for a sequence of keys
-/// such as the cells of a ray. OctoMap descends twice from the root for each key: its search for a
+/// such as the cells of a ray. OctoMap walks down twice from the root for each key: its search for a
 /// leaf already clamped in the update's direction (then nothing changes and that node is returned),
 /// then its recursive descent that expands pruned nodes and creates missing ones down to the leaf.
-/// This descends once, and from the deepest node the key shares with the previous key's path: lazy
-/// updates only ever add nodes, so that path stays valid. Nothing else may change the tree while one
-/// of these lives.
+/// This walks once, along an OctreePath. Nothing else may change the tree while one of these lives.
 /// spec: ALG-octree-integration
 class LazyLeafUpdates {
  public:
   explicit LazyLeafUpdates(octomap::OcTree& tree);
   /// The node as the update left it.
   octomap::OcTreeNode* updated_leaf(const octomap::OcTreeKey& key, float log_odds_update);
+  /// The same for a key whose leaf at the leaves' depth is known to exist: no walk at all.
+  octomap::OcTreeNode* updated_known_leaf(octomap::OcTreeNode& leaf, float log_odds_update);
 
  private:
-  static constexpr int kMaxDepth = 16;  // OctoMap's tree_depth
   octomap::OcTree& tree_;
-  std::array<octomap::OcTreeNode*, kMaxDepth + 1> path_{};  ///< path_[k]: the node at depth k towards last_key_
-  int path_end_ = -1;  ///< the depth of the last node on the path; −1 for none
-  octomap::OcTreeKey last_key_{0, 0, 0};
+  OctreePath path_;
 };
-
-/// Adds l(p) − l(p_0) to each cell's log-odds (eq. 2.61), in order, and calls after_each(key, node) with
-/// the node as the update left it (a template, so that the per-cell call costs nothing on the hot path).
-/// spec: ALG-octree-integration
-template <typename AfterEach>
-void integrate_updates_visiting(octomap::OcTree& tree, const std::vector<CellUpdate>& updates,
-                                const IntegrationOptions& options, AfterEach&& after_each) {
-  const double prior_log_odds = log_odds(options.prior);
-  LazyLeafUpdates lazy(tree);
-  for (const CellUpdate& u : updates) {
-    const octomap::OcTreeKey key = octree_key(u.key);
-    const auto update = static_cast<float>(log_odds(u.p) - prior_log_odds);
-    const octomap::OcTreeNode* node =
-        options.lazy_inner_nodes ? lazy.updated_leaf(key, update) : tree.updateNode(key, update, false);
-    after_each(key, *node);
-  }
-}
 
 /// Adds l(p) − l(p_0) to each cell's log-odds (eq. 2.61), in order. The probabilities come from
 /// ray_update and lie in (0, 1), so every increment is finite.
+/// With lazy_inner_nodes, known_leaves may hold for each update its cell's node at the leaves' depth,
+/// found in this tree since its last pruning (an OctreePath's search ending at depth 16), or nullptr:
+/// such a leaf is updated where it is, which is what OctoMap's walk down to it would do, as lazy
+/// updates never delete a node.
 /// spec: ALG-octree-integration
-void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options = {});
+void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& updates, const IntegrationOptions& options = {},
+                       const std::vector<octomap::OcTreeNode*>& known_leaves = {});
 
 }  // namespace fovx

@@ -145,7 +145,7 @@ TEST_CASE("no approximated point outweighs a laser hit, and nothing non-finite e
     const SnapshotRays r = approximated_point_rays(s, SnapshotSetting{scene_camera(), {}, kLaser, snapshot_parameters_for(kLaser)},
                                                    coarse(*test::uniform(0.005, 0.03)));
     // Without clamping, so that an infinite update would stay infinite for the check below.
-    OccupancyMap map(0.5, /*clamping=*/false, OccupiedCellTracking::on);
+    OccupancyMap map(0.5, /*clamping=*/false);
     for (const PointRay& ray : r.rays) {
       RC_ASSERT(ray.end_o.allFinite());
       RC_ASSERT(ray.model.eta <= kLaser.eta);
@@ -167,7 +167,7 @@ TEST_CASE("with approach C a point ray that ends just behind a laser-occupied ce
   const InverseSensorModel point = approximated_point_model(kLaser, 0.03, 0.5 * kLaser.eta, 30.0);
   const double l08 = std::log(0.8 / 0.2), l04 = std::log(0.4 / 0.6);
   for (const bool plain : {false, true}) {
-    OccupancyMap map(0.5, true, OccupiedCellTracking::on);
+    OccupancyMap map(0.5, true);
     for (int k = 0; k < 2; ++k) map.integrate_ray(Vec3(0, 0.25, 0.25), Vec3(5.25, 0.25, 0.25), kLaser, FreeMarkingRule::approach_c(approach_c_preset(4)));
     REQUIRE(map.tree().search(key)->getLogOdds() == Approx(2 * l08).epsilon(1e-6));
     integrate_point_rays(map, {PointRay{Vec3(0, 0.25, 0.25), Vec3(6.2, 0.25, 0.25), point, 0, 0}},
@@ -185,7 +185,7 @@ TEST_CASE("a point ray running far beyond a laser-occupied cell lowers it with a
   const InverseSensorModel point = approximated_point_model(kLaser, 0.03, 0.5 * kLaser.eta, 30.0);
   const double l08 = std::log(0.8 / 0.2), l04 = std::log(0.4 / 0.6);
   for (const bool keep : {false, true}) {
-    OccupancyMap map(0.5, true, OccupiedCellTracking::on);
+    OccupancyMap map(0.5, true);
     for (int k = 0; k < 2; ++k) map.integrate_ray(Vec3(0, 0.25, 0.25), Vec3(5.25, 0.25, 0.25), kLaser, FreeMarkingRule::approach_c(approach_c_preset(4)));
     const FreeMarkingRule rule = keep ? FreeMarkingRule::approach_c_keeping_occupied(approach_c_preset(4)) : FreeMarkingRule::approach_c(approach_c_preset(4));
     integrate_point_rays(map, {PointRay{Vec3(0, 0.25, 0.25), Vec3(8.2, 0.25, 0.25), point, 0, 0}}, rule);

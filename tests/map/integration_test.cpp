@@ -10,6 +10,7 @@
 #include "core/stderr_silenced.hpp"
 #include "map/occupancy.hpp"
 #include "map/octree_integration.hpp"
+#include "map/octree_path.hpp"
 #include "map/ray_update.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
@@ -164,4 +165,51 @@ TEST_CASE("one descent updates a leaf as OctoMap's lazy updateNode does, node fo
     }
     RC_ASSERT(ours_ot.str() == octomaps_ot.str());
   });
+}
+
+TEST_CASE("updates handed the leaves a search found before them leave the tree node for node as OctoMap's lazy updates",
+          "[ALG-octree-integration][property]") {
+  rc::prop("batches of random updates in a few cells, the trees settled between batches", [] {
+    octomap::OcTree hinted(0.5), octomaps(0.5);  // OctoMap's lazy updateNode: the oracle
+    const bool clamping = *rc::gen::arbitrary<bool>();
+    configure_clamping(hinted, clamping);
+    configure_clamping(octomaps, clamping);
+    IntegrationOptions lazy;
+    lazy.lazy_inner_nodes = true;
+    const auto coordinate = rc::gen::inRange<int>(32766, 32770);
+    const auto probability = rc::gen::element(0.5, 0.6, 0.4, 0.97, 0.03);
+    const int batches = *rc::gen::inRange(1, 12);
+    for (int b = 0; b < batches; ++b) {
+      std::vector<CellUpdate> updates;
+      const int count = *rc::gen::inRange(1, 60);
+      for (int k = 0; k < count; ++k) updates.push_back({CellIndex(*coordinate, *coordinate, *coordinate), 0.0, *probability});
+      // The leaves before the batch, as approach C's read of the ray finds them; a key repeats at times.
+      OctreePath path(hinted);
+      std::vector<octomap::OcTreeNode*> leaves;
+      for (const CellUpdate& u : updates) {
+        octomap::OcTreeNode* found = path.search(octree_key(u.key));
+        leaves.push_back(path.end_depth() == OctreePath::kLeafDepth ? found : nullptr);
+      }
+      integrate_updates(hinted, updates, lazy, leaves);
+      for (const CellUpdate& u : updates) octomaps.updateNode(octree_key(u.key), static_cast<float>(log_odds(u.p)), true);
+      RC_ASSERT(hinted.size() == octomaps.size());
+      if (*rc::gen::inRange(0, 3) == 0) {
+        settle_inner_nodes(hinted);
+        settle_inner_nodes(octomaps);
+      }
+    }
+    std::ostringstream hinted_ot, octomaps_ot;
+    {
+      const StderrSilenced quiet;  // OctoMap reports " done." for every tree it writes
+      hinted.write(hinted_ot);
+      octomaps.write(octomaps_ot);
+    }
+    RC_ASSERT(hinted_ot.str() == octomaps_ot.str());
+  });
+  octomap::OcTree tree(0.5);
+  const std::vector<CellUpdate> one{{CellIndex(32768, 32768, 32768), 0.0, 0.7}};
+  CHECK(rejected_argument([&] { integrate_updates(tree, one, IntegrationOptions{}, {nullptr}); }) == "known_leaves");
+  IntegrationOptions lazy;
+  lazy.lazy_inner_nodes = true;
+  CHECK(rejected_argument([&] { integrate_updates(tree, one, lazy, {nullptr, nullptr}); }) == "known_leaves");
 }

@@ -33,24 +33,21 @@ bool occupied_in_tree(const OccupancyMap& map, const octomap::OcTreeKey& key) {
 
 }  // namespace
 
-TEST_CASE("a conditional rule needs a tracking map with the model's p_unknown", "[map][analytic]") {
+TEST_CASE("a conditional rule needs a model with the map's p_unknown", "[map][analytic]") {
   const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
-  OccupancyMap untracked(0.5, true, OccupiedCellTracking::off);
-  CHECK(fovx::test::rejected_argument([&] { untracked.integrate_ray(Vec3::Zero(), Vec3(5, 0, 0), laser, kC4); }) == "rule");
-  CHECK(fovx::test::rejected_argument([&] { (void)untracked.is_occupied(octomap::OcTreeKey()); }) == "tracking");
-  OccupancyMap tracked(0.5, true, OccupiedCellTracking::on);
+  OccupancyMap map(0.5, true);
   InverseSensorModel other = laser;
   other.p_unknown = 0.45;
-  CHECK(fovx::test::rejected_argument([&] { tracked.integrate_ray(Vec3::Zero(), Vec3(5, 0, 0), other, kC4); }) ==
+  CHECK(fovx::test::rejected_argument([&] { map.integrate_ray(Vec3::Zero(), Vec3(5, 0, 0), other, kC4); }) ==
         "model.p_unknown");
-  CHECK(fovx::test::rejected_argument([] { OccupancyMap(0.0, true, OccupiedCellTracking::on); }) == "resolution_m");
+  CHECK(fovx::test::rejected_argument([] { OccupancyMap(0.0, true); }) == "resolution_m");
 }
 
 TEST_CASE("a plain writer's ray through a cell clears it for the conditional writer too", "[map][analytic]") {
   // The laser's hit at 5.2 m occupies the cell [5, 5.5) m; a weaker ray of another writer ending at 9.2 m
   // passes through it plain and lowers it to free; the next conditional laser ray reads it as free.
   const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
-  OccupancyMap map(0.5, false, OccupiedCellTracking::on);
+  OccupancyMap map(0.5, false);
   map.integrate_ray(Vec3(0.25, 0.25, 0.25), Vec3(5.2, 0.25, 0.25), laser, kC4);
   const octomap::OcTreeKey cell = map.tree().coordToKey(octomap::point3d(5.2f, 0.25f, 0.25f));
   CHECK(map.is_occupied(cell));
@@ -63,7 +60,7 @@ TEST_CASE("a plain writer's ray through a cell clears it for the conditional wri
 
 TEST_CASE("the set of occupied cells is the tree's under any mix of writers", "[map][property]") {
   rc::prop("random rays of a C(4) laser and a plain weaker writer", [] {
-    OccupancyMap map(0.5, *rc::gen::arbitrary<bool>(), OccupiedCellTracking::on);
+    OccupancyMap map(0.5, *rc::gen::arbitrary<bool>());
     const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
     std::set<std::array<unsigned, 3>> touched;
     const int rays = *rc::gen::inRange(1, 30);
@@ -87,7 +84,7 @@ TEST_CASE("the map with its inner nodes settled on reading is, byte for byte, th
           "[ALG-octree-integration][property]") {
   rc::prop("random rays, the tree read between them", [] {
     const bool clamping = *rc::gen::arbitrary<bool>();
-    OccupancyMap map(0.5, clamping, OccupiedCellTracking::off);
+    OccupancyMap map(0.5, clamping);
     octomap::OcTree eager(0.5);  // OctoMap's own upkeep of every ancestor on every update: the oracle
     configure_clamping(eager, clamping);
     const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();

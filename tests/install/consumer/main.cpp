@@ -22,7 +22,7 @@ int main() {
 
   fovx::InverseSensorModel model;  // σ_l = 3 cm; η_l half of what EQ-2.26 admits, so the hit carries evidence
   model.eta = 0.5 * fovx::max_admissible_eta(model.sigma_m, model.p_unknown);
-  fovx::OccupancyMap map(0.1, true, fovx::OccupiedCellTracking::off);
+  fovx::OccupancyMap map(0.1, true);
   map.integrate_ray(fovx::Vec3(0.05, 0.05, 0.05), fovx::Vec3(2.05, 0.05, 0.05), model, fovx::FreeMarkingRule::plain());
   const octomap::OcTreeNode* end = map.tree().search(2.05, 0.05, 0.05);
   const octomap::OcTreeNode* middle = map.tree().search(1.05, 0.05, 0.05);
