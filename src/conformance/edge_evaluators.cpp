@@ -27,7 +27,11 @@ DerivativeOperator operator_from(Inputs& in) {
 json binary(const cv::Mat& edges) { return image_to_json(edges / 255); }
 
 json eq_2_39(Inputs& in) {
-  const cv::Size size(in.integer("width"), in.integer("height"));
+  const int width = in.integer("width"), height = in.integer("height");
+  // Named as the vector names them: check_segmentation names its cv::Size argument image_size.
+  if (width <= 0) throw InvalidArgument("width", "must be positive (got " + std::to_string(width) + ")");
+  if (height <= 0) throw InvalidArgument("height", "must be positive (got " + std::to_string(height) + ")");
+  const cv::Size size(width, height);
   Segments segments;
   for (Inputs& segment : in.objects("segments")) {
     std::vector<cv::Point> pixels;

@@ -75,7 +75,8 @@ gap = np.array([[0, 0, -1], [0, 1, 1], [1, 1, 1]])
 for labels, extra in [(two_regions, None), (split, None), (gap, None), (two_regions, {"u": [0], "v": [0]})]:
     inputs, outputs = segmentation_case(labels, extra)
     emit("EQ-2.39", inputs, outputs, {"abs": 0, "why": "booleans"})
-emit("EQ-2.39", {"width": 0, "height": 3, "segments": []}, error="image_size")
+emit("EQ-2.39", {"width": 0, "height": 3, "segments": []}, error="width")
+emit("EQ-2.39", {"width": 3, "height": -2, "segments": []}, error="height")
 emit("EQ-2.39", {"width": 100000, "height": 100000, "segments": []}, error="image_size",
      note="10^10 pixels: beyond the 10^8 the check allocates for")
 
