@@ -15,6 +15,8 @@ RayCells ray_cells(const Vec3& origin, const Vec3& end, double resolution_m) {
   const CellIndex start = octomap_key(from.cast<double>(), resolution_m, "origin");
   ray.end = octomap_key(to.cast<double>(), resolution_m, "end");
   if (start == ray.end) return ray;
+  // Each step moves one index by one towards the end cell: about this many cells lie before it.
+  ray.traversed.reserve(static_cast<std::size_t>((ray.end - start).cwiseAbs().sum()));
   ray.traversed.push_back(start);
   const Eigen::Vector3f difference = to - from;
   // Summed left to right in float, then the square root in double, exactly as octomath::Vector3::norm.
