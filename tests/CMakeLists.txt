@@ -72,6 +72,7 @@ add_executable(fovx_tests
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp
+  dataset/dataset_receivers_test.cpp
   sim/extent_findings_test.cpp
   sim/scene_test.cpp
   sim/laser_simulator_test.cpp
@@ -128,6 +129,10 @@ set_tests_properties(vectors_regenerate PROPERTIES SKIP_RETURN_CODE 77)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME nonfinite_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/nonfinite_inputs.py
                                         $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
+endif()
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
+  add_test(NAME map_streaming_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_streaming_memory.sh
+                                             $<TARGET_FILE:fovx_cli> ${CMAKE_CURRENT_BINARY_DIR}/map_streaming_memory)
 endif()
 # Every benchmark answers --help (CLI11) with exit status 0 and does no work.
 foreach(bench IN ITEMS fovx_bench_edges fovx_bench_simulate fovx_bench_free_marking fovx_bench_scan_dat

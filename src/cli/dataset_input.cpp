@@ -4,7 +4,6 @@
 #include <ostream>
 
 #include "core/file_error.hpp"
-#include "dataset/dataset_reader.hpp"
 
 namespace fovx::cli {
 namespace {
@@ -13,12 +12,13 @@ std::string counted(std::size_t n, const std::string& noun) { return std::to_str
 
 }  // namespace
 
-dataset::Dataset consumed_dataset(const std::string& dataset_dir, const std::string& command, DamagedRows rows,
-                                  std::ostream& err) {
+void require_dataset_directory(const std::string& dataset_dir) {
   if (!std::filesystem::is_directory(dataset_dir)) throw FileError(dataset_dir, 0, "", "is not a directory");
-  dataset::DatasetReport report;
-  dataset::Dataset data = dataset::read_dataset(dataset_dir, report);
-  if (report.ok()) return data;
+}
+
+void accept_dataset_report(const std::string& dataset_dir, const std::string& command, DamagedRows rows,
+                           const dataset::DatasetReport& report, std::ostream& err) {
+  if (report.ok()) return;
   for (const auto& problem : report.problems) err << problem << "\n";
   const std::string count = counted(report.problems.size(), "problem");
   if (rows == DamagedRows::refuse) {
@@ -27,6 +27,14 @@ dataset::Dataset consumed_dataset(const std::string& dataset_dir, const std::str
   }
   err << command << ": " << dataset_dir << ": " << count << "; skipped "
       << counted(static_cast<std::size_t>(report.skipped_rows), "row") << ", using the rest (--skip-bad-rows)\n";
+}
+
+dataset::Dataset consumed_dataset(const std::string& dataset_dir, const std::string& command, DamagedRows rows,
+                                  std::ostream& err) {
+  require_dataset_directory(dataset_dir);
+  dataset::DatasetReport report;
+  dataset::Dataset data = dataset::read_dataset(dataset_dir, report);
+  accept_dataset_report(dataset_dir, command, rows, report, err);
   return data;
 }
 

@@ -5,12 +5,20 @@
 #include <iosfwd>
 #include <string>
 
-#include "dataset/dataset.hpp"
+#include "dataset/dataset_reader.hpp"
 
 namespace fovx::cli {
 
 /// What a consuming command does with a dataset whose check reports problems.
 enum class DamagedRows { refuse, skip };
+
+/// Throws a FileError naming dataset_dir when it is not a directory.
+void require_dataset_directory(const std::string& dataset_dir);
+
+/// What consumed_dataset does with a check's report: nothing when it is clean; otherwise every problem
+/// goes to err, and rows = refuse throws, rows = skip reports the skipped rows.
+void accept_dataset_report(const std::string& dataset_dir, const std::string& command, DamagedRows rows,
+                           const dataset::DatasetReport& report, std::ostream& err);
 
 /// Reads dataset_dir for command ("fovx map", …). Every problem goes to err with its file and line.
 /// With problems, rows = refuse throws a FileError naming the directory, the count and the option

@@ -1,6 +1,5 @@
 #include "cli/map_command.hpp"
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -14,8 +13,9 @@
 #include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/text_table.hpp"
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_rays.hpp"
+#include "map/dataset_mapping.hpp"
 #include "map/enu_tree.hpp"
 #include "map/free_marking_approaches.hpp"
 #include "map/map_file_reader.hpp"
@@ -54,6 +54,25 @@ ApproachConfig chosen_approach(const ApproachChoice& c) {
   return config;
 }
 
+namespace {
+
+// Each scan is mapped as soon as it is read, so that memory does not grow with the flight. A dataset
+// whose check fails is refused only after its readable rows were mapped, and then nothing is written.
+MappedDataset dataset_mapped_while_read(const MapRequest& request, std::ostream& err) {
+  require_dataset_directory(request.dataset_dir);
+  ProgressReport progress(err, "fovx map", request.quiet);
+  const long long scan_rows = data_rows_in(fs::path(request.dataset_dir) / dataset::files::scans);
+  dataset::DatasetReport report;
+  MappedDataset mapped = map_dataset_while_reading(
+      request.dataset_dir,
+      DatasetMappingSetup{request.resolution_m, request.approach, inverse_model_presets::laser_hit_p08(), request.clamping},
+      report, [&](long long scans_mapped) { progress("scans mapped", scans_mapped, scan_rows); });
+  accept_dataset_report(request.dataset_dir, "fovx map", request.damaged_rows, report, err);
+  return mapped;
+}
+
+}  // namespace
+
 int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   // The summary and the views are written beside the map under its name: any other ending would
   // overwrite one of them with another.
@@ -64,63 +83,49 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const fs::path json_file = fs::path(bt).replace_extension(".json");
   const fs::path png_file = fs::path(bt).replace_extension(".png");
   check_output_paths({bt, json_file, png_file});
-  const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx map", request.damaged_rows, err);
-  if (data.scans.empty()) {
+  const MappedDataset mapped = dataset_mapped_while_read(request, err);
+  if (!mapped.map) {
     err << "fovx map: " << request.dataset_dir << ": no scan could be read\n";
     return 2;
   }
-  RayCounts rays;
-  FreeMarkingMapper mapper(request.resolution_m, request.approach, inverse_model_presets::laser_hit_p08(),
-                           request.clamping);
-  std::unique_ptr<octomap::OcTree> map;
-  double seconds = 0.0;
-  {  // the rays are freed before the holes are counted: they are the largest thing after the dataset
-    const auto scans = dataset_scan_rays(data, rays);
-    if (rays.used == 0) {
-      err << "fovx map: " << request.dataset_dir << ": no reading makes a ray (" << rays.before_navigation
-          << " before the first navigation solution, " << rays.no_echo << " without echo); nothing to map\n";
-      return 2;
-    }
-    const auto started = std::chrono::steady_clock::now();
-    ProgressReport progress(err, "fovx map", request.quiet);
-    for (const ScanRays& scan : scans) {
-      mapper.add_scan(scan);
-      progress("scans mapped", mapper.statistics().scans, static_cast<long long>(scans.size()));
-    }
-    map = mapper.map_at_resolution();
-    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const RayCounts& rays = mapped.rays;
+  if (rays.used == 0) {
+    err << "fovx map: " << request.dataset_dir << ": no reading makes a ray (" << rays.before_navigation
+        << " before the first navigation solution, " << rays.no_echo << " without echo); nothing to map\n";
+    return 2;
   }
+  const octomap::OcTree& map = *mapped.map;
+  const MapStatistics& statistics = mapped.statistics;
 
   if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
-  write_map(*map, bt, request.frame);
-  const LeafCounts leaves = leaf_counts(*map);
+  write_map(map, bt, request.frame);
+  const LeafCounts leaves = leaf_counts(map);
   nlohmann::ordered_json summary{
       {"dataset", request.dataset_dir},
       {"approach", approach_json(request.approach)},
       {"resolution_m", request.resolution_m},
       {"map_frame", map_frame_description(request.frame)},
       {"clamping", request.clamping},
-      {"scans", mapper.statistics().scans},
-      {"rays", mapper.statistics().rays},
+      {"scans", statistics.scans},
+      {"rays", statistics.rays},
       {"readings_skipped", readings_json(rays)},
-      {"cell_updates", mapper.statistics().cell_updates},
+      {"cell_updates", statistics.cell_updates},
       {"occupied_leaves", leaves.occupied},
       {"free_leaves", leaves.free},
-      {"mapping_time_s", seconds},
-      {"data_duration_s", data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s},
-      {"tree_memory_bytes", mapper.tree().memoryUsage()},
+      {"mapping_time_s", mapped.mapping_time_s},
+      {"data_duration_s", mapped.data_duration_s},
+      {"tree_memory_bytes", mapped.tree_memory_bytes},
       {"peak_rss_mib", peak_rss_mib()}};
-  if (data.truth) {
-    const HoleCounts holes = hole_counts(*map, true_hit_points_o(data));
-    summary["true_surface_cells"] = holes.surface_cells;
-    summary["holes"] = holes.holes;
+  if (mapped.holes) {
+    summary["true_surface_cells"] = mapped.holes->surface_cells;
+    summary["holes"] = mapped.holes->holes;
   }
   write_json(json_file, summary);
-  write_view(*map, png_file);
-  out << "mapped " << mapper.statistics().scans << " scans (" << mapper.statistics().rays << " rays) with "
-      << request.approach.name << " at " << request.resolution_m << " m in " << seconds << " s: "
-      << leaves.occupied << " occupied, " << leaves.free << " free leaves";
-  if (data.truth) out << ", " << summary["holes"].get<long long>() << " holes of " << summary["true_surface_cells"].get<long long>() << " surface cells";
+  write_view(map, png_file);
+  out << "mapped " << statistics.scans << " scans (" << statistics.rays << " rays) with " << request.approach.name
+      << " at " << request.resolution_m << " m in " << mapped.mapping_time_s << " s: " << leaves.occupied
+      << " occupied, " << leaves.free << " free leaves";
+  if (mapped.holes) out << ", " << mapped.holes->holes << " holes of " << mapped.holes->surface_cells << " surface cells";
   out << "\n  wrote " << bt.string() << ", " << json_file.string() << ", " << png_file.string() << "\n";
   return 0;
 }

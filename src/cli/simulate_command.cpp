@@ -35,7 +35,7 @@ void print_report(const dataset::Dataset& data, const dataset::DatasetReport& re
 
 int run_dataset_check(const std::string& directory, std::ostream& out, std::ostream& err) {
   dataset::DatasetReport report;
-  const dataset::Dataset data = dataset::read_dataset(directory, report, dataset::ReadOptions{true});
+  const dataset::Dataset data = dataset::read_dataset(directory, report, dataset::ReadOptions{true, {}});
   for (const std::string& problem : report.problems) err << problem << "\n";
   out << directory << ": " << (report.ok() ? "ok" : std::to_string(report.problems.size()) + " problem(s)") << "\n";
   print_report(data, report, out);

@@ -1,5 +1,7 @@
 #include "core/text_table.hpp"
 
+#include <algorithm>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -52,6 +54,13 @@ bool TextTableReader::next_row(TextRow& row) {
     return true;
   }
   return false;
+}
+
+long long data_rows_in(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  long long lines = 0;
+  for (std::string line; std::getline(in, line);) lines += is_blank_or_comment(line) ? 0 : 1;
+  return std::max(lines - 1, 0LL);
 }
 
 std::optional<double> parse_number(std::string_view cell) {

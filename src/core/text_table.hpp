@@ -36,6 +36,10 @@ private:
   int line_number_ = 0;
 };
 
+/// The rows of file below its header (lines neither blank nor comments), for progress reports; 0 for a
+/// file that cannot be read.
+long long data_rows_in(const std::filesystem::path& file);
+
 /// A whole cell as a double, "nan"/"inf"/"-inf" included; nullopt when the cell is not a number.
 std::optional<double> parse_number(std::string_view cell);
 

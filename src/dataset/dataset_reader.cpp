@@ -149,7 +149,9 @@ void count_reading(double r, const LaserDescription& laser, RowCells& cells, std
   else ++n.valid;
 }
 
-std::vector<LaserScan> scans_from(const fs::path& dir, const LaserDescription& laser, DatasetReport& report) {
+std::vector<LaserScan> scans_from(const Dataset& so_far, const RowReceivers& receivers, DatasetReport& report) {
+  const fs::path& dir = so_far.directory;
+  const LaserDescription& laser = so_far.manifest.laser;
   TextTableReader table(dir / files::scans);
   std::vector<LaserScan> scans;
   if (!header_is(table, scan_header(laser.beam_count), report)) return scans;
@@ -185,7 +187,12 @@ std::vector<LaserScan> scans_from(const fs::path& dir, const LaserDescription& l
     report.readings.invalid_nan += counts.invalid_nan;
     report.readings.no_echo_inf += counts.no_echo_inf;
     report.readings.too_close_neg_inf += counts.too_close_neg_inf;
-    scans.push_back(std::move(s));
+    if (receivers.scan) {
+      scans.push_back(LaserScan{s.index, s.t_start_s, s.beam_dt_s, {}, {}});
+      receivers.scan(so_far, std::move(s));
+    } else {
+      scans.push_back(std::move(s));
+    }
   }
   if (scans.empty() && report.problems.empty()) report.problems.push_back(file_error_message(table.file(), 0, "", "holds no scan"));
   return scans;
@@ -291,24 +298,31 @@ void check_beam_order(const BeamTruth& b, std::size_t k, const Dataset& data, Ro
   else if (b.beam != beam) cells.problem("beam", "must be " + std::to_string(beam) + " (one row per beam, in beam order)");
 }
 
-Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report) {
+Truth truth_from(const Dataset& data, const RowReceivers& receivers, DatasetReport& report) {
+  const fs::path& dir = data.directory;
   Truth truth;
   const bool other_rows_read = report.skipped_rows == 0;
   const LocatedJson extrinsics = read_located_json(dir / files::truth_extrinsics);
   truth.T_b_from_c = transform_from(JsonField::root_of(extrinsics)["T_b_from_c"]);
   truth.T_c_from_l = transform_from(JsonField::root_of(extrinsics)["T_c_from_l"]);
   const std::size_t expected_beams = data.scans.size() * static_cast<std::size_t>(data.manifest.laser.beam_count);
+  std::size_t beam_rows = 0;
   TextTableReader beams(dir / files::truth_beams);
   if (header_is(beams, {"scan", "beam", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad",
                         "true_range_m"},
                 report)) {
-    truth.beams.reserve(expected_beams);
+    if (!receivers.beam_truth) truth.beams.reserve(expected_beams);
     for (TextRow row; beams.next_row(row);) {
       RowCells cells(beams, row, report);
       BeamTruth b{cells.integer(0), cells.integer(1), cells.finite(2), pose_from(cells, 3), cells.number(9)};
-      if (cells.ok() && other_rows_read) check_beam_order(b, truth.beams.size(), data, cells);
-      if (cells.ok()) truth.beams.push_back(b);
-      else ++report.skipped_rows;
+      if (cells.ok() && other_rows_read) check_beam_order(b, beam_rows, data, cells);
+      if (!cells.ok()) {
+        ++report.skipped_rows;
+        continue;
+      }
+      ++beam_rows;
+      if (receivers.beam_truth) receivers.beam_truth(data, truth, b);
+      else truth.beams.push_back(b);
     }
   }
   TextTableReader exposures(dir / files::truth_exposures);
@@ -328,8 +342,8 @@ Truth truth_from(const fs::path& dir, const Dataset& data, DatasetReport& report
   }
   // The counts must match the other files when all their rows could be read (else they cannot).
   const bool all_rows_read = report.skipped_rows == 0;  // the truth's own rows too
-  if (all_rows_read && truth.beams.size() != expected_beams) {
-    report.problems.push_back(file_error_message(beams.file(), 0, "", "holds " + std::to_string(truth.beams.size()) +
+  if (all_rows_read && beam_rows != expected_beams) {
+    report.problems.push_back(file_error_message(beams.file(), 0, "", "holds " + std::to_string(beam_rows) +
                                                                         " beams, the scans " +
                                                                         std::to_string(expected_beams)));
   }
@@ -373,10 +387,11 @@ Dataset read_dataset(const fs::path& directory, DatasetReport& report, const Rea
     manifest_ok = true;
   });
   if (!manifest_ok) return data;
-  guarded(report, [&] { data.scans = scans_from(directory, data.manifest.laser, report); });
-  guarded(report, [&] { data.frames = frames_from(directory, data.manifest.camera, options, report); });
+  // The navigation comes first: a receiver of scans turns them into rays with it.
   guarded(report, [&] { data.navigation = navigation_from(directory, data.manifest.origin, report); });
-  if (data.manifest.has_truth) guarded(report, [&] { data.truth = truth_from(directory, data, report); });
+  guarded(report, [&] { data.scans = scans_from(data, options.receivers, report); });
+  guarded(report, [&] { data.frames = frames_from(directory, data.manifest.camera, options, report); });
+  if (data.manifest.has_truth) guarded(report, [&] { data.truth = truth_from(data, options.receivers, report); });
   return data;
 }
 

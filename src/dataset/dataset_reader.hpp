@@ -4,6 +4,7 @@
 // readings (REP-117 nan / ±inf) are data, not problems: they are counted.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,15 +27,28 @@ struct DatasetReport {
   bool ok() const { return problems.empty(); }
 };
 
+/// Receivers that take the two tables growing with the flight's length row by row, so that the
+/// Dataset need not hold them (fovx map on a long flight). Each sees the rows the check accepts, in
+/// file order, with the parts read before: the manifest and the navigation before any scan.
+struct RowReceivers {
+  /// Each accepted scan, readings included; data.scans then holds the scans without their readings
+  /// (index and times only, which the truth's check needs).
+  std::function<void(const Dataset& so_far, LaserScan&& scan)> scan;
+  /// Each accepted beam pose of truth/ (truth holds its extrinsics); truth->beams then stays empty.
+  std::function<void(const Dataset& so_far, const Truth& truth, const BeamTruth& beam)> beam_truth;
+};
+
 struct ReadOptions {
   bool verify_images = false;  ///< open every PNG and check its type and size
+  RowReceivers receivers;
 };
 
 /// The manifest in text (the content of a manifest.json; source names it in errors). Throws FileError
 /// naming source and line.
 Manifest manifest_from_json_text(const std::string& text, const std::filesystem::path& source);
 
-/// Everything that could be read; report says what could not and why.
+/// Everything that could be read; report says what could not and why. The parts are read in the order
+/// manifest, navigation, scans, camera frames, truth.
 Dataset read_dataset(const std::filesystem::path& directory, DatasetReport& report, const ReadOptions& options = {});
 
 }  // namespace fovx::dataset

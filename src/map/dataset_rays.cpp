@@ -34,49 +34,62 @@ std::optional<NavigationHistory> navigation_history(const dataset::Dataset& data
   return NavigationHistory(std::move(solutions), std::move(t_publish_s));
 }
 
-std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts& counts) {
-  const std::optional<NavigationHistory> navigation = navigation_history(data);
-  const double first_solution_s = navigation ? navigation->solutions().front().t_nav_s : INFINITY;
-  const auto T_b_from_l = Transform<frame::b, frame::l>::from_matrix(
-      data.manifest.T_b_from_c * data.manifest.T_c_from_l, "T_b_from_l");
-  std::vector<ScanRays> scans;
-  for (const dataset::LaserScan& scan : data.scans) {
-    std::vector<TimedLaserPoint> points, origins;
-    const double beams = static_cast<double>(std::max<std::size_t>(scan.ranges_m.size(), 1) - 1);
-    ScanRays rays{scan.index, {}, scan.t_start_s + beams * scan.beam_dt_s};
-    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
-      const double r = scan.ranges_m[i];
-      const double t = scan.t_start_s + static_cast<double>(i) * scan.beam_dt_s;
-      if (!std::isfinite(r)) {
-        count_skipped(r, counts);
-      } else if (t < first_solution_s) {
-        ++counts.before_navigation;
-      } else {
-        points.push_back({t, point_l_line_scanner(r, beam_angle(data.manifest.laser, i))});
-        origins.push_back({t, Vec3::Zero()});
-        rays.rays.push_back(LaserRay{Vec3::Zero(), Vec3::Zero(), t, r, static_cast<int>(i)});
-      }
+ScanRayMaker::ScanRayMaker(const dataset::Dataset& data)
+    : laser_(data.manifest.laser),
+      navigation_(navigation_history(data)),
+      T_b_from_l_(Transform<frame::b, frame::l>::from_matrix(data.manifest.T_b_from_c * data.manifest.T_c_from_l,
+                                                              "T_b_from_l")) {}
+
+ScanRays ScanRayMaker::rays_of(const dataset::LaserScan& scan, RayCounts& counts) const {
+  const double first_solution_s = navigation_ ? navigation_->solutions().front().t_nav_s : INFINITY;
+  std::vector<TimedLaserPoint> points, origins;
+  const double beams = static_cast<double>(std::max<std::size_t>(scan.ranges_m.size(), 1) - 1);
+  ScanRays rays{scan.index, {}, scan.t_start_s + beams * scan.beam_dt_s};
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    const double r = scan.ranges_m[i];
+    const double t = scan.t_start_s + static_cast<double>(i) * scan.beam_dt_s;
+    if (!std::isfinite(r)) {
+      count_skipped(r, counts);
+    } else if (t < first_solution_s) {
+      ++counts.before_navigation;
+    } else {
+      points.push_back({t, point_l_line_scanner(r, beam_angle(laser_, i))});
+      origins.push_back({t, Vec3::Zero()});
+      rays.rays.push_back(LaserRay{Vec3::Zero(), Vec3::Zero(), t, r, static_cast<int>(i)});
     }
-    counts.used += static_cast<long long>(points.size());
-    if (!points.empty()) {
-      const std::vector<Vec3> ends_o = points_o_motion_compensated(points, *navigation, T_b_from_l);
-      const std::vector<Vec3> origins_o = points_o_motion_compensated(origins, *navigation, T_b_from_l);
-      for (std::size_t k = 0; k < rays.rays.size(); ++k) {
-        rays.rays[k].origin_o = origins_o[k];
-        rays.rays[k].end_o = ends_o[k];
-      }
-    }
-    scans.push_back(std::move(rays));
   }
+  counts.used += static_cast<long long>(points.size());
+  if (!points.empty()) {
+    const std::vector<Vec3> ends_o = points_o_motion_compensated(points, *navigation_, T_b_from_l_);
+    const std::vector<Vec3> origins_o = points_o_motion_compensated(origins, *navigation_, T_b_from_l_);
+    for (std::size_t k = 0; k < rays.rays.size(); ++k) {
+      rays.rays[k].origin_o = origins_o[k];
+      rays.rays[k].end_o = ends_o[k];
+    }
+  }
+  return rays;
+}
+
+std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts& counts) {
+  const ScanRayMaker maker(data);
+  std::vector<ScanRays> scans;
+  scans.reserve(data.scans.size());
+  for (const dataset::LaserScan& scan : data.scans) scans.push_back(maker.rays_of(scan, counts));
   return scans;
 }
 
-std::optional<Vec3> true_hit_point_o(const dataset::Dataset& data, const dataset::BeamTruth& beam) {
-  if (!data.truth || !std::isfinite(beam.true_range_m)) return std::nullopt;
-  if (beam.beam < 0 || beam.beam >= data.manifest.laser.beam_count) return std::nullopt;
-  const Mat4 T_b_from_l = data.truth->T_b_from_c * data.truth->T_c_from_l;
+std::optional<Vec3> true_hit_point_o(const dataset::LaserDescription& laser, const dataset::Truth& truth,
+                                     const dataset::BeamTruth& beam) {
+  if (!std::isfinite(beam.true_range_m)) return std::nullopt;
+  if (beam.beam < 0 || beam.beam >= laser.beam_count) return std::nullopt;
+  const Mat4 T_b_from_l = truth.T_b_from_c * truth.T_c_from_l;
   const Mat4 T_o_from_l = transform_o_from_b(beam.pose_b) * T_b_from_l;
-  return transform_point(T_o_from_l, point_l_line_scanner(beam.true_range_m, beam_angle(data.manifest.laser, beam.beam)));
+  return transform_point(T_o_from_l, point_l_line_scanner(beam.true_range_m, beam_angle(laser, beam.beam)));
+}
+
+std::optional<Vec3> true_hit_point_o(const dataset::Dataset& data, const dataset::BeamTruth& beam) {
+  if (!data.truth) return std::nullopt;
+  return true_hit_point_o(data.manifest.laser, *data.truth, beam);
 }
 
 std::vector<Vec3> true_hit_points_o(const dataset::Dataset& data) {

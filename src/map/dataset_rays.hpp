@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "dataset/dataset.hpp"
+#include "geometry/frame_transform.hpp"
 #include "geometry/navigation_history.hpp"
 #include "map/scan_rays.hpp"
 
@@ -24,12 +25,29 @@ struct RayCounts {
 /// The dataset's navigation solutions with their publication times, checked once; nullopt without any.
 std::optional<NavigationHistory> navigation_history(const dataset::Dataset& data);
 
-/// One ScanRays per scan, with the manifest's mounting (T_b_from_c·T_c_from_l) and the navigation
-/// solution valid last before each beam (an offline map may use solutions published after the beam).
+/// The rays of a dataset's scans, one scan at a time: the manifest's mounting (T_b_from_c·T_c_from_l)
+/// and the navigation solution valid last before each beam (an offline map may use solutions published
+/// after the beam). Needs the manifest and the navigation only, so scans may come as they are read.
+class ScanRayMaker {
+public:
+  explicit ScanRayMaker(const dataset::Dataset& data);
+  ScanRays rays_of(const dataset::LaserScan& scan, RayCounts& counts) const;
+
+private:
+  dataset::LaserDescription laser_;
+  std::optional<NavigationHistory> navigation_;
+  Transform<frame::b, frame::l> T_b_from_l_;
+};
+
+/// One ScanRays per scan, as ScanRayMaker makes them.
 std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts& counts);
 
-/// The true surface point of one beam's central ray (true pose, true mounting, true range), in o;
-/// nullopt without truth, with an infinite true range or a beam the laser does not have.
+/// The true surface point of one beam's central ray (true pose, true mounting of truth, true range), in
+/// o; nullopt with an infinite true range or a beam the laser does not have.
+std::optional<Vec3> true_hit_point_o(const dataset::LaserDescription& laser, const dataset::Truth& truth,
+                                     const dataset::BeamTruth& beam);
+
+/// The same with the dataset's laser and truth; nullopt without truth.
 std::optional<Vec3> true_hit_point_o(const dataset::Dataset& data, const dataset::BeamTruth& beam);
 
 /// The true surface points the laser hit (truth/: true pose, true mounting, true range of each beam

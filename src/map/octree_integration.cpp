@@ -89,9 +89,16 @@ void integrate_updates(octomap::OcTree& tree, const std::vector<CellUpdate>& upd
   }
   const double prior_log_odds = log_odds(options.prior);
   LazyLeafUpdates lazy(tree);
+  // Most of a ray's cells share one probability (p_free before the hit): its log-odds are computed once
+  // per run of equal values, which is the same value for every cell of the run.
+  double run_p = std::nan("");
+  float update = 0.0f;
   for (std::size_t k = 0; k < updates.size(); ++k) {
     const octomap::OcTreeKey key = octree_key(updates[k].key);
-    const auto update = static_cast<float>(log_odds(updates[k].p) - prior_log_odds);
+    if (!(updates[k].p == run_p)) {
+      run_p = updates[k].p;
+      update = static_cast<float>(log_odds(run_p) - prior_log_odds);
+    }
     octomap::OcTreeNode* known = known_leaves.empty() ? nullptr : known_leaves[k];
     if (!options.lazy_inner_nodes) {
       tree.updateNode(key, update, false);

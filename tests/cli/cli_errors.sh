@@ -123,7 +123,8 @@ if [ -e "$tmp/occupied/m.bt" ] || [ -e "$tmp/occupied/f.bt" ]; then
 fi
 cp -r "$tmp/sim" "$tmp/no_navigation"
 sed -i '3,$d' "$tmp/no_navigation/navigation.csv"
-expect_failure "map: a dataset whose navigation holds no solution" "no reading makes a ray" "" map "$tmp/no_navigation" -o "$tmp/m.bt"
+# -q: the scans are read and mapped, with progress, before it is known that none of them made a ray.
+expect_failure "map: a dataset whose navigation holds no solution" "no reading makes a ray" "" map "$tmp/no_navigation" -q -o "$tmp/m.bt"
 expect_failure "edges: an output that is a directory" "cannot be written: it is a directory" "" edges "$data/step_and_disc_64x48.png" -o "$tmp/occupied"
 cases=$((cases + 1))
 summary=$("$fovx" map "$tmp/sim" -o "$tmp/maps/short.bt" --preset C4 2>/dev/null)

@@ -83,7 +83,10 @@ TEST_CASE("a table keeps the line of every row and skips comments and blank line
   CHECK(row.line == 7);
   CHECK(row.cells == std::vector<std::string>{"3"});
   CHECK_FALSE(table.next_row(row));
+  CHECK(data_rows_in(file) == 3);  // the rows the reader gave, for progress reports
   std::ofstream(file) << "# nothing but a comment\n";
+  CHECK(data_rows_in(file) == 0);
+  CHECK(data_rows_in(file.string() + ".missing") == 0);
   CHECK_THROWS_AS(TextTableReader(file), FileError);
   CHECK_THROWS_AS(TextTableReader(file.string() + ".missing"), FileError);
   std::filesystem::remove(file);

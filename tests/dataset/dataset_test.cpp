@@ -66,7 +66,7 @@ void replace_in(const fs::path& file, const std::string& from, const std::string
 
 std::vector<std::string> problems_of(const fs::path& dir) {
   DatasetReport report;
-  read_dataset(dir, report, ReadOptions{true});
+  read_dataset(dir, report, ReadOptions{true, {}});
   return report.problems;
 }
 
@@ -84,7 +84,7 @@ TEST_CASE("a written dataset reads back as it was, invalid readings counted", "[
   const WrittenDataset written(original, "roundtrip");
   const fs::path& dir = written.dir;
   DatasetReport report;
-  const Dataset back = read_dataset(dir, report, ReadOptions{true});
+  const Dataset back = read_dataset(dir, report, ReadOptions{true, {}});
   INFO((report.problems.empty() ? "" : report.problems.front()));
   REQUIRE(report.ok());
   CHECK(back.manifest.laser.beam_count == 3);

@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fovx::fuzz::expecting_only_fovx_errors([&] {
     fovx::rosbag_io::import_bag(directory / "input.bag", directory / "imported", {});
     fovx::dataset::DatasetReport report;
-    (void)fovx::dataset::read_dataset(directory / "imported", report, fovx::dataset::ReadOptions{true});
+    (void)fovx::dataset::read_dataset(directory / "imported", report, fovx::dataset::ReadOptions{true, {}});
   });
   return 0;
 }

@@ -42,7 +42,7 @@ void read_dataset_with(const std::string& relative_file, const std::uint8_t* dat
   write_input(dir / relative_file, data, size);
   expecting_only_fovx_errors([&] {
     dataset::DatasetReport report;
-    const dataset::Dataset read = dataset::read_dataset(dir, report, dataset::ReadOptions{verify_images});
+    const dataset::Dataset read = dataset::read_dataset(dir, report, dataset::ReadOptions{verify_images, {}});
     RayCounts counts;
     FreeMarkingMapper mapper(0.5, approach_preset("C4"), inverse_model_presets::laser_hit_p08());
     for (const ScanRays& scan : dataset_scan_rays(read, counts)) mapper.add_scan(scan);

@@ -8,12 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "dataset/dataset_reader.hpp"
+#include "map/dataset_mapping.hpp"
 #include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
-#include "sim/simulation.hpp"
+#include "map/map_measures.hpp"
+#include "support/meadow40.hpp"
 
 namespace {
 
@@ -28,21 +29,26 @@ std::string file_bytes(const fs::path& file) {
 
 const std::vector<ScanRays>& meadow_40_rays() {
   static const std::vector<ScanRays> rays = [] {
-    const fs::path dir = fs::temp_directory_path() / ("fovx_map_fixtures_test_" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    sim::SimulationOptions options;
-    options.max_scans = 40;
-    sim::simulate_dataset(sim::prepared_scenario(sim::load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/meadow.json"), options),
-                          options, dir);
     dataset::DatasetReport report;
-    const dataset::Dataset data = dataset::read_dataset(dir, report);
+    const dataset::Dataset data = dataset::read_dataset(test::meadow_40_directory(), report);
     REQUIRE(report.ok());
     RayCounts counts;
-    auto scans = dataset_scan_rays(data, counts);
-    fs::remove_all(dir);
-    return scans;
+    return dataset_scan_rays(data, counts);
   }();
   return rays;
+}
+
+// The map's .bt (and in the release build its .ot) against the committed fixture of preset.
+void check_against_fixture(const octomap::OcTree& map, const std::string& preset) {
+  std::ostringstream bt, ot;
+  REQUIRE(map.writeBinaryConst(bt));
+  REQUIRE(map.write(ot));
+  const fs::path fixtures = FOVX_SOURCE_DIR "/fixtures/maps";
+  INFO("preset " << preset);
+  CHECK(bt.str() == file_bytes(fixtures / ("meadow40_" + preset + ".bt")));
+#ifdef FOVX_RELEASE_ROUNDING
+  CHECK(ot.str() == file_bytes(fixtures / ("meadow40_" + preset + ".ot")));
+#endif
 }
 
 }  // namespace
@@ -53,15 +59,38 @@ TEST_CASE("laser-only maps of every preset are the committed fixtures, byte for 
   for (const std::string& preset : approach_preset_names()) {
     FreeMarkingMapper mapper(0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08());
     for (const ScanRays& scan : scans) mapper.add_scan(scan);
-    const auto map = mapper.map_at_resolution();
-    std::ostringstream bt, ot;
-    REQUIRE(map->writeBinaryConst(bt));
-    REQUIRE(map->write(ot));
-    const fs::path fixtures = FOVX_SOURCE_DIR "/fixtures/maps";
+    check_against_fixture(*mapper.map_at_resolution(), preset);
+  }
+}
+
+// fovx map's path: each scan mapped as its row is read, the truth's cells gathered row by row.
+TEST_CASE("a dataset mapped while it is read gives every preset's fixture and the holes of its whole truth",
+          "[map][analytic]") {
+  dataset::DatasetReport whole_report;
+  const dataset::Dataset whole = dataset::read_dataset(test::meadow_40_directory(), whole_report);
+  REQUIRE(whole_report.ok());
+  RayCounts whole_counts;
+  const auto scans = dataset_scan_rays(whole, whole_counts);
+  const std::vector<Vec3> truth_o = true_hit_points_o(whole);
+  REQUIRE(truth_o.size() > 1000);
+  for (const std::string& preset : approach_preset_names()) {
+    dataset::DatasetReport report;
+    long long scans_told = 0;
+    const MappedDataset mapped = map_dataset_while_reading(
+        test::meadow_40_directory(), DatasetMappingSetup{0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08(), true},
+        report, [&](long long n) { CHECK(n == ++scans_told); });
     INFO("preset " << preset);
-    CHECK(bt.str() == file_bytes(fixtures / ("meadow40_" + preset + ".bt")));
-#ifdef FOVX_RELEASE_ROUNDING
-    CHECK(ot.str() == file_bytes(fixtures / ("meadow40_" + preset + ".ot")));
-#endif
+    CHECK(report.ok());
+    CHECK(scans_told == 40);
+    REQUIRE(mapped.map);
+    check_against_fixture(*mapped.map, preset);
+    CHECK(mapped.statistics.scans == 40);
+    CHECK(mapped.rays.used == whole_counts.used);
+    CHECK(mapped.rays.no_echo == whole_counts.no_echo);
+    CHECK(mapped.data_duration_s == whole.scans.back().t_start_s - whole.scans.front().t_start_s + whole.manifest.laser.scan_period_s);
+    const HoleCounts holes = hole_counts(*mapped.map, truth_o);
+    REQUIRE(mapped.holes);
+    CHECK(mapped.holes->surface_cells == holes.surface_cells);
+    CHECK(mapped.holes->holes == holes.holes);
   }
 }

@@ -45,7 +45,7 @@ std::string bytes_of(const fs::path& file) {
 
 dataset::Dataset read_checked(const fs::path& dir) {
   dataset::DatasetReport report;
-  dataset::Dataset data = dataset::read_dataset(dir, report, {true});
+  dataset::Dataset data = dataset::read_dataset(dir, report, {true, {}});
   INFO((report.problems.empty() ? "" : report.problems.front()));
   REQUIRE(report.ok());
   return data;

@@ -77,7 +77,7 @@ TEST_CASE("simulating into a directory replaces an earlier dataset there, and re
   options.max_scans = 2;
   const auto summary = simulate("meadow", dir.path, options);
   dataset::DatasetReport report;
-  const auto data = dataset::read_dataset(dir.path, report, {true});
+  const auto data = dataset::read_dataset(dir.path, report, {true, {}});
   CHECK(report.ok());
   CHECK(data.frames.size() == static_cast<std::size_t>(summary.frames));
   std::size_t images = 0;
@@ -118,7 +118,7 @@ TEST_CASE("simulate never deletes what is not a fovx dataset, and keeps the old 
   CHECK(bytes_of(dir.path / "notes.txt") == "kept");
   CHECK_FALSE(fs::exists(staging));
   dataset::DatasetReport report;
-  const auto data = dataset::read_dataset(dir.path, report, {true});
+  const auto data = dataset::read_dataset(dir.path, report, {true, {}});
   CHECK(report.ok());
   CHECK(static_cast<int>(data.scans.size()) == summary.scans);
   CHECK(contents(dir.path) != before);
@@ -132,7 +132,7 @@ TEST_CASE("the short meadow and calibration datasets pass the check and agree wi
     options.picture_frame = 0;
     const auto summary = simulate(name, dir.path, options);
     dataset::DatasetReport report;
-    const auto data = dataset::read_dataset(dir.path, report, {true});
+    const auto data = dataset::read_dataset(dir.path, report, {true, {}});
     INFO((report.problems.empty() ? "" : report.problems.front()));
     REQUIRE(report.ok());
     CHECK(data.scans.size() == static_cast<std::size_t>(summary.scans));

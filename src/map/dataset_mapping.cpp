@@ -1,0 +1,81 @@
+#include "map/dataset_mapping.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace fovx {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// What the receivers of read_dataset build up while the rows arrive.
+class MappingWhileReading {
+public:
+  explicit MappingWhileReading(const DatasetMappingSetup& setup,
+                               const std::function<void(long long)>& scan_mapped)
+      : mapper_(setup.resolution_m, setup.approach, setup.model, setup.clamping),
+        surface_(setup.resolution_m),
+        scan_mapped_(scan_mapped) {}
+
+  void map_scan(const dataset::Dataset& so_far, dataset::LaserScan&& scan) {
+    if (!rays_) rays_.emplace(so_far);
+    const ScanRays rays = rays_->rays_of(scan, counts_);
+    const auto started = Clock::now();
+    mapper_.add_scan(rays);
+    mapping_time_ += Clock::now() - started;
+    finite_readings_.emplace_back(scan.ranges_m.size());
+    for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) finite_readings_.back()[i] = std::isfinite(scan.ranges_m[i]);
+    if (scan_mapped_) scan_mapped_(mapper_.statistics().scans);
+  }
+
+  // As true_hit_points_o: the beams whose reading is finite, the truth's scan column read as the
+  // scan's position among the scans read.
+  void add_true_hit(const dataset::Dataset& so_far, const dataset::Truth& truth, const dataset::BeamTruth& b) {
+    const auto scan = static_cast<std::size_t>(b.scan), beam = static_cast<std::size_t>(b.beam);
+    if (scan >= finite_readings_.size() || beam >= finite_readings_[scan].size()) return;
+    if (!finite_readings_[scan][beam]) return;
+    if (const auto p = true_hit_point_o(so_far.manifest.laser, truth, b)) surface_.add(*p);
+  }
+
+  MappedDataset finished(const dataset::Dataset& data) {
+    MappedDataset result;
+    result.statistics = mapper_.statistics();
+    result.rays = counts_;
+    result.tree_memory_bytes = mapper_.tree().memoryUsage();
+    if (data.scans.empty()) return result;
+    const auto started = Clock::now();
+    result.map = mapper_.map_at_resolution();
+    mapping_time_ += Clock::now() - started;
+    result.mapping_time_s = std::chrono::duration<double>(mapping_time_).count();
+    result.data_duration_s = data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
+    if (data.truth) result.holes = surface_.holes_in(*result.map);
+    return result;
+  }
+
+private:
+  FreeMarkingMapper mapper_;
+  std::optional<ScanRayMaker> rays_;  ///< made at the first scan, when the navigation has been read
+  RayCounts counts_;
+  Clock::duration mapping_time_{};
+  std::vector<std::vector<bool>> finite_readings_;
+  TrueSurfaceCells surface_;
+  const std::function<void(long long)>& scan_mapped_;
+};
+
+}  // namespace
+
+MappedDataset map_dataset_while_reading(const std::filesystem::path& directory, const DatasetMappingSetup& setup,
+                                        dataset::DatasetReport& report,
+                                        const std::function<void(long long)>& scan_mapped) {
+  MappingWhileReading mapping(setup, scan_mapped);
+  dataset::ReadOptions options;
+  options.receivers.scan = [&](const dataset::Dataset& so_far, dataset::LaserScan&& scan) {
+    mapping.map_scan(so_far, std::move(scan));
+  };
+  options.receivers.beam_truth = [&](const dataset::Dataset& so_far, const dataset::Truth& truth,
+                                     const dataset::BeamTruth& beam) { mapping.add_true_hit(so_far, truth, beam); };
+  const dataset::Dataset data = dataset::read_dataset(directory, report, options);
+  return mapping.finished(data);
+}
+
+}  // namespace fovx

@@ -1,0 +1,44 @@
+#pragma once
+// spec: EQ-2.20, EQ-3.4, EQ-3.5 (spec/3.2-free-marking.md) — laser-only mapping of a dataset directory
+// while it is read: each scan becomes rays (EQ-2.20) and goes into the map (§3.2) as soon as its row is
+// checked, and the truth's surface points become cells as their rows are read. Memory then grows with
+// the mapped space (tree, surface cells) and by one bit per beam for the truth, not with the readings
+// and rays of the whole flight.
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "dataset/dataset_reader.hpp"
+#include "map/dataset_rays.hpp"
+#include "map/free_marking_approaches.hpp"
+#include "map/map_measures.hpp"
+
+namespace fovx {
+
+struct DatasetMappingSetup {
+  double resolution_m = 0.5;
+  ApproachConfig approach;
+  InverseSensorModel model;
+  bool clamping = true;
+};
+
+struct MappedDataset {
+  std::unique_ptr<octomap::OcTree> map;  ///< at resolution_m; null when no scan could be read
+  MapStatistics statistics;
+  RayCounts rays;
+  std::size_t tree_memory_bytes = 0;     ///< of the tree the mapper built (A: the finer one)
+  double mapping_time_s = 0.0;           ///< inside the mapper only: reading and ray making excluded
+  double data_duration_s = 0.0;          ///< first scan's start to last scan's end of period
+  std::optional<HoleCounts> holes;       ///< with truth
+};
+
+/// Maps the dataset in directory while reading it; report receives what read_dataset's check finds
+/// (the caller decides whether a map of a damaged dataset may be used). scan_mapped is told the number
+/// of scans mapped after each one.
+MappedDataset map_dataset_while_reading(const std::filesystem::path& directory, const DatasetMappingSetup& setup,
+                                        dataset::DatasetReport& report,
+                                        const std::function<void(long long scans_mapped)>& scan_mapped = {});
+
+}  // namespace fovx
