@@ -45,6 +45,7 @@ add_library(fovx
   map/free_marking_approaches.cpp
   map/dataset_rays.cpp
   map/dataset_mapping.cpp
+  map/navigation_window.cpp
   map/map_measures.cpp
   map/leaf_comparison.cpp
   map/map_view.cpp

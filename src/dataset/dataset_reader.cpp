@@ -243,40 +243,12 @@ std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, 
   return frames;
 }
 
-std::vector<NavigationRecord> navigation_from(const fs::path& dir, const Geodetic& origin, DatasetReport& report) {
-  TextTableReader table(dir / files::navigation);
+std::vector<NavigationRecord> navigation_from(const Dataset& so_far, const RowReceivers& receivers, DatasetReport& report) {
+  NavigationRows rows(so_far.directory, so_far.manifest.origin, report);
   std::vector<NavigationRecord> records;
-  const std::vector<std::string> header{
-      "t_valid_s",   "t_publish_s", "lat_deg",     "lon_deg",     "h_m",         "v_north_m_s",
-      "v_east_m_s",  "v_down_m_s",  "a_north_m_s2", "a_east_m_s2", "a_down_m_s2", "roll_rad",
-      "pitch_rad",   "yaw_rad",     "roll_rate_rad_s", "pitch_rate_rad_s", "yaw_rate_rad_s"};
-  if (!header_is(table, header, report)) return records;
-  for (TextRow row; table.next_row(row);) {
-    RowCells cells(table, row, report);
-    double v[17] = {};
-    for (std::size_t i = 0; i < 17; ++i) v[i] = cells.finite(i);
-    if (cells.ok() && v[1] < v[0]) cells.problem("t_publish_s", "a solution cannot be published before it is valid");
-    if (cells.ok() && !records.empty() && v[0] <= records.back().solution.t_nav_s) {
-      cells.problem("t_valid_s", "must increase from solution to solution");
-    }
-    if (cells.ok() && std::abs(v[2]) > 90.0) cells.problem("lat_deg", "must lie in [-90, 90]");
-    if (cells.ok() && std::abs(v[3]) > 180.0) cells.problem("lon_deg", "must lie in [-180, 180]");
-    // From the deepest sea floor to the edge of space: a height beyond puts o's coordinates out of any map.
-    if (cells.ok() && (v[4] < -11000.0 || v[4] > 100000.0)) cells.problem("h_m", "must lie in [-11000, 100000] m");
-    if (!cells.ok()) {
-      ++report.skipped_rows;
-      continue;
-    }
-    NavigationRecord r;
-    r.t_publish_s = v[1];
-    r.position = Geodetic{v[2], v[3], v[4]};
-    r.solution.t_nav_s = v[0];
-    r.solution.t_o_b_m = ned_from_geodetic(origin, r.position);
-    r.solution.v_o_b_m_s = Vec3(v[5], v[6], v[7]);
-    r.solution.a_o_b_m_s2 = Vec3(v[8], v[9], v[10]);
-    r.solution.euler = EulerAngles{v[11], v[12], v[13]};
-    r.solution.euler_rates = EulerRates{v[14], v[15], v[16]};
-    records.push_back(r);
+  for (NavigationRecord r; rows.next(r);) {
+    if (receivers.navigation) receivers.navigation(so_far, r);
+    else records.push_back(r);
   }
   return records;
 }
@@ -370,6 +342,48 @@ void guarded(DatasetReport& report, Part part) {
 
 }  // namespace
 
+NavigationRows::NavigationRows(const fs::path& directory, const Geodetic& origin, DatasetReport& report)
+    : table_(directory / files::navigation), origin_(origin), report_(report) {
+  const std::vector<std::string> header{
+      "t_valid_s",   "t_publish_s", "lat_deg",     "lon_deg",     "h_m",         "v_north_m_s",
+      "v_east_m_s",  "v_down_m_s",  "a_north_m_s2", "a_east_m_s2", "a_down_m_s2", "roll_rad",
+      "pitch_rad",   "yaw_rad",     "roll_rate_rad_s", "pitch_rate_rad_s", "yaw_rate_rad_s"};
+  header_ok_ = header_is(table_, header, report_);
+}
+
+bool NavigationRows::next(NavigationRecord& r) {
+  if (!header_ok_) return false;
+  for (TextRow row; table_.next_row(row);) {
+    RowCells cells(table_, row, report_);
+    double v[17] = {};
+    for (std::size_t i = 0; i < 17; ++i) v[i] = cells.finite(i);
+    if (cells.ok() && v[1] < v[0]) cells.problem("t_publish_s", "a solution cannot be published before it is valid");
+    if (cells.ok() && last_t_valid_s_ && v[0] <= *last_t_valid_s_) {
+      cells.problem("t_valid_s", "must increase from solution to solution");
+    }
+    if (cells.ok() && std::abs(v[2]) > 90.0) cells.problem("lat_deg", "must lie in [-90, 90]");
+    if (cells.ok() && std::abs(v[3]) > 180.0) cells.problem("lon_deg", "must lie in [-180, 180]");
+    // From the deepest sea floor to the edge of space: a height beyond puts o's coordinates out of any map.
+    if (cells.ok() && (v[4] < -11000.0 || v[4] > 100000.0)) cells.problem("h_m", "must lie in [-11000, 100000] m");
+    if (!cells.ok()) {
+      ++report_.skipped_rows;
+      continue;
+    }
+    r = NavigationRecord{};
+    r.t_publish_s = v[1];
+    r.position = Geodetic{v[2], v[3], v[4]};
+    r.solution.t_nav_s = v[0];
+    r.solution.t_o_b_m = ned_from_geodetic(origin_, r.position);
+    r.solution.v_o_b_m_s = Vec3(v[5], v[6], v[7]);
+    r.solution.a_o_b_m_s2 = Vec3(v[8], v[9], v[10]);
+    r.solution.euler = EulerAngles{v[11], v[12], v[13]};
+    r.solution.euler_rates = EulerRates{v[14], v[15], v[16]};
+    last_t_valid_s_ = r.solution.t_nav_s;
+    return true;
+  }
+  return false;
+}
+
 Manifest manifest_from_json_text(const std::string& text, const fs::path& source) {
   return manifest_from(parse_located_json(text, source));
 }
@@ -388,7 +402,7 @@ Dataset read_dataset(const fs::path& directory, DatasetReport& report, const Rea
   });
   if (!manifest_ok) return data;
   // The navigation comes first: a receiver of scans turns them into rays with it.
-  guarded(report, [&] { data.navigation = navigation_from(directory, data.manifest.origin, report); });
+  guarded(report, [&] { data.navigation = navigation_from(data, options.receivers, report); });
   guarded(report, [&] { data.scans = scans_from(data, options.receivers, report); });
   guarded(report, [&] { data.frames = frames_from(directory, data.manifest.camera, options, report); });
   if (data.manifest.has_truth) guarded(report, [&] { data.truth = truth_from(data, options.receivers, report); });

@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/text_table.hpp"
 #include "dataset/dataset.hpp"
 
 namespace fovx::dataset {
@@ -27,10 +29,13 @@ struct DatasetReport {
   bool ok() const { return problems.empty(); }
 };
 
-/// Receivers that take the two tables growing with the flight's length row by row, so that the
-/// Dataset need not hold them (fovx map on a long flight). Each sees the rows the check accepts, in
-/// file order, with the parts read before: the manifest and the navigation before any scan.
+/// Receivers that take the tables growing with the flight's length row by row, so that the Dataset
+/// need not hold them (fovx map on a long flight). Each sees the rows the check accepts, in file order,
+/// with the parts read before it (the manifest before all; the navigation, when kept, before any scan).
 struct RowReceivers {
+  /// Each accepted navigation solution; data.navigation then stays empty (a reader of scans that needs
+  /// the solutions reads them alongside with NavigationRows).
+  std::function<void(const Dataset& so_far, const NavigationRecord& record)> navigation;
   /// Each accepted scan, readings included; data.scans then holds the scans without their readings
   /// (index and times only, which the truth's check needs).
   std::function<void(const Dataset& so_far, LaserScan&& scan)> scan;
@@ -41,6 +46,23 @@ struct RowReceivers {
 struct ReadOptions {
   bool verify_images = false;  ///< open every PNG and check its type and size
   RowReceivers receivers;
+};
+
+/// navigation.csv row by row, checked as read_dataset checks it: next gives the next accepted solution;
+/// each problem goes to report and its row is skipped and counted. The constructor throws a FileError
+/// for a file that cannot be read or holds no header; a wrong header is a problem, and then no row is
+/// given.
+class NavigationRows {
+public:
+  NavigationRows(const std::filesystem::path& directory, const Geodetic& origin, DatasetReport& report);
+  bool next(NavigationRecord& record);
+
+private:
+  TextTableReader table_;
+  Geodetic origin_;
+  DatasetReport& report_;
+  bool header_ok_ = false;
+  std::optional<double> last_t_valid_s_;  ///< of the last accepted solution
 };
 
 /// The manifest in text (the content of a manifest.json; source names it in errors). Throws FileError

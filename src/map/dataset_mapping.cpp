@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "map/navigation_window.hpp"
+
 namespace fovx {
 namespace {
 
@@ -18,8 +20,13 @@ public:
         scan_mapped_(scan_mapped) {}
 
   void map_scan(const dataset::Dataset& so_far, dataset::LaserScan&& scan) {
-    if (!rays_) rays_.emplace(so_far);
-    const ScanRays rays = rays_->rays_of(scan, counts_);
+    if (!rays_) {
+      rays_.emplace(so_far);
+      navigation_.emplace(so_far.directory, so_far.manifest.origin);
+    }
+    const auto [t_first_s, t_last_s] = ScanRayMaker::beam_time_span_s(scan);
+    const std::optional<NavigationHistory> navigation = navigation_->history_for(t_first_s, t_last_s);
+    const ScanRays rays = rays_->rays_with(scan, navigation ? &*navigation : nullptr, navigation_->first_solution_s(), counts_);
     const auto started = Clock::now();
     mapper_.add_scan(rays);
     mapping_time_ += Clock::now() - started;
@@ -54,7 +61,8 @@ public:
 
 private:
   FreeMarkingMapper mapper_;
-  std::optional<ScanRayMaker> rays_;  ///< made at the first scan, when the navigation has been read
+  std::optional<ScanRayMaker> rays_;  ///< made at the first scan, when the manifest has been read
+  std::optional<NavigationWindow> navigation_;  ///< navigation.csv read alongside the scans
   RayCounts counts_;
   Clock::duration mapping_time_{};
   std::vector<std::vector<bool>> finite_readings_;
@@ -69,6 +77,8 @@ MappedDataset map_dataset_while_reading(const std::filesystem::path& directory, 
                                         const std::function<void(long long)>& scan_mapped) {
   MappingWhileReading mapping(setup, scan_mapped);
   dataset::ReadOptions options;
+  // The check's read need not keep the solutions: the scans read them again alongside (NavigationWindow).
+  options.receivers.navigation = [](const dataset::Dataset&, const dataset::NavigationRecord&) {};
   options.receivers.scan = [&](const dataset::Dataset& so_far, dataset::LaserScan&& scan) {
     mapping.map_scan(so_far, std::move(scan));
   };

@@ -1,9 +1,9 @@
 #pragma once
 // spec: EQ-2.20, EQ-3.4, EQ-3.5 (spec/3.2-free-marking.md) — laser-only mapping of a dataset directory
-// while it is read: each scan becomes rays (EQ-2.20) and goes into the map (§3.2) as soon as its row is
-// checked, and the truth's surface points become cells as their rows are read. Memory then grows with
-// the mapped space (tree, surface cells) and by one bit per beam for the truth, not with the readings
-// and rays of the whole flight.
+// while it is read: each scan becomes rays (EQ-2.20), with the navigation solutions read alongside, and
+// goes into the map (§3.2) as soon as its row is checked; the truth's surface points become cells as
+// their rows are read. Memory then grows with the mapped space (tree, surface cells) and by one bit per
+// beam for the truth, not with the readings, rays and navigation of the whole flight.
 
 #include <filesystem>
 #include <functional>

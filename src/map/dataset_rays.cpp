@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/invalid_argument.hpp"
 #include "geometry/motion_compensation.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "sensors/scan_geometry.hpp"
@@ -42,9 +43,18 @@ ScanRayMaker::ScanRayMaker(const dataset::Dataset& data)
 
 ScanRays ScanRayMaker::rays_of(const dataset::LaserScan& scan, RayCounts& counts) const {
   const double first_solution_s = navigation_ ? navigation_->solutions().front().t_nav_s : INFINITY;
-  std::vector<TimedLaserPoint> points, origins;
+  return rays_with(scan, navigation_ ? &*navigation_ : nullptr, first_solution_s, counts);
+}
+
+std::pair<double, double> ScanRayMaker::beam_time_span_s(const dataset::LaserScan& scan) {
   const double beams = static_cast<double>(std::max<std::size_t>(scan.ranges_m.size(), 1) - 1);
-  ScanRays rays{scan.index, {}, scan.t_start_s + beams * scan.beam_dt_s};
+  return {scan.t_start_s, scan.t_start_s + beams * scan.beam_dt_s};
+}
+
+ScanRays ScanRayMaker::rays_with(const dataset::LaserScan& scan, const NavigationHistory* navigation,
+                                 double first_solution_s, RayCounts& counts) const {
+  std::vector<TimedLaserPoint> points, origins;
+  ScanRays rays{scan.index, {}, beam_time_span_s(scan).second};
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double r = scan.ranges_m[i];
     const double t = scan.t_start_s + static_cast<double>(i) * scan.beam_dt_s;
@@ -59,9 +69,12 @@ ScanRays ScanRayMaker::rays_of(const dataset::LaserScan& scan, RayCounts& counts
     }
   }
   counts.used += static_cast<long long>(points.size());
+  if (!points.empty() && navigation == nullptr) {
+    throw InvalidArgument("navigation", "must serve the beams measured after the first solution");
+  }
   if (!points.empty()) {
-    const std::vector<Vec3> ends_o = points_o_motion_compensated(points, *navigation_, T_b_from_l_);
-    const std::vector<Vec3> origins_o = points_o_motion_compensated(origins, *navigation_, T_b_from_l_);
+    const std::vector<Vec3> ends_o = points_o_motion_compensated(points, *navigation, T_b_from_l_);
+    const std::vector<Vec3> origins_o = points_o_motion_compensated(origins, *navigation, T_b_from_l_);
     for (std::size_t k = 0; k < rays.rays.size(); ++k) {
       rays.rays[k].origin_o = origins_o[k];
       rays.rays[k].end_o = ends_o[k];

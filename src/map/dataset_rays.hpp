@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <optional>
+#include <utility>
 
 #include "dataset/dataset.hpp"
 #include "geometry/frame_transform.hpp"
@@ -30,8 +31,17 @@ std::optional<NavigationHistory> navigation_history(const dataset::Dataset& data
 /// after the beam). Needs the manifest and the navigation only, so scans may come as they are read.
 class ScanRayMaker {
 public:
+  /// With data's navigation (none when data holds no solution: a stream brings its own to rays_with).
   explicit ScanRayMaker(const dataset::Dataset& data);
   ScanRays rays_of(const dataset::LaserScan& scan, RayCounts& counts) const;
+
+  /// The same with navigation serving every beam of scan as the whole history would (a
+  /// NavigationWindow's), and the time of the recording's first solution.
+  ScanRays rays_with(const dataset::LaserScan& scan, const NavigationHistory* navigation, double first_solution_s,
+                     RayCounts& counts) const;
+
+  /// The times of scan's first and last beam.
+  static std::pair<double, double> beam_time_span_s(const dataset::LaserScan& scan);
 
 private:
   dataset::LaserDescription laser_;

@@ -29,16 +29,25 @@ bool same_beam(const BeamTruth& a, const BeamTruth& b) {
 }
 
 struct ReceivedRows {
+  std::vector<NavigationRecord> navigation;
   std::vector<LaserScan> scans;
   std::vector<BeamTruth> beams;
   std::size_t navigation_at_first_scan = 0;
 };
 
+bool same_solution(const NavigationRecord& a, const NavigationRecord& b) {
+  return a.t_publish_s == b.t_publish_s && a.solution.t_nav_s == b.solution.t_nav_s &&
+         a.solution.t_o_b_m == b.solution.t_o_b_m && a.solution.v_o_b_m_s == b.solution.v_o_b_m_s &&
+         a.solution.a_o_b_m_s2 == b.solution.a_o_b_m_s2 && a.solution.euler.psi_rad == b.solution.euler.psi_rad &&
+         a.solution.euler_rates.psi_rad_s == b.solution.euler_rates.psi_rad_s;
+}
+
 // The read with receivers: what it kept in the Dataset, and what the receivers were handed.
 Dataset read_with_receivers(const fs::path& dir, DatasetReport& report, ReceivedRows& rows) {
   ReadOptions options;
-  options.receivers.scan = [&](const Dataset& so_far, LaserScan&& scan) {
-    if (rows.scans.empty()) rows.navigation_at_first_scan = so_far.navigation.size();
+  options.receivers.navigation = [&](const Dataset&, const NavigationRecord& r) { rows.navigation.push_back(r); };
+  options.receivers.scan = [&](const Dataset&, LaserScan&& scan) {
+    if (rows.scans.empty()) rows.navigation_at_first_scan = rows.navigation.size();
     rows.scans.push_back(std::move(scan));
   };
   options.receivers.beam_truth = [&](const Dataset&, const Truth&, const BeamTruth& beam) { rows.beams.push_back(beam); };
@@ -54,6 +63,9 @@ void check_same_rows(const fs::path& dir) {
   CHECK(report.skipped_rows == whole_report.skipped_rows);
   CHECK(report.readings.valid == whole_report.readings.valid);
   CHECK(rows.navigation_at_first_scan == whole.navigation.size());
+  CHECK(kept.navigation.empty());
+  REQUIRE(rows.navigation.size() == whole.navigation.size());
+  for (std::size_t k = 0; k < whole.navigation.size(); ++k) CHECK(same_solution(rows.navigation[k], whole.navigation[k]));
   REQUIRE(rows.scans.size() == whole.scans.size());
   REQUIRE(kept.scans.size() == whole.scans.size());
   for (std::size_t k = 0; k < whole.scans.size(); ++k) {
@@ -117,6 +129,7 @@ TEST_CASE("receivers of a damaged dataset get the rows the whole read keeps, and
     damage_cell(dir / files::scans, 5, 10, "x");
     damage_cell(dir / files::truth_beams, 2000, 2, "x");
   }
+  SECTION("a navigation solution that goes back in time") { damage_cell(dir / files::navigation, 30, 0, "0.5"); }
   SECTION("a scan out of time order") { damage_cell(dir / files::scans, 7, 1, "0.001"); }
   SECTION("a truth row naming the wrong beam (the order check, which needs the scans' indices)") {
     damage_cell(dir / files::truth_beams, 3000, 1, "5");
