@@ -401,7 +401,7 @@ Dataset read_dataset(const fs::path& directory, DatasetReport& report, const Rea
     manifest_ok = true;
   });
   if (!manifest_ok) return data;
-  // The navigation comes first: a receiver of scans turns them into rays with it.
+  // The navigation comes before the scans (docs/dataset.md), so that its problems are listed first.
   guarded(report, [&] { data.navigation = navigation_from(data, options.receivers, report); });
   guarded(report, [&] { data.scans = scans_from(data, options.receivers, report); });
   guarded(report, [&] { data.frames = frames_from(directory, data.manifest.camera, options, report); });
