@@ -130,6 +130,12 @@ set_tests_properties(vectors_regenerate PROPERTIES SKIP_RETURN_CODE 77)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME nonfinite_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/nonfinite_inputs.py
                                         $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
+  # The same inputs set to ±1e308, 5e-324 and -0 (tools/sweeps/extreme_inputs.py, 3768 runs, 8-10 min):
+  # each accepted with finite outputs or rejected naming the input. The two sweeps are the longest tests,
+  # so they start first.
+  add_test(NAME extreme_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/extreme_inputs.py
+                                      $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(extreme_sweep nonfinite_sweep PROPERTIES COST 10000)
 endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
   add_test(NAME map_streaming_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_streaming_memory.sh

@@ -95,6 +95,18 @@ double line_rms(const Line3& line, const std::vector<Vec3>& points) {
   return std::sqrt(sum / static_cast<double>(points.size()));
 }
 
+// Every beam's angle first + i·step must lie in [−π, π] (ALG-line-scanner-point): the ends are checked here, by the
+// inputs' names, because point_of would reject a beam's angle under its own parameter's name.
+void require_beam_angles(const TargetScan& scan) {
+  require_in_range(scan.first_beam_angle_rad, -std::numbers::pi, std::numbers::pi, "scan.first_beam_angle_rad");
+  require_finite(scan.angular_step_rad, "scan.angular_step_rad");
+  if (scan.ranges_m.empty()) return;
+  const double last_rad = scan.first_beam_angle_rad + static_cast<double>(scan.ranges_m.size() - 1) * scan.angular_step_rad;
+  if (!(std::abs(last_rad) <= std::numbers::pi)) {
+    throw InvalidArgument("scan.angular_step_rad", "puts the last beam's angle first_beam_angle_rad + (n − 1)·angular_step_rad outside [−π, π]");
+  }
+}
+
 }  // namespace
 
 std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan, const TargetSearch& search,
@@ -105,8 +117,7 @@ std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan,
     require_finite(intensity, "scan.intensities");
     require_non_negative(intensity, "scan.intensities");
   }
-  require_finite(scan.first_beam_angle_rad, "scan.first_beam_angle_rad");
-  require_finite(scan.angular_step_rad, "scan.angular_step_rad");
+  require_beam_angles(scan);
   const std::vector<int> peaks = peak_candidates(scan, search);
   if (peaks.size() < 2) {
     why_not = "fewer than two reflector peaks (" + std::to_string(peaks.size()) + " above the threshold)";

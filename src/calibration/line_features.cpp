@@ -1,8 +1,11 @@
 #include "calibration/line_features.hpp"
 
+#include <cmath>
+
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "geometry/principal_components.hpp"
+#include "geometry/unit_vector.hpp"
 
 namespace fovx {
 namespace {
@@ -20,9 +23,15 @@ double signed_point_line_distance_px(const Vec2& a, const Vec2& b, const Vec2& e
   require_finite(b, "b");
   require_finite(e, "e");
   const Vec2 ab = b - a;
-  const double length = ab.norm();
-  if (!(length > 0.0)) throw InvalidArgument("b", "must differ from a: the line is undefined");
-  return cross2(ab, e - a) / length;
+  require_finite_result(ab, "b - a", "a and b");
+  if (ab.isZero(0.0)) throw InvalidArgument("b", "must differ from a: the line is undefined");
+  const double n2 = ab.squaredNorm();
+  if (squared_norm_is_normal(n2)) {
+    const double distance = cross2(ab, e - a) / std::sqrt(n2);
+    if (std::isfinite(distance)) return distance;
+  }
+  // Corners beyond 10¹⁵⁴ px (or closer than 10⁻¹⁵⁴ px): ‖ab‖² or ab × (e − a) overflows, the distance need not.
+  return cross2(unit_vector(ab), e - a);
 }
 
 Vec3 projection_onto_line(const Vec3& m0, const Vec3& n, const Vec3& u) {

@@ -4,6 +4,7 @@
 #include <Eigen/QR>
 #include <string>
 
+#include "core/error_context.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 
@@ -40,7 +41,8 @@ CalibrationUncertainty calibration_uncertainty(const std::vector<CalibrationView
   }
   require_finite_result(J, "J", "K, T_c_from_l and the views' corners a, b, c and points E, F");
   CalibrationUncertainty u;
-  u.covariance = least_squares_covariance(J, r);
+  u.covariance = with_inputs_named({"J"}, "J", "J: the residuals' Jacobian at K, T_c_from_l and the views' corners and points",
+                                   [&] { return Eigen::Matrix<double, 6, 6>(least_squares_covariance(J, r)); });
   const Eigen::Matrix<double, 6, 1> sigma = u.covariance.diagonal().cwiseSqrt();
   u.sigma_rotation_vector_rad = sigma.head<3>();
   u.sigma_translation_m = sigma.tail<3>();

@@ -245,6 +245,8 @@ json eq_4_10(Inputs& in) {
   const double sigma_e = in.number("sigma_e_m"), eta = in.number("eta_point"), z_max_f = in.number("z_max_f_m");
   const InverseSensorModel point = approximated_point_model(laser, sigma_e, eta, z_max_f);
   const double z = in.number("z_m"), z_p = in.number("z_p_m");
+  // The point's model bounds z by its z_max_m, which the protocol gives as z_max_f_m.
+  require_in_range(z, 0.0, NamedBound{"z_max_f_m", z_max_f}, "z_m");
   return json{{"p_obj", object_probability(point, z, z_p)}, {"p", *inverse_sensor_probability(point, z, z_p)}};
 }
 

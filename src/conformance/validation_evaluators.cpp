@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "conformance/registry.hpp"
+#include "core/error_context.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "map/octree_integration.hpp"
@@ -141,7 +142,10 @@ json detection_curves_eval(Inputs& in) {
   };
   const IncrementCells increment{0, 0.0, cells("laser_cells"), cells("fused_cells")};
   const ValidationSignals signals{cells("ot_t_cells"), cells("ot_s_cells"), cells("ot_g_cells")};
-  const DetectionRow r = detection_curves({increment}, signals, in.integer("tree_height")).front();
+  const int tree_height = in.integer("tree_height");
+  // The library names its ValidationSignals member; the protocol gives OT_S and OT_T as these two lists.
+  const DetectionRow r = with_inputs_named({"signals.ot_s"}, "ot_s_cells", "against the occupied cells of OT_T, ot_t_cells",
+                                           [&] { return detection_curves({increment}, signals, tree_height).front(); });
   return json{{"t_l_n_hi", r.t_l.n_hi}, {"t_l_n_fa", r.t_l.n_fa}, {"t_f_n_hi", r.t_f.n_hi}, {"t_f_n_fa", r.t_f.n_fa},
               {"s_f_n_hi", r.s_f.n_hi}, {"s_f_n_fa", r.s_f.n_fa}, {"s_f_n_tr", r.s_f.n_tr}, {"g_f_n_hi", r.g_f->n_hi},
               {"n_pl", r.n_pl()}, {"d_s_f_printed", printed_d_prime_s_f(r)}};

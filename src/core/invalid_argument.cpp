@@ -3,6 +3,6 @@
 namespace fovx {
 
 InvalidArgument::InvalidArgument(std::string argument, const std::string& reason)
-    : std::invalid_argument("argument '" + argument + "': " + reason), argument_(std::move(argument)) {}
+    : std::invalid_argument("argument '" + argument + "': " + reason), argument_(std::move(argument)), reason_(reason) {}
 
 }  // namespace fovx

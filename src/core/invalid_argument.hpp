@@ -11,9 +11,12 @@ class InvalidArgument : public std::invalid_argument {
 public:
   InvalidArgument(std::string argument, const std::string& reason);
   const std::string& argument() const noexcept { return argument_; }
+  /// What is wrong with it: what() without the argument's name.
+  const std::string& reason() const noexcept { return reason_; }
 
 private:
   std::string argument_;
+  std::string reason_;
 };
 
 }  // namespace fovx

@@ -15,13 +15,6 @@ namespace {
   throw InvalidArgument(std::string(argument), reason);
 }
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
-
 struct NonFiniteElement {
   std::string position;  // "(r,c)"
   double value;
@@ -45,6 +38,13 @@ std::string member_name(std::string_view argument, std::string_view member) {
 }
 
 }  // namespace
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
 
 std::string indexed_name(std::string_view argument, std::size_t index) {
   return std::string(argument) + "[" + std::to_string(index) + "]";

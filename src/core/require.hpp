@@ -9,6 +9,9 @@
 
 namespace fovx {
 
+/// A number as the messages print it: 17 significant digits, so that the value is the one given.
+std::string number_text(double value);
+
 void require_finite(double value, std::string_view argument);
 void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument);
 void require_in_range(double value, double lo, double hi, std::string_view argument);

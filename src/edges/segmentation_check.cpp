@@ -1,5 +1,7 @@
 #include "edges/segmentation_check.hpp"
 
+#include <algorithm>
+
 #include "core/invalid_argument.hpp"
 
 namespace fovx {
@@ -7,12 +9,17 @@ namespace {
 
 bool inside(const cv::Point& p, cv::Size size) { return p.x >= 0 && p.y >= 0 && p.x < size.width && p.y < size.height; }
 
-// Flood fill over the pixels of one segment from its first pixel; connected when it reaches all.
+// Flood fill over the pixels the segment owns, from the first of them; connected when it reaches all.
+// Pixels outside the image are owned by no segment (they are reported as outside), so they neither
+// start the fill nor count against it.
 bool is_connected(const std::vector<cv::Point>& segment, const cv::Mat& owner, int id) {
-  if (segment.empty()) return true;
+  std::size_t owned = 0;
+  for (const cv::Point& p : segment) owned += inside(p, owner.size()) ? 1 : 0;
+  if (owned == 0) return true;
+  const cv::Point start = *std::find_if(segment.begin(), segment.end(), [&](const cv::Point& p) { return inside(p, owner.size()); });
   cv::Mat seen = cv::Mat::zeros(owner.size(), CV_8U);
-  std::vector<cv::Point> stack{segment.front()};
-  seen.at<uchar>(segment.front()) = 1;
+  std::vector<cv::Point> stack{start};
+  seen.at<uchar>(start) = 1;
   std::size_t reached = 0;
   while (!stack.empty()) {
     const cv::Point p = stack.back();
@@ -26,7 +33,7 @@ bool is_connected(const std::vector<cv::Point>& segment, const cv::Mat& owner, i
       }
     }
   }
-  return reached == segment.size();
+  return reached == owned;
 }
 
 }  // namespace

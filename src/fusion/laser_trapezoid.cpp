@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/require.hpp"
+#include "geometry/unit_vector.hpp"
 
 namespace fovx {
 namespace {
@@ -25,7 +26,7 @@ std::vector<Vec2> hull_chain(const std::vector<Vec2>& sorted, double sign) {
 Line2 chain_edge_over(const std::vector<Vec2>& chain, double u_mid) {
   std::size_t k = 1;
   while (k + 1 < chain.size() && chain[k].x() < u_mid) ++k;
-  return Line2{chain[k - 1], (chain[k] - chain[k - 1]).normalized()};
+  return Line2{chain[k - 1], unit_vector(Vec2(chain[k] - chain[k - 1]))};
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ PolygonCorner backprojected_corner(const Camera& camera, const Plane& plane, con
   require_finite(q_edge_px, "q_edge_px");
   const Vec2 q_observed = full_resolution_pixel(q_edge_px, 1);
   require_finite_result(q_observed, "q_edge_px", "q_edge_px, doubled to full resolution");
-  const Vec2 q_ideal = undistort(camera.distortion_px(), camera.principal_point_px(), q_observed);
+  const Vec2 q_ideal = ideal_pixel(camera, q_observed);
   return corner_on_plane(q_ideal, ray_c_from_pixel(camera.camera_matrix(), q_ideal), plane, parameters);
 }
 

@@ -26,7 +26,7 @@ InverseSensorModel approximated_point_model(const InverseSensorModel& laser, dou
                                             double z_max_f_m) {
   require_admissible(laser);
   require_finite(sigma_e_m, "sigma_e_m");
-  if (!(sigma_e_m >= laser.sigma_m)) throw InvalidArgument("sigma_e_m", "must be at least the laser's σ_l (EQ-4.9)");
+  if (!(sigma_e_m >= laser.sigma_m)) throw InvalidArgument("sigma_e_m", "must be at least the laser's σ_l, its sigma_m (EQ-4.9)");
   // The point's η and Z_max,F by their own names: the laser's model has an eta and a z_max_m as well.
   require_non_negative(eta_point, "eta_point");
   require_positive(z_max_f_m, "z_max_f_m");

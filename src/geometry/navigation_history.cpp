@@ -55,9 +55,11 @@ Transform<frame::o, frame::b> NavigationHistory::transform_o_from_b_at(double t_
   require_finite(t_s, argument);
   const NavigationSolution* nav = solution_for(t_s, choice);
   if (nav == nullptr) {
+    // Named with the times it lies before: the bound is the navigation's, not t_s's.
     throw InvalidArgument(std::string(argument), choice == NavigationChoice::valid_at
-                                                     ? "lies before the first navigation solution"
-                                                     : "lies before the first navigation solution is published");
+                                                     ? "lies before the first navigation solution (its t_nav_s is " +
+                                                           number_text(solutions_.front().t_nav_s) + ")"
+                                                     : "lies before the first navigation solution is published (t_publish_s)");
   }
   return transform_o_from_b_checked(pose_extrapolated(*nav, t_s));
 }

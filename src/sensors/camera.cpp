@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "core/error_context.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "sensors/camera_model.hpp"
@@ -10,6 +11,13 @@ namespace fovx {
 namespace {
 
 std::string field(std::string_view argument, const char* name) { return std::string(argument) + "." + name; }
+
+// The distortion polynomial overflows for an ideal pixel beyond about 10⁴⁴ px from the principal point.
+Vec2 observed_pixel(const Camera& camera, const Vec2& q_ideal_px) {
+  return with_inputs_named({"distortion_px", "q_observed_px"}, "q_px",
+                           "the distortion of q_ideal_px = K·p_c/z_c, from fx_px, fy_px, cx_px, cy_px, k1, k2, k3, p1, p2 and p_c",
+                           [&] { return distort(camera.distortion_px(), camera.principal_point_px(), q_ideal_px); });
+}
 
 void require_level(int level) {
   if (level < 0 || level > 16) throw InvalidArgument("level", "must lie in [0, 16]");
@@ -29,7 +37,7 @@ Camera camera_from_interior_orientation(const CameraIntrinsics& intrinsics, int 
   return Camera{width_px, height_px, K(0, 0), K(1, 1), K(0, 1), K(0, 2), K(1, 2), distortion};
 }
 
-DistortionCoefficients Camera::distortion_px() const { return distortion_from_opencv(distortion, fx_px); }
+DistortionCoefficients Camera::distortion_px() const { return distortion_from_opencv(distortion, fx_px, "fx_px"); }
 
 void require_valid_camera(const Camera& camera, std::string_view argument) {
   if (camera.width_px < 1) throw InvalidArgument(field(argument, "width_px"), "must be ≥ 1");
@@ -60,6 +68,7 @@ Camera camera_at_pyramid_level(const Camera& camera, int level, PyramidDownsampl
     c.width_px = downsampling == PyramidDownsampling::gaussian ? (c.width_px + 1) / 2 : c.width_px / 2;
     c.height_px = downsampling == PyramidDownsampling::gaussian ? (c.height_px + 1) / 2 : c.height_px / 2;
     if (c.width_px < 1 || c.height_px < 1) throw InvalidArgument("level", "leaves no pixel of the image");
+    if (!(c.fx_px > 0.0 && c.fy_px > 0.0)) throw InvalidArgument("fx_px, fy_px", "halved to the level, a focal length underflows to 0");
   }
   return c;
 }
@@ -79,11 +88,17 @@ ImageProjection project_camera_frame_point(const Camera& camera, const Vec3& p_c
   const auto ideal = project_camera_point(camera.camera_matrix(), result.p_c);
   if (!ideal) return result;
   result.q_ideal_px = *ideal;
-  result.q_px = distort(camera.distortion_px(), camera.principal_point_px(), *ideal);
+  result.q_px = observed_pixel(camera, *ideal);
   const bool inside = result.q_px.x() >= -0.5 && result.q_px.x() < camera.width_px - 0.5 &&
                       result.q_px.y() >= -0.5 && result.q_px.y() < camera.height_px - 0.5;
   result.status = inside ? ProjectionStatus::in_image : ProjectionStatus::outside_image;
   return result;
+}
+
+Vec2 ideal_pixel(const Camera& camera, const Vec2& q_observed_px) {
+  // undistort names its coefficients A1 … r0_px; a camera's come from these.
+  return with_inputs_named({"q_observed_px"}, "q_observed_px", "the camera's fx_px, cx_px, cy_px, k1, k2, k3, p1, p2",
+                           [&] { return undistort(camera.distortion_px(), camera.principal_point_px(), q_observed_px); });
 }
 
 PixelGrid pixel_grid(const Camera& camera) {

@@ -58,6 +58,11 @@ Camera camera_at_pyramid_level(const Camera& camera, int level,
 Vec2 full_resolution_pixel(const Vec2& q_level_px, int level,
                            PyramidDownsampling downsampling = PyramidDownsampling::gaussian);
 
+/// The ideal pixel of an observed one (ALG-undistort with the camera's coefficients). An undistortion
+/// that does not converge is rejected naming q_observed_px and the camera's parameters it comes from.
+/// spec: ALG-undistort
+Vec2 ideal_pixel(const Camera& camera, const Vec2& q_observed_px);
+
 /// The ideal (undistorted, ALG-undistort) pixel and the unit ray (ALG-pixel-ray) of every pixel centre of
 /// the observed image, row-major: what a camera ray through each observed pixel is.
 struct PixelGrid {

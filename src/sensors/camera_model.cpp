@@ -69,7 +69,14 @@ std::optional<Vec2> project_world_point(const Mat34& P, const Vec3& p_o) {
 std::optional<Vec2> project_camera_point(const Mat3& K, const Vec3& p_c) {
   require_camera_matrix(K);
   require_finite(p_c, "p_c");
-  const auto q_px = dehomogenised(K * p_c);
+  Vec3 q = K * p_c;
+  if (!q.allFinite()) {
+    // The projection does not change when p_c is scaled by a positive factor; a power of two scales
+    // exactly, so a far point whose K·p_c overflows gets the image point it has.
+    const int exponent = std::ilogb(p_c.cwiseAbs().maxCoeff());
+    q = K * (std::ldexp(1.0, -exponent) * p_c);
+  }
+  const auto q_px = dehomogenised(q);
   if (q_px) require_finite_result(*q_px, "q_px", "K, i.e. fx_px, fy_px, cx_px, cy_px, and p_c");
   return q_px;
 }

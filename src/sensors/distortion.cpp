@@ -85,7 +85,7 @@ Vec2 distort(const DistortionCoefficients& k, const Vec2& principal_point_px, co
   const Vec2 q = centred_image_point(q_ideal_px, principal_point_px);
   require_finite_result(q, "q_ideal_px - principal_point_px", "q_ideal_px and principal_point_px");
   const Vec2 d = total_distortion(k, q);
-  require_finite_result(d, "distortion_px", "A1, A2, A3, B1, B2, C1, C2, r0_px, for a camera its k1, k2, k3, p1, p2 over powers of fx_px, and q_ideal_px");
+  require_finite_result(d, "distortion_px", "A1, A2, A3, B1, B2, C1, C2, r0_px, for a camera its k1, k2, k3, p1, p2 over powers of fx_px, and q_ideal_px - principal_point_px");
   const Vec2 q_observed = principal_point_px + observed_centred_point(q, d);
   require_finite_result(q_observed, "q_observed_px", "principal_point_px, q_ideal_px and its distortion");
   return q_observed;
@@ -113,8 +113,9 @@ Vec2 undistort(const DistortionCoefficients& k, const Vec2& principal_point_px, 
   throw InvalidArgument("q_observed_px", reason.str());
 }
 
-DistortionCoefficients distortion_from_opencv(const OpenCvDistortion& cv, double focal_length_px) {
-  require_positive(focal_length_px, "focal_length_px");
+DistortionCoefficients distortion_from_opencv(const OpenCvDistortion& cv, double focal_length_px,
+                                              std::string_view focal_length_name) {
+  require_positive(focal_length_px, focal_length_name);
   for (auto [value, name] : {std::pair{cv.k1, "k1"}, {cv.k2, "k2"}, {cv.p1, "p1"}, {cv.p2, "p2"}, {cv.k3, "k3"}}) {
     require_finite(value, name);
   }
@@ -125,6 +126,9 @@ DistortionCoefficients distortion_from_opencv(const OpenCvDistortion& cv, double
   k.A3 = cv.k3 / (f2 * f2 * f2);
   k.B1 = cv.p2 / f;
   k.B2 = cv.p1 / f;
+  if (!std::isfinite(k.A1) || !std::isfinite(k.A2) || !std::isfinite(k.A3) || !std::isfinite(k.B1) || !std::isfinite(k.B2)) {
+    throw InvalidArgument(std::string(focal_length_name), "is too small: k1, k2, k3, p1, p2 over its powers (A1 = k1/f², …) overflow");
+  }
   return k;
 }
 

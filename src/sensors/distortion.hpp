@@ -4,6 +4,7 @@
 // (distortion-free) point: observed = ideal + Δq(ideal) (ERR-2.12); undistortion is iterative.
 
 #include <optional>
+#include <string_view>
 
 #include "sensors/camera_model.hpp"
 
@@ -67,9 +68,11 @@ struct OpenCvDistortion {
 };
 
 /// Our coefficients for a camera with square pixels, no shear and focal length f (px):
-/// A1 = k1/f², A2 = k2/f⁴, A3 = k3/f⁶, B1 = p2/f, B2 = p1/f, r0 = C1 = C2 = 0.
+/// A1 = k1/f², A2 = k2/f⁴, A3 = k3/f⁶, B1 = p2/f, B2 = p1/f, r0 = C1 = C2 = 0. A focal length so small
+/// that a coefficient overflows is rejected under focal_length_name (a camera's "fx_px").
 /// spec: ALG-opencv-distortion
-DistortionCoefficients distortion_from_opencv(const OpenCvDistortion& cv, double focal_length_px);
+DistortionCoefficients distortion_from_opencv(const OpenCvDistortion& cv, double focal_length_px,
+                                              std::string_view focal_length_name = "focal_length_px");
 
 /// The inverse of distortion_from_opencv; nullopt when r0, C1 or C2 is not zero (not representable).
 /// spec: ALG-opencv-distortion

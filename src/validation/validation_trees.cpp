@@ -6,6 +6,7 @@
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
+#include "geometry/unit_vector.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "map/dataset_rays.hpp"
 #include "map/leaf_comparison.hpp"
@@ -66,8 +67,9 @@ CellColumns columns_union(const CellColumns& a, const CellColumns& b) {
 OccupiedCells ground_plane_cells(const Plane& plane, const CellColumns& region, double resolution_m) {
   require_finite(plane.centroid, "plane.centroid");
   require_finite(plane.normal, "plane.normal");
-  const Vec3 n = plane.normal.normalized();
-  if (!n.allFinite() || std::abs(n.z()) < 0.5) throw InvalidArgument("plane", "is no ground: its normal is more than 60° from the vertical");
+  if (plane.normal.isZero(0.0)) throw InvalidArgument("plane.normal", "must not be the zero vector");
+  const Vec3 n = unit_vector(plane.normal);
+  if (std::abs(n.z()) < 0.5) throw InvalidArgument("plane.normal", "is no ground's: it is more than 60° from the vertical");
   const octomap::OcTree tree(resolution_m);
   const double d = resolution_m;
   // Over a column of width d the plane's height varies by ±(d/2)(|n_x| + |n_y|)/|n_z| about its centre.

@@ -9,6 +9,7 @@
 #include "sim/simulation.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
+#include <numbers>
 
 using namespace fovx;
 
@@ -170,4 +171,24 @@ TEST_CASE("a target hit at grazing incidence is a degenerate view, skipped with 
   t.tilt = 5.0;
   CHECK_FALSE(laser_target_features(synthetic_scan(t), TargetSearch{}, why));
   CHECK(why.find("degenerate view") != std::string::npos);
+}
+
+TEST_CASE("beam angles beyond ±π are named by the first angle or the step that puts them there", "[ALG-target-laser-features][bad-input]") {
+  using fovx::test::rejected_argument;
+  // Before, the beam's angle was rejected under point_l_line_scanner's parameter, beam_angle_rad.
+  std::string why;
+  TargetScan first = synthetic_scan({});
+  first.first_beam_angle_rad = 1e308;
+  CHECK(rejected_argument([&] { laser_target_features(first, TargetSearch{}, why); }) == "scan.first_beam_angle_rad");
+  TargetScan step = synthetic_scan({});
+  step.angular_step_rad = 1e308;
+  CHECK(rejected_argument([&] { laser_target_features(step, TargetSearch{}, why); }) == "scan.angular_step_rad");
+  // Only the last beam leaves [−π, π]: the step is named, with the first angle in its message.
+  TargetScan past_pi = synthetic_scan({});
+  const double n_minus_1 = static_cast<double>(past_pi.ranges_m.size() - 1);
+  past_pi.first_beam_angle_rad = 0.0;
+  past_pi.angular_step_rad = 0.999 * std::numbers::pi / n_minus_1;
+  CHECK(rejected_argument([&] { laser_target_features(past_pi, TargetSearch{}, why); }) == "(nothing rejected)");
+  past_pi.angular_step_rad = 1.001 * std::numbers::pi / n_minus_1;
+  CHECK(rejected_argument([&] { laser_target_features(past_pi, TargetSearch{}, why); }) == "scan.angular_step_rad");
 }

@@ -8,6 +8,7 @@
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"
+#include <cmath>
 
 using namespace fovx;
 using fovx::test::uniform;
@@ -112,4 +113,15 @@ TEST_CASE("eq. 3.3 keeps a range error's sideways component, the beam's meeting 
   CHECK((on_beam - truth).norm() < 1e-12);
   CHECK((beam_meeting_line(Line3{Vec3(0, 0, 2), Vec3(1, 0, 0)}, u0) - truth).norm() < 1e-12);
   CHECK(test::rejected_argument([] { beam_meeting_line(Line3{Vec3(0, 0, 2), Vec3(0, 0, 1)}, Vec3(0, 0, 3)); }) == "p_l");
+}
+
+TEST_CASE("a point's distance from a line through far or very close corners is the distance it has", "[EQ-3.1][bad-input]") {
+  // ‖ab‖² overflows beyond 10¹⁵⁴ px and underflows below 10⁻¹⁶² px: the line along x through a far
+  // corner, and the diagonal through two corners 10⁻¹⁷⁰ px apart (once rejected as a = b).
+  CHECK(signed_point_line_distance_px(Vec2(0, 0), Vec2(1e308, 0), Vec2(5, 3)) == 3.0);
+  CHECK(signed_point_line_distance_px(Vec2(0, 0), Vec2(-1e308, 0), Vec2(5, 3)) == -3.0);
+  CHECK(point_line_distance_px(Vec2(0, 0), Vec2(1e-170, 1e-170), Vec2(0, 1)) == Approx(std::sqrt(0.5)).epsilon(1e-15));
+  CHECK(point_line_distance_px(Vec2(2, 0), Vec2(2, 1e300), Vec2(1e300, 7)) == Approx(1e300 - 2).epsilon(1e-15));
+  CHECK(fovx::test::rejected_argument([] { point_line_distance_px(Vec2(1, 2), Vec2(1, 2), Vec2(0, 0)); }) == "b");
+  CHECK(fovx::test::rejected_argument([] { point_line_distance_px(Vec2(-1e308, 0), Vec2(1e308, 0), Vec2(0, 0)); }) == "b - a");
 }

@@ -116,13 +116,25 @@ TEST_CASE("the standard deviations of one calibration match the spread of 200 ca
   }
 }
 
-TEST_CASE("a Jacobian that overflows names the inputs it comes from", "[ALG-calibration-uncertainty][bad-input]") {
+TEST_CASE("a corner 10³⁰⁸ px away leaves the Jacobian and the spread finite", "[ALG-calibration-uncertainty][bad-input]") {
   Rng rng(5);
   const Mat3 K = test::vga_camera_matrix();
   const Mat4 truth = test::bracket_mounting();
   auto views = test::random_views(K, truth, 10, rng);
-  views[3].a_px = Vec2(1e308, 0.0);  // finite, but the distance's cross product overflows
-  // Before: "argument 'J': element (0,0) must be finite", an intermediate the caller never passed.
+  // The line through a far a and an ordinary b is as defined as any: before, the distance's cross
+  // product overflowed and the Jacobian was rejected although every residual has a value.
+  views[3].a_px = Vec2(1e308, 0.0);
+  const CalibrationUncertainty u = calibration_uncertainty(views, K, truth);
+  CHECK(u.covariance.allFinite());
+  CHECK((u.covariance.diagonal().array() >= 0.0).all());
+}
+
+TEST_CASE("a Jacobian of too low rank names the inputs it comes from", "[ALG-calibration-uncertainty][bad-input]") {
+  Rng rng(5);
+  Mat3 K = test::vga_camera_matrix();
+  const Mat4 truth = test::bracket_mounting();
+  const auto views = test::random_views(K, truth, 10, rng);
+  K(0, 0) = 5e-324;  // every projected u is the principal point's: x's effect on the residuals is lost
   const std::string message = test::rejection_message([&] { calibration_uncertainty(views, K, truth); });
-  CHECK_THAT(message, Catch::StartsWith("argument 'J'") && Catch::Contains("corners a, b, c"));
+  CHECK_THAT(message, Catch::StartsWith("argument 'J'") && Catch::Contains("rank") && Catch::Contains("K, T_c_from_l"));
 }

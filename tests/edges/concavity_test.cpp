@@ -123,6 +123,21 @@ TEST_CASE("segmentation requirements by hand", "[EQ-2.39][analytic]") {
   CHECK(check_segmentation({{{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}}}, size).outside.size() == 1);
 }
 
+TEST_CASE("pixels outside the image are reported as outside and leave a segment's connectivity to the pixels it owns", "[EQ-2.39][analytic]") {
+  // The eval fuzzer's input: a segment listed from a pixel below the image was flood-filled from there
+  // (a write outside the image's mask, and every owned pixel counted unreached).
+  const cv::Size size(2, 2);
+  const SegmentationCheck first_outside = check_segmentation({{{0, 5}, {0, 0}, {1, 0}, {0, 1}, {1, 1}}}, size);
+  CHECK(first_outside.outside == std::vector<cv::Point>{{0, 5}});
+  CHECK(first_outside.disconnected.empty());
+  CHECK(first_outside.unassigned.empty());
+  const SegmentationCheck last_outside = check_segmentation({{{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}}}, size);
+  CHECK(last_outside.disconnected.empty());
+  CHECK(check_segmentation({{{0, 0}, {-1, 0}, {1, 1}}, {{1, 0}, {0, 1}}}, size).disconnected == std::vector<int>{0, 1});
+  CHECK(check_segmentation({{{7, 7}}, {{0, 0}, {1, 0}, {0, 1}, {1, 1}}}, size).holds() == false);
+  CHECK(check_segmentation({{{7, 7}}, {{0, 0}, {1, 0}, {0, 1}, {1, 1}}}, size).disconnected.empty());
+}
+
 TEST_CASE("connected components of any label image are a segmentation, and breaking one requirement is seen", "[EQ-2.39][property]") {
   rc::prop("components of a random image hold; dropping a pixel breaks completeness, doubling it disjointness", [] {
     const cv::Mat image = *fovx::test::random_grey_image(10) > 128;

@@ -157,3 +157,17 @@ TEST_CASE("beside the trapezoid η_d falls as the point moves away from the base
     RC_ASSERT(previous < 1.0);
   });
 }
+
+TEST_CASE("bases in the wrong order and legs through far pixels are named by the trapezoid's members", "[ALG-laser-distance][bad-input]") {
+  using fovx::test::rejected_argument;
+  // u_max below u_min made std::clamp's bounds cross (undefined behaviour).
+  LaserTrapezoid crossed = horizontal_legs(100, 140);
+  crossed.u_max = crossed.u_min - 1.0;
+  CHECK(rejected_argument([&] { laser_distance_on_plane(crossed, wall_at(10), on_wall(160, 180), view()); }) == "trapezoid.u_max");
+  // A leg's pixel 10³⁰⁰ px away: its undistortion or back-projection fails under the leg's point.
+  LaserTrapezoid far = horizontal_legs(100, 140);
+  far.upper.point = Vec2(100.0, 1e300);
+  SnapshotView distorted = view();
+  distorted.camera.distortion = OpenCvDistortion{-0.08, 0.02, 0.0, 0.0, 0.0};
+  CHECK(rejected_argument([&] { laser_distance_on_plane(far, wall_at(10), on_wall(160, 180), distorted); }) == "trapezoid.upper.point");
+}

@@ -55,3 +55,14 @@ TEST_CASE("the legs hold every point, and no pair of points gives a narrower tra
     }
   });
 }
+
+TEST_CASE("a leg to a far point has the direction it has, not the zero vector", "[ALG-laser-trapezoid][bad-input]") {
+  // (1e308, 0) − (0, 0) has a squared norm beyond the doubles: normalised as Eigen's normalized() does,
+  // the legs' directions were (0, 0), and the trapezoid was rejected as vertical.
+  const auto t = minimal_laser_trapezoid({Vec2(0, 0), Vec2(1e308, 0), Vec2(0, 1), Vec2(1e308, 1)});
+  REQUIRE(t.has_value());
+  CHECK(t->upper.direction == Vec2(1, 0));
+  CHECK(t->lower.direction == Vec2(1, 0));
+  CHECK(leg_row_px(t->upper, 5e307, "upper") == 0.0);
+  CHECK(leg_row_px(t->lower, 5e307, "lower") == 1.0);
+}

@@ -79,15 +79,20 @@ TEST_CASE("too few points, collinear points and a spread plane, by hand", "[ALG-
   CHECK_THROWS_WITH(plane_condition(principal_components(two), sigma_l, PlaneParameters{2, 2.0}), Catch::Contains("min_points"));
 }
 
-TEST_CASE("one scan alone never defines a plane", "[ALG-plane-conditions][property]") {
-  rc::prop("points of one scan line on a random surface, with the laser's noise", [] {
+TEST_CASE("points within σ_l of one line never define a plane", "[ALG-plane-conditions][property]") {
+  // Courant–Fischer: λ2 ≤ max over x ⊥ d of xᵀSx, and for x ⊥ d only the offsets e_i from the line are
+  // left, so λ2/n ≤ max |e_i|² ≤ 3σ_l² when each coordinate of e_i lies within ±σ_l: √(λ2/n) ≤ √3·σ_l,
+  // below the 2σ_l of ALG-plane-conditions. (With the laser's Gaussian noise the claim holds only
+  // mostly: 6 points failed it for one random seed, 2496884297732776048, so the noise here is bounded.)
+  rc::prop("points of one scan line on a random surface, each coordinate off by at most σ_l", [] {
     const double sigma_l = 0.03;
     const Vec3 start = *test::vec3_in(-10, 10), direction = (*test::vec3_in(-1, 1) + Vec3(0, 0, 2)).normalized();
     Rng rng(*rc::gen::inRange<std::uint64_t>(1, 1000000));
+    const auto offset = [&] { return sigma_l * (2.0 * rng.uniform01() - 1.0); };
     std::vector<Vec3> points;
     const int n = *rc::gen::inRange(4, 200);
-    for (int i = 0; i < n; ++i) points.push_back(start + 0.05 * i * direction + sigma_l * Vec3(rng.standard_normal(), rng.standard_normal(), rng.standard_normal()));
-    RC_ASSERT(plane_condition(principal_components(points), sigma_l, PlaneParameters{}) != PlaneCondition::defined);
+    for (int i = 0; i < n; ++i) points.push_back(start + 0.05 * i * direction + Vec3(offset(), offset(), offset()));
+    RC_ASSERT(plane_condition(principal_components(points), sigma_l, PlaneParameters{}) == PlaneCondition::collinear);
   });
 }
 

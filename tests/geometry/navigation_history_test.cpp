@@ -99,3 +99,10 @@ TEST_CASE("the pose at a time is EQ-2.13 of the chosen solution composed with th
     RC_ASSERT(max_abs_difference(navigation.transform_o_from_b_at(t).translation(), truth.t_o_b_m) < 1e-9);
   });
 }
+
+TEST_CASE("a time before the first solution is named with the solution's time it lies before", "[ALG-sensor-pose-at-time][bad-input]") {
+  // The bound is the navigation's: a t_nav_s put too late is found by its name in the message.
+  const NavigationHistory navigation({moving_north_at(1.0, 0, 0)});
+  CHECK_THAT(fovx::test::rejection_message([&] { navigation.transform_o_from_b_at(0.5); }),
+             Catch::StartsWith("argument 't_s'") && Catch::Contains("t_nav_s is 1)"));
+}

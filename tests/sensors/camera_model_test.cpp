@@ -151,3 +151,18 @@ TEST_CASE("a pixel ray that overflows is named with the camera matrix it comes f
   const std::string message = fovx::test::rejection_message([&] { ray_c_from_pixel(K, Vec2(100, 100)); });
   CHECK_THAT(message, Catch::StartsWith("argument 'ray_c'") && Catch::Contains("K"));
 }
+
+TEST_CASE("a far point in front of the camera projects onto the pixel of its direction", "[EQ-2.31][bad-input]") {
+  // K·p_c overflows for p_c near the largest double although K·p_c/z_c is an ordinary pixel: scaled by
+  // a power of two first, the far point gives the pixel of any point on its ray.
+  Mat3 K;
+  K << 580, 0, 319.5, 0, 560, 239.5, 0, 0, 1;
+  const auto far = project_camera_point(K, Vec3(1e308, -5e307, 1e308));
+  REQUIRE(far.has_value());
+  CHECK(far->x() == Approx(580 + 319.5).epsilon(1e-15));
+  CHECK(far->y() == Approx(-280 + 239.5).epsilon(1e-15));
+  CHECK_FALSE(project_camera_point(K, Vec3(1e308, 0, -1e308)).has_value());
+  // A direction whose pixel itself lies beyond the doubles is still rejected, naming K and p_c.
+  CHECK_THAT(fovx::test::rejection_message([&] { project_camera_point(K, Vec3(1e308, 0, 1e-10)); }),
+             Catch::StartsWith("argument 'q_px'") && Catch::Contains("p_c"));
+}

@@ -141,3 +141,22 @@ TEST_CASE("the projection agrees with cv::projectPoints", "[ALG-image-projection
     RC_ASSERT((ours.status == ProjectionStatus::in_image) == inside);
   });
 }
+
+TEST_CASE("a camera whose halved focal length underflows has no pyramid level, and its far pixels are named by the camera", "[ALG-pyramid-camera][ALG-image-projection][ALG-undistort][bad-input]") {
+  Camera tiny = vga();
+  tiny.fx_px = 5e-324;
+  CHECK(fovx::test::rejected_argument([&] { camera_at_pyramid_level(tiny, 1); }) == "fx_px, fy_px");
+  CHECK(fovx::test::rejected_argument([&] { camera_at_pyramid_level(tiny, 0); }) == "(nothing rejected)");
+  // The distortion of an ideal pixel 10³⁰⁸ px away overflows: named as the projection's q_px, with the
+  // camera's parameters and p_c it comes from (before, distort's own distortion_px).
+  Camera distorted = vga();
+  distorted.distortion = OpenCvDistortion{-0.08, 0.02, 0.0, 0.0, 0.0};
+  distorted.fy_px = 1e308;
+  CHECK_THAT(fovx::test::rejection_message([&] { project_camera_frame_point(distorted, Vec3(0.1, 0.2, 1.0)); }),
+             Catch::StartsWith("argument 'q_px'") && Catch::Contains("fy_px") && Catch::Contains("p_c"));
+  // An undistortion that does not converge names the camera's parameters beside its coefficients.
+  Camera strong = vga();
+  strong.distortion = OpenCvDistortion{1e308, 0.0, 0.0, 0.0, 0.0};
+  CHECK_THAT(fovx::test::rejection_message([&] { ideal_pixel(strong, Vec2(600, 400)); }),
+             Catch::StartsWith("argument 'q_observed_px'") && Catch::Contains("k1"));
+}

@@ -196,3 +196,18 @@ TEST_CASE("a distortion that overflows names the coefficients and the point it c
   const std::string centred = test::rejection_message([&] { distortion_px(k, Vec2(-310, -220)); });
   CHECK_THAT(centred, Catch::Contains("A1") && Catch::Contains("q_ideal_centred_px"));
 }
+
+TEST_CASE("a focal length so small that the coefficients overflow is named as the focal length", "[ALG-opencv-distortion][bad-input]") {
+  // k1/f² for f = 5e-324 px is beyond the doubles: once the conversion's -inf surfaced as A1.
+  const OpenCvDistortion cv{-0.08, 0.02, 0.001, -0.0005, 0.0};
+  CHECK(test::rejected_argument([&] { distortion_from_opencv(cv, 5e-324); }) == "focal_length_px");
+  CHECK(test::rejected_argument([&] { distortion_from_opencv(cv, 5e-324, "fx_px"); }) == "fx_px");
+  CHECK(test::rejected_argument([&] { distortion_from_opencv(cv, 1e-50); }) == "(nothing rejected)");  // f⁶ = 1e-300
+}
+
+TEST_CASE("the distortion of a point centred on a far principal point names the principal point", "[ALG-distort][bad-input]") {
+  DistortionCoefficients k;
+  k.A1 = 1e-6;
+  const std::string message = test::rejection_message([&] { distort(k, Vec2(1e308, 240), Vec2(10, 20)); });
+  CHECK_THAT(message, Catch::StartsWith("argument 'distortion_px'") && Catch::Contains("principal_point_px"));
+}

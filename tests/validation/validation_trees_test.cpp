@@ -109,3 +109,19 @@ TEST_CASE("a true range image gives its points along the pixels' rays, sampled a
   CHECK_THROWS_WITH(camera_true_points_o(grid, cv::Mat(2, 3, CV_32FC1), T, TrueViewSampling{}), Catch::Contains("true_range_m"));
   CHECK_THROWS_WITH(camera_true_points_o(grid, range, T, TrueViewSampling{0, 30.0}), Catch::Contains("step_px"));
 }
+
+TEST_CASE("a ground's normal of huge components is the direction it has, and a wall's is named as the normal", "[ALG-validation-trees][bad-input]") {
+  // ‖n‖² overflows for components of 10³⁰⁰: normalised as Eigen's normalized() does, the normal was the
+  // zero vector and every such plane "no ground".
+  Plane huge = horizontal_plane(0.1);
+  huge.normal = Vec3(1e300, 0.0, 2e300);
+  Plane ordinary = horizontal_plane(0.1);
+  ordinary.normal = Vec3(1.0, 0.0, 2.0);
+  const CellColumns region{0, 3, 0, 3};
+  CHECK(ground_plane_cells(huge, region, 0.5).keys == ground_plane_cells(ordinary, region, 0.5).keys);
+  Plane wall = horizontal_plane(0.0);
+  wall.normal = Vec3(1e308, 0.0, 1.0);
+  CHECK(fovx::test::rejected_argument([&] { ground_plane_cells(wall, region, 0.5); }) == "plane.normal");
+  wall.normal = Vec3::Zero();
+  CHECK(fovx::test::rejected_argument([&] { ground_plane_cells(wall, region, 0.5); }) == "plane.normal");
+}

@@ -13,6 +13,8 @@ targets drawn with known corners by OpenCV's Python bindings.
 Run from the repository root:  /usr/bin/python3 tools/vectors/calibration_3_1.py > fixtures/vectors/3.1-calibration.jsonl
 Needs Debian's python3-numpy and python3-scipy. Deterministic: fixed seed.
 """
+import decimal
+
 import numpy as np
 import scipy
 from scipy.optimize import least_squares
@@ -37,6 +39,25 @@ for a, b, e in [((0, 0), (10, 0), (3, 4)), ((0, 0), (4, 3), (3, -4)), ((10, 0), 
     d = signed_distance(a, b, e)
     vectors.emit("EQ-3.1", {"a": list(a), "b": list(b), "e": list(e)}, {"d_px": abs(d), "signed_d_px": d}, CLOSE)
 vectors.emit("EQ-3.1", {"a": [1, 1], "b": [1, 1], "e": [0, 0]}, error="b")
+
+
+def signed_distance_exact(a, b, e):
+    """The same in 60-digit decimal arithmetic, whose exponents do not overflow: corners far beyond 1e154
+    px or closer than 1e-154 px, where the squared norm in doubles overflows or underflows."""
+    with decimal.localcontext() as context:
+        context.prec, context.Emax, context.Emin = 60, 10**6, -10**6
+        (ax, ay), (bx, by), (ex, ey) = ([decimal.Decimal(x) for x in p] for p in (a, b, e))
+        d = ((bx - ax) * (ey - ay) - (by - ay) * (ex - ax)) / ((bx - ax) ** 2 + (by - ay) ** 2).sqrt()
+        return float(d)
+
+
+for a, b, e in [((0, 0), (1e308, 0), (5, 3)), ((0, 0), (-1e308, 0), (5, 3)), ((0, 0), (1e-170, 1e-170), (0, 1)),
+                ((2, 0), (2, 1e300), (1e300, 7)), ((0, 0), (1e200, 1e200), (1e200, -1e200))]:
+    d = signed_distance_exact(a, b, e)
+    vectors.emit("EQ-3.1", {"a": list(a), "b": list(b), "e": list(e)}, {"d_px": abs(d), "signed_d_px": d},
+                 {"rel": 1e-15, "why": "a unit direction and one cross product; exact decimal arithmetic as oracle"},
+                 note="the squared norm of b - a is beyond the doubles; the distance is not")
+vectors.emit("EQ-3.1", {"a": [-1e308, 0], "b": [1e308, 0], "e": [0, 0]}, error="b - a")
 
 # EQ-3.3
 for m0, n, u in [((0, 0, 0), (2, 0, 0), (3, 4, 5)), ((1, 1, 0), (1, 1, 0), (3, 1, 7)),
@@ -313,6 +334,13 @@ for kwargs in ({}, {"bright_background": 10}, {"depth": 3.0, "tilt": 0.5, "strip
     vectors.emit("ALG-target-laser-features", {"ranges_m": ranges.tolist(), "intensities": intensities.tolist(),
                                                "first_beam_angle_rad": -0.5, "angular_step_rad": 0.005},
                  out, {"abs": 1e-9, "why": "beam indices, and the feet of two points on a fitted line"})
+ranges, intensities = synthetic_scan()
+last_at_pi = (np.pi + 0.5) / (len(ranges) - 1)  # the step that puts the last beam at π from -0.5 rad
+for name, first, step in [("first_beam_angle_rad", 1e308, 0.005), ("angular_step_rad", -0.5, 1e308),
+                          ("angular_step_rad", -0.5, 1.001 * last_at_pi), ("first_beam_angle_rad", -3.2, 0.005)]:
+    vectors.emit("ALG-target-laser-features", {"ranges_m": ranges.tolist(), "intensities": intensities.tolist(),
+                                               "first_beam_angle_rad": first, "angular_step_rad": step},
+                 error=f"scan.{name}", note="a beam's angle first + i·step outside [-π, π]")
 
 # ALG-target-image-corners: targets drawn with OpenCV's Python bindings at 8x, anti-aliased, averaged down.
 import cv2  # noqa: E402

@@ -75,6 +75,11 @@ gap = np.array([[0, 0, -1], [0, 1, 1], [1, 1, 1]])
 for labels, extra in [(two_regions, None), (split, None), (gap, None), (two_regions, {"u": [0], "v": [0]})]:
     inputs, outputs = segmentation_case(labels, extra)
     emit("EQ-2.39", inputs, outputs, {"abs": 0, "why": "booleans"})
+# By hand: a segment listed from a pixel below the image owns the other four, one 4-connected region;
+# the outside pixel breaks only "holds".
+emit("EQ-2.39", {"width": 2, "height": 2, "segments": [{"u": [0, 0, 1, 0, 1], "v": [5, 0, 0, 1, 1]}]},
+     {"complete": True, "disjoint": True, "connected": True, "holds": False}, {"abs": 0, "why": "booleans"},
+     note="the first pixel lies outside the image (the eval fuzzer's finding)")
 emit("EQ-2.39", {"width": 0, "height": 3, "segments": []}, error="width")
 emit("EQ-2.39", {"width": 3, "height": -2, "segments": []}, error="height")
 emit("EQ-2.39", {"width": 100000, "height": 100000, "segments": []}, error="image_size",

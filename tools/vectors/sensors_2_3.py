@@ -10,6 +10,7 @@ for projection and distortion.
 Run from the repository root:  /usr/bin/python3 tools/vectors/sensors_2_3.py > fixtures/vectors/2.3-sensors.jsonl
 Needs Debian's python3-numpy, python3-scipy and python3-opencv. Deterministic: fixed seed.
 """
+import fractions
 import math
 
 import cv2
@@ -221,6 +222,13 @@ emit("EQ-2.28", {"P": m(-K @ np.hstack([np.eye(3), np.zeros((3, 1))])), "p_o": [
      {"abs": 0, "why": "behind the camera whatever the sign of P"})
 emit("EQ-2.28", {"P": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 0, 1]], "p_o": [1, 2, 3]}, error="P")
 emit("EQ-2.31", {"K": m(K), "p_c": [1, 2, 0]}, {"visible": False}, {"abs": 0, "why": "in the camera plane"})
+# A far point: K·p_c overflows the doubles, its pixel does not (exact rational arithmetic as the oracle).
+far = [fractions.Fraction(x) for x in (1e308, -5e307, 1e308)]
+Kf = [[fractions.Fraction(x) for x in row] for row in K.tolist()]
+q_far = [float(sum(Kf[i][j] * far[j] for j in range(3)) / sum(Kf[2][j] * far[j] for j in range(3))) for i in (0, 1)]
+emit("EQ-2.31", {"K": m(K), "p_c": [1e308, -5e307, 1e308]}, {"visible": True, "q_px": q_far},
+     {"rel": 1e-15, "why": "the pixel of the point's direction; exact rational arithmetic as oracle"},
+     note="K·p_c is beyond the doubles")
 emit("EQ-2.30", {"K": m(K), "T_o_from_c": m(2 * np.eye(4))}, error="T_o_from_c")
 emit("ALG-pixel-ray", {"K": m(K), "q_px": ["NaN", 0]}, error="q_px")
 

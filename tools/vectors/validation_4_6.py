@@ -141,7 +141,7 @@ for case in range(4):
                                   "north_m": [-1.75, 1.75], "east_m": [-1.25, 1.25]},
          {"count": len(centres), "centres_m": [x for c in centres for x in c]}, {"abs": 1e-12, "why": "cell centres on the 0.5 m grid"})
 emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [0, 0, 0], "plane_normal": [1, 0, 0.2],
-                              "north_m": [0, 1], "east_m": [0, 1]}, error="plane", note="a wall is no ground plane")
+                              "north_m": [0, 1], "east_m": [0, 1]}, error="plane.normal", note="a wall is no ground plane")
 
 # ALG-detection-curves: one increment against OT_T, OT_S = OT_T + plane cells, OT_G, by Python sets.
 def points_of(cells):
@@ -167,7 +167,7 @@ for case in range(4):
          {"abs": 2e-16, "why": "counts, and two quotients and a difference"})
 emit("ALG-detection-curves", {"resolution_m": RES, "laser_cells": [], "fused_cells": [], "ot_t_cells": [0.25, 0.25, 0.25],
                               "ot_s_cells": [0.75, 0.25, 0.25], "ot_g_cells": [], "tree_height": 12},
-     error="signals.ot_s", note="OT_S must hold OT_T")
+     error="ot_s_cells", note="OT_S must hold OT_T")
 
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/validation_4_6.py: corner signs for the cut, Python sets "
