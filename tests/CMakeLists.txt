@@ -123,6 +123,10 @@ add_test(NAME install_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/
                                           ${CMAKE_BUILD_TYPE})
 add_test(NAME vectors_regenerate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vectors/regenerate.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(vectors_regenerate PROPERTIES SKIP_RETURN_CODE 77)
+# The scalings the mathematics guarantees (P up to scale and sign, a ray's points one pixel, lengths,
+# counts), on every value vector of 44 IDs: 51 batch runs of fovx, seconds even under the sanitizers.
+add_test(NAME scale_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/scale_invariance.py
+                                  $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
 # Every numeric input of every eval ID set to NaN, +Inf and -Inf, one at a time: each must be rejected under
 # its own name (tools/sweeps/nonfinite_inputs.py). 2826 runs of fovx: about 5 min in the release build,
 # several times that under the sanitizers, whose share of bad input the fuzz harnesses cover; so in the
@@ -136,6 +140,10 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME extreme_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/extreme_inputs.py
                                       $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(extreme_sweep nonfinite_sweep PROPERTIES COST 10000)
+  # Both ends of every interval the spec states for a scalar input, open or closed as stated, with the
+  # nearest numbers outside and inside (tools/sweeps/interval_ends.py, about 470 runs, 1 min).
+  add_test(NAME interval_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/interval_ends.py
+                                       $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
 endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
   add_test(NAME map_streaming_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_streaming_memory.sh

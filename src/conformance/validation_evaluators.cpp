@@ -1,6 +1,7 @@
 // The conformance evaluators of §4.6 (spec/4.6-validation.md).
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <tuple>
 #include <nlohmann/json.hpp>
 
@@ -107,6 +108,18 @@ json ground_plane_eval(Inputs& in) {
               {"max_m", fit.max_m}, {"median_m", fit.median_m}, {"upper_quartile_m", fit.upper_quartile_m}};
 }
 
+// A few numbers may ask for every column of the tree's 65536² (hours of work); a vector needs few.
+constexpr long long kMaxEvaluatedColumns = 1'000'000;
+
+void require_few_columns(const CellColumns& region, double resolution_m) {
+  const long long columns = static_cast<long long>(std::max(0, region.max_north - region.min_north + 1)) *
+                            std::max(0, region.max_east - region.min_east + 1);
+  if (columns > kMaxEvaluatedColumns) {
+    throw InvalidArgument("north_m, east_m", "hold " + std::to_string(columns) + " columns of resolution_m = " +
+                                                 number_text(resolution_m) + " m; the conformance evaluates at most 10^6");
+  }
+}
+
 // The cells the ground plane cuts in the columns whose centres lie in north_m × east_m, as their centres
 // sorted by north, east, down.
 json validation_trees_eval(Inputs& in) {
@@ -118,6 +131,7 @@ json validation_trees_eval(Inputs& in) {
                            tree.coordToKey(tree_coordinate(north[1], resolution, "north_m")),
                            tree.coordToKey(tree_coordinate(east[0], resolution, "east_m")),
                            tree.coordToKey(tree_coordinate(east[1], resolution, "east_m"))};
+  require_few_columns(region, resolution);
   Plane plane;
   plane.centroid = in.vec3("plane_point");
   plane.normal = in.vec3("plane_normal");

@@ -67,12 +67,25 @@ void require_in_range(double value, double lo, double hi, std::string_view argum
   }
 }
 
-void require_in_range(double value, double lo, NamedBound hi, std::string_view argument) {
+namespace {
+
+// [lo, hi] with the names of the ends that are other inputs: "[0, z_max_m] = [0, 30]".
+void require_in_named_range(double value, NamedBound lo, NamedBound hi, std::string_view argument) {
   require_finite(value, argument);
-  if (value < lo || value > hi.value) {
-    fail(argument, "must lie in [" + number_text(lo) + ", " + std::string(hi.name) + "] = [" + number_text(lo) + ", " +
-                       number_text(hi.value) + "] (got " + number_text(value) + ")");
+  if (value < lo.value || value > hi.value) {
+    fail(argument, "must lie in [" + std::string(lo.name) + ", " + std::string(hi.name) + "] = [" + number_text(lo.value) +
+                       ", " + number_text(hi.value) + "] (got " + number_text(value) + ")");
   }
+}
+
+}  // namespace
+
+void require_in_range(double value, double lo, NamedBound hi, std::string_view argument) {
+  require_in_named_range(value, NamedBound{number_text(lo), lo}, hi, argument);
+}
+
+void require_in_range(double value, NamedBound lo, double hi, std::string_view argument) {
+  require_in_named_range(value, lo, NamedBound{number_text(hi), hi}, argument);
 }
 
 void require_finite_result(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view quantity, std::string_view inputs) {

@@ -23,6 +23,7 @@ struct NamedBound {
   double value;
 };
 void require_in_range(double value, double lo, NamedBound hi, std::string_view argument);
+void require_in_range(double value, NamedBound lo, double hi, std::string_view argument);
 
 /// A quantity computed from finite inputs must be finite: when it is not, the inputs overflow (or
 /// divide by a subnormal) together and no single one is to blame, so the message names them all

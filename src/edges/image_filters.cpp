@@ -103,7 +103,9 @@ cv::Mat gaussian_kernel(double sigma_px, int radius_px) {
   cv::Mat k(n, n, CV_64F);
   for (int m = -radius_px; m <= radius_px; ++m) {
     for (int c = -radius_px; c <= radius_px; ++c) {
-      k.at<double>(m + radius_px, c + radius_px) = std::exp(-(m * m + c * c) / (2.0 * sigma_px * sigma_px));
+      // The centre's weight is e^0 = 1 for every σ; computed, it would be 0/0 where 2σ² underflows.
+      const int r2 = m * m + c * c;
+      k.at<double>(m + radius_px, c + radius_px) = r2 == 0 ? 1.0 : std::exp(-r2 / (2.0 * sigma_px * sigma_px));
     }
   }
   return k / cv::sum(k)[0];

@@ -11,6 +11,8 @@
 namespace fovx {
 
 std::optional<Pixel> edge_pixel(const Vec2& q_px, int width_px, int height_px) {
+  if (width_px < 1) throw InvalidArgument("width_px", "must be at least 1 (got " + std::to_string(width_px) + ")");
+  if (height_px < 1) throw InvalidArgument("height_px", "must be at least 1 (got " + std::to_string(height_px) + ")");
   if (!q_px.allFinite()) return std::nullopt;
   const double u = std::floor(q_px.x() + 0.5), v = std::floor(q_px.y() + 0.5);
   if (u < 0 || v < 0 || u >= width_px || v >= height_px) return std::nullopt;

@@ -100,7 +100,7 @@ double max_admissible_eta(double sigma_m, double p_unknown) {
 double eta_for_peak_probability(double peak_probability, double sigma_m, double p_unknown) {
   require_positive(sigma_m, "sigma_m");
   require_in_open_range(p_unknown, 0.0, 1.0, "p_unknown");
-  require_in_range(peak_probability, p_unknown, 1.0, "peak_probability");
+  require_in_range(peak_probability, NamedBound{"p_unknown", p_unknown}, 1.0, "peak_probability");
   return (peak_probability - p_unknown) * sigma_m * kSqrtTwoPi;
 }
 

@@ -24,6 +24,10 @@ ContingencyTable contingency_table(const octomap::OcTree& test, const octomap::O
     if (in_test && !in_signal) t.n_fa += r.cells;
   });
   t.n = options.volume == TableVolume::known_volume ? known : 1LL << (3 * options.tree_height);
+  if (t.n < known) {
+    throw InvalidArgument("options.tree_height", "gives a volume of " + std::to_string(t.n) + " cells, fewer than the " +
+                                                     std::to_string(known) + " cells the trees know");
+  }
   return t;
 }
 

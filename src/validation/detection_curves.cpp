@@ -1,6 +1,8 @@
 #include "validation/detection_curves.hpp"
 
 #include <algorithm>
+#include <string>
+#include <string_view>
 
 #include "core/invalid_argument.hpp"
 
@@ -12,6 +14,19 @@ double printed_d_prime_s_f(const DetectionRow& row) {
   return static_cast<double>(row.s_f.n_hi) / n_t - static_cast<double>(row.s_f.n_fa) / (static_cast<double>(row.s_f.n) - n_t);
 }
 
+namespace {
+
+// The volume of 8^h leaves must hold every set it counts; the height is the input to blame, since the
+// tables' n is made of it.
+void require_volume_holds(long long n, const OccupiedCells& cells, std::string_view name) {
+  if (cells.count() > n) {
+    throw InvalidArgument("tree_height", "gives a volume of " + std::to_string(n) + " cells, fewer than the " +
+                                             std::to_string(cells.count()) + " occupied cells of " + std::string(name));
+  }
+}
+
+}  // namespace
+
 std::vector<DetectionRow> detection_curves(const std::vector<IncrementCells>& increments, const ValidationSignals& signals,
                                            int tree_height) {
   if (tree_height < 1 || tree_height > 16) throw InvalidArgument("tree_height", "must lie in [1, 16]");
@@ -19,9 +34,13 @@ std::vector<DetectionRow> detection_curves(const std::vector<IncrementCells>& in
     throw InvalidArgument("signals.ot_s", "does not hold every occupied cell of OT_T: n_Pl would not be the plane's hits");
   }
   const long long n = 1LL << (3 * tree_height);
+  require_volume_holds(n, signals.ot_s, "signals.ot_s");
+  if (signals.ot_g) require_volume_holds(n, *signals.ot_g, "signals.ot_g");
   std::vector<DetectionRow> rows;
   rows.reserve(increments.size());
   for (const IncrementCells& inc : increments) {
+    require_volume_holds(n, inc.laser, "an increment's laser cells");
+    require_volume_holds(n, inc.fused, "an increment's fused cells");
     DetectionRow row;
     row.scan = inc.scan;
     row.t_s = inc.t_s;

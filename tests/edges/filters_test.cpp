@@ -80,6 +80,16 @@ TEST_CASE("the Gaussian kernel by hand", "[EQ-2.46][ERR-2.17][analytic]") {
   CHECK(rejected_argument([] { gaussian_kernel(0.0, 1); }) == "sigma_px");
 }
 
+TEST_CASE("a Gaussian narrower than a pixel is the unit impulse, down to the smallest σ", "[EQ-2.46][bad-input]") {
+  // For σ ≤ 0.01 every weight but the centre's e^0 is at most e^(−1/(2σ²)) ≤ e^(−5000), below the
+  // smallest double: the kernel is the impulse, also where 2σ² underflows (σ = 1e-200, 5e-324).
+  for (const double sigma : {0.01, 1e-200, 5e-324}) {
+    const cv::Mat k = gaussian_kernel(sigma, 2);
+    CHECK(k.at<double>(2, 2) == 1.0);
+    CHECK(cv::countNonZero(k) == 1);
+  }
+}
+
 TEST_CASE("our Gaussian and Sobel equal OpenCV's", "[EQ-2.46][EQ-2.48][EQ-2.49][property]") {
   rc::prop("GaussianBlur within 1e-9 on float images; Sobel exact on integer images", [] {
     const cv::Mat grey = *fovx::test::random_grey_image(24);

@@ -37,6 +37,15 @@ TEST_CASE("projected points become the pixels whose centres are nearest, by hand
   CHECK_FALSE(edge_pixel(Vec2(NAN, 3.0), 640, 480));
 }
 
+TEST_CASE("an image of no pixels is rejected by its size, one pixel is an image", "[ALG-edge-pixel][bad-input]") {
+  // Without the check, a width of 0 or −1 answered "outside" for every point: an impossible image taken
+  // for an empty field of view.
+  CHECK(edge_pixel(Vec2(0.0, 0.0), 1, 1) == Pixel{0, 0});
+  CHECK(fovx::test::rejected_argument([] { edge_pixel(Vec2(0.0, 0.0), 0, 480); }) == "width_px");
+  CHECK(fovx::test::rejected_argument([] { edge_pixel(Vec2(0.0, 0.0), -1, 480); }) == "width_px");
+  CHECK(fovx::test::rejected_argument([] { edge_pixel(Vec2(0.0, 0.0), 640, 0); }) == "height_px");
+}
+
 TEST_CASE("every point of a pixel's area discretises to that pixel", "[ALG-edge-pixel][property]") {
   rc::prop("pixel centre plus an offset in [−½, ½)", [] {
     const int u = *rc::gen::inRange(0, 320), v = *rc::gen::inRange(0, 240);

@@ -39,7 +39,7 @@ TEST_CASE("a metre axis ticks at the smallest 1, 2 or 5 times a power of ten tha
 }
 
 TEST_CASE("the axis step is long enough, the next smaller 1-2-5 step is not, and it is 1, 2 or 5 times 10^k",
-          "[map]") {
+          "[map][property]") {
   rc::prop("random scales and spacings", [] {
     const double scale = std::pow(10.0, *rc::gen::inRange(-4000, 4000) / 1000.0);
     const double min_px = *rc::gen::inRange(1, 500);

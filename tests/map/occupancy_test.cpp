@@ -12,6 +12,7 @@
 
 using namespace fovx;
 using fovx::test::rejected_argument;
+using fovx::test::rejection_message;
 using fovx::test::uniform;
 
 namespace {
@@ -198,6 +199,15 @@ TEST_CASE("the node counts printed in §3.2.5", "[EQ-3.6][analytic]") {
   CHECK(complete_tree_node_count(12) == 78536544841ull);
   CHECK(complete_tree_node_count(0) == 1);
   CHECK(rejected_argument([] { complete_tree_node_count(40); }) == "height");
+}
+
+TEST_CASE("the node count's 2^62 limit holds at its end for another N, and the message names N", "[EQ-3.6][bad-input]") {
+  // 49^11 = 7^22 ≤ 2^62 < 50^11 (Python's integers): h = 10 allows N = 49 and no more; a too large N
+  // makes the height too large for it, so the message gives N's value beside the height it names.
+  CHECK(complete_tree_node_count(10, 49) == 81454605178812251ull);
+  CHECK(rejected_argument([] { complete_tree_node_count(10, 50); }) == "height");
+  CHECK_THAT(rejection_message([] { complete_tree_node_count(10, 50); }),
+             Catch::Matchers::Contains("children_per_node = 50"));
 }
 
 TEST_CASE("a complete tree has one root plus N times the nodes of a tree one level lower", "[EQ-3.6][property]") {

@@ -9,6 +9,7 @@
 using namespace fovx;
 using fovx::test::kPi;
 using fovx::test::rejected_argument;
+using fovx::test::rejection_message;
 using fovx::test::uniform;
 
 namespace {
@@ -108,6 +109,15 @@ TEST_CASE("admissible significance by hand and rejection of an inadmissible one"
     CHECK(rejected_argument([&] { max_admissible_eta(0.03, p_unknown); }) == "p_unknown");
     CHECK(rejected_argument([&] { eta_for_peak_probability(1.0, 0.03, p_unknown); }) == "p_unknown");
   }
+}
+
+TEST_CASE("a peak below p_unknown is rejected naming p_unknown as the bound it falls below", "[EQ-2.26][bad-input]") {
+  // The peak's interval [p_unknown, 1] starts at another input: raising p_unknown above a valid peak
+  // must point at p_unknown too, not only at the peak that was given.
+  CHECK(rejected_argument([] { eta_for_peak_probability(0.8, 0.03, 0.9); }) == "peak_probability");
+  CHECK_THAT(rejection_message([] { eta_for_peak_probability(0.8, 0.03, 0.9); }),
+             Catch::Matchers::Contains("[p_unknown, 1] = [0.90000000000000002, 1]"));
+  CHECK(eta_for_peak_probability(0.9, 0.03, 0.9) == 0.0);
 }
 
 TEST_CASE("the admissible bound is tight: η_max reaches p = 1 at the hit, and more is refused", "[EQ-2.26][property]") {

@@ -37,6 +37,18 @@ TEST_CASE("two small trees give the table by hand", "[ALG-contingency-table][ERR
   CHECK_THROWS_WITH(contingency_table(test, signal, TableOptions{TableVolume::tree_leaves, 17}), Catch::Contains("tree_height"));
 }
 
+TEST_CASE("a tree height whose 8^h leaves are fewer than the known cells is rejected, at that limit", "[ALG-contingency-table][bad-input]") {
+  // h = 1 is a volume of 8 cells. Eight known cells fit; a ninth would leave a negative number of correct
+  // rejections, n − n_Occ − misses.
+  std::vector<std::pair<std::array<int, 3>, double>> eight;
+  for (int x = 0; x < 8; ++x) eight.push_back({{x, 0, 0}, kOccupied});
+  const octomap::OcTree signal = tree_of({{{0, 0, 0}, kOccupied}});
+  CHECK(contingency_table(tree_of(eight), signal, TableOptions{TableVolume::tree_leaves, 1}).n == 8);
+  eight.push_back({{8, 0, 0}, kFree});
+  CHECK_THROWS_WITH(contingency_table(tree_of(eight), signal, TableOptions{TableVolume::tree_leaves, 1}),
+                    Catch::Contains("options.tree_height") && Catch::Contains("9 cells the trees know"));
+}
+
 TEST_CASE("a pruned block of the signal counts every cell it covers", "[ALG-contingency-table][analytic]") {
   std::vector<std::pair<std::array<int, 3>, double>> block;
   for (int k = 0; k < 8; ++k) block.push_back({{k & 1, (k >> 1) & 1, (k >> 2) & 1}, kOccupied});

@@ -2,10 +2,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <rapidcheck/catch.h>
 
 #include "validation/detection_curves.hpp"
 #include "validation/detection_measures.hpp"
+#include "support/rejection.hpp"
 #include "validation/occupied_cells.hpp"
 
 using namespace fovx;
@@ -109,6 +111,22 @@ TEST_CASE("the curves count the plane's hits as OT_S's hits beyond OT_T's, by ha
   CHECK_THROWS_WITH(detection_curves({inc}, ValidationSignals{cells_at({0, 1}), cells_at({0, 2}), std::nullopt}),
                     Catch::Contains("signals.ot_s"));
   CHECK_THROWS_WITH(detection_curves({inc}, signals, 0), Catch::Contains("tree_height"));
+}
+
+TEST_CASE("a tree height whose 8^h leaves cannot hold the occupied cells is named, at that limit", "[ALG-detection-curves][bad-input]") {
+  // h = 1 is a volume of 8 cells: eight occupied cells fit, nine do not, in a signal or an increment.
+  const auto cells = [](int count) {
+    std::vector<int> xs(static_cast<std::size_t>(count));
+    std::iota(xs.begin(), xs.end(), 0);
+    return cells_at(xs);
+  };
+  const IncrementCells inc{1, 0.1, cells(1), cells(1)};
+  CHECK(detection_curves({inc}, ValidationSignals{cells(1), cells(8), std::nullopt}, 1).front().s_f.n == 8);
+  CHECK(fovx::test::rejected_argument([&] { detection_curves({inc}, ValidationSignals{cells(1), cells(9), std::nullopt}, 1); }) ==
+        "tree_height");
+  const IncrementCells crowded{1, 0.1, cells(1), cells(9)};
+  CHECK(fovx::test::rejected_argument([&] { detection_curves({crowded}, ValidationSignals{cells(1), cells(8), std::nullopt}, 1); }) ==
+        "tree_height");
 }
 
 TEST_CASE("n_Pl is the number of fused cells on the plane's cells, every row its own increment", "[ALG-detection-curves][property]") {

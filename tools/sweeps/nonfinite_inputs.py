@@ -50,15 +50,20 @@ def spoiled(inputs, path, value):
     return copied
 
 
-def first_value_vectors(root):
+def value_vectors(root):
+    """The inputs of every value vector of fixtures/vectors/ by ID, in file order."""
     inputs = {}
     for name in sorted(glob.glob(os.path.join(root, "fixtures", "vectors", "*.jsonl"))):
         with open(name) as f:
             for line in f:
                 vector = json.loads(line)
-                if "id" in vector and "error" not in vector and vector["id"] not in inputs:
-                    inputs[vector["id"]] = vector["in"]
+                if "id" in vector and "error" not in vector:
+                    inputs.setdefault(vector["id"], []).append(vector["in"])
     return inputs
+
+
+def first_value_vectors(root):
+    return {id_: vectors[0] for id_, vectors in value_vectors(root).items()}
 
 
 # Inputs where a non-finite value is accepted by design: (ID, top-level input) and why.

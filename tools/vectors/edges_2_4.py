@@ -133,6 +133,11 @@ for sigma, radius in [(1.0, 1), (0.8, 2), (2.5, 4)]:
     emit("EQ-2.46", {"sigma_px": sigma, "radius_px": radius}, {"kernel": rows(g @ g.T)},
          {"abs": 1e-15, "why": "normalised exponentials; OpenCV normalises the 1D kernel, we the 2D one"})
 emit("EQ-2.46", {"sigma_px": 0.0, "radius_px": 1}, error="sigma_px")
+# σ ≤ 0.01 puts every off-centre weight at e^(-1/(2σ²)) ≤ e^(-5000), below the smallest double: the impulse.
+for sigma in (0.01, 1e-200, 5e-324):
+    emit("EQ-2.46", {"sigma_px": sigma, "radius_px": 1}, {"kernel": [[0, 0, 0], [0, 1, 0], [0, 0, 0]]},
+         {"abs": 0, "why": "e^0 = 1 and weights below the smallest double, exactly"},
+         note="a Gaussian narrower than a pixel is the unit impulse")
 
 
 # EQ-2.51: hysteresis, by 8-connected labelling of the candidate pixels.

@@ -29,6 +29,9 @@ for q in ([0.49, 0.5], [-0.5, 0.0], [-0.51, 0.0], [639.49, 479.49], [639.5, 0.0]
     emit("ALG-edge-pixel", {"q_px": q, "width_px": 640, "height_px": 480},
          {"inside": True, "pixel": [u, v]} if inside else {"inside": False}, EXACT)
 emit("ALG-edge-pixel", {"q_px": [1.0, 1.0], "width_px": 640.5, "height_px": 480}, error="width_px")
+emit("ALG-edge-pixel", {"q_px": [0.0, 0.0], "width_px": 0, "height_px": 480}, error="width_px", note="an image of no pixels")
+emit("ALG-edge-pixel", {"q_px": [0.0, 0.0], "width_px": 1, "height_px": 1}, {"inside": True, "pixel": [0, 0]},
+     {"abs": 0, "why": "integers"}, note="an image of one pixel")
 
 # ALG-search-axis: columns when the principal direction is within 45 degrees of the u axis.
 for case in range(6):

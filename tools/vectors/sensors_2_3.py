@@ -165,6 +165,8 @@ for sigma, p_unknown, peak in [(0.03, 0.5, 0.8), (0.1, 0.5, 0.6), (0.05, 0.4, 0.
     emit("EQ-2.26", {"sigma_m": sigma, "p_unknown": p_unknown, "peak_probability": peak},
          {"eta_max": peak_eta(1.0, sigma, p_unknown), "eta_for_peak": peak_eta(peak, sigma, p_unknown)}, ROOT)
 emit("EQ-2.26", {"sigma_m": 0.03, "p_unknown": 0.5, "peak_probability": 1.2}, error="peak_probability")
+emit("EQ-2.26", {"sigma_m": 0.03, "p_unknown": 0.9, "peak_probability": 0.8}, error="peak_probability",
+     note="the peak's interval [p_unknown, 1] starts above it")
 # p_unknown lies in the open interval (0, 1): at its ends the log-odds of the model are infinite.
 for p_unknown in (0.0, 1.0):
     emit("EQ-2.26", {"sigma_m": 0.03, "p_unknown": p_unknown, "peak_probability": 1.0}, error="p_unknown")

@@ -77,6 +77,13 @@ for case in range(5):
           "n_tr": len(occupied_signal), "n_occ": len(occupied_test), "n": n}, EXACT)
 emit("ALG-contingency-table", {"resolution_m": RES, "test_cells": [], "signal_cells": [], "volume": "tree_leaves", "tree_height": 0},
      error="options.tree_height")
+# h = 1 is a volume of 8 leaves: eight known cells fit, nine would leave fewer than no correct rejections.
+for known, error in [(8, None), (9, "options.tree_height")]:
+    test = {(i, 0, 0): 1.386 for i in range(known)}
+    emit("ALG-contingency-table", {"resolution_m": RES, "test_cells": cells_of(test), "signal_cells": cells_of({(0, 0, 0): 1.386}),
+                                   "volume": "tree_leaves", "tree_height": 1},
+         None if error else {"n_hi": 1, "n_fa": known - 1, "n_tr": 1, "n_occ": known, "n": 8}, None if error else EXACT, error=error,
+         note=f"{known} known cells in a volume of 8^1 leaves")
 # Found by the fuzzer: OctoMap casts coordinate / resolution to int unchecked (undefined beyond int).
 emit("ALG-contingency-table", {"resolution_m": RES, "test_cells": [0.25, 0.25, "-Infinity", 1.0], "signal_cells": [],
                                "volume": "tree_leaves", "tree_height": 12}, error="test_cells")
@@ -142,6 +149,13 @@ for case in range(4):
          {"count": len(centres), "centres_m": [x for c in centres for x in c]}, {"abs": 1e-12, "why": "cell centres on the 0.5 m grid"})
 emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [0, 0, 0], "plane_normal": [1, 0, 0.2],
                               "north_m": [0, 1], "east_m": [0, 1]}, error="plane.normal", note="a wall is no ground plane")
+emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [0, 0, 0], "plane_normal": [0, 0, 1],
+                              "north_m": [-250, 249.5], "east_m": [-250, 250.5]}, error="north_m, east_m",
+     note="1000 x 1002 columns, above the protocol's 10^6")
+emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [0, 0, 20000], "plane_normal": [0, 0, 1],
+                              "north_m": [-250, 249.5], "east_m": [-250, 249.5]},
+     {"count": 0, "centres_m": []}, {"abs": 0, "why": "no cell: the plane lies above the tree's cube, |z| < 16384 m"},
+     note="exactly 10^6 columns, the protocol's limit, are evaluated")
 
 # ALG-detection-curves: one increment against OT_T, OT_S = OT_T + plane cells, OT_G, by Python sets.
 def points_of(cells):
@@ -168,6 +182,9 @@ for case in range(4):
 emit("ALG-detection-curves", {"resolution_m": RES, "laser_cells": [], "fused_cells": [], "ot_t_cells": [0.25, 0.25, 0.25],
                               "ot_s_cells": [0.75, 0.25, 0.25], "ot_g_cells": [], "tree_height": 12},
      error="ot_s_cells", note="OT_S must hold OT_T")
+emit("ALG-detection-curves", {"resolution_m": RES, "laser_cells": [], "fused_cells": points_of({(i, 0, 0) for i in range(9)}),
+                              "ot_t_cells": [], "ot_s_cells": [], "ot_g_cells": [], "tree_height": 1},
+     error="tree_height", note="nine fused cells in a volume of 8^1 leaves")
 
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/validation_4_6.py: corner signs for the cut, Python sets "
