@@ -38,9 +38,16 @@ Vec3 projection_onto_line(const Vec3& m0, const Vec3& n, const Vec3& u) {
   require_finite(m0, "m0");
   require_finite(n, "n");
   require_finite(u, "u");
+  if (n.isZero(0.0)) throw InvalidArgument("n", "must not be the zero vector");
   const double nn = n.dot(n);
-  if (!(nn > 0.0)) throw InvalidArgument("n", "must not be the zero vector");
-  return m0 + n * (n.dot(u - m0) / nn);
+  if (squared_norm_is_normal(nn)) {
+    const Vec3 printed = m0 + n * (n.dot(u - m0) / nn);
+    if (printed.allFinite()) return printed;
+  }
+  // n·n or n·(u − m0) left the doubles (n beyond 1e154 or below 1e-154, or far apart points): the
+  // foot does not depend on n's length, so the unit vector gives it.
+  const Vec3 direction = unit_vector(n);
+  return m0 + direction * direction.dot(u - m0);
 }
 
 Vec3 beam_meeting_line(const Line3& line, const Vec3& p_l) {

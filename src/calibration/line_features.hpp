@@ -21,7 +21,7 @@ double point_line_distance_px(const Vec2& a, const Vec2& b, const Vec2& e);
 double signed_point_line_distance_px(const Vec2& a, const Vec2& b, const Vec2& e);
 
 /// E = m0 + n·(n·(u − m0)) / (n·n): the foot of the perpendicular from u onto the line m0 + λ·n.
-/// n = 0 is rejected (naming n).
+/// n = 0 is rejected (naming n); where n·n or n·(u − m0) leaves the doubles, the same foot from n/‖n‖.
 /// spec: EQ-3.3
 Vec3 projection_onto_line(const Vec3& m0, const Vec3& n, const Vec3& u);
 

@@ -1,6 +1,7 @@
 #include "map/occupancy.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -17,6 +18,13 @@ void require_open_probability(double p, const char* argument) {
 }
 
 double odds(double p) { return p / (1.0 - p); }
+
+// 1/(1 + e^(−l)), written for l < 0 as e^l/(1 + e^l) so that a tiny result keeps its relative precision.
+double logistic(double l) {
+  if (l >= 0.0) return 1.0 / (1.0 + std::exp(-l));
+  const double e = std::exp(l);
+  return e / (1.0 + e);
+}
 
 void require_finite_children(const ChildLogOdds& children) {
   for (double l : children) require_finite(l, "children");
@@ -54,8 +62,13 @@ double bayes_update_probability(double p_previous, double p_measurement, double 
   require_open_probability(p_previous, "p_previous");
   require_open_probability(p_measurement, "p_measurement");
   require_open_probability(p_prior, "p_prior");
-  const double o = odds(p_previous) * odds(p_measurement) / odds(p_prior);
-  return o / (1.0 + o);
+  const double product = odds(p_previous) * odds(p_measurement);
+  const double o = product / odds(p_prior);
+  if (o > DBL_MAX) return 1.0;  // 1 − 1/(1 + o) rounds to 1
+  if (product >= DBL_MIN) return o / (1.0 + o);
+  // Two tiny factors underflow the product although the prior may bring p_{1:t} back to a normal
+  // number; EQ-2.61's log-odds stay within ±1526 for every probability in (0, 1).
+  return logistic(bayes_update_log_odds(log_odds(p_previous), log_odds(p_measurement), log_odds(p_prior)));
 }
 
 double bayes_update_log_odds(double l_previous, double l_measurement, double l_prior) {

@@ -28,6 +28,8 @@ double probability_from_log_odds(double l_m);
 int occupancy_decision(double p_m, double p_unknown = 0.5);
 
 /// p_{1:t} from odds(p_{1:t}) = odds(p_{1:t−1})·odds(p_t)·odds(p_0)⁻¹, all probabilities in (0, 1).
+/// Where the odds leave the normal doubles (a subnormal prior, two tiny factors) p_{1:t} is still a
+/// number in [0, 1]: 1 where the quotient overflows, the log-odds form where the product underflows.
 /// spec: EQ-2.60
 double bayes_update_probability(double p_previous, double p_measurement, double p_prior);
 

@@ -100,6 +100,12 @@ Record record_at(std::uint64_t offset, std::uint64_t limit, BagBytes& bag) {
   return r;
 }
 
+// A connection record's data is a header too (topic, type, md5sum, message_definition), which
+// rosbag_storage parses without checking a field's length against the data.
+void check_connection_data(const Record& r, std::uint64_t offset, BagBytes& bag) {
+  if (r.op == kConnection) header_fields(bag.read(r.data_offset, r.data_length), offset, bag);
+}
+
 // What rosbag_storage reads by the counts of an index or a chunk's info.
 void check_counts(const Record& r, std::uint64_t offset, BagBytes& bag) {
   if (r.op == kIndex && static_cast<std::uint64_t>(field_u32(r.fields, "count", offset, bag)) * 12 != r.data_length) {
@@ -130,6 +136,7 @@ ChunkMessages check_chunk(const Record& chunk, std::uint64_t offset, BagBytes& b
   for (std::uint64_t at = chunk.data_offset; at < chunk.end;) {
     const Record inner = record_at(at, chunk.end, bag);
     if (inner.op != kMessage && inner.op != kConnection) bag.fail(at, "a chunk holds a record that is no message or connection");
+    check_connection_data(inner, at, bag);
     if (inner.op == kMessage) messages.starts.push_back(at - chunk.data_offset);
     at = inner.end;
   }
@@ -168,6 +175,7 @@ void check_bag_structure(const fs::path& file) {
     }
     if (r.op == kChunk) last_chunk = check_chunk(r, at, bag);
     check_counts(r, at, bag);
+    check_connection_data(r, at, bag);
     if (r.op == kIndex) check_index_offsets(r, at, last_chunk, bag);
     at = r.end;
   }

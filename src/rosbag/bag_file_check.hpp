@@ -3,8 +3,8 @@
 // does for OctoMap's files: rosbag_storage allocates what a record's length fields say and reads the
 // counts an index claims, so a few bytes of a damaged or hostile file make it allocate gigabytes or read
 // past a record (fuzz target bag). After this check every length lies within the file, every
-// uncompressed chunk within itself, every index's count matches its data, and no compressed chunk
-// claims more than kMaxChunkBytes.
+// uncompressed chunk within itself, every field of a connection's data within that data, every
+// index's count matches its data, and no compressed chunk claims more than kMaxChunkBytes.
 
 #include <cstdint>
 #include <filesystem>

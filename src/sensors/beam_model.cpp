@@ -24,11 +24,19 @@ void require_valid(const BeamModel& m, double z_exp_m) {
   require_in_range(z_exp_m, 0.0, NamedBound{"z_max_m", m.z_max_m}, "z_exp_m");
 }
 
-double standard_normal_cdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
+// Φ(upper) − Φ(lower) for lower ≤ upper, lower < 0 (z_exp > 0). In the lower tail, as a difference of
+// erfc values, which keep their precision there; elsewhere as a difference of erf values, which keep
+// theirs near 0, where both cdf values approach 1/2 and their difference would cancel (to 0 for σ_hit
+// far above z_max: η = 0 and a cdf of 0/0).
+double standard_normal_mass_between(double lower, double upper) {
+  const double a = lower / std::numbers::sqrt2, b = upper / std::numbers::sqrt2;
+  if (b <= -0.5) return 0.5 * (std::erfc(-b) - std::erfc(-a));
+  return 0.5 * (std::erf(b) - std::erf(a));
+}
 
 // The Gaussian's cumulative mass from 0 to z, and its mass η inside [0, z_max].
 double hit_mass_below(const BeamModel& m, double z_exp_m, double z_m) {
-  return standard_normal_cdf((z_m - z_exp_m) / m.sigma_hit_m) - standard_normal_cdf(-z_exp_m / m.sigma_hit_m);
+  return standard_normal_mass_between(-z_exp_m / m.sigma_hit_m, (z_m - z_exp_m) / m.sigma_hit_m);
 }
 
 double short_normaliser(const BeamModel& m, double z_exp_m) { return -std::expm1(-m.lambda_short_per_m * z_exp_m); }
@@ -49,8 +57,9 @@ double beam_model_density(const BeamModel& model, double z_exp_m, double z_m) {
   require_valid(model, z_exp_m);
   require_in_range(z_m, 0.0, NamedBound{"z_max_m", model.z_max_m}, "z_m");
   const double x = (z_m - z_exp_m) / model.sigma_hit_m;
-  const double gaussian = std::exp(-0.5 * x * x) / (model.sigma_hit_m * std::sqrt(2.0 * std::numbers::pi));
-  const double hit = gaussian / hit_mass_below(model, z_exp_m, model.z_max_m);
+  // σ_hit multiplies η rather than √(2π): for σ_hit near DBL_MAX the density stays ≈ 1/z_max.
+  const double hit = std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi) /
+                     (model.sigma_hit_m * hit_mass_below(model, z_exp_m, model.z_max_m));
   const double lambda = model.lambda_short_per_m;
   const double unexpected = z_m <= z_exp_m ? lambda * std::exp(-lambda * z_m) / short_normaliser(model, z_exp_m) : 0.0;
   return model.w_hit * hit + model.w_short * unexpected + model.w_rand / model.z_max_m;
@@ -66,8 +75,9 @@ double beam_model_cdf(const BeamModel& model, double z_exp_m, double z_m) {
   require_in_range(z_m, 0.0, NamedBound{"z_max_m", model.z_max_m}, "z_m");
   if (z_m == model.z_max_m) return 1.0;
   const double hit = hit_mass_below(model, z_exp_m, z_m) / hit_mass_below(model, z_exp_m, model.z_max_m);
+  // Every short reading lies below z_exp; the quotient would be 0/0 where λ·z_exp underflows.
   const double unexpected =
-      -std::expm1(-model.lambda_short_per_m * std::min(z_m, z_exp_m)) / short_normaliser(model, z_exp_m);
+      z_m >= z_exp_m ? 1.0 : -std::expm1(-model.lambda_short_per_m * z_m) / short_normaliser(model, z_exp_m);
   return model.w_hit * hit + model.w_short * unexpected + model.w_rand * z_m / model.z_max_m;
 }
 

@@ -50,6 +50,16 @@ TEST_CASE("the foot of the perpendicular by hand", "[EQ-3.3][analytic]") {
   CHECK(test::rejected_argument([] { projection_onto_line(Vec3::Zero(), Vec3::Zero(), Vec3::Ones()); }) == "n");
 }
 
+TEST_CASE("the foot of the perpendicular where n·n or n·(u − m0) leaves the doubles, by hand", "[EQ-3.3][bad-input]") {
+  // n = (1e308, 0, 0): n·n overflows (the answer was 'a non-finite E'); the line is the x axis.
+  CHECK(projection_onto_line(Vec3::Zero(), Vec3(1e308, 0, 0), Vec3(3, 4, 5)) == Vec3(3, 0, 0));
+  // n = (1e-200, 1e-200, 0): n·n underflows to 0 (n was rejected as the zero vector); the line is the
+  // diagonal x = y, and (3, 1, 7) has its foot at (2, 2, 0), up to the rounding of 1/√2 (a few ulps).
+  CHECK((projection_onto_line(Vec3::Zero(), Vec3(1e-200, 1e-200, 0), Vec3(3, 1, 7)) - Vec3(2, 2, 0)).norm() < 1e-14);
+  // n·n = 1e300 is a double, n·(u − m0) = 1e350 is not (E was infinite): u lies on the line.
+  CHECK(projection_onto_line(Vec3::Zero(), Vec3(1e150, 0, 0), Vec3(1e200, 0, 0)) == Vec3(1e200, 0, 0));
+}
+
 TEST_CASE("the projection lies on the line, orthogonally, idempotently, whatever n's length", "[EQ-3.3][property]") {
   rc::prop("random lines and points", [] {
     const Vec3 m0 = *vec3_in(-10, 10), n = *vec3_in(-1, 1), u = *vec3_in(-10, 10);

@@ -148,6 +148,18 @@ TEST_CASE("Bayes update by hand", "[EQ-2.60][EQ-2.61][analytic]") {
   CHECK(bayes_update_probability(0.3, 0.6, 0.6) == Approx(0.3).epsilon(1e-14));
 }
 
+TEST_CASE("the Bayes update gives a probability where its odds leave the doubles", "[EQ-2.60][bad-input]") {
+  // Prior 5e-324: odds (7/3)/5e-324 ≈ 4.7e323 exceed DBL_MAX, so p = 1 − 1/(1 + odds) rounds to 1
+  // (it was 'a non-finite p').
+  CHECK(bayes_update_probability(0.5, 0.7, 5e-324) == 1.0);
+  // Odds 1e-200 · 1e-200 / 1e-300 = 1e-100 (the factors 1/(1 − p) differ from 1 by 1e-200), so p = 1e-100;
+  // the product 1e-400 underflows to 0 in the odds form (it was 0). The log-odds sum, about −230, carries
+  // an absolute error of a few 1e-13 from three logarithms of magnitude up to 691: hence 1e-12 relative.
+  CHECK(bayes_update_probability(1e-200, 1e-200, 1e-300) == Approx(1e-100).epsilon(1e-12));
+  // A subnormal previous probability with a neutral measurement and prior stays itself.
+  CHECK(bayes_update_probability(5e-324, 0.5, 0.5) == 5e-324);
+}
+
 TEST_CASE("the odds and log-odds forms of the Bayes update agree, and the update is order-free", "[EQ-2.60][EQ-2.61][property]") {
   rc::prop("l(update_p(a, b, c)) = update_l(l(a), l(b), l(c)); updating with b then d equals d then b", [] {
     const double a = *uniform(0.01, 0.99), b = *uniform(0.01, 0.99), c = *uniform(0.01, 0.99), d = *uniform(0.01, 0.99);

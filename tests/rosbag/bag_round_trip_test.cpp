@@ -359,6 +359,19 @@ TEST_CASE("a bag whose index points between its chunk's messages is refused befo
   CHECK_NOTHROW(rosbag_io::check_bag_structure(dir.path / "good.bag"));
 }
 
+TEST_CASE("a bag whose connection data holds a field longer than that data is refused before rosbag parses it", "[rosbag][analytic]") {
+  // The fuzzer's input (fixtures/fuzz/bag/): the first field of the connection record at byte 31734
+  // claims 0x03000000-odd bytes of its 2269 bytes of data; rosbag_storage parses a connection's data as
+  // a header without checking a field's length and read past its buffer (ASan: heap-buffer-overflow in
+  // ros::Header::parse).
+  const fs::path found = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "fuzz" / "bag" / "regression-connection-field";
+  CHECK_THAT(failure_of([&] { rosbag_io::check_bag_structure(found); }),
+             Catch::Contains("at byte 31734: a header field runs past its header"));
+  const TempDir dir("connection");
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(found, dir.path / "d", {}); }), Catch::Contains("at byte 31734"));
+  CHECK_FALSE(fs::exists(dir.path / "d"));
+}
+
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
   const TempDir dir("list");
   ForeignBag().write(dir.path / "f.bag");

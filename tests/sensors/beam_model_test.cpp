@@ -73,6 +73,23 @@ TEST_CASE("beam model rejects inconsistent parameters by name", "[ALG-beam-model
   CHECK(rejected_argument([] { beam_model_cdf({-1, 0.1, 1, 1, 0, 0, 0}, 10, 5); }) == "z_max_m");
 }
 
+TEST_CASE("beam model with a Gaussian flatter than the range, or an expected range of 5e-324, by hand", "[ALG-beam-model][bad-input]") {
+  // σ_hit = 1e308 over z_max = 30: the Gaussian is uniform to within (30/σ)², so its part of the density
+  // is 1/30 and of the cdf z/30. λ = 0.1, z_exp = 12: the short part is λe^(−λz)/(1 − e^(−λ·z_exp)) and
+  // (1 − e^(−λz))/(1 − e^(−λ·z_exp)) below z_exp. Both the cdf and the density were 0/0 (η cancelled to 0).
+  const BeamModel flat{30.0, 1e308, 0.1, 0.7, 0.1, 0.1, 0.1};
+  const double short_mass = 1 - std::exp(-1.2);
+  CHECK(beam_model_cdf(flat, 12.0, 10.0) ==
+        Approx(0.7 * 10 / 30 + 0.1 * (1 - std::exp(-1.0)) / short_mass + 0.1 * 10 / 30).epsilon(1e-13));
+  CHECK(beam_model_density(flat, 12.0, 10.0) ==
+        Approx(0.7 / 30 + 0.1 * 0.1 * std::exp(-1.0) / short_mass + 0.1 / 30).epsilon(1e-13));
+  // z_exp = 5e-324 with λ = 0.1: λ·z_exp underflows, but every short reading lies below z_exp, so at
+  // z = 3 the short part of the cdf is 1 (it was 0/0); the Gaussian (σ 0.2) holds all but 1e-50 of its
+  // mass inside [0, 3]: cdf = 0.7 + 0.1 + 0.1·3/30.
+  const BeamModel sharp{30.0, 0.2, 0.1, 0.7, 0.1, 0.1, 0.1};
+  CHECK(beam_model_cdf(sharp, 5e-324, 3.0) == Approx(0.81).epsilon(1e-14));
+}
+
 TEST_CASE("beam model density integrates to one with the point mass", "[ALG-beam-model][property]") {
   rc::prop("∫_0^zmax p(z) dz + w_max = 1 and CDF(z_exp) = ∫_0^z_exp p(z) dz, within 1e-6 (Simpson)", [] {
     const BeamModel m = *any_beam_model();

@@ -14,6 +14,7 @@ Run from the repository root:  /usr/bin/python3 tools/vectors/calibration_3_1.py
 Needs Debian's python3-numpy and python3-scipy. Deterministic: fixed seed.
 """
 import decimal
+import fractions
 
 import numpy as np
 import scipy
@@ -66,6 +67,15 @@ for m0, n, u in [((0, 0, 0), (2, 0, 0), (3, 4, 5)), ((1, 1, 0), (1, 1, 0), (3, 1
     E = m0 + n * (n @ (u - m0)) / (n @ n)
     vectors.emit("EQ-3.3", {"m0": m0.tolist(), "n": n.tolist(), "u": u.tolist()}, {"E": E.tolist()}, CLOSE)
 vectors.emit("EQ-3.3", {"m0": [0, 0, 0], "n": [0, 0, 0], "u": [1, 1, 1]}, error="n")
+# Where n·n or n·(u − m0) leaves the doubles: the same foot in exact rational arithmetic on the inputs'
+# binary values (Fraction is exact for a double).
+for m0, n, u in [((0, 0, 0), (1e308, 0, 0), (3, 4, 5)), ((0, 0, 0), (1e-200, 1e-200, 0), (3, 1, 7)),
+                 ((0, 0, 0), (1e150, 0, 0), (1e200, 0, 0))]:
+    m0_, n_, u_ = ([fractions.Fraction(c) for c in v] for v in (m0, n, u))
+    lam = sum(a * (b - c) for a, b, c in zip(n_, u_, m0_)) / sum(a * a for a in n_)
+    vectors.emit("EQ-3.3", {"m0": list(m0), "n": list(n), "u": list(u)},
+                 {"E": [float(c + a * lam) for c, a in zip(m0_, n_)]},
+                 {"abs": 1e-14, "rel": 1e-15, "why": "a unit vector of a rounded 1/sqrt(2) in place of n"})
 
 # ALG-regression-line: the first right singular vector of the centred points, pointing first → last.
 for count in (3, 10, 40):

@@ -3,7 +3,7 @@
 
 Computed independently of fovx: numpy for the grid index and centre, OctoMap's key formula written
 out, a Python voxel traversal (Amanatides & Woo) in numpy float32 — the arithmetic OctoMap uses —
-math.log/exp for log-odds and the Bayes update, Python integers for the node count; the counts of
+math.log/exp for log-odds and the Bayes update (exact fractions where its odds leave the doubles), Python integers for the node count; the counts of
 §3.2.5 (1,227,133,513 and 78,536,544,841) are the printed values.
 
 Run from the repository root:  /usr/bin/python3 tools/vectors/map_2_5.py > fixtures/vectors/2.5-occupancy.jsonl
@@ -11,6 +11,7 @@ Needs Debian's python3-numpy. Deterministic: fixed seed.
 """
 import math
 import sys
+from fractions import Fraction
 
 import numpy as np
 
@@ -169,6 +170,14 @@ for a, b, c in [(0.8, 0.8, 0.5), (0.3, 0.6, 0.6), (0.12, 0.97, 0.4), (0.55, 0.2,
     emit("EQ-2.61", {"l_previous": logit(a), "l_measurement": logit(b), "l_prior": logit(c)},
          {"l": logit(a) + logit(b) - logit(c)}, CLOSE)
 emit("EQ-2.60", {"p_previous": 1.0, "p_measurement": 0.5, "p_prior": 0.5}, error="p_previous")
+# Where the odds leave the doubles (an overflowing quotient, an underflowing product), in exact rational
+# arithmetic on the inputs' binary values: p = ab(1 − c) / (ab(1 − c) + (1 − a)(1 − b)c), rounded once.
+for a, b, c in [(0.5, 0.7, 5e-324), (1e-200, 1e-200, 1e-300), (5e-324, 0.5, 0.5)]:
+    a_, b_, c_ = Fraction(a), Fraction(b), Fraction(c)
+    hits = a_ * b_ * (1 - c_)
+    emit("EQ-2.60", {"p_previous": a, "p_measurement": b, "p_prior": c},
+         {"p": float(hits / (hits + (1 - a_) * (1 - b_) * c_))},
+         {"abs": 0, "rel": 1e-12, "why": "log-odds of magnitude up to 691 summed where the odds product underflows"})
 
 # EQ-2.62 / EQ-2.63: parent aggregation.
 for children in [[3, 1, 0, 0, 0, 0, 0, -2], [2, 0, 0, 0, 0, 0, 0, -6], list(rng.uniform(-4, 4, 8))]:

@@ -118,6 +118,19 @@ for model, z_exp, z in [(models[0], 12.0, 12.01), (models[0], 12.0, 3.0), (model
                                  model["w_rand"] * z / zmax)
     emit("ALG-beam-model", beam_inputs(model, z_exp, z),
          {"density_per_m": float(density), "cdf": float(cdf), "max_range_probability": model["w_max"]}, SCIPY)
+# Where scipy.stats answers NaN, the limits written out: σ_hit = 1e308 over z_max = 30 makes the truncated
+# Gaussian uniform to within (z_max/σ_hit)², and the truncated exponential on [0, z_exp] holds all of its
+# mass below z_exp however small λ·z_exp is.
+flat = dict(models[0], sigma_hit_m=1e308, lambda_short_per_m=0.1, w_hit=0.7, w_short=0.1, w_max=0.1, w_rand=0.1)
+short_mass = -math.expm1(-0.1 * 12.0)
+emit("ALG-beam-model", beam_inputs(flat, 12.0, 10.0),
+     {"density_per_m": 0.7 / 30 + 0.1 * 0.1 * math.exp(-1.0) / short_mass + 0.1 / 30,
+      "cdf": 0.7 * 10 / 30 + 0.1 * -math.expm1(-1.0) / short_mass + 0.1 * 10 / 30, "max_range_probability": 0.1},
+     {"abs": 0, "rel": 1e-12, "why": "the uniform and exponential limits, a few exactly rounded operations each"})
+sharp = dict(flat, sigma_hit_m=0.2)
+hit = stats.truncnorm(0.0, 30.0 / 0.2, loc=5e-324, scale=0.2)
+emit("ALG-beam-model", beam_inputs(sharp, 5e-324, 3.0), {"cdf": 0.7 * float(hit.cdf(3.0)) + 0.1 + 0.1 * 3.0 / 30},
+     {"abs": 0, "rel": 1e-12, "why": "scipy.stats for the Gaussian; the short part is 1 above z_exp"})
 emit("ALG-beam-model", beam_inputs(dict(models[0], w_rand=0.5), 12.0, 1.0), error="w_hit",
      note="the weights must sum to 1")
 emit("ALG-beam-model", beam_inputs(dict(models[0], sigma_hit_m=0.0), 12.0, 1.0), error="sigma_hit_m")
