@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
+#include <system_error>
 
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
@@ -209,6 +210,17 @@ void verify_image(const CameraFrame& frame, const Camera& camera, RowCells& cell
   }
 }
 
+// Why the image cannot be read, or "" when it is a regular file. The name comes from frames.csv: one the
+// file system cannot look up (too long, a symlink loop) is a problem of its row, not an exception.
+std::string image_file_problem(const fs::path& image) {
+  std::error_code lookup;
+  const fs::file_status status = fs::status(image, lookup);
+  if (status.type() == fs::file_type::not_found) return image.string() + " does not exist";
+  if (lookup) return image.string() + " cannot be looked up: " + lookup.message();
+  if (!fs::is_regular_file(status)) return image.string() + " is not a regular file";
+  return "";
+}
+
 std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, const ReadOptions& options,
                                      DatasetReport& report) {
   TextTableReader table(dir / files::frames);
@@ -228,7 +240,7 @@ std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, 
     }
     if (cells.ok()) {
       f.image = dir / "camera" / name;
-      if (!fs::is_regular_file(f.image)) cells.problem("image", f.image.string() + " does not exist");
+      if (const std::string problem = image_file_problem(f.image); !problem.empty()) cells.problem("image", problem);
       else if (options.verify_images) {
         verify_image(f, camera, cells);
         ++report.images_checked;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <system_error>
 
 #include "core/file_error.hpp"
 #include "core/located_json.hpp"
@@ -312,7 +313,10 @@ Scenario variant_from(const fs::path& file, const JsonField& root) {
   root.require_only_keys({"scenario", "description", "variant_of", "scans"});
   const int scans = root["scans"].integer_in(1, 1000000);
   const fs::path base_file = file.parent_path() / (root["variant_of"].text() + ".json");
-  if (!fs::exists(base_file)) root["variant_of"].fail("names no scenario file: " + base_file.string());
+  std::error_code lookup;
+  const bool found = fs::exists(base_file, lookup);
+  if (lookup) root["variant_of"].fail("names a file that cannot be looked up (" + lookup.message() + "): " + base_file.string());
+  if (!found) root["variant_of"].fail("names no scenario file: " + base_file.string());
   if (read_located_json(base_file).root.contains("variant_of")) root["variant_of"].fail("must name a full scenario, not a variant");
   Scenario s = load_scenario(base_file);
   s.name = root["scenario"].text();

@@ -194,6 +194,24 @@ TEST_CASE("damaged files are reported with file and line, the other rows are sti
     replace_in(dir / "camera/frames.csv", "../outside.png", "..");
     CHECK(mentions(problems_of(dir), "field 'image': '..' must be a file name inside camera/"));
   }
+  SECTION("an image name the file system cannot look up, and one naming a directory") {
+    const WrittenDataset written(d, "lookup");
+    const fs::path& dir = written.dir;
+    const fs::path frames = dir / "camera/frames.csv";
+    // A name longer than NAME_MAX escaped the reader as std::filesystem::filesystem_error (a fuzz finding of
+    // dataset_frames); `dataset check` then printed the bare exception, without file or line.
+    const std::string too_long(300, 'x');
+    replace_in(frames, frame_image_name(0), too_long);
+    CHECK(mentions(problems_of(dir), "camera/frames.csv:3: field 'image': " + (dir / "camera" / too_long).string() +
+                                         " cannot be looked up: File name too long"));
+    replace_in(frames, too_long, "loop.png");
+    fs::create_symlink("loop.png", dir / "camera/loop.png");
+    CHECK(mentions(problems_of(dir), "camera/frames.csv:3: field 'image': " + (dir / "camera/loop.png").string() +
+                                         " cannot be looked up: Too many levels of symbolic links"));
+    replace_in(frames, "loop.png", "folder.png");
+    fs::create_directory(dir / "camera/folder.png");
+    CHECK(mentions(problems_of(dir), (dir / "camera/folder.png").string() + " is not a regular file"));
+  }
   SECTION("not a directory") { CHECK(mentions(problems_of("/nonexistent/fovx"), "is not a directory")); }
 }
 

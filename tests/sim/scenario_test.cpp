@@ -89,6 +89,19 @@ TEST_CASE("the shortened variants keep their base and cut it", "[sim][analytic]"
   CHECK(views.trajectory.stations.size() == 4);
 }
 
+TEST_CASE("a variant naming a base the file system cannot look up is rejected under variant_of", "[sim][analytic]") {
+  // A name longer than NAME_MAX escaped load_scenario as std::filesystem::filesystem_error, not a FileError.
+  const fs::path file = fs::temp_directory_path() / "fovx_scenario_variant_test.json";
+  std::ofstream(file) << "{\"scenario\": \"v\", \"description\": \"d\", \"variant_of\": \"" << std::string(300, 'x')
+                      << "\", \"scans\": 1}";
+  const std::string message = load_error(file);
+  INFO(message);
+  CHECK(message.rfind(file.string() + ":1:", 0) == 0);
+  CHECK(message.find("field 'variant_of': names a file that cannot be looked up (File name too long)") !=
+        std::string::npos);
+  fs::remove(file);
+}
+
 TEST_CASE("calib-target: the true mounting is off the nominal by centimetres and degrees", "[sim][analytic]") {
   const Scenario s = prepared_scenario(load_scenario(kScenarios / "calib-target.json"), {});
   CHECK(s.trajectory.stations.size() == 30);

@@ -172,12 +172,14 @@ for a, b, c in [(0.8, 0.8, 0.5), (0.3, 0.6, 0.6), (0.12, 0.97, 0.4), (0.55, 0.2,
 emit("EQ-2.60", {"p_previous": 1.0, "p_measurement": 0.5, "p_prior": 0.5}, error="p_previous")
 # Where the odds leave the doubles (an overflowing quotient, an underflowing product), in exact rational
 # arithmetic on the inputs' binary values: p = ab(1 − c) / (ab(1 − c) + (1 − a)(1 − b)c), rounded once.
+ODDS_OUTSIDE_DOUBLES = {"abs": 0, "rel": 1e-12,
+                        "why": "where the odds leave the doubles: a quotient above DBL_MAX gives 1, a product "
+                               "below DBL_MIN is taken as a sum of log-odds of magnitude up to 745"}
 for a, b, c in [(0.5, 0.7, 5e-324), (1e-200, 1e-200, 1e-300), (5e-324, 0.5, 0.5)]:
     a_, b_, c_ = Fraction(a), Fraction(b), Fraction(c)
     hits = a_ * b_ * (1 - c_)
     emit("EQ-2.60", {"p_previous": a, "p_measurement": b, "p_prior": c},
-         {"p": float(hits / (hits + (1 - a_) * (1 - b_) * c_))},
-         {"abs": 0, "rel": 1e-12, "why": "log-odds of magnitude up to 691 summed where the odds product underflows"})
+         {"p": float(hits / (hits + (1 - a_) * (1 - b_) * c_))}, ODDS_OUTSIDE_DOUBLES)
 
 # EQ-2.62 / EQ-2.63: parent aggregation.
 for children in [[3, 1, 0, 0, 0, 0, 0, -2], [2, 0, 0, 0, 0, 0, 0, -6], list(rng.uniform(-4, 4, 8))]:
