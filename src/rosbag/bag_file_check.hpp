@@ -12,7 +12,7 @@
 namespace fovx::rosbag_io {
 
 /// The largest uncompressed chunk accepted (rosbag records 768 KiB chunks; one message of a 4K colour
-/// image is 25 MiB).
+/// image is 25 MiB), and so the largest array of a message read (ros_messages.hpp).
 inline constexpr std::uint64_t kMaxChunkBytes = 256ull << 20;
 
 /// Throws FileError naming file and the byte offset of the first record that breaks the format.

@@ -104,11 +104,22 @@ void require_topic(const std::map<std::string, std::string>& types, const std::s
   if (it->second != type) error.fail("topic " + topic + " holds " + it->second + ", not " + type + " (" + option + ")");
 }
 
+// Message number k of its topic, deserialised.
+template <typename Message>
+typename Message::ConstPtr instantiated(const rosbag::MessageInstance& m, std::size_t k, const BagError& error) {
+  typename Message::ConstPtr message;
+  try {
+    message = m.instantiate<Message>();
+  } catch (const MessageArrayTooLarge& e) {
+    error.fail(m.getTopic(), k, e.what());
+  }
+  if (!message) error.fail(m.getTopic(), k, std::string("cannot be read as ") + ros::message_traits::datatype<Message>());
+  return message;
+}
+
 template <typename Message>
 void collect(const rosbag::MessageInstance& m, Stream<Message>& stream, const BagError& error) {
-  typename Message::ConstPtr message = m.instantiate<Message>();
-  if (!message) error.fail(m.getTopic(), stream.size(), "cannot be read as " + m.getDataType());
-  stream.push_back(Received<Message>{m.getTime(), message});
+  stream.push_back(Received<Message>{m.getTime(), instantiated<Message>(m, stream.size(), error)});
 }
 
 template <typename Message>
@@ -124,9 +135,7 @@ BagContent read_content(const rosbag::Bag& bag, const BagTopics& t, const BagErr
   for (const rosbag::MessageInstance& m : view) {
     const std::string& topic = m.getTopic();
     if (topic == t.dataset && !content.dataset_text) {
-      const auto text = m.instantiate<msg::String>();
-      if (!text) error.fail(topic, 0, "cannot be read as std_msgs/String");
-      content.dataset_text = msg::text_of(text->data);
+      content.dataset_text = msg::text_of(instantiated<msg::String>(m, 0, error)->data);
     }
     if (topic == t.scan) collect(m, content.scans, error);
     if (topic == t.image) collect(m, content.images, error);

@@ -7,7 +7,10 @@
 
 #include <console_bridge/console.h>
 #include <memory>
+#include <ros/exception.h>
 #include <string>
+
+#include "rosbag/bag_file_check.hpp"
 
 namespace fovx::rosbag_io {
 
@@ -15,6 +18,16 @@ namespace fovx::rosbag_io {
 /// wrong once, in its own message, so the library's own lines are switched off.
 inline void silence_rosbag_console() { console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE); }
 
+/// An array of a message that would hold more bytes than any chunk (kMaxChunkBytes): the message is damaged.
+struct MessageArrayTooLarge : ros::Exception {
+  using ros::Exception::Exception;
+};
+
+/// ROS's deserialiser sizes an array by its length field before it checks that the message holds the
+/// bytes, so four bytes claiming 2^32 elements made it allocate gigabytes (fuzz target bag,
+/// fixtures/fuzz/bag/regression-oom-array-length). A message lies in one chunk, which the structure
+/// check bounds, and every array of the messages fovx reads holds elements as large as their bytes on
+/// the wire: an allocation beyond kMaxChunkBytes is refused before it is made.
 template <typename T>
 struct RebindingAllocator : std::allocator<T> {
   using std::allocator<T>::allocator;
@@ -22,6 +35,13 @@ struct RebindingAllocator : std::allocator<T> {
   struct rebind {
     using other = RebindingAllocator<U>;
   };
+  T* allocate(std::size_t n) {
+    if (n > kMaxChunkBytes / sizeof(T)) {
+      throw MessageArrayTooLarge("claims an array of " + std::to_string(n) + " × " + std::to_string(sizeof(T)) +
+                                 " bytes, more than a chunk may hold (" + std::to_string(kMaxChunkBytes) + " bytes)");
+    }
+    return std::allocator<T>::allocate(n);
+  }
 };
 
 }  // namespace fovx::rosbag_io

@@ -372,6 +372,40 @@ TEST_CASE("a bag whose connection data holds a field longer than that data is re
   CHECK_FALSE(fs::exists(dir.path / "d"));
 }
 
+TEST_CASE("a message whose array claims more bytes than a chunk may hold is refused before ROS allocates it", "[rosbag][analytic]") {
+  const TempDir dir("arrays");
+  ForeignBag().write(dir.path / "good.bag");
+  const std::string good = bytes_of(dir.path / "good.bag");
+  // An array on the wire is its element count (uint32, little-endian) and then its elements.
+  const auto import_with_count = [&](const std::string& count_then_elements, std::uint32_t count) {
+    const std::size_t at = good.find(count_then_elements);
+    REQUIRE(at != std::string::npos);
+    REQUIRE(good.find(count_then_elements, at + 1) == std::string::npos);
+    std::string copy = good;
+    for (std::size_t i = 0; i < 4; ++i) copy[at + i] = static_cast<char>((count >> (8 * i)) & 0xffu);
+    std::ofstream(dir.path / "spoiled.bag", std::ios::binary) << copy;
+    return failure_of([&] { rosbag_io::import_bag(dir.path / "spoiled.bag", dir.path / "d", {}); });
+  };
+  const std::uint32_t limit = static_cast<std::uint32_t>(rosbag_io::kMaxChunkBytes);
+  // The image's step (6) and then its data: 6 bytes, red then blue.
+  const std::string image_data("\x06\0\0\0\x06\0\0\0\xff\0\0\0\0\xff", 14);
+  CHECK_THAT(import_with_count(image_data.substr(4), limit + 1),
+             Catch::Contains("spoiled.bag") && Catch::Contains("/camera/image_raw message 0: claims an array of 268435457 × 1 bytes, more than a chunk may "
+                                 "hold (268435456 bytes)"));
+  // At the limit the array is allocated, and the message is too short for it.
+  const std::string at_limit = import_with_count(image_data.substr(4), limit);
+  CHECK_THAT(at_limit, Catch::Contains("is not a readable ROS1 bag (rosbag:") && !Catch::Contains("claims an array"));
+  // The scan's ranges are floats: the limit counts bytes, not elements.
+  const float first_ranges[2] = {1.5f, 0.0f};
+  const std::string ranges = std::string("\x05\0\0\0", 4) + std::string(reinterpret_cast<const char*>(first_ranges), 8);
+  CHECK_THAT(import_with_count(ranges, limit / 4 + 1), Catch::Contains("/scan message 0: claims an array of 67108865 × 4 bytes"));
+  CHECK_FALSE(fs::exists(dir.path / "d"));
+  // The fuzzer's input (fixtures/fuzz/bag/): an image whose data claims 4294964480 bytes.
+  const fs::path found = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "fuzz" / "bag" / "regression-oom-array-length";
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(found, dir.path / "d", {}); }),
+             Catch::Contains("message") && Catch::Contains("claims an array of 4294964480 × 1 bytes"));
+}
+
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
   const TempDir dir("list");
   ForeignBag().write(dir.path / "f.bag");
