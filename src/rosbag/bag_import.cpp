@@ -186,7 +186,7 @@ std::int64_t earliest_whole_second(const BagContent& c) {
 double scan_period_of(const Stream<msg::LaserScan>& scans) {
   const double scan_time_s = scans.front().message->scan_time;
   if (std::isfinite(scan_time_s) && scan_time_s > 0.0) return scan_time_s;
-  return scans.size() > 1 ? (scans[1].message->header.stamp - scans[0].message->header.stamp).toSec() : 0.0;
+  return scans.size() > 1 ? seconds_between(scans[1].message->header.stamp, scans[0].message->header.stamp) : 0.0;
 }
 
 // A LaserScan's angle α is our φ = −α (spec/conventions.md); a negative increment (a scanner mounted
@@ -319,7 +319,7 @@ const Message* latest_before(const Stream<Message>& stream, const ros::Time& t, 
                                       [](const ros::Time& v, const auto& r) { return v < r.message->header.stamp; });
   if (after == stream.begin()) return nullptr;
   const Message& m = *std::prev(after)->message;
-  return (t - m.header.stamp).toSec() <= window_s ? &m : nullptr;
+  return seconds_between(t, m.header.stamp) <= window_s ? &m : nullptr;
 }
 
 Vec3 vec3_of(const msg::Vector3& v) { return Vec3(v.x, v.y, v.z); }

@@ -29,4 +29,10 @@ double dataset_time_of(const ros::Time& stamp, std::int64_t epoch_s) {
   return static_cast<double>(ns) / 1e9;
 }
 
+double seconds_between(const ros::Time& later, const ros::Time& earlier) {
+  const std::int64_t ns = (static_cast<std::int64_t>(later.sec) - static_cast<std::int64_t>(earlier.sec)) * 1'000'000'000 +
+                          (static_cast<std::int64_t>(later.nsec) - static_cast<std::int64_t>(earlier.nsec));
+  return static_cast<double>(ns) / 1e9;
+}
+
 }  // namespace fovx::rosbag_io

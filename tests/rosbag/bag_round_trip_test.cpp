@@ -16,6 +16,7 @@
 #include "rosbag/bag_export.hpp"
 #include "rosbag/bag_file_check.hpp"
 #include "rosbag/bag_import.hpp"
+#include "rosbag/bag_time.hpp"
 #include "rosbag/ros_messages.hpp"
 #include "sim/simulation.hpp"
 
@@ -180,6 +181,9 @@ struct ForeignBag {
   msg::Image image;
   msg::CameraInfo info;
   std::string image_topic = "/camera/image_raw";
+  std::vector<double> scan_times_s{100.0};
+  std::vector<double> fix_times_s{100.0, 100.1, 100.2};
+  double fix_without_solution_s = 100.2;
 
   ForeignBag() {
     scan.header = header_at(100.0, "laser");
@@ -207,7 +211,11 @@ struct ForeignBag {
 
   void write(const fs::path& file) const {
     rosbag::Bag bag(file.string(), rosbag::bagmode::Write);
-    bag.write("/scan", scan.header.stamp, scan);
+    for (const double t : scan_times_s) {
+      msg::LaserScan s = scan;
+      s.header.stamp = ros::Time(t);
+      bag.write("/scan", s.header.stamp, s);
+    }
     bag.write(image_topic, image.header.stamp, image);
     bag.write("/camera/camera_info", info.header.stamp, info);
     for (const double t : {99.995, 100.0, 100.05, 100.095}) {
@@ -225,10 +233,10 @@ struct ForeignBag {
       v.twist.linear.z = 3.0;  // up
       bag.write("/vel", ros::Time(t + 0.03), v);
     }
-    for (const double t : {100.0, 100.1, 100.2}) {
+    for (const double t : fix_times_s) {
       msg::NavSatFix fix;
       fix.header = header_at(t, "gps");
-      fix.status.status = t < 100.15 ? msg::NavSatStatus::STATUS_FIX : msg::NavSatStatus::STATUS_NO_FIX;
+      fix.status.status = t == fix_without_solution_s ? msg::NavSatStatus::STATUS_NO_FIX : msg::NavSatStatus::STATUS_FIX;
       fix.latitude = 52.3;
       fix.longitude = 10.5;
       fix.altitude = 80.0 + t - 100.0;
@@ -404,6 +412,38 @@ TEST_CASE("a message whose array claims more bytes than a chunk may hold is refu
   const fs::path found = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "fuzz" / "bag" / "regression-oom-array-length";
   CHECK_THAT(failure_of([&] { rosbag_io::import_bag(found, dir.path / "d", {}); }),
              Catch::Contains("message") && Catch::Contains("claims an array of 4294964480 × 1 bytes"));
+}
+
+TEST_CASE("stamps more than 2^31 s apart are compared by their difference, where ROS's Time - Time throws", "[rosbag][analytic]") {
+  // By hand: (2^32 - 1) s - 1 s, both ways; 101 s - 100.999999999 s.
+  CHECK(rosbag_io::seconds_between(ros::Time(4294967295u, 0), ros::Time(1, 0)) == 4294967294.0);
+  CHECK(rosbag_io::seconds_between(ros::Time(1, 0), ros::Time(4294967295u, 0)) == -4294967294.0);
+  CHECK(rosbag_io::seconds_between(ros::Time(101, 0), ros::Time(100, 999999999)) == 1e-9);
+  CHECK_THROWS_AS(ros::Time(4294967295u, 0) - ros::Time(1, 0), std::runtime_error);
+
+  const TempDir dir("far_stamps");
+  SECTION("a fix 4·10^9 s after the latest Imu and TwistStamped is outside the pairing window: skipped and counted") {
+    ForeignBag late_fix;
+    late_fix.fix_times_s.push_back(4.0e9);
+    late_fix.write(dir.path / "late_fix.bag");
+    const auto summary = rosbag_io::import_bag(dir.path / "late_fix.bag", dir.path / "d", {});
+    CHECK(summary.fixes_unpaired == 1);
+    CHECK(summary.fixes_without_solution == 1);
+    CHECK(summary.navigation == 2);
+  }
+  SECTION("a driver that leaves scan_time 0 takes the period from a second scan 4·10^9 s after the first") {
+    ForeignBag late_scan;
+    late_scan.scan.scan_time = 0.0f;
+    late_scan.scan_times_s.push_back(4.0e9);
+    late_scan.write(dir.path / "late_scan.bag");
+    rosbag_io::import_bag(dir.path / "late_scan.bag", dir.path / "d", {});
+    // 4·10^9 s − 100 s, which a double holds exactly.
+    CHECK(read_checked(dir.path / "d").manifest.laser.scan_period_s == 3999999900.0);
+  }
+  SECTION("the fuzzer's input (fixtures/fuzz/bag/), a fix 2^31 s or more after its Imu, gives at most a FileError") {
+    const fs::path found = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "fuzz" / "bag" / "regression-duration-range";
+    CHECK_NOTHROW(failure_of([&] { rosbag_io::import_bag(found, dir.path / "d", {}); }));
+  }
 }
 
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
