@@ -1,7 +1,9 @@
 // Conformance evaluators for the cooperative fusion (spec/4.3-preprocessing.md, spec/4.4-cooperative-fusion.md).
 // Input and output names are the spec's; each evaluator is a thin adapter over the fusion functions.
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "conformance/registry.hpp"
 #include "conformance/shared_inputs.hpp"
@@ -67,6 +69,9 @@ json column_search_eval(Inputs& in) {
   return json{{"U", boundary_json(r.U)}, {"D", boundary_json(r.D)}, {"seeds_on_edges", r.seeds_on_edges}};
 }
 
+// The answer holds up to one seed per column: a single number could ask for billions of them.
+constexpr int kMaxSeedColumns = 65536;
+
 json pseudo_measurements_eval(Inputs& in) {
   std::vector<TailPoint> tail;
   for (Inputs& point : in.objects("tail")) {
@@ -75,6 +80,10 @@ json pseudo_measurements_eval(Inputs& in) {
   }
   const SpotProjection spot{in.number("divergence_full_angle_rad"), in.number("focal_length_px"), in.integer("width_px"),
                             in.integer("height_px")};
+  if (spot.width_px > kMaxSeedColumns) {
+    throw InvalidArgument("width_px", "is " + std::to_string(spot.width_px) + "; the conformance evaluates at most " +
+                                          std::to_string(kMaxSeedColumns) + " columns");
+  }
   json seeds = json::array();
   for (const Seed& s : column_seeds(tail, spot)) seeds.push_back(json{s.pixel.u, s.pixel.v, s.range_m, s.real});
   return json{{"seeds", seeds}};
@@ -280,6 +289,21 @@ json laser_trapezoid_eval(Inputs& in) {
               {"lower_rows_px", json{leg_row_px(t->lower, t->u_min, "lower.direction"), leg_row_px(t->lower, t->u_max, "lower.direction")}}};
 }
 
+// A tiny step asks for up to 40 001² directions, each tested against every polygon whose pixel box holds it
+// and each a point of the answer: hours of work and gigabytes. A grid of 499² directions with one polygon,
+// or 69² with a hundred, is what this bound still allows.
+constexpr double kMaxGridWork = 5e5;
+
+void require_small_grid(const Camera& camera, double step_rad, std::size_t polygons) {
+  const double side = 2.0 * grid_index_bound(camera, step_rad) + 1.0;
+  if (side * side * (1.0 + static_cast<double>(polygons)) > kMaxGridWork) {
+    const std::string grid = number_text(side) + " × " + number_text(side) + " directions for " + std::to_string(polygons) +
+                             (polygons == 1 ? " polygon" : " polygons");
+    throw InvalidArgument("parameters.step_rad, polygons",
+                          "make a grid of " + grid + "; the conformance evaluates at most 5·10^5 = side² × (1 + polygons)");
+  }
+}
+
 json approximated_points_eval(Inputs& in) {
   Camera camera = camera_from(in);
   require_valid_camera(camera, "camera");
@@ -295,6 +319,7 @@ json approximated_points_eval(Inputs& in) {
     polygons.push_back(polygon);
   }
   const SamplingParameters parameters{in.number("step_rad"), PolygonParameters{in.number("grazing_angle_rad"), in.number("max_range_m")}};
+  require_small_grid(camera, parameters.step_rad, polygons.size());
   const auto T_o_from_c = Transform<frame::o, frame::c>::from_matrix(in.mat4("T_o_from_c"), "T_o_from_c");
   const ApproximatedPoints a = approximated_points(polygons, camera, T_o_from_c, parameters);
   json indices = json::array(), ranges = json::array(), points_o = json::array();

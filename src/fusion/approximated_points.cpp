@@ -51,15 +51,25 @@ bool inside_image(const Camera& camera, const Vec2& q) {
   return q.x() >= -0.5 && q.x() < camera.width_px - 0.5 && q.y() >= -0.5 && q.y() < camera.height_px - 0.5;
 }
 
-// The largest index i with |i·Δ| below the half-angle that reaches past the image's farthest border;
-// bounded, so that a tiny step neither overflows the int nor asks for billions of rays.
-int index_bound(double extent_px, double focal_px, double step_rad) {
-  const double bound = std::ceil(std::atan(extent_px / focal_px) / step_rad) + 1.0;
-  if (!(bound <= 20000.0)) throw InvalidArgument("parameters.step_rad", "is too fine: more than 40 001 rays along a side of the grid");
-  return static_cast<int>(bound);
+// Δ_s as given, or the camera's angular resolution 1/f_x for 0.
+double grid_step_rad(const Camera& camera, double step_rad) {
+  require_finite(step_rad, "parameters.step_rad");
+  if (step_rad < 0.0) throw InvalidArgument("parameters.step_rad", "must be > 0 (or 0 for 1/f_x)");
+  return step_rad == 0.0 ? 1.0 / camera.fx_px : step_rad;
 }
 
 }  // namespace
+
+int grid_index_bound(const Camera& camera, double step_rad) {
+  require_valid_camera(camera, "camera");
+  const double step = grid_step_rad(camera, step_rad);
+  const double extent_px = std::max({camera.cx_px + 0.5, camera.width_px - camera.cx_px, camera.cy_px + 0.5,
+                                     camera.height_px - camera.cy_px}) + std::abs(camera.skew_px);
+  // Bounded, so that a tiny step neither overflows the int nor asks for billions of rays.
+  const double bound = std::ceil(std::atan(extent_px / std::min(camera.fx_px, camera.fy_px)) / step) + 1.0;
+  if (!(bound <= 20000.0)) throw InvalidArgument("parameters.step_rad", "is too fine: more than 40 001 rays along a side of the grid");
+  return static_cast<int>(bound);
+}
 
 Vec3 grid_direction_c(double theta_rad, double phi_rad) {
   return Vec3(std::sin(theta_rad) * std::cos(phi_rad), std::sin(phi_rad), std::cos(theta_rad) * std::cos(phi_rad));
@@ -74,13 +84,9 @@ ApproximatedPoints approximated_points(const std::vector<SurfacePolygon>& polygo
     require_valid_plane(polygons[k].plane, polygon + ".plane");
     for (const PolygonCorner& corner : polygons[k].corners) require_finite(corner.q_ideal_px, polygon + ".corners.q_ideal_px");
   }
-  require_finite(parameters.step_rad, "parameters.step_rad");
-  if (parameters.step_rad < 0.0) throw InvalidArgument("parameters.step_rad", "must be > 0 (or 0 for 1/f_x)");
-  const double step = parameters.step_rad == 0.0 ? 1.0 / camera.fx_px : parameters.step_rad;
+  const int i_bound = grid_index_bound(camera, parameters.step_rad);
+  const double step = grid_step_rad(camera, parameters.step_rad);
   const Mat3 K = camera.camera_matrix();
-  const double extent_px = std::max({camera.cx_px + 0.5, camera.width_px - camera.cx_px, camera.cy_px + 0.5,
-                                     camera.height_px - camera.cy_px}) + std::abs(camera.skew_px);
-  const int i_bound = index_bound(extent_px, std::min(camera.fx_px, camera.fy_px), step);
   const std::vector<PixelBox> boxes = pixel_boxes(polygons);
   ApproximatedPoints out;
   for (int j = -i_bound; j <= i_bound; ++j) {

@@ -32,6 +32,13 @@ struct ApproximatedPoints {
 /// spec: ALG-approximated-points
 Vec3 grid_direction_c(double theta_rad, double phi_rad);
 
+/// The largest |i| and |j| of the grid whose directions can reach into the image, ⌈atan(e/f)/Δ_s⌉ + 1: e is
+/// the farthest image border from the principal point (plus |skew|), f the smaller focal length, Δ_s = 0
+/// the default 1/f_x. More than 20 000 (40 001 directions a side) is an InvalidArgument naming
+/// parameters.step_rad, as are a negative or non-finite step.
+/// spec: ALG-approximated-points
+int grid_index_bound(const Camera& camera, double step_rad);
+
 /// Every direction of the grid θ_i = i·Δ_s, φ_j = j·Δ_s whose ideal projection K·d lies inside the
 /// full-resolution image, met with the polygons that hold it (ALG-polygon-backprojection); the nearest
 /// meeting is p̃ unless it is grazing or beyond Z_max,F (counted). camera is the full-resolution camera;

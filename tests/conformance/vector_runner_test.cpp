@@ -1,6 +1,9 @@
 // The conformance runner itself: it must pass good vectors, and report bad ones with file and line.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "conformance/registry.hpp"
 #include "conformance/vector_runner.hpp"
@@ -88,4 +91,48 @@ TEST_CASE("an answer that overflows is refused naming every input, never written
     CHECK(std::string(e.what()).find("beam_diameter_m") != std::string::npos);
   }
   CHECK(evaluate("EQ-2.15", {{"divergence_full_angle_rad", 0.02}, {"range_m", 30.0}})["beam_diameter_m"].is_number());
+}
+
+TEST_CASE("ALG-pseudo-measurements evaluates at most 65536 columns and names width_px beyond", "[conformance][bad-input]") {
+  // Fuzz finding of eval: width_px = 332606220 with a spot of 2.5e10 m covering every column ran for 39 s
+  // and took more than 4 GB; the answer holds one seed per column the spots cover.
+  const auto inputs = [](int width_px) {
+    const nlohmann::json far_spot = {{"q_px", {100.5, 7.0}}, {"range_m", 2.5e10}, {"z_c_m", 3.0}};
+    return nlohmann::json{{"tail", {far_spot}}, {"divergence_full_angle_rad", 1.0}, {"focal_length_px", 290.0},
+                          {"width_px", width_px}, {"height_px", 240}};
+  };
+  CHECK(evaluate("ALG-pseudo-measurements", inputs(65536))["seeds"].size() == 65536);
+  try {
+    evaluate("ALG-pseudo-measurements", inputs(65537));
+    FAIL("no exception");
+  } catch (const fovx::InvalidArgument& e) {
+    CHECK(e.argument() == "width_px");
+    CHECK(std::string(e.what()).find("65537") != std::string::npos);
+  }
+}
+
+TEST_CASE("ALG-approximated-points evaluates a grid of at most 5e5 = side^2 x (1 + polygons) and names step and polygons beyond",
+          "[conformance][bad-input]") {
+  // A 64 × 48 camera at f = 100 px: the grid's bound is ⌈atan(0.325)/Δ_s⌉ + 1 a side (ALG-approximated-points).
+  const auto inputs = [](double grid_steps, int polygons) {
+    const nlohmann::json wall = {{"plane_centroid_m", {0.0, 0.0, 10.0}}, {"plane_normal", {0.0, 0.0, -1.0}},
+                                 {"corners_ideal_px", {10.0, 10.0, 20.0, 10.0, 20.0, 20.0, 10.0, 20.0}}};
+    return nlohmann::json{{"width_px", 64}, {"height_px", 48}, {"fx_px", 100.0}, {"fy_px", 100.0}, {"cx_px", 31.5},
+                          {"cy_px", 23.5}, {"polygons", std::vector<nlohmann::json>(static_cast<std::size_t>(polygons), wall)},
+                          {"step_rad", std::atan(0.325) / grid_steps}, {"grazing_angle_rad", 0.03}, {"max_range_m", 30.0},
+                          {"T_o_from_c", {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}}}};
+  };
+  const auto rejection = [](const nlohmann::json& in) -> std::string {
+    try {
+      evaluate("ALG-approximated-points", in);
+    } catch (const fovx::InvalidArgument& e) {
+      return e.argument();
+    }
+    return "accepted";
+  };
+  // No polygon: 707² = 499 849 directions pass, 709² = 502 681 do not; one polygon: 499², not 501².
+  CHECK(rejection(inputs(351.5, 0)) == "accepted");
+  CHECK(rejection(inputs(352.5, 0)) == "parameters.step_rad, polygons");
+  CHECK(rejection(inputs(247.5, 1)) == "accepted");
+  CHECK(rejection(inputs(248.5, 1)) == "parameters.step_rad, polygons");
 }

@@ -68,6 +68,47 @@ TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand"
   CHECK_THROWS_WITH(approximated_points({}, camera, T_o_from_c, parameters), Catch::Contains("too fine"));
 }
 
+TEST_CASE("the grid reaches one step past the farthest image border, and 40 001 directions a side is the limit",
+          "[ALG-approximated-points][analytic]") {
+  // 64 × 48 at f = 100 px, c = (31.5, 23.5): the farthest border is 32.5 px to the right, atan(0.325) =
+  // 0.3142 rad, so Δ_s = 0.01 gives ⌈31.42⌉ + 1 = 33, and Δ_s = 0 means 1/f_x = 0.01.
+  const Camera camera = test::pinhole_camera(64, 48, 100.0);
+  CHECK(grid_index_bound(camera, 0.01) == 33);
+  CHECK(grid_index_bound(camera, 0.0) == 33);
+  Camera wide = camera;
+  wide.fy_px = 50.0;  // the smaller focal length decides: atan(0.65) = 0.5764 rad
+  CHECK(grid_index_bound(wide, 0.01) == 59);
+  const double angle_rad = std::atan(0.325);
+  CHECK(grid_index_bound(camera, angle_rad / 19998.5) == 20000);
+  CHECK(test::rejected_argument([&] { grid_index_bound(camera, angle_rad / 19999.5); }) == "parameters.step_rad");
+  CHECK(test::rejected_argument([&] { grid_index_bound(camera, -0.01); }) == "parameters.step_rad");
+  CHECK(test::rejected_argument([&] { grid_index_bound(camera, NAN); }) == "parameters.step_rad");
+}
+
+TEST_CASE("no direction at the grid's bound projects into the image, so the grid misses none",
+          "[ALG-approximated-points][property]") {
+  rc::prop("cameras without skew, principal points anywhere in the image, steps of 20 to 200 directions", [] {
+    Camera camera = test::pinhole_camera(*rc::gen::inRange(1, 700), *rc::gen::inRange(1, 500), *test::uniform(20, 2000));
+    camera.fy_px = camera.fx_px * *test::uniform(0.5, 2.0);
+    camera.cx_px = *test::uniform(-0.5, camera.width_px - 0.5);
+    camera.cy_px = *test::uniform(-0.5, camera.height_px - 0.5);
+    const double step_rad = *test::uniform(0.005, 0.05);
+    const int bound = grid_index_bound(camera, step_rad);
+    const Mat3 K = camera.camera_matrix();
+    const auto projects_inside = [&](int i, int j) {
+      const Vec3 d = grid_direction_c(i * step_rad, j * step_rad);
+      if (!(d.z() > 0.0)) return false;
+      const Vec3 q = K * d;
+      const double u = q.x() / q.z(), v = q.y() / q.z();
+      return u >= -0.5 && u < camera.width_px - 0.5 && v >= -0.5 && v < camera.height_px - 0.5;
+    };
+    for (int k = -bound; k <= bound; ++k) {
+      RC_ASSERT_FALSE(projects_inside(bound, k) || projects_inside(-bound, k));
+      RC_ASSERT_FALSE(projects_inside(k, bound) || projects_inside(k, -bound));
+    }
+  });
+}
+
 TEST_CASE("every approximated point lies on its polygon's plane, inside its quadrilateral, and no polygon is nearer", "[ALG-approximated-points][property]") {
   rc::prop("random walls in front of a small camera", [] {
     const Camera camera = test::pinhole_camera(64, 48, 100.0);

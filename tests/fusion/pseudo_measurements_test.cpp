@@ -1,6 +1,8 @@
 // spec: ALG-pseudo-measurements, ERR-4.13
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
+#include <tuple>
 #include <rapidcheck/catch.h>
 
 #include "fusion/pseudo_measurements.hpp"
@@ -76,6 +78,54 @@ TEST_CASE("one seed per column, the nearest, and neighbouring beams leave no col
         const bool covers = std::abs(s.pixel.u - p.q_px.x()) <= rho || std::floor(p.q_px.x() + 0.5) == s.pixel.u;
         if (covers) RC_ASSERT(s.range_m <= p.range_m);
       }
+    }
+  });
+}
+
+namespace {
+
+// The per-column definition of §4.4.2 and ERR-4.13, column by column: every spot that covers the column
+// (its own pixel, or |u − q_u| ≤ ρ in its row) offers its range; the nearest wins, then the upper row, then
+// the real measurement.
+std::vector<Seed> seeds_by_definition(const std::vector<TailPoint>& tail, const SpotProjection& spot) {
+  std::vector<Seed> seeds;
+  for (int u = 0; u < spot.width_px; ++u) {
+    std::optional<Seed> best;
+    for (const TailPoint& p : tail) {
+      const auto pixel = edge_pixel(p.q_px, spot.width_px, spot.height_px);
+      if (!pixel) continue;
+      const double rho = spot.focal_length_px * beam_diameter_far_field_m(spot.divergence_full_angle_rad, p.range_m) / (2.0 * p.z_c_m);
+      const bool real = pixel->u == u;
+      if (!real && !(std::abs(u - p.q_px.x()) <= rho)) continue;
+      const Seed offer{Pixel{u, pixel->v}, p.range_m, real};
+      const auto key = [](const Seed& s) { return std::make_tuple(s.range_m, s.pixel.v, !s.real); };
+      if (!best || key(offer) < key(*best)) best = offer;
+    }
+    if (best) seeds.push_back(*best);
+  }
+  return seeds;
+}
+
+}  // namespace
+
+TEST_CASE("each column keeps the nearest of all spots that reach it, ties included, however wide the spots",
+          "[ALG-pseudo-measurements][ERR-4.13][property]") {
+  rc::prop("spots from a pixel wide to wider than the image, ranges and rows that tie", [] {
+    const SpotProjection spot{*rc::gen::element(0.0044, 0.05, 1.0), 290.0, *rc::gen::inRange(1, 80), *rc::gen::inRange(1, 6)};
+    const std::vector<double> ranges{*uniform(1, 30), *uniform(1, 30), 1e9};
+    std::vector<TailPoint> tail;
+    const int count = *rc::gen::inRange(0, 25);
+    for (int k = 0; k < count; ++k) {
+      const double r = *rc::gen::elementOf(ranges);
+      const Vec2 q(*uniform(-2, spot.width_px + 2), *rc::gen::element(0.2, 1.4, 2.0) * spot.height_px / 2.0);
+      tail.push_back(TailPoint{q, r, r * *rc::gen::element(1.0, 0.1, 1e-3)});
+    }
+    const std::vector<Seed> got = column_seeds(tail, spot), expected = seeds_by_definition(tail, spot);
+    RC_ASSERT(got.size() == expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      RC_ASSERT(got[i].pixel == expected[i].pixel);
+      RC_ASSERT(got[i].range_m == expected[i].range_m);
+      RC_ASSERT(got[i].real == expected[i].real);
     }
   });
 }

@@ -116,6 +116,15 @@ far = [([3.5, 2.0], 2.5e10, 3.0), ([1.0, 4.0], 12.0, 11.0)]
 emit("ALG-pseudo-measurements", {"tail": [{"q_px": q, "range_m": r, "z_c_m": z} for q, r, z in far],
                                  "divergence_full_angle_rad": 0.0044, "focal_length_px": 290.0, "width_px": 8, "height_px": 6},
      {"seeds": column_seeds(far, 0.0044, 290.0, 8, 6)}, {"abs": 0, "why": "pixels, flags and ranges copied from the input"})
+# Two spots wider than the image at one range: the upper row takes the shared columns, a real measurement
+# of that range and row keeps its own column, and a nearer narrow spot keeps its pixel.
+wide = [([2.2, 3.0], 9.0, 0.01), ([6.0, 1.0], 9.0, 0.01), ([9.0, 1.0], 9.0, 9.0), ([4.0, 4.0], 5.0, 5.0)]
+emit("ALG-pseudo-measurements", {"tail": [{"q_px": q, "range_m": r, "z_c_m": z} for q, r, z in wide],
+                                 "divergence_full_angle_rad": 0.0044, "focal_length_px": 290.0, "width_px": 12, "height_px": 6},
+     {"seeds": column_seeds(wide, 0.0044, 290.0, 12, 6)}, {"abs": 0, "why": "pixels, flags and ranges copied from the input"})
+emit("ALG-pseudo-measurements", {"tail": [{"q_px": [3.5, 2.0], "range_m": 2.5e10, "z_c_m": 3.0}],
+                                 "divergence_full_angle_rad": 1.0, "focal_length_px": 290.0, "width_px": 65537, "height_px": 6},
+     error="width_px", note="found by the fuzzer: 332606220 columns, each seeded by one far spot, took 39 s and 4 GB")
 
 
 # EQ-4.3: the boundary pixels split into straight runs; lines by numpy's SVD of the centred pixels.
