@@ -87,7 +87,7 @@ TEST_CASE("the grid reaches one step past the farthest image border, and 40 001 
 
 TEST_CASE("no direction at the grid's bound projects into the image, so the grid misses none",
           "[ALG-approximated-points][property]") {
-  rc::prop("cameras without skew, principal points anywhere in the image, steps of 20 to 200 directions", [] {
+  rc::prop("cameras without skew, principal points anywhere in the image, steps of 0.005 to 0.05 rad", [] {
     Camera camera = test::pinhole_camera(*rc::gen::inRange(1, 700), *rc::gen::inRange(1, 500), *test::uniform(20, 2000));
     camera.fy_px = camera.fx_px * *test::uniform(0.5, 2.0);
     camera.cx_px = *test::uniform(-0.5, camera.width_px - 0.5);
