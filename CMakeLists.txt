@@ -11,6 +11,9 @@ endif()
 option(FOVX_WERROR "Treat compiler warnings as errors" OFF)
 option(FOVX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FOVX_BUILD_TESTS "Build the test suite" ON)
+# The sanitizer build leaves the benchmarks out (tools/build asan): they measure, the suite tests, and
+# their nine programs were a tenth of that build's compile time.
+option(FOVX_BUILD_BENCH "Build the benchmark programs of tools/bench" ON)
 option(FOVX_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only) instead of the test suite" OFF)
 
 # Warnings and sanitizers apply to our own targets only, never to the Debian libraries.
@@ -59,7 +62,9 @@ if(FOVX_FUZZ)
 endif()
 
 include(cmake/install.cmake)
-add_subdirectory(tools/bench)
+if(FOVX_BUILD_BENCH)
+  add_subdirectory(tools/bench)
+endif()
 
 if(FOVX_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)

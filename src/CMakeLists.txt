@@ -14,6 +14,7 @@ add_library(fovx
   core/random.cpp
   core/file_error.cpp
   core/atomic_file.cpp
+  core/output_lock.cpp
   core/located_json.cpp
   core/text_table.cpp
   core/heap_policy.cpp

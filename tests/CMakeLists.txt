@@ -75,6 +75,7 @@ add_executable(fovx_tests
   core/located_json_test.cpp
   core/text_table_test.cpp
   dataset/dataset_test.cpp
+  dataset/dataset_directory_test.cpp
   dataset/dataset_receivers_test.cpp
   sim/extent_findings_test.cpp
   sim/scene_test.cpp
@@ -115,9 +116,6 @@ add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors
 add_test(NAME demo_runs COMMAND fovx_cli demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --scans 40)
 add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.sh $<TARGET_FILE:fovx_cli>
          ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
-add_test(NAME edge_hits_smoke COMMAND fovx_bench_edge_hits --out ${CMAKE_CURRENT_BINARY_DIR}/edge_hits)
-add_test(NAME calibration_study_smoke COMMAND fovx_bench_calibration --runs 3 --min-views 6 --max-views 7
-                                             --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_study)
 add_test(NAME calibrate_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_formats.sh $<TARGET_FILE:fovx_cli>
                                            ${CMAKE_CURRENT_BINARY_DIR}/calibrate_formats)
 add_test(NAME bag_round_trip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bag_round_trip.sh $<TARGET_FILE:fovx_cli>
@@ -132,20 +130,19 @@ set_tests_properties(vectors_regenerate PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME scale_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/scale_invariance.py
                                   $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
 # Every numeric input of every eval ID set to NaN, +Inf and -Inf, one at a time: each must be rejected under
-# its own name (tools/sweeps/nonfinite_inputs.py). 2826 runs of fovx: about 5 min in the release build,
-# several times that under the sanitizers, whose share of bad input the fuzz harnesses cover; so in the
-# release build only.
+# its own name (tools/sweeps/nonfinite_inputs.py). 2865 cases, one `fovx eval --jsonl --keep-going` batch
+# per ID (tools/sweeps/eval_batch.py): 15 s in the release build (5 min when every case was a process of its
+# own); in the release build only, since the fuzz harnesses cover bad input under the sanitizers.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME nonfinite_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/nonfinite_inputs.py
                                         $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
-  # The same inputs set to ±1e308, 5e-324 and -0 (tools/sweeps/extreme_inputs.py, 3768 runs, 8-10 min):
-  # each accepted with finite outputs or rejected naming the input. The two sweeps are the longest tests,
-  # so they start first.
+  # The same inputs set to ±1e308, 5e-324 and -0 (tools/sweeps/extreme_inputs.py, 3820 cases, 15 s; 8-10 min
+  # a process a case): each accepted with finite outputs or rejected naming the input. They start first.
   add_test(NAME extreme_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/extreme_inputs.py
                                       $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(extreme_sweep nonfinite_sweep PROPERTIES COST 10000)
   # Both ends of every interval the spec states for a scalar input, open or closed as stated, with the
-  # nearest numbers outside and inside (tools/sweeps/interval_ends.py, about 470 runs, 1 min).
+  # nearest numbers outside and inside (tools/sweeps/interval_ends.py, 492 cases, 10 s).
   add_test(NAME interval_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/interval_ends.py
                                        $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
 endif()
@@ -153,9 +150,14 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
   add_test(NAME map_streaming_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_streaming_memory.sh
                                              $<TARGET_FILE:fovx_cli> ${CMAKE_CURRENT_BINARY_DIR}/map_streaming_memory)
 endif()
-# Every benchmark answers --help (CLI11) with exit status 0 and does no work.
-foreach(bench IN ITEMS fovx_bench_edges fovx_bench_simulate fovx_bench_free_marking fovx_bench_scan_dat
-                       fovx_bench_calibration fovx_bench_edge_hits fovx_bench_fuse fovx_bench_sculpting
-                       fovx_bench_fused_map)
-  add_test(NAME ${bench}_help COMMAND ${bench} --help)
-endforeach()
+if(FOVX_BUILD_BENCH)
+  add_test(NAME edge_hits_smoke COMMAND fovx_bench_edge_hits --out ${CMAKE_CURRENT_BINARY_DIR}/edge_hits)
+  add_test(NAME calibration_study_smoke COMMAND fovx_bench_calibration --runs 3 --min-views 6 --max-views 7
+                                               --out ${CMAKE_CURRENT_BINARY_DIR}/calibration_study)
+  # Every benchmark answers --help (CLI11) with exit status 0 and does no work.
+  foreach(bench IN ITEMS fovx_bench_edges fovx_bench_simulate fovx_bench_free_marking fovx_bench_scan_dat
+                         fovx_bench_calibration fovx_bench_edge_hits fovx_bench_fuse fovx_bench_sculpting
+                         fovx_bench_fused_map)
+    add_test(NAME ${bench}_help COMMAND ${bench} --help)
+  endforeach()
+endif()

@@ -2,6 +2,7 @@
 // unusable image), 2 bad usage or bad input (with a one-line message on stderr).
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
@@ -21,6 +22,7 @@
 #include "conformance/vector_runner.hpp"
 #include "core/heap_policy.hpp"
 #include "core/invalid_argument.hpp"
+#include "rosbag/bag_time.hpp"
 
 namespace {
 
@@ -41,8 +43,18 @@ std::string evaluate_to(const std::string& id, const std::string& text, std::ost
   }
 }
 
-int run_eval(const std::string& id, bool list, bool jsonl) {
-  if (list) {
+// What fovx eval was asked: one ID, or the list; with jsonl one object a line, and with keep_going a
+// failing line does not end the batch (the sweeps of tools/sweeps/ evaluate thousands of cases in one run).
+struct EvalRequest {
+  std::string id;
+  bool list = false;
+  bool jsonl = false;
+  bool keep_going = false;
+};
+
+int run_eval(const EvalRequest& request) {
+  const std::string& id = request.id;
+  if (request.list) {
     for (const auto& e : fovx::conformance::all_evaluators()) std::cout << e.id << "\n";
     return 0;
   }
@@ -52,7 +64,7 @@ int run_eval(const std::string& id, bool list, bool jsonl) {
     std::cerr << "fovx eval " << id << ": " << e.what() << "\n";
     return 2;
   }
-  if (!jsonl) {
+  if (!request.jsonl) {
     const std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
     const std::string failure = evaluate_to(id, text, std::cout);
     if (failure.empty()) return 0;
@@ -60,15 +72,17 @@ int run_eval(const std::string& id, bool list, bool jsonl) {
     return 2;
   }
   std::string line;
+  bool failed = false;
   for (int number = 1; std::getline(std::cin, line); ++number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string failure = evaluate_to(id, line, std::cout);
     if (!failure.empty()) {
       std::cerr << "fovx eval " << id << ": stdin line " << number << ": " << failure << "\n";
-      return 2;
+      if (!request.keep_going) return 2;
+      failed = true;
     }
   }
-  return 0;
+  return failed ? 2 : 0;
 }
 
 int run_conform(const std::vector<std::string>& files, const std::string& only_id) {
@@ -122,10 +136,8 @@ void add_quiet(CLI::App& command, bool& quiet) {
   command.add_flag("-q,--quiet", quiet, "No progress on stderr (results and problems are still reported)");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  fovx::keep_freed_memory_for_reuse();
+// Parses the command line and runs the command it names; its exit status.
+int run_command(int argc, char** argv) {
   CLI::App app{"fovx: reference implementation of Krause (2016), camera-extended field of view of a laser scanner"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("fovx ") + FOVX_VERSION);
@@ -138,13 +150,15 @@ int main(int argc, char** argv) {
   auto* demo_short = demo->add_option("--scans", demo_scans, "Only the first K scans (a quick run)")->check(CLI::PositiveNumber);
   add_quiet(*demo, demo_request.quiet);
 
-  std::string eval_id;
-  bool eval_list = false;
-  bool eval_jsonl = false;
+  EvalRequest eval_request;
   auto* eval = app.add_subcommand("eval", "Evaluate one spec entry: JSON inputs on stdin, JSON outputs on stdout");
-  eval->add_option("id", eval_id, "Spec ID, e.g. EQ-2.4");
-  eval->add_flag("--list", eval_list, "List the spec IDs that can be evaluated");
-  eval->add_flag("--jsonl", eval_jsonl, "Batch: one JSON object of inputs per stdin line, one output line each");
+  eval->add_option("id", eval_request.id, "Spec ID, e.g. EQ-2.4");
+  eval->add_flag("--list", eval_request.list, "List the spec IDs that can be evaluated");
+  auto* eval_jsonl = eval->add_flag("--jsonl", eval_request.jsonl,
+                                    "Batch: one JSON object of inputs per stdin line, one output line each");
+  eval->add_flag("--keep-going", eval_request.keep_going,
+                 "With --jsonl: a failing line is reported and the batch goes on (exit status 2 at the end)")
+      ->needs(eval_jsonl);
 
   std::vector<std::string> vector_files;
   auto* conform = app.add_subcommand("conform", "Run conformance vector files (.jsonl) or directories of them");
@@ -276,7 +290,8 @@ int main(int argc, char** argv) {
   add_bag_topic_options(*import_bag, import_request.options.topics);
   std::int64_t import_epoch = 0;
   auto* import_epoch_option = import_bag->add_option("--epoch", import_epoch,
-      "ROS time (s) of the dataset's t = 0 (default: the one fovx export-bag recorded, else the earliest stamp's whole second)");
+      "ROS time (s) of the dataset's t = 0 (default: the one fovx export-bag recorded, else the earliest stamp's whole second)")
+      ->check(CLI::Range(std::int64_t{0}, fovx::rosbag_io::kLatestRosSecond));
   import_bag->add_option("--pairing-window", import_request.options.pairing_window_s,
                          "How much older (s) than a fix its Imu and TwistStamped may be")->capture_default_str()->check(CLI::NonNegativeNumber);
   add_quiet(*import_bag, import_request.quiet);
@@ -317,11 +332,11 @@ int main(int argc, char** argv) {
   try {
     if (*demo) return fovx::cli::run_demo(demo_request, std::cout, std::cerr);
     if (*eval) {
-      if (eval_id.empty() && !eval_list) {
+      if (eval_request.id.empty() && !eval_request.list) {
         std::cerr << "fovx eval: give a spec ID (or --list)\n";
         return 2;
       }
-      return run_eval(eval_id, eval_list, eval_jsonl);
+      return run_eval(eval_request);
     }
     if (*conform) return run_conform(vector_files, conform_id);
     if (*edges) return fovx::cli::run_edges(edges_request, std::cout, std::cerr);
@@ -362,4 +377,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 2;
+}
+
+}  // namespace
+
+// An answer on standard output counts only if it was written: on a full disk or a closed pipe the run
+// fails even where the command itself succeeded (conform, eval, trace, dataset check print their results
+// there and nothing else).
+int main(int argc, char** argv) {
+  fovx::keep_freed_memory_for_reuse();
+  const int status = run_command(argc, argv);
+  std::cout.flush();
+  if (std::cout.good() && std::fflush(stdout) == 0 && std::ferror(stdout) == 0) return status;
+  std::cerr << "fovx: writing to standard output failed (a full disk, or a closed pipe?)\n";
+  return status == 0 ? 2 : status;
 }

@@ -7,9 +7,19 @@
 
 namespace fovx {
 
+void require_replaceable_file(const std::filesystem::path& file) {
+  namespace fs = std::filesystem;
+  const fs::file_status status = fs::symlink_status(file);
+  if (!fs::exists(status) || fs::is_regular_file(status)) return;
+  if (fs::is_directory(status)) throw FileError(file, 0, "", "cannot be written: it is a directory");
+  throw FileError(file, 0, "", std::string("cannot be written: it is ") +
+                                   (fs::is_symlink(status) ? "a symbolic link" : "not a regular file (a device node, FIFO or socket)") +
+                                   ", which fovx does not replace; choose another output");
+}
+
 void write_file_atomically(const std::filesystem::path& file, const std::string& bytes) {
   namespace fs = std::filesystem;
-  if (fs::is_directory(file)) throw FileError(file, 0, "", "cannot be written: it is a directory");
+  require_replaceable_file(file);
   const fs::path directory = file.has_parent_path() ? file.parent_path() : fs::path(".");
   if (!fs::is_directory(directory)) throw FileError(file, 0, "", "cannot be written: its directory does not exist");
   fs::path partial = file;

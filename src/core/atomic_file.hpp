@@ -6,9 +6,15 @@
 
 namespace fovx {
 
+/// Before file is replaced by a rename: a FileError naming file when it exists and is not a regular file.
+/// A rename would put a regular file in the place of a directory, a symbolic link, a device node or a
+/// FIFO (as root, -o /dev/null would have replaced /dev/null); fovx replaces only files it could have made.
+void require_replaceable_file(const std::filesystem::path& file);
+
 /// The bytes into a temporary file beside file (file.partial), checked, then renamed over file. A
-/// missing directory, a directory in the way, a full disk or a failed rename is a FileError naming file;
-/// the old file is then unchanged and no temporary file is left.
+/// missing directory, a file in the way that is not a regular file (require_replaceable_file), a full
+/// disk or a failed rename is a FileError naming file; the old file is then unchanged and no temporary
+/// file is left.
 void write_file_atomically(const std::filesystem::path& file, const std::string& bytes);
 
 }  // namespace fovx

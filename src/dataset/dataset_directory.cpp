@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/file_error.hpp"
+#include "core/output_lock.hpp"
 #include "dataset/dataset.hpp"
 
 namespace fovx::dataset {
@@ -31,14 +32,68 @@ void check_replaceable(const fs::path& directory) {
   throw FileError(directory, 0, "", "is neither empty nor a fovx dataset (no manifest.json with \"format\": \"fovx-dataset\"); refusing to write into it");
 }
 
-// The new dataset is built beside the old one, in a directory marked as ours so that a run that was
-// killed can be cleaned up by the next; the old dataset stays whole until the new one is complete.
-fs::path staging_directory(const fs::path& directory) {
+// Beside directory, the hidden sibling ".NAME<suffix>": the lock, the staging and the old directory
+// during the swap, each made and removed by fovx only.
+fs::path sibling(const fs::path& directory, const char* suffix) {
   fs::path absolute = fs::absolute(directory).lexically_normal();
   if (!absolute.has_filename()) absolute = absolute.parent_path();  // "DIR/"
   std::string name(1, '.');
-  name.append(absolute.filename().string()).append(".fovx-partial");
-  const fs::path staging = absolute.parent_path() / name;
+  name.append(absolute.filename().string()).append(suffix);
+  return absolute.parent_path() / name;
+}
+
+bool is_dataset_part(const fs::path& entry) {
+  const std::string name = entry.filename().string();
+  return std::find(kDatasetParts.begin(), kDatasetParts.end(), name) != kDatasetParts.end();
+}
+
+// What else old held than a dataset's parts moves into directory, but what directory has already.
+void move_other_files(const fs::path& old, const fs::path& directory) {
+  std::vector<fs::path> kept;
+  for (const auto& entry : fs::directory_iterator(old)) {
+    if (!is_dataset_part(entry.path()) && !fs::exists(fs::symlink_status(directory / entry.path().filename()))) {
+      kept.push_back(entry.path());
+    }
+  }
+  for (const fs::path& p : kept) fs::rename(p, directory / p.filename());
+}
+
+// The old directory without its dataset's parts, whose other files have all moved: removed as the swap
+// removes it. A file of the user's that could not move (its name is taken) keeps it, and is named.
+void remove_replaced(const fs::path& old) {
+  for (const auto& entry : fs::directory_iterator(old)) {
+    if (!is_dataset_part(entry.path())) {
+      throw FileError(entry.path(), 0, "", "was moved aside while the dataset was replaced and its name is taken in the new "
+                                           "dataset; it is kept here: move it, then run again");
+    }
+  }
+  fs::remove_all(old);
+}
+
+// A run killed while it swapped the directories left the old directory aside (".NAME.fovx-replaced"),
+// with files of the user's in it: the swap is finished, never by deleting them (issue 38). Killed
+// between its two renames, the complete staged dataset (its marker already gone) takes the place, as
+// it would have; without one, the old directory returns.
+void finish_interrupted_swap(const fs::path& directory) {
+  const fs::path old = sibling(directory, ".fovx-replaced");
+  if (!fs::exists(old)) return;
+  if (!fs::exists(directory)) {
+    const fs::path staging = sibling(directory, ".fovx-partial");
+    const bool staged = fs::is_directory(staging) && !fs::exists(staging / kPartialMarker) && is_fovx_dataset(staging);
+    if (!staged) {
+      fs::rename(old, directory);
+      return;
+    }
+    fs::rename(staging, directory);
+  }
+  move_other_files(old, directory);
+  remove_replaced(old);
+}
+
+// The new dataset is built beside the old one, in a directory marked as ours so that a run that was
+// killed can be cleaned up by the next; the old dataset stays whole until the new one is complete.
+fs::path staging_directory(const fs::path& directory) {
+  const fs::path staging = sibling(directory, ".fovx-partial");
   if (fs::exists(staging)) {
     if (!fs::is_directory(staging) || !fs::exists(staging / kPartialMarker)) {
       throw FileError(staging, 0, "", "is in the way of the dataset being written and is not a partial fovx dataset; remove it");
@@ -58,8 +113,7 @@ void replace_with_staged(const fs::path& staging, const fs::path& directory) {
     fs::rename(staging, directory);
     return;
   }
-  const fs::path old = fs::path(staging).replace_extension(".fovx-replaced");
-  fs::remove_all(old);
+  const fs::path old = sibling(directory, ".fovx-replaced");
   fs::rename(directory, old);
   try {
     fs::rename(staging, directory);
@@ -67,19 +121,17 @@ void replace_with_staged(const fs::path& staging, const fs::path& directory) {
     fs::rename(old, directory);
     throw;
   }
-  std::vector<fs::path> kept;
-  for (const auto& entry : fs::directory_iterator(old)) {
-    const std::string name = entry.path().filename().string();
-    const bool part = std::find(kDatasetParts.begin(), kDatasetParts.end(), name) != kDatasetParts.end();
-    if (!part && !fs::exists(directory / name)) kept.push_back(entry.path());
-  }
-  for (const fs::path& p : kept) fs::rename(p, directory / p.filename());
-  fs::remove_all(old);
+  move_other_files(old, directory);
+  remove_replaced(old);
 }
 
 }  // namespace
 
 void write_dataset_directory(const fs::path& directory, const std::function<void(const fs::path& staging)>& write) {
+  const fs::path lock_file = sibling(directory, ".fovx-lock");
+  fs::create_directories(lock_file.parent_path());  // as -o a/b/c asks
+  const OutputLock lock(lock_file, directory);
+  finish_interrupted_swap(directory);
   check_replaceable(directory);
   const fs::path staging = staging_directory(directory);
   try {

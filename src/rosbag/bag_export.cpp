@@ -6,6 +6,7 @@
 #include <ros/exception.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include "core/atomic_file.hpp"
 #include "core/file_error.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "geometry/ros_frames.hpp"
@@ -165,7 +166,7 @@ ExportSummary export_bag(const dataset::Dataset& data, const fs::path& bag_file,
                          const BagProgress& progress) {
   const fs::path directory = bag_file.parent_path().empty() ? fs::path(".") : bag_file.parent_path();
   if (!fs::is_directory(directory)) throw FileError(bag_file, 0, "", "cannot be written: its directory does not exist");
-  if (fs::is_directory(bag_file)) throw FileError(bag_file, 0, "", "is a directory");
+  require_replaceable_file(bag_file);
   fs::path partial = bag_file;
   partial += ".partial";
   ExportSummary summary;

@@ -15,6 +15,7 @@
 
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/require.hpp"
 #include "core/text_table.hpp"
 #include "dataset/dataset_directory.hpp"
 #include "dataset/dataset_reader.hpp"
@@ -166,6 +167,7 @@ DatasetMessage dataset_message_of(const std::string& text, const std::string& to
     error.fail(topic, 0, std::string("is not a ") + kBagFormat + " message (format, epoch_s, manifest)");
   }
   if (j.value("format_version", 0) != kBagFormatVersion) error.fail(topic, 0, "has an unsupported format_version");
+  if (!is_ros_epoch(j["epoch_s"].get<std::int64_t>())) error.fail(topic, 0, "has an epoch_s outside ROS's time range");
   return DatasetMessage{dataset::manifest_from_json_text(j["manifest"].dump(), topic), j["epoch_s"].get<std::int64_t>()};
 }
 
@@ -422,6 +424,10 @@ std::vector<TopicListing> bag_topics(const fs::path& bag_file) {
 
 ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, const ImportOptions& options,
                          const BagProgress& progress) {
+  require_non_negative(options.pairing_window_s, "pairing_window_s");
+  if (options.epoch_s && !is_ros_epoch(*options.epoch_s)) {
+    throw InvalidArgument("epoch_s", "must lie in ROS's time range, 0 to 4294967295 s");
+  }
   rosbag::Bag bag;
   open_bag(bag, bag_file);
   const BagError error(bag_file);

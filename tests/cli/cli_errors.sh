@@ -49,6 +49,42 @@ if [ "$batch" != $'{"spot_area_m2":3.141592653589793}\n{"spot_area_m2":0.0}' ]; 
   echo "FAIL: eval --jsonl printed: $batch"; failures=$((failures + 1))
 fi
 
+cases=$((cases + 1))
+batch=$(printf '{"beam_diameter_m": -1}\n{"beam_diameter_m": 2}\n{"beam_width_m": 2}\n\n{"beam_diameter_m": 0}\n' |
+        "$fovx" eval --jsonl --keep-going EQ-2.21 2>"$tmp/keep_going.err")
+status=$?
+reports=$(cat "$tmp/keep_going.err")
+if [ $status -ne 2 ] || [ "$batch" != $'{"spot_area_m2":3.141592653589793}\n{"spot_area_m2":0.0}' ] ||
+   [[ "$reports" != *"stdin line 1: rejected: argument 'beam_diameter_m'"*"stdin line 3: missing input 'beam_diameter_m'"* ]]; then
+  echo "FAIL: eval --jsonl --keep-going (status $status) printed: $batch / $reports"; failures=$((failures + 1))
+fi
+cases=$((cases + 1))
+reports=$(echo '{"beam_diameter_m": 1}' | "$fovx" eval --keep-going EQ-2.21 2>&1 >/dev/null)
+status=$?
+if [ $status -ne 2 ] || [[ "$reports" != *"--keep-going requires --jsonl"* ]]; then
+  echo "FAIL: eval --keep-going without --jsonl (status $status): $reports"; failures=$((failures + 1))
+fi
+
+# A result on standard output that could not be written is a failed run (issue 38): /dev/full refuses
+# every write with ENOSPC.
+root="$data/../.."
+full_disk() {  # full_disk DESCRIPTION STDIN ARGS...
+  local description="$1" input="$2"
+  shift 2
+  cases=$((cases + 1))
+  local report status
+  report=$(printf '%s' "$input" | "$fovx" "$@" 2>&1 >/dev/full)
+  status=$?
+  if [ "$status" -eq 0 ] || [[ "$report" != *"writing to standard output failed"* ]]; then
+    echo "FAIL: $description to a full disk: exit $status, $report"; failures=$((failures + 1))
+  fi
+}
+full_disk "eval --list" "" eval --list
+full_disk "eval" '{"beam_diameter_m": 1}' eval EQ-2.21
+full_disk "conform" "" conform "$root/fixtures/vectors/2.3-sensors.jsonl"
+full_disk "trace" "" trace --root "$root"
+full_disk "--version" "" --version
+
 expect_failure "edges: unreadable image" "cannot read an image from" "" edges "$data/no_such_image.png" -o "$tmp/x.png"
 expect_failure "edges: half a manual threshold pair" "give both --low and --high" "" edges "$data/step_and_disc_64x48.png" -o "$tmp/x.png" --low 5
 cases=$((cases + 1))

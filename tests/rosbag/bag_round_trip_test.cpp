@@ -7,9 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <rosbag/bag.h>
+#include <rosbag/view.h>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 
 #include "core/file_error.hpp"
 #include "dataset/dataset_reader.hpp"
@@ -19,30 +20,15 @@
 #include "rosbag/bag_time.hpp"
 #include "rosbag/ros_messages.hpp"
 #include "sim/simulation.hpp"
+#include "support/temp_files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace fovx;
 namespace msg = fovx::rosbag_io::msg;
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("fovx_bag_test_" + name)) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
-
-std::string bytes_of(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::bytes_of;
+using test::TempDir;
 
 dataset::Dataset read_checked(const fs::path& dir) {
   dataset::DatasetReport report;
@@ -79,7 +65,7 @@ std::string failure_of(const std::function<void()>& f) {
 }  // namespace
 
 TEST_CASE("a dataset exported to a bag and imported again equals it to the precision of the ROS messages", "[rosbag][analytic]") {
-  const TempDir dir("round_trip");
+  const TempDir dir("fovx_bag_test_round_trip");
   const dataset::Dataset original = short_meadow(dir.path / "original");
   REQUIRE(original.scans.size() == 12);
   REQUIRE_FALSE(original.frames.empty());
@@ -148,7 +134,7 @@ TEST_CASE("a dataset exported to a bag and imported again equals it to the preci
 }
 
 TEST_CASE("a second round trip through a bag changes no byte of the dataset", "[rosbag][analytic]") {
-  const TempDir dir("second_trip");
+  const TempDir dir("fovx_bag_test_second_trip");
   const dataset::Dataset original = short_meadow(dir.path / "original");
   rosbag_io::export_bag(original, dir.path / "a.bag", {});
   rosbag_io::import_bag(dir.path / "a.bag", dir.path / "first", {});
@@ -248,7 +234,7 @@ struct ForeignBag {
 }  // namespace
 
 TEST_CASE("a bag from a ROS system is read with ROS's frames, times and range semantics", "[rosbag][analytic]") {
-  const TempDir dir("foreign");
+  const TempDir dir("fovx_bag_test_foreign");
   ForeignBag().write(dir.path / "f.bag");
   const auto summary = rosbag_io::import_bag(dir.path / "f.bag", dir.path / "d", {});
   const dataset::Dataset data = read_checked(dir.path / "d");
@@ -296,7 +282,7 @@ TEST_CASE("a bag from a ROS system is read with ROS's frames, times and range se
 }
 
 TEST_CASE("what a bag cannot give is named with the bag, the topic and the message", "[rosbag][analytic]") {
-  const TempDir dir("errors");
+  const TempDir dir("fovx_bag_test_errors");
   const fs::path good = dir.path / "good.bag";
   ForeignBag().write(good);
 
@@ -336,7 +322,7 @@ TEST_CASE("what a bag cannot give is named with the bag, the topic and the messa
 }
 
 TEST_CASE("a bag whose lengths point past its records is refused before rosbag allocates them", "[rosbag][analytic]") {
-  const TempDir dir("structure");
+  const TempDir dir("fovx_bag_test_structure");
   ForeignBag().write(dir.path / "good.bag");
   CHECK_NOTHROW(rosbag_io::check_bag_structure(dir.path / "good.bag"));
   const std::string good = bytes_of(dir.path / "good.bag");
@@ -362,7 +348,7 @@ TEST_CASE("a bag whose index points between its chunk's messages is refused befo
   const fs::path found = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "fuzz" / "bag" / "regression-index-offset";
   CHECK_THAT(failure_of([&] { rosbag_io::check_bag_structure(found); }),
              Catch::Contains("at byte 31070: an index entry points at no message of its chunk"));
-  const TempDir dir("index");
+  const TempDir dir("fovx_bag_test_index");
   ForeignBag().write(dir.path / "good.bag");
   CHECK_NOTHROW(rosbag_io::check_bag_structure(dir.path / "good.bag"));
 }
@@ -375,13 +361,13 @@ TEST_CASE("a bag whose connection data holds a field longer than that data is re
   const fs::path found = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "fuzz" / "bag" / "regression-connection-field";
   CHECK_THAT(failure_of([&] { rosbag_io::check_bag_structure(found); }),
              Catch::Contains("at byte 31734: a header field runs past its header"));
-  const TempDir dir("connection");
+  const TempDir dir("fovx_bag_test_connection");
   CHECK_THAT(failure_of([&] { rosbag_io::import_bag(found, dir.path / "d", {}); }), Catch::Contains("at byte 31734"));
   CHECK_FALSE(fs::exists(dir.path / "d"));
 }
 
 TEST_CASE("a message whose array claims more bytes than a chunk may hold is refused before ROS allocates it", "[rosbag][analytic]") {
-  const TempDir dir("arrays");
+  const TempDir dir("fovx_bag_test_arrays");
   ForeignBag().write(dir.path / "good.bag");
   const std::string good = bytes_of(dir.path / "good.bag");
   // An array on the wire is its element count (uint32, little-endian) and then its elements.
@@ -421,7 +407,7 @@ TEST_CASE("stamps more than 2^31 s apart are compared by their difference, where
   CHECK(rosbag_io::seconds_between(ros::Time(101, 0), ros::Time(100, 999999999)) == 1e-9);
   CHECK_THROWS_AS(ros::Time(4294967295u, 0) - ros::Time(1, 0), std::runtime_error);
 
-  const TempDir dir("far_stamps");
+  const TempDir dir("fovx_bag_test_far_stamps");
   SECTION("a fix 4·10^9 s after the latest Imu and TwistStamped is outside the pairing window: skipped and counted") {
     ForeignBag late_fix;
     late_fix.fix_times_s.push_back(4.0e9);
@@ -446,8 +432,52 @@ TEST_CASE("stamps more than 2^31 s apart are compared by their difference, where
   }
 }
 
+// The bag in as out, but the dataset topic's epoch_s set to epoch_s.
+void with_dataset_epoch(const fs::path& in, const fs::path& out, std::int64_t epoch_s) {
+  rosbag::Bag source(in.string(), rosbag::bagmode::Read);
+  rosbag::Bag target(out.string(), rosbag::bagmode::Write);
+  for (const rosbag::MessageInstance& m : rosbag::View(source)) {
+    if (m.getTopic() != rosbag_io::BagTopics{}.dataset) {
+      target.write(m.getTopic(), m.getTime(), m);
+      continue;
+    }
+    msg::String text = *m.instantiate<msg::String>();
+    nlohmann::json j = nlohmann::json::parse(msg::text_of(text.data));
+    j["epoch_s"] = epoch_s;
+    text.data = j.dump().c_str();
+    target.write(m.getTopic(), m.getTime(), text);
+  }
+}
+
+TEST_CASE("an epoch outside ROS's time range is refused, where a stamp's nanoseconds from it would overflow", "[rosbag][analytic]") {
+  // ROS time is 0 … 2^32 − 1 s; (1 s − 9.3·10^9 s) in nanoseconds passes 2^63 and wrapped to a wrong time before.
+  CHECK_THROWS_WITH(rosbag_io::dataset_time_of(ros::Time(1, 0), -9'300'000'000), Catch::Contains("argument 'epoch_s'"));
+  CHECK_THROWS_WITH(rosbag_io::dataset_time_of(ros::Time(1, 0), 9'300'000'000), Catch::Contains("argument 'epoch_s'"));
+  CHECK_THROWS_WITH(rosbag_io::ros_time_of(0.5, std::int64_t{1} << 40), Catch::Contains("argument 'epoch_s'"));
+  CHECK(rosbag_io::dataset_time_of(ros::Time(4294967295u, 0), 0) == 4294967295.0);
+  // −(2^32 − 1) s + 1 ns, which a double holds as −(2^32 − 1) s (its spacing there is 2^-20 s).
+  CHECK(rosbag_io::dataset_time_of(ros::Time(0, 1), 4294967295) == -4294967295.0);
+
+  const TempDir dir("fovx_bag_test_epochs");
+  ForeignBag().write(dir.path / "foreign.bag");
+  rosbag_io::ImportOptions far_epoch;
+  far_epoch.epoch_s = std::int64_t{1} << 40;
+  CHECK_THROWS_WITH(rosbag_io::import_bag(dir.path / "foreign.bag", dir.path / "d1", far_epoch),
+                    Catch::Contains("argument 'epoch_s'"));
+  rosbag_io::ImportOptions nan_window;
+  nan_window.pairing_window_s = std::nan("");
+  CHECK_THROWS_WITH(rosbag_io::import_bag(dir.path / "foreign.bag", dir.path / "d2", nan_window),
+                    Catch::Contains("argument 'pairing_window_s'"));
+
+  rosbag_io::export_bag(short_meadow(dir.path / "original"), dir.path / "exported.bag", {});
+  with_dataset_epoch(dir.path / "exported.bag", dir.path / "far.bag", -(std::int64_t{1} << 40));
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "far.bag", dir.path / "d3", {}); }),
+             Catch::Contains("far.bag") && Catch::Contains("/fovx/dataset") && Catch::Contains("epoch_s outside ROS's time range"));
+  for (const char* d : {"d1", "d2", "d3"}) CHECK_FALSE(fs::exists(dir.path / d));
+}
+
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
-  const TempDir dir("list");
+  const TempDir dir("fovx_bag_test_list");
   ForeignBag().write(dir.path / "f.bag");
   std::map<std::string, std::pair<std::string, std::uint32_t>> topics;
   for (const auto& t : rosbag_io::bag_topics(dir.path / "f.bag")) topics[t.topic] = {t.type, t.messages};

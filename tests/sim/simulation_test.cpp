@@ -5,35 +5,20 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "dataset/dataset_reader.hpp"
 #include "sim/simulation.hpp"
+#include "support/temp_files.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace fovx;
 using namespace fovx::sim;
+using test::bytes_of;
+using test::TempDir;
 
 const fs::path kScenarios = fs::path(FOVX_SOURCE_DIR) / "fixtures" / "scenarios";
-
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / ("fovx_simulation_test_" + name)) {
-    fs::remove_all(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
-
-std::string bytes_of(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Every file below dir, by relative path, with its bytes.
 std::map<std::string, std::string> contents(const fs::path& dir) {
@@ -52,7 +37,8 @@ SimulationSummary simulate(const std::string& scenario, const fs::path& dir, Sim
 }  // namespace
 
 TEST_CASE("the same scenario and seed give byte-identical datasets, with one thread or two", "[sim][determinism]") {
-  const TempDir one("one"), two("two"), other("other");
+  const TempDir one("fovx_simulation_test_one", false), two("fovx_simulation_test_two", false),
+      other("fovx_simulation_test_other", false);
   SimulationOptions options;
   options.max_scans = 4;
   options.threads = 1;
@@ -70,7 +56,7 @@ TEST_CASE("the same scenario and seed give byte-identical datasets, with one thr
 }
 
 TEST_CASE("simulating into a directory replaces an earlier dataset there, and refuses anything else", "[sim][analytic]") {
-  const TempDir dir("replace");
+  const TempDir dir("fovx_simulation_test_replace", false);
   SimulationOptions options;
   options.max_scans = 4;
   simulate("meadow", dir.path, options);
@@ -83,7 +69,7 @@ TEST_CASE("simulating into a directory replaces an earlier dataset there, and re
   std::size_t images = 0;
   for (const auto& entry : fs::directory_iterator(dir.path / "camera")) images += entry.path().extension() == ".png";
   CHECK(images == data.frames.size());
-  const TempDir foreign("foreign");
+  const TempDir foreign("fovx_simulation_test_foreign", false);
   fs::create_directories(foreign.path);
   std::ofstream(foreign.path / "notes.txt") << "mine";
   CHECK_THROWS_WITH(simulate("meadow", foreign.path, options), Catch::Contains("refusing to write into it"));
@@ -93,7 +79,7 @@ TEST_CASE("simulate never deletes what is not a fovx dataset, and keeps the old 
   SimulationOptions options;
   options.max_scans = 2;
   // A directory that merely has a file named manifest.json is not a dataset: nothing in it is touched.
-  const TempDir foreign("foreign_manifest");
+  const TempDir foreign("fovx_simulation_test_foreign_manifest", false);
   fs::create_directories(foreign.path / "camera");
   std::ofstream(foreign.path / "manifest.json") << "{\"name\": \"my project\"}";
   std::ofstream(foreign.path / "camera" / "holiday.png") << "mine";
@@ -102,7 +88,7 @@ TEST_CASE("simulate never deletes what is not a fovx dataset, and keeps the old 
   CHECK(bytes_of(foreign.path / "manifest.json") == "{\"name\": \"my project\"}");
 
   // A failure while writing leaves the old dataset as it was: here the staging place is taken by a file.
-  const TempDir dir("staged");
+  const TempDir dir("fovx_simulation_test_staged", false);
   simulate("meadow", dir.path, options);
   std::ofstream(dir.path / "notes.txt") << "kept";
   const auto before = contents(dir.path);
@@ -127,7 +113,7 @@ TEST_CASE("simulate never deletes what is not a fovx dataset, and keeps the old 
 TEST_CASE("the short meadow and calibration datasets pass the check and agree with their truth", "[sim][analytic]") {
   for (const std::string name : {"meadow-short", "calib-target-short"}) {
     INFO(name);
-    const TempDir dir(name);
+    const TempDir dir("fovx_simulation_test_" + name, false);
     SimulationOptions options;
     options.picture_frame = 0;
     const auto summary = simulate(name, dir.path, options);

@@ -19,11 +19,11 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(__file__))
-from nonfinite_inputs import first_value_vectors, number_paths, same_input, spoiled  # noqa: E402
+from eval_batch import runs_of  # noqa: E402
+from nonfinite_inputs import first_value_vectors, number_paths, same_input, spoiled, spoiled_runs  # noqa: E402
 
 VALUES = (1e308, -1e308, 5e-324, -0.0)
 
@@ -45,9 +45,13 @@ def numbers_in(value):
             yield from numbers_in(inner)
 
 
-def outcome(fovx, id_, inputs, path, value):
-    run = subprocess.run([fovx, "eval", id_], input=json.dumps(spoiled(inputs, path, value)),
-                         capture_output=True, text=True, timeout=60)
+def outcomes(fovx, id_, inputs, cases):
+    """(kind, detail) of each case (path, value): the inputs with the number at path set to value."""
+    runs = runs_of(fovx, id_, [spoiled(inputs, path, value) for path, value in cases])
+    return [outcome_of(id_, path, run) for (path, _), run in zip(cases, runs)]
+
+
+def outcome_of(id_, path, run):
     if run.returncode == 0:
         answer = json.loads(run.stdout)
         finite = all(math.isfinite(x) for x in numbers_in(answer))
@@ -68,11 +72,12 @@ def main():
     root = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(__file__), "..", "..")
     vectors = first_value_vectors(root)
     failed = False
+    runs = spoiled_runs(fovx, vectors, VALUES)
     for value in VALUES:
         counts = {}
         for id_, inputs in vectors.items():
-            for path in number_paths(inputs):
-                kind, detail = outcome(fovx, id_, inputs, path, value)
+            for path, run in zip(number_paths(inputs), runs[(value, id_)]):
+                kind, detail = outcome_of(id_, path, run)
                 counts[kind] = counts.get(kind, 0) + 1
                 if detail or kind.startswith("exit"):
                     print(f"{value!r} {id_} {list(path)}: {kind}: {detail}")

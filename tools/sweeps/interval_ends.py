@@ -22,7 +22,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(__file__))
-from extreme_inputs import outcome  # noqa: E402
+from extreme_inputs import outcomes  # noqa: E402
 from nonfinite_inputs import first_value_vectors  # noqa: E402
 
 INF = math.inf
@@ -215,8 +215,8 @@ def main():
     for row in DOMAINS:
         id_, key = row[0], row[1]
         inputs = vectors[id_]
-        for value, wanted in cases(row, inputs):
-            kind, detail = outcome(fovx, id_, inputs, (key,), value)
+        ends = list(cases(row, inputs))
+        for (value, wanted), (kind, detail) in zip(ends, outcomes(fovx, id_, inputs, [((key,), value) for value, _ in ends])):
             accepted = kind == "accepted, outputs finite"
             named = kind in ("rejected under its own name", "rejected under a relation that names it")
             counts["cases"] += 1

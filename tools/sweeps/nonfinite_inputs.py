@@ -24,8 +24,10 @@ import glob
 import json
 import os
 import re
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(__file__))
+from eval_batch import runs_of  # noqa: E402
 
 
 def number_paths(value, prefix=()):
@@ -113,16 +115,25 @@ def same_input(id_, reported, path):
     return False
 
 
-def swept(fovx, vectors, value):
+def spoiled_runs(fovx, vectors, values):
+    """The run of every case by (value, ID), in number_paths order; an ID's cases of all values are one batch."""
+    runs = {}
+    for id_, inputs in vectors.items():
+        paths = list(number_paths(inputs))
+        batch = runs_of(fovx, id_, [spoiled(inputs, path, value) for value in values for path in paths])
+        for k, value in enumerate(values):
+            runs[(value, id_)] = batch[k * len(paths):(k + 1) * len(paths)]
+    return runs
+
+
+def swept(runs, vectors, value):
     """The counts of one value over every case, and the lines of the cases that fail."""
     counts = {"cases": 0, "accepted": 0, "by the JSON name": 0, "by the library's name of the same input": 0,
               "naming another argument": 0, "accepted by design": 0}
     failures = []
     for id_, inputs in vectors.items():
-        for path in number_paths(inputs):
+        for path, run in zip(number_paths(inputs), runs[(value, id_)]):
             counts["cases"] += 1
-            run = subprocess.run([fovx, "eval", id_], input=json.dumps(spoiled(inputs, path, value)),
-                                 capture_output=True, text=True)
             named = re.search(r"argument '([^']*)'", run.stderr)
             if run.returncode == 0 and (id_, path[0]) in ACCEPTED_BY_DESIGN:
                 counts["accepted by design"] += 1
@@ -144,8 +155,10 @@ def main():
     root = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(__file__), "..", "..")
     vectors = first_value_vectors(root)
     failed = False
-    for value in ("NaN", "Infinity", "-Infinity"):
-        counts, failures = swept(fovx, vectors, value)
+    values = ("NaN", "Infinity", "-Infinity")
+    runs = spoiled_runs(fovx, vectors, values)
+    for value in values:
+        counts, failures = swept(runs, vectors, value)
         for line in failures:
             print(line)
         print(f"{value}: " + ", ".join(f"{n} {what}" for what, n in counts.items()), flush=True)
