@@ -15,6 +15,7 @@
 
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/located_json.hpp"
 #include "core/require.hpp"
 #include "core/text_table.hpp"
 #include "dataset/dataset_directory.hpp"
@@ -161,6 +162,13 @@ struct DatasetMessage {
 };
 
 DatasetMessage dataset_message_of(const std::string& text, const std::string& topic, const BagError& error) {
+  // The nesting is bounded before anything recursive: dump() below recurses once a level, and a manifest
+  // nested 10^5 deep overflowed the stack (issue 38); parse_located_json stops at its depth limit.
+  try {
+    parse_located_json(text, topic);
+  } catch (const FileError& e) {
+    error.fail(topic, 0, std::string("is not a ") + kBagFormat + " message: " + e.what());
+  }
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (!j.is_object() || j.value("format", "") != kBagFormat || !j.contains("manifest") || !j.contains("epoch_s") ||
       !j["epoch_s"].is_number_integer()) {

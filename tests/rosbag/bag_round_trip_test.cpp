@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <rosbag/bag.h>
@@ -432,8 +433,8 @@ TEST_CASE("stamps more than 2^31 s apart are compared by their difference, where
   }
 }
 
-// The bag in as out, but the dataset topic's epoch_s set to epoch_s.
-void with_dataset_epoch(const fs::path& in, const fs::path& out, std::int64_t epoch_s) {
+// The bag in as out, but the dataset topic's text as edited.
+void with_dataset_text(const fs::path& in, const fs::path& out, const std::function<std::string(const std::string&)>& edited) {
   rosbag::Bag source(in.string(), rosbag::bagmode::Read);
   rosbag::Bag target(out.string(), rosbag::bagmode::Write);
   for (const rosbag::MessageInstance& m : rosbag::View(source)) {
@@ -442,11 +443,15 @@ void with_dataset_epoch(const fs::path& in, const fs::path& out, std::int64_t ep
       continue;
     }
     msg::String text = *m.instantiate<msg::String>();
-    nlohmann::json j = nlohmann::json::parse(msg::text_of(text.data));
-    j["epoch_s"] = epoch_s;
-    text.data = j.dump().c_str();
+    text.data = edited(msg::text_of(text.data)).c_str();
     target.write(m.getTopic(), m.getTime(), text);
   }
+}
+
+std::string with_epoch(const std::string& text, std::int64_t epoch_s) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  j["epoch_s"] = epoch_s;
+  return j.dump();
 }
 
 TEST_CASE("an epoch outside ROS's time range is refused, where a stamp's nanoseconds from it would overflow", "[rosbag][analytic]") {
@@ -470,10 +475,24 @@ TEST_CASE("an epoch outside ROS's time range is refused, where a stamp's nanosec
                     Catch::Contains("argument 'pairing_window_s'"));
 
   rosbag_io::export_bag(short_meadow(dir.path / "original"), dir.path / "exported.bag", {});
-  with_dataset_epoch(dir.path / "exported.bag", dir.path / "far.bag", -(std::int64_t{1} << 40));
+  with_dataset_text(dir.path / "exported.bag", dir.path / "far.bag",
+                    [](const std::string& text) { return with_epoch(text, -(std::int64_t{1} << 40)); });
   CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "far.bag", dir.path / "d3", {}); }),
              Catch::Contains("far.bag") && Catch::Contains("/fovx/dataset") && Catch::Contains("epoch_s outside ROS's time range"));
   for (const char* d : {"d1", "d2", "d3"}) CHECK_FALSE(fs::exists(dir.path / d));
+}
+
+TEST_CASE("a manifest nested 10^5 deep on the dataset topic is refused before anything recurses into it", "[rosbag][analytic]") {
+  const TempDir dir("fovx_bag_test_deep");
+  rosbag_io::export_bag(short_meadow(dir.path / "original"), dir.path / "exported.bag", {});
+  with_dataset_text(dir.path / "exported.bag", dir.path / "deep.bag", [](const std::string& text) {
+    // Valid JSON: the manifest gains a member "deep" of 10^5 nested arrays.
+    const std::size_t at = text.find("\"manifest\":{") + 12;
+    return text.substr(0, at) + "\"deep\":" + std::string(100000, '[') + std::string(100000, ']') + "," + text.substr(at);
+  });
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "deep.bag", dir.path / "d", {}); }),
+             Catch::Contains("deep.bag") && Catch::Contains("/fovx/dataset") && Catch::Contains("nested deeper than 64 levels"));
+  CHECK_FALSE(fs::exists(dir.path / "d"));
 }
 
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
