@@ -127,6 +127,11 @@ void replace_with_staged(const fs::path& staging, const fs::path& directory) {
 
 }  // namespace
 
+bool lies_in_dataset_part(const fs::path& file, const fs::path& directory) {
+  const fs::path relative = fs::weakly_canonical(file).lexically_relative(fs::weakly_canonical(directory));
+  return !relative.empty() && *relative.begin() != ".." && is_dataset_part(*relative.begin());
+}
+
 void write_dataset_directory(const fs::path& directory, const std::function<void(const fs::path& staging)>& write) {
   const fs::path lock_file = sibling(directory, ".fovx-lock");
   fs::create_directories(lock_file.parent_path());  // as -o a/b/c asks

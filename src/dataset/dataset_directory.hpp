@@ -15,4 +15,9 @@ namespace fovx::dataset {
 void write_dataset_directory(const std::filesystem::path& directory,
                              const std::function<void(const std::filesystem::path& staging)>& write);
 
+/// Whether file is, or lies inside, a part of the dataset at directory (camera/, laser/, truth/,
+/// pictures/, the manifest, the navigation table): what a rewrite of directory replaces. An input there
+/// would be lost with the old dataset; the bag import refuses one (issue 38).
+bool lies_in_dataset_part(const std::filesystem::path& file, const std::filesystem::path& directory);
+
 }  // namespace fovx::dataset

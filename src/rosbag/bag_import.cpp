@@ -430,9 +430,30 @@ std::vector<TopicListing> bag_topics(const fs::path& bag_file) {
   });
 }
 
+// The dataset is checked where it is staged, before it takes the old one's place: a bag whose data fail
+// the dataset check writes nothing, as docs/rosbag.md says (issue 38: it replaced a good dataset). The
+// problems name the files as they would have been named in directory.
+void refuse_failing_check(const fs::path& staging, const fs::path& directory, const BagError& error) {
+  dataset::DatasetReport report;
+  dataset::read_dataset(staging, report, dataset::ReadOptions{true, {}});
+  if (report.ok()) return;
+  std::string first = report.problems.front();
+  const std::string staged = staging.string();
+  for (std::size_t at = first.find(staged); at != std::string::npos; at = first.find(staged, at)) {
+    first.replace(at, staged.size(), directory.string());
+    at += directory.string().size();
+  }
+  error.fail("gives a dataset that fails the dataset check, so nothing was written (" + std::to_string(report.problems.size()) +
+             " problem(s); the first: " + first + ")");
+}
+
 ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, const ImportOptions& options,
                          const BagProgress& progress) {
   require_non_negative(options.pairing_window_s, "pairing_window_s");
+  if (dataset::lies_in_dataset_part(bag_file, directory)) {
+    throw FileError(bag_file, 0, "", "lies inside a part of the dataset " + directory.string() +
+                                         " that the import would replace; move the bag out, or write elsewhere");
+  }
   if (options.epoch_s && !is_ros_epoch(*options.epoch_s)) {
     throw InvalidArgument("epoch_s", "must lie in ROS's time range, 0 to 4294967295 s");
   }
@@ -459,7 +480,10 @@ ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, co
       carried ? carried->manifest : foreign_manifest(content, bag_file, t, navigation, error);
   dataset::Dataset data = dataset_of(content, manifest, options, summary.epoch_s, summary, error);
   data.navigation = navigation;
-  dataset::write_dataset_directory(directory, [&](const fs::path& staging) { write_imported(staging, data, content, options, error, progress); });
+  dataset::write_dataset_directory(directory, [&](const fs::path& staging) {
+    write_imported(staging, data, content, options, error, progress);
+    refuse_failing_check(staging, directory, error);
+  });
   summary.scans = static_cast<int>(data.scans.size());
   summary.frames = static_cast<int>(data.frames.size());
   summary.navigation = static_cast<int>(data.navigation.size());

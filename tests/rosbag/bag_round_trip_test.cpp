@@ -495,6 +495,28 @@ TEST_CASE("a manifest nested 10^5 deep on the dataset topic is refused before an
   CHECK_FALSE(fs::exists(dir.path / "d"));
 }
 
+TEST_CASE("a bag inside a part of the dataset it would replace, or whose data fail the check, writes nothing",
+          "[rosbag][analytic]") {
+  const TempDir dir("fovx_bag_test_replaced");
+  const fs::path target = dir.path / "data";
+  ForeignBag().write(dir.path / "foreign.bag");
+  rosbag_io::import_bag(dir.path / "foreign.bag", target, {});
+  const std::string good = bytes_of(target / "laser" / "scans.csv");
+
+  fs::copy_file(dir.path / "foreign.bag", target / "camera" / "flight.bag");
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(target / "camera" / "flight.bag", target, {}); }),
+             Catch::Contains("flight.bag") && Catch::Contains("lies inside a part of the dataset"));
+  CHECK(fs::exists(target / "camera" / "flight.bag"));
+
+  ForeignBag twice;
+  twice.scan_times_s = {100.0, 100.0};
+  twice.write(dir.path / "twice.bag");
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "twice.bag", target, {}); }),
+             Catch::Contains("twice.bag") && Catch::Contains("fails the dataset check, so nothing was written") &&
+                 Catch::Contains((target / "laser").string()));
+  CHECK(bytes_of(target / "laser" / "scans.csv") == good);
+}
+
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
   const TempDir dir("fovx_bag_test_list");
   ForeignBag().write(dir.path / "f.bag");
