@@ -56,6 +56,7 @@ add_library(fovx
   dataset/dataset_writer.cpp
   dataset/dataset_directory.cpp
   dataset/dataset_reader.cpp
+  dataset/frame_image.cpp
   dataset/true_range_image.cpp
   sim/scene.cpp
   sim/photo_texture.cpp

@@ -4,7 +4,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 
@@ -16,6 +15,7 @@
 #include "core/invalid_argument.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
+#include "dataset/frame_image.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "sensors/camera_model.hpp"
 #include "sensors/distortion.hpp"
@@ -65,7 +65,7 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
     return 2;
   }
   std::vector<cv::Mat> images;
-  for (const auto& frame : data.frames) images.push_back(cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE));
+  for (const auto& frame : data.frames) images.push_back(dataset::read_frame_image(frame.image, data.manifest.camera));
   DatasetCalibrationOptions options;
   if (request.ef_rule == "beam-on-line") options.laser.ef_rule = EfRule::beam_on_line;
   else if (request.ef_rule != "projection") throw InvalidArgument("ef", "must be projection or beam-on-line, not '" + request.ef_rule + "'");

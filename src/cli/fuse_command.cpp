@@ -6,7 +6,6 @@
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include "core/require.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
+#include "dataset/frame_image.hpp"
 #include "dataset/true_range_image.hpp"
 #include "fusion/dataset_fusion.hpp"
 #include "fusion/range_comparison.hpp"
@@ -67,8 +67,7 @@ FrameResult fused_frame(const Fusion& f, const dataset::CameraFrame& frame) {
   FrameResult r;
   r.frame = frame.index;
   r.t_c_s = frame.t_exposure_s;
-  r.grey = cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE);
-  if (r.grey.empty()) throw FileError(frame.image, 0, "", "cannot be read as an image");
+  r.grey = dataset::read_frame_image(frame.image, f.data.manifest.camera);
   const ExposureSnapshot e = exposure_snapshot(f.inputs, frame, r.grey);
   r.status = exposure_status_name(e.status);
   if (e.status == ExposureStatus::unusable_image || e.status == ExposureStatus::no_navigation) return r;

@@ -82,7 +82,7 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
   const auto progress = [&](const dataset::CameraFrame&, const ExposureSnapshot&, const SnapshotRays&, const OccupancyMap&) {
     report("frames fused", ++done, frames);
   };
-  const FusedMapStatistics s = fuse_dataset_into_map(setup->inputs(), setup->setting(), frame_image, fused, FusionObservers{progress, {}});
+  const FusedMapStatistics s = fuse_dataset_into_map(setup->inputs(), setup->setting(), checked_frame_images(setup->data), fused, FusionObservers{progress, {}});
 
   const auto map_f = fused.map_at_resolution();
   const auto map_l = laser_only.map_at_resolution();

@@ -1,13 +1,13 @@
 #include "cli/fusion_setup.hpp"
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <ostream>
 
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "dataset/dataset_reader.hpp"
+#include "dataset/frame_image.hpp"
 
 namespace fovx::cli {
 namespace {
@@ -80,10 +80,8 @@ nlohmann::ordered_json fusion_json(const FusionRequest& r, const FusionModelPara
                     {"no_laser_distance", s.no_laser_distance}}}};
 }
 
-cv::Mat frame_image(const dataset::CameraFrame& frame) {
-  cv::Mat grey = cv::imread(frame.image.string(), cv::IMREAD_GRAYSCALE);
-  if (grey.empty()) throw FileError(frame.image, 0, "", "cannot be read as an image");
-  return grey;
+FrameImageSource checked_frame_images(const dataset::Dataset& data) {
+  return [&data](const dataset::CameraFrame& frame) { return dataset::read_frame_image(frame.image, data.manifest.camera); };
 }
 
 }  // namespace fovx::cli

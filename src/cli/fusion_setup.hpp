@@ -39,7 +39,9 @@ std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, const std::
 /// The parameters of a fused run and what its sampling counted, for the JSON summaries.
 nlohmann::ordered_json fusion_json(const FusionRequest& request, const FusionModelParameters& parameters, const FusedMapStatistics& statistics);
 
-/// The CV_8UC1 image of a frame, read from its file (a FileError naming it when it cannot be).
-cv::Mat frame_image(const dataset::CameraFrame& frame);
+/// The frames' images of data, each read from its file and checked as the dataset check checks it
+/// (dataset/frame_image.hpp): a FileError naming the file that cannot be read or is no frame of the
+/// manifest's camera. data must outlive the source.
+FrameImageSource checked_frame_images(const dataset::Dataset& data);
 
 }  // namespace fovx::cli

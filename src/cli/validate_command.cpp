@@ -57,7 +57,7 @@ ValidationMaps validation_maps(const FusionSetup& setup, ProgressReport& progres
     maps.increments.push_back(IncrementCells{scan.scan, scan.t_end_s - t0_s, occupied_cells(laser_only.tree()), occupied_cells(map.tree())});
     progress("scans mapped and fused", static_cast<long long>(maps.increments.size()), static_cast<long long>(n));
   };
-  maps.fusion = fuse_dataset_into_map(setup.inputs(), setup.setting(), frame_image, fused, FusionObservers{{}, after_scan});
+  maps.fusion = fuse_dataset_into_map(setup.inputs(), setup.setting(), checked_frame_images(setup.data), fused, FusionObservers{{}, after_scan});
   maps.ot_f = fused.map_at_resolution();
   return maps;
 }

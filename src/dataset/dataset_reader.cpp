@@ -10,6 +10,7 @@
 #include "core/located_json.hpp"
 #include "core/require.hpp"
 #include "core/text_table.hpp"
+#include "dataset/frame_image.hpp"
 
 namespace fovx::dataset {
 namespace {
@@ -200,14 +201,8 @@ std::vector<LaserScan> scans_from(const Dataset& so_far, const RowReceivers& rec
 }
 
 void verify_image(const CameraFrame& frame, const Camera& camera, RowCells& cells) {
-  const cv::Mat image = cv::imread(frame.image.string(), cv::IMREAD_UNCHANGED);
-  if (image.empty()) return cells.problem("image", frame.image.string() + " cannot be read as an image");
-  if (image.type() != CV_8UC1) cells.problem("image", frame.image.string() + " is not 8-bit grey");
-  else if (image.cols != camera.width_px || image.rows != camera.height_px) {
-    cells.problem("image", frame.image.string() + " is " + std::to_string(image.cols) + "×" +
-                               std::to_string(image.rows) + ", the manifest says " + std::to_string(camera.width_px) +
-                               "×" + std::to_string(camera.height_px));
-  }
+  const std::string problem = frame_image_problem(cv::imread(frame.image.string(), cv::IMREAD_UNCHANGED), frame.image, camera);
+  if (!problem.empty()) cells.problem("image", problem);
 }
 
 // Why the image cannot be read, or "" when it is a regular file. The name comes from frames.csv: one the

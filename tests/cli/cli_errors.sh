@@ -133,6 +133,22 @@ if [ $? -ne 0 ] || [[ "$skipped" != *"1 problem; skipped 1 row, using the rest (
   echo "FAIL: map --skip-bad-rows: $skipped"; failures=$((failures + 1))
 fi
 
+# A frame image the dataset check would refuse (16 bits) is refused by every command that reads it, named,
+# instead of being converted (they exited 0 with "0 snapshots").
+"$fovx" simulate meadow-short -o "$tmp/grey16" -q > /dev/null 2>&1
+image=$(ls "$tmp/grey16/camera/"*.png | head -1)
+/usr/bin/python3 -c "import cv2, sys; cv2.imwrite(sys.argv[1], cv2.imread(sys.argv[1], cv2.IMREAD_UNCHANGED).astype('uint16') * 257)" "$image"
+for command in "map $tmp/grey16 -o $tmp/grey16.bt --fusion" "fuse $tmp/grey16 -o $tmp/grey16_fuse --all" \
+               "validate $tmp/grey16 -o $tmp/grey16_validation" "calibrate $tmp/grey16 -o $tmp/grey16.json"; do
+  cases=$((cases + 1))
+  # shellcheck disable=SC2086
+  refusal=$("$fovx" $command 2>&1 >/dev/null)
+  status=$?
+  if [ "$status" -eq 0 ] || [[ "$refusal" != *"$image: is not 8-bit grey"* ]] || [ -e "$tmp/grey16.bt" ] || [ -e "$tmp/grey16.json" ]; then
+    echo "FAIL: ${command%% *} on a 16-bit frame: exit $status: $refusal"; failures=$((failures + 1))
+  fi
+done
+
 # --enu writes the same tree turned to z up (every node moved, none added): as many bytes, other bytes.
 cases=$((cases + 1))
 "$fovx" map "$tmp/meadow" -o "$tmp/enu.bt" --skip-bad-rows --enu > /dev/null 2>&1
