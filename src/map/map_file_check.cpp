@@ -35,6 +35,9 @@ std::string first_line(std::istream& in) {
   return first;
 }
 
+constexpr double kMinResolution_m = 1e-6;
+constexpr double kMaxResolution_m = 1e6;
+
 // The header as OctoMap's reader takes it, after the first line: whitespace-separated keywords up to "data".
 Header read_header(std::istream& in, const fs::path& file, MapFileFormat format) {
   Header h;
@@ -44,8 +47,11 @@ Header read_header(std::istream& in, const fs::path& file, MapFileFormat format)
     if (token == "data") {
       skip_line(in);
       if (h.summary.id != "OcTree" && h.summary.id != "1") throw FileError(file, 0, "id", "must be OcTree, not '" + h.summary.id + "'");
-      if (!resolution || !std::isfinite(h.summary.resolution_m) || h.summary.resolution_m <= 0.0) {
-        throw FileError(file, 0, "res", "must be a finite resolution > 0 m");
+      // OctoMap's cell centres are floats (octomap::point3d): 2^16 cells of 1e50 m overflow them (map
+      // --view met an OpenCV assertion), and cells of 1e-300 m collapse onto each other. No map has cells
+      // outside a micrometre to a thousand kilometres.
+      if (!resolution || !(h.summary.resolution_m >= kMinResolution_m && h.summary.resolution_m <= kMaxResolution_m)) {
+        throw FileError(file, 0, "res", "must be a resolution in [1e-6, 1e6] m");
       }
       if (!size) throw FileError(file, 0, "size", "is missing");
       return h;

@@ -194,6 +194,10 @@ expect_failure "fuse: not a dataset" "none: is not a directory" "" fuse "$tmp/no
 expect_failure "trace: an unknown ID" "spec defines no entry 'EQ-9.99'" "" trace EQ-9.99
 { printf '# Octomap OcTree binary file\nid OcTree\nsize 100001\nres 0.5\ndata\n'; printf '\x03\x00%.0s' $(seq 100000); } > "$tmp/deep.bt"
 expect_failure "map --view: a .bt deeper than a tree" "an inner node at depth 16" "" map --view "$tmp/deep.bt" -o "$tmp/deep.png"
+for res in 1e50 1e-300 nan; do
+  printf '# Octomap OcTree binary file\nid OcTree\nsize 1\nres %s\ndata\n\x00\x00' "$res" > "$tmp/res.bt"
+  expect_failure "map --view: a .bt of resolution $res" "field 'res'" "" map --view "$tmp/res.bt" -o "$tmp/res.png"
+done
 expect_failure "trace: an equation without an entry" "eq. 4.15 has no entry of its own; see ERR-4.1" "" trace '(4.15)'
 expect_failure "trace: a missing seed" "--seed $tmp/none.txt is not a readable file" "" trace EQ-2.20 --seed "$tmp/none.txt"
 expect_failure "validate: not a dataset" "none: is not a directory" "" validate "$tmp/none" -o "$tmp/validation"

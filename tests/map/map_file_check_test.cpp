@@ -82,7 +82,13 @@ TEST_CASE("a .bt file is refused when its tree is deeper than 16 levels, truncat
   const std::string data = good.substr(good.find("data\n") + 5);
   CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("count", header("7") + data)), Contains("says 7 nodes, the data hold"));
   CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("res", header("1", "nan") + data)), Contains("res"));
-  CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("zero_res", header("1", "0") + data)), Contains("finite resolution > 0"));
+  CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("zero_res", header("1", "0") + data)), Contains("must be a resolution in [1e-6, 1e6] m"));
+  // 2^16 cells of 1e50 m overflow OctoMap's float cell centres (map --view met an OpenCV assertion).
+  CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("huge_res", header("1", "1e50") + data)), Contains("must be a resolution in [1e-6, 1e6] m"));
+  std::string micro = good;
+  const std::size_t res = micro.find("res ");
+  micro.replace(res, micro.find('\n', res) - res, "res 1e-6");
+  CHECK_NOTHROW(fovx::checked_bt_file(temp_file("micro_res", micro)));
   CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("id", "# Octomap OcTree binary file\nid ColorOcTree\nsize 1\nres 1\ndata\n")),
                     Contains("must be OcTree"));
   CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("text", "hello\n")), Contains("is not an OctoMap .bt file"));
