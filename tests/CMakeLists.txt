@@ -113,9 +113,14 @@ add_test(NAME trace_site_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_test(NAME conformance_vectors COMMAND fovx_cli conform ${PROJECT_SOURCE_DIR}/fixtures/vectors)
 add_test(NAME cli_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_errors.sh $<TARGET_FILE:fovx_cli>
                                     ${CMAKE_CURRENT_SOURCE_DIR}/data)
-add_test(NAME demo_runs COMMAND fovx_cli demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo --scans 40)
-add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.sh $<TARGET_FILE:fovx_cli>
+# The demo runs once (its log beside its directory); the browser then opens the report it wrote. Two runs
+# of the demo cost 2 min of the sanitizer build's tests.
+add_test(NAME demo_runs COMMAND bash -c "\"$1\" demo --out \"$2\" --scans 40 > \"$2.log\" 2>&1 || { tail -20 \"$2.log\"; exit 1; }"
+                              demo_runs $<TARGET_FILE:fovx_cli> ${CMAKE_CURRENT_BINARY_DIR}/demo)
+set_tests_properties(demo_runs PROPERTIES FIXTURES_SETUP demo_output)
+add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.sh ${CMAKE_CURRENT_BINARY_DIR}/demo
          ${CMAKE_CURRENT_BINARY_DIR}/report_browser)
+set_tests_properties(report_in_browser PROPERTIES FIXTURES_REQUIRED demo_output)
 add_test(NAME calibrate_formats COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_formats.sh $<TARGET_FILE:fovx_cli>
                                            ${CMAKE_CURRENT_BINARY_DIR}/calibrate_formats)
 add_test(NAME bag_round_trip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bag_round_trip.sh $<TARGET_FILE:fovx_cli>

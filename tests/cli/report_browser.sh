@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # The demo's HTML report in a real headless browser (Debian's chromium): every image decodes and the
-# tables are there. Usage: report_browser.sh FOVX OUT_DIR
+# tables are there. Usage: report_browser.sh DEMO_DIR OUT_DIR, DEMO_DIR written by the ctest demo_runs
+# (fovx demo --out DEMO_DIR, its output in DEMO_DIR.log).
 set -euo pipefail
-fovx=$1
+demo=$1
 out=$2
 command -v chromium > /dev/null || { echo "chromium is not installed (tools/setup-deps installs it)"; exit 1; }
 rm -rf "$out"
 mkdir -p "$out"
-"$fovx" demo --out "$out/demo" --scans 40 > "$out/demo.log" 2>&1 || { tail -20 "$out/demo.log"; exit 1; }
-report="$out/demo/report.html"
-grep -q "The report: $report" "$out/demo.log" || { echo "the demo does not print where the report is"; exit 1; }
+report="$demo/report.html"
+grep -q "The report: $report" "$demo.log" || { echo "the demo does not print where the report is ($demo.log)"; exit 1; }
 # A copy of the page with a probe that, once everything has loaded, writes what the browser made of it.
 probe="$out/probe.html"
 sed 's#</body>#<script>window.addEventListener("load", () => { const images = [...document.images]; const ok = images.filter(i => i.complete \&\& i.naturalWidth > 0).length; const p = document.createElement("p"); p.id = "probe"; p.textContent = "probe images " + ok + " of " + images.length + " tables " + document.querySelectorAll("table").length; document.body.appendChild(p); });</script></body>#' \
