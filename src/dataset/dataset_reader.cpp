@@ -201,8 +201,8 @@ std::vector<LaserScan> scans_from(const Dataset& so_far, const RowReceivers& rec
 }
 
 void verify_image(const CameraFrame& frame, const Camera& camera, RowCells& cells) {
-  const std::string problem = frame_image_problem(cv::imread(frame.image.string(), cv::IMREAD_UNCHANGED), frame.image, camera);
-  if (!problem.empty()) cells.problem("image", problem);
+  const std::string problem = frame_image_problem(cv::imread(frame.image.string(), cv::IMREAD_UNCHANGED), camera);
+  if (!problem.empty()) cells.problem("image", frame.image.string() + " " + problem);
 }
 
 // Why the image cannot be read, or "" when it is a regular file. The name comes from frames.csv: one the

@@ -6,11 +6,11 @@
 
 namespace fovx::dataset {
 
-std::string frame_image_problem(const cv::Mat& image, const std::filesystem::path& file, const Camera& camera) {
-  if (image.empty()) return file.string() + " cannot be read as an image";
-  if (image.type() != CV_8UC1) return file.string() + " is not 8-bit grey";
+std::string frame_image_problem(const cv::Mat& image, const Camera& camera) {
+  if (image.empty()) return "cannot be read as an image";
+  if (image.type() != CV_8UC1) return "is not 8-bit grey";
   if (image.cols != camera.width_px || image.rows != camera.height_px) {
-    return file.string() + " is " + std::to_string(image.cols) + "×" + std::to_string(image.rows) + ", the manifest says " +
+    return "is " + std::to_string(image.cols) + "×" + std::to_string(image.rows) + ", the manifest says " +
            std::to_string(camera.width_px) + "×" + std::to_string(camera.height_px);
   }
   return "";
@@ -18,10 +18,8 @@ std::string frame_image_problem(const cv::Mat& image, const std::filesystem::pat
 
 cv::Mat read_frame_image(const std::filesystem::path& file, const Camera& camera) {
   cv::Mat image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-  const std::string problem = frame_image_problem(image, file, camera);
-  if (!problem.empty()) {
-    throw FileError(file, 0, "", problem.substr(file.string().size() + 1) + " (fovx dataset check lists every such image)");
-  }
+  const std::string problem = frame_image_problem(image, camera);
+  if (!problem.empty()) throw FileError(file, 0, "", problem + " (fovx dataset check lists every such image)");
   return image;
 }
 

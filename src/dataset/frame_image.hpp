@@ -12,8 +12,8 @@
 
 namespace fovx::dataset {
 
-/// Why image, read unchanged from file, is no frame of camera; "" when it is one.
-std::string frame_image_problem(const cv::Mat& image, const std::filesystem::path& file, const Camera& camera);
+/// Why an image, read unchanged from its file, is no frame of camera ("is not 8-bit grey"); "" when it is one.
+std::string frame_image_problem(const cv::Mat& image, const Camera& camera);
 
 /// The frame's CV_8UC1 image read from file; a FileError naming file when it cannot be read or is no
 /// frame of camera.

@@ -454,9 +454,7 @@ ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, co
     throw FileError(bag_file, 0, "", "lies inside a part of the dataset " + directory.string() +
                                          " that the import would replace; move the bag out, or write elsewhere");
   }
-  if (options.epoch_s && !is_ros_epoch(*options.epoch_s)) {
-    throw InvalidArgument("epoch_s", "must lie in ROS's time range, 0 to 4294967295 s");
-  }
+  if (options.epoch_s) require_ros_epoch(*options.epoch_s);
   rosbag::Bag bag;
   open_bag(bag, bag_file);
   const BagError error(bag_file);

@@ -8,17 +8,13 @@
 
 namespace fovx::rosbag_io {
 
-namespace {
+bool is_ros_epoch(std::int64_t epoch_s) { return epoch_s >= 0 && epoch_s <= kLatestRosSecond; }
 
 void require_ros_epoch(std::int64_t epoch_s) {
   if (!is_ros_epoch(epoch_s)) {
     throw InvalidArgument("epoch_s", "must lie in ROS's time range, 0 to 4294967295 s (got " + std::to_string(epoch_s) + ")");
   }
 }
-
-}  // namespace
-
-bool is_ros_epoch(std::int64_t epoch_s) { return epoch_s >= 0 && epoch_s <= kLatestRosSecond; }
 
 ros::Time ros_time_of(double t_s, std::int64_t epoch_s) {
   require_finite(t_s, "t_s");

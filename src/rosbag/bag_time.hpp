@@ -14,6 +14,9 @@ inline constexpr std::int64_t kLatestRosSecond = 4294967295;
 /// it a stamp's distance from the epoch overflows 64-bit nanoseconds and gives wrong times silently.
 bool is_ros_epoch(std::int64_t epoch_s);
 
+/// An InvalidArgument naming epoch_s when it is no ROS epoch (is_ros_epoch).
+void require_ros_epoch(std::int64_t epoch_s);
+
 /// epoch_s + t_s rounded to the nearest nanosecond. An InvalidArgument names t_s when it is not finite
 /// or the sum lies outside ROS's time range (1 ns … 2³² s), epoch_s when it is no ROS epoch.
 ros::Time ros_time_of(double t_s, std::int64_t epoch_s);
