@@ -227,6 +227,13 @@ void write_frame_details(const FrameResult& r, const fs::path& dir, double max_r
       << " segments; " << stem << "_*.png\n";
 }
 
+// The range picture's scale: Z_max,F when it is finite, else the laser's reach (farther polygons are drawn
+// as at that range).
+double picture_range_m(const Fusion& f) {
+  const double z_max_f_m = f.inputs.snapshot.polygon.max_range_m;
+  return std::isfinite(z_max_f_m) ? z_max_f_m : f.data.manifest.laser.max_range_m;
+}
+
 int chosen_frame(const FuseRequest& request, const dataset::Dataset& data) {
   const int frames = static_cast<int>(data.frames.size());
   if (request.frame) {
@@ -281,7 +288,7 @@ int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> pic
     jsonl << frame_record_json(r).dump() << "\n";
     write_truth_row(csv, r);
     add_to(totals, r);
-    if (picture_frame && *picture_frame == k) write_frame_details(r, dir, f.inputs.snapshot.polygon.max_range_m, out);
+    if (picture_frame && *picture_frame == k) write_frame_details(r, dir, picture_range_m(f), out);
     progress("frames", k + 1, frames);
   }
   close_checked(jsonl, dir / "frames.jsonl");
@@ -321,23 +328,26 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
   if (request.frame && request.time_s) throw InvalidArgument("frame", "give --frame or --time, not both");
   if (request.scans < 1) throw InvalidArgument("scans", "must be at least 1");
   if (request.time_s) require_finite(*request.time_s, "time");
+  require_positive_or_infinite(request.z_max_f_m, "z_max_f");
   const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx fuse", request.damaged_rows, err);
   if (data.frames.empty()) throw FileError(request.dataset_dir, 0, "", "has no camera frame: nothing to fuse");
   std::optional<NavigationHistory> navigation = navigation_history(data);
   if (!navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
   RayCounts readings;
   const std::vector<ScanRays> scans = dataset_scan_rays(data, readings);
+  SnapshotParameters snapshot = snapshot_parameters_for(inverse_model_presets::laser_hit_p08());
+  snapshot.polygon.max_range_m = request.z_max_f_m;
   const Fusion f{data, readings,
                  DatasetFusionInputs{data, scans, *navigation,
                                      Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
-                                     snapshot_parameters_for(inverse_model_presets::laser_hit_p08()), LaserBufferParameters{request.scans}},
+                                     snapshot, LaserBufferParameters{request.scans}},
                  pixel_grid(data.manifest.camera)};
   fs::create_directories(request.output_dir);
   const std::optional<int> picture_frame =
       request.frame || request.time_s ? std::optional<int>(chosen_frame(request, data)) : std::nullopt;
   if (request.all) return fuse_all(f, request, picture_frame, out, err);
   write_frame_details(fused_frame(f, data.frames[static_cast<std::size_t>(*picture_frame)]), request.output_dir,
-                      f.inputs.snapshot.polygon.max_range_m, out);
+                      picture_range_m(f), out);
   return 0;
 }
 

@@ -4,6 +4,7 @@
 
 #include "cli/dataset_input.hpp"
 #include <iosfwd>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -17,6 +18,7 @@ struct FuseRequest {
   std::optional<double> time_s;  ///< … or for the frame nearest this exposure time
   bool all = false;              ///< a record and the truth comparison for every frame
   int scans = 9;                 ///< n_buf
+  double z_max_f_m = std::numeric_limits<double>::infinity();  ///< Z_max,F: none, as Table 4.2 (ERR-4.22)
   bool quiet = false;            ///< no progress on stderr (--quiet)
 };
 

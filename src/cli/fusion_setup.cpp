@@ -1,5 +1,6 @@
 #include "cli/fusion_setup.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <ostream>
 
@@ -27,14 +28,15 @@ FreeMarkingRule point_rule_of(const std::string& name, const ApproachConfig& app
   return name == "C" ? FreeMarkingRule::approach_c(approach.c_tolerances) : FreeMarkingRule::approach_c_keeping_occupied(approach.c_tolerances);
 }
 
-// The points' parameters of the request; a step of 0 becomes the cell at Z_max,F (ERR-4.20).
-FusionModelParameters model_parameters(const FusionRequest& r, const MapRequest& map, double z_max_f_m) {
+// The points' parameters of the request; a step of 0 becomes the cell at the laser's reach (ERR-4.20).
+FusionModelParameters model_parameters(const FusionRequest& r, const MapRequest& map, double laser_reach_m) {
   require_finite(r.step_rad, "fusion_step");
-  if (r.step_rad < 0.0) throw InvalidArgument("fusion_step", "must be ≥ 0 (0: the map's cell at Z_max,F)");
+  if (r.step_rad < 0.0) throw InvalidArgument("fusion_step", "must be ≥ 0 (0: the map's cell at the laser's Z_max)");
   require_positive(r.z_min_m, "z_min");
+  require_positive_or_infinite(r.z_max_f_m, "z_max_f");
   if (r.buffered_scans < 1) throw InvalidArgument("fusion_scans", "must be at least 1");
   FusionModelParameters p;
-  p.step_rad = r.step_rad > 0.0 ? r.step_rad : map_sampling_step_rad(map.resolution_m, z_max_f_m);
+  p.step_rad = r.step_rad > 0.0 ? r.step_rad : map_sampling_step_rad(map.resolution_m, laser_reach_m);
   p.z_min_m = r.z_min_m;
   p.combination = combination_of(r.combination);
   p.point_rule = point_rule_of(r.point_rule, map.approach);
@@ -61,7 +63,8 @@ std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, const std::
   if (!s->navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
   s->laser = inverse_model_presets::laser_hit_p08();
   s->snapshot = snapshot_parameters_for(s->laser);
-  s->model = model_parameters(fusion, request, s->snapshot.polygon.max_range_m);
+  s->snapshot.polygon.max_range_m = fusion.z_max_f_m;
+  s->model = model_parameters(fusion, request, s->data.manifest.laser.max_range_m);
   s->buffered_scans = fusion.buffered_scans;
   s->scans = dataset_scan_rays(s->data, s->rays);
   return s;
@@ -71,6 +74,8 @@ nlohmann::ordered_json fusion_json(const FusionRequest& r, const FusionModelPara
   return nlohmann::ordered_json{
       {"step_rad", p.step_rad},
       {"z_min_m", p.z_min_m},
+      // JSON has no infinity: the conformance protocol's spelling (spec/conformance.md).
+      {"z_max_f_m", std::isfinite(r.z_max_f_m) ? nlohmann::ordered_json(r.z_max_f_m) : nlohmann::ordered_json("Infinity")},
       {"combination", r.combination},
       {"buffered_scans", r.buffered_scans},
       {"point_rule", r.point_rule},

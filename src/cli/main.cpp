@@ -102,10 +102,13 @@ std::string unknown_command(const CLI::App& app, int argc, char** argv) {
   return std::string("fovx: unknown command '") + argv[1] + "' (the commands: " + names + ")";
 }
 
+const std::string z_max_f_help = "Z_max,F in metres, the camera's reach (inf: none, Table 4.2; 30: the laser's, as before)";
+
 // The options of the fused map, shared by fovx map --fusion and fovx validate.
 void add_fusion_options(CLI::App& command, fovx::cli::FusionRequest& fusion, const std::string& prefix) {
-  command.add_option("--fusion-step", fusion.step_rad, prefix + "the sampling step Δ_s in rad (0: d_m/Z_max,F)")->capture_default_str();
+  command.add_option("--fusion-step", fusion.step_rad, prefix + "the sampling step Δ_s in rad (0: d_m over the laser's Z_max)")->capture_default_str();
   command.add_option("--z-min", fusion.z_min_m, prefix + "Z_min of eq. 4.14 in metres")->capture_default_str();
+  command.add_option("--z-max-f", fusion.z_max_f_m, prefix + z_max_f_help)->capture_default_str();
   command.add_option("--combination", fusion.combination, prefix + "how η_d and η(Z) combine, product or minimum")->capture_default_str();
   command.add_option("--point-rule", fusion.point_rule,
                      prefix + "the approximated points' rule, C (the map's tolerances), keep (C, never lowering an occupied cell) or plain")
@@ -266,6 +269,7 @@ int run_command(int argc, char** argv) {
   fuse->add_option("--scans", fuse_request.scans, "Scans in the laser buffer (n_buf: the latest and n_buf - 1 older)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  fuse->add_option("--z-max-f", fuse_request.z_max_f_m, z_max_f_help)->capture_default_str();
   add_skip_bad_rows(*fuse, fuse_request.damaged_rows);
   add_quiet(*fuse, fuse_request.quiet);
 

@@ -2,6 +2,7 @@
 // `fovx map DATASET -o MAP.bt` (laser-only mapping with a remedy of §3.2) and `fovx map --view MAP.bt|MAP.ot`.
 
 #include <iosfwd>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -13,8 +14,9 @@ namespace fovx::cli {
 
 /// `--fusion`: the fused map OT_F of §4.5 (ALG-fused-integration) beside the laser-only one.
 struct FusionRequest {
-  double step_rad = 0.0;   ///< Δ_s; 0: the map's cell seen at Z_max,F, d_m/Z_max,F (spec/4.5, "Sampling for the map")
+  double step_rad = 0.0;   ///< Δ_s; 0: the map's cell seen at the laser's Z_max, d_m/Z_max (spec/4.5, ERR-4.20)
   double z_min_m = 10.0;   ///< Z_min of EQ-4.14
+  double z_max_f_m = std::numeric_limits<double>::infinity();  ///< Z_max,F: none, as Table 4.2 (ERR-4.22)
   std::string combination = "product";  ///< or "minimum" (ERR-4.16)
   int buffered_scans = 9;  ///< n_buf of the laser buffer
   std::string point_rule = "C";  ///< the p̃ rays' free-marking rule: C with the map's tolerances (ERR-4.19), keep, or plain

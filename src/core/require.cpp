@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -126,6 +127,15 @@ void require_in_range(double value, double lo, double hi, std::string_view argum
 
 void require_positive(double value, std::string_view argument, std::string_view member) {
   if (!(std::isfinite(value) && value > 0.0)) require_positive(value, member_name(argument, member));
+}
+
+void require_positive_or_infinite(double value, std::string_view argument, std::string_view member) {
+  if (value == std::numeric_limits<double>::infinity()) return;
+  if (member.empty()) {
+    require_positive(value, argument);
+  } else {
+    require_positive(value, argument, member);
+  }
 }
 
 void require_rotation(const Eigen::Matrix3d& R, std::string_view argument) {

@@ -40,6 +40,8 @@ void require_finite(double value, std::string_view argument, std::string_view me
 void require_finite(const Eigen::Ref<const Eigen::MatrixXd>& value, std::string_view argument, std::string_view member);
 void require_in_range(double value, double lo, double hi, std::string_view argument, std::string_view member);
 void require_positive(double value, std::string_view argument, std::string_view member);
+/// > 0 and not NaN, +∞ allowed: a reach without limit (the camera's Z_max,F of Table 4.2).
+void require_positive_or_infinite(double value, std::string_view argument, std::string_view member = "");
 
 /// argument[index], e.g. "tail_px[3]".
 std::string indexed_name(std::string_view argument, std::size_t index);

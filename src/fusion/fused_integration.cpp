@@ -75,10 +75,10 @@ SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotSet
   return out;
 }
 
-double map_sampling_step_rad(double resolution_m, double z_max_f_m) {
+double map_sampling_step_rad(double resolution_m, double laser_reach_m) {
   require_positive(resolution_m, "resolution_m");
-  require_positive(z_max_f_m, "z_max_f_m");
-  return resolution_m / z_max_f_m;
+  require_positive(laser_reach_m, "laser_reach_m");
+  return resolution_m / laser_reach_m;
 }
 
 void integrate_point_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule) {

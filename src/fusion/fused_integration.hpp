@@ -72,10 +72,11 @@ struct SnapshotSetting {
 SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotSetting& setting,
                                      const FusionModelParameters& parameters);
 
-/// Δ_s for a map of cells d_m: the angle one cell subtends at Z_max,F, d_m/Z_max,F, so that neighbouring
-/// rays are one cell apart there and closer nearer by (ERR-4.20). Both > 0.
+/// Δ_s for a map of cells d_m: the angle one cell subtends at the laser's reach, d_m/Z_max, so that
+/// neighbouring rays are one cell apart out to where the planes have laser points and closer nearer by
+/// (ERR-4.20; not Z_max,F, which is ∞ by Table 4.2, ERR-4.22). Both > 0 and finite.
 /// spec: ALG-fused-integration
-double map_sampling_step_rad(double resolution_m, double z_max_f_m);
+double map_sampling_step_rad(double resolution_m, double laser_reach_m);
 
 /// Every point ray into the map through its owner, with the points' rule.
 /// spec: ALG-fused-integration

@@ -35,7 +35,7 @@ bool quadrilateral_contains(const std::array<PolygonCorner, 4>& corners, const V
 
 void require_valid_polygon_parameters(const PolygonParameters& parameters, std::string_view argument) {
   require_in_range(parameters.grazing_angle_rad, 0.0, std::numbers::pi / 2, argument, ".grazing_angle_rad");
-  require_positive(parameters.max_range_m, argument, ".max_range_m");
+  require_positive_or_infinite(parameters.max_range_m, argument, ".max_range_m");
 }
 
 PolygonCorner corner_on_plane(const Vec2& q_ideal_px, const Vec3& ray_c, const Plane& plane, const PolygonParameters& parameters) {

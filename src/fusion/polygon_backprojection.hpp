@@ -3,6 +3,7 @@
 // corners carried from the edge image onto its plane, the finite polygon Ê_O.
 
 #include <array>
+#include <limits>
 #include <optional>
 
 #include "fusion/segment_planes.hpp"
@@ -12,11 +13,13 @@ namespace fovx {
 
 struct PolygonParameters {
   double grazing_angle_rad = 0.03490658503988659;  ///< θ_graze = 2°: rays meeting the plane flatter are rejected
-  double max_range_m = 30.0;                        ///< Z_max,F, the laser's maximum range (spec/4.5)
+  /// Z_max,F: the camera has no range limit (Table 4.2, ERR-4.22), so no meeting is far by default; the
+  /// laser's 30 m of earlier versions is an option.
+  double max_range_m = std::numeric_limits<double>::infinity();
 };
 
-/// Rejects θ_graze outside [0, π/2] and Z_max,F that is not positive and finite, naming
-/// argument.grazing_angle_rad or argument.max_range_m.
+/// Rejects θ_graze outside [0, π/2] and Z_max,F that is NaN or not positive (+∞ is Table 4.2's camera),
+/// naming argument.grazing_angle_rad or argument.max_range_m.
 void require_valid_polygon_parameters(const PolygonParameters& parameters, std::string_view argument);
 
 enum class CornerStatus {

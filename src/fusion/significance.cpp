@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/invalid_argument.hpp"
@@ -29,7 +30,7 @@ InverseSensorModel approximated_point_model(const InverseSensorModel& laser, dou
   if (!(sigma_e_m >= laser.sigma_m)) throw InvalidArgument("sigma_e_m", "must be at least the laser's σ_l, its sigma_m (EQ-4.9)");
   // The point's η and Z_max,F by their own names: the laser's model has an eta and a z_max_m as well.
   require_non_negative(eta_point, "eta_point");
-  require_positive(z_max_f_m, "z_max_f_m");
+  require_positive_or_infinite(z_max_f_m, "z_max_f_m");
   const double eta_max = max_admissible_eta(sigma_e_m, laser.p_unknown);
   if (eta_point > eta_max) {
     throw InvalidArgument("eta_point", "is not admissible (eq. 2.26): it must not exceed (1 - p_unknown)·sigma_e·sqrt(2π) = " +
@@ -40,7 +41,7 @@ InverseSensorModel approximated_point_model(const InverseSensorModel& laser, dou
   InverseSensorModel model = laser;
   model.sigma_m = sigma_e_m;
   model.eta = eta_point;
-  model.z_max_m = z_max_f_m;
+  model.z_max_m = std::min(z_max_f_m, std::numeric_limits<double>::max());
   return model;
 }
 

@@ -9,8 +9,10 @@ namespace fovx {
 
 /// The inverse sensor model of an approximated point: the laser model with σ_E (EQ-4.9, ≥ σ_l of the
 /// laser) for σ_l, the combined η (ALG-fused-significance) for η_l and Z_max,F for Z_max; its object term
-/// is EQ-2.25 with these (object_probability). An InvalidArgument names sigma_e_m below the laser's σ_l,
-/// eta_point outside [0, η_max(σ_E)] of EQ-2.26, z_max_f_m not positive, or what the laser's model lacks.
+/// is EQ-2.25 with these (object_probability). Z_max,F = +∞ (Table 4.2's camera, ERR-4.22) is carried as
+/// the largest double: every finite range lies below it, so eq. 2.27 never applies, as with no limit.
+/// An InvalidArgument names sigma_e_m below the laser's σ_l, eta_point outside [0, η_max(σ_E)] of
+/// EQ-2.26, z_max_f_m NaN or not positive, or what the laser's model lacks.
 /// spec: EQ-4.10
 InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta_point,
                                             double z_max_f_m);

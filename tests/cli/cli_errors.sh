@@ -223,10 +223,16 @@ expect_failure "map --fusion: an unknown combination" "argument 'combination': m
 expect_failure "map --fusion: an unknown point rule" "argument 'point_rule': must be plain, C or keep" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --point-rule A
 expect_failure "map --fusion: rule C on a plain map" "C needs the map's approach C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --preset plain
 expect_failure "map --fusion: not a dataset" "none: is not a directory" "" map "$tmp/none" -o "$tmp/f.bt" --fusion
+expect_failure "map --fusion: Z_max,F NaN" "argument 'z_max_f': must be finite" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --z-max-f nan
+expect_failure "map --fusion: Z_max,F 0" "argument 'z_max_f': must be > 0" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --z-max-f 0
+expect_failure "fuse: Z_max,F negative" "argument 'z_max_f': must be > 0" "" fuse "$tmp/sim" -o "$tmp/fz" --all --z-max-f -1
 cases=$((cases + 1))
 summary=$("$fovx" map "$tmp/sim" -o "$tmp/fused_map/f.bt" --fusion 2>/dev/null)
+# The one infinity the record may hold is Z_max,F of Table 4.2, spelt as the conformance protocol spells it.
 if [ $? -ne 0 ] || [[ "$summary" != "fused "*" scans and 9 frames (8 snapshots): "*"approximated points"* ]] ||
-   grep -q -w -i "nan\|inf\|infinity" "$tmp/fused_map/f.json" || [ ! -s "$tmp/fused_map/f_laser.bt" ] || [ ! -s "$tmp/fused_map/f_added.png" ]; then
+   ! grep -q '"z_max_f_m": "Infinity"' "$tmp/fused_map/f.json" ||
+   grep -v '"z_max_f_m": "Infinity"' "$tmp/fused_map/f.json" | grep -q -w -i "nan\|inf\|infinity" ||
+   [ ! -s "$tmp/fused_map/f_laser.bt" ] || [ ! -s "$tmp/fused_map/f_added.png" ]; then
   echo "FAIL: fovx map --fusion on meadow-short: $summary"; failures=$((failures + 1))
 fi
 # The bypass end to end: without camera frames the fused map is the laser-only map, byte for byte.

@@ -26,7 +26,7 @@ SurfacePolygon wall(double depth_m, double u0, double v0, double u1, double v1) 
 
 }  // namespace
 
-TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand", "[ALG-approximated-points][analytic]") {
+TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand", "[ALG-approximated-points][ERR-4.22][analytic]") {
   // f = 100 px, 64 × 48: tan θ ∈ [−0.32, 0.32) gives θ = −0.3 … 0.3 (7 columns); tan φ/cos θ ∈ [−0.24, 0.24)
   // gives φ = −0.2 … 0.2 (5 rows, even at θ = 0.3): 35 directions, all on the wall 10 m ahead.
   const Camera camera = test::pinhole_camera(64, 48, 100.0);
@@ -42,25 +42,37 @@ TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand"
   CHECK(first.range_m == fovx::test::near_exact(10.0 / (std::cos(0.3) * std::cos(0.2))));
   CHECK(max_abs_difference(first.p_o, first.p_c + Vec3(1, 2, 3)) < 1e-12);
   CHECK(a.points[1].p_c.x() > first.p_c.x());  // θ runs fastest
-  // A nearer wall in front of it wins; a wall beyond Z_max,F gives no point; no polygon leaves all out.
+  // A nearer wall in front of it wins; no polygon leaves all out.
   const ApproximatedPoints nearer = approximated_points({wall(10, -100, -100, 200, 200), wall(5, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
   CHECK(nearer.points.front().polygon == 1);
   CHECK(nearer.points.front().p_c.z() == fovx::test::near_exact(5.0));
-  const ApproximatedPoints far = approximated_points({wall(40, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
-  CHECK(far.points.empty());
-  CHECK(far.far == 35);
   CHECK(approximated_points({}, camera, T_o_from_c, parameters).no_polygon == 35);
+  // The camera has no range limit (Table 4.2, ERR-4.22): a wall 40 m ahead gives all its points; with the
+  // laser's 30 m as Z_max,F, none.
+  const ApproximatedPoints far = approximated_points({wall(40, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
+  CHECK(far.points.size() == 35);
+  CHECK(far.far == 0);
+  SamplingParameters laser_reach = parameters;
+  laser_reach.polygon.max_range_m = 30.0;
+  const ApproximatedPoints cut = approximated_points({wall(40, -100, -100, 200, 200)}, camera, T_o_from_c, laser_reach);
+  CHECK(cut.points.empty());
+  CHECK(cut.far == 35);
   // A floor 1.5 m below, every 0.02 rad: 31 columns (|θ| ≤ 0.30). The row φ = 0.02 meets it at less than
-  // 2° (sin 0.02 < sin 2°), the row φ = 0.04 at 1.5/sin 0.04 = 37.5 m > 30 m, the row φ = 0.06 at 25 m.
+  // 2° (sin 0.02 < sin 2°), the row φ = 0.04 at 1.5/sin 0.04 = 37.5 m (> 30 m), the row φ = 0.06 at 25 m.
   SurfacePolygon floor = wall(10, -100, -100, 200, 200);
   floor.plane = Plane{Vec3(0, 1.5, 10), Vec3::UnitZ(), Vec3::UnitX(), Vec3(0, -1, 0)};
   SamplingParameters fine;
   fine.step_rad = 0.02;
   const ApproximatedPoints on_floor = approximated_points({floor}, camera, T_o_from_c, fine);
   CHECK(on_floor.grazing == 31);
-  CHECK(on_floor.far == 31);
+  CHECK(on_floor.far == 0);
   REQUIRE_FALSE(on_floor.points.empty());
-  CHECK(on_floor.points.front().range_m == Approx(1.5 / std::sin(0.06)).epsilon(1e-12));  // θ = −0.30, φ = 0.06
+  CHECK(on_floor.points.front().range_m == Approx(1.5 / std::sin(0.04)).epsilon(1e-12));  // θ = −0.30, φ = 0.04
+  fine.polygon.max_range_m = 30.0;
+  const ApproximatedPoints on_floor_30 = approximated_points({floor}, camera, T_o_from_c, fine);
+  CHECK(on_floor_30.far == 31);
+  REQUIRE_FALSE(on_floor_30.points.empty());
+  CHECK(on_floor_30.points.front().range_m == Approx(1.5 / std::sin(0.06)).epsilon(1e-12));  // θ = −0.30, φ = 0.06
   parameters.step_rad = -0.1;
   CHECK_THROWS_WITH(approximated_points({}, camera, T_o_from_c, parameters), Catch::Contains("step_rad"));
   // A tiny step reached a cast to int beyond its range (undefined) and asked for ~10^600 rays.

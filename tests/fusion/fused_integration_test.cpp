@@ -3,6 +3,7 @@
 // their geometry asks for (by hand), and the bypass: without usable camera frames the fused map is the
 // laser-only map, cell for cell.
 #include <catch2/catch.hpp>
+#include <limits>
 #include <rapidcheck/catch.h>
 
 #include <cmath>
@@ -121,7 +122,7 @@ TEST_CASE("the painted wall's points get η_d from the two scan lines and η(Z) 
     CHECK(ray.eta_z == Approx(eta_z).epsilon(1e-12));
     CHECK(ray.model.eta == Approx(eta_d * eta_z / eta_l).epsilon(1e-9));
     CHECK(ray.model.sigma_m == kLaser.sigma_m);  // noise-free: σ_E at its floor σ_l
-    CHECK(ray.model.z_max_m == 30.0);
+    CHECK(ray.model.z_max_m == std::numeric_limits<double>::max());  // Z_max,F = ∞ (ERR-4.22)
     CHECK(ray.model.p_free == kLaser.p_free);
   }
   CHECK(inside > 0);
@@ -195,13 +196,15 @@ TEST_CASE("a point ray running far beyond a laser-occupied cell lowers it with a
   }
 }
 
-TEST_CASE("the map's sampling step is the cell seen at Z_max,F", "[ALG-fused-integration][ERR-4.20][analytic]") {
+TEST_CASE("the map's sampling step is the cell seen at the laser's reach", "[ALG-fused-integration][ERR-4.20][analytic]") {
   CHECK(map_sampling_step_rad(0.5, 30.0) == 0.5 / 30.0);
   CHECK_THROWS_WITH(map_sampling_step_rad(0.0, 30.0), Catch::Contains("resolution_m"));
-  CHECK_THROWS_WITH(map_sampling_step_rad(0.5, -1.0), Catch::Contains("z_max_f_m"));
+  CHECK_THROWS_WITH(map_sampling_step_rad(0.5, -1.0), Catch::Contains("laser_reach_m"));
+  // Z_max,F = ∞ is no reach to sample for (ERR-4.22): d_m/∞ would be a step of 0.
+  CHECK_THROWS_WITH(map_sampling_step_rad(0.5, INFINITY), Catch::Contains("laser_reach_m"));
 }
 
-TEST_CASE("at that step neighbouring grid rays are at most one cell apart out to Z_max,F", "[ALG-fused-integration][ERR-4.20][property]") {
+TEST_CASE("at that step neighbouring grid rays are at most one cell apart out to the laser's reach", "[ALG-fused-integration][ERR-4.20][property]") {
   rc::prop("random cells, ranges and grid indices", [] {
     const double d_m = *test::uniform(0.05, 2.0), z_max = *test::uniform(5, 80);
     const double step = map_sampling_step_rad(d_m, z_max);

@@ -28,7 +28,7 @@ Plane wall_at(double z_m) { return Plane{Vec3(0, 0, z_m), Vec3::UnitX(), -Vec3::
 
 }  // namespace
 
-TEST_CASE("corners of a wall 10 m ahead, behind it, grazing and far, by hand", "[ALG-polygon-backprojection][analytic]") {
+TEST_CASE("corners of a wall 10 m ahead, behind it, grazing and far, by hand", "[ALG-polygon-backprojection][ERR-4.22][analytic]") {
   const Camera camera = full_camera();
   const PolygonParameters parameters;
   // Edge pixel (160, 120) sits on the full-resolution (320, 240), the principal point: straight ahead.
@@ -38,7 +38,10 @@ TEST_CASE("corners of a wall 10 m ahead, behind it, grazing and far, by hand", "
   // (260, 120) → (520, 240): x = 200/500 · 10 = 4 m.
   CHECK(max_abs_difference(backprojected_corner(camera, wall_at(10), Vec2(260, 120), parameters).p_c, Vec3(4, 0, 10)) < 1e-12);
   CHECK(backprojected_corner(camera, wall_at(-10), Vec2(160, 120), parameters).status == CornerStatus::behind);
-  CHECK(backprojected_corner(camera, wall_at(40), Vec2(160, 120), parameters).status == CornerStatus::far);
+  // The camera has no range limit by default (Table 4.2, ERR-4.22); the laser's 30 m makes 40 m far.
+  CHECK(backprojected_corner(camera, wall_at(40), Vec2(160, 120), parameters).status == CornerStatus::valid);
+  CHECK(backprojected_corner(camera, wall_at(40), Vec2(160, 120), PolygonParameters{parameters.grazing_angle_rad, 30.0}).status ==
+        CornerStatus::far);
   // The edge pixel by its own name, not as the pyramid helper's q_level_px.
   CHECK(test::rejected_argument([&] { backprojected_corner(camera, wall_at(10), Vec2(NAN, 120), parameters); }) == "q_edge_px");
   // And one that overflows when doubled to full resolution (before: the undistortion's q_observed_px).
@@ -95,7 +98,7 @@ TEST_CASE("a plane or parameters that would make a corner non-finite are rejecte
   CHECK(corner(wall_at(10), PolygonParameters{-0.1, 30.0}) == "parameters.grazing_angle_rad");
   CHECK(corner(wall_at(10), PolygonParameters{2.0, 30.0}) == "parameters.grazing_angle_rad");
   CHECK(corner(wall_at(10), PolygonParameters{0.03, NAN}) == "parameters.max_range_m");
-  CHECK(corner(wall_at(10), PolygonParameters{0.03, INFINITY}) == "parameters.max_range_m");
+  CHECK(corner(wall_at(10), PolygonParameters{0.03, -INFINITY}) == "parameters.max_range_m");
   CHECK(corner(wall_at(10), PolygonParameters{0.03, 0.0}) == "parameters.max_range_m");
   // The ends of θ_graze's interval are admissible.
   CHECK(backprojected_corner(camera, wall_at(10), Vec2(160, 120), PolygonParameters{0.0, 30.0}).status == CornerStatus::valid);

@@ -15,7 +15,8 @@ in one of three ways:
     good as the JSON key for finding the input;
   - naming another argument: any other name, such as a generic helper's own parameter (`q_px` for the
     ideal point of ALG-distort, `e` for a corner of ALG-leg-pairing). These are the defects.
-Prints each case that is accepted (but those ACCEPTED_BY_DESIGN lists, with the reason why), then each
+Prints each case that is accepted (but those ACCEPTED_BY_DESIGN and VALUE_ACCEPTED_BY_DESIGN list, with the
+reason why), then each
 that names another argument, then the counts per value; exits 1 when a case is accepted or names another
 argument (the ctest nonfinite_sweep). Usage: tools/sweeps/nonfinite_inputs.py build/release/src/fovx [ROOT]
 """
@@ -75,6 +76,18 @@ ACCEPTED_BY_DESIGN = {
     ("ALG-target-laser-features", "ranges_m"): "a REP-117 reading: nan is 'no valid measurement', skipped",
     ("ALG-edge-pixel", "q_px"): "a point that is no pixel is outside the image (inside = false)",
 }
+# Inputs where one non-finite value is accepted by design: (ID, top-level input, value) and why.
+TABLE_4_2 = "Z_max,F = ∞: the camera of Table 4.2 has no range limit (ERR-4.22)"
+VALUE_ACCEPTED_BY_DESIGN = {
+    ("ALG-polygon-backprojection", "max_range_m", "Infinity"): TABLE_4_2,
+    ("ALG-approximated-points", "max_range_m", "Infinity"): TABLE_4_2,
+    ("ALG-laser-distance", "max_range_m", "Infinity"): TABLE_4_2,
+    ("EQ-4.10", "z_max_f_m", "Infinity"): TABLE_4_2,
+}
+
+
+def accepted_by_design(id_, key, value):
+    return (id_, key) in ACCEPTED_BY_DESIGN or (id_, key, value) in VALUE_ACCEPTED_BY_DESIGN
 
 
 UNIT_SUFFIX = re.compile(r"_(px|m|rad|s|deg|m_s|m_s2|m2|rad_s)$")
@@ -135,7 +148,7 @@ def swept(runs, vectors, value):
         for path, run in zip(number_paths(inputs), runs[(value, id_)]):
             counts["cases"] += 1
             named = re.search(r"argument '([^']*)'", run.stderr)
-            if run.returncode == 0 and (id_, path[0]) in ACCEPTED_BY_DESIGN:
+            if run.returncode == 0 and accepted_by_design(id_, path[0], value):
                 counts["accepted by design"] += 1
             elif run.returncode == 0:
                 failures.append(f"{value} {id_} {list(path)}: accepted")

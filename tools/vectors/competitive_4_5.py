@@ -50,6 +50,12 @@ emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.05, eta_point=1.0, z_max_f_m=Z_
      note="the point's η beyond EQ-2.26's limit for σ_E, named apart from the laser's eta")
 emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.05, eta_point=ETA_L, z_max_f_m=0, z_m=5, z_p_m=5), error="z_max_f_m",
      note="Z_max,F named apart from the laser's z_max_m")
+# Table 4.2's camera has no range limit (ERR-4.22): a point 40 m away, beyond the laser's 30 m, and a cell
+# 2 m behind it in the unknown part that then reaches to infinity.
+for z in (40.0, 42.0):
+    p_obj = ETA_L * norm.pdf(z, 40.0, 0.05)
+    emit("EQ-4.10", dict(laser_inputs(), sigma_e_m=0.05, eta_point=ETA_L, z_max_f_m="Infinity", z_m=z, z_p_m=40.0),
+         {"p_obj": p_obj, "p": P_UNKNOWN + p_obj}, DENSITY, note="Z_max,F = ∞ (Table 4.2, ERR-4.22)")
 
 # EQ-4.11: η_l·min(1, |kl|/|kp̃|).
 for kl, kp in ((2.0, 1.0), (2.0, 2.0), (2.0, 5.0), (0.5, 40.0), (0.0, 0.0), (3.0, 0.0)):
@@ -174,6 +180,10 @@ emit("ALG-approximated-points", dict(small, polygons=[floor], step_rad=0.02, gra
                                      T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
      sampled(small, [floor], 0.02, math.radians(2.0), 30.0, np.eye(4)), SAMPLING,
      note="a floor 1.5 m below: the row 0.02 rad below the horizon meets it at grazing incidence, the next ones beyond 30 m")
+emit("ALG-approximated-points", dict(small, polygons=[floor], step_rad=0.02, grazing_angle_rad=math.radians(2.0),
+                                     max_range_m="Infinity", T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
+     sampled(small, [floor], 0.02, math.radians(2.0), math.inf, np.eye(4)), SAMPLING,
+     note="the same floor with Z_max,F = ∞ (Table 4.2, ERR-4.22): every row past the grazing one meets it")
 emit("ALG-approximated-points", dict(small, polygons=[], step_rad=-0.1, grazing_angle_rad=0.03, max_range_m=30.0,
                                      T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
      error="parameters.step_rad")

@@ -428,6 +428,10 @@ for centroid, normal, q_edge in (
     emit("ALG-polygon-backprojection", dict(camera, plane_centroid_m=vec(centroid), plane_normal=vec(n), q_edge_px=q_edge,
                                             grazing_angle_rad=math.radians(2.0), max_range_m=30.0),
          backprojected(camera, np.asarray(centroid, dtype=float), n, q_edge, math.radians(2.0), 30.0), LENS)
+emit("ALG-polygon-backprojection", dict(camera, plane_centroid_m=[0, 0, 60], plane_normal=[0, 0, -1], q_edge_px=[100, 60],
+                                        grazing_angle_rad=math.radians(2.0), max_range_m="Infinity"),
+     backprojected(camera, np.array([0.0, 0.0, 60.0]), np.array([0.0, 0.0, -1.0]), [100, 60], math.radians(2.0), math.inf), LENS,
+     note="the wall 60 m ahead with Z_max,F = ∞ (Table 4.2, ERR-4.22): valid, not far")
 emit("ALG-polygon-backprojection", dict(camera, plane_centroid_m=[0, 0, 10], plane_normal=[0, 0, -1], q_edge_px=["NaN", 120],
                                         grazing_angle_rad=math.radians(2.0), max_range_m=30.0),
      error="q_edge_px", note="the edge pixel by its own name, not the pyramid helper's q_level_px")
