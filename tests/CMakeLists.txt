@@ -97,6 +97,8 @@ target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURREN
 # The map fixtures were written by the release build; only it reproduces every log-odds bit.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
   target_compile_definitions(fovx_tests PRIVATE FOVX_RELEASE_ROUNDING=1)
+  add_test(NAME fused_map_z30_fixture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fused_map_fixture.sh $<TARGET_FILE:fovx_cli>
+                                              ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fused_map_fixture)
 endif()
 # CMake splits test names at ';' and Catch2 passes a filter that matches nothing: --warn NoTests makes
 # such a test fail instead of silently running nothing.

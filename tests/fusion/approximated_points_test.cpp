@@ -82,15 +82,16 @@ TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand"
 
 TEST_CASE("the grid reaches one step past the farthest image border, and 40 001 directions a side is the limit",
           "[ALG-approximated-points][analytic]") {
-  // 64 × 48 at f = 100 px, c = (31.5, 23.5): the farthest border is 32.5 px to the right, atan(0.325) =
-  // 0.3142 rad, so Δ_s = 0.01 gives ⌈31.42⌉ + 1 = 33, and Δ_s = 0 means 1/f_x = 0.01.
+  // 64 × 48 at f = 100 px, c = (31.5, 23.5): the pixel areas span [−0.5, 63.5), so the farthest border is
+  // 32.0 px to either side (not width − c_x = 32.5), atan(0.32) = 0.3097 rad, so Δ_s = 0.01 gives
+  // ⌈30.97⌉ + 1 = 32, and Δ_s = 0 means 1/f_x = 0.01.
   const Camera camera = test::pinhole_camera(64, 48, 100.0);
-  CHECK(grid_index_bound(camera, 0.01) == 33);
-  CHECK(grid_index_bound(camera, 0.0) == 33);
+  CHECK(grid_index_bound(camera, 0.01) == 32);
+  CHECK(grid_index_bound(camera, 0.0) == 32);
   Camera wide = camera;
-  wide.fy_px = 50.0;  // the smaller focal length decides: atan(0.65) = 0.5764 rad
-  CHECK(grid_index_bound(wide, 0.01) == 59);
-  const double angle_rad = std::atan(0.325);
+  wide.fy_px = 50.0;  // the smaller focal length decides: atan(0.64) = 0.5693 rad
+  CHECK(grid_index_bound(wide, 0.01) == 58);
+  const double angle_rad = std::atan(0.32);
   CHECK(grid_index_bound(camera, angle_rad / 19998.5) == 20000);
   CHECK(test::rejected_argument([&] { grid_index_bound(camera, angle_rad / 19999.5); }) == "parameters.step_rad");
   CHECK(test::rejected_argument([&] { grid_index_bound(camera, -0.01); }) == "parameters.step_rad");

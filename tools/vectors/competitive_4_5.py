@@ -187,10 +187,13 @@ emit("ALG-approximated-points", dict(small, polygons=[floor], step_rad=0.02, gra
 emit("ALG-approximated-points", dict(small, polygons=[], step_rad=-0.1, grazing_angle_rad=0.03, max_range_m=30.0,
                                      T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
      error="parameters.step_rad")
-# The grid's bound a side is ceil(atan(e/f)/step) + 1, with e = 32.5 px the farthest border of `small`:
+# The grid's bound a side is ceil(atan(e/f)/step) + 1, with e the farthest border of the pixel areas
+# [-1/2, w - 1/2) x [-1/2, h - 1/2) from the principal point (the spec's text), 32 px for `small`:
 # 250 gives 501² directions, twice with one polygon more than the conformance's 5·10⁵; 1e-6 rad asks for
 # 314 161 a side, beyond the 20 000 of the library.
-emit("ALG-approximated-points", dict(small, polygons=[floor], step_rad=math.atan(0.325) / 248.5, grazing_angle_rad=0.03,
+small_e = max(small["cx_px"] + 0.5, small["width_px"] - 0.5 - small["cx_px"], small["cy_px"] + 0.5,
+              small["height_px"] - 0.5 - small["cy_px"])
+emit("ALG-approximated-points", dict(small, polygons=[floor], step_rad=math.atan(small_e / small["fx_px"]) / 248.5, grazing_angle_rad=0.03,
                                      max_range_m=30.0, T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
      error="parameters.step_rad, polygons", note="a grid of 501 × 501 directions for one polygon")
 emit("ALG-approximated-points", dict(small, polygons=[], step_rad=1e-6, grazing_angle_rad=0.03, max_range_m=30.0,
