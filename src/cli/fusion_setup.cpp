@@ -67,6 +67,9 @@ std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, const std::
   s->model = model_parameters(fusion, request, s->data.manifest.laser.max_range_m);
   s->buffered_scans = fusion.buffered_scans;
   s->scans = dataset_scan_rays(s->data, s->rays);
+  for (std::size_t k = 0; k < s->scans.size(); ++k) {
+    require_scan_inside_tree(s->scans[k], s->data.scans[k], s->data.directory, request.resolution_m);
+  }
   return s;
 }
 

@@ -45,6 +45,7 @@ struct LaserScan {
   double beam_dt_s = 0.0;
   std::vector<double> ranges_m;
   std::vector<double> intensities;
+  int line = 0;  ///< its row of laser/scans.csv; 0 when it was not read from one
 };
 
 struct CameraFrame {

@@ -161,6 +161,7 @@ std::vector<LaserScan> scans_from(const Dataset& so_far, const RowReceivers& rec
   for (TextRow row; table.next_row(row);) {
     RowCells cells(table, row, report);
     LaserScan s;
+    s.line = row.line;
     s.index = cells.integer(0);
     s.t_start_s = cells.finite(1);
     s.beam_dt_s = cells.finite(2);
@@ -190,7 +191,7 @@ std::vector<LaserScan> scans_from(const Dataset& so_far, const RowReceivers& rec
     report.readings.no_echo_inf += counts.no_echo_inf;
     report.readings.too_close_neg_inf += counts.too_close_neg_inf;
     if (receivers.scan) {
-      scans.push_back(LaserScan{s.index, s.t_start_s, s.beam_dt_s, {}, {}});
+      scans.push_back(LaserScan{s.index, s.t_start_s, s.beam_dt_s, {}, {}, s.line});
       receivers.scan(so_far, std::move(s));
     } else {
       scans.push_back(std::move(s));

@@ -16,6 +16,7 @@ public:
   explicit MappingWhileReading(const DatasetMappingSetup& setup,
                                const std::function<void(long long)>& scan_mapped)
       : mapper_(setup.resolution_m, setup.approach, setup.model, setup.clamping),
+        resolution_m_(setup.resolution_m),
         surface_(setup.resolution_m),
         scan_mapped_(scan_mapped) {}
 
@@ -27,6 +28,7 @@ public:
     const auto [t_first_s, t_last_s] = ScanRayMaker::beam_time_span_s(scan);
     const std::optional<NavigationHistory> navigation = navigation_->history_for(t_first_s, t_last_s);
     const ScanRays rays = rays_->rays_with(scan, navigation ? &*navigation : nullptr, navigation_->first_solution_s(), counts_);
+    require_scan_inside_tree(rays, scan, so_far.directory, resolution_m_);
     const auto started = Clock::now();
     mapper_.add_scan(rays);
     mapping_time_ += Clock::now() - started;
@@ -61,6 +63,7 @@ public:
 
 private:
   FreeMarkingMapper mapper_;
+  double resolution_m_;
   std::optional<ScanRayMaker> rays_;  ///< made at the first scan, when the manifest has been read
   std::optional<NavigationWindow> navigation_;  ///< navigation.csv read alongside the scans
   RayCounts counts_;

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
+#include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/require.hpp"
 #include "geometry/motion_compensation.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "sensors/scan_geometry.hpp"
@@ -115,6 +118,35 @@ std::vector<Vec3> true_hit_points_o(const dataset::Dataset& data) {
     if (const auto p = true_hit_point_o(data, b)) points.push_back(*p);
   }
   return points;
+}
+
+namespace {
+
+// The largest |coordinate| / resolution_m of the scan's ray ends, in cells.
+double farthest_cell(const ScanRays& rays, double resolution_m) {
+  double farthest = 0.0;
+  for (const LaserRay& ray : rays.rays) {
+    farthest = std::max({farthest, ray.origin_o.cwiseAbs().maxCoeff() / resolution_m, ray.end_o.cwiseAbs().maxCoeff() / resolution_m});
+  }
+  return farthest;
+}
+
+}  // namespace
+
+void require_scan_inside_tree(const ScanRays& rays, const dataset::LaserScan& scan, const std::filesystem::path& directory,
+                              double resolution_m) {
+  require_positive(resolution_m, "resolution_m");
+  // octomap_key takes floor(p/d) in [−32 768, 32 767]; 32 767 cells either way stay clear of its edge.
+  constexpr double kTreeHalfWidthCells = 32767.0;
+  const double farthest = farthest_cell(rays, resolution_m);
+  if (farthest < kTreeHalfWidthCells) return;
+  // Not a FileError: the dataset's reading takes those for a malformed row and reads on, and the map
+  // cannot go on without the scan.
+  throw std::runtime_error(file_error_message(directory / dataset::files::scans, scan.line, "",
+                  "scan " + std::to_string(scan.index) + " (t_start_s " + number_text(scan.t_start_s) + ") has rays " +
+                      number_text(farthest * resolution_m) + " m from o, outside the map's OcTree (±" +
+                      number_text(kTreeHalfWidthCells * resolution_m) +
+                      " m): is its time far from the navigation solutions'?"));
 }
 
 }  // namespace fovx

@@ -52,6 +52,13 @@ private:
 /// One ScanRays per scan, as ScanRayMaker makes them.
 std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts& counts);
 
+/// Refuses a scan whose rays leave an OcTree of cells resolution_m (±32 768 cells about o), before it is
+/// mapped: a std::runtime_error whose message names directory's laser/scans.csv and the scan's row
+/// ("file:line: …"), where the map would name only its own argument. A scan time far from the
+/// navigation's puts its rays there by extrapolation.
+void require_scan_inside_tree(const ScanRays& rays, const dataset::LaserScan& scan, const std::filesystem::path& directory,
+                              double resolution_m);
+
 /// The true surface point of one beam's central ray (true pose, true mounting of truth, true range), in
 /// o; nullopt with an infinite true range or a beam the laser does not have.
 std::optional<Vec3> true_hit_point_o(const dataset::LaserDescription& laser, const dataset::Truth& truth,

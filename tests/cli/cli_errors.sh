@@ -223,6 +223,14 @@ expect_failure "map --fusion: an unknown combination" "argument 'combination': m
 expect_failure "map --fusion: an unknown point rule" "argument 'point_rule': must be plain, C or keep" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --point-rule A
 expect_failure "map --fusion: rule C on a plain map" "C needs the map's approach C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --preset plain
 expect_failure "map --fusion: not a dataset" "none: is not a directory" "" map "$tmp/none" -o "$tmp/f.bt" --fusion
+# A scan whose time lies far from the navigation's: extrapolated, its rays leave the OcTree. The row is
+# named (before: "argument 'origin' lies 2e9 cells ... from the origin", no file, no line).
+cp -r "$tmp/sim" "$tmp/far_time"
+sed -i '$s/^\([0-9]*\),[^,]*,/\1,1000000,/' "$tmp/far_time/laser/scans.csv"
+far_row="far_time/laser/scans.csv:$(wc -l < "$tmp/far_time/laser/scans.csv"): scan 11 (t_start_s 1000000) has rays"
+expect_failure "map: a scan time far from the navigation" "$far_row" "" map "$tmp/far_time" -o "$tmp/far.bt" -q
+expect_failure "map --fusion: a scan time far from the navigation" "$far_row" "" map "$tmp/far_time" -o "$tmp/far.bt" --fusion -q
+expect_failure "validate: a scan time far from the navigation" "$far_row" "" validate "$tmp/far_time" -o "$tmp/far_v" -q
 expect_failure "map --fusion: Z_max,F NaN" "argument 'z_max_f': must be finite" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --z-max-f nan
 expect_failure "map --fusion: Z_max,F 0" "argument 'z_max_f': must be > 0" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --z-max-f 0
 expect_failure "fuse: Z_max,F negative" "argument 'z_max_f': must be > 0" "" fuse "$tmp/sim" -o "$tmp/fz" --all --z-max-f -1

@@ -1,8 +1,7 @@
-// The map owner: one tree, rays with their own model and rule, and approach C's set of occupied cells
-// true whoever wrote (spec/3.2-free-marking.md, "The map owner").
+// The map owner: one tree, rays with their own model and rule, and approach C's automaton reading each
+// cell's state from the tree whoever wrote it (spec/3.2-free-marking.md, "The map owner").
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
-#include <set>
 #include <sstream>
 
 #include "core/stderr_silenced.hpp"
@@ -58,25 +57,50 @@ TEST_CASE("a plain writer's ray through a cell clears it for the conditional wri
   CHECK(map.cell_updates() == 11 + 4 * 19);  // cells 0 … 10 and 0 … 18 along x
 }
 
-TEST_CASE("the set of occupied cells is the tree's under any mix of writers", "[map][property]") {
+TEST_CASE("under any mix of writers the owner's tree is a replay that reads each cell's state from OctoMap",
+          "[map][property]") {
+  // The oracle: OctoMap's own tree, each ray's symbols read by OctoMap's search before the ray (EQ-3.5's
+  // "the tree's states, whoever wrote them"), the automaton's applied updates integrated eagerly. The owner
+  // walks one path and reuses the leaves it found; a stale or misread state would part the two trees.
   rc::prop("random rays of a C(4) laser and a plain weaker writer", [] {
-    OccupancyMap map(0.5, *rc::gen::arbitrary<bool>());
+    const bool clamping = *rc::gen::arbitrary<bool>();
+    OccupancyMap map(0.5, clamping);
+    octomap::OcTree replay(0.5);
+    configure_clamping(replay, clamping);
     const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
-    std::set<std::array<unsigned, 3>> touched;
-    const int rays = *rc::gen::inRange(1, 30);
+    const int rays = *rc::gen::inRange(1, 120);
+    bool dropped = false;
     for (int k = 0; k < rays; ++k) {
-      const Vec3 origin = *fovx::test::vec3_in(-1, 1), end = *fovx::test::vec3_in(-12, 12);
+      // Short rays in a small box cross each other's cells often, so approach C meets occupied cells.
+      const Vec3 origin = *fovx::test::vec3_in(-0.5, 0.5), end = *fovx::test::vec3_in(-3, 3);
       const bool fused = *rc::gen::arbitrary<bool>();
-      map.integrate_ray(origin, end, fused ? approximation_model() : laser, fused ? FreeMarkingRule::plain() : kC4);
-      for (const CellUpdate& u : ray_update(origin, end, 0.5, laser)) {
-        touched.insert({static_cast<unsigned>(u.key.x()), static_cast<unsigned>(u.key.y()), static_cast<unsigned>(u.key.z())});
+      const InverseSensorModel& model = fused ? approximation_model() : laser;
+      map.integrate_ray(origin, end, model, fused ? FreeMarkingRule::plain() : kC4);
+      std::vector<CellUpdate> updates = ray_update(origin, end, 0.5, model);
+      if (!fused) {
+        std::vector<CellSymbol> symbols;
+        for (std::size_t c = 0; c < updates.size(); ++c) {
+          const CellIndex& k = updates[c].key;
+          const octomap::OcTreeNode* node = replay.search(octomap::OcTreeKey(
+              static_cast<octomap::key_type>(k.x()), static_cast<octomap::key_type>(k.y()), static_cast<octomap::key_type>(k.z())));
+          const bool occupied = node != nullptr && node->getLogOdds() > log_odds(0.5);
+          symbols.push_back(c + 1 == updates.size() ? CellSymbol::end : occupied ? CellSymbol::occupied : CellSymbol::free_or_unknown);
+        }
+        const FreeMarkingOutcome outcome = conditional_free_marking(symbols, kC4.tolerances);
+        std::vector<CellUpdate> applied;
+        for (std::size_t c = 0; c < updates.size(); ++c) {
+          if (outcome.applied[c]) applied.push_back(updates[c]);
+        }
+        dropped = dropped || applied.size() < updates.size();
+        updates = applied;
       }
+      integrate_updates(replay, updates);
     }
-    for (const auto& k : touched) {
-      const octomap::OcTreeKey key(static_cast<octomap::key_type>(k[0]), static_cast<octomap::key_type>(k[1]),
-                                   static_cast<octomap::key_type>(k[2]));
-      RC_ASSERT(map.is_occupied(key) == occupied_in_tree(map, key));
-    }
+    std::ostringstream owner_bt, replay_bt;
+    map.tree().writeBinaryConst(owner_bt);
+    replay.writeBinaryConst(replay_bt);
+    RC_ASSERT(owner_bt.str() == replay_bt.str());
+    RC_CLASSIFY(dropped, "approach C withheld updates");
   });
 }
 
