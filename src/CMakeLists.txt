@@ -15,6 +15,7 @@ add_library(fovx
   core/file_error.cpp
   core/atomic_file.cpp
   core/output_lock.cpp
+  core/result_directory.cpp
   core/located_json.cpp
   core/text_table.cpp
   core/heap_policy.cpp

@@ -15,6 +15,7 @@ add_executable(fovx_tests
   conformance/vector_runner_test.cpp
   trace/coverage_test.cpp
   core/atomic_file_test.cpp
+  core/result_directory_test.cpp
   trace/trace_site_test.cpp
   sensors/laser_physics_test.cpp
   sensors/beam_model_test.cpp

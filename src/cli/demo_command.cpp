@@ -7,6 +7,7 @@
 #include "cli/map_command.hpp"
 #include "cli/simulate_command.hpp"
 #include "cli/validate_command.hpp"
+#include "core/result_directory.hpp"
 
 namespace fovx::cli {
 namespace {
@@ -71,6 +72,9 @@ int run_demo(const DemoRequest& request, std::ostream& out, std::ostream& err) {
       << "remedy C(4) of §3.2.4 and with plain insertion (docs/mapping.md), fused with the camera (§4.5) with C(4)\n"
       << "and with A(3), one snapshot of the cooperative fusion (docs/fusion.md), and the validation of §4.6.2 with the fused map (docs/validation.md); then the same\n"
       << "validation on a second scenario, a facade with an overhang, a tree trunk and a wire fence\n\n";
+  ResultInPlace result(request.out_dir, "fovx demo");
+  // The report speaks for the whole directory: the last run's goes before anything it describes changes.
+  if (result.made_before(kReportFile)) std::filesystem::remove(request.out_dir / kReportFile);
   DemoOutputs o{request.out_dir, request.out_dir / "meadow", request.out_dir / "fuse", request.out_dir / "validation",
                 request.scans ? *request.scans * 3 / 8 : 240, request.out_dir / "facade", request.out_dir / "facade_validation"};
   const std::string dataset = o.dataset.string();
@@ -93,6 +97,7 @@ int run_demo(const DemoRequest& request, std::ostream& out, std::ostream& err) {
   const int second = run_validate(validate_request(o.second_dataset.string(), o.second_validation, request.quiet), out, err);
   if (second > 1) return second;
   const auto report = write_demo_report(o);
+  result.complete();
   out << "\nThe report: " << report.string() << " (self-contained; open it in a browser).\n"
       << "Open the maps (.bt) with octovis; the .json files hold the summaries, " << (o.dataset / "pictures").string()
       << " a camera frame with its scan and a top view.\n";

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/output_files.hpp"
+#include "core/atomic_file.hpp"
 #include "core/file_error.hpp"
 #include "report/html_report.hpp"
 #include "report/validation_outcome.hpp"
@@ -218,10 +219,8 @@ fs::path write_demo_report(const DemoOutputs& o) {
                   "fused, and validated. Every number below is read from the files beside this page.",
                   "Simulate the dataset: fovx simulate meadow -o " + o.dataset.string()};
   r.sections = {free_marking_section(o), snapshot_section(o), fused_map_section(o), validation_section(o, v), second_scenario_section(o)};
-  const fs::path file = o.dir / "report.html";
-  std::ofstream out(file);
-  out << report::report_html(r);
-  close_checked(out, file);
+  const fs::path file = o.dir / kReportFile;
+  write_file_atomically(file, report::report_html(r));
   return file;
 }
 

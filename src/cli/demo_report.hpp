@@ -17,7 +17,10 @@ struct DemoOutputs {
   std::filesystem::path second_validation;  ///< and validated
 };
 
-/// Writes dir/report.html; FileError naming a file the demo should have written and did not.
+/// The report's name in the demo's directory.
+inline constexpr const char* kReportFile = "report.html";
+
+/// Writes dir/report.html (atomically); FileError naming a file the demo should have written and did not.
 std::filesystem::path write_demo_report(const DemoOutputs& outputs);
 
 }  // namespace fovx::cli

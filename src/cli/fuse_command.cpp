@@ -16,6 +16,7 @@
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
+#include "core/result_directory.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "dataset/frame_image.hpp"
@@ -274,9 +275,8 @@ void write_truth_row(std::ostream& csv, const FrameResult& r) {
   csv << "\n";
 }
 
-int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> picture_frame, std::ostream& out,
-             std::ostream& err) {
-  const fs::path dir = request.output_dir;
+int fuse_all(const Fusion& f, const FuseRequest& request, const fs::path& dir, std::optional<int> picture_frame,
+             std::ostream& out, std::ostream& err) {
   std::ofstream jsonl(dir / "frames.jsonl");
   std::ofstream csv(dir / "truth_comparison.csv");
   csv << "frame,t_c_s,status,coverage,beyond_laser,against_sky,error_median_m,error_p90_m,within_0_25_m,within_0_5_m\n";
@@ -317,9 +317,12 @@ int fuse_all(const Fusion& f, const FuseRequest& request, std::optional<int> pic
         << ", within 0.25 m " << shown(t["within_0_25_m"], 100, " %") << ", within 0.5 m "
         << shown(t["within_0_5_m"], 100, " %") << "\n";
   }
-  out << "written: frames.jsonl, truth_comparison.csv, summary.json in " << dir.string() << "\n";
+  out << "written: frames.jsonl, truth_comparison.csv, summary.json in " << request.output_dir << "\n";
   return 0;
 }
+
+// The fusion's directory is written whole (docs/outputs.md).
+ResultDirectoryKind fuse_kind() { return marked_result_kind("fovx fuse"); }
 
 }  // namespace
 
@@ -329,6 +332,7 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
   if (request.scans < 1) throw InvalidArgument("scans", "must be at least 1");
   if (request.time_s) require_finite(*request.time_s, "time");
   require_positive_or_infinite(request.z_max_f_m, "z_max_f");
+  check_result_directory(request.output_dir, fuse_kind());
   const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx fuse", request.damaged_rows, err);
   if (data.frames.empty()) throw FileError(request.dataset_dir, 0, "", "has no camera frame: nothing to fuse");
   std::optional<NavigationHistory> navigation = navigation_history(data);
@@ -342,13 +346,17 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
                                      Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
                                      snapshot, LaserBufferParameters{request.scans}},
                  pixel_grid(data.manifest.camera)};
-  fs::create_directories(request.output_dir);
   const std::optional<int> picture_frame =
       request.frame || request.time_s ? std::optional<int>(chosen_frame(request, data)) : std::nullopt;
-  if (request.all) return fuse_all(f, request, picture_frame, out, err);
-  write_frame_details(fused_frame(f, data.frames[static_cast<std::size_t>(*picture_frame)]), request.output_dir,
-                      picture_range_m(f), out);
-  return 0;
+  int status = 0;
+  write_result_directory(request.output_dir, fuse_kind(), [&](const fs::path& dir) {
+    if (request.all) {
+      status = fuse_all(f, request, dir, picture_frame, out, err);
+      return;
+    }
+    write_frame_details(fused_frame(f, data.frames[static_cast<std::size_t>(*picture_frame)]), dir, picture_range_m(f), out);
+  });
+  return status;
 }
 
 }  // namespace fovx::cli

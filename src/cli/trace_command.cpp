@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <ostream>
 
+#include "core/result_directory.hpp"
 #include "trace/coverage.hpp"
 #include "trace/id_dossier.hpp"
 #include "trace/trace_site.hpp"
@@ -53,9 +54,12 @@ int run_trace(const TraceRequest& request, std::ostream& out, std::ostream& err)
     err << "fovx trace: --seed " << seed.string() << " is not a readable file\n";
     return 2;
   }
+  if (!request.html_dir.empty()) check_result_directory(request.html_dir, marked_result_kind("fovx trace --html"));
   const TraceSources sources = read_trace_sources(request.root, seed);
   if (!request.html_dir.empty()) {
-    const SiteSummary site = write_trace_site(sources, request.html_dir);
+    SiteSummary site{};
+    write_result_directory(request.html_dir, marked_result_kind("fovx trace --html"),
+                           [&](const fs::path& dir) { site = write_trace_site(sources, dir); });
     out << "wrote " << (request.html_dir / "index.html").string() << ": " << site.id_pages << " ID pages, " << site.errata << " errata"
         << (sources.seed_file.empty() ? " (no seed text: the printed equations are left out; --seed FILE)" : "") << "; traceability: "
         << (site.problems == 0 ? "complete" : std::to_string(site.problems) + " problem(s)") << "\n";

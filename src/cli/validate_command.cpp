@@ -14,6 +14,7 @@
 #include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/result_directory.hpp"
 #include "dataset/true_range_image.hpp"
 #include "geometry/pose_extrapolation.hpp"
 #include "map/occupancy.hpp"
@@ -334,6 +335,9 @@ std::vector<Check> checks_of(const ValidationMaps& maps, const OccupiedCells& ot
            std::to_string(s_f) + " against " + std::to_string(t_f), false}};
 }
 
+// The validation's directory is written whole (docs/outputs.md).
+ResultDirectoryKind validation_kind() { return marked_result_kind("fovx validate"); }
+
 }  // namespace
 
 int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream& err) {
@@ -344,9 +348,9 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
   map_request.dataset_dir = request.dataset_dir;
   map_request.fusion = request.fusion;
   map_request.damaged_rows = request.damaged_rows;
+  check_result_directory(request.out_dir, validation_kind());
   const std::unique_ptr<FusionSetup> setup = fusion_setup(map_request, "fovx validate", err);
   if (!setup->data.truth) throw FileError(request.dataset_dir, 0, "", "has no truth/: validation needs the simulator's ground truth");
-  fs::create_directories(request.out_dir);
 
   const sim::Scene scene = sim::load_scene(setup->data.truth->scene_file);
   ProgressReport progress(err, "fovx validate", request.quiet);
@@ -358,43 +362,45 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
   const std::vector<DetectionRow> rows = detection_curves(maps.increments, ValidationSignals{ot_t, ground.ot_s, ot_g}, request.tree_height);
   const DetectionRow& end = rows.back();
 
-  const fs::path& dir = request.out_dir;
-  write_curves_csv(dir / "curves.csv", rows);
-  const json ceiling = ceiling_json(ceiling_signals(scene, ot_t, ground, truth), ot_f, end);
-  const FigureFiles figures = write_figures(dir, rows, CeilingLines{ceiling["seen_plane"].get<double>(), ceiling["attainable_d_s_f_printed"].get<double>()});
-  const float hit_log_odds = static_cast<float>(log_odds(0.8));
-  write_tree(*maps.ot_t, dir / "OT_T.bt");
-  write_tree(*maps.ot_f, dir / "OT_F.bt");
-  write_tree(*tree_of(ground.ot_s, hit_log_odds), dir / "OT_S.bt");
-  write_tree(*tree_of(ot_g, hit_log_odds), dir / "OT_G.bt");
   const std::vector<Check> checks = checks_of(maps, ot_t, end);
-  json checks_json = json::array();
-  for (const Check& c : checks) {
-    checks_json.push_back({{"check", c.name}, {"passed", c.passed}, {"detail", c.detail}, {"sets_status", c.sets_status}});
-  }
-  json figures_json = json::array();
-  for (const auto& [caption, file] : figures.files) figures_json.push_back({{"caption", caption}, {"file", file.filename().string()}});
-  const double duration_s = seconds_since(started);
-  const json summary{{"dataset", request.dataset_dir},
-                     {"scans", rows.size()},
-                     {"measurements", setup->rays.used},
-                     {"data_duration_s", setup->data_duration_s()},
-                     {"tree_height", request.tree_height},
-                     {"ground_plane", fit_json(ground.fit)},
-                     {"n_T", ot_t.count()},
-                     {"n_S", ground.ot_s.count()},
-                     {"n_G", ot_g.count()},
-                     {"end", {{"t_s", end.t_s}, {"t_l", table_json(end.t_l)}, {"t_f", table_json(end.t_f)}, {"s_f", table_json(end.s_f)},
-                              {"n_pl", end.n_pl()}, {"d_s_f_printed", printed_d_prime_s_f(end)},
-                              {"g_l", table_json(*end.g_l)}, {"g_f", table_json(*end.g_f)}}},
-                     {"ceiling", ceiling},
-                     {"objects", objects_json(scene, ot_g, ot_t, ot_f, end.t_l.n)},
-                     {"missing_laser_cells", missing_cells(dir / "missing_laser_cells.csv", maps, ot_t, ot_f, ground, ot_g)},
-                     {"checks", checks_json},
-                     {"figures", figures_json},
-                     {"fusion", fusion_json(request.fusion, setup->model, maps.fusion)},
-                     {"run_time_s", duration_s}};
-  write_json(dir / "summary.json", summary);
+  const json ceiling = ceiling_json(ceiling_signals(scene, ot_t, ground, truth), ot_f, end);
+  double duration_s = 0;
+  write_result_directory(request.out_dir, validation_kind(), [&](const fs::path& dir) {
+    write_curves_csv(dir / "curves.csv", rows);
+    const FigureFiles figures = write_figures(dir, rows, CeilingLines{ceiling["seen_plane"].get<double>(), ceiling["attainable_d_s_f_printed"].get<double>()});
+    const float hit_log_odds = static_cast<float>(log_odds(0.8));
+    write_tree(*maps.ot_t, dir / "OT_T.bt");
+    write_tree(*maps.ot_f, dir / "OT_F.bt");
+    write_tree(*tree_of(ground.ot_s, hit_log_odds), dir / "OT_S.bt");
+    write_tree(*tree_of(ot_g, hit_log_odds), dir / "OT_G.bt");
+    json checks_json = json::array();
+    for (const Check& c : checks) {
+      checks_json.push_back({{"check", c.name}, {"passed", c.passed}, {"detail", c.detail}, {"sets_status", c.sets_status}});
+    }
+    json figures_json = json::array();
+    for (const auto& [caption, file] : figures.files) figures_json.push_back({{"caption", caption}, {"file", file.filename().string()}});
+    duration_s = seconds_since(started);
+    const json summary{{"dataset", request.dataset_dir},
+                       {"scans", rows.size()},
+                       {"measurements", setup->rays.used},
+                       {"data_duration_s", setup->data_duration_s()},
+                       {"tree_height", request.tree_height},
+                       {"ground_plane", fit_json(ground.fit)},
+                       {"n_T", ot_t.count()},
+                       {"n_S", ground.ot_s.count()},
+                       {"n_G", ot_g.count()},
+                       {"end", {{"t_s", end.t_s}, {"t_l", table_json(end.t_l)}, {"t_f", table_json(end.t_f)}, {"s_f", table_json(end.s_f)},
+                                {"n_pl", end.n_pl()}, {"d_s_f_printed", printed_d_prime_s_f(end)},
+                                {"g_l", table_json(*end.g_l)}, {"g_f", table_json(*end.g_f)}}},
+                       {"ceiling", ceiling},
+                       {"objects", objects_json(scene, ot_g, ot_t, ot_f, end.t_l.n)},
+                       {"missing_laser_cells", missing_cells(dir / "missing_laser_cells.csv", maps, ot_t, ot_f, ground, ot_g)},
+                       {"checks", checks_json},
+                       {"figures", figures_json},
+                       {"fusion", fusion_json(request.fusion, setup->model, maps.fusion)},
+                       {"run_time_s", duration_s}};
+    write_json(dir / "summary.json", summary);
+  });
 
   const Measures t_l = measures_of(end.t_l), t_f = measures_of(end.t_f), s_f = measures_of(end.s_f);
   out << std::setprecision(4) << "validated " << rows.size() << " scans (" << setup->rays.used << " measurements): n_Tr = n_T = "
@@ -413,7 +419,7 @@ int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream
     out << "  check " << (c.passed ? "passed" : c.sets_status ? "FAILED" : "not met (explained, no error)") << ": " << c.name << " (" << c.detail << ")\n";
     passed = passed && (c.passed || !c.sets_status);
   }
-  out << "  wrote " << (dir / "curves.csv").string() << ", summary.json, the figures and the trees beside it (" << duration_s << " s)\n";
+  out << "  wrote " << (request.out_dir / "curves.csv").string() << ", summary.json, the figures and the trees beside it (" << duration_s << " s)\n";
   return passed ? 0 : 1;
 }
 

@@ -11,7 +11,12 @@ namespace fovx {
 /// FIFO (as root, -o /dev/null would have replaced /dev/null); fovx replaces only files it could have made.
 void require_replaceable_file(const std::filesystem::path& file);
 
-/// The bytes into a temporary file beside file (file.partial), checked, then renamed over file. A
+/// A new empty file beside file, file.partial-PID-N, created exclusively (O_EXCL): a file of the
+/// user's that happens to bear such a name is never truncated, and two runs never share one. A
+/// FileError naming file when it cannot be made.
+std::filesystem::path created_partial_file(const std::filesystem::path& file);
+
+/// The bytes into a temporary file beside file (created_partial_file), checked, then renamed over file. A
 /// missing directory, a file in the way that is not a regular file (require_replaceable_file), a full
 /// disk or a failed rename is a FileError naming file; the old file is then unchanged and no temporary
 /// file is left.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 #include <rosbag/bag.h>
+#include <rosbag/view.h>
 #include <ros/exception.h>
 #include <sensor_msgs/image_encodings.h>
 
@@ -10,6 +11,7 @@
 #include "core/file_error.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "geometry/ros_frames.hpp"
+#include "rosbag/bag_file_check.hpp"
 #include "rosbag/bag_time.hpp"
 #include "rosbag/ros_messages.hpp"
 
@@ -160,17 +162,36 @@ void write_messages(rosbag::Bag& bag, const dataset::Dataset& data, const Export
   }
 }
 
+// A bag is replaced only if fovx export-bag wrote it (it records the dataset's manifest on the dataset
+// topic): a bag of the user's of the same name was overwritten (issue 38). The structure is checked
+// first, since rosbag_storage trusts a file's lengths.
+void require_replaceable_bag(const fs::path& bag_file, const std::string& dataset_topic) {
+  require_replaceable_file(bag_file);
+  if (!fs::exists(bag_file)) return;
+  bool exported = false;
+  try {
+    check_bag_structure(bag_file);
+    rosbag::Bag bag(bag_file.string(), rosbag::bagmode::Read);
+    exported = rosbag::View(bag, rosbag::TopicQuery(dataset_topic)).size() > 0;
+  } catch (const ros::Exception&) {
+  } catch (const FileError&) {
+  }
+  if (!exported) {
+    throw FileError(bag_file, 0, "", "exists and is not a bag fovx export-bag wrote (nothing on " + dataset_topic +
+                                         "); fovx does not replace it: remove it, or give another -o");
+  }
+}
+
 }  // namespace
 
 ExportSummary export_bag(const dataset::Dataset& data, const fs::path& bag_file, const ExportOptions& options,
                          const BagProgress& progress) {
   const fs::path directory = bag_file.parent_path().empty() ? fs::path(".") : bag_file.parent_path();
   if (!fs::is_directory(directory)) throw FileError(bag_file, 0, "", "cannot be written: its directory does not exist");
-  require_replaceable_file(bag_file);
-  fs::path partial = bag_file;
-  partial += ".partial";
-  ExportSummary summary;
   silence_rosbag_console();
+  require_replaceable_bag(bag_file, options.topics.dataset);
+  const fs::path partial = created_partial_file(bag_file);
+  ExportSummary summary;
   try {
     rosbag::Bag bag(partial.string(), rosbag::bagmode::Write);
     write_messages(bag, data, options, summary, progress);

@@ -19,7 +19,7 @@ struct ExportSummary {
   int scans = 0, frames = 0, navigation = 0;
 };
 
-/// Writes data into bag_file (through bag_file.partial, renamed when complete): one message on the
+/// Writes data into bag_file (through a temporary bag_file.partial-PID-N, renamed when complete): one message on the
 /// dataset topic, a LaserScan per scan, an Image and a CameraInfo per frame, a NavSatFix, an Imu and a
 /// TwistStamped per navigation solution. Throws FileError naming the file that cannot be read or
 /// written, InvalidArgument for a time outside ROS's range.

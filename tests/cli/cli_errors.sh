@@ -258,6 +258,27 @@ if [ ! -s "$tmp/validation/curves.csv" ] || ! cmp -s "$tmp/fused_map/sim.bt" "$t
   echo "FAIL: fovx validate's OT_F or OT_T differs from fovx map --fusion's maps"; failures=$((failures + 1))
 fi
 
+# The output contract (docs/outputs.md): a result directory replaces only an empty one or the same
+# command's result, a file of the user's in it stays, and nothing of a refused output is touched.
+mkdir -p "$tmp/mine"
+echo "the user's" > "$tmp/mine/summary.json"
+expect_failure "validate: into a directory of the user's" "mine: is neither empty nor the result of fovx validate" "" validate "$tmp/sim" -o "$tmp/mine" -q
+expect_failure "fuse: into a validation" "validation: is neither empty nor the result of fovx fuse" "" fuse "$tmp/sim" -o "$tmp/validation" --all -q
+expect_failure "demo: into a directory of the user's" "mine: is neither empty nor the result of fovx demo" "" demo --out "$tmp/mine" --scans 2 -q
+echo "the user's bag" > "$tmp/mine.bag"
+expect_failure "export-bag: over a file of the user's" "mine.bag: exists and is not a bag fovx export-bag wrote" "" export-bag "$tmp/sim" -o "$tmp/mine.bag" -q
+cases=$((cases + 1))
+echo "notes" > "$tmp/validation/notes.txt"
+if [ "$(cat "$tmp/mine/summary.json")" != "the user's" ] || [ "$(ls -A "$tmp/mine")" != "summary.json" ] ||
+   [ "$(cat "$tmp/mine.bag")" != "the user's bag" ] || ! "$fovx" validate "$tmp/sim" -o "$tmp/validation" -q > /dev/null 2>&1 ||
+   [ "$(cat "$tmp/validation/notes.txt")" != "notes" ] || ! "$fovx" export-bag "$tmp/sim" -o "$tmp/sim.bag" -q > /dev/null ||
+   ! "$fovx" export-bag "$tmp/sim" -o "$tmp/sim.bag" -q > /dev/null || ls -A "$tmp" | grep -q "fovx-\|partial"; then
+  echo "FAIL: the output contract: a refused output changed, a rerun lost the user's notes or left a temporary file"
+  failures=$((failures + 1))
+else
+  echo "ok: the output contract: refused outputs unchanged, reruns replace fovx's own results and keep the user's files"
+fi
+
 # Exit status: 0 success (help included), 1 a check failed, 2 a usage or input error — CLI11's own
 # usage errors too (they used to exit 105 and 106).
 expect_status() {  # expect_status DESCRIPTION STATUS ARGS...

@@ -4,8 +4,11 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <string>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "core/atomic_file.hpp"
 #include "core/file_error.hpp"
@@ -35,10 +38,29 @@ TEST_CASE("an atomic write replaces the file whole, and a failed one changes not
   CHECK_THROWS_WITH(fovx::write_file_atomically(dir / "missing" / "result.json", "x"), Contains("its directory does not exist"));
   CHECK_THROWS_WITH(fovx::write_file_atomically(dir / "in_the_way.json", "x"), Contains("it is a directory"));
   CHECK_THROWS_AS(fovx::write_file_atomically(dir / "missing" / "result.json", "x"), fovx::FileError);
-  // The write of the new bytes fails (here its temporary file's place is taken): the old file stays.
-  fs::create_directories(dir / "result.json.partial" / "occupied");
-  CHECK_THROWS_WITH(fovx::write_file_atomically(file, "third"), Contains("cannot be written"));
-  CHECK(bytes_of(file) == std::string("second\0with a zero", 18));
+  // The write of the new bytes fails (here its temporary file's name would pass NAME_MAX): the old file
+  // stays, and no temporary file is left.
+  const fs::path long_name = dir / std::string(250, 'r');
+  std::ofstream(long_name) << "first";
+  CHECK_THROWS_WITH(fovx::write_file_atomically(long_name, "third"), Contains("cannot be written"));
+  CHECK(bytes_of(long_name) == "first");
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a file of the user's named like a temporary file is never touched, whatever the write does", "[core]") {
+  const fs::path dir = fs::temp_directory_path() / "fovx_atomic_file_partial_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "result.json.partial") << "the user's";
+  // The very names this process's next temporary files would take.
+  const std::string next = "result.json.partial-" + std::to_string(::getpid()) + "-";
+  for (int k = 0; k < 4; ++k) std::ofstream(dir / (next + std::to_string(k))) << "the user's too";
+  fovx::write_file_atomically(dir / "result.json", "new");
+  fovx::write_file_atomically(dir / "result.json", "newer");
+  CHECK(bytes_of(dir / "result.json") == "newer");
+  CHECK(bytes_of(dir / "result.json.partial") == "the user's");
+  for (int k = 0; k < 4; ++k) CHECK(bytes_of(dir / (next + std::to_string(k))) == "the user's too");
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 6);
   fs::remove_all(dir);
 }
 
@@ -59,6 +81,6 @@ TEST_CASE("an output that is a symbolic link, a FIFO or a device is refused, nev
   CHECK(fs::is_symlink(fs::symlink_status(dir / "link.json")));
   CHECK(fs::is_fifo(fs::status(dir / "pipe.json")));
   CHECK(bytes_of(dir / "target.json") == "the user's");
-  CHECK_FALSE(fs::exists(dir / "link.json.partial"));
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 3);  // no temporary file
   fs::remove_all(dir);
 }

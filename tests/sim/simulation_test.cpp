@@ -94,7 +94,7 @@ TEST_CASE("simulate never deletes what is not a fovx dataset, and keeps the old 
   const auto before = contents(dir.path);
   const fs::path staging = dir.path.parent_path() / ".fovx_simulation_test_staged.fovx-partial";
   std::ofstream(staging) << "in the way";
-  CHECK_THROWS_WITH(simulate("meadow", dir.path, options), Catch::Contains("is not a partial fovx dataset"));
+  CHECK_THROWS_WITH(simulate("meadow", dir.path, options), Catch::Contains("is not a staging directory of fovx"));
   CHECK(contents(dir.path) == before);
   fs::remove(staging);
 
