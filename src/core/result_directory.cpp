@@ -26,29 +26,58 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-bool is_own_entry(const fs::path& entry, const std::vector<std::string>& own) { return contains(own, entry.filename().string()); }
+}  // namespace
 
-// What else old held than its run's entries moves into directory, but what directory has already.
-void move_other_entries(const fs::path& old, const fs::path& directory, const ResultDirectoryKind& kind) {
-  const std::vector<std::string> own = kind.own_entries(old);
-  std::vector<fs::path> kept;
-  for (const auto& entry : fs::directory_iterator(old)) {
-    if (!is_own_entry(entry.path(), own) && !fs::exists(fs::symlink_status(directory / entry.path().filename()))) {
-      kept.push_back(entry.path());
+std::vector<std::string> relative_paths_within(const fs::path& directory) {
+  std::vector<std::string> paths;
+  for (const auto& entry : fs::recursive_directory_iterator(directory)) {
+    paths.push_back(entry.path().lexically_relative(directory).generic_string());
+  }
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
+
+namespace {
+
+// The entries of old that are the user's, as paths relative to old: an entry the run made (own, exact
+// relative paths of files and directories) is not, but a directory it made is searched for the user's
+// files inside it (a note in a dataset's camera/, issue 38).
+void collect_users_entries(const fs::path& old, const fs::path& relative, const std::vector<std::string>& own,
+                           std::vector<fs::path>& users) {
+  for (const auto& entry : fs::directory_iterator(old / relative)) {
+    const fs::path name = relative / entry.path().filename();
+    if (!contains(own, name.generic_string())) {
+      users.push_back(name);
+    } else if (fs::is_directory(fs::symlink_status(entry.path()))) {
+      collect_users_entries(old, name, own, users);
     }
   }
-  for (const fs::path& p : kept) fs::rename(p, directory / p.filename());
+}
+
+std::vector<fs::path> users_entries(const fs::path& old, const ResultDirectoryKind& kind) {
+  std::vector<fs::path> users;
+  collect_users_entries(old, {}, kind.own_entries(old), users);
+  return users;
+}
+
+// What else old held than its run's entries moves to the same place in directory, but where directory
+// has something already.
+void move_other_entries(const fs::path& old, const fs::path& directory, const ResultDirectoryKind& kind) {
+  for (const fs::path& relative : users_entries(old, kind)) {
+    const fs::path target = directory / relative;
+    if (fs::exists(fs::symlink_status(target))) continue;
+    fs::create_directories(target.parent_path());
+    fs::rename(old / relative, target);
+  }
 }
 
 // The old directory without its run's entries, whose other entries have all moved: removed as the swap
 // removes it. An entry of the user's that could not move (its name is taken) keeps it, and is named.
 void remove_replaced(const fs::path& old, const ResultDirectoryKind& kind) {
-  const std::vector<std::string> own = kind.own_entries(old);
-  for (const auto& entry : fs::directory_iterator(old)) {
-    if (!is_own_entry(entry.path(), own)) {
-      throw FileError(entry.path(), 0, "", "was moved aside while " + kind.what + " was replaced and its name is taken in the new "
-                                           "one; it is kept here: move it, then run again");
-    }
+  const std::vector<fs::path> left = users_entries(old, kind);
+  if (!left.empty()) {
+    throw FileError(old / left.front(), 0, "", "was moved aside while " + kind.what + " was replaced and its name is taken in the new "
+                                               "one; it is kept here: move it, then run again");
   }
   fs::remove_all(old);
 }
@@ -128,7 +157,7 @@ void write_marker(const fs::path& directory, const std::string& command, bool co
 
 // Written last into the staged result: everything in it is the run's, but the staging's own marker.
 void write_result_marker(const fs::path& staging, const std::string& command) {
-  std::vector<std::string> entries = entry_names(staging);
+  std::vector<std::string> entries = relative_paths_within(staging);
   entries.erase(std::remove(entries.begin(), entries.end(), kPartialMarker), entries.end());
   write_marker(staging, command, true, entries);
 }

@@ -20,7 +20,8 @@ struct ResultDirectoryKind {
   std::string how_marked;  ///< "its manifest.json says …", in messages
   /// Whether an existing directory is a complete result of this kind (fovx may replace it).
   std::function<bool(const std::filesystem::path& directory)> made_by_fovx;
-  /// The names of the entries of a result of this kind that its run made: the rest is the user's.
+  /// The entries of a result of this kind that its run made, as paths relative to it ("camera",
+  /// "camera/000001.png"): the rest is the user's and stays, also inside a directory of the run's.
   std::function<std::vector<std::string>(const std::filesystem::path& directory)> own_entries;
   /// Called on the staged result once it is written, before it takes the directory's place (may be
   /// empty: a dataset's manifest is its mark).
@@ -28,7 +29,7 @@ struct ResultDirectoryKind {
 };
 
 /// The kind of result a fovx command writes whole: marked by the file .fovx-result.json (written last
-/// into the staged result), which names the command and the entries it made.
+/// into the staged result), which names the command and every entry it made (relative paths).
 ResultDirectoryKind marked_result_kind(const std::string& command);
 
 /// A FileError naming directory when it exists and is neither empty nor a result of kind, with the way
@@ -46,6 +47,7 @@ void write_result_directory(const std::filesystem::path& directory, const Result
 /// as it goes (fovx demo), so that it cannot be staged: while the object lives the directory is locked,
 /// checked as check_result_directory does, and marked incomplete; complete() marks it complete with the
 /// entries the run made (those that were there before and were not the last run's stay the user's).
+/// (Its marker names the top-level entries only: it never moves anything.)
 class ResultInPlace {
 public:
   ResultInPlace(const std::filesystem::path& directory, const std::string& command);
@@ -60,6 +62,9 @@ private:
   std::vector<std::string> own_before_, users_;
   std::unique_ptr<OutputLock> lock_;
 };
+
+/// Every file and directory below directory, relative to it, '/'-separated, sorted.
+std::vector<std::string> relative_paths_within(const std::filesystem::path& directory);
 
 /// Beside directory, the hidden sibling ".NAME<suffix>" (the lock, the staging, the old directory
 /// during the swap), each made and removed by fovx only.

@@ -27,13 +27,31 @@ bool is_dataset_part(const fs::path& entry) {
   return std::find(kDatasetParts.begin(), kDatasetParts.end(), name) != kDatasetParts.end();
 }
 
-// A dataset is marked by its manifest; its parts are the same for every dataset.
+// Everything in the parts of the dataset at directory: what a dataset written before the marker (which
+// names each file its run made) is taken to be.
+std::vector<std::string> part_paths(const fs::path& directory) {
+  std::vector<std::string> paths;
+  for (const std::string& part : kDatasetParts) {
+    const fs::path p = directory / part;
+    if (!fs::exists(fs::symlink_status(p))) continue;
+    paths.push_back(part);
+    if (!fs::is_directory(fs::symlink_status(p))) continue;
+    for (const std::string& inside : relative_paths_within(p)) paths.push_back(part + "/" + inside);
+  }
+  return paths;
+}
+
+// A dataset is recognised by its manifest; the marker of the result directories lists the files its run
+// wrote, so that a file of the user's inside camera/ survives a rewrite (issue 38).
 ResultDirectoryKind dataset_kind() {
-  ResultDirectoryKind kind;
+  ResultDirectoryKind kind = marked_result_kind("fovx dataset");
   kind.what = "a fovx dataset";
   kind.how_marked = "no manifest.json with \"format\": \"fovx-dataset\"";
   kind.made_by_fovx = is_fovx_dataset;
-  kind.own_entries = [](const fs::path&) { return kDatasetParts; };
+  kind.own_entries = [marked = kind.own_entries](const fs::path& directory) {
+    std::vector<std::string> own = marked(directory);
+    return own.empty() ? part_paths(directory) : own;
+  };
   return kind;
 }
 

@@ -149,7 +149,7 @@ TEST_CASE("a second round trip through a bag changes no byte of the dataset", "[
     CHECK(bytes_of(entry.path()) == bytes_of(dir.path / "second" / relative));
     ++files;
   }
-  CHECK(files == 4 + original.frames.size());
+  CHECK(files == 5 + original.frames.size());  // manifest, navigation, scans, frames, .fovx-result.json, images
 }
 
 namespace {

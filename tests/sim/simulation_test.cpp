@@ -98,16 +98,28 @@ TEST_CASE("simulate never deletes what is not a fovx dataset, and keeps the old 
   CHECK(contents(dir.path) == before);
   fs::remove(staging);
 
-  // Re-simulated: the dataset is new, what else the directory held stays, and no staging is left.
+  // Re-simulated: the dataset is new, what else the directory held stays — also a file of the user's
+  // inside a part of the dataset (it was deleted with the old camera/, issue 38) — and no staging is left.
+  std::ofstream(dir.path / "camera" / "holiday.png") << "mine";
+  fs::create_directories(dir.path / "truth" / "mine");
+  std::ofstream(dir.path / "truth" / "mine" / "notes.txt") << "mine too";
   options.max_scans = 1;
   const auto summary = simulate("meadow", dir.path, options);
   CHECK(bytes_of(dir.path / "notes.txt") == "kept");
+  CHECK(bytes_of(dir.path / "camera" / "holiday.png") == "mine");
+  CHECK(bytes_of(dir.path / "truth" / "mine" / "notes.txt") == "mine too");
   CHECK_FALSE(fs::exists(staging));
   dataset::DatasetReport report;
   const auto data = dataset::read_dataset(dir.path, report, {true, {}});
   CHECK(report.ok());
   CHECK(static_cast<int>(data.scans.size()) == summary.scans);
   CHECK(contents(dir.path) != before);
+
+  // A dataset written before the marker that names its files: its parts are taken to be the run's.
+  REQUIRE(fs::remove(dir.path / ".fovx-result.json"));
+  simulate("meadow", dir.path, options);
+  CHECK(bytes_of(dir.path / "notes.txt") == "kept");
+  CHECK(fs::exists(dir.path / ".fovx-result.json"));
 }
 
 TEST_CASE("the short meadow and calibration datasets pass the check and agree with their truth", "[sim][analytic]") {
