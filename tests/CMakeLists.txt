@@ -101,6 +101,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
   add_test(NAME fused_map_z30_fixture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fused_map_fixture.sh $<TARGET_FILE:fovx_cli>
                                               ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fused_map_fixture)
 endif()
+# Kills at points spread over a run: the release build only, whose runs are short enough to be hit at many
+# points (the recovery code runs under the sanitizers in result_directory_test).
+if(NOT FOVX_SANITIZE)
+  add_test(NAME fault_injection COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_injection.sh $<TARGET_FILE:fovx_cli>)
+endif()
 # CMake splits test names at ';' and Catch2 passes a filter that matches nothing: --warn NoTests makes
 # such a test fail instead of silently running nothing.
 catch_discover_tests(fovx_tests EXTRA_ARGS --warn NoTests)

@@ -16,7 +16,7 @@ void write_json(const std::filesystem::path& file, const nlohmann::ordered_json&
 
 void check_output_paths(const std::vector<std::filesystem::path>& outputs) {
   for (std::size_t k = 0; k < outputs.size(); ++k) {
-    if (std::filesystem::is_directory(outputs[k])) throw FileError(outputs[k], 0, "", "cannot be written: it is a directory");
+    require_replaceable_file(outputs[k]);
     for (std::size_t j = 0; j < k; ++j) {
       if (std::filesystem::absolute(outputs[j]).lexically_normal() == std::filesystem::absolute(outputs[k]).lexically_normal()) {
         throw FileError(outputs[k], 0, "", "is named for two outputs; one would overwrite the other");

@@ -15,8 +15,9 @@ namespace fovx::cli {
 /// Closes out; a FileError naming file if any write or the close failed.
 void close_checked(std::ofstream& out, const std::filesystem::path& file);
 
-/// Before a command computes anything: a FileError naming the first output that is a directory or
-/// that names the same file as another output (which would overwrite it).
+/// Before a command computes anything: a FileError naming the first output that fovx may not replace
+/// (a directory, a symbolic link, a FIFO or a device: require_replaceable_file) or that names the same
+/// file as another output (which would overwrite it).
 void check_output_paths(const std::vector<std::filesystem::path>& outputs);
 
 /// j, indented by 2, and a newline; a FileError naming file on failure.

@@ -192,9 +192,10 @@ ResultDirectoryKind marked_result_kind(const std::string& command) {
 
 void check_result_directory(const fs::path& directory, const ResultDirectoryKind& kind) {
   if (!fs::exists(fs::symlink_status(directory))) return;
-  if (fs::is_symlink(fs::symlink_status(directory)) || !fs::is_directory(directory)) {
-    throw FileError(directory, 0, "", "exists and is not a directory; give another output");
+  if (fs::is_symlink(fs::symlink_status(directory))) {
+    throw FileError(directory, 0, "", "is a symbolic link, which fovx does not replace; give another output");
   }
+  if (!fs::is_directory(directory)) throw FileError(directory, 0, "", "exists and is not a directory; give another output");
   if (fs::is_empty(directory) || kind.made_by_fovx(directory)) return;
   throw FileError(directory, 0, "", "is neither empty nor " + kind.what + " (" + kind.how_marked +
                                         "); refusing to write into it: give another output, or an empty directory");

@@ -48,7 +48,7 @@ TEST_CASE("a result directory replaces only an empty directory or the same comma
 
   // A symbolic link is not a directory fovx made, even if it leads to one.
   fs::create_directory_symlink(other, base.path / "link");
-  CHECK_THROWS_WITH(write_result(base.path / "link", "new"), Contains("is not a directory"));
+  CHECK_THROWS_WITH(write_result(base.path / "link", "new"), Contains("is a symbolic link"));
   CHECK(bytes_of(other / "a.txt") == "a");
 
   // The marker names the run's entries; the user's files added later are kept by the next run, the last
