@@ -2,11 +2,13 @@
 
 #include <filesystem>
 #include <iomanip>
+#include <new>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 
 #include "cli/output_files.hpp"
+#include "core/file_error.hpp"
 #include "edges/preprocessing.hpp"
 
 namespace fovx::cli {
@@ -56,6 +58,36 @@ void write_stages(const PreprocessingResult& r, const fs::path& dir) {
   write_png(dir / "7_threshold_histogram.png", histogram_picture(r.threshold_histogram, r.thresholds));
 }
 
+// An image too large for this machine's memory is an error naming it, not OpenCV's or the C++ library's
+// message about an allocation (issue 38: a 30000 x 30000 PNG).
+bool is_out_of_memory(const cv::Exception& e) { return e.code == cv::Error::StsNoMem; }
+
+FileError too_large(const std::string& path, const cv::Mat& image) {
+  const std::string size = image.empty() ? std::string() : " (" + std::to_string(image.cols) + " x " + std::to_string(image.rows) + " px)";
+  return FileError(path, 0, "", "is too large to process with this machine's memory" + size);
+}
+
+cv::Mat read_image(const std::string& path) {
+  if (!fs::is_regular_file(path)) return {};
+  try {
+    return cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    if (!is_out_of_memory(e)) throw;
+  } catch (const std::bad_alloc&) {
+  }
+  throw too_large(path, {});
+}
+
+PreprocessingResult preprocessed(const cv::Mat& image, const PreprocessingParameters& parameters, const std::string& path) {
+  try {
+    return preprocess_camera_image(image, parameters);
+  } catch (const cv::Exception& e) {
+    if (!is_out_of_memory(e)) throw;
+  } catch (const std::bad_alloc&) {
+  }
+  throw too_large(path, image);
+}
+
 }  // namespace
 
 int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err) {
@@ -63,8 +95,7 @@ int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err)
     err << "fovx edges: give both --low and --high, or neither\n";
     return 2;
   }
-  const cv::Mat image = fs::is_regular_file(request.image_path) ? cv::imread(request.image_path, cv::IMREAD_UNCHANGED)
-                                                                  : cv::Mat();
+  const cv::Mat image = read_image(request.image_path);
   if (image.empty()) {
     err << "fovx edges: cannot read an image from '" << request.image_path << "'\n";
     return 2;
@@ -75,7 +106,7 @@ int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err)
   PreprocessingParameters parameters;
   if (request.grey_level_histogram) parameters.histogram = ThresholdHistogram::grey_level;
   if (request.mean_of_four) parameters.pyramid = PyramidDownsampling::mean_of_four;
-  PreprocessingResult r = preprocess_camera_image(eight_bit, parameters);
+  PreprocessingResult r = preprocessed(eight_bit, parameters, request.image_path);
   std::string chosen = std::string(request.grey_level_histogram ? "grey-level" : "gradient-magnitude") +
                        " histogram, " + fovx::source_name(r.thresholds.source);
   if (request.low) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <iterator>
+#include <new>
 #include <nlohmann/json.hpp>
 
 #include "cli/bag_commands.hpp"
@@ -376,6 +377,10 @@ int run_command(int argc, char** argv) {
       map_request.approach = fovx::cli::chosen_approach(map_choice);
       return fovx::cli::run_map(map_request, std::cout, std::cerr);
     }
+  } catch (const std::bad_alloc&) {
+    std::cerr << "fovx: not enough memory for this run: an input (or an option such as --resolution) asks for more than this "
+                 "machine has\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "fovx: " << e.what() << "\n";
     return 2;

@@ -258,6 +258,32 @@ if [ ! -s "$tmp/validation/curves.csv" ] || ! cmp -s "$tmp/fused_map/sim.bt" "$t
   echo "FAIL: fovx validate's OT_F or OT_T differs from fovx map --fusion's maps"; failures=$((failures + 1))
 fi
 
+# An image too large for the memory a run may take is an error naming it, not OpenCV's allocation
+# message, and a map too fine for it says so (issue 38: bad_alloc). The sanitizers' runtime cannot start under a limit on virtual memory: there the
+# case is skipped, and says so.
+if (ulimit -v 2000000; "$fovx" --help > /dev/null 2>&1); then
+  python3 "$(dirname "$0")/black_png.py" "$tmp/huge.png" 24000
+  cases=$((cases + 1))
+  said=$( (ulimit -v 2000000; "$fovx" edges "$tmp/huge.png" -o "$tmp/huge_edges.png") 2>&1 > /dev/null)
+  status=$?
+  if [ "$status" -ne 2 ] || [ "$(printf '%s\n' "$said" | wc -l)" -ne 1 ] ||
+     [[ "$said" != *"huge.png: is too large to process with this machine's memory (24000 x 24000 px)"* ]]; then
+    echo "FAIL: edges: an image too large for the memory: exit $status: $said"; failures=$((failures + 1))
+  else
+    echo "ok: edges: an image too large for the memory: $said"
+  fi
+  cases=$((cases + 1))
+  said=$( (ulimit -v 1500000; "$fovx" map "$tmp/sim" -o "$tmp/fine.bt" --resolution 0.001 -q) 2>&1 > /dev/null)
+  status=$?
+  if [ "$status" -ne 2 ] || [[ "$said" != "fovx: not enough memory for this run: an input (or an option such as --resolution)"* ]] || [ -e "$tmp/fine.bt" ]; then
+    echo "FAIL: map: a resolution of 1 mm under a memory limit: exit $status: $said"; failures=$((failures + 1))
+  else
+    echo "ok: map: a resolution of 1 mm under a memory limit: $said"
+  fi
+else
+  echo "skipped: edges under a memory limit (this build's runtime cannot start under ulimit -v)"
+fi
+
 # The output contract (docs/outputs.md): a result directory replaces only an empty one or the same
 # command's result, a file of the user's in it stays, and nothing of a refused output is touched.
 mkdir -p "$tmp/mine"
