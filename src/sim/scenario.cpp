@@ -394,6 +394,21 @@ Scene load_scene(const fs::path& file) {
   return scene_from(JsonField::root_of(doc), std::nullopt);
 }
 
+// The limits bound each value; their products (kMaxBeams, kMaxPixels) bound the run (issue 38: a
+// scenario of values each within its limit grew past 2 GB).
+void require_bounded_work(const Scenario& s, const JsonField& trajectory) {
+  const double duration_s = s.trajectory.duration_s;
+  if (!(duration_s <= kMaxDurationS)) trajectory.fail("lasts " + std::to_string(duration_s) + " s in all; at most 3600 s");
+  const double beams = duration_s * s.laser.scan_rate_hz * s.laser.beam_count;
+  if (!(beams <= kMaxBeams)) {
+    trajectory.fail("asks for " + std::to_string(beams) + " laser beams (duration x scan_rate_hz x beam_count); at most 5e7");
+  }
+  const double pixels = duration_s * s.camera_sim.frame_rate_hz * s.camera.width_px * s.camera.height_px;
+  if (!(pixels <= kMaxPixels)) {
+    trajectory.fail("asks for " + std::to_string(pixels) + " pixels (duration x frame_rate_hz x width x height); at most 1e10");
+  }
+}
+
 Scenario load_scenario(const fs::path& file) {
   const LocatedJson doc = read_located_json(file);
   const JsonField root = JsonField::root_of(doc);
@@ -434,6 +449,7 @@ Scenario load_scenario(const fs::path& file) {
   } else {
     trajectory["kind"].fail("must be flight, stations or target_views");
   }
+  require_bounded_work(s, trajectory);
   return s;
 }
 

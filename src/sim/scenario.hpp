@@ -56,6 +56,12 @@ struct Scenario {
   std::optional<int> scan_limit;        ///< a shortened variant keeps this many scans (or views)
 };
 
+/// The products of a scenario's values that load_scenario bounds (docs/simulator.md, "Limits"): about 70
+/// times the meadow's flight of 16 s in laser beams (698 000) and in pixels (1.5e8), so that a run stays
+/// within a few gigabytes of disk.
+inline constexpr double kMaxBeams = 5e7;
+inline constexpr double kMaxPixels = 1e10;
+
 /// Reads a scenario file; throws FileError naming file, line and field. A file with "variant_of" is a
 /// shortened variant of a scenario in the same directory: its name, description and scan count replace
 /// the base's.

@@ -145,6 +145,11 @@ TEST_CASE("impossible parameters are rejected with file, line and field", "[sim]
        "laser/scan_rate_hz", "must be ≤ 1000"},
       {"\"preset\": \"imagingsource_dmk_21f04\",", "\"preset\": \"imagingsource_dmk_21f04\", \"frame_rate_hz\": 1000.5,",
        "camera/frame_rate_hz", "must be ≤ 1000"},
+      // Values within their limits whose products are not: an hour of the meadow's laser (1.6e8 beams),
+      // 16 s of a 4000 x 4000 px camera at 100 Hz (2.6e10 px).
+      {"\"duration_s\": 16.15", "\"duration_s\": 3600", "trajectory", "laser beams (duration x scan_rate_hz x beam_count); at most 5e7"},
+      {"\"preset\": \"imagingsource_dmk_21f04\",", "\"preset\": \"imagingsource_dmk_21f04\", \"frame_rate_hz\": 100, \"width_px\": 4000, \"height_px\": 4000,",
+       "trajectory", "pixels (duration x frame_rate_hz x width x height); at most 1e10"},
   };
   for (const Case& c : cases) {
     const EditedScenario edited = meadow_with(c.from, c.to);
@@ -153,7 +158,7 @@ TEST_CASE("impossible parameters are rejected with file, line and field", "[sim]
     CHECK(message.rfind(edited.file.string(), 0) == 0);
     CHECK(message.find("field '" + c.field + "'") != std::string::npos);
     CHECK(message.find(c.reason) != std::string::npos);
-    if (c.field.find("objects") == std::string::npos && c.field != "laser/beam_model") {
+    if (c.field.find("objects") == std::string::npos && c.field != "laser/beam_model" && c.field != "trajectory") {
       CHECK(message.find(line_marker(edited.line)) != std::string::npos);
     }
   }
