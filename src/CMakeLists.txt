@@ -3,6 +3,7 @@ add_library(fovx
   core/invalid_argument.cpp
   core/require.cpp
   geometry/rotation.cpp
+  geometry/exact_dot_sign.cpp
   geometry/printed_forms.cpp
   geometry/rigid_transform.cpp
   geometry/pose_extrapolation.cpp

@@ -1,19 +1,58 @@
 #include "validation/cell_plane_cut.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
+#include "geometry/exact_dot_sign.hpp"
 
 namespace fovx {
+namespace {
+
+// The e of x = f·2^e with f in [0.5, 1): scaling by 2^-e (with ldexp, which never forms 2^-e, too large
+// for a subnormal x) is exact.
+int exponent_of(double x) {
+  int exponent = 0;
+  std::frexp(x, &exponent);
+  return exponent;
+}
+
+Vec3 times_power_of_two(const Vec3& v, int exponent) {
+  return Vec3(std::ldexp(v.x(), exponent), std::ldexp(v.y(), exponent), std::ldexp(v.z(), exponent));
+}
+
+}  // namespace
 
 bool plane_cuts_cell(const Vec3& centre_m, double edge_m, const Vec3& plane_point_m, const Vec3& plane_normal) {
   require_finite(centre_m, "centre_m");
   require_positive(edge_m, "edge_m");
   require_finite(plane_point_m, "plane_point_m");
   require_finite(plane_normal, "plane_normal");
-  if (plane_normal.norm() == 0.0) throw InvalidArgument("plane_normal", "must not be zero");
-  const Vec3 n = plane_normal.normalized();
-  // The cube's extent along n: its corners reach (d/2)·Σ|n_i| from the centre on either side.
-  return std::abs(n.dot(centre_m - plane_point_m)) <= 0.5 * edge_m * n.cwiseAbs().sum();
+  const double largest_normal = plane_normal.cwiseAbs().maxCoeff();
+  if (largest_normal == 0.0) throw InvalidArgument("plane_normal", "must not be zero");
+  // The test |n·(c − m)| ≤ (d/2)·Σ|n_i| holds for every length of n, and for every common scale of the
+  // lengths c, m and d: both are scaled by powers of two (exactly) so that no product overflows, and the
+  // test is decided exactly, so that a plane touching a corner cuts the cell as the spec says (a unit
+  // normal rounded it away, and ‖n‖² overflowed for |n| of 1e200 and vanished for 1e-200).
+  const Vec3 n = times_power_of_two(plane_normal, -exponent_of(largest_normal));
+  const double largest_length = std::max({centre_m.cwiseAbs().maxCoeff(), plane_point_m.cwiseAbs().maxCoeff(), edge_m});
+  const int length_shift = largest_length > 0x1p900 ? -exponent_of(largest_length) : 0;
+  const Vec3 c = times_power_of_two(centre_m, length_shift), m = times_power_of_two(plane_point_m, length_shift);
+  const double d = std::ldexp(edge_m, length_shift);
+  // cut ⇔ d·Σ|n_i| − 2n·(c − m) ≥ 0 and d·Σ|n_i| + 2n·(c − m) ≥ 0.
+  for (const double side : {1.0, -1.0}) {
+    std::vector<std::pair<double, double>> terms;
+    for (int i = 0; i < 3; ++i) {
+      terms.emplace_back(d, std::abs(n[i]));
+      terms.emplace_back(-2.0 * side * n[i], c[i]);
+      terms.emplace_back(2.0 * side * n[i], m[i]);
+    }
+    if (exact_dot_sign(terms) < 0) return false;
+  }
+  return true;
 }
 
 }  // namespace fovx

@@ -40,6 +40,29 @@ while emitted < 10:
     emitted += 1
 emit("ALG-cell-plane-cut", {"centre": [0, 0, 0], "edge_m": 1.0, "plane_point": [0.5, 0.5, 0.5], "plane_normal": [1, 1, 1]},
      {"cut": True}, EXACT, note="the plane touches one corner")
+
+
+def exact_cut(c, d, m, n):
+    """The spec's test on the given doubles taken as rationals: touching cuts."""
+    lhs = abs(sum(Fraction(n[i]) * (Fraction(c[i]) - Fraction(m[i])) for i in range(3)))
+    return lhs <= Fraction(d) / 2 * sum(abs(Fraction(x)) for x in n)
+
+
+# Ties and extreme normals, decided in exact rational arithmetic: a plane through the corner farthest
+# along n, computed in floating point (the oracle decides whether the rounded corner lies on, inside or
+# outside the cube), the same moved one ulp outwards, and normals of length 1e200 and 1e-200. A stream of
+# their own, so that the vectors after them stay as they were.
+tie_rng = np.random.default_rng(SEED + 1)
+for k in range(6):
+    c, n = tie_rng.uniform(-3, 3, 3), tie_rng.uniform(-1, 1, 3)
+    d = float(tie_rng.uniform(0.1, 2.0))
+    corner = [float(c[i] + 0.5 * d * math.copysign(1.0, n[i])) for i in range(3)]
+    out = list(corner)
+    out[k % 3] = math.nextafter(out[k % 3], math.copysign(math.inf, n[k % 3]))
+    normal = [float(x) * (1e200, 1e-200, 1.0)[k % 3] for x in n]
+    for m, what in ((corner, "through the corner farthest along n (rounded)"), (out, "one ulp outside that corner")):
+        emit("ALG-cell-plane-cut", {"centre": [float(x) for x in c], "edge_m": d, "plane_point": m, "plane_normal": normal},
+             {"cut": exact_cut(c, d, m, normal)}, EXACT, note=what + ", decided in exact fractions")
 emit("ALG-cell-plane-cut", {"centre": [0, 0, 0], "edge_m": 1.0, "plane_point": [0, 0, 0], "plane_normal": [0, 0, 0]},
      error="plane_normal")
 emit("ALG-cell-plane-cut", {"centre": [0, 0, 0], "edge_m": -1.0, "plane_point": [0, 0, 0], "plane_normal": [0, 0, 1]},
