@@ -6,9 +6,33 @@
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
+#include "geometry/power_of_two_scaling.hpp"
 #include "geometry/principal_components.hpp"
 
 namespace fovx {
+namespace {
+
+// The tail's points as the principal components should see them: as given inside [2^-400, 2^400] (bit
+// for bit the former result), else scaled — and, for a tiny extent, moved to the first point — by a power
+// of two, so that no scatter entry overflows or vanishes (issue 38: two distinct points 2e200 apart, or
+// 1e-200 apart, had no axis). The direction does not change with either.
+std::vector<Vec2> well_scaled(const std::vector<Vec2>& tail_px) {
+  double largest = 0.0;
+  for (const Vec2& p : tail_px) largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  std::vector<Vec2> points = tail_px;
+  if (largest > 0x1p400) {
+    for (Vec2& p : points) p = times_power_of_two(p, -binary_exponent(largest));
+  }
+  double extent = 0.0;
+  for (const Vec2& p : points) extent = std::max(extent, (p - points.front()).cwiseAbs().maxCoeff());
+  if (extent > 0.0 && extent < 0x1p-400) {
+    const Vec2 first = points.front();
+    for (Vec2& p : points) p = times_power_of_two(Vec2(p - first), -binary_exponent(extent));
+  }
+  return points;
+}
+
+}  // namespace
 
 std::optional<Pixel> edge_pixel(const Vec2& q_px, int width_px, int height_px) {
   if (width_px < 1) throw InvalidArgument("width_px", "must be at least 1 (got " + std::to_string(width_px) + ")");
@@ -22,7 +46,7 @@ std::optional<Pixel> edge_pixel(const Vec2& q_px, int width_px, int height_px) {
 std::optional<SearchAxisChoice> search_axis(const std::vector<Vec2>& tail_px) {
   require_finite_each(tail_px, "tail_px");
   if (tail_px.size() < 2) return std::nullopt;
-  const PrincipalComponents<2> pca = principal_components(tail_px);
+  const PrincipalComponents<2> pca = principal_components(well_scaled(tail_px));
   if (!(pca.eigenvalues(0) > 0.0)) return std::nullopt;
   const Vec2 direction = pca.eigenvectors.col(0);
   const double beta = std::atan2(std::abs(direction.y()), std::abs(direction.x()));

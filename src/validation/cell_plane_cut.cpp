@@ -8,23 +8,9 @@
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "geometry/exact_dot_sign.hpp"
+#include "geometry/power_of_two_scaling.hpp"
 
 namespace fovx {
-namespace {
-
-// The e of x = f·2^e with f in [0.5, 1): scaling by 2^-e (with ldexp, which never forms 2^-e, too large
-// for a subnormal x) is exact.
-int exponent_of(double x) {
-  int exponent = 0;
-  std::frexp(x, &exponent);
-  return exponent;
-}
-
-Vec3 times_power_of_two(const Vec3& v, int exponent) {
-  return Vec3(std::ldexp(v.x(), exponent), std::ldexp(v.y(), exponent), std::ldexp(v.z(), exponent));
-}
-
-}  // namespace
 
 bool plane_cuts_cell(const Vec3& centre_m, double edge_m, const Vec3& plane_point_m, const Vec3& plane_normal) {
   require_finite(centre_m, "centre_m");
@@ -37,9 +23,9 @@ bool plane_cuts_cell(const Vec3& centre_m, double edge_m, const Vec3& plane_poin
   // lengths c, m and d: both are scaled by powers of two (exactly) so that no product overflows, and the
   // test is decided exactly, so that a plane touching a corner cuts the cell as the spec says (a unit
   // normal rounded it away, and ‖n‖² overflowed for |n| of 1e200 and vanished for 1e-200).
-  const Vec3 n = times_power_of_two(plane_normal, -exponent_of(largest_normal));
+  const Vec3 n = times_power_of_two(plane_normal, -binary_exponent(largest_normal));
   const double largest_length = std::max({centre_m.cwiseAbs().maxCoeff(), plane_point_m.cwiseAbs().maxCoeff(), edge_m});
-  const int length_shift = largest_length > 0x1p900 ? -exponent_of(largest_length) : 0;
+  const int length_shift = largest_length > 0x1p900 ? -binary_exponent(largest_length) : 0;
   const Vec3 c = times_power_of_two(centre_m, length_shift), m = times_power_of_two(plane_point_m, length_shift);
   const double d = std::ldexp(edge_m, length_shift);
   // cut ⇔ d·Σ|n_i| − 2n·(c − m) ≥ 0 and d·Σ|n_i| + 2n·(c − m) ≥ 0.

@@ -10,6 +10,7 @@
 #include "support/tolerances.hpp"
 
 using namespace fovx;
+using fovx::test::kPi;
 using fovx::test::uniform;
 
 namespace {
@@ -85,6 +86,38 @@ TEST_CASE("the axis follows the scan's direction and not its order or position",
     RC_ASSERT(search_axis(reversed)->axis == choice->axis);
     RC_ASSERT(choice->beta_rad >= 0.0 && choice->beta_rad <= 1.5708);
   });
+}
+
+TEST_CASE("the axis of a scan scaled by any power of two is the scan's axis", "[ALG-search-axis][property]") {
+  rc::prop("a noisy projected line, scaled by 2^-1000 to 2^1000", [] {
+    const double theta = *uniform(0.0, 3.14159);
+    RC_PRE(std::abs(std::abs(std::cos(theta)) - std::abs(std::sin(theta))) > 0.05);
+    std::vector<Vec2> points = points_along(Vec2(*uniform(0, 300), *uniform(0, 300)), 3.0 * Vec2(std::cos(theta), std::sin(theta)), 20);
+    for (Vec2& p : points) p += Vec2(*uniform(-0.3, 0.3), *uniform(-0.3, 0.3));
+    const int exponent = *rc::gen::inRange(-1000, 1000);
+    std::vector<Vec2> scaled = points;
+    for (Vec2& p : scaled) p = Vec2(std::ldexp(p.x(), exponent), std::ldexp(p.y(), exponent));
+    const auto choice = search_axis(points), scaled_choice = search_axis(scaled);
+    RC_ASSERT(scaled_choice.has_value());
+    RC_ASSERT(scaled_choice->axis == choice->axis);
+    RC_ASSERT(std::abs(scaled_choice->beta_rad - choice->beta_rad) <= 1e-12);
+  });
+}
+
+TEST_CASE("two distinct points of any magnitude have an axis, by hand", "[ALG-search-axis][analytic]") {
+  // 2e200 apart (the scatter overflowed), 1e-200 apart (it vanished), and 1e-200 apart at 1e6.
+  const auto far = search_axis({Vec2(1e200, 0), Vec2(-1e200, 2e200)});  // direction (−2, 2)·1e200: the tie
+  REQUIRE(far);
+  CHECK(far->axis == SearchAxis::columns);
+  CHECK(far->beta_rad == Approx(kPi / 4).margin(1e-12));
+  const auto near = search_axis({Vec2(0, 1e-200), Vec2(3e-200, 0)});  // direction (3, −1)
+  REQUIRE(near);
+  CHECK(near->axis == SearchAxis::columns);
+  CHECK(near->beta_rad == Approx(std::atan(1.0 / 3.0)).margin(1e-12));
+  const auto offset = search_axis({Vec2(1e6, 0), Vec2(1e6, 1e-200)});
+  REQUIRE(offset);
+  CHECK(offset->axis == SearchAxis::rows);
+  CHECK(offset->beta_rad == Approx(kPi / 2).margin(1e-12));
 }
 
 TEST_CASE("the nearest edges above and below each seed, the border where there is none, by hand", "[ALG-column-search][analytic]") {

@@ -3,13 +3,15 @@
 ALG-search-axis and ALG-column-search (spec/4.4-cooperative-fusion.md).
 
 The expected outputs are computed here, independently of fovx: pixel rounding by math.floor, the
-scan's principal direction by numpy's SVD of the centred points, and the column search transcribed
+scan's principal direction by numpy's SVD of the centred points (for two points of extreme magnitude, their
+difference in exact fractions), and the column search transcribed
 from the spec as plain loops over numpy arrays.
 
 Run from the repository root:  /usr/bin/python3 tools/vectors/fusion_4_4.py > fixtures/vectors/4.4-cooperative-fusion.jsonl
 Needs Debian's python3-numpy. Deterministic: fixed seed, shortest round-trip floats.
 """
 import math
+from fractions import Fraction
 
 import numpy as np
 
@@ -50,6 +52,23 @@ for case in range(6):
 emit("ALG-search-axis", {"tail_px": [3.0, 4.0, 3.0, 4.0]}, {"defined": False}, EXACT,
      note="two identical points define no direction")
 emit("ALG-search-axis", {"tail_px": [3.0, 4.0]}, {"defined": False}, EXACT)
+
+
+def two_point_axis(p, q):
+    """The direction of two distinct points is their difference: taken in exact fractions, scaled to a
+    float by a power of two, so that coordinates of any magnitude give it."""
+    du, dv = Fraction(q[0]) - Fraction(p[0]), Fraction(q[1]) - Fraction(p[1])
+    scale = Fraction(2) ** -math.frexp(float(max(abs(du), abs(dv)) / 2))[1]
+    u, v = float(abs(du) * scale), float(abs(dv) * scale)
+    return {"defined": True, "axis": "columns" if v <= u else "rows", "beta_rad": math.atan2(v, u)}
+
+
+# Two distinct points of any magnitude have an axis (issue 38: 2e200 apart the scatter overflowed, 1e-200
+# apart it vanished).
+for p, q, what in (([1e200, 1e200], [-1e200, -3e199], "2e200 apart"), ([1.5e308, -1.7e308], [-1.7e308, 1.6e308], "near the largest double"),
+                   ([0.0, 1e-200], [3e-200, 0.0], "1e-200 apart"), ([1e6, 0.0], [1e6, 1e-200], "1e-200 apart at 1e6"),
+                   ([-1e200, -1e200], [1e200, 1e200], "an exact diagonal of 2e200")):
+    emit("ALG-search-axis", {"tail_px": p + q}, two_point_axis(p, q), ANGLE, note="two points " + what)
 
 
 # ALG-column-search: nearest edges above and below each seed; the border where there is none.
