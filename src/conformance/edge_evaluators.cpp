@@ -37,7 +37,10 @@ json eq_2_39(Inputs& in) {
     std::vector<cv::Point> pixels;
     const std::vector<double> u = segment.numbers("u"), v = segment.numbers("v");
     if (u.size() != v.size()) throw ProtocolError("a segment's 'u' and 'v' must have one length");
-    for (std::size_t i = 0; i < u.size(); ++i) pixels.emplace_back(whole_number(u[i], "u"), whole_number(v[i], "v"));
+    const std::string name = indexed("segments", segments.size());
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      pixels.emplace_back(whole_number(u[i], indexed(name + ".u", i)), whole_number(v[i], indexed(name + ".v", i)));
+    }
     segment.finish();
     segments.push_back(pixels);
   }

@@ -63,7 +63,8 @@ json column_search_eval(Inputs& in) {
   const cv::Mat edges = in.grey_image("edges");
   std::vector<Pixel> seeds;
   for (const Vec2& s : points_from(in, "seeds")) {
-    seeds.push_back(Pixel{whole_number(s.x(), "seeds"), whole_number(s.y(), "seeds")});
+    const std::string name = indexed("seeds", seeds.size());
+    seeds.push_back(Pixel{whole_number(s.x(), name), whole_number(s.y(), name)});
   }
   const ColumnSearchResult r = column_search(edges, seeds);
   return json{{"U", boundary_json(r.U)}, {"D", boundary_json(r.D)}, {"seeds_on_edges", r.seeds_on_edges}};
@@ -92,7 +93,8 @@ json pseudo_measurements_eval(Inputs& in) {
 std::vector<BoundaryPixel> boundary_from(Inputs& in, const std::string& name) {
   std::vector<BoundaryPixel> pixels;
   for (const Vec2& p : points_from(in, name)) {
-    pixels.push_back(BoundaryPixel{whole_number(p.x(), name), whole_number(p.y(), name), false});
+    const std::string element = indexed(name, pixels.size());
+    pixels.push_back(BoundaryPixel{whole_number(p.x(), element), whole_number(p.y(), element), false});
   }
   return pixels;
 }
@@ -105,10 +107,21 @@ json eq_4_3(Inputs& in) {
   return json{{"subsets", subsets}, {"singletons", split.singletons}};
 }
 
+// EQ-4.3 names its list 'pixels'; here it is U or D (issue 38: both were rejected as 'pixels').
+LineSplit split_named(const std::vector<BoundaryPixel>& pixels, double max_distance_px, const std::string& name) {
+  try {
+    return split_into_lines(pixels, max_distance_px);
+  } catch (const InvalidArgument& e) {
+    const std::string& argument = e.argument();
+    if (argument.rfind("pixels", 0) != 0) throw;
+    throw InvalidArgument(name + argument.substr(6), e.reason());
+  }
+}
+
 json trapezoids_eval(Inputs& in) {
   const std::vector<BoundaryPixel> U = boundary_from(in, "U"), D = boundary_from(in, "D");
   const double d_max = in.number("max_distance_px");
-  const TrapezoidSplit t = trapezoids_from(split_into_lines(U, d_max).subsets, split_into_lines(D, d_max).subsets);
+  const TrapezoidSplit t = trapezoids_from(split_named(U, d_max, "U").subsets, split_named(D, d_max, "D").subsets);
   json trapezoids = json::array();
   for (const Trapezoid& z : t.trapezoids) {
     json corners = json::array();
@@ -118,12 +131,29 @@ json trapezoids_eval(Inputs& in) {
   return json{{"trapezoids", trapezoids}, {"single_column", t.single_column}, {"crossed_legs", t.crossed_legs}};
 }
 
+// The library names a scan's end time scans[k].t_end_s and n_buf parameters.scans; the protocol's inputs
+// are t_end_s[k] and scans (issue 38: an unsorted t_end_s was rejected as 'scans').
+InvalidArgument named_as_laser_buffer_input(const InvalidArgument& e) {
+  const std::string& name = e.argument();
+  if (name == "parameters.scans") return InvalidArgument("scans", e.reason());
+  const std::string prefix = "scans[", suffix = "].t_end_s";
+  if (name.rfind(prefix, 0) == 0 && name.size() > prefix.size() + suffix.size() &&
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return InvalidArgument("t_end_s[" + name.substr(prefix.size(), name.size() - prefix.size() - suffix.size()) + "]", e.reason());
+  }
+  return e;
+}
+
 json laser_buffer_eval(Inputs& in) {
   std::vector<ScanRays> scans;
   for (const double t_end : in.numbers("t_end_s")) scans.push_back(ScanRays{static_cast<int>(scans.size()), {}, t_end});
   const double t_c = in.number("t_c_s");
   json buffered = json::array();
-  for (const ScanRays* s : buffered_scans_at(scans, t_c, LaserBufferParameters{in.integer("scans")})) buffered.push_back(s->scan);
+  try {
+    for (const ScanRays* s : buffered_scans_at(scans, t_c, LaserBufferParameters{in.integer("scans")})) buffered.push_back(s->scan);
+  } catch (const InvalidArgument& e) {
+    throw named_as_laser_buffer_input(e);
+  }
   return json{{"buffered", buffered}};
 }
 
@@ -243,6 +273,9 @@ json plane_merging_eval(Inputs& in) {
   for (Inputs& s : in.objects("segments")) {
     segments.push_back(points3_from(s, "points_m"));
     s.finish();
+    // Named here, as the protocol spells it: the principal components know only 'points'.
+    const std::string name = indexed("segments", segments.size() - 1) + ".points_m";
+    for (std::size_t i = 0; i < segments.back().size(); ++i) require_finite(segments.back()[i], indexed(name, i));
   }
   const MergeParameters parameters{plane_parameters_from(in), in.number("sigma_l_m"), in.number("threshold_m2")};
   const MergeResult r = merged_planes(segments, parameters);
@@ -368,7 +401,7 @@ json fused_integration_eval(Inputs& in) {
 json fused_significance_eval(Inputs& in) {
   const double eta_l = in.number("eta_l"), eta_d = in.number("eta_d"), eta_z = in.number("eta_z");
   const std::string combination = in.text("combination");
-  if (combination != "product" && combination != "minimum") throw ProtocolError("input 'combination' must be \"product\" or \"minimum\"");
+  if (combination != "product" && combination != "minimum") throw InvalidArgument("combination", "must be \"product\" or \"minimum\", not \"" + combination + "\"");
   return json{{"eta", fused_significance(eta_l, eta_d, eta_z,
                                          combination == "product" ? SignificanceCombination::product : SignificanceCombination::minimum)}};
 }

@@ -3,6 +3,7 @@
 
 #include "conformance/registry.hpp"
 #include "conformance/shared_inputs.hpp"
+#include "core/invalid_argument.hpp"
 #include "geometry/local_frame.hpp"
 #include "geometry/motion_compensation.hpp"
 #include "geometry/navigation_history.hpp"
@@ -161,7 +162,7 @@ NavigationChoice choice_from(Inputs& in) {
   const std::string choice = in.text("choice");
   if (choice == "valid_at") return NavigationChoice::valid_at;
   if (choice == "published_by") return NavigationChoice::published_by;
-  throw ProtocolError("input 'choice' must be \"valid_at\" or \"published_by\"");
+  throw InvalidArgument("choice", "must be \"valid_at\" or \"published_by\", not \"" + choice + "\"");
 }
 
 json sensor_pose_at_time(Inputs& in) {

@@ -37,6 +37,8 @@ const nlohmann::json& Inputs::take(const std::string& name) {
 
 double Inputs::number(const std::string& name) { return number_from(take(name), where(name)); }
 
+std::string indexed(const std::string& list, std::size_t index) { return list + "[" + std::to_string(index) + "]"; }
+
 int whole_number(double value, const std::string& argument) {
   if (!(std::abs(value) < 1e9) || value != std::floor(value)) throw InvalidArgument(argument, "must be a whole number within ±10⁹");
   return static_cast<int>(value);

@@ -28,6 +28,9 @@ double number_from(const nlohmann::json& value, const std::string& where);
 /// (a cast of anything else is undefined).
 int whole_number(double value, const std::string& argument);
 
+/// "list[index]": how a rejection names an element of a list input (segments[1], U[3]).
+std::string indexed(const std::string& list, std::size_t index);
+
 /// Named inputs of one evaluation; every input must be read exactly once (finish() rejects extras).
 class Inputs {
 public:

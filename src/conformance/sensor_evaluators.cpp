@@ -3,6 +3,7 @@
 
 #include "conformance/registry.hpp"
 #include "conformance/shared_inputs.hpp"
+#include "core/invalid_argument.hpp"
 #include "sensors/beam_model.hpp"
 #include "sensors/camera.hpp"
 #include "sensors/camera_model.hpp"
@@ -227,7 +228,7 @@ PyramidDownsampling downsampling_from(Inputs& in) {
   const std::string name = in.text("downsampling");
   if (name == "gaussian") return PyramidDownsampling::gaussian;
   if (name == "mean_of_four") return PyramidDownsampling::mean_of_four;
-  throw ProtocolError("input 'downsampling' must be \"gaussian\" or \"mean_of_four\"");
+  throw InvalidArgument("downsampling", "must be \"gaussian\" or \"mean_of_four\", not \"" + name + "\"");
 }
 
 json camera_json(const Camera& c) {

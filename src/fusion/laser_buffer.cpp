@@ -13,9 +13,10 @@ std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scan
   require_finite(t_c_s, "t_c_s");
   std::size_t complete = 0;
   for (std::size_t k = 0; k < scans.size(); ++k) {
-    require_finite(scans[k].t_end_s, "scans[" + std::to_string(k) + "].t_end_s");
+    const std::string name = "scans[" + std::to_string(k) + "].t_end_s";
+    require_finite(scans[k].t_end_s, name);
     if (k > 0 && scans[k].t_end_s < scans[k - 1].t_end_s) {
-      throw InvalidArgument("scans", "must be ordered by t_end_s (scan " + std::to_string(k) + " ends earlier)");
+      throw InvalidArgument(name, "must not be earlier than scan " + std::to_string(k - 1) + "'s: the scans must be in the order of t_end_s");
     }
     if (scans[k].t_end_s <= t_c_s) complete = k + 1;
   }

@@ -17,7 +17,8 @@ struct LaserBufferParameters {
 
 /// The FIFO's content at an exposure t_c_s: the last n_buf scans that were complete by then
 /// (t_end_s ≤ t_c_s), oldest first, so back() is the tail A_t; empty when no scan was complete. scans
-/// must be ordered by t_end_s (else an InvalidArgument naming scans); n_buf < 1 names parameters.scans.
+/// must be ordered by t_end_s (else an InvalidArgument naming the first scan out of order,
+/// scans[k].t_end_s); n_buf < 1 names parameters.scans.
 /// spec: ALG-laser-buffer
 std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scans, double t_c_s,
                                                const LaserBufferParameters& parameters);

@@ -1,6 +1,7 @@
 #include "fusion/line_subsets.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
@@ -27,7 +28,10 @@ double distance_from_line_px(const Line2& line, const BoundaryPixel& pixel) {
 LineSplit split_into_lines(const std::vector<BoundaryPixel>& pixels, double max_distance_px) {
   require_non_negative(max_distance_px, "max_distance_px");
   for (std::size_t i = 1; i < pixels.size(); ++i) {
-    if (pixels[i].u <= pixels[i - 1].u) throw InvalidArgument("pixels", "must have strictly increasing columns u");
+    if (pixels[i].u <= pixels[i - 1].u) {
+      throw InvalidArgument("pixels[" + std::to_string(i) + "]", "must lie in a column right of pixels[" + std::to_string(i - 1) +
+                                                                  "]'s (the columns u strictly increase)");
+    }
   }
   LineSplit split;
   std::size_t i = 0;

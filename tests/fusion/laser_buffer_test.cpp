@@ -42,7 +42,7 @@ TEST_CASE("the buffer holds the last n_buf scans complete by the exposure, by ha
   CHECK(at(0.099, 1) == std::vector<int>{2});   // the scan in progress is not used
   CHECK(at(0.02, 9).empty());
   CHECK_THROWS_AS(at(0.1, 0), InvalidArgument);
-  CHECK_THROWS_WITH(buffered_scans_at(scans_ending_at({0.05, 0.025}), 1.0, {}), Catch::Contains("scans"));
+  CHECK(fovx::test::rejected_argument([] { buffered_scans_at(scans_ending_at({0.05, 0.07, 0.025}), 1.0, {}); }) == "scans[2].t_end_s");
   CHECK_THROWS_WITH(buffered_scans_at(scans, NAN, {}), Catch::Contains("t_c_s"));
   CHECK(fovx::test::rejected_argument([] { buffered_scans_at(scans_ending_at({0.025, NAN}), 1.0, {}); }) == "scans[1].t_end_s");
 }

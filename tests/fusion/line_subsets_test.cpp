@@ -51,7 +51,7 @@ TEST_CASE("a row of edge pixels, a step and a lone pixel, by hand", "[EQ-4.3][an
   CHECK(first_columns(split_into_lines(slope, 0.5)) == std::vector<int>{0, 2, 4, 6});
   // The distance of a pixel from a line, by hand: (3, 4) from the u axis.
   CHECK(distance_from_line_px(Line2{Vec2::Zero(), Vec2::UnitX()}, BoundaryPixel{3, 4, false}) == 4.0);
-  CHECK(fovx::test::rejected_argument([] { split_into_lines(pixels_of({{2, 0}, {2, 1}}), 1.0); }) == "pixels");
+  CHECK(fovx::test::rejected_argument([] { split_into_lines(pixels_of({{1, 0}, {2, 0}, {2, 1}}), 1.0); }) == "pixels[2]");
   CHECK(fovx::test::rejected_argument([] { split_into_lines({}, -1.0); }) == "max_distance_px");
 }
 

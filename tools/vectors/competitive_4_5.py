@@ -85,6 +85,8 @@ for case in range(4):
          {"eta": min(eta_d, eta_z)}, RATIO)
 emit("ALG-fused-significance", {"eta_l": ETA_L, "eta_d": 2 * ETA_L, "eta_z": ETA_L, "combination": "product"}, error="eta_d",
      note="a reduction above η_l")
+emit("ALG-fused-significance", {"eta_l": ETA_L, "eta_d": ETA_L, "eta_z": ETA_L, "combination": "sum"}, error="combination",
+     note="an enum value the spec does not name is rejected by the input's name")
 
 # ALG-laser-trapezoid: by brute force over every line through two points that bounds the set from one side.
 def brute_force_legs(P):

@@ -312,6 +312,8 @@ emit("ALG-sensor-pose-at-time", {"navigation": [late], "T_b_from_s": m(np.eye(4)
 emit("ALG-sensor-pose-at-time", {"navigation": [dict(late, t_publish_s=9.0)], "T_b_from_s": m(np.eye(4)), "t_s": 11.0,
                                  "choice": "valid_at"},
      error="navigation[0].t_publish_s", note="a solution cannot be published before it is valid")
+emit("ALG-sensor-pose-at-time", {"navigation": [late], "T_b_from_s": m(np.eye(4)), "t_s": 10.3, "choice": "nearest"},
+     error="choice", note="an enum value the spec does not name is rejected by the input's name")
 
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/frames_2_2.py: scipy Rotation (intrinsic ZYX), "

@@ -96,7 +96,7 @@ for case in range(5):
 emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [1, 0, 1, 1]}, error="seeds",
      note="two seeds in one column would put the edge between them in U and in D (ERR-4.13)")
 emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [2, 0]}, error="seeds")
-emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [0, 61308843212509]}, error="seeds",
+emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [0, 61308843212509]}, error="seeds[0]",
      note="found by the fuzzer: a seed beyond int reached a cast to int (undefined)")
 
 
@@ -181,7 +181,7 @@ for case in range(5):
     subsets, singletons = split_into_lines(pixels, d_max)
     emit("EQ-4.3", {"pixels": [x for p in pixels for x in p], "max_distance_px": d_max},
          {"subsets": subsets, "singletons": singletons}, EXACT)
-emit("EQ-4.3", {"pixels": [2, 0, 2, 1], "max_distance_px": 1.0}, error="pixels", note="two pixels in one column")
+emit("EQ-4.3", {"pixels": [2, 0, 2, 1], "max_distance_px": 1.0}, error="pixels[1]", note="two pixels in one column")
 
 
 # ALG-trapezoids: every upper and lower run overlapping in two or more columns, legs from numpy's SVD.
@@ -230,8 +230,10 @@ for case in range(4):
     emit("ALG-trapezoids", {"U": [x for p in U for x in p], "D": [x for p in D for x in p], "max_distance_px": d_max},
          {"trapezoids": trapezoids, "single_column": single, "crossed_legs": crossed},
          {"abs": 1e-9, "why": "leg rows from numpy's SVD and Eigen's eigensolver, extrapolated half a pixel"})
-emit("ALG-trapezoids", {"U": [0, 1, 0, 2], "D": [0, 9, 1, 9], "max_distance_px": 1.5}, error="pixels",
-     note="U with two pixels in one column")
+emit("ALG-trapezoids", {"U": [0, 1, 0, 2], "D": [0, 9, 1, 9], "max_distance_px": 1.5}, error="U[1]",
+     note="U with two pixels in one column: the second is named")
+emit("ALG-trapezoids", {"U": [0, 1, 1, 2], "D": [0, 9, 2, 9, 1, 9], "max_distance_px": 1.5}, error="D[2]",
+     note="D with its columns out of order: the first out of order is named")
 
 
 # ---- §4.3.2 and §4.4.3: the buffer, the projection, the planes and polygons ----
@@ -296,8 +298,10 @@ for case in range(4):
     emit("ALG-laser-buffer", {"t_end_s": vec(ends), "t_c_s": t_c, "scans": n}, {"buffered": complete[-n:] if complete else []}, EXACT)
 emit("ALG-laser-buffer", {"t_end_s": [0.025, 0.05, 0.075], "t_c_s": 0.05, "scans": 9}, {"buffered": [0, 1]}, EXACT,
      note="a scan ending at the exposure is complete")
-emit("ALG-laser-buffer", {"t_end_s": [0.05, 0.025], "t_c_s": 0.1, "scans": 9}, error="scans")
-emit("ALG-laser-buffer", {"t_end_s": [0.05], "t_c_s": 0.1, "scans": 0}, error="parameters.scans")
+emit("ALG-laser-buffer", {"t_end_s": [0.05, 0.025], "t_c_s": 0.1, "scans": 9}, error="t_end_s[1]",
+     note="the first end time out of order is named, by its index")
+emit("ALG-laser-buffer", {"t_end_s": [0.0, "NaN"], "t_c_s": 0.1, "scans": 9}, error="t_end_s[1]")
+emit("ALG-laser-buffer", {"t_end_s": [0.05], "t_c_s": 0.1, "scans": 0}, error="scans")
 
 # EQ-4.1: a beam into o at its own time.
 for case in range(4):

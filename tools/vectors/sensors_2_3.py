@@ -371,6 +371,9 @@ emit("ALG-pyramid-camera", {"width_px": 640, "height_px": 480, "fx_px": 580, "fy
                             "level": -1, "downsampling": "gaussian", "q_level_px": [0, 0]}, error="level")
 emit("ALG-pyramid-camera", {"width_px": 640, "height_px": 480, "fx_px": 0, "fy_px": 580, "cx_px": 319.5, "cy_px": 239.5,
                             "level": 1, "downsampling": "gaussian", "q_level_px": [0, 0]}, error="camera.fx_px")
+emit("ALG-pyramid-camera", {"width_px": 640, "height_px": 480, "fx_px": 580, "fy_px": 580, "cx_px": 319.5, "cy_px": 239.5,
+                            "level": 1, "downsampling": "nearest", "q_level_px": [0, 0]}, error="downsampling",
+     note="an enum value the spec does not name is rejected by the input's name")
 
 # ALG-image-projection: OpenCV's projectPoints with the same K and distortion is the oracle for the
 # observed pixel; the status follows from the pixel and the depth. With distortion the pixels are
