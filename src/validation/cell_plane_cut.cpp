@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -28,7 +29,21 @@ bool plane_cuts_cell(const Vec3& centre_m, double edge_m, const Vec3& plane_poin
   const int length_shift = largest_length > 0x1p900 ? -binary_exponent(largest_length) : 0;
   const Vec3 c = times_power_of_two(centre_m, length_shift), m = times_power_of_two(plane_point_m, length_shift);
   const double d = std::ldexp(edge_m, length_shift);
-  // cut ⇔ d·Σ|n_i| − 2n·(c − m) ≥ 0 and d·Σ|n_i| + 2n·(c − m) ≥ 0.
+  // The floating-point test decides wherever its rounding error cannot: |a − b| beyond a bound on the
+  // error of both sides (each a few roundings of terms at most |n_i|·(|c_i| + |m_i|) and d·|n_i|, taken
+  // generously, plus the smallest normal for underflow). Only near a tie is the sum formed exactly;
+  // the exact path alone made the test about a thousand times slower.
+  double reach = 0.0, offset = 0.0, magnitude = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    reach += std::abs(n[i]);
+    offset += n[i] * (c[i] - m[i]);
+    magnitude += std::abs(n[i]) * (std::abs(c[i]) + std::abs(m[i]));
+  }
+  const double a = d * reach, b = 2.0 * std::abs(offset);
+  const double bound = 32.0 * std::numeric_limits<double>::epsilon() * (a + 2.0 * magnitude) + 16.0 * std::numeric_limits<double>::min();
+  if (a - b > bound) return true;
+  if (b - a > bound) return false;
+  // cut ⇔ d·Σ|n_i| − 2n·(c − m) ≥ 0 and d·Σ|n_i| + 2n·(c − m) ≥ 0, decided exactly.
   for (const double side : {1.0, -1.0}) {
     std::vector<std::pair<double, double>> terms;
     for (int i = 0; i < 3; ++i) {
