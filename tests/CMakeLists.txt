@@ -26,6 +26,7 @@ add_executable(fovx_tests
   edges/filters_test.cpp
   edges/canny_test.cpp
   edges/concavity_test.cpp
+  edges/lawn_finding_test.cpp
   map/occupancy_test.cpp
   map/enu_tree_test.cpp
   map/integration_test.cpp

@@ -20,6 +20,11 @@ PixelFootprint pixel_footprint(const Camera& camera, const SurfaceHit& hit, cons
 
 }  // namespace
 
+double natural_vignetting_factor(const Vec3& ray_c) {
+  const double cos_angle = ray_c.z() / ray_c.norm();
+  return (cos_angle * cos_angle) * (cos_angle * cos_angle);
+}
+
 RenderedExposure render_exposure(const Scene& scene, const Camera& camera, const CameraSimConfig& config,
                                  const std::vector<Vec3>& rays_c, const Mat4& T_o_from_c, Rng& rng) {
   RenderedExposure exposure{cv::Mat(camera.height_px, camera.width_px, CV_8UC1),
@@ -35,7 +40,8 @@ RenderedExposure render_exposure(const Scene& scene, const Camera& camera, const
       const Ray ray{origin, R * rays_c[index]};
       const auto hit = first_hit(scene, ray, config.max_range_m);
       const PixelFootprint footprint = hit && config.integrate_pixel_footprint ? pixel_footprint(camera, *hit, ray.direction_o) : PixelFootprint{};
-      row[u] = hit ? shaded_grey(scene, *hit, footprint) : sky_grey(scene.sky, ray.direction_o);
+      const double radiance_grey = hit ? shaded_grey(scene, *hit, footprint) : sky_grey(scene.sky, ray.direction_o);
+      row[u] = config.natural_vignetting ? radiance_grey * natural_vignetting_factor(rays_c[index]) : radiance_grey;
       range[u] = hit ? static_cast<float>(hit->range_m) : NAN;
     }
   }

@@ -1,7 +1,7 @@
 #pragma once
 // The camera simulator (docs/simulator.md): one ray per pixel through the lens model of §2.3.2 into the
 // scene, diffuse shading from the sun, textures averaged over the pixel's footprint, sky where nothing is
-// hit, the lens's blur, Gaussian pixel noise, 8-bit grey.
+// hit, the lens's natural vignetting and blur, Gaussian pixel noise, 8-bit grey.
 
 #include <opencv2/core.hpp>
 #include <vector>
@@ -22,7 +22,13 @@ struct CameraSimConfig {
   /// by 1/|cos| of the incidence), not sampled at its centre; off: point samples (earlier versions).
   bool integrate_pixel_footprint = false;
   double blur_sigma_px = 0.0;       ///< the lens's blur, a Gaussian of this σ before the noise; 0: none
+  /// The lens's natural vignetting: the irradiance falls as cos⁴ of the angle between a pixel's ray and
+  /// the optical axis (the cos⁴ law); off: every pixel as bright as the centre (earlier versions).
+  bool natural_vignetting = false;
 };
+
+/// The cos⁴ law's factor for a ray in c (its angle to the optical axis z_c): 1 on the axis.
+double natural_vignetting_factor(const Vec3& ray_c);
 
 /// The unit direction in c of every pixel's centre, row-major; with distortion the observed pixel is
 /// undistorted first (ALG-undistort), so the image shows the distortion.

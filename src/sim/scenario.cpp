@@ -249,7 +249,8 @@ struct SimulatedCamera {
 
 SimulatedCamera camera_from(const JsonField& f, std::string& model) {
   f.require_only_keys({"preset", "width_px", "height_px", "focal_length_px", "frame_rate_hz", "first_exposure_s",
-                       "pixel_noise_grey", "distortion_opencv", "max_range_m", "integrate_pixel_footprint", "blur_sigma_px"});
+                       "pixel_noise_grey", "distortion_opencv", "max_range_m", "integrate_pixel_footprint", "blur_sigma_px",
+                       "natural_vignetting"});
   if (f["preset"].text() != "imagingsource_dmk_21f04") {
     f["preset"].fail("the only camera preset is imagingsource_dmk_21f04");
   }
@@ -266,6 +267,7 @@ SimulatedCamera camera_from(const JsonField& f, std::string& model) {
   e.max_range_m = optional_number(f, "max_range_m", 500.0, 1.0, 1e6);
   e.integrate_pixel_footprint = f.has("integrate_pixel_footprint") && f["integrate_pixel_footprint"].flag();
   e.blur_sigma_px = optional_number(f, "blur_sigma_px", 0.0, 0.0, 10.0);
+  e.natural_vignetting = f.has("natural_vignetting") && f["natural_vignetting"].flag();
   if (const auto d = f.optional("distortion_opencv")) {
     d->require_only_keys({"k1", "k2", "p1", "p2", "k3"});
     distortion = OpenCvDistortion{(*d)["k1"].number_in(-2, 2), (*d)["k2"].number_in(-2, 2),

@@ -313,10 +313,14 @@ double value_noise(double x, double y, unsigned seed) {
 }
 
 // A footprint's mean grey level relative to the photograph's mean, minus 1: drawn with the photograph's
-// spread at that footprint, one draw per square of the footprint's size on the surface, so that
-// neighbouring pixels see independent means as they would of detail finer than themselves.
+// spread at that footprint, one draw per square of a lattice on the surface whose side is the largest
+// power-of-two multiple of a texel within the footprint, so that neighbouring pixels see independent
+// means as they would of detail finer than themselves. The side steps by octaves: a side that followed
+// each pixel's range would make a lattice that stretches with the range, whose index then advances by
+// less than one from row to row of the ground, and rows would repeat each other's draw.
 double photo_deviation(const PhotoTexture& photo, unsigned seed, const Vec2& surface_m, const PixelFootprint& footprint) {
-  const double cell_m = std::max(footprint.across_m, photo.texel_m());
+  const double texels = std::max(footprint.across_m / photo.texel_m(), 1.0);
+  const double cell_m = photo.texel_m() * std::exp2(std::floor(std::log2(texels)));
   const auto i = static_cast<long long>(std::floor(surface_m.x() / cell_m)), j = static_cast<long long>(std::floor(surface_m.y() / cell_m));
   const double u1 = lattice_value(i, j, seed), u2 = lattice_value(i, j, seed + 7919u);
   const double standard_normal = std::sqrt(-2.0 * std::log1p(-u1)) * std::cos(2.0 * std::numbers::pi * u2);

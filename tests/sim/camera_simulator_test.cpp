@@ -186,3 +186,37 @@ TEST_CASE("the lens blur spreads an edge and keeps the mean grey", "[sim][analyt
   CHECK(d.at<unsigned char>(24, 10) > s.at<unsigned char>(24, 10));
   CHECK(std::abs(cv::mean(d)[0] - cv::mean(s)[0]) < 0.5);
 }
+
+TEST_CASE("natural vignetting: a uniform sky falls off as cos⁴ of the angle to the optical axis", "[sim][analytic]") {
+  const Camera c = small_camera();  // 64 × 48 px, f = 58 px, centre (31.5, 23.5)
+  Scene scene;
+  scene.sky = Sky{0.8, 0.8};  // a uniform grey of 204
+  CameraSimConfig vignetted = noiseless();
+  vignetted.natural_vignetting = true;
+  Rng rng(1);
+  const cv::Mat image = render_image(scene, c, vignetted, pixel_rays_c(c), level_camera_looking_north(), rng);
+  // Pixel (u, v) sees the ray (u − 31.5, v − 23.5, 58): cos α = 58 / |ray|, by hand for two pixels.
+  const auto expected = [](double du, double dv) {
+    const double cos2 = 58.0 * 58.0 / (du * du + dv * dv + 58.0 * 58.0);
+    return std::lround(204.0 * cos2 * cos2);
+  };
+  CHECK(image.at<unsigned char>(23, 31) == expected(-0.5, -0.5));  // 203.99 → 204
+  CHECK(image.at<unsigned char>(0, 0) == expected(-31.5, -23.5));  // cos⁴ = 0.4697 → 95.82
+  CHECK(image.at<unsigned char>(0, 0) == 96);
+  CameraSimConfig plain = noiseless();
+  Rng rng_plain(1);
+  CHECK(render_image(scene, c, plain, pixel_rays_c(c), level_camera_looking_north(), rng_plain).at<unsigned char>(0, 0) == 204);
+}
+
+TEST_CASE("the cos⁴ factor depends on the ray's direction only and falls with its angle", "[sim][property]") {
+  rc::prop("scale and angle", [] {
+    const double x = *rc::gen::inRange(-1000, 1000) / 100.0, y = *rc::gen::inRange(-1000, 1000) / 100.0;
+    const double z = *rc::gen::inRange(1, 1000) / 100.0, scale = *rc::gen::inRange(1, 1000) / 10.0;
+    const Vec3 ray(x, y, z);
+    RC_ASSERT(std::abs(natural_vignetting_factor(ray * scale) - natural_vignetting_factor(ray)) < 1e-12);
+    // Moving the ray further from the axis (x grows away from 0) never brightens it.
+    const Vec3 wider(x + (x >= 0 ? 0.5 : -0.5), y, z);
+    RC_ASSERT(natural_vignetting_factor(wider) <= natural_vignetting_factor(ray));
+    RC_ASSERT(natural_vignetting_factor(Vec3(0, 0, z)) == 1.0);
+  });
+}
