@@ -36,6 +36,10 @@ EditedScenario meadow_with(const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);
+  // The copy lives elsewhere: its photographs are named where the original finds them.
+  for (auto photo = text.find("\"../textures/"); photo != std::string::npos; photo = text.find("\"../textures/", photo)) {
+    text.replace(photo + 1, 2, (kScenarios / "..").string());
+  }
   EditedScenario edited{fs::temp_directory_path() / "fovx_scenario_test.json",
                         1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'))};
   std::ofstream(edited.file) << text;
