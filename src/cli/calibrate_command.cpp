@@ -13,6 +13,7 @@
 #include "calibration/dataset_calibration.hpp"
 #include "core/atomic_file.hpp"
 #include "core/invalid_argument.hpp"
+#include "core/result_directory.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
 #include "dataset/frame_image.hpp"
@@ -52,6 +53,9 @@ void write_overlay(const cv::Mat& grey, const CalibrationPair& pair, const datas
   write_png(file, colour);
 }
 
+// The overlays are one result, written whole (docs/outputs.md).
+ResultDirectoryKind overlays_kind() { return marked_result_kind("fovx calibrate --overlays"); }
+
 }  // namespace
 
 int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostream& err) {
@@ -59,6 +63,7 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
       request.output_json.empty() ? fs::path(request.dataset_dir) / "calibration.json" : fs::path(request.output_json);
   const fs::path yaml_file = fs::path(json_file).replace_extension(".yaml");
   check_output_paths({json_file, yaml_file});
+  if (!request.overlays_dir.empty()) check_result_directory(request.overlays_dir, overlays_kind());
   const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx calibrate", request.damaged_rows, err);
   if (data.scans.empty() || data.frames.empty()) {
     err << "fovx calibrate: " << request.dataset_dir << ": needs laser scans and camera frames\n";
@@ -135,12 +140,13 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
   write_file_atomically(yaml_file, calibration_yaml(report));
   out << "wrote " << json_file.string() << " and " << yaml_file.string() << " (cv::FileStorage)\n";
   if (!request.overlays_dir.empty()) {
-    fs::create_directories(request.overlays_dir);
-    for (const auto& pair : calibration.pairs) {
-      if (!pair.view) continue;
-      write_overlay(images[static_cast<std::size_t>(pair.frame)], pair, data.manifest, r.T_c_from_l,
-                    fs::path(request.overlays_dir) / ("view_" + std::to_string(pair.scan) + ".png"));
-    }
+    write_result_directory(request.overlays_dir, overlays_kind(), [&](const fs::path& dir) {
+      for (const auto& pair : calibration.pairs) {
+        if (!pair.view) continue;
+        write_overlay(images[static_cast<std::size_t>(pair.frame)], pair, data.manifest, r.T_c_from_l,
+                      dir / ("view_" + std::to_string(pair.scan) + ".png"));
+      }
+    });
     out << "wrote the overlays into " << request.overlays_dir << "\n";
   }
   return 0;

@@ -269,7 +269,7 @@ json missing_cells(const fs::path& file, const ValidationMaps& maps, const Occup
   }
   close_checked(csv, file);
   return json{{"cells", count}, {"free_in_fused", free_cells}, {"unknown_in_fused", unknown}, {"on_ground_plane", on_plane},
-              {"on_true_surface", on_truth}, {"file", file.string()}};
+              {"on_true_surface", on_truth}, {"file", file.filename().string()}};
 }
 
 // Per object of the scene: its true cells and what each map found of them, where the extension helps

@@ -14,6 +14,9 @@
 namespace fovx::dataset {
 
 inline constexpr int kFormatVersion = 1;
+/// The largest beam count of a scan and side of an image a dataset may hold (docs/dataset.md).
+inline constexpr int kMaxBeamCount = 100000;
+inline constexpr int kMaxImageSide = 100000;
 
 struct LaserDescription {
   std::string model;

@@ -38,7 +38,7 @@ Geodetic geodetic_from(const JsonField& f) {
 LaserDescription laser_from(const JsonField& f) {
   LaserDescription l;
   l.model = f.has("model") ? f["model"].text() : "";
-  l.beam_count = f["beam_count"].integer_in(1, 100000);
+  l.beam_count = f["beam_count"].integer_in(1, kMaxBeamCount);
   l.first_beam_angle_rad = f["first_beam_angle_rad"].number_in(-std::numbers::pi, std::numbers::pi);
   // Either sign: a scanner may turn from −x towards +x or back (a ROS LaserScan's positive increment).
   l.angular_step_rad = f["angular_step_rad"].number_in(-std::numbers::pi, std::numbers::pi);
@@ -53,8 +53,8 @@ LaserDescription laser_from(const JsonField& f) {
 
 Camera camera_from(const JsonField& f) {
   Camera c;
-  c.width_px = f["width_px"].integer_in(1, 100000);
-  c.height_px = f["height_px"].integer_in(1, 100000);
+  c.width_px = f["width_px"].integer_in(1, kMaxImageSide);
+  c.height_px = f["height_px"].integer_in(1, kMaxImageSide);
   c.fx_px = f["fx_px"].positive();
   c.fy_px = f["fy_px"].positive();
   c.cx_px = f["cx_px"].number();

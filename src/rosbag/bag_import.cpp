@@ -205,6 +205,12 @@ dataset::LaserDescription laser_of(const Stream<msg::LaserScan>& scans, const st
   const msg::LaserScan& m = *scans.front().message;
   dataset::LaserDescription laser;
   laser.model = "sensor_msgs/LaserScan on " + topic + " (frame " + msg::text_of(m.header.frame_id) + ")";
+  // Checked before anything is written: a message of 60 million ranges would otherwise become gigabytes
+  // of scans.csv that the dataset check then refuses.
+  if (m.ranges.size() > static_cast<std::size_t>(dataset::kMaxBeamCount)) {
+    error.fail(topic, 0, "has " + std::to_string(m.ranges.size()) + " ranges a scan; a dataset holds at most " +
+                             std::to_string(dataset::kMaxBeamCount));
+  }
   laser.beam_count = static_cast<int>(m.ranges.size());
   laser.first_beam_angle_rad = -static_cast<double>(m.angle_min);
   laser.angular_step_rad = -static_cast<double>(m.angle_increment);
@@ -273,7 +279,7 @@ Camera camera_of(const msg::CameraInfo& m, const std::string& topic, const BagEr
   }
   if (m.K[1] != 0.0) error.fail(topic, 0, "has a skewed K (K[1] = " + format_number(m.K[1], 6) + "); the dataset format has no skew");
   const auto finite = [](double v) { return std::isfinite(v); };
-  if (m.width == 0 || m.height == 0 || m.width > 100000 || m.height > 100000) {
+  if (m.width == 0 || m.height == 0 || m.width > dataset::kMaxImageSide || m.height > dataset::kMaxImageSide) {
     error.fail(topic, 0, "has an image size of " + std::to_string(m.width) + "×" + std::to_string(m.height) + " px");
   }
   if (!(m.K[0] > 0.0) || !(m.K[4] > 0.0) || !std::all_of(m.K.begin(), m.K.end(), finite) ||

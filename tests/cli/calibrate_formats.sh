@@ -1,14 +1,22 @@
 #!/usr/bin/env bash
 # `fovx calibrate`'s result read by other tools' means: the YAML by OpenCV's cv::FileStorage, the
 # quaternion, Euler angles, ROS line and URDF joint rebuilt by scipy into matrices and compared with
-# T_c_from_l, the ROS frames taken from spec/conventions.md's definition (written out here, not fovx's).
+# T_c_from_l, the ROS frames taken from spec/conventions.md's definition (written out here, not fovx's);
+# the overlays, one picture per used view, written whole as docs/outputs.md says.
 # Usage: calibrate_formats.sh FOVX WORK_DIR
 set -euo pipefail
 fovx=$1 work=$2
 rm -rf "$work" && mkdir -p "$work"
 "$fovx" simulate calib-target -o "$work/calib" > "$work/simulate.log" 2>&1 || { cat "$work/simulate.log"; exit 1; }
-"$fovx" calibrate "$work/calib" -o "$work/result.json" > "$work/calibrate.log" || { cat "$work/calibrate.log"; exit 1; }
+"$fovx" calibrate "$work/calib" -o "$work/result.json" --overlays "$work/overlays" > "$work/calibrate.log" || { cat "$work/calibrate.log"; exit 1; }
 [[ -f $work/result.yaml ]] || { echo "FAILED: no result.yaml beside result.json"; exit 1; }
+views=$(/usr/bin/python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["views"])' "$work/result.json")
+[[ $(ls "$work/overlays" | grep -c '^view_.*\.png$') -eq $views && -f $work/overlays/.fovx-result.json ]] ||
+  { echo "FAILED: the overlays are not one picture per used view ($views) with their marker"; exit 1; }
+echo "mine" > "$work/overlays/notes.txt"
+"$fovx" calibrate "$work/calib" -o "$work/result.json" --overlays "$work/overlays" > /dev/null
+[[ $(cat "$work/overlays/notes.txt") == mine && -z $(ls -A "$work" | grep 'fovx-') ]] ||
+  { echo "FAILED: a rerun lost the user's file among the overlays or left a temporary one"; exit 1; }
 /usr/bin/python3 - "$work" <<'PY'
 import json, re, sys
 import cv2

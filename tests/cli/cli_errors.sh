@@ -290,6 +290,7 @@ mkdir -p "$tmp/mine"
 echo "the user's" > "$tmp/mine/summary.json"
 expect_failure "validate: into a directory of the user's" "mine: is neither empty nor the result of fovx validate" "" validate "$tmp/sim" -o "$tmp/mine" -q
 expect_failure "fuse: into a validation" "validation: is neither empty nor the result of fovx fuse" "" fuse "$tmp/sim" -o "$tmp/validation" --all -q
+expect_failure "calibrate: overlays into a directory of the user's" "mine: is neither empty nor the result of fovx calibrate --overlays" "" calibrate "$tmp/calib" -o "$tmp/overlaid.json" --overlays "$tmp/mine"
 expect_failure "demo: into a directory of the user's" "mine: is neither empty nor the result of fovx demo" "" demo --out "$tmp/mine" --scans 2 -q
 echo "the user's bag" > "$tmp/mine.bag"
 expect_failure "export-bag: over a file of the user's" "mine.bag: exists and is not a bag fovx export-bag wrote" "" export-bag "$tmp/sim" -o "$tmp/mine.bag" -q
@@ -298,8 +299,9 @@ echo "notes" > "$tmp/validation/notes.txt"
 if [ "$(cat "$tmp/mine/summary.json")" != "the user's" ] || [ "$(ls -A "$tmp/mine")" != "summary.json" ] ||
    [ "$(cat "$tmp/mine.bag")" != "the user's bag" ] || ! "$fovx" validate "$tmp/sim" -o "$tmp/validation" -q > /dev/null 2>&1 ||
    [ "$(cat "$tmp/validation/notes.txt")" != "notes" ] || ! "$fovx" export-bag "$tmp/sim" -o "$tmp/sim.bag" -q > /dev/null ||
-   ! "$fovx" export-bag "$tmp/sim" -o "$tmp/sim.bag" -q > /dev/null || ls -A "$tmp" | grep -q "fovx-\|partial"; then
-  echo "FAIL: the output contract: a refused output changed, a rerun lost the user's notes or left a temporary file"
+   ! "$fovx" export-bag "$tmp/sim" -o "$tmp/sim.bag" -q > /dev/null || ls -A "$tmp" | grep -q "fovx-\|partial" ||
+   grep -rq "fovx-partial" "$tmp/validation"; then
+  echo "FAIL: the output contract: a refused output changed, a rerun lost the user's notes, left a temporary file or names one"
   failures=$((failures + 1))
 else
   echo "ok: the output contract: refused outputs unchanged, reruns replace fovx's own results and keep the user's files"
