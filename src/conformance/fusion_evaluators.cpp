@@ -186,7 +186,11 @@ Line2 leg_from(Inputs& in, const std::string& name) {
   const Eigen::Vector4d two_points = in.vector<4>(name);
   const Vec2 a(two_points(0), two_points(1)), b(two_points(2), two_points(3));
   if (!(b.x() > a.x())) throw InvalidArgument(name, "must give two points of increasing u");
-  return Line2{a, (b - a).normalized()};
+  // The difference of the halves cannot overflow, and Eigen's stable normalisation scales before it
+  // squares; a u difference below 1e-308 of the v difference still vanishes in the direction.
+  const Vec2 direction = (0.5 * b - 0.5 * a).stableNormalized();
+  if (!(direction.x() > 0.0)) throw InvalidArgument(name, "is vertical within double precision: its u difference vanishes against its v difference");
+  return Line2{a, direction};
 }
 
 json segment_points_eval(Inputs& in) {

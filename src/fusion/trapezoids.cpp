@@ -25,6 +25,19 @@ Trapezoid trapezoid_over(int first_u, int last_u, const Line2& upper, const Line
                     Vec2(right, leg_row_px(lower, right, "lower.direction")), Vec2(left, leg_row_px(lower, left, "lower.direction"))}};
 }
 
+namespace {
+
+// A leg needs a row at every column. A line fitted exactly vertical has none; it needs pixels of a few
+// columns spread over many rows, which a max_distance_px above the default lets into one subset (the
+// spec leaves such a leg undefined, so it is refused under the input's name).
+void require_leg_not_vertical(const LineSubset& subset, const char* name) {
+  if (subset.line.direction.x() != 0.0) return;
+  throw InvalidArgument(name, "the line fitted to its pixels in columns " + std::to_string(subset.pixels.front().u) + "-" +
+                                  std::to_string(subset.pixels.back().u) + " is vertical: a leg needs a row at every column");
+}
+
+}  // namespace
+
 TrapezoidSplit trapezoids_from(const std::vector<LineSubset>& upper, const std::vector<LineSubset>& lower) {
   TrapezoidSplit split;
   for (const LineSubset& up : upper) {
@@ -36,6 +49,8 @@ TrapezoidSplit trapezoids_from(const std::vector<LineSubset>& upper, const std::
         ++split.single_column;
         continue;
       }
+      require_leg_not_vertical(up, "U");
+      require_leg_not_vertical(down, "D");
       const Trapezoid t = trapezoid_over(first, last, up.line, down.line);
       // The upper leg must stay above the lower one (smaller v) at both bases, hence in between.
       if (!(t.corners_px[0].y() < t.corners_px[3].y() && t.corners_px[1].y() < t.corners_px[2].y())) {

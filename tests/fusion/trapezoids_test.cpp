@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
 
+#include "fusion/line_subsets.hpp"
 #include "fusion/trapezoids.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
@@ -93,4 +94,15 @@ TEST_CASE("a vertical leg is named as the upper or lower leg's direction", "[ALG
   // Before, both were named 'leg', the row helper's own parameter.
   CHECK(fovx::test::rejected_argument([&] { trapezoid_over(2, 6, vertical, level); }) == "upper.direction");
   CHECK(fovx::test::rejected_argument([&] { trapezoid_over(2, 6, level, vertical); }) == "lower.direction");
+}
+
+TEST_CASE("a U- or D-line fitted exactly vertical gives no leg and is named as U or D", "[ALG-trapezoids][bad-input]") {
+  // Columns 0-2 at rows 0, 50, 0: s_uv = 0 and s_vv > s_uu, so the principal direction is (0, 1). A d_max of
+  // 2.5 px lets them into one subset (the default 1.5 px does not).
+  const std::vector<BoundaryPixel> spread{{0, 0, false}, {1, 50, false}, {2, 0, false}};
+  const LineSplit vertical = split_into_lines(spread, 2.5), level = split_into_lines(row(0, 2, 100), 2.5);
+  REQUIRE(vertical.subsets.size() == 1);
+  REQUIRE(vertical.subsets.front().line.direction.x() == 0.0);
+  CHECK(fovx::test::rejected_argument([&] { trapezoids_from(vertical.subsets, level.subsets); }) == "U");
+  CHECK(fovx::test::rejected_argument([&] { trapezoids_from(level.subsets, vertical.subsets); }) == "D");
 }

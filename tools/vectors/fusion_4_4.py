@@ -234,6 +234,15 @@ emit("ALG-trapezoids", {"U": [0, 1, 0, 2], "D": [0, 9, 1, 9], "max_distance_px":
      note="U with two pixels in one column: the second is named")
 emit("ALG-trapezoids", {"U": [0, 1, 1, 2], "D": [0, 9, 2, 9, 1, 9], "max_distance_px": 1.5}, error="D[2]",
      note="D with its columns out of order: the first out of order is named")
+# A wide d_max lets three columns spread over 50 rows into one U-subset: with exact sums its scatter has
+# s_uv = 0 and s_vv > s_uu, so the fitted line is vertical and gives no leg row (refused as U).
+wide_U = [(0, 0), (1, 50), (2, 0)]
+mean_u, mean_v = (Fraction(sum(p[i] for p in wide_U), len(wide_U)) for i in (0, 1))
+s_uv = sum((u - mean_u) * (v - mean_v) for u, v in wide_U)
+s_uu, s_vv = (sum((p[i] - m) ** 2 for p in wide_U) for i, m in ((0, mean_u), (1, mean_v)))
+assert s_uv == 0 and s_vv > s_uu
+emit("ALG-trapezoids", {"U": [x for p in wide_U for x in p], "D": [0, 100, 1, 101, 2, 102], "max_distance_px": 2.5}, error="U",
+     note="a U-line fitted exactly vertical (s_uv = 0, s_vv > s_uu) has no row at a column")
 
 
 # ---- §4.3.2 and §4.4.3: the buffer, the projection, the planes and polygons ----
@@ -382,6 +391,16 @@ for case in range(4):
                 members[k].append(i)
                 break
     emit("ALG-segment-points", {"trapezoids": trapezoids, "points_px": [c for p in points for c in p]}, {"members": members}, EXACT)
+# A leg's u difference 1e-600 of its v difference: below the smallest double (2^-1074), so its direction
+# has no u and the leg no row at a column (refused as upper_px).
+assert Fraction(1e-300) / Fraction(1e300) < Fraction(2) ** -1074
+emit("ALG-segment-points", {"trapezoids": [{"first_u": 0, "last_u": 2, "upper_px": [0, 0, 1e-300, 1e300], "lower_px": [0, 10, 1, 10]}],
+                            "points_px": [0, 5]}, error="upper_px",
+     note="a leg vertical within double precision: its u difference underflows against its v difference")
+# Legs whose points lie 2e308 apart: the difference overflows, its halves do not. The upper leg has row
+# 0.5 at u = 0, so (0, 5) lies in the trapezoid and (0, 0.25) above it.
+emit("ALG-segment-points", {"trapezoids": [{"first_u": 0, "last_u": 2, "upper_px": [-1e308, 0, 1e308, 1], "lower_px": [0, 10, 1, 10]}],
+                            "points_px": [0, 5, 0, 0.25]}, {"members": [[0]]}, EXACT)
 
 
 # EQ-4.4 … EQ-4.9 and ALG-plane-conditions: numpy's eigendecomposition of the scatter matrix.
