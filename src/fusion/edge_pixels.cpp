@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
 
 #include "core/invalid_argument.hpp"
@@ -57,16 +58,23 @@ std::optional<SearchAxisChoice> search_axis(const std::vector<Vec2>& tail_px) {
 
 ColumnSearchResult column_search(const cv::Mat& edges, const std::vector<Pixel>& seeds) {
   if (edges.empty() || edges.type() != CV_8UC1) throw InvalidArgument("edges", "must be a non-empty CV_8U image");
-  std::vector<Pixel> sorted = seeds;
-  std::sort(sorted.begin(), sorted.end(), [](const Pixel& a, const Pixel& b) { return a.u < b.u; });
-  ColumnSearchResult result;
-  for (std::size_t i = 0; i < sorted.size(); ++i) {
-    const Pixel& s = sorted[i];
+  const auto seed_name = [](std::size_t k) { return "seeds[" + std::to_string(k) + "]"; };
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const Pixel& s = seeds[k];
     if (s.u < 0 || s.v < 0 || s.u >= edges.cols || s.v >= edges.rows) {
-      throw InvalidArgument("seeds", "(" + std::to_string(s.u) + ", " + std::to_string(s.v) + ") lies outside the image");
+      throw InvalidArgument(seed_name(k), "(" + std::to_string(s.u) + ", " + std::to_string(s.v) + ") lies outside the image");
     }
-    if (i > 0 && sorted[i - 1].u == s.u) {
-      throw InvalidArgument("seeds", "column " + std::to_string(s.u) + " holds more than one seed (ERR-4.13)");
+  }
+  // The search runs in column order; the seeds keep their given indices for the messages.
+  std::vector<std::size_t> order(seeds.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return seeds[a].u < seeds[b].u; });
+  ColumnSearchResult result;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const Pixel& s = seeds[order[i]];
+    if (i > 0 && seeds[order[i - 1]].u == s.u) {
+      throw InvalidArgument(seed_name(order[i]), "lies in column " + std::to_string(s.u) + " as " + seed_name(order[i - 1]) +
+                                                     " does: a column holds one seed (ERR-4.13)");
     }
     const auto edge = [&](int v) { return edges.at<unsigned char>(v, s.u) != 0; };
     if (edge(s.v)) {

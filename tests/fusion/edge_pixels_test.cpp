@@ -131,8 +131,9 @@ TEST_CASE("the nearest edges above and below each seed, the border where there i
   CHECK(bottom.U == std::vector<BoundaryPixel>{{0, 0, true}});
   CHECK(bottom.D == std::vector<BoundaryPixel>{{0, 6, true}});  // a seed on the last row is its own border
   using fovx::test::rejected_argument;
-  CHECK(rejected_argument([&] { column_search(edges, {{1, 2}, {1, 4}}); }) == "seeds");
-  CHECK(rejected_argument([&] { column_search(edges, {{5, 2}}); }) == "seeds");
+  CHECK(rejected_argument([&] { column_search(edges, {{1, 2}, {1, 4}}); }) == "seeds[1]");
+  CHECK(rejected_argument([&] { column_search(edges, {{3, 1}, {0, 2}, {3, 4}}); }) == "seeds[2]");  // by its given index
+  CHECK(rejected_argument([&] { column_search(edges, {{0, 1}, {5, 2}}); }) == "seeds[1]");
   CHECK(rejected_argument([&] { column_search(cv::Mat(7, 5, CV_32F, cv::Scalar(0)), {}); }) == "edges");
 }
 

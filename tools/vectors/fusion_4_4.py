@@ -93,9 +93,11 @@ for case in range(5):
     U, D, on_edges = column_search(edges, seeds)
     emit("ALG-column-search", {"edges": edges.tolist(), "seeds": [x for s in seeds for x in s]},
          {"U": U, "D": D, "seeds_on_edges": on_edges}, EXACT)
-emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [1, 0, 1, 1]}, error="seeds",
-     note="two seeds in one column would put the edge between them in U and in D (ERR-4.13)")
-emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [2, 0]}, error="seeds")
+emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [1, 0, 1, 1]}, error="seeds[1]",
+     note="two seeds in one column would put the edge between them in U and in D (ERR-4.13): the later is named")
+emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [2, 0]}, error="seeds[0]")
+emit("ALG-column-search", {"edges": [[0, 0, 0], [0, 0, 0]], "seeds": [2, 0, 0, 1, 2, 1]}, error="seeds[2]",
+     note="seeds out of column order: the one sharing seeds[0]'s column is named by its given index")
 emit("ALG-column-search", {"edges": [[0, 0], [0, 0]], "seeds": [0, 61308843212509]}, error="seeds[0]",
      note="found by the fuzzer: a seed beyond int reached a cast to int (undefined)")
 
