@@ -155,6 +155,10 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_test(NAME extreme_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/extreme_inputs.py
                                       $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(extreme_sweep nonfinite_sweep PROPERTIES COST 10000)
+  # Every string input (a choice, a symbol string) set to a value the spec does not name: each rejected
+  # naming the input (tools/sweeps/enum_inputs.py, 7 cases, 2 s).
+  add_test(NAME enum_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/enum_inputs.py
+                                   $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
   # Both ends of every interval the spec states for a scalar input, open or closed as stated, with the
   # nearest numbers outside and inside (tools/sweeps/interval_ends.py, 492 cases, 10 s).
   add_test(NAME interval_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/interval_ends.py
