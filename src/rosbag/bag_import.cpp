@@ -130,12 +130,19 @@ void sort_by_stamp(Stream<Message>& stream) {
                    [](const auto& a, const auto& b) { return a.message->header.stamp < b.message->header.stamp; });
 }
 
-BagContent read_content(const rosbag::Bag& bag, const BagTopics& t, const BagError& error) {
+BagContent read_content(const rosbag::Bag& bag, const BagTopics& t, std::uint64_t max_message_bytes, const BagError& error) {
   BagContent content;
   const std::vector<std::string> topics{t.dataset, t.scan, t.image, t.camera_info, t.fix, t.imu, t.velocity};
   rosbag::View view(bag, rosbag::TopicQuery(topics));
+  std::uint64_t held_bytes = 0;
   for (const rosbag::MessageInstance& m : view) {
     const std::string& topic = m.getTopic();
+    // Counted before the message is read: its size is what the bag records for it.
+    held_bytes += m.size();
+    if (held_bytes > max_message_bytes) {
+      error.fail("holds more than " + std::to_string(max_message_bytes) + " bytes of messages on the topics it imports (" +
+                 topic + " reaches it); the import holds them in memory");
+    }
     if (topic == t.dataset && !content.dataset_text) {
       content.dataset_text = msg::text_of(instantiated<msg::String>(m, 0, error)->data);
     }
@@ -471,7 +478,7 @@ ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, co
   require_topic(types, t.fix, "sensor_msgs/NavSatFix", "--fix-topic", error);
   require_topic(types, t.imu, "sensor_msgs/Imu", "--imu-topic", error);
   require_topic(types, t.velocity, "geometry_msgs/TwistStamped", "--velocity-topic", error);
-  const BagContent content = read_translating(bag_file, [&] { return read_content(bag, t, error); });
+  const BagContent content = read_translating(bag_file, [&] { return read_content(bag, t, options.max_message_bytes, error); });
   if (content.scans.empty()) error.fail("has no message on " + t.scan);
 
   ImportSummary summary;

@@ -17,6 +17,10 @@ struct ImportOptions {
   BagTopics topics;
   std::optional<std::int64_t> epoch_s;  ///< default: the dataset topic's, else the earliest stamp's whole second
   double pairing_window_s = 0.02;       ///< how much older than a fix its Imu and TwistStamped may be
+  /// The import holds the messages of the topics it takes in memory: at most this many bytes of them (as
+  /// the bag records their sizes, decompressed), so that a small bag of compressed chunks cannot ask for
+  /// more (docs/rosbag.md). 4 GiB: seven minutes of the DMK 21F04's 640 × 480 px at 30 Hz.
+  std::uint64_t max_message_bytes = std::uint64_t{4} << 30;
 };
 
 /// What the import did with what it could not take as it was (docs/rosbag.md, "Import").

@@ -317,6 +317,12 @@ TEST_CASE("what a bag cannot give is named with the bag, the topic and the messa
   CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "wide.bag", dir.path / "d6", {}); }),
              Catch::Contains("/scan message 0: has 100001 ranges a scan; a dataset holds at most 100000"));
 
+  // The messages the import would hold, counted from the sizes the bag records, before each is read.
+  rosbag_io::ImportOptions small_memory;
+  small_memory.max_message_bytes = 100;
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(good, dir.path / "d7", small_memory); }),
+             Catch::Contains("good.bag") && Catch::Contains("holds more than 100 bytes of messages on the topics it imports"));
+
   const std::string bytes = bytes_of(good);
   std::ofstream(dir.path / "truncated.bag", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "truncated.bag", dir.path / "d5", {}); }),
@@ -326,7 +332,7 @@ TEST_CASE("what a bag cannot give is named with the bag, the topic and the messa
   CHECK_THAT(failure_of([&] { rosbag_io::bag_topics(dir.path / "text.bag"); }), Catch::Contains("is not a readable ROS1 bag"));
   CHECK_THAT(failure_of([&] { rosbag_io::bag_topics(dir.path / "absent.bag"); }), Catch::Contains("does not exist"));
   // Nothing was written for a bag that could not be imported.
-  for (const char* d : {"d1", "d2", "d3", "d4", "d5", "d6"}) CHECK_FALSE(fs::exists(dir.path / d));
+  for (const char* d : {"d1", "d2", "d3", "d4", "d5", "d6", "d7"}) CHECK_FALSE(fs::exists(dir.path / d));
 }
 
 TEST_CASE("a bag whose lengths point past its records is refused before rosbag allocates them", "[rosbag][analytic]") {
