@@ -50,6 +50,7 @@ find_package(GeographicLib REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 include(cmake/rosbag.cmake)
 
 include(GNUInstallDirs)

@@ -172,7 +172,7 @@ add_executable(fovx_cli
 )
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fovx_cli PRIVATE fovx fovx_rosbag fovx_options CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(fovx_cli PRIVATE fovx fovx_rosbag fovx_options CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
 
 # The tool's data beside its folder (cli/data_directory.hpp): in the build tree, links to the checkout.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/fovx)

@@ -23,9 +23,10 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
-void write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::path& png, MapFrame frame) {
-  write_map(map, bt, frame);
+MapFileRecord write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::path& png, MapFrame frame) {
+  const MapFileRecord record = write_map(map, bt, frame);
   write_view(map, png);
+  return record;
 }
 
 // OT_F at bt with its summary and views, the laser-only map beside it as _laser, and the view of what
@@ -46,14 +47,21 @@ struct MapFiles {
   }
 };
 
-// The maps and their views; returns the count of cells occupied only in OT_F.
-long long write_maps_and_views(const octomap::OcTree& fused, const octomap::OcTree& laser_only, const MapFiles& files) {
+struct WrittenMaps {
+  MapFileRecord fused, laser_only;
+  long long occupied_only_in_fused = 0;
+};
+
+// The maps and their views, and the count of cells occupied only in OT_F.
+WrittenMaps write_maps_and_views(const octomap::OcTree& fused, const octomap::OcTree& laser_only, const MapFiles& files) {
   if (files.fused_bt.has_parent_path()) fs::create_directories(files.fused_bt.parent_path());
-  write_checked(fused, files.fused_bt, fs::path(files.fused_bt).replace_extension(".png"), files.frame);
-  write_checked(laser_only, files.laser_bt, fs::path(files.laser_bt).replace_extension(".png"), files.frame);
+  WrittenMaps written;
+  written.fused = write_checked(fused, files.fused_bt, fs::path(files.fused_bt).replace_extension(".png"), files.frame);
+  written.laser_only = write_checked(laser_only, files.laser_bt, fs::path(files.laser_bt).replace_extension(".png"), files.frame);
   const auto added = occupied_only_in(fused, laser_only);
   write_view(*added, files.added_png);
-  return leaf_counts(*added).occupied;
+  written.occupied_only_in_fused = leaf_counts(*added).occupied;
+  return written;
 }
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -86,10 +94,12 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
 
   const auto map_f = fused.map_at_resolution();
   const auto map_l = laser_only.map_at_resolution();
-  const long long added_occupied = write_maps_and_views(*map_f, *map_l, files);
+  const WrittenMaps written = write_maps_and_views(*map_f, *map_l, files);
   const double fused_s = s.times.laser_s + s.times.cooperative_s + s.times.competitive_s;
   const double duration_s = setup->data_duration_s();
+  // The summary is written last and names the maps it describes (docs/outputs.md).
   json summary{{"dataset", request.dataset_dir},
+               {"map_files", {{"fused", map_file_json(written.fused)}, {"laser_only", map_file_json(written.laser_only)}}},
                {"approach", approach_json(request.approach)},
                {"resolution_m", request.resolution_m},
                {"map_frame", map_frame_description(request.frame)},
@@ -106,7 +116,7 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
                {"fused", tree_json(*map_f, data)},
                {"laser_only", tree_json(*map_l, data)},
                {"laser_only_mapping_time_s", laser_only_s},
-               {"occupied_beyond_laser_only", added_occupied},
+               {"occupied_beyond_laser_only", written.occupied_only_in_fused},
                {"peak_rss_mib", peak_rss_mib()}};
   const fs::path& bt = files.fused_bt;
   const fs::path& json_file = files.json;

@@ -369,7 +369,7 @@ int run_command(int argc, char** argv) {
     if (*fuse) return fovx::cli::run_fuse(fuse_request, std::cout, std::cerr);
     if (*validate) return fovx::cli::run_validate(validate_request, std::cout, std::cerr);
     if (*map) {
-      if (!map_view.empty()) return fovx::cli::run_map_view(map_view, map_request.output_bt, map_request.frame, std::cout);
+      if (!map_view.empty()) return fovx::cli::run_map_view(map_view, map_request.output_bt, map_request.frame, std::cout, std::cerr);
       if (map_request.dataset_dir.empty()) {
         std::cerr << "fovx map: give a dataset directory (or --view MAP.bt)\n";
         return 2;

@@ -98,10 +98,13 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const MapStatistics& statistics = mapped.statistics;
 
   if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
-  write_map(map, bt, request.frame);
+  const MapFileRecord written = write_map(map, bt, request.frame);
+  write_view(map, png_file);
   const LeafCounts leaves = leaf_counts(map);
+  // The summary is written last and names the map it describes (docs/outputs.md).
   nlohmann::ordered_json summary{
       {"dataset", request.dataset_dir},
+      {"map_file", map_file_json(written)},
       {"approach", approach_json(request.approach)},
       {"resolution_m", request.resolution_m},
       {"map_frame", map_frame_description(request.frame)},
@@ -121,7 +124,6 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
     summary["holes"] = mapped.holes->holes;
   }
   write_json(json_file, summary);
-  write_view(map, png_file);
   out << "mapped " << statistics.scans << " scans (" << statistics.rays << " rays) with " << request.approach.name
       << " at " << request.resolution_m << " m in " << mapped.mapping_time_s << " s: " << leaves.occupied
       << " occupied, " << leaves.free << " free leaves";
@@ -130,8 +132,9 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-int run_map_view(const std::string& map_file, const std::string& png_file, MapFrame frame, std::ostream& out) {
+int run_map_view(const std::string& map_file, const std::string& png_file, MapFrame frame, std::ostream& out, std::ostream& err) {
   MapFile map = read_map_file(map_file);
+  if (const auto mismatch = summary_mismatch(map_file)) err << "fovx map --view: warning: " << *mismatch << "\n";
   // ENU and o differ by a swap of x and y and a mirrored z, which undoes itself.
   if (frame == MapFrame::enu) map.tree = tree_in_enu(*map.tree);
   write_png(png_file, occupancy_views(*map.tree, map.has_probabilities() ? ViewColouring::by_probability

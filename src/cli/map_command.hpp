@@ -52,6 +52,6 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err);
 
 /// Renders the views of an existing .bt or .ot (coloured by p only from a .ot, which holds it); frame
 /// is the one the file was written in (--enu).
-int run_map_view(const std::string& map_file, const std::string& png_file, MapFrame frame, std::ostream& out);
+int run_map_view(const std::string& map_file, const std::string& png_file, MapFrame frame, std::ostream& out, std::ostream& err);
 
 }  // namespace fovx::cli

@@ -1,7 +1,11 @@
 #include "cli/map_outputs.hpp"
 
 #include <sys/resource.h>
+#include <zlib.h>
 
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "cli/output_files.hpp"
@@ -38,7 +42,18 @@ std::string map_frame_description(MapFrame frame) {
                                 : "o (NED): x north, y east, z down";
 }
 
-void write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame) {
+MapFileRecord map_file_record(const std::filesystem::path& file, const std::string& bytes) {
+  const auto crc = crc32_z(crc32_z(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(bytes.data()), bytes.size());
+  return MapFileRecord{file.filename().string(), bytes.size(), static_cast<std::uint32_t>(crc)};
+}
+
+nlohmann::ordered_json map_file_json(const MapFileRecord& record) {
+  char hex[9];
+  std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(record.crc32));
+  return {{"name", record.name}, {"bytes", record.bytes}, {"crc32", hex}};
+}
+
+MapFileRecord write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame) {
   const std::unique_ptr<octomap::OcTree> enu = frame == MapFrame::enu ? tree_in_enu(map) : nullptr;
   const octomap::OcTree& written = enu ? *enu : map;
   std::ostringstream bytes;
@@ -48,7 +63,44 @@ void write_map(const octomap::OcTree& map, const std::filesystem::path& file, Ma
     encoded = file.extension() == ".ot" ? written.write(bytes) : written.writeBinaryConst(bytes);
   }
   if (!encoded) throw FileError(file, 0, "", "cannot be written: OctoMap could not encode the map");
-  write_file_atomically(file, bytes.str());
+  const std::string encoded_bytes = bytes.str();
+  write_file_atomically(file, encoded_bytes);
+  return map_file_record(file, encoded_bytes);
+}
+
+namespace {
+
+// The records a summary holds: map_file (fovx map), map_files.fused and .laser_only (fovx map --fusion).
+std::vector<nlohmann::json> recorded_map_files(const nlohmann::json& summary) {
+  std::vector<nlohmann::json> records;
+  if (summary.contains("map_file")) records.push_back(summary["map_file"]);
+  if (summary.contains("map_files") && summary["map_files"].is_object()) {
+    for (const auto& [key, record] : summary["map_files"].items()) records.push_back(record);
+  }
+  return records;
+}
+
+}  // namespace
+
+std::optional<std::string> summary_mismatch(const std::filesystem::path& map_file) {
+  const std::filesystem::path summary_file = std::filesystem::path(map_file).replace_extension(".json");
+  std::ifstream in(summary_file, std::ios::binary);
+  if (!in) return std::nullopt;
+  const nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
+  if (summary.is_discarded() || !summary.is_object()) return std::nullopt;
+  std::ifstream map_in(map_file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(map_in)), std::istreambuf_iterator<char>());
+  const nlohmann::ordered_json actual = map_file_json(map_file_record(map_file, bytes));
+  for (const nlohmann::json& record : recorded_map_files(summary)) {
+    if (!record.is_object() || record.value("name", "") != actual["name"].get<std::string>()) continue;
+    if (record.value("bytes", std::uintmax_t{0}) == actual["bytes"].get<std::uintmax_t>() &&
+        record.value("crc32", "") == actual["crc32"].get<std::string>()) {
+      return std::nullopt;
+    }
+    return summary_file.string() + " describes another " + actual["name"].get<std::string>() +
+           " (its size or CRC-32 differ): a run of fovx map was stopped between writing the two; run it again";
+  }
+  return std::nullopt;
 }
 
 void write_view(const octomap::OcTree& map, const std::filesystem::path& png) { write_png(png, occupancy_views(map)); }

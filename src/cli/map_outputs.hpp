@@ -2,7 +2,9 @@
 // What `fovx map` writes of a map, shared by the laser-only and the fused map: the tree, its views and
 // the parts of its JSON summary that describe one tree.
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <nlohmann/json.hpp>
 #include <octomap/OcTree.h>
@@ -25,9 +27,27 @@ enum class MapFrame { ned, enu };
 /// The summary's "map_frame": what the file's x, y and z are.
 std::string map_frame_description(MapFrame frame);
 
+/// What a summary records of the map file it describes, so that a reader can tell it from a summary of
+/// another run (docs/outputs.md): the file's name, size and CRC-32 (zlib's).
+struct MapFileRecord {
+  std::string name;
+  std::uintmax_t bytes = 0;
+  std::uint32_t crc32 = 0;
+};
+
+/// The record of bytes written as file.
+MapFileRecord map_file_record(const std::filesystem::path& file, const std::string& bytes);
+
+/// {"name", "bytes", "crc32" (8 hex digits)}.
+nlohmann::ordered_json map_file_json(const MapFileRecord& record);
+
 /// Writes .ot (every node's log-odds, OctoMap's full format) or .bt (each leaf's state) in frame,
-/// atomically; a FileError naming the file on failure.
-void write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame = MapFrame::ned);
+/// atomically; a FileError naming the file on failure. Returns what its summary records of it.
+MapFileRecord write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame = MapFrame::ned);
+
+/// When the summary beside a map file (same name, .json) records a map file of that name whose size or
+/// CRC-32 differ from the file's: a line saying so (a run was stopped between writing the two).
+std::optional<std::string> summary_mismatch(const std::filesystem::path& map_file);
 
 /// Writes occupancy_views of the map as PNG, atomically; a FileError naming the file on failure.
 void write_view(const octomap::OcTree& map, const std::filesystem::path& png);

@@ -159,6 +159,25 @@ else
   echo "ok: map --enu writes the map turned to ENU and says so"
 fi
 
+# A map's summary, written last, records the map file it describes (size and zlib's CRC-32, recomputed here
+# by Python's zlib); a map file of another run beside it (a run stopped between the two) is named by --view.
+cases=$((cases + 1))
+recorded=$(/usr/bin/python3 -c '
+import json, os, sys, zlib
+record = json.load(open(sys.argv[1]))["map_file"]
+data = open(sys.argv[2], "rb").read()
+print(record["name"] == os.path.basename(sys.argv[2]) and record["bytes"] == len(data) and record["crc32"] == "%08x" % zlib.crc32(data))
+' "$tmp/enu.json" "$tmp/enu.bt")
+clean_view=$("$fovx" map --view "$tmp/enu.bt" -o "$tmp/enu_view.png" 2>&1 >/dev/null)
+cp "$tmp/damaged.bt" "$tmp/enu.bt"
+mixed_view=$("$fovx" map --view "$tmp/enu.bt" -o "$tmp/enu_view.png" 2>&1 >/dev/null)
+if [ "$recorded" != True ] || [ -n "$clean_view" ] || [[ "$mixed_view" != *"enu.json describes another enu.bt (its size or CRC-32 differ)"* ]]; then
+  echo "FAIL: a map's summary and its file: recorded $recorded, view of the pair '$clean_view', of a mixed pair '$mixed_view'"
+  failures=$((failures + 1))
+else
+  echo "ok: a map's summary records its file, and --view names a summary of another run"
+fi
+
 expect_failure "map: an unknown preset" "argument 'preset': 'D7' is none of plain" "" map "$tmp/sim" -o "$tmp/m.bt" --preset D7
 expect_failure "map: a negative tolerance" "argument 'th_free': must be ≥ 0" "" map "$tmp/sim" -o "$tmp/m.bt" --integration C --th-free -1
 expect_failure "map: no dataset" "give a dataset directory" "" map -o "$tmp/m.bt"
