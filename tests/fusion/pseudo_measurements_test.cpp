@@ -48,7 +48,7 @@ TEST_CASE("two seeds in one column would put an edge in U and in D, so the neare
   const ColumnSearchResult from_pole = column_search(edges, {{20, 100}});
   const ColumnSearchResult from_ground = column_search(edges, {{20, 140}});
   CHECK(from_pole.D.front() == from_ground.U.front());
-  CHECK(fovx::test::rejected_argument([&] { column_search(edges, {{20, 100}, {20, 140}}); }) == "seeds");
+  CHECK(fovx::test::rejected_argument([&] { column_search(edges, {{20, 100}, {20, 140}}); }) == "seeds[1]");
   const auto seeds = column_seeds({TailPoint{Vec2(20.0, 140.0), 9.0, 9.0}, TailPoint{Vec2(20.0, 100.0), 6.0, 6.0}},
                                   SpotProjection{0.0044, 290.0, 320, 240});
   REQUIRE(seeds.size() == 1);
