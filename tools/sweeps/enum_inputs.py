@@ -12,12 +12,11 @@ accepted or names another input, then the counts; exits 1 if there is one (the c
 Usage: tools/sweeps/enum_inputs.py build/release/src/fovx [ROOT]
 """
 import os
-import re
 import sys
 
 sys.path.insert(0, os.path.dirname(__file__))
 from eval_batch import runs_of  # noqa: E402
-from nonfinite_inputs import same_input, spoiled, value_vectors  # noqa: E402
+from nonfinite_inputs import rejection_naming, spoiled, value_vectors  # noqa: E402
 
 NUMBER_SPELLINGS = {"Infinity", "-Infinity", "NaN"}
 UNKNOWN = "no-such-value"
@@ -58,14 +57,12 @@ def main():
     for id_, cases in sorted(cases_by_id(root).items()):
         for (path, _), run in zip(cases, runs_of(fovx, id_, [inputs for _, inputs in cases])):
             counts["cases"] += 1
-            named = re.search(r"argument '([^']*)'", run.stderr)
+            naming = rejection_naming(id_, path, run) if run.returncode != 0 else None
             if run.returncode == 0:
                 failures.append(f"{id_} {list(path)}: accepted")
                 counts["accepted"] += 1
-            elif re.search(rf"'{re.escape(str(path[0]))}([\[.][^']*)?'", run.stderr):
-                counts["by the JSON name"] += 1
-            elif named and same_input(id_, named.group(1), path):
-                counts["by the library's name of the same input"] += 1
+            elif naming:
+                counts[naming] += 1
             else:
                 failures.append(f"{id_} {list(path)}: {run.stderr.strip()[:160]}")
                 counts["naming another argument or none"] += 1

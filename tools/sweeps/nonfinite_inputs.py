@@ -139,6 +139,17 @@ def spoiled_runs(fovx, vectors, values):
     return runs
 
 
+def rejection_naming(id_, path, run):
+    """How a rejected run names the input at path: "by the JSON name", "by the library's name of the same
+    input", or None when it names another argument or none."""
+    named = re.search(r"argument '([^']*)'", run.stderr)
+    if re.search(rf"'{re.escape(str(path[0]))}([\[.][^']*)?'", run.stderr):
+        return "by the JSON name"
+    if named and same_input(id_, named.group(1), path):
+        return "by the library's name of the same input"
+    return None
+
+
 def swept(runs, vectors, value):
     """The counts of one value over every case, and the lines of the cases that fail."""
     counts = {"cases": 0, "accepted": 0, "by the JSON name": 0, "by the library's name of the same input": 0,
@@ -147,16 +158,14 @@ def swept(runs, vectors, value):
     for id_, inputs in vectors.items():
         for path, run in zip(number_paths(inputs), runs[(value, id_)]):
             counts["cases"] += 1
-            named = re.search(r"argument '([^']*)'", run.stderr)
+            naming = rejection_naming(id_, path, run) if run.returncode != 0 else None
             if run.returncode == 0 and accepted_by_design(id_, path[0], value):
                 counts["accepted by design"] += 1
             elif run.returncode == 0:
                 failures.append(f"{value} {id_} {list(path)}: accepted")
                 counts["accepted"] += 1
-            elif re.search(rf"'{re.escape(str(path[0]))}([\[.][^']*)?'", run.stderr):
-                counts["by the JSON name"] += 1
-            elif named and same_input(id_, named.group(1), path):
-                counts["by the library's name of the same input"] += 1
+            elif naming:
+                counts[naming] += 1
             else:
                 failures.append(f"{value} {id_} {list(path)}: {run.stderr.strip()[:160]}")
                 counts["naming another argument"] += 1
