@@ -167,6 +167,9 @@ endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
   add_test(NAME map_streaming_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_streaming_memory.sh
                                              $<TARGET_FILE:fovx_cli> ${CMAKE_CURRENT_BINARY_DIR}/map_streaming_memory)
+  # import-bag streams its frames: 48 frames of 4 MB peak within 20 % of 24 (the import that held them: 1.53).
+  add_test(NAME bag_streaming_memory COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bag_streaming_memory.py
+                                             $<TARGET_FILE:fovx_cli> ${CMAKE_CURRENT_BINARY_DIR}/bag_streaming_memory)
 endif()
 if(FOVX_BUILD_BENCH)
   add_test(NAME edge_hits_smoke COMMAND fovx_bench_edge_hits --out ${CMAKE_CURRENT_BINARY_DIR}/edge_hits)

@@ -43,10 +43,17 @@ struct Received {
 template <typename Message>
 using Stream = std::vector<Received<Message>>;
 
+// A camera frame as the first pass saw it: its stamp and its place among the image topic's messages in
+// the bag's order. The frames are streamed: the second pass reads each image again and writes it.
+struct FrameStamp {
+  ros::Time stamp;
+  std::size_t bag_position = 0;
+};
+
 struct BagContent {
   std::optional<std::string> dataset_text;
   Stream<msg::LaserScan> scans;
-  Stream<msg::Image> images;
+  std::vector<FrameStamp> frames;
   Stream<msg::CameraInfo> camera_infos;
   Stream<msg::NavSatFix> fixes;
   Stream<msg::Imu> imus;
@@ -130,31 +137,56 @@ void sort_by_stamp(Stream<Message>& stream) {
                    [](const auto& a, const auto& b) { return a.message->header.stamp < b.message->header.stamp; });
 }
 
-BagContent read_content(const rosbag::Bag& bag, const BagTopics& t, std::uint64_t max_message_bytes, const BagError& error) {
+// Counts the decompressed bytes of the messages the import reads (as the bag records them, before each
+// is deserialised) and of those it holds, each against its limit (docs/rosbag.md, "Import").
+class ReadBudget {
+public:
+  ReadBudget(const ImportOptions& options, const BagError& error) : options_(options), error_(error) {}
+  void read(const rosbag::MessageInstance& m, bool held) {
+    const std::uint64_t bytes = m.size();
+    read_bytes_ += bytes;
+    if (read_bytes_ > options_.max_read_bytes) {
+      error_.fail("holds more than " + std::to_string(options_.max_read_bytes) +
+                  " bytes of messages on the topics it imports (" + m.getTopic() + " reaches it)");
+    }
+    held_bytes_ += held ? bytes : 0;
+    if (held_bytes_ > options_.max_held_bytes) {
+      error_.fail("holds more than " + std::to_string(options_.max_held_bytes) + " bytes of messages on the topics " +
+                  "the import holds in memory, all but the images (" + m.getTopic() + " reaches it)");
+    }
+  }
+
+private:
+  const ImportOptions& options_;
+  const BagError& error_;
+  std::uint64_t read_bytes_ = 0, held_bytes_ = 0;
+};
+
+BagContent read_content(const rosbag::Bag& bag, const ImportOptions& options, const BagError& error) {
+  const BagTopics& t = options.topics;
   BagContent content;
   const std::vector<std::string> topics{t.dataset, t.scan, t.image, t.camera_info, t.fix, t.imu, t.velocity};
   rosbag::View view(bag, rosbag::TopicQuery(topics));
-  std::uint64_t held_bytes = 0;
+  ReadBudget budget(options, error);
   for (const rosbag::MessageInstance& m : view) {
     const std::string& topic = m.getTopic();
-    // Counted before the message is read: its size is what the bag records for it.
-    held_bytes += m.size();
-    if (held_bytes > max_message_bytes) {
-      error.fail("holds more than " + std::to_string(max_message_bytes) + " bytes of messages on the topics it imports (" +
-                 topic + " reaches it); the import holds them in memory");
-    }
+    budget.read(m, topic != t.image);
     if (topic == t.dataset && !content.dataset_text) {
       content.dataset_text = msg::text_of(instantiated<msg::String>(m, 0, error)->data);
     }
     if (topic == t.scan) collect(m, content.scans, error);
-    if (topic == t.image) collect(m, content.images, error);
+    if (topic == t.image) {
+      const std::size_t position = content.frames.size();
+      content.frames.push_back(FrameStamp{instantiated<msg::Image>(m, position, error)->header.stamp, position});
+    }
     if (topic == t.camera_info) collect(m, content.camera_infos, error);
     if (topic == t.fix) collect(m, content.fixes, error);
     if (topic == t.imu) collect(m, content.imus, error);
     if (topic == t.velocity) collect(m, content.velocities, error);
   }
   sort_by_stamp(content.scans);
-  sort_by_stamp(content.images);
+  std::stable_sort(content.frames.begin(), content.frames.end(),
+                   [](const FrameStamp& a, const FrameStamp& b) { return a.stamp < b.stamp; });
   sort_by_stamp(content.camera_infos);
   sort_by_stamp(content.fixes);
   sort_by_stamp(content.imus);
@@ -194,7 +226,7 @@ std::int64_t earliest_whole_second(const BagContent& c) {
     }
   };
   take(c.scans);
-  take(c.images);
+  if (!c.frames.empty() && (!earliest || c.frames.front().stamp < *earliest)) earliest = c.frames.front().stamp;
   take(c.fixes);
   return earliest ? static_cast<std::int64_t>(earliest->sec) : 0;
 }
@@ -410,21 +442,27 @@ dataset::Dataset dataset_of(const BagContent& c, const dataset::Manifest& manife
     data.scans.push_back(scan_of(m, manifest.laser, epoch_s, summary));
     data.scans.back().index = static_cast<int>(k);
   }
-  for (std::size_t k = 0; k < c.images.size(); ++k) {
-    data.frames.push_back(dataset::CameraFrame{static_cast<int>(k),
-                                               dataset_time_of(c.images[k].message->header.stamp, epoch_s), {}});
+  for (std::size_t k = 0; k < c.frames.size(); ++k) {
+    data.frames.push_back(dataset::CameraFrame{static_cast<int>(k), dataset_time_of(c.frames[k].stamp, epoch_s), {}});
   }
   return data;
 }
 
-void write_imported(const fs::path& staging, const dataset::Dataset& data, const BagContent& c,
-                    const ImportOptions& options, const BagError& error, const BagProgress& progress) {
-  dataset::write_dataset_tables(staging, data);
-  for (std::size_t k = 0; k < c.images.size(); ++k) {
-    const cv::Mat grey = grey_image_of(*c.images[k].message, data.manifest.camera, k, options.topics.image, error);
+// The second pass: each image of the topic read again in the bag's order, converted and written under
+// its number in stamp order, so that one frame at a time is held.
+void write_frames(const rosbag::Bag& bag, const fs::path& staging, const BagContent& c, const Camera& camera,
+                  const ImportOptions& options, const BagError& error, const BagProgress& progress) {
+  std::vector<std::size_t> number_of(c.frames.size());
+  for (std::size_t k = 0; k < c.frames.size(); ++k) number_of[c.frames[k].bag_position] = k;
+  rosbag::View view(bag, rosbag::TopicQuery(options.topics.image));
+  std::size_t position = 0;
+  for (const rosbag::MessageInstance& m : view) {
+    if (position == number_of.size()) error.fail(options.topics.image + " holds more messages than when it was first read");
+    const std::size_t k = number_of[position++];
+    const cv::Mat grey = grey_image_of(*instantiated<msg::Image>(m, k, error), camera, k, options.topics.image, error);
     const fs::path file = staging / "camera" / dataset::frame_image_name(static_cast<int>(k));
     if (!cv::imwrite(file.string(), grey)) throw FileError(file, 0, "", "cannot be written");
-    if (progress) progress("camera frames", static_cast<long long>(k + 1), static_cast<long long>(c.images.size()));
+    if (progress) progress("camera frames", static_cast<long long>(position), static_cast<long long>(number_of.size()));
   }
 }
 
@@ -478,7 +516,7 @@ ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, co
   require_topic(types, t.fix, "sensor_msgs/NavSatFix", "--fix-topic", error);
   require_topic(types, t.imu, "sensor_msgs/Imu", "--imu-topic", error);
   require_topic(types, t.velocity, "geometry_msgs/TwistStamped", "--velocity-topic", error);
-  const BagContent content = read_translating(bag_file, [&] { return read_content(bag, t, options.max_message_bytes, error); });
+  const BagContent content = read_translating(bag_file, [&] { return read_content(bag, options, error); });
   if (content.scans.empty()) error.fail("has no message on " + t.scan);
 
   ImportSummary summary;
@@ -492,7 +530,8 @@ ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, co
   dataset::Dataset data = dataset_of(content, manifest, options, summary.epoch_s, summary, error);
   data.navigation = navigation;
   dataset::write_dataset_directory(directory, [&](const fs::path& staging) {
-    write_imported(staging, data, content, options, error, progress);
+    dataset::write_dataset_tables(staging, data);
+    read_translating(bag_file, [&] { write_frames(bag, staging, content, data.manifest.camera, options, error, progress); });
     refuse_failing_check(staging, directory, error);
   });
   summary.scans = static_cast<int>(data.scans.size());

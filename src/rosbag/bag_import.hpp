@@ -17,10 +17,14 @@ struct ImportOptions {
   BagTopics topics;
   std::optional<std::int64_t> epoch_s;  ///< default: the dataset topic's, else the earliest stamp's whole second
   double pairing_window_s = 0.02;       ///< how much older than a fix its Imu and TwistStamped may be
-  /// The import holds the messages of the topics it takes in memory: at most this many bytes of them (as
-  /// the bag records their sizes, decompressed), so that a small bag of compressed chunks cannot ask for
-  /// more (docs/rosbag.md). 4 GiB: seven minutes of the DMK 21F04's 640 × 480 px at 30 Hz.
-  std::uint64_t max_message_bytes = std::uint64_t{4} << 30;
+  /// The import streams the camera frames (one image at a time) and holds the other topics' messages:
+  /// at most this many bytes of those (as the bag records their sizes, decompressed), so that a small bag
+  /// of compressed chunks cannot ask for more memory (docs/rosbag.md). 4 GiB: about three hours of the
+  /// Hokuyo's scans at 40 Hz (1081 ranges and intensities, 8.7 kB a scan).
+  std::uint64_t max_held_bytes = std::uint64_t{4} << 30;
+  /// All messages on the imported topics together, decompressed: this bounds the work. 64 GiB: two
+  /// hours of the DMK 21F04's 640 × 480 px at 30 Hz.
+  std::uint64_t max_read_bytes = std::uint64_t{64} << 30;
 };
 
 /// What the import did with what it could not take as it was (docs/rosbag.md, "Import").

@@ -169,6 +169,7 @@ struct ForeignBag {
   msg::CameraInfo info;
   std::string image_topic = "/camera/image_raw";
   std::vector<double> scan_times_s{100.0};
+  std::vector<double> image_times_s{100.01};  ///< in the bag's order; image k's first byte is 255 − k
   std::vector<double> fix_times_s{100.0, 100.1, 100.2};
   double fix_without_solution_s = 100.2;
 
@@ -203,7 +204,12 @@ struct ForeignBag {
       s.header.stamp = ros::Time(t);
       bag.write("/scan", s.header.stamp, s);
     }
-    bag.write(image_topic, image.header.stamp, image);
+    for (std::size_t k = 0; k < image_times_s.size(); ++k) {
+      msg::Image m = image;
+      m.header.stamp = ros::Time(image_times_s[k]);
+      if (!m.data.empty()) m.data[0] = static_cast<std::uint8_t>(255 - k);
+      bag.write(image_topic, m.header.stamp, m);
+    }
     bag.write("/camera/camera_info", info.header.stamp, info);
     for (const double t : {99.995, 100.0, 100.05, 100.095}) {
       msg::Imu imu;
@@ -317,11 +323,17 @@ TEST_CASE("what a bag cannot give is named with the bag, the topic and the messa
   CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "wide.bag", dir.path / "d6", {}); }),
              Catch::Contains("/scan message 0: has 100001 ranges a scan; a dataset holds at most 100000"));
 
-  // The messages the import would hold, counted from the sizes the bag records, before each is read.
-  rosbag_io::ImportOptions small_memory;
-  small_memory.max_message_bytes = 100;
-  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(good, dir.path / "d7", small_memory); }),
+  // The messages the import reads, and those it holds, counted from the sizes the bag records before
+  // each is read.
+  rosbag_io::ImportOptions little_work;
+  little_work.max_read_bytes = 100;
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(good, dir.path / "d7", little_work); }),
              Catch::Contains("good.bag") && Catch::Contains("holds more than 100 bytes of messages on the topics it imports"));
+  rosbag_io::ImportOptions small_memory;
+  small_memory.max_held_bytes = 100;
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(good, dir.path / "d8", small_memory); }),
+             Catch::Contains("good.bag") && Catch::Contains("holds more than 100 bytes of messages on the topics the import "
+                                                            "holds in memory, all but the images"));
 
   const std::string bytes = bytes_of(good);
   std::ofstream(dir.path / "truncated.bag", std::ios::binary) << bytes.substr(0, bytes.size() / 2);
@@ -528,6 +540,38 @@ TEST_CASE("a bag inside a part of the dataset it would replace, or whose data fa
              Catch::Contains("twice.bag") && Catch::Contains("fails the dataset check, so nothing was written") &&
                  Catch::Contains((target / "laser").string()));
   CHECK(bytes_of(target / "laser" / "scans.csv") == good);
+}
+
+// Issue 38: the import held every image of a bag; a 52 KB bag of compressed chunks reached 3.5 GB. The
+// frames are streamed now: read once for their stamps, again one at a time to be written.
+TEST_CASE("camera frames are streamed, not held, and numbered in stamp order whatever the bag's order", "[rosbag][analytic]") {
+  const TempDir dir("fovx_bag_test_streamed");
+  ForeignBag bag;
+  bag.image = msg::Image{};
+  bag.image.header = header_at(100.01, "camera");
+  bag.image.width = bag.info.width = 1000;
+  bag.image.height = bag.info.height = 1000;
+  bag.info.K = {500.0, 0.0, 499.5, 0.0, 500.0, 499.5, 0.0, 0.0, 1.0};
+  bag.image.encoding = "mono8";
+  bag.image.step = 1000;
+  bag.image.data.assign(1000 * 1000, 7);
+  bag.image_times_s = {100.03, 100.01, 100.02};
+  bag.write(dir.path / "frames.bag");
+  // Three frames of 1 MB each, and everything else far below 1 MB: held, the images alone exceed it.
+  rosbag_io::ImportOptions small_memory;
+  small_memory.max_held_bytes = 1000 * 1000;
+  const auto summary = rosbag_io::import_bag(dir.path / "frames.bag", dir.path / "d", small_memory);
+  CHECK(summary.frames == 3);
+  const dataset::Dataset data = read_checked(dir.path / "d");
+  // Written second, stamped first: frame 0. Its first pixel is 255 − 1.
+  const std::vector<int> first_pixels{254, 253, 255};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const cv::Mat grey = cv::imread(data.frames.at(k).image.string(), cv::IMREAD_UNCHANGED);
+    CHECK(grey.at<std::uint8_t>(0, 0) == first_pixels[k]);
+    CHECK(grey.at<std::uint8_t>(999, 999) == 7);
+  }
+  CHECK(data.frames[0].t_exposure_s < data.frames[1].t_exposure_s);
+  CHECK(data.frames[1].t_exposure_s < data.frames[2].t_exposure_s);
 }
 
 TEST_CASE("the topics of a bag are listed with their types and counts", "[rosbag][analytic]") {
