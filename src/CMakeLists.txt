@@ -50,6 +50,7 @@ add_library(fovx
   map/dataset_mapping.cpp
   map/navigation_window.cpp
   map/map_measures.cpp
+  map/mapping_work.cpp
   map/leaf_comparison.cpp
   map/map_view.cpp
   map/enu_tree.cpp

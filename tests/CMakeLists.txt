@@ -40,6 +40,7 @@ add_executable(fovx_tests
   map/leaf_comparison_test.cpp
   map/map_fixtures_test.cpp
   map/navigation_window_test.cpp
+  map/mapping_work_test.cpp
   calibration/line_features_test.cpp
   calibration/extrinsic_solver_test.cpp
   calibration/laser_target_test.cpp

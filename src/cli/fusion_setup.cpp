@@ -9,6 +9,7 @@
 #include "core/require.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/frame_image.hpp"
+#include "map/mapping_work.hpp"
 
 namespace fovx::cli {
 namespace {
@@ -59,6 +60,9 @@ std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, const std::
   auto s = std::make_unique<FusionSetup>();
   s->data = consumed_dataset(request.dataset_dir, command, request.damaged_rows, err);
   if (s->data.scans.empty()) throw FileError(request.dataset_dir, 0, "", "has no scan that could be read: nothing to map");
+  const dataset::LaserDescription& laser = s->data.manifest.laser;
+  require_mapping_work_bounded(MappingWork{static_cast<long long>(s->data.scans.size()), laser.beam_count,
+                                           laser.max_range_m, request.resolution_m, request.approach.a_extra_levels});
   s->navigation = navigation_history(s->data);
   if (!s->navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
   s->laser = inverse_model_presets::laser_hit_p08();
@@ -85,7 +89,7 @@ nlohmann::ordered_json fusion_json(const FusionRequest& r, const FusionModelPara
       {"exposures", s.exposures},
       {"point_rays", s.point_rays},
       {"sampling", {{"directions", s.directions}, {"no_polygon", s.no_polygon}, {"grazing", s.grazing}, {"far", s.far},
-                    {"no_laser_distance", s.no_laser_distance}}}};
+                    {"no_laser_distance", s.no_laser_distance}, {"outside_tree", s.outside_tree}}}};
 }
 
 FrameImageSource checked_frame_images(const dataset::Dataset& data) {

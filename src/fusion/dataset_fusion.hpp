@@ -50,6 +50,7 @@ struct FusedMapStatistics {
   std::map<std::string, long long> exposures;  ///< by exposure_status_name
   long long point_rays = 0;
   long long no_laser_distance = 0;
+  long long outside_tree = 0;  ///< point rays left out: an end outside the map's OcTree (integrate_point_rays)
   long long directions = 0, no_polygon = 0, grazing = 0, far = 0;  ///< the sampling's counts, summed
   FusionTimes times;
 };

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/require.hpp"
+#include "map/grid_index.hpp"
 
 namespace fovx {
 
@@ -81,8 +82,16 @@ double map_sampling_step_rad(double resolution_m, double laser_reach_m) {
   return resolution_m / laser_reach_m;
 }
 
-void integrate_point_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule) {
-  for (const PointRay& ray : rays) map.integrate_ray(ray.origin_o, ray.end_o, ray.model, rule);
+long long integrate_point_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule) {
+  long long outside = 0;
+  for (const PointRay& ray : rays) {
+    if (!lies_inside_tree(ray.origin_o, map.resolution_m()) || !lies_inside_tree(ray.end_o, map.resolution_m())) {
+      ++outside;
+      continue;
+    }
+    map.integrate_ray(ray.origin_o, ray.end_o, ray.model, rule);
+  }
+  return outside;
 }
 
 }  // namespace fovx

@@ -78,8 +78,11 @@ SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotSet
 /// spec: ALG-fused-integration
 double map_sampling_step_rad(double resolution_m, double laser_reach_m);
 
-/// Every point ray into the map through its owner, with the points' rule.
+/// Every point ray into the map through its owner, with the points' rule. Returns how many it left out:
+/// those with an end outside the map's OcTree (lies_inside_tree). Such a point lies on a plane far
+/// from o for a fine map (at 1 mm the tree reaches 32 m); the laser's rays are refused instead, since a
+/// scan outside the tree has a wrong time (require_scan_inside_tree).
 /// spec: ALG-fused-integration
-void integrate_point_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule);
+long long integrate_point_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule);
 
 }  // namespace fovx

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/text_table.hpp"
+#include "map/mapping_work.hpp"
 #include "map/navigation_window.hpp"
 
 namespace fovx {
@@ -13,15 +15,20 @@ using Clock = std::chrono::steady_clock;
 // What the receivers of read_dataset build up while the rows arrive.
 class MappingWhileReading {
 public:
-  explicit MappingWhileReading(const DatasetMappingSetup& setup,
-                               const std::function<void(long long)>& scan_mapped)
+  MappingWhileReading(const DatasetMappingSetup& setup, long long scan_rows,
+                      const std::function<void(long long)>& scan_mapped)
       : mapper_(setup.resolution_m, setup.approach, setup.model, setup.clamping),
         resolution_m_(setup.resolution_m),
+        extra_levels_(setup.approach.a_extra_levels),
+        scan_rows_(scan_rows),
         surface_(setup.resolution_m),
         scan_mapped_(scan_mapped) {}
 
   void map_scan(const dataset::Dataset& so_far, dataset::LaserScan&& scan) {
     if (!rays_) {
+      // Refused before the first ray, when the manifest has told the beams and their reach.
+      const dataset::LaserDescription& laser = so_far.manifest.laser;
+      require_mapping_work_bounded(MappingWork{scan_rows_, laser.beam_count, laser.max_range_m, resolution_m_, extra_levels_});
       rays_.emplace(so_far);
       navigation_.emplace(so_far.directory, so_far.manifest.origin);
     }
@@ -64,6 +71,8 @@ public:
 private:
   FreeMarkingMapper mapper_;
   double resolution_m_;
+  int extra_levels_;
+  long long scan_rows_;  ///< the rows of scans.csv: the most scans the run can map
   std::optional<ScanRayMaker> rays_;  ///< made at the first scan, when the manifest has been read
   std::optional<NavigationWindow> navigation_;  ///< navigation.csv read alongside the scans
   RayCounts counts_;
@@ -78,7 +87,7 @@ private:
 MappedDataset map_dataset_while_reading(const std::filesystem::path& directory, const DatasetMappingSetup& setup,
                                         dataset::DatasetReport& report,
                                         const std::function<void(long long)>& scan_mapped) {
-  MappingWhileReading mapping(setup, scan_mapped);
+  MappingWhileReading mapping(setup, data_rows_in(directory / dataset::files::scans), scan_mapped);
   dataset::ReadOptions options;
   // The check's read need not keep the solutions: the scans read them again alongside (NavigationWindow).
   options.receivers.navigation = [](const dataset::Dataset&, const dataset::NavigationRecord&) {};

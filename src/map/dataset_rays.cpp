@@ -10,6 +10,7 @@
 #include "core/require.hpp"
 #include "geometry/motion_compensation.hpp"
 #include "geometry/rigid_transform.hpp"
+#include "map/grid_index.hpp"
 #include "sensors/scan_geometry.hpp"
 
 namespace fovx {
@@ -136,8 +137,6 @@ double farthest_cell(const ScanRays& rays, double resolution_m) {
 void require_scan_inside_tree(const ScanRays& rays, const dataset::LaserScan& scan, const std::filesystem::path& directory,
                               double resolution_m) {
   require_positive(resolution_m, "resolution_m");
-  // octomap_key takes floor(p/d) in [−32 768, 32 767]; 32 767 cells either way stay clear of its edge.
-  constexpr double kTreeHalfWidthCells = 32767.0;
   const double farthest = farthest_cell(rays, resolution_m);
   if (farthest < kTreeHalfWidthCells) return;
   // Not a FileError: the dataset's reading takes those for a malformed row and reads on, and the map

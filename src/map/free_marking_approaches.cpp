@@ -4,6 +4,7 @@
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
+#include "map/mapping_work.hpp"
 #include "map/occupancy.hpp"
 
 namespace fovx {
@@ -56,6 +57,11 @@ MapStatistics FreeMarkingMapper::statistics() const {
 }
 
 void FreeMarkingMapper::add_scan(const ScanRays& scan) {
+  integrate(scan);
+  require_tree_within_limit(map_.node_count(), TreeLimit{resolution_m_, statistics_.scans});
+}
+
+void FreeMarkingMapper::integrate(const ScanRays& scan) {
   ++statistics_.scans;
   statistics_.rays += static_cast<long long>(scan.rays.size());
   const FreeMarkingRule plain = FreeMarkingRule::plain();

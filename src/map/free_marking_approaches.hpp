@@ -43,6 +43,8 @@ public:
   /// resolution_m is the map's cell size d_m (A inserts at d_m / 2^λ). Clamping as configure_clamping.
   FreeMarkingMapper(double resolution_m, ApproachConfig config, InverseSensorModel model, bool clamping = true);
 
+  /// Throws an InvalidArgument naming resolution when the tree has grown past kMaxTreeNodes
+  /// (map/mapping_work.hpp): a map too fine for the flight stops before it exhausts the memory.
   void add_scan(const ScanRays& scan);
 
   /// The map at d_m: the tree itself, or for A the fine tree read out λ levels up (max of the children).
@@ -55,6 +57,8 @@ public:
   MapStatistics statistics() const;
 
 private:
+  void integrate(const ScanRays& scan);
+
   double resolution_m_;
   ApproachConfig config_;
   InverseSensorModel model_;

@@ -47,4 +47,8 @@ CellIndex octomap_key(const Vec3& p, double resolution_m, const char* argument) 
   return key;
 }
 
+bool lies_inside_tree(const Vec3& p, double resolution_m) {
+  return p.allFinite() && p.cwiseAbs().maxCoeff() / resolution_m < kTreeHalfWidthCells;
+}
+
 }  // namespace fovx

@@ -23,4 +23,11 @@ Vec3 cell_centre(const CellIndex& p_m, const Vec3& t_mi, double d_m);
 /// spec: ALG-octomap-key
 CellIndex octomap_key(const Vec3& p, double resolution_m, const char* argument = "p");
 
+/// octomap_key takes ⌊p/d⌋ in [−32 768, 32 767]: within 32 767 cells either way a point and the cells
+/// of a ray to it stay clear of the tree's edge.
+inline constexpr double kTreeHalfWidthCells = 32767.0;
+
+/// Whether p (finite) lies within kTreeHalfWidthCells cells of resolution_m of o on every axis.
+bool lies_inside_tree(const Vec3& p, double resolution_m);
+
 }  // namespace fovx

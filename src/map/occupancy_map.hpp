@@ -45,6 +45,8 @@ public:
   /// The tree with its inner nodes settled (settle_inner_nodes), as eager updates would have left it.
   const octomap::OcTree& tree() const;
   double resolution_m() const { return tree_->getResolution(); }
+  /// The nodes the tree holds now, unsettled and unpruned ones included: what its memory grows with.
+  std::size_t node_count() const { return tree_->size(); }
   /// The state approach C reads: the cell's leaf exceeds l(p_unknown); unknown cells are not occupied.
   bool is_occupied(const octomap::OcTreeKey& key) const;
   /// Updates written into the tree so far ("inserts"), reinsertions included.

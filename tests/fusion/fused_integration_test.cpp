@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "fusion/dataset_fusion.hpp"
+#include "map/grid_index.hpp"
 #include "map/leaf_comparison.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
@@ -284,4 +285,22 @@ TEST_CASE("a painted wall seen between scans adds the band's cells to the laser'
   CHECK(on_wall > 20);
   CHECK(elsewhere == 0);
   CHECK(all_finite(mapper.tree()));
+}
+
+// Issue 38: a point ray beyond the OcTree's edge threw out of the fused map's run ("lies
+// outside the OcTree's range"), with no dataset, frame or count. At 1 mm the tree reaches ±32.767 m.
+TEST_CASE("a point ray with an end outside the OcTree is left out and counted", "[ALG-fused-integration][analytic]") {
+  OccupancyMap map(0.001, true, kLaser.p_unknown);
+  InverseSensorModel model = kLaser;
+  const std::vector<PointRay> rays{PointRay{Vec3::Zero(), Vec3(0.5, 0.0, 0.0), model, kLaser.eta, kLaser.eta},
+                                   PointRay{Vec3::Zero(), Vec3(0.0, 32.8, 0.0), model, kLaser.eta, kLaser.eta},
+                                   PointRay{Vec3(0.0, 0.0, -40.0), Vec3(0.5, 0.0, 0.0), model, kLaser.eta, kLaser.eta}};
+  CHECK(integrate_point_rays(map, rays, FreeMarkingRule::plain()) == 2);
+  // The ray inside went in: its end cell is occupied.
+  const octomap::OcTreeNode* end = map.tree().search(0.5, 0.0, 0.0);
+  REQUIRE(end != nullptr);
+  CHECK(end->getOccupancy() > 0.5);
+  // Exactly at the edge's last whole cell, 32 766.5 cells out, the ray is inside.
+  CHECK(lies_inside_tree(Vec3(32.7665, 0.0, 0.0), 0.001));
+  CHECK_FALSE(lies_inside_tree(Vec3(0.0, 0.0, -32.767), 0.001));
 }
