@@ -23,9 +23,9 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 using Clock = std::chrono::steady_clock;
 
-MapFileRecord write_checked(const octomap::OcTree& map, const fs::path& bt, const fs::path& png, MapFrame frame) {
-  const MapFileRecord record = write_map(map, bt, frame);
-  write_view(map, png);
+MapFileRecord staged_with_view(StagedFiles& staged, const octomap::OcTree& map, const fs::path& bt, MapFrame frame) {
+  const MapFileRecord record = stage_map(staged, map, bt, frame);
+  stage_view(staged, map, fs::path(bt).replace_extension(".png"));
   return record;
 }
 
@@ -52,14 +52,15 @@ struct WrittenMaps {
   long long occupied_only_in_fused = 0;
 };
 
-// The maps and their views, and the count of cells occupied only in OT_F.
-WrittenMaps write_maps_and_views(const octomap::OcTree& fused, const octomap::OcTree& laser_only, const MapFiles& files) {
+// The maps and their views staged, and the count of cells occupied only in OT_F.
+WrittenMaps staged_maps_and_views(StagedFiles& staged, const octomap::OcTree& fused, const octomap::OcTree& laser_only,
+                                  const MapFiles& files) {
   if (files.fused_bt.has_parent_path()) fs::create_directories(files.fused_bt.parent_path());
   WrittenMaps written;
-  written.fused = write_checked(fused, files.fused_bt, fs::path(files.fused_bt).replace_extension(".png"), files.frame);
-  written.laser_only = write_checked(laser_only, files.laser_bt, fs::path(files.laser_bt).replace_extension(".png"), files.frame);
+  written.fused = staged_with_view(staged, fused, files.fused_bt, files.frame);
+  written.laser_only = staged_with_view(staged, laser_only, files.laser_bt, files.frame);
   const auto added = occupied_only_in(fused, laser_only);
-  write_view(*added, files.added_png);
+  stage_view(staged, *added, files.added_png);
   written.occupied_only_in_fused = leaf_counts(*added).occupied;
   return written;
 }
@@ -94,10 +95,11 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
 
   const auto map_f = fused.map_at_resolution();
   const auto map_l = laser_only.map_at_resolution();
-  const WrittenMaps written = write_maps_and_views(*map_f, *map_l, files);
+  // The maps, views and summary appear together; the summary, renamed last, names the maps (docs/outputs.md).
+  StagedFiles staged;
+  const WrittenMaps written = staged_maps_and_views(staged, *map_f, *map_l, files);
   const double fused_s = s.times.laser_s + s.times.cooperative_s + s.times.competitive_s;
   const double duration_s = setup->data_duration_s();
-  // The summary is written last and names the maps it describes (docs/outputs.md).
   json summary{{"dataset", request.dataset_dir},
                {"map_files", {{"fused", map_file_json(written.fused)}, {"laser_only", map_file_json(written.laser_only)}}},
                {"approach", approach_json(request.approach)},
@@ -120,7 +122,8 @@ int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& er
                {"peak_rss_mib", peak_rss_mib()}};
   const fs::path& bt = files.fused_bt;
   const fs::path& json_file = files.json;
-  write_json(json_file, summary);
+  staged.stage(json_file, json_text(summary));
+  staged.commit();
   const auto made = s.exposures.count("made") ? s.exposures.at("made") : 0;
   out << std::setprecision(3) << "fused " << fused.statistics().scans << " scans and " << frames << " frames (" << made
       << " snapshots): " << s.point_rays << " approximated points; "

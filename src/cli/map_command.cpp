@@ -98,10 +98,12 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const MapStatistics& statistics = mapped.statistics;
 
   if (bt.has_parent_path()) fs::create_directories(bt.parent_path());
-  const MapFileRecord written = write_map(map, bt, request.frame);
-  write_view(map, png_file);
+  // The map, its view and its summary appear together; the summary is renamed last and names the map
+  // it describes (docs/outputs.md).
+  StagedFiles files;
+  const MapFileRecord written = stage_map(files, map, bt, request.frame);
+  stage_view(files, map, png_file);
   const LeafCounts leaves = leaf_counts(map);
-  // The summary is written last and names the map it describes (docs/outputs.md).
   nlohmann::ordered_json summary{
       {"dataset", request.dataset_dir},
       {"map_file", map_file_json(written)},
@@ -123,7 +125,8 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
     summary["true_surface_cells"] = mapped.holes->surface_cells;
     summary["holes"] = mapped.holes->holes;
   }
-  write_json(json_file, summary);
+  files.stage(json_file, json_text(summary));
+  files.commit();
   out << "mapped " << statistics.scans << " scans (" << statistics.rays << " rays) with " << request.approach.name
       << " at " << request.resolution_m << " m in " << mapped.mapping_time_s << " s: " << leaves.occupied
       << " occupied, " << leaves.free << " free leaves";

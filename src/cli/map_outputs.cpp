@@ -53,7 +53,9 @@ nlohmann::ordered_json map_file_json(const MapFileRecord& record) {
   return {{"name", record.name}, {"bytes", record.bytes}, {"crc32", hex}};
 }
 
-MapFileRecord write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame) {
+namespace {
+
+std::string map_file_bytes(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame) {
   const std::unique_ptr<octomap::OcTree> enu = frame == MapFrame::enu ? tree_in_enu(map) : nullptr;
   const octomap::OcTree& written = enu ? *enu : map;
   std::ostringstream bytes;
@@ -63,9 +65,21 @@ MapFileRecord write_map(const octomap::OcTree& map, const std::filesystem::path&
     encoded = file.extension() == ".ot" ? written.write(bytes) : written.writeBinaryConst(bytes);
   }
   if (!encoded) throw FileError(file, 0, "", "cannot be written: OctoMap could not encode the map");
-  const std::string encoded_bytes = bytes.str();
-  write_file_atomically(file, encoded_bytes);
-  return map_file_record(file, encoded_bytes);
+  return bytes.str();
+}
+
+}  // namespace
+
+MapFileRecord write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame) {
+  const std::string bytes = map_file_bytes(map, file, frame);
+  write_file_atomically(file, bytes);
+  return map_file_record(file, bytes);
+}
+
+MapFileRecord stage_map(StagedFiles& files, const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame) {
+  const std::string bytes = map_file_bytes(map, file, frame);
+  files.stage(file, bytes);
+  return map_file_record(file, bytes);
 }
 
 namespace {
@@ -104,6 +118,10 @@ std::optional<std::string> summary_mismatch(const std::filesystem::path& map_fil
 }
 
 void write_view(const octomap::OcTree& map, const std::filesystem::path& png) { write_png(png, occupancy_views(map)); }
+
+void stage_view(StagedFiles& files, const octomap::OcTree& map, const std::filesystem::path& png) {
+  files.stage(png, png_bytes(png, occupancy_views(map)));
+}
 
 namespace {
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <octomap/OcTree.h>
 
+#include "core/atomic_file.hpp"
 #include "dataset/dataset.hpp"
 #include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
@@ -45,12 +46,18 @@ nlohmann::ordered_json map_file_json(const MapFileRecord& record);
 /// atomically; a FileError naming the file on failure. Returns what its summary records of it.
 MapFileRecord write_map(const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame = MapFrame::ned);
 
+/// As write_map, staged into files (core/atomic_file.hpp) to appear with the others.
+MapFileRecord stage_map(StagedFiles& files, const octomap::OcTree& map, const std::filesystem::path& file, MapFrame frame);
+
 /// When the summary beside a map file (same name, .json) records a map file of that name whose size or
 /// CRC-32 differ from the file's: a line saying so (a run was stopped between writing the two).
 std::optional<std::string> summary_mismatch(const std::filesystem::path& map_file);
 
 /// Writes occupancy_views of the map as PNG, atomically; a FileError naming the file on failure.
 void write_view(const octomap::OcTree& map, const std::filesystem::path& png);
+
+/// As write_view, staged into files.
+void stage_view(StagedFiles& files, const octomap::OcTree& map, const std::filesystem::path& png);
 
 /// Occupied and free leaves, tree memory and, with truth, the holes among the cells the laser hit.
 nlohmann::ordered_json tree_json(const octomap::OcTree& map, const dataset::Dataset& data);

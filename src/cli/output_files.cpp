@@ -12,7 +12,9 @@ void close_checked(std::ofstream& out, const std::filesystem::path& file) {
   if (out.fail()) throw FileError(file, 0, "", "cannot be written");
 }
 
-void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) { write_file_atomically(file, j.dump(2) + "\n"); }
+std::string json_text(const nlohmann::ordered_json& j) { return j.dump(2) + "\n"; }
+
+void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j) { write_file_atomically(file, json_text(j)); }
 
 void check_output_paths(const std::vector<std::filesystem::path>& outputs) {
   for (std::size_t k = 0; k < outputs.size(); ++k) {
@@ -27,8 +29,7 @@ void check_output_paths(const std::vector<std::filesystem::path>& outputs) {
 
 namespace {
 
-void write_encoded(const std::filesystem::path& file, const cv::Mat& image, const std::string& extension) {
-  check_output_paths({file});
+std::string encoded_as(const std::filesystem::path& file, const cv::Mat& image, const std::string& extension) {
   std::vector<unsigned char> encoded;
   bool ok = false;
   try {
@@ -37,10 +38,17 @@ void write_encoded(const std::filesystem::path& file, const cv::Mat& image, cons
     ok = false;
   }
   if (!ok) throw FileError(file, 0, "", "cannot be encoded as '" + extension + "'");
-  write_file_atomically(file, std::string(encoded.begin(), encoded.end()));
+  return std::string(encoded.begin(), encoded.end());
+}
+
+void write_encoded(const std::filesystem::path& file, const cv::Mat& image, const std::string& extension) {
+  check_output_paths({file});
+  write_file_atomically(file, encoded_as(file, image, extension));
 }
 
 }  // namespace
+
+std::string png_bytes(const std::filesystem::path& file, const cv::Mat& image) { return encoded_as(file, image, ".png"); }
 
 void write_png(const std::filesystem::path& file, const cv::Mat& image) { write_encoded(file, image, ".png"); }
 

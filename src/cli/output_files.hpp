@@ -20,8 +20,14 @@ void close_checked(std::ofstream& out, const std::filesystem::path& file);
 /// file as another output (which would overwrite it).
 void check_output_paths(const std::vector<std::filesystem::path>& outputs);
 
-/// j, indented by 2, and a newline; a FileError naming file on failure.
+/// j, indented by 2, and a newline: the text of every JSON file fovx writes.
+std::string json_text(const nlohmann::ordered_json& j);
+
+/// json_text(j), atomically; a FileError naming file on failure.
 void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& j);
+
+/// The image encoded as PNG; a FileError naming file when it cannot be.
+std::string png_bytes(const std::filesystem::path& file, const cv::Mat& image);
 
 /// The image as PNG, atomically; a FileError naming file on failure.
 void write_png(const std::filesystem::path& file, const cv::Mat& image);

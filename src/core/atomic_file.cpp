@@ -40,20 +40,37 @@ std::filesystem::path created_partial_file(const std::filesystem::path& file) {
 }
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& bytes) {
+  StagedFiles one;
+  one.stage(file, bytes);
+  one.commit();
+}
+
+StagedFiles::~StagedFiles() {
+  for (const Staged& s : staged_) {
+    std::error_code ignored;
+    std::filesystem::remove(s.partial, ignored);
+  }
+}
+
+void StagedFiles::stage(const std::filesystem::path& file, const std::string& bytes) {
   namespace fs = std::filesystem;
   require_replaceable_file(file);
   const fs::path directory = file.has_parent_path() ? file.parent_path() : fs::path(".");
   if (!fs::is_directory(directory)) throw FileError(file, 0, "", "cannot be written: its directory does not exist");
-  const fs::path partial = created_partial_file(file);
-  std::ofstream out(partial, std::ios::binary);
+  staged_.push_back(Staged{file, created_partial_file(file)});
+  std::ofstream out(staged_.back().partial, std::ios::binary);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   out.close();
-  std::error_code renamed;
-  if (!out.fail()) fs::rename(partial, file, renamed);
-  if (out.fail() || renamed) {
-    std::error_code ignored;
-    fs::remove(partial, ignored);
-    throw FileError(file, 0, "", "cannot be written" + (renamed ? ": " + renamed.message() : std::string()));
+  if (out.fail()) throw FileError(file, 0, "", "cannot be written");
+}
+
+void StagedFiles::commit() {
+  while (!staged_.empty()) {
+    const Staged s = staged_.front();
+    std::error_code renamed;
+    std::filesystem::rename(s.partial, s.file, renamed);
+    if (renamed) throw FileError(s.file, 0, "", "cannot be written: " + renamed.message());
+    staged_.erase(staged_.begin());
   }
 }
 

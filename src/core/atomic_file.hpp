@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace fovx {
 
@@ -21,5 +22,28 @@ std::filesystem::path created_partial_file(const std::filesystem::path& file);
 /// disk or a failed rename is a FileError naming file; the old file is then unchanged and no temporary
 /// file is left.
 void write_file_atomically(const std::filesystem::path& file, const std::string& bytes);
+
+/// Files that appear together (a map, its views and its summary): each is staged, written whole into its
+/// temporary file beside its target (created_partial_file) and checked, and commit() renames them over
+/// their targets in the order staged. A failure while staging (a full disk) leaves every target as it
+/// was; what was staged and not committed is removed when the set goes. A kill during the renames can
+/// leave new files beside old ones: stage the one that names the others (the summary) last, so that a
+/// reader can tell (docs/outputs.md). Errors are FileErrors naming the target.
+class StagedFiles {
+public:
+  StagedFiles() = default;
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+  ~StagedFiles();
+
+  void stage(const std::filesystem::path& file, const std::string& bytes);
+  void commit();
+
+private:
+  struct Staged {
+    std::filesystem::path file, partial;
+  };
+  std::vector<Staged> staged_;
+};
 
 }  // namespace fovx

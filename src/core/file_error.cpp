@@ -19,6 +19,7 @@ FileError::FileError(std::filesystem::path file, int line, std::string field, co
     : std::runtime_error(file_error_message(file, line, field, reason)),
       file_(std::move(file)),
       line_(line),
-      field_(std::move(field)) {}
+      field_(std::move(field)),
+      reason_(reason) {}
 
 }  // namespace fovx

@@ -14,11 +14,14 @@ public:
   const std::filesystem::path& file() const noexcept { return file_; }
   int line() const noexcept { return line_; }
   const std::string& field() const noexcept { return field_; }
+  /// What is wrong with it: what() without the place.
+  const std::string& reason() const noexcept { return reason_; }
 
 private:
   std::filesystem::path file_;
   int line_;
   std::string field_;
+  std::string reason_;
 };
 
 /// "file:line: field 'x': reason", the one-line form every reader and the CLI print.

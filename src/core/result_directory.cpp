@@ -201,6 +201,18 @@ void check_result_directory(const fs::path& directory, const ResultDirectoryKind
                                         "); refusing to write into it: give another output, or an empty directory");
 }
 
+namespace {
+
+// A file of the staged result named as it would have been in the result (issue 38: "cannot be written"
+// named .DIR.fovx-partial/…, a directory the user never sees).
+FileError named_in_result(const FileError& e, const fs::path& staging, const fs::path& directory) {
+  const fs::path relative = e.file().lexically_relative(staging);
+  if (relative.empty() || *relative.begin() == "..") return e;
+  return FileError(directory / relative, e.line(), e.field(), e.reason());
+}
+
+}  // namespace
+
 void write_result_directory(const fs::path& directory, const ResultDirectoryKind& kind,
                             const std::function<void(const fs::path& staging)>& write) {
   const fs::path lock_file = result_sibling(directory, ".fovx-lock");
@@ -213,6 +225,9 @@ void write_result_directory(const fs::path& directory, const ResultDirectoryKind
     write(staging);
     if (kind.seal) kind.seal(staging);
     replace_with_staged(staging, directory, kind);
+  } catch (const FileError& e) {
+    fs::remove_all(staging);
+    throw named_in_result(e, staging, directory);
   } catch (...) {
     fs::remove_all(staging);
     throw;

@@ -106,5 +106,45 @@ else
   echo "ok: links, FIFOs and devices: 5 of 5 refused, each left as it was"
 fi
 
+# A full file system, as a write sees it: a limit on the size of any file (ulimit -f, SIGXFSZ ignored)
+# makes a write fail with EFBIG partway, as ENOSPC would (mounting a small file system needs privileges
+# CI may not have). Each run fails naming a file, the old result stays as it was, and nothing of the
+# failed run is left beside it.
+full_disk() {  # full_disk KIB COMMAND...: the command with files limited to KIB KiB
+  local kib=$1
+  shift
+  (trap '' XFSZ; ulimit -f "$kib"; "$fovx" "$@")
+}
+leftovers() { ls -A "$tmp" | grep -E '^\.(d|v)\.|\.partial' ; ls -A "$tmp/maps" 2> /dev/null | grep -E '\.partial'; }
+rm -rf "$tmp/d" "$tmp/v" "$tmp"/.d.* "$tmp"/.v.*
+cp -r "$tmp/old" "$tmp/d"
+"$fovx" validate "$tmp/old" -o "$tmp/v" -q > /dev/null 2>&1
+cp -r "$tmp/v" "$tmp/v_before"
+mkdir -p "$tmp/maps"
+"$fovx" map "$tmp/old" -o "$tmp/maps/m.bt" -q > /dev/null 2>&1
+cp "$tmp/maps/m.bt" "$tmp/m_before.bt" && cp "$tmp/maps/m.json" "$tmp/m_before.json"
+for run in simulate validate map; do
+  cases=$((cases + 1))
+  case $run in
+    simulate) said=$(full_disk 64 simulate meadow-short -o "$tmp/d" -q 2>&1 > /dev/null) ;;
+    validate) said=$(full_disk 4 validate "$tmp/new" -o "$tmp/v" -q 2>&1 > /dev/null) ;;
+    map) said=$(full_disk 4 map "$tmp/new" -o "$tmp/maps/m.bt" -q 2>&1 > /dev/null) ;;
+  esac
+  status=$?
+  kept=yes
+  case $run in
+    simulate) same "$tmp/d" "$tmp/old" || kept=no ;;
+    validate) same "$tmp/v" "$tmp/v_before" || kept=no ;;
+    map) cmp -s "$tmp/maps/m.bt" "$tmp/m_before.bt" && cmp -s "$tmp/maps/m.json" "$tmp/m_before.json" || kept=no ;;
+  esac
+  left=$(leftovers)
+  # The file is named as it is in the result, not by the staging directory the user never sees.
+  if [ "$status" -eq 0 ] || [[ "$said" != *"$tmp/"* ]] || [[ "$said" == *fovx-partial* ]] || [ "$kept" != yes ] || [ -n "$left" ]; then
+    fail "$run on a full file system: exit $status, old result kept: $kept, left: ${left:-nothing}: $said"
+  else
+    echo "ok: $run on a full file system: exit $status, the old result kept, nothing left: $(printf '%s' "$said" | head -1)"
+  fi
+done
+
 echo "$((cases - failures)) of $cases passed, $failures failed"
 [ "$failures" -eq 0 ]

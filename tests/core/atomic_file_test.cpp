@@ -47,6 +47,36 @@ TEST_CASE("an atomic write replaces the file whole, and a failed one changes not
   fs::remove_all(dir);
 }
 
+// Issue 38: a map's .bt was replaced before its view failed on a full disk, and stood beside the old
+// summary. Files staged together appear together: a failure while staging changes none of them.
+TEST_CASE("files staged together are all replaced at commit, or none when one fails to stage", "[core]") {
+  const fs::path dir = fs::temp_directory_path() / "fovx_staged_files_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path map = dir / "m.bt", view = dir / std::string(250, 'v'), summary = dir / "m.json";
+  for (const fs::path& f : {map, view, summary}) std::ofstream(f) << "old";
+  {
+    fovx::StagedFiles files;
+    files.stage(map, "new map");
+    // The view's temporary file cannot be made (its name would pass NAME_MAX), as a full disk fails.
+    CHECK_THROWS_WITH(files.stage(view, "new view"), Catch::Contains("cannot be written"));
+  }
+  for (const fs::path& f : {map, view, summary}) CHECK(bytes_of(f) == "old");
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 3);
+  {
+    fovx::StagedFiles files;
+    files.stage(map, "new map");
+    files.stage(summary, "new summary");
+    // Nothing replaced before the commit.
+    CHECK(bytes_of(map) == "old");
+    files.commit();
+  }
+  CHECK(bytes_of(map) == "new map");
+  CHECK(bytes_of(summary) == "new summary");
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}) == 3);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a file of the user's named like a temporary file is never touched, whatever the write does", "[core]") {
   const fs::path dir = fs::temp_directory_path() / "fovx_atomic_file_partial_test";
   fs::remove_all(dir);
