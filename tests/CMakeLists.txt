@@ -160,6 +160,9 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # naming the input (tools/sweeps/enum_inputs.py, 7 cases, 2 s).
   add_test(NAME enum_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/enum_inputs.py
                                    $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
+  # Every tie a spec entry decides, drawn where it happens exactly and compared with the spec's words
+  # (tools/sweeps/exact_ties.py, 540 cases over 9 IDs, 3 s).
+  add_test(NAME tie_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/exact_ties.py $<TARGET_FILE:fovx_cli>)
   # Both ends of every interval the spec states for a scalar input, open or closed as stated, with the
   # nearest numbers outside and inside (tools/sweeps/interval_ends.py, 492 cases, 10 s).
   add_test(NAME interval_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/interval_ends.py

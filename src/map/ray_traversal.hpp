@@ -14,7 +14,7 @@ struct RayCells {
 };
 
 /// 3D digital differential analyser: step into the neighbouring cell whose border the ray reaches
-/// first (the lowest axis on ties), stop at the end cell or when the next border lies beyond the
+/// first (on ties the highest of the tied axes, as OctoMap), stop at the end cell or when the next border lies beyond the
 /// end point. Empty traversed list when origin and end share a cell. The coordinates, the direction
 /// and the length are rounded to float, as OctoMap stores them (spec: ALG-ray-traversal).
 /// spec: ALG-ray-traversal
