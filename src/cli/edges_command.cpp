@@ -67,6 +67,17 @@ FileError too_large(const std::string& path, const cv::Mat& image) {
   return FileError(path, 0, "", "is too large to process with this machine's memory" + size);
 }
 
+// The most pixels `fovx edges` takes: its working images (equalised grey, the pyramid, gradients, their
+// magnitude, the thinned and the edge image) took 15 bytes a pixel, 13.7 GB for a 30000 x 30000 PNG
+// (issue 38). 2^28 pixels (16384 x 16384) keep a run near 4 GB; the DMK 21F04's frames are 0.3·10⁶.
+constexpr double kMaxEdgesPixels = 268435456.0;
+
+void require_processable_size(const std::string& path, const cv::Mat& image) {
+  if (static_cast<double>(image.total()) <= kMaxEdgesPixels) return;
+  throw FileError(path, 0, "", "has " + std::to_string(image.total()) + " px (" + std::to_string(image.cols) + " x " +
+                                   std::to_string(image.rows) + "); fovx edges takes at most 268435456 (16384 x 16384)");
+}
+
 cv::Mat read_image(const std::string& path) {
   if (!fs::is_regular_file(path)) return {};
   try {
@@ -100,6 +111,7 @@ int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err)
     err << "fovx edges: cannot read an image from '" << request.image_path << "'\n";
     return 2;
   }
+  require_processable_size(request.image_path, image);
   cv::Mat eight_bit = image;
   if (image.depth() == CV_16U) image.convertTo(eight_bit, CV_8U, 1.0 / 257.0);
   if (eight_bit.channels() == 4) cv::cvtColor(eight_bit, eight_bit, cv::COLOR_BGRA2BGR);

@@ -280,13 +280,16 @@ fi
 # An image too large for the memory a run may take is an error naming it, not OpenCV's allocation
 # message, and a map too fine for it says so (issue 38: bad_alloc). The sanitizers' runtime cannot start under a limit on virtual memory: there the
 # case is skipped, and says so.
-if (ulimit -v 2000000; "$fovx" --help > /dev/null 2>&1); then
-  python3 "$(dirname "$0")/black_png.py" "$tmp/huge.png" 24000
+# A larger image is refused by its size before any work (issue 38: 30000 x 30000 px peaked at 13.7 GB).
+python3 "$(dirname "$0")/black_png.py" "$tmp/too_many_pixels.png" 16385
+expect_failure "edges: more pixels than edges takes" "too_many_pixels.png: has 268468225 px (16385 x 16385); fovx edges takes at most 268435456 (16384 x 16384)" "" edges "$tmp/too_many_pixels.png" -o "$tmp/too_many_edges.png"
+if (ulimit -v 1200000; "$fovx" --help > /dev/null 2>&1); then
+  python3 "$(dirname "$0")/black_png.py" "$tmp/huge.png" 16384
   cases=$((cases + 1))
-  said=$( (ulimit -v 2000000; "$fovx" edges "$tmp/huge.png" -o "$tmp/huge_edges.png") 2>&1 > /dev/null)
+  said=$( (ulimit -v 1200000; "$fovx" edges "$tmp/huge.png" -o "$tmp/huge_edges.png") 2>&1 > /dev/null)
   status=$?
   if [ "$status" -ne 2 ] || [ "$(printf '%s\n' "$said" | wc -l)" -ne 1 ] ||
-     [[ "$said" != *"huge.png: is too large to process with this machine's memory (24000 x 24000 px)"* ]]; then
+     [[ "$said" != *"huge.png: is too large to process with this machine's memory (16384 x 16384 px)"* ]]; then
     echo "FAIL: edges: an image too large for the memory: exit $status: $said"; failures=$((failures + 1))
   else
     echo "ok: edges: an image too large for the memory: $said"
