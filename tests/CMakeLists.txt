@@ -102,6 +102,9 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT FOVX_SANITIZE)
   target_compile_definitions(fovx_tests PRIVATE FOVX_RELEASE_ROUNDING=1)
   add_test(NAME fused_map_z30_fixture COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fused_map_fixture.sh $<TARGET_FILE:fovx_cli>
                                               ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/fused_map_fixture)
+  # Chapter 4 end to end: fused maps, validation and a fusion frame byte for byte (fixtures/goldens/chapter4).
+  add_test(NAME chapter4_goldens COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/chapter4_goldens.sh $<TARGET_FILE:fovx_cli>
+                                         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/chapter4_goldens)
 endif()
 # Kills at points spread over a run: the release build only, whose runs are short enough to be hit at many
 # points (the recovery code runs under the sanitizers in result_directory_test).
