@@ -149,11 +149,13 @@ if(FOVX_FUZZ)
   return()  # the harnesses need the libraries only
 endif()
 
-add_executable(fovx_cli
-  cli/main.cpp
+# The commands the CLI runs, as a library: main.cpp parses the arguments and calls them, and the tests
+# can reach them (tests/cli/exit_status_test.cpp).
+add_library(fovx_commands STATIC
   cli/demo_command.cpp
   cli/demo_report.cpp
   cli/edges_command.cpp
+  cli/exit_status.cpp
   cli/simulate_command.cpp
   cli/map_command.cpp
   cli/map_outputs.cpp
@@ -171,9 +173,12 @@ add_executable(fovx_cli
   cli/fuse_pictures.cpp
   cli/bag_commands.cpp
 )
+target_link_libraries(fovx_commands PUBLIC fovx fovx_rosbag PRIVATE fovx_options opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
+
+add_executable(fovx_cli cli/main.cpp)
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(fovx_cli PRIVATE fovx fovx_rosbag fovx_options CLI11::CLI11 opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
+target_link_libraries(fovx_cli PRIVATE fovx_commands fovx_options CLI11::CLI11)
 
 # The tool's data beside its folder (cli/data_directory.hpp): in the build tree, links to the checkout.
 file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/fovx)

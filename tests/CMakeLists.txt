@@ -91,8 +91,9 @@ add_executable(fovx_tests
   sim/simulation_test.cpp
   sim/parallel_for_test.cpp
   rosbag/bag_round_trip_test.cpp
+  cli/exit_status_test.cpp
 )
-target_link_libraries(fovx_tests PRIVATE fovx fovx_rosbag fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
+target_link_libraries(fovx_tests PRIVATE fovx fovx_rosbag fovx_commands fovx_options Catch2::Catch2 rapidcheck rapidcheck_catch
                                          opencv_core opencv_calib3d opencv_imgproc opencv_imgcodecs ${OCTOMAP_LIBRARIES})
 target_include_directories(fovx_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(fovx_tests PRIVATE FOVX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -14,6 +14,7 @@
 #include "cli/data_directory.hpp"
 #include "cli/demo_command.hpp"
 #include "cli/edges_command.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/fuse_command.hpp"
 #include "cli/map_command.hpp"
 #include "cli/simulate_command.hpp"
@@ -382,8 +383,7 @@ int run_command(int argc, char** argv) {
                  "machine has\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "fovx: " << e.what() << "\n";
-    return 2;
+    return fovx::cli::reported_exit_status(e, std::cerr);
   }
   return 2;
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <stdexcept>
 
+#include "core/data_error.hpp"
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
@@ -141,7 +141,7 @@ void require_scan_inside_tree(const ScanRays& rays, const dataset::LaserScan& sc
   if (farthest < kTreeHalfWidthCells) return;
   // Not a FileError: the dataset's reading takes those for a malformed row and reads on, and the map
   // cannot go on without the scan.
-  throw std::runtime_error(file_error_message(directory / dataset::files::scans, scan.line, "",
+  throw DataError(file_error_message(directory / dataset::files::scans, scan.line, "",
                   "scan " + std::to_string(scan.index) + " (t_start_s " + number_text(scan.t_start_s) + ") has rays " +
                       number_text(farthest * resolution_m) + " m from o, outside the map's OcTree (±" +
                       number_text(kTreeHalfWidthCells * resolution_m) +
