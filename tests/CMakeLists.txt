@@ -162,6 +162,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_tests_properties(extreme_sweep nonfinite_sweep PROPERTIES COST 10000)
   # Every string input (a choice, a symbol string) set to a value the spec does not name: each rejected
   # naming the input (tools/sweeps/enum_inputs.py, 7 cases, 2 s).
+  # Every include of another module goes to a lower layer (docs/architecture.md, "Boundaries").
+  add_test(NAME include_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/include_layers.py ${PROJECT_SOURCE_DIR})
   add_test(NAME enum_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/enum_inputs.py
                                    $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
   # Every tie a spec entry decides, drawn where it happens exactly and compared with the spec's words
