@@ -100,6 +100,11 @@ std::optional<std::string> run_vector(const json& vector) {
   if (vector.contains("error")) {
     const json& argument = vector["error"];
     if (!argument.is_string()) throw MalformedVector("'error' must name the rejected argument");
+    // A domain error or a limit of fovx's (spec/conformance.md): fovx must reject both.
+    if (const auto kind = vector.find("error_kind");
+        kind != vector.end() && (!kind->is_string() || (*kind != "domain" && *kind != "limit"))) {
+      throw MalformedVector("'error_kind' must be 'domain' or 'limit'");
+    }
     try {
       const json out = evaluate(id_text, in);
       return id_text + ": expected rejection of argument '" + argument.get<std::string>() + "', got " + text(out);

@@ -21,16 +21,16 @@ TEST_CASE("good vectors pass and the last line counts them", "[conformance]") {
   std::ostringstream out;
   const ConformanceCounts counts = run_vector_files({kData / "vectors-good"}, out);
   INFO(out.str());
-  CHECK(counts.passed == 3);
+  CHECK(counts.passed == 4);
   CHECK(counts.failed == 0);
-  CHECK(out.str().ends_with("\n3 passed, 0 failed\n"));
+  CHECK(out.str().ends_with("\n4 passed, 0 failed\n"));
 }
 
 TEST_CASE("conform with --id runs only that ID's vectors, and finding none is a failure", "[conformance]") {
   std::ostringstream out;
   const ConformanceCounts counts = run_vector_files({kData / "vectors-good"}, out, "EQ-2.4");
   INFO(out.str());
-  CHECK(counts.passed == 2);
+  CHECK(counts.passed == 3);
   CHECK(counts.failed == 0);
   std::ostringstream none;
   CHECK(run_vector_files({kData / "vectors-good"}, none, "EQ-9.9").failed == 1);
@@ -43,7 +43,7 @@ TEST_CASE("wrong, malformed and header-less vectors fail with file and line", "[
   const std::string report = out.str();
   INFO(report);
   CHECK(counts.passed == 1);
-  CHECK(counts.failed == 7);
+  CHECK(counts.failed == 8);
   CHECK(report.find("mixed.jsonl:3: FAIL EQ-2.5: out.T_b_from_s[0][3]") != std::string::npos);
   CHECK(report.find("mixed.jsonl:4: malformed vector") != std::string::npos);
   CHECK(report.find("mixed.jsonl:5: malformed vector: 'tol' must say 'why'") != std::string::npos);
@@ -52,6 +52,7 @@ TEST_CASE("wrong, malformed and header-less vectors fail with file and line", "[
   CHECK(report.find("mixed.jsonl:8: FAIL unexpected input 'extra'") != std::string::npos);
   // An empty 'out' compared nothing and passed.
   CHECK(report.find("mixed.jsonl:9: malformed vector: 'out' must name at least one output") != std::string::npos);
+  CHECK(report.find("mixed.jsonl:10: malformed vector: 'error_kind' must be 'domain' or 'limit'") != std::string::npos);
   std::ostringstream no_header;
   CHECK(run_vector_files({kData / "vectors-bad" / "no_header.jsonl"}, no_header).failed == 1);
   CHECK(no_header.str().find("no_header.jsonl:1: malformed vector: the first line must be") != std::string::npos);

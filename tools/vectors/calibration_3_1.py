@@ -58,7 +58,7 @@ for a, b, e in [((0, 0), (1e308, 0), (5, 3)), ((0, 0), (-1e308, 0), (5, 3)), ((0
     vectors.emit("EQ-3.1", {"a": list(a), "b": list(b), "e": list(e)}, {"d_px": abs(d), "signed_d_px": d},
                  {"rel": 1e-15, "why": "a unit direction and one cross product; exact decimal arithmetic as oracle"},
                  note="the squared norm of b - a is beyond the doubles; the distance is not")
-vectors.emit("EQ-3.1", {"a": [-1e308, 0], "b": [1e308, 0], "e": [0, 0]}, error="b - a")
+vectors.emit("EQ-3.1", {"a": [-1e308, 0], "b": [1e308, 0], "e": [0, 0]}, error="b - a", limit=True)
 
 # EQ-3.3
 for m0, n, u in [((0, 0, 0), (2, 0, 0), (3, 4, 5)), ((1, 1, 0), (1, 1, 0), (3, 1, 7)),

@@ -197,10 +197,10 @@ small_e = max(small["cx_px"] + 0.5, small["width_px"] - 0.5 - small["cx_px"], sm
               small["height_px"] - 0.5 - small["cy_px"])
 emit("ALG-approximated-points", dict(small, polygons=[floor], step_rad=math.atan(small_e / small["fx_px"]) / 248.5, grazing_angle_rad=0.03,
                                      max_range_m=30.0, T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
-     error="parameters.step_rad, polygons", note="a grid of 501 × 501 directions for one polygon")
+     error="parameters.step_rad, polygons", limit=True, note="a grid of 501 × 501 directions for one polygon")
 emit("ALG-approximated-points", dict(small, polygons=[], step_rad=1e-6, grazing_angle_rad=0.03, max_range_m=30.0,
                                      T_o_from_c=[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]),
-     error="parameters.step_rad", note="more than 40 001 directions a side")
+     error="parameters.step_rad", limit=True, note="more than 40 001 directions a side")
 
 # ALG-laser-distance: p̃ into the edge image (cv2.projectPoints with the pyramid level's K, the same
 # distortion), the line through it along the search axis, clamped to the bases, meets the legs; the

@@ -82,7 +82,7 @@ emit("EQ-2.39", {"width": 2, "height": 2, "segments": [{"u": [0, 0, 1, 0, 1], "v
      note="the first pixel lies outside the image (the eval fuzzer's finding)")
 emit("EQ-2.39", {"width": 0, "height": 3, "segments": []}, error="width")
 emit("EQ-2.39", {"width": 3, "height": -2, "segments": []}, error="height")
-emit("EQ-2.39", {"width": 100000, "height": 100000, "segments": []}, error="image_size",
+emit("EQ-2.39", {"width": 100000, "height": 100000, "segments": []}, error="image_size", limit=True,
      note="10^10 pixels: beyond the 10^8 the check allocates for")
 
 # EQ-2.40, EQ-2.41, EQ-2.49: derivatives by correlation with OpenCV (BORDER_REFLECT_101).

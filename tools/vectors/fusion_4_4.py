@@ -145,7 +145,7 @@ emit("ALG-pseudo-measurements", {"tail": [{"q_px": q, "range_m": r, "z_c_m": z} 
      {"seeds": column_seeds(wide, 0.0044, 290.0, 12, 6)}, {"abs": 0, "why": "pixels, flags and ranges copied from the input"})
 emit("ALG-pseudo-measurements", {"tail": [{"q_px": [3.5, 2.0], "range_m": 2.5e10, "z_c_m": 3.0}],
                                  "divergence_full_angle_rad": 1.0, "focal_length_px": 290.0, "width_px": 65537, "height_px": 6},
-     error="width_px", note="found by the fuzzer: 332606220 columns, each seeded by one far spot, took 39 s and 4 GB")
+     error="width_px", limit=True, note="found by the fuzzer: 332606220 columns, each seeded by one far spot, took 39 s and 4 GB")
 
 
 # EQ-4.3: the boundary pixels split into straight runs; lines by numpy's SVD of the centred pixels.

@@ -192,9 +192,9 @@ emit("EQ-2.63", {"children": [0, 0, 0, 0, 0, 0, 0, "NaN"]}, error="children")
 for h, n, expected in [(10, 8, 1227133513), (12, 8, 78536544841), (3, 2, 15), (0, 8, 1)]:
     assert expected == (n ** (h + 1) - 1) // (n - 1)
     emit("EQ-3.6", {"height": h, "children_per_node": n}, {"nodes": expected}, EXACT)
-emit("EQ-3.6", {"height": 40, "children_per_node": 8}, error="height")
+emit("EQ-3.6", {"height": 40, "children_per_node": 8}, error="height", limit=True)
 assert 49 ** 11 <= 2 ** 62 < 50 ** 11
-emit("EQ-3.6", {"height": 10, "children_per_node": 50}, error="height", note="50^11 exceeds 2^62 (49^11 does not)")
+emit("EQ-3.6", {"height": 10, "children_per_node": 50}, error="height", limit=True, note="50^11 exceeds 2^62 (49^11 does not)")
 
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/map_2_5.py: numpy, OctoMap's key formula written "

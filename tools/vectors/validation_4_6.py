@@ -174,7 +174,7 @@ for case in range(4):
 emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [0, 0, 0], "plane_normal": [1, 0, 0.2],
                               "north_m": [0, 1], "east_m": [0, 1]}, error="plane.normal", note="a wall is no ground plane")
 emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [0, 0, 0], "plane_normal": [0, 0, 1],
-                              "north_m": [-250, 249.5], "east_m": [-250, 250.5]}, error="north_m, east_m",
+                              "north_m": [-250, 249.5], "east_m": [-250, 250.5]}, error="north_m, east_m", limit=True,
      note="1000 x 1002 columns, above the protocol's 10^6")
 emit("ALG-validation-trees", {"resolution_m": RES, "plane_point": [0, 0, 20000], "plane_normal": [0, 0, 1],
                               "north_m": [-250, 249.5], "east_m": [-250, 249.5]},

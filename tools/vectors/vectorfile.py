@@ -7,13 +7,16 @@ class VectorFile:
     def __init__(self):
         self.lines = []
 
-    def emit(self, id_, inputs, outputs=None, tol=None, error=None, note=None):
-        """A value vector (outputs, tol) or an error vector (error = the argument that must be rejected)."""
+    def emit(self, id_, inputs, outputs=None, tol=None, error=None, note=None, limit=False):
+        """A value vector (outputs, tol) or an error vector (error = the argument that must be rejected).
+        An error vector is a domain error, which every implementation must reject, or with limit=True a
+        resource limit of fovx's, which another implementation may set elsewhere (spec/conformance.md)."""
         vector = {"id": id_, "in": inputs}
         if note:
             vector["note"] = note
         if error is not None:
             vector["error"] = error
+            vector["error_kind"] = "limit" if limit else "domain"
         else:
             vector["out"] = outputs
             vector["tol"] = tol
