@@ -4,10 +4,13 @@
 #include <cmath>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <set>
+#include <tuple>
 
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
 #include "map/occupancy.hpp"
+#include "map/ray_update.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"
@@ -168,11 +171,41 @@ TEST_CASE("approach B reinserts: the more scans it buffers, the more updates", "
   CHECK(approach_preset("B4").b_buffered_scans == 80);
 }
 
+// The cells the rays of one scan cross or end in, each once, and the updates of all its rays.
+struct ScanCells {
+  std::set<std::tuple<int, int, int>> distinct;
+  long long updates = 0;
+};
+
+ScanCells cells_of(const ScanRays& scan) {
+  ScanCells cells;
+  for (const LaserRay& ray : scan.rays) {
+    for (const CellUpdate& u : ray_update(ray.origin_o, ray.end_o, 0.5, inverse_model_presets::laser_hit_p08())) {
+      cells.distinct.insert({u.key.x(), u.key.y(), u.key.z()});
+      ++cells.updates;
+    }
+  }
+  return cells;
+}
+
+// Issue 39: this test asserted only that Andert's rule writes fewer updates than plain insertion, which a
+// rule that drops any one update would pass. Its name promises one update per cell and scan: the count
+// is that of the scan's distinct cells, scan by scan, and plain insertion writes every ray's updates.
 TEST_CASE("Andert's per-scan grid updates every cell once per scan", "[map][analytic]") {
   std::vector<Vec3> hits;
   const auto scans = grazing_scans(3, hits);
-  const auto andert = mapped("andert", scans), plain = mapped("plain", scans);
-  CHECK(andert.statistics().cell_updates < plain.statistics().cell_updates);
+  FreeMarkingMapper andert(0.5, approach_preset("andert"), inverse_model_presets::laser_hit_p08());
+  FreeMarkingMapper plain(0.5, approach_preset("plain"), inverse_model_presets::laser_hit_p08());
+  for (const ScanRays& scan : scans) {
+    const long long andert_before = andert.statistics().cell_updates, plain_before = plain.statistics().cell_updates;
+    andert.add_scan(scan);
+    plain.add_scan(scan);
+    const ScanCells cells = cells_of(scan);
+    // The grazing rays share cells, so the two counts differ and the check can tell the rules apart.
+    REQUIRE(cells.distinct.size() < static_cast<std::size_t>(cells.updates));
+    CHECK(andert.statistics().cell_updates - andert_before == static_cast<long long>(cells.distinct.size()));
+    CHECK(plain.statistics().cell_updates - plain_before == cells.updates);
+  }
   CHECK(test::rejected_argument([] { approach_preset("D1"); }) == "preset");
 }
 

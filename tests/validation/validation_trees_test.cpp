@@ -51,6 +51,22 @@ TEST_CASE("a steep plane is no ground", "[ALG-validation-trees][analytic]") {
   CHECK(fovx::test::rejected_argument([&] { ground_plane_cells(undefined, CellColumns{0, 0, 0, 0}, 0.5); }) == "plane.normal");
 }
 
+// Issue 39: the 60° the spec names were never pinned: 45° passed and 63.4° failed, so a limit anywhere
+// between would have passed. The spec's bound, one tenth of a degree either side.
+TEST_CASE("a plane up to 60° from the vertical is a ground, beyond it none", "[ALG-validation-trees][analytic]") {
+  const double degree = std::acos(-1.0) / 180.0;
+  for (const double tilt_deg : {0.0, 30.0, 59.9, 60.1, 75.0, 90.0}) {
+    Plane p = horizontal_plane(0.0);
+    p.normal = Vec3(std::sin(tilt_deg * degree), 0.0, std::cos(tilt_deg * degree));
+    INFO("tilt " << tilt_deg << "°");
+    if (tilt_deg < 60.0) {
+      CHECK_NOTHROW(ground_plane_cells(p, CellColumns{0, 0, 0, 0}, 0.5));
+    } else {
+      CHECK(fovx::test::rejected_argument([&] { ground_plane_cells(p, CellColumns{0, 0, 0, 0}, 0.5); }) == "plane.normal");
+    }
+  }
+}
+
 TEST_CASE("every cell a tilted plane cuts in the columns is found", "[ALG-validation-trees][property]") {
   rc::prop("planes within 45° of the vertical, against ALG-cell-plane-cut on every cell of the box", [] {
     const double nx = *rc::gen::inRange(-70, 71) / 100.0, ny = *rc::gen::inRange(-70, 71) / 100.0;  // tilt below 45°
