@@ -1,5 +1,6 @@
 // spec: EQ-2.54 … EQ-2.63, EQ-3.6, ALG-octomap-key, ALG-ray-traversal, ERR-2.22
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <rapidcheck/catch.h>
 
 #include <octomap/OcTree.h>
@@ -69,7 +70,28 @@ TEST_CASE("our OctoMap keys equal OcTree::coordToKey and eq. 2.54 with t = res/2
     const CellIndex ours = octomap_key(p, res);
     RC_ASSERT(ours == CellIndex(tree.coordToKey(p.x()), tree.coordToKey(p.y()), tree.coordToKey(p.z())));
     const CellIndex shifted = cell_index(p, Vec3::Constant(0.5 * res), res) + CellIndex::Constant(1 << 15);
-    RC_ASSERT((ours - shifted).cwiseAbs().maxCoeff() <= 1);  // 1/res and ÷res may round a border apart
+    // Equal per axis; only within rounding of a cell border may 1/res and ÷res put p on either side
+    // (issue 39: a ±1 allowance everywhere let a cell index off by one pass).
+    int axes_at_border = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double cells = p(a) / res;
+      const bool at_border = std::abs(cells - std::round(cells)) <= 1e-9 * std::max(1.0, std::abs(cells));
+      axes_at_border += at_border ? 1 : 0;
+      RC_ASSERT(std::abs(ours(a) - shifted(a)) <= (at_border ? 1 : 0));
+    }
+    RC_CLASSIFY(axes_at_border > 0, "some axis within rounding of a border");
+  });
+  rc::prop("on the borders themselves, p = k·res and one ulp either side", [] {
+    const double res = *rc::gen::element(0.05, 0.1, 0.2, 0.5);
+    const int k = *rc::gen::inRange(-30000, 30000);
+    const double border = k * res;
+    const double p = *rc::gen::element(border, std::nextafter(border, -1e9), std::nextafter(border, 1e9));
+    const int ours = octomap_key(Vec3(p, 0.0, 0.0), res).x();
+    RC_ASSERT(ours == static_cast<int>(octomap::OcTree(res).coordToKey(p)));
+    const int shifted = cell_index(Vec3(p, 0.0, 0.0), Vec3::Constant(0.5 * res), res).x() + (1 << 15);
+    RC_ASSERT(std::abs(ours - shifted) <= 1);
+    // The cell is the one on p's side of the border, or the border's own (k) when p is on it.
+    RC_ASSERT(ours - (1 << 15) == k || ours - (1 << 15) == k - 1);
   });
 }
 
