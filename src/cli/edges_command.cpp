@@ -68,8 +68,8 @@ FileError too_large(const std::string& path, const cv::Mat& image) {
 }
 
 // The most pixels `fovx edges` takes: its working images (equalised grey, the pyramid, gradients, their
-// magnitude, the thinned and the edge image) took 15 bytes a pixel, 13.7 GB for a 30000 x 30000 PNG
-// (issue 38). 2^28 pixels (16384 x 16384) keep a run near 4 GB; the DMK 21F04's frames are 0.3·10⁶.
+// magnitude, the thinned and the edge image) took 15 bytes a pixel, 13.7 GB for a 30000 x 30000 PNG.
+// 2^28 pixels (16384 x 16384) keep a run near 4 GB; the DMK 21F04's frames are 0.3·10⁶.
 constexpr double kMaxEdgesPixels = 268435456.0;
 
 void require_processable_size(const std::string& path, const cv::Mat& image) {

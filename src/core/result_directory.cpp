@@ -203,8 +203,8 @@ void check_result_directory(const fs::path& directory, const ResultDirectoryKind
 
 namespace {
 
-// A file of the staged result named as it would have been in the result (issue 38: "cannot be written"
-// named .DIR.fovx-partial/…, a directory the user never sees).
+// A file of the staged result named as it will be in the result: the staging directory .DIR.fovx-partial
+// is one the user never sees.
 FileError named_in_result(const FileError& e, const fs::path& staging, const fs::path& directory) {
   const fs::path relative = e.file().lexically_relative(staging);
   if (relative.empty() || *relative.begin() == "..") return e;
