@@ -91,6 +91,25 @@ TEST_CASE("a beam of a carrier standing still lands at one place whenever it is 
   });
 }
 
+// The carrier standing still above cannot tell a beam's own time from any other: a moving one can. At
+// a constant velocity and a constant attitude, EQ-2.13's pose moves by v·Δt, so two beams of one scan
+// with the same p_l land v·(t₂ − t₁) apart, whatever the mounting.
+TEST_CASE("beams of a moving carrier land where the carrier was at each beam's own time", "[EQ-4.1][property]") {
+  rc::prop("constant velocity, random attitude, mounting and beam times", [] {
+    NavigationSolution nav;
+    nav.t_o_b_m = *test::vec3_in(-50, 50);
+    nav.v_o_b_m_s = *test::vec3_in(-20, 20);
+    nav.euler = *test::any_euler();
+    const NavigationHistory history({nav});
+    const auto T_b_from_l = Transform<frame::b, frame::l>::from_matrix(*test::any_rigid_transform(), "T_b_from_l");
+    const Vec3 p_l = *test::vec3_in(-30, 30);
+    const double t1 = *test::uniform(0, 0.1), t2 = *test::uniform(0, 0.1);
+    RC_CLASSIFY(std::abs(t2 - t1) * nav.v_o_b_m_s.norm() > 0.5, "beams more than 0.5 m apart");
+    const auto p_o = points_o_motion_compensated({{t1, p_l}, {t2, p_l}}, history, T_b_from_l);
+    RC_ASSERT(max_abs_difference(p_o[1] - p_o[0], nav.v_o_b_m_s * (t2 - t1)) < 1e-9);
+  });
+}
+
 TEST_CASE("a point measured and seen at one pose lands on its own pixel: the chain's directions", "[EQ-4.2][ERR-4.3][ERR-4.15][analytic]") {
   // Camera = laser frame, 0.2 m ahead of b; carrier level at the origin. A laser point 10 m along the
   // viewing axis and 1 m to the right is seen at u = c_x + f·1/10, v = c_y.
