@@ -24,6 +24,20 @@ SurfacePolygon wall(double depth_m, double u0, double v0, double u1, double v1) 
   return p;
 }
 
+// Whether q lies in the quadrilateral of the polygon's corners' ideal pixels, its boundary included
+// (within 1e-9 px): inside by the crossing number, or on an edge.
+bool quadrilateral_holds(const SurfacePolygon& polygon, const Vec2& q) {
+  bool inside = false;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const Vec2 a = polygon.corners[k].q_ideal_px, b = polygon.corners[(k + 1) % 4].q_ideal_px;
+    const Vec2 ab = b - a, aq = q - a;
+    const double along = ab.dot(aq) / ab.squaredNorm();
+    if (along >= 0.0 && along <= 1.0 && std::abs(ab.x() * aq.y() - ab.y() * aq.x()) <= 1e-9 * ab.norm()) return true;
+    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) * ab.x() / ab.y()) inside = !inside;
+  }
+  return inside;
+}
+
 }  // namespace
 
 TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand", "[ALG-approximated-points][ERR-4.22][analytic]") {
@@ -128,7 +142,10 @@ TEST_CASE("every approximated point lies on its polygon's plane, inside its quad
     std::vector<SurfacePolygon> polygons;
     for (int k = *rc::gen::inRange(1, 4); k > 0; --k) {
       const double u0 = *test::uniform(-10, 50), v0 = *test::uniform(-10, 40);
-      SurfacePolygon p = wall(*test::uniform(2, 25), u0, v0, u0 + *test::uniform(1, 40), v0 + *test::uniform(1, 30));
+      const double w = *test::uniform(1, 40), h = *test::uniform(1, 30);
+      SurfacePolygon p = wall(*test::uniform(2, 25), u0, v0, u0 + w, v0 + h);
+      // Corners moved by up to a fifth of the sides: a general quadrilateral, not its pixel box.
+      for (PolygonCorner& c : p.corners) c.q_ideal_px += Vec2(*test::uniform(-0.2, 0.2) * w, *test::uniform(-0.2, 0.2) * h);
       // Tilted by up to 55°, facing the camera (walls seen edge-on are the grazing case, tested by hand).
       p.plane.normal = -Vec3(*test::uniform(-1, 1), *test::uniform(-1, 1), 1.0).normalized();
       polygons.push_back(p);
@@ -144,10 +161,12 @@ TEST_CASE("every approximated point lies on its polygon's plane, inside its quad
       const Vec3 d = p.p_c.normalized();
       const Vec3 projected = camera.camera_matrix() * d;
       const Vec2 q(projected.x() / projected.z(), projected.y() / projected.z());
-      RC_ASSERT(polygon_range_m(polygon, q, d).has_value());
+      // Checked without the sampling's own helper (polygon_range_m): q inside the corners' quadrilateral,
+      // and no other polygon whose quadrilateral holds q meets the ray nearer in front of the camera.
+      RC_ASSERT(quadrilateral_holds(polygon, q));
       for (const SurfacePolygon& other : polygons) {
-        const auto r = polygon_range_m(other, q, d);
-        if (r) RC_ASSERT(*r >= p.range_m - 1e-9);
+        const double t = other.plane.normal.dot(other.plane.centroid) / other.plane.normal.dot(d);
+        if (quadrilateral_holds(other, q) && t > 0.0) RC_ASSERT(t >= p.range_m - 1e-9);
       }
     }
   });

@@ -72,7 +72,18 @@ TEST_CASE("a corner on its plane reprojects onto the trapezoid's corner", "[ALG-
     if (plane.normal.dot(centroid) > 0) plane.normal = -plane.normal;
     const Vec2 q_edge(*test::uniform(0, 319), *test::uniform(0, 239));
     const PolygonCorner corner = backprojected_corner(camera, plane, q_edge, PolygonParameters{0.0, 1e9});
-    if (corner.status != CornerStatus::valid) return;
+    // A corner that is not valid must be so by the spec's reasons, computed here from its ray: it meets
+    // the plane at t = (n·m)/(n·d) ≤ 0 (behind), or beyond 10⁹ m (far). Otherwise it lies on the plane.
+    const double t = plane.normal.dot(plane.centroid) / plane.normal.dot(corner.ray_c);
+    RC_CLASSIFY(corner.status == CornerStatus::valid, "valid");
+    if (corner.status == CornerStatus::behind) {
+      RC_ASSERT(!(t > 0.0));
+      return;
+    }
+    RC_ASSERT(corner.status != CornerStatus::grazing);  // θ_graze = 0: no ray meets a plane at less
+    RC_ASSERT(t > 0.0);
+    RC_ASSERT((corner.status == CornerStatus::far) == (t * corner.ray_c.norm() > 1e9));
+    if (corner.status == CornerStatus::far) return;
     RC_ASSERT(std::abs(plane.normal.dot(corner.p_c - plane.centroid)) < 1e-8);
     const ImageProjection back = project_camera_frame_point(camera_at_pyramid_level(camera, 1), corner.p_c);
     RC_ASSERT(max_abs_difference(back.q_px, q_edge) < 1e-6);
