@@ -5,6 +5,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include "map/free_marking_approaches.hpp"
@@ -162,12 +163,32 @@ TEST_CASE("a thin post in a coarse cell is freed by C4 as printed and kept by A3
   CHECK(a3_kept == 3);
 }
 
-TEST_CASE("approach B reinserts: the more scans it buffers, the more updates", "[map][analytic]") {
+// What §3.2.2 says B does, written out: after each scan, plain insertion of the last j scans' points, all
+// from the newest scan's origin. B's map must be that map, byte for byte (counting updates alone, as this
+// test did, let a B that reinserted from each point's own origin pass).
+TEST_CASE("approach B reinserts the last j scans' points from the newest scan's origin", "[map][analytic]") {
   std::vector<Vec3> hits;
   const auto scans = grazing_scans(30, hits);
-  const auto plain = mapped("plain", scans), b1 = mapped("B1", scans), b2 = mapped("B2", scans);
-  CHECK(b1.statistics().cell_updates > 10 * plain.statistics().cell_updates);
-  CHECK(b2.statistics().cell_updates > b1.statistics().cell_updates);  // B1 holds 20 of the 30 scans, B2 all
+  for (const std::string preset : {"B1", "B2"}) {
+    const int j = approach_preset(preset).b_buffered_scans;  // B1 holds 20 of the 30 scans, B2 all
+    FreeMarkingMapper b(0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08());
+    FreeMarkingMapper written_out(0.5, approach_preset("plain"), inverse_model_presets::laser_hit_p08());
+    for (std::size_t k = 0; k < scans.size(); ++k) {
+      b.add_scan(scans[k]);
+      const Vec3 newest_origin = scans[k].rays[scans[k].rays.size() / 2].origin_o;
+      ScanRays buffer;
+      for (std::size_t m = k + 1 > static_cast<std::size_t>(j) ? k + 1 - j : 0; m <= k; ++m) {
+        for (const LaserRay& ray : scans[m].rays) buffer.rays.push_back(LaserRay{newest_origin, ray.end_o});
+      }
+      written_out.add_scan(buffer);
+    }
+    INFO("preset " << preset);
+    CHECK(b.statistics().cell_updates == written_out.statistics().cell_updates);
+    std::ostringstream b_bytes, written_out_bytes;
+    b.map_at_resolution()->writeBinaryConst(b_bytes);
+    written_out.map_at_resolution()->writeBinaryConst(written_out_bytes);
+    CHECK(b_bytes.str() == written_out_bytes.str());
+  }
   CHECK(approach_preset("B4").b_buffered_scans == 80);
 }
 
