@@ -142,7 +142,7 @@ TEST_CASE("every approximated point lies on its polygon's plane, inside its quad
     std::vector<SurfacePolygon> polygons;
     for (int k = *rc::gen::inRange(1, 4); k > 0; --k) {
       const double u0 = *test::uniform(-10, 50), v0 = *test::uniform(-10, 40);
-      const double w = *test::uniform(1, 40), h = *test::uniform(1, 30);
+      const double w = *test::uniform(6, 40), h = *test::uniform(6, 30);  // a few grid steps at least
       SurfacePolygon p = wall(*test::uniform(2, 25), u0, v0, u0 + w, v0 + h);
       // Corners moved by up to a fifth of the sides: a general quadrilateral, not its pixel box.
       for (PolygonCorner& c : p.corners) c.q_ideal_px += Vec2(*test::uniform(-0.2, 0.2) * w, *test::uniform(-0.2, 0.2) * h);
@@ -154,6 +154,9 @@ TEST_CASE("every approximated point lies on its polygon's plane, inside its quad
     parameters.step_rad = *test::uniform(0.005, 0.05);
     const ApproximatedPoints a = approximated_points(polygons, camera, Transform<frame::o, frame::c>(), parameters);
     RC_ASSERT(static_cast<long long>(a.points.size()) + a.no_polygon + a.grazing + a.far == a.directions);
+    RC_CLASSIFY(polygons.size() > 1, "several polygons");
+    RC_CLASSIFY(a.grazing > 0, "some direction grazing");
+    RC_CLASSIFY(a.points.empty(), "no point");
     for (const ApproximatedPoint& p : a.points) {
       const SurfacePolygon& polygon = polygons[static_cast<std::size_t>(p.polygon)];
       RC_ASSERT(std::abs(polygon.plane.normal.dot(p.p_c - polygon.plane.centroid)) < 1e-9);

@@ -61,6 +61,8 @@ TEST_CASE("every merge changed the variance by at most τ, and the counts add up
     const MergeParameters parameters = laser_like();
     const MergeResult r = merged_planes(segments, parameters);
     RC_ASSERT(static_cast<int>(r.planes.size()) + r.merged + r.ambiguous == static_cast<int>(segments.size()));
+    RC_CLASSIFY(r.merged > 0, "some segment merged");
+    RC_CLASSIFY(r.ambiguous > 0, "some segment ambiguous");
     for (const MergedPlane& plane : r.planes) {
       std::vector<Vec3> grown = segments[static_cast<std::size_t>(plane.segments.front())];
       for (std::size_t k = 1; k < plane.segments.size(); ++k) {

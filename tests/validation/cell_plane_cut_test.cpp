@@ -38,6 +38,8 @@ TEST_CASE("a plane cuts a cube exactly when its corners are not all strictly on 
     }
     const bool straddles = lo <= 0.0 && hi >= 0.0;
     const bool clear = std::min(std::abs(lo), std::abs(hi)) > 1e-9;  // away from touching, where rounding decides
+    RC_CLASSIFY(straddles, "cut");
+    RC_CLASSIFY(!clear, "within 1e-9 of touching");
     if (clear || straddles) RC_ASSERT(plane_cuts_cell(c, d, m, n) == straddles);
   });
 }
