@@ -25,7 +25,7 @@ int status_of(const std::exception& e, std::string& said) {
 
 }  // namespace
 
-TEST_CASE("bad input exits 2 with its message; any other exception exits 3 as fovx's defect", "[cli]") {
+TEST_CASE("bad input exits 2 with its message, any other exception 3 as a defect of fovx's", "[cli]") {
   std::string said;
   CHECK(status_of(InvalidArgument("resolution", "must be > 0"), said) == 2);
   CHECK(said == "fovx: argument 'resolution': must be > 0\n");
