@@ -19,7 +19,7 @@ namespace {
 // The finest resolution whose bound passes, shown with three digits (rounded up), or nullopt when the
 // scans' beams alone exceed the limit. A ray may cross ⌊limit / beams⌋ cells, so its step must reach
 // max_range over that.
-std::optional<double> coarsest_needed_m(const MappingWork& work) {
+std::optional<double> finest_passing_resolution_m(const MappingWork& work) {
   const double beams = static_cast<double>(work.scans) * work.beams_per_scan;
   const double cells_a_ray = std::floor(kMaxRayCellSteps / beams);
   if (cells_a_ray < 1.0) return std::nullopt;
@@ -39,7 +39,7 @@ std::optional<double> coarsest_needed_m(const MappingWork& work) {
 void require_mapping_work_bounded(const MappingWork& work) {
   const double steps = ray_cell_steps_bound(work);
   if (steps <= kMaxRayCellSteps) return;
-  const std::optional<double> needed_m = coarsest_needed_m(work);
+  const std::optional<double> needed_m = finest_passing_resolution_m(work);
   throw InvalidArgument("resolution", "of " + format_number(work.resolution_m, 6) + " m makes " +
                                           std::to_string(work.scans) + " scans of " + std::to_string(work.beams_per_scan) +
                                           " beams up to " + format_number(work.max_range_m, 6) + " m long cross up to " +
