@@ -16,9 +16,11 @@ option(FOVX_BUILD_TESTS "Build the test suite" ON)
 option(FOVX_BUILD_BENCH "Build the benchmark programs of tools/bench" ON)
 option(FOVX_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only) instead of the test suite" OFF)
 
-# Warnings and sanitizers apply to our own targets only, never to the Debian libraries.
+# Warnings and sanitizers apply to our own targets only, never to the Debian libraries (their headers
+# are included as system headers). The conversions a certifier asks about are errors too: an implicit
+# narrowing, a change of sign, a shadowed name, a C-style cast.
 add_library(fovx_options INTERFACE)
-target_compile_options(fovx_options INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(fovx_options INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wold-style-cast)
 if(FOVX_WERROR)
   target_compile_options(fovx_options INTERFACE -Werror)
 endif()

@@ -19,8 +19,6 @@ add_library(fovx
   core/result_directory.cpp
   core/located_json.cpp
   core/text_table.cpp
-  core/heap_policy.cpp
-  core/stderr_silenced.cpp
   sensors/laser_beam.cpp
   sensors/time_of_flight.cpp
   sensors/intensity.cpp
@@ -46,21 +44,20 @@ add_library(fovx
   map/occupancy_map.cpp
   map/free_marking.cpp
   map/free_marking_approaches.cpp
-  map/dataset_rays.cpp
-  map/dataset_mapping.cpp
-  map/navigation_window.cpp
   map/map_measures.cpp
   map/mapping_work.cpp
   map/leaf_comparison.cpp
   map/map_view.cpp
   map/enu_tree.cpp
   map/map_file_check.cpp
-  map/map_file_reader.cpp
   dataset/dataset_writer.cpp
   dataset/dataset_directory.cpp
   dataset/dataset_reader.cpp
   dataset/frame_image.cpp
   dataset/true_range_image.cpp
+  io/heap_policy.cpp
+  io/stderr_silenced.cpp
+  io/map_file_reader.cpp
   sim/scene.cpp
   sim/photo_texture.cpp
   sim/trajectory.cpp
@@ -76,7 +73,6 @@ add_library(fovx
   calibration/extrinsic_solver.cpp
   calibration/laser_target.cpp
   calibration/image_target.cpp
-  calibration/dataset_calibration.cpp
   calibration/synthetic_views.cpp
   calibration/leg_pairing.cpp
   calibration/calibration_errors.cpp
@@ -97,16 +93,25 @@ add_library(fovx
   fusion/approximated_points.cpp
   fusion/laser_distance.cpp
   fusion/fused_integration.cpp
-  fusion/dataset_fusion.cpp
   validation/cell_plane_cut.cpp
   validation/contingency_table.cpp
   validation/detection_measures.cpp
   validation/ground_plane.cpp
   validation/extension_ceiling.cpp
   validation/occupied_cells.cpp
-  validation/cylinder_cells.cpp
   validation/validation_trees.cpp
   validation/detection_curves.cpp
+  pipeline/dataset_rays.cpp
+  pipeline/dataset_mapping.cpp
+  pipeline/navigation_window.cpp
+  pipeline/dataset_calibration.cpp
+  pipeline/dataset_fusion.cpp
+  pipeline/cylinder_cells.cpp
+  pipeline/truth_points.cpp
+  pipeline/fusion_run_inputs.cpp
+  pipeline/validation_run.cpp
+  pipeline/frame_fusion.cpp
+  pipeline/fused_map_run.cpp
   report/line_chart.cpp
   report/html_report.cpp
   report/validation_outcome.cpp
@@ -161,7 +166,7 @@ add_library(fovx_commands STATIC
   cli/map_outputs.cpp
   cli/output_files.cpp
   cli/progress_report.cpp
-  cli/fusion_setup.cpp
+  cli/fusion_request.cpp
   cli/dataset_input.cpp
   cli/fused_map_command.cpp
   cli/validate_command.cpp

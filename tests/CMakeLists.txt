@@ -32,20 +32,17 @@ add_executable(fovx_tests
   map/integration_test.cpp
   map/free_marking_test.cpp
   map/free_marking_approaches_test.cpp
-  map/dataset_rays_test.cpp
   map/insert_ray_reference_test.cpp
   map/map_file_check_test.cpp
   map/map_view_test.cpp
   map/occupancy_map_test.cpp
   map/leaf_comparison_test.cpp
   map/map_fixtures_test.cpp
-  map/navigation_window_test.cpp
   map/mapping_work_test.cpp
   calibration/line_features_test.cpp
   calibration/extrinsic_solver_test.cpp
   calibration/laser_target_test.cpp
   calibration/image_target_test.cpp
-  calibration/dataset_calibration_test.cpp
   calibration/leg_pairing_test.cpp
   calibration/calibration_errors_test.cpp
   calibration/parameter_uncertainty_test.cpp
@@ -70,9 +67,14 @@ add_executable(fovx_tests
   validation/detection_measures_test.cpp
   validation/ground_plane_test.cpp
   validation/occupied_cells_test.cpp
-  validation/cylinder_cells_test.cpp
   validation/extension_ceiling_test.cpp
   validation/validation_trees_test.cpp
+  pipeline/dataset_rays_test.cpp
+  pipeline/navigation_window_test.cpp
+  pipeline/dataset_calibration_test.cpp
+  pipeline/cylinder_cells_test.cpp
+  pipeline/validation_run_test.cpp
+  pipeline/frame_fusion_test.cpp
   report/line_chart_test.cpp
   report/validation_outcome_test.cpp
   core/located_json_test.cpp
@@ -164,6 +166,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # naming the input (tools/sweeps/enum_inputs.py, 7 cases, 2 s).
   # Every include of another module goes to a lower layer (docs/architecture.md, "Boundaries").
   add_test(NAME include_layers COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/include_layers.py ${PROJECT_SOURCE_DIR})
+  # Every C++ source as .clang-format lays it out (clang-format-14).
+  add_test(NAME format_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/checks/format_check.py ${PROJECT_SOURCE_DIR})
   add_test(NAME enum_sweep COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/sweeps/enum_inputs.py
                                    $<TARGET_FILE:fovx_cli> ${PROJECT_SOURCE_DIR})
   # Every tie a spec entry decides, drawn where it happens exactly and compared with the spec's words

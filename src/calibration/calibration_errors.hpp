@@ -9,8 +9,8 @@
 namespace fovx {
 
 struct CalibrationErrors {
-  double translation_m = 0.0;  ///< ε_t of one run: mean of |Δt_x|, |Δt_y|, |Δt_z|
-  double rotation_deg = 0.0;   ///< ε_Φ of one run: mean of |ΔΦ|, |ΔΘ|, |ΔΨ|, each wrapped to [0°, 180°]
+  double translation_m = 0.0;       ///< ε_t of one run: mean of |Δt_x|, |Δt_y|, |Δt_z|
+  double rotation_deg = 0.0;        ///< ε_Φ of one run: mean of |ΔΦ|, |ΔΘ|, |ΔΨ|, each wrapped to [0°, 180°]
   double translation_norm_m = 0.0;  ///< ‖Δt‖
   double rotation_angle_deg = 0.0;  ///< the angle of R_estimateᵀ·R_truth, [0°, 180°]
 };

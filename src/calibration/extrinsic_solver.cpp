@@ -87,8 +87,8 @@ Eigen::Matrix<double, 6, 1> rotation_vector_from_transform(const Mat4& T) {
 
 void require_enough_calibration_views(const std::vector<CalibrationView>& views) {
   if (static_cast<int>(views.size()) < kMinCalibrationViews) {
-    throw InvalidArgument("views", "needs at least " + std::to_string(kMinCalibrationViews) +
-                                       " views for six unknowns, got " + std::to_string(views.size()));
+    throw InvalidArgument(
+        "views", "needs at least " + std::to_string(kMinCalibrationViews) + " views for six unknowns, got " + std::to_string(views.size()));
   }
 }
 
@@ -142,8 +142,7 @@ CalibrationResult solve_extrinsics(const std::vector<CalibrationView>& views, co
   result.converged = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
                      status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
                      status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
-                     status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall ||
-                     status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
+                     status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall || status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
                      status == Eigen::LevenbergMarquardtSpace::FtolTooSmall;
   bool behind = false;
   for (const auto& v : views) view_distances(v, K, result.T_c_from_l, behind);

@@ -46,12 +46,12 @@ void require_enough_calibration_views(const std::vector<CalibrationView>& views)
 
 struct CalibrationResult {
   Mat4 T_c_from_l = Mat4::Identity();
-  double cost = 0.0;                ///< Σ r² at the solution, px²
+  double cost = 0.0;  ///< Σ r² at the solution, px²
   double rms_residual_px = 0.0;
-  Eigen::VectorXd residuals_px;     ///< 2 per view: e against ab, f against ac
+  Eigen::VectorXd residuals_px;  ///< 2 per view: e against ab, f against ac
   int iterations = 0;
-  bool converged = false;           ///< the optimiser stopped on a tolerance, not on its budget
-  bool likely_local_minimum = false;///< rms above max_rms_px: a wrong basin, a bad view or a wrong pairing
+  bool converged = false;             ///< the optimiser stopped on a tolerance, not on its budget
+  bool likely_local_minimum = false;  ///< rms above max_rms_px: a wrong basin, a bad view or a wrong pairing
 };
 
 struct CalibrationSolverOptions {

@@ -13,8 +13,7 @@ namespace fovx {
 namespace {
 
 // Mean grey level just outside side p→q of a triangle with centroid g (three samples along the side).
-double outside_grey(const cv::Mat& grey, const cv::Point2f& p, const cv::Point2f& q, const cv::Point2f& g,
-                    double probe_px) {
+double outside_grey(const cv::Mat& grey, const cv::Point2f& p, const cv::Point2f& q, const cv::Point2f& g, double probe_px) {
   const cv::Point2f along = q - p;
   cv::Point2f normal(-along.y, along.x);
   normal *= static_cast<float>(1.0 / std::max(1e-6, static_cast<double>(std::hypot(normal.x, normal.y))));
@@ -46,8 +45,7 @@ double smallest_angle_deg(const std::vector<cv::Point2f>& t) {
 }  // namespace
 
 std::optional<ImageCorners> image_target_corners(const cv::Mat& grey, const DistortionCoefficients& distortion,
-                                                 const Vec2& principal_point_px, const CornerSearch& search,
-                                                 std::string& why_not) {
+                                                 const Vec2& principal_point_px, const CornerSearch& search, std::string& why_not) {
   if (grey.empty() || grey.type() != CV_8UC1) throw InvalidArgument("grey", "must be a non-empty 8-bit grey image");
   cv::Mat dark;
   const double threshold = cv::threshold(grey, dark, 0, 255, cv::THRESH_BINARY_INV | cv::THRESH_OTSU);
@@ -65,22 +63,20 @@ std::optional<ImageCorners> image_target_corners(const cv::Mat& grey, const Dist
     std::vector<cv::Point2f> corners(polygon.begin(), polygon.end());
     const cv::Point2f g = (corners[0] + corners[1] + corners[2]) / 3.0f;
     bool bright_surround = true;
-    for (int k = 0; k < 3; ++k) {
-      bright_surround = bright_surround && outside_grey(grey, corners[k], corners[(k + 1) % 3], g,
-                                                        search.border_probe_px) > threshold;
+    for (std::size_t k = 0; k < 3; ++k) {
+      bright_surround = bright_surround && outside_grey(grey, corners[k], corners[(k + 1) % 3], g, search.border_probe_px) > threshold;
     }
     if (!bright_surround) continue;
     best = corners;
     best_area = area;
   }
   if (!best) {
-    why_not = "no dark triangle with a bright border of at least " + std::to_string(static_cast<int>(search.min_area_px2)) +
-              " px²";
+    why_not = "no dark triangle with a bright border of at least " + std::to_string(static_cast<int>(search.min_area_px2)) + " px²";
     return std::nullopt;
   }
   if (const double angle = smallest_angle_deg(*best); angle < search.min_corner_angle_deg) {
-    why_not = "degenerate view: the triangle's smallest angle in the image is " + std::to_string(angle) +
-              " deg (at least " + std::to_string(search.min_corner_angle_deg) + " deg): the target is seen nearly edge-on";
+    why_not = "degenerate view: the triangle's smallest angle in the image is " + std::to_string(angle) + " deg (at least " +
+              std::to_string(search.min_corner_angle_deg) + " deg): the target is seen nearly edge-on";
     return std::nullopt;
   }
   const int w = search.subpixel_window_px;

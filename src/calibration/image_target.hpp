@@ -19,11 +19,11 @@ struct ImageCorners {
 };
 
 struct CornerSearch {
-  double min_area_px2 = 800.0;       ///< smaller dark triangles are not the target
-  double min_fill = 0.9;             ///< contour area / triangle area
-  double border_probe_px = 3.0;      ///< the white border is sampled this far outside each side
-  int subpixel_window_px = 3;        ///< cv::cornerSubPix half window (larger ones reach the border's outer edges)
-  double min_corner_angle_deg = 15.0;///< a sharper triangle is the target seen nearly edge-on: a degenerate view
+  double min_area_px2 = 800.0;         ///< smaller dark triangles are not the target
+  double min_fill = 0.9;               ///< contour area / triangle area
+  double border_probe_px = 3.0;        ///< the white border is sampled this far outside each side
+  int subpixel_window_px = 3;          ///< cv::cornerSubPix half window (larger ones reach the border's outer edges)
+  double min_corner_angle_deg = 15.0;  ///< a sharper triangle is the target seen nearly edge-on: a degenerate view
 };
 
 /// The corners of the largest dark triangle with a bright surround in a CV_8UC1 image, refined to
@@ -33,7 +33,6 @@ struct CornerSearch {
 /// ALG-leg-pairing decides from the data.
 /// spec: ALG-target-image-corners
 std::optional<ImageCorners> image_target_corners(const cv::Mat& grey, const DistortionCoefficients& distortion,
-                                                 const Vec2& principal_point_px, const CornerSearch& search,
-                                                 std::string& why_not);
+                                                 const Vec2& principal_point_px, const CornerSearch& search, std::string& why_not);
 
 }  // namespace fovx

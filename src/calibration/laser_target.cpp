@@ -103,14 +103,14 @@ void require_beam_angles(const TargetScan& scan) {
   if (scan.ranges_m.empty()) return;
   const double last_rad = scan.first_beam_angle_rad + static_cast<double>(scan.ranges_m.size() - 1) * scan.angular_step_rad;
   if (!(std::abs(last_rad) <= std::numbers::pi)) {
-    throw InvalidArgument("scan.angular_step_rad", "puts the last beam's angle first_beam_angle_rad + (n − 1)·angular_step_rad outside [−π, π]");
+    throw InvalidArgument("scan.angular_step_rad",
+                          "puts the last beam's angle first_beam_angle_rad + (n − 1)·angular_step_rad outside [−π, π]");
   }
 }
 
 }  // namespace
 
-std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan, const TargetSearch& search,
-                                                         std::string& why_not) {
+std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan, const TargetSearch& search, std::string& why_not) {
   if (scan.ranges_m.size() != scan.intensities.size()) throw InvalidArgument("scan", "needs one intensity per range");
   // A range may be any REP-117 reading (a non-finite one is skipped); an intensity is always measured.
   for (const double intensity : scan.intensities) {
@@ -135,8 +135,8 @@ std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan,
       if (static_cast<double>(beams_between - static_cast<int>(on.size())) > search.max_outlier_fraction * beams_between) {
         continue;
       }
-      const double strength = std::min(scan.intensities[static_cast<std::size_t>(peaks[i])],
-                                       scan.intensities[static_cast<std::size_t>(peaks[j])]);
+      const double strength =
+          std::min(scan.intensities[static_cast<std::size_t>(peaks[i])], scan.intensities[static_cast<std::size_t>(peaks[j])]);
       if (strength > best_strength) {
         best_strength = strength;
         best = std::pair{peaks[i], peaks[j]};
@@ -163,8 +163,8 @@ std::optional<LaserTargetFeatures> laser_target_features(const TargetScan& scan,
   }
   f.incidence_deg = std::asin(std::min(1.0, std::abs(f.line.m0.normalized().dot(f.line.n)))) * 180.0 / std::numbers::pi;
   if (f.incidence_deg > search.max_incidence_deg) {
-    why_not = "degenerate view: the beams meet the target at " + std::to_string(f.incidence_deg) +
-              " deg incidence (at most " + std::to_string(search.max_incidence_deg) + " deg)";
+    why_not = "degenerate view: the beams meet the target at " + std::to_string(f.incidence_deg) + " deg incidence (at most " +
+              std::to_string(search.max_incidence_deg) + " deg)";
     return std::nullopt;
   }
   f.d0 = flank(scan, f.r0, -1, search.max_range_step_m);

@@ -61,8 +61,8 @@ PairedViewOutcome outcome_at(const CalibrationView& view, const Mat3& K, const M
     why << "the scan's image line does not cross the triangle at the current mounting";
   } else if (!pairing_is_unambiguous(*out.pairing, o)) {
     why << "the legs cannot be told apart: a corner " << out.pairing->apex_margin_px
-        << " px from the scan's image line, the legs' crossings " << out.pairing->leg_margin_px << " px apart (at least "
-        << o.min_margin_px << " px needed)";
+        << " px from the scan's image line, the legs' crossings " << out.pairing->leg_margin_px << " px apart (at least " << o.min_margin_px
+        << " px needed)";
   } else if (out.pairing->crossing_angle_deg < o.min_crossing_angle_deg) {
     why << "degenerate view: the scan meets a leg at " << out.pairing->crossing_angle_deg << " deg in the image (at least "
         << o.min_crossing_angle_deg << " deg needed)";
@@ -105,10 +105,9 @@ std::optional<LegPairing> paired_legs(const CalibrationView& view, const Mat3& K
   const int apex = corner_alone_on_its_side(side);
   if (apex < 0) return std::nullopt;
   const int first = apex == 0 ? 1 : 0, second = 3 - apex - first;
-  const double along_first = crossing_parameter(*e, *f, corners[static_cast<std::size_t>(apex)],
-                                                corners[static_cast<std::size_t>(first)]);
-  const double along_second = crossing_parameter(*e, *f, corners[static_cast<std::size_t>(apex)],
-                                                 corners[static_cast<std::size_t>(second)]);
+  const double along_first = crossing_parameter(*e, *f, corners[static_cast<std::size_t>(apex)], corners[static_cast<std::size_t>(first)]);
+  const double along_second =
+      crossing_parameter(*e, *f, corners[static_cast<std::size_t>(apex)], corners[static_cast<std::size_t>(second)]);
   // E at parameter 0 and F at 1 of the line e→f: the assignment whose crossings lie nearer to them.
   const double e_to_first = std::abs(along_first) + std::abs(along_second - 1.0);
   const double e_to_second = std::abs(along_second) + std::abs(along_first - 1.0);
@@ -119,8 +118,7 @@ std::optional<LegPairing> paired_legs(const CalibrationView& view, const Mat3& K
   p.apex_margin_px = std::min({std::abs(side[0]), std::abs(side[1]), std::abs(side[2])});
   p.leg_margin_px = 0.5 * std::abs(e_to_first - e_to_second) * scan.norm();
   p.rms_px = calibration_residuals({p.view}, K, T_c_from_l).norm() / std::sqrt(2.0);
-  p.crossing_angle_deg = std::min(line_angle_deg(scan, p.view.b_px - p.view.a_px),
-                                  line_angle_deg(scan, p.view.c_px - p.view.a_px));
+  p.crossing_angle_deg = std::min(line_angle_deg(scan, p.view.b_px - p.view.a_px), line_angle_deg(scan, p.view.c_px - p.view.a_px));
   return p;
 }
 

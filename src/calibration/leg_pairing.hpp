@@ -32,9 +32,9 @@ struct LegPairing {
 std::optional<LegPairing> paired_legs(const CalibrationView& view, const Mat3& K, const Mat4& T_c_from_l);
 
 struct LegPairingOptions {
-  double min_margin_px = 8.0;         ///< both margins of a pairing must reach this
+  double min_margin_px = 8.0;            ///< both margins of a pairing must reach this
   double min_crossing_angle_deg = 20.0;  ///< a scan meeting a leg more obliquely blurs E or F along it
-  int max_rounds = 4;                 ///< of pairing and solving
+  int max_rounds = 4;                    ///< of pairing and solving
   CalibrationSolverOptions solver;
 };
 
@@ -45,15 +45,15 @@ bool pairing_is_unambiguous(const LegPairing& pairing, const LegPairingOptions& 
 struct PairedViewOutcome {
   std::optional<LegPairing> pairing;  ///< at the final mounting; empty when E or F lies behind the camera
   bool used = false;
-  std::string why_not;                ///< empty when used
+  std::string why_not;  ///< empty when used
 };
 
 struct PairedCalibration {
-  std::vector<PairedViewOutcome> views;      ///< one per given view, in order
-  std::optional<CalibrationResult> result;   ///< empty when fewer than 6 views could be paired
+  std::vector<PairedViewOutcome> views;     ///< one per given view, in order
+  std::optional<CalibrationResult> result;  ///< empty when fewer than 6 views could be paired
   std::string why_not;
   int rounds = 0;
-  bool pairing_stable = false;               ///< the last solution paired every view as the one before
+  bool pairing_stable = false;  ///< the last solution paired every view as the one before
 };
 
 /// Pairs every view at `initial`, solves with the unambiguous, well-crossed ones, pairs again at the

@@ -14,9 +14,7 @@ double cross2(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x
 
 }  // namespace
 
-double point_line_distance_px(const Vec2& a, const Vec2& b, const Vec2& e) {
-  return std::abs(signed_point_line_distance_px(a, b, e));
-}
+double point_line_distance_px(const Vec2& a, const Vec2& b, const Vec2& e) { return std::abs(signed_point_line_distance_px(a, b, e)); }
 
 double signed_point_line_distance_px(const Vec2& a, const Vec2& b, const Vec2& e) {
   require_finite(a, "a");

@@ -18,16 +18,15 @@ Eigen::MatrixXd least_squares_covariance(const Eigen::MatrixXd& J, const Eigen::
   if (m <= n) throw InvalidArgument("J", "needs more rows (residuals) than columns (parameters) to estimate s²");
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
   if (qr.rank() < n) {
-    throw InvalidArgument("J", "has rank " + std::to_string(qr.rank()) + " < " + std::to_string(n) +
-                                   ": the residuals do not determine every parameter");
+    throw InvalidArgument(
+        "J", "has rank " + std::to_string(qr.rank()) + " < " + std::to_string(n) + ": the residuals do not determine every parameter");
   }
   const double s2 = residuals.squaredNorm() / static_cast<double>(m - n);
   const Eigen::MatrixXd normal = J.transpose() * J;
   return s2 * normal.ldlt().solve(Eigen::MatrixXd::Identity(n, n));
 }
 
-CalibrationUncertainty calibration_uncertainty(const std::vector<CalibrationView>& views, const Mat3& K,
-                                               const Mat4& T_c_from_l) {
+CalibrationUncertainty calibration_uncertainty(const std::vector<CalibrationView>& views, const Mat3& K, const Mat4& T_c_from_l) {
   require_enough_calibration_views(views);
   const Eigen::Matrix<double, 6, 1> x = rotation_vector_from_transform(T_c_from_l);
   const Eigen::VectorXd r = calibration_residuals(views, K, T_c_from_l);
@@ -37,7 +36,8 @@ CalibrationUncertainty calibration_uncertainty(const std::vector<CalibrationView
     Eigen::Matrix<double, 6, 1> step = Eigen::Matrix<double, 6, 1>::Zero();
     step(k) = kStep;
     J.col(k) = (calibration_residuals(views, K, transform_from_rotation_vector(x + step)) -
-                calibration_residuals(views, K, transform_from_rotation_vector(x - step))) / (2 * kStep);
+                calibration_residuals(views, K, transform_from_rotation_vector(x - step))) /
+               (2 * kStep);
   }
   require_finite_result(J, "J", "K, T_c_from_l and the views' corners a, b, c and points E, F");
   CalibrationUncertainty u;

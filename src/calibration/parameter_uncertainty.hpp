@@ -25,7 +25,6 @@ struct CalibrationUncertainty {
 /// least_squares_covariance of calibration_residuals at T_c_from_l, J by central differences in x
 /// (step 1e-6 rad and m). At least 6 views, as the solver (InvalidArgument naming views).
 /// spec: ALG-calibration-uncertainty
-CalibrationUncertainty calibration_uncertainty(const std::vector<CalibrationView>& views, const Mat3& K,
-                                               const Mat4& T_c_from_l);
+CalibrationUncertainty calibration_uncertainty(const std::vector<CalibrationView>& views, const Mat3& K, const Mat4& T_c_from_l);
 
 }  // namespace fovx

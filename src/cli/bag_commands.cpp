@@ -17,8 +17,8 @@ void print_topics(const std::string& bag, std::ostream& out) {
 }
 
 void print_import(const rosbag_io::ImportSummary& s, const ImportBagRequest& request, std::ostream& out) {
-  out << "fovx import-bag: " << s.scans << " scans, " << s.frames << " camera frames, " << s.navigation
-      << " navigation solutions into " << request.output_dir << " (dataset time = ROS time - " << s.epoch_s << " s)\n";
+  out << "fovx import-bag: " << s.scans << " scans, " << s.frames << " camera frames, " << s.navigation << " navigation solutions into "
+      << request.output_dir << " (dataset time = ROS time - " << s.epoch_s << " s)\n";
   out << "  manifest: "
       << (s.manifest_from_bag ? "from the bag's " + request.options.topics.dataset + " (written by fovx export-bag)"
                               : "from CameraInfo and LaserScan; the mounting is unknown (identity): calibrate it")
@@ -41,8 +41,7 @@ int run_import_bag(const ImportBagRequest& request, std::ostream& out, std::ostr
     return 0;
   }
   ProgressReport progress(err, "fovx import-bag", request.quiet);
-  const rosbag_io::ImportSummary summary = rosbag_io::import_bag(request.bag, request.output_dir, request.options,
-                                                                 std::ref(progress));
+  const rosbag_io::ImportSummary summary = rosbag_io::import_bag(request.bag, request.output_dir, request.options, std::ref(progress));
   print_import(summary, request, out);
   return run_dataset_check(request.output_dir, out, err);
 }
@@ -51,9 +50,8 @@ int run_export_bag(const ExportBagRequest& request, std::ostream& out, std::ostr
   const dataset::Dataset data = consumed_dataset(request.dataset_dir, "fovx export-bag", DamagedRows::refuse, err);
   ProgressReport progress(err, "fovx export-bag", request.quiet);
   const rosbag_io::ExportSummary s = rosbag_io::export_bag(data, request.output_bag, request.options, std::ref(progress));
-  out << "fovx export-bag: wrote " << request.output_bag << ": " << s.scans << " scans, " << s.frames
-      << " camera frames, " << s.navigation << " navigation solutions (ROS time = dataset time + "
-      << request.options.epoch_s << " s)\n";
+  out << "fovx export-bag: wrote " << request.output_bag << ": " << s.scans << " scans, " << s.frames << " camera frames, " << s.navigation
+      << " navigation solutions (ROS time = dataset time + " << request.options.epoch_s << " s)\n";
   return 0;
 }
 

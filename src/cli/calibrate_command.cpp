@@ -10,7 +10,6 @@
 #include "calibration/calibration_errors.hpp"
 #include "cli/calibration_formats.hpp"
 #include "cli/output_files.hpp"
-#include "calibration/dataset_calibration.hpp"
 #include "core/atomic_file.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/result_directory.hpp"
@@ -18,6 +17,7 @@
 #include "dataset/dataset_writer.hpp"
 #include "dataset/frame_image.hpp"
 #include "geometry/rigid_transform.hpp"
+#include "pipeline/dataset_calibration.hpp"
 #include "sensors/camera_model.hpp"
 #include "sensors/distortion.hpp"
 
@@ -72,8 +72,10 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
   std::vector<cv::Mat> images;
   for (const auto& frame : data.frames) images.push_back(dataset::read_frame_image(frame.image, data.manifest.camera));
   DatasetCalibrationOptions options;
-  if (request.ef_rule == "beam-on-line") options.laser.ef_rule = EfRule::beam_on_line;
-  else if (request.ef_rule != "projection") throw InvalidArgument("ef", "must be projection or beam-on-line, not '" + request.ef_rule + "'");
+  if (request.ef_rule == "beam-on-line")
+    options.laser.ef_rule = EfRule::beam_on_line;
+  else if (request.ef_rule != "projection")
+    throw InvalidArgument("ef", "must be projection or beam-on-line, not '" + request.ef_rule + "'");
   const DatasetCalibration calibration = calibrate_dataset(data, images, options);
   int used = 0, relabelled = 0;
   for (const auto& pair : calibration.pairs) {
@@ -90,16 +92,16 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
   }
   out << used << " of " << calibration.pairs.size() << " pairs used; " << relabelled
       << " relabelled against the upright guess; legs paired and solved in " << calibration.rounds
-      << (calibration.rounds == 1 ? " round" : " rounds")
-      << (calibration.pairing_stable ? "" : " — WARNING: the pairing did not settle") << "\n";
+      << (calibration.rounds == 1 ? " round" : " rounds") << (calibration.pairing_stable ? "" : " — WARNING: the pairing did not settle")
+      << "\n";
   if (!calibration.result) {
     err << "fovx calibrate: " << calibration.why_not << "\n";
     return 1;
   }
   const CalibrationResult& r = *calibration.result;
-  out << std::fixed << std::setprecision(4) << "T_c_from_l: translation (" << r.T_c_from_l(0, 3) << ", "
-      << r.T_c_from_l(1, 3) << ", " << r.T_c_from_l(2, 3) << ") m; residual RMS " << r.rms_residual_px << " px after "
-      << r.iterations << " iterations" << (r.likely_local_minimum ? " — WARNING: likely a local minimum" : "") << "\n";
+  out << std::fixed << std::setprecision(4) << "T_c_from_l: translation (" << r.T_c_from_l(0, 3) << ", " << r.T_c_from_l(1, 3) << ", "
+      << r.T_c_from_l(2, 3) << ") m; residual RMS " << r.rms_residual_px << " px after " << r.iterations << " iterations"
+      << (r.likely_local_minimum ? " — WARNING: likely a local minimum" : "") << "\n";
   nlohmann::ordered_json result{{"T_c_from_l", dataset::transform_json(r.T_c_from_l)},
                                 {"views", used},
                                 {"cost_px2", r.cost},
@@ -116,8 +118,7 @@ int run_calibrate(const CalibrateRequest& request, std::ostream& out, std::ostre
     const CalibrationErrors nominal = calibration_errors(data.manifest.T_c_from_l, truth);
     out << "against the truth: " << found.translation_norm_m << " m and " << found.rotation_angle_deg
         << " deg off (the nominal mounting: " << nominal.translation_norm_m << " m and " << nominal.rotation_angle_deg
-        << " deg); as §3.1.5 measures it: eps_t " << found.translation_m << " m, eps_phi " << found.rotation_deg
-        << " deg\n";
+        << " deg); as §3.1.5 measures it: eps_t " << found.translation_m << " m, eps_phi " << found.rotation_deg << " deg\n";
     result["error_against_truth"] = {{"translation_m", found.translation_norm_m},
                                      {"rotation_deg", found.rotation_angle_deg},
                                      {"eps_t_m", found.translation_m},

@@ -19,9 +19,7 @@ constexpr const char* kRosCameraFrame = "camera_optical_frame";
 constexpr const char* kRosLaserFrame = "laser";
 
 // T_c_from_rl (spec/conventions.md, "ROS frames"): the laser frame's pose in the optical frame.
-Mat4 ros_mounting(const Mat4& T_c_from_l) {
-  return T_c_from_l * homogeneous_transform(rotation_l_from_ros_laser(), Vec3::Zero());
-}
+Mat4 ros_mounting(const Mat4& T_c_from_l) { return T_c_from_l * homogeneous_transform(rotation_l_from_ros_laser(), Vec3::Zero()); }
 
 std::string joined(const std::vector<double>& values) {
   std::ostringstream out;
@@ -47,11 +45,11 @@ nlohmann::ordered_json ros_json(const Mat4& T_c_from_l) {
   const std::string xyz = joined({T(0, 3), T(1, 3), T(2, 3)});
   return {{"parent_frame", kRosCameraFrame},
           {"child_frame", kRosLaserFrame},
-          {"static_transform_publisher", "rosrun tf2_ros static_transform_publisher " + joined(tq) + " " +
-                                             kRosCameraFrame + " " + kRosLaserFrame},
-          {"urdf_joint", "<joint name=\"" + std::string(kRosCameraFrame) + "_to_" + kRosLaserFrame +
-                             "\" type=\"fixed\"><parent link=\"" + kRosCameraFrame + "\"/><child link=\"" +
-                             kRosLaserFrame + "\"/><origin xyz=\"" + xyz + "\" rpy=\"" + joined(rpy) + "\"/></joint>"}};
+          {"static_transform_publisher",
+           "rosrun tf2_ros static_transform_publisher " + joined(tq) + " " + kRosCameraFrame + " " + kRosLaserFrame},
+          {"urdf_joint", "<joint name=\"" + std::string(kRosCameraFrame) + "_to_" + kRosLaserFrame + "\" type=\"fixed\"><parent link=\"" +
+                             kRosCameraFrame + "\"/><child link=\"" + kRosLaserFrame + "\"/><origin xyz=\"" + xyz + "\" rpy=\"" +
+                             joined(rpy) + "\"/></joint>"}};
 }
 
 }  // namespace

@@ -22,15 +22,15 @@ void accept_dataset_report(const std::string& dataset_dir, const std::string& co
   for (const auto& problem : report.problems) err << problem << "\n";
   const std::string count = counted(report.problems.size(), "problem");
   if (rows == DamagedRows::refuse) {
-    throw FileError(dataset_dir, 0, "",
-                    "the dataset check found " + count + " (above); repair the dataset, or give --skip-bad-rows to use the rows that could be read");
+    throw FileError(
+        dataset_dir, 0, "",
+        "the dataset check found " + count + " (above); repair the dataset, or give --skip-bad-rows to use the rows that could be read");
   }
-  err << command << ": " << dataset_dir << ": " << count << "; skipped "
-      << counted(static_cast<std::size_t>(report.skipped_rows), "row") << ", using the rest (--skip-bad-rows)\n";
+  err << command << ": " << dataset_dir << ": " << count << "; skipped " << counted(static_cast<std::size_t>(report.skipped_rows), "row")
+      << ", using the rest (--skip-bad-rows)\n";
 }
 
-dataset::Dataset consumed_dataset(const std::string& dataset_dir, const std::string& command, DamagedRows rows,
-                                  std::ostream& err) {
+dataset::Dataset consumed_dataset(const std::string& dataset_dir, const std::string& command, DamagedRows rows, std::ostream& err) {
   require_dataset_directory(dataset_dir);
   dataset::DatasetReport report;
   dataset::Dataset data = dataset::read_dataset(dataset_dir, report);

@@ -24,7 +24,6 @@ void accept_dataset_report(const std::string& dataset_dir, const std::string& co
 /// With problems, rows = refuse throws a FileError naming the directory, the count and the option
 /// that goes on (--skip-bad-rows); rows = skip says on err how many rows were skipped and returns
 /// what could be read.
-dataset::Dataset consumed_dataset(const std::string& dataset_dir, const std::string& command, DamagedRows rows,
-                                  std::ostream& err);
+dataset::Dataset consumed_dataset(const std::string& dataset_dir, const std::string& command, DamagedRows rows, std::ostream& err);
 
 }  // namespace fovx::cli

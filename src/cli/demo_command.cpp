@@ -70,13 +70,19 @@ int map_fused(const DemoRequest& request, const std::string& dataset, std::ostre
 int run_demo(const DemoRequest& request, std::ostream& out, std::ostream& err) {
   out << "fovx demo: the meadow overflight of §3.2.5/§4.6.2, simulated (docs/simulator.md), mapped laser-only with the\n"
       << "remedy C(4) of §3.2.4 and with plain insertion (docs/mapping.md), fused with the camera (§4.5) with C(4)\n"
-      << "and with A(3), one snapshot of the cooperative fusion (docs/fusion.md), and the validation of §4.6.2 with the fused map (docs/validation.md); then the same\n"
+      << "and with A(3), one snapshot of the cooperative fusion (docs/fusion.md), and the validation of §4.6.2 with the fused map "
+         "(docs/validation.md); then the same\n"
       << "validation on a second scenario, a facade with an overhang, a tree trunk and a wire fence\n\n";
   ResultInPlace result(request.out_dir, "fovx demo");
   // The report speaks for the whole directory: the last run's goes before anything it describes changes.
   if (result.made_before(kReportFile)) std::filesystem::remove(request.out_dir / kReportFile);
-  DemoOutputs o{request.out_dir, request.out_dir / "meadow", request.out_dir / "fuse", request.out_dir / "validation",
-                request.scans ? *request.scans * 3 / 8 : 240, request.out_dir / "facade", request.out_dir / "facade_validation"};
+  DemoOutputs o{request.out_dir,
+                request.out_dir / "meadow",
+                request.out_dir / "fuse",
+                request.out_dir / "validation",
+                request.scans ? *request.scans * 3 / 8 : 240,
+                request.out_dir / "facade",
+                request.out_dir / "facade_validation"};
   const std::string dataset = o.dataset.string();
   if (const int status = simulate_scenario(request, "meadow", dataset, 240, out, err); status != 0) return status;
   if (const int status = map_laser_only(request, dataset, out, err); status != 0) return status;

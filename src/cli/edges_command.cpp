@@ -9,6 +9,7 @@
 
 #include "cli/output_files.hpp"
 #include "core/file_error.hpp"
+#include "core/index.hpp"
 #include "edges/preprocessing.hpp"
 
 namespace fovx::cli {
@@ -35,8 +36,9 @@ cv::Mat histogram_picture(const Histogram& h, const ConcavityThresholds& t) {
     return cv::Point(static_cast<int>(20 + (width - 40) * (g + 0.5) / bins),
                      static_cast<int>(height - 30 - (height - 60) * count / (top > 0 ? top : 1)));
   };
-  for (int g = 0; g < bins; ++g) cv::line(image, point(g, 0), point(g, h[g]), cv::Scalar(150, 150, 150));
-  for (int g = 0; g + 1 < bins; ++g) cv::line(image, point(g, hull[g]), point(g + 1, hull[g + 1]), cv::Scalar(200, 0, 0), 2);
+  for (int g = 0; g < bins; ++g) cv::line(image, point(g, 0), point(g, h[to_index(g)]), cv::Scalar(150, 150, 150));
+  for (int g = 0; g + 1 < bins; ++g)
+    cv::line(image, point(g, hull[to_index(g)]), point(g + 1, hull[to_index(g + 1)]), cv::Scalar(200, 0, 0), 2);
   for (auto [value, colour] : {std::pair{t.low, cv::Scalar(0, 160, 0)}, std::pair{t.high, cv::Scalar(0, 0, 220)}}) {
     const int g = std::min(bins - 1, static_cast<int>(value));
     cv::line(image, point(g, 0), point(g, top), colour, 1);
@@ -59,7 +61,7 @@ void write_stages(const PreprocessingResult& r, const fs::path& dir) {
 }
 
 // An image too large for this machine's memory is an error naming it, not OpenCV's or the C++ library's
-// message about an allocation (issue 38: a 30000 x 30000 PNG).
+// message about an allocation (a 30000 x 30000 PNG, say).
 bool is_out_of_memory(const cv::Exception& e) { return e.code == cv::Error::StsNoMem; }
 
 FileError too_large(const std::string& path, const cv::Mat& image) {
@@ -74,8 +76,9 @@ constexpr double kMaxEdgesPixels = 268435456.0;
 
 void require_processable_size(const std::string& path, const cv::Mat& image) {
   if (static_cast<double>(image.total()) <= kMaxEdgesPixels) return;
-  throw FileError(path, 0, "", "has " + std::to_string(image.total()) + " px (" + std::to_string(image.cols) + " x " +
-                                   std::to_string(image.rows) + "); fovx edges takes at most 268435456 (16384 x 16384)");
+  throw FileError(path, 0, "",
+                  "has " + std::to_string(image.total()) + " px (" + std::to_string(image.cols) + " x " + std::to_string(image.rows) +
+                      "); fovx edges takes at most 268435456 (16384 x 16384)");
 }
 
 cv::Mat read_image(const std::string& path) {
@@ -119,8 +122,8 @@ int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err)
   if (request.grey_level_histogram) parameters.histogram = ThresholdHistogram::grey_level;
   if (request.mean_of_four) parameters.pyramid = PyramidDownsampling::mean_of_four;
   PreprocessingResult r = preprocessed(eight_bit, parameters, request.image_path);
-  std::string chosen = std::string(request.grey_level_histogram ? "grey-level" : "gradient-magnitude") +
-                       " histogram, " + fovx::source_name(r.thresholds.source);
+  std::string chosen = std::string(request.grey_level_histogram ? "grey-level" : "gradient-magnitude") + " histogram, " +
+                       fovx::source_name(r.thresholds.source);
   if (request.low) {
     r.thresholds = ConcavityThresholds{*request.low, *request.high, 0.0, ConcavityThresholds::Source::deepest_concavity};
     r.canny.edges = hysteresis(r.canny.thinned, HysteresisThresholds{*request.low, *request.high});
@@ -130,10 +133,9 @@ int run_edges(const EdgesRequest& request, std::ostream& out, std::ostream& err)
   write_image(request.output_path, r.canny.edges);
   if (!request.stages_dir.empty()) write_stages(r, request.stages_dir);
   out << std::setprecision(6) << "T_l = " << r.thresholds.low << ", T_h = " << r.thresholds.high
-      << ", E(T_h) = " << r.thresholds.balance_at_high << " (" << chosen << "); " << cv::countNonZero(r.canny.edges)
-      << " edge pixels in " << r.canny.edges.cols << "x" << r.canny.edges.rows << "; "
-      << (r.usability.usable ? "usable" : "UNUSABLE") << " (" << 100.0 * r.usability.saturated_fraction
-      << " % saturated); wrote " << request.output_path
+      << ", E(T_h) = " << r.thresholds.balance_at_high << " (" << chosen << "); " << cv::countNonZero(r.canny.edges) << " edge pixels in "
+      << r.canny.edges.cols << "x" << r.canny.edges.rows << "; " << (r.usability.usable ? "usable" : "UNUSABLE") << " ("
+      << 100.0 * r.usability.saturated_fraction << " % saturated); wrote " << request.output_path
       << (request.stages_dir.empty() ? "" : " and the stages in " + request.stages_dir) << "\n";
   return r.usability.usable ? 0 : 1;
 }

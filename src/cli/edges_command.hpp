@@ -10,8 +10,8 @@ namespace fovx::cli {
 struct EdgesRequest {
   std::string image_path;
   std::string output_path;
-  std::string stages_dir;          ///< empty: no stage pictures
-  std::optional<double> low;       ///< both or neither: manual thresholds
+  std::string stages_dir;     ///< empty: no stage pictures
+  std::optional<double> low;  ///< both or neither: manual thresholds
   std::optional<double> high;
   bool grey_level_histogram = false;
   bool mean_of_four = false;  ///< stage 2 as the 2×2 mean the print describes (ERR-4.2)

@@ -6,7 +6,6 @@
 #include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
 #include <ostream>
 #include <sstream>
 
@@ -14,16 +13,13 @@
 #include "cli/output_files.hpp"
 #include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
+#include "core/index.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "core/result_directory.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "dataset/dataset_writer.hpp"
-#include "dataset/frame_image.hpp"
-#include "dataset/true_range_image.hpp"
-#include "fusion/dataset_fusion.hpp"
-#include "fusion/range_comparison.hpp"
-#include "map/dataset_rays.hpp"
+#include "pipeline/frame_fusion.hpp"
 #include "sensors/inverse_sensor_model.hpp"
 
 namespace fovx::cli {
@@ -33,57 +29,6 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 constexpr double kPictureMaxErrorM = 2.0;
-constexpr int kLaserReachRadiusPx = 2;  // one edge-image pixel about each projected laser point
-
-struct Fusion {
-  const dataset::Dataset& data;
-  RayCounts readings;
-  DatasetFusionInputs inputs;
-  PixelGrid grid;
-};
-
-struct FrameResult {
-  int frame = 0;
-  double t_c_s = 0.0;
-  std::string status;
-  cv::Mat grey;
-  Snapshot snapshot;
-  Transform<frame::o, frame::c> T_o_from_c;
-  cv::Mat range_m;
-  cv::Mat true_range_m;
-  std::optional<RangeComparison> truth;
-};
-
-cv::Mat laser_reach(const ProjectedBuffer& projected, int width_px, int height_px) {
-  cv::Mat reach(height_px, width_px, CV_8UC1, cv::Scalar(0));
-  for (const ProjectedBeam& beam : projected.buffer) {
-    const Vec2 q = full_resolution_pixel(beam.q_px, 1);
-    cv::circle(reach, cv::Point(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))),
-               kLaserReachRadiusPx, cv::Scalar(255), cv::FILLED);
-  }
-  return reach;
-}
-
-FrameResult fused_frame(const Fusion& f, const dataset::CameraFrame& frame) {
-  FrameResult r;
-  r.frame = frame.index;
-  r.t_c_s = frame.t_exposure_s;
-  r.grey = dataset::read_frame_image(frame.image, f.data.manifest.camera);
-  const ExposureSnapshot e = exposure_snapshot(f.inputs, frame, r.grey);
-  r.status = exposure_status_name(e.status);
-  if (e.status == ExposureStatus::unusable_image || e.status == ExposureStatus::no_navigation) return r;
-  r.snapshot = e.snapshot;
-  r.T_o_from_c = e.T_o_from_c;
-  const Camera& camera = f.data.manifest.camera;
-  r.range_m = polygon_range_image(snapshot_polygons(r.snapshot.approximation).polygons, f.grid, camera.width_px, camera.height_px,
-                                  f.inputs.snapshot.polygon.max_range_m);
-  if (f.data.truth) {
-    r.true_range_m = dataset::read_true_range_image(f.data.directory / dataset::true_range_image_path(frame.index),
-                                                    camera.width_px, camera.height_px);
-    r.truth = compare_ranges(r.range_m, r.true_range_m, laser_reach(r.snapshot.projected, camera.width_px, camera.height_px));
-  }
-  return r;
-}
 
 json vec_json(const Vec3& v) { return json{v.x(), v.y(), v.z()}; }
 json vec_json(const Vec2& v) { return json{v.x(), v.y()}; }
@@ -124,7 +69,7 @@ json truth_json(const RangeComparison& c) {
               {"within_0_5_m", finite_or_null(c.errors.share_within(0.5))}};
 }
 
-json counts_json(const FrameResult& r) {
+json counts_json(const FusedFrame& r) {
   const Snapshot& s = r.snapshot;
   const SurfaceApproximation& a = s.approximation;
   const Segmentation& g = s.segmentation;
@@ -150,9 +95,9 @@ json counts_json(const FrameResult& r) {
               {"corners_far", a.corners_far}};
 }
 
-json frame_summary_json(const FrameResult& r) {
-  json j{{"frame", r.frame}, {"t_c_s", r.t_c_s}, {"status", r.status}};
-  if (r.status != "made") return j;
+json frame_summary_json(const FusedFrame& r) {
+  json j{{"frame", r.frame}, {"t_c_s", r.t_c_s}, {"status", exposure_status_name(r.status)}};
+  if (r.status != ExposureStatus::made) return j;
   j["axis"] = r.snapshot.segmentation.axis.axis == SearchAxis::columns ? "columns" : "rows";
   j["beta_rad"] = r.snapshot.segmentation.axis.beta_rad;
   j["counts"] = counts_json(r);
@@ -160,7 +105,7 @@ json frame_summary_json(const FrameResult& r) {
   return j;
 }
 
-json planes_json(const FrameResult& r) {
+json planes_json(const FusedFrame& r) {
   json planes = json::array();
   for (const SnapshotPlane& p : r.snapshot.approximation.planes) {
     const Vec3 normal_o = r.T_o_from_c.rotation() * p.plane.normal;
@@ -177,13 +122,12 @@ json planes_json(const FrameResult& r) {
   return planes;
 }
 
-json segments_json(const FrameResult& r) {
+json segments_json(const FusedFrame& r) {
   json segments = json::array();
   for (const SnapshotSegment& s : r.snapshot.approximation.segments) {
     json corners_px = json::array();
     for (const Vec2& c : s.corners_px) corners_px.push_back(vec_json(c));
-    json j{{"corners_px", corners_px}, {"points", s.points.size()}, {"condition", condition_name(s.condition)},
-           {"plane", s.plane}};
+    json j{{"corners_px", corners_px}, {"points", s.points.size()}, {"condition", condition_name(s.condition)}, {"plane", s.plane}};
     if (s.plane >= 0) {
       json polygon = json::array();
       for (const PolygonCorner& c : s.polygon.corners) {
@@ -198,24 +142,22 @@ json segments_json(const FrameResult& r) {
   return segments;
 }
 
-json frame_record_json(const FrameResult& r) {
+json frame_record_json(const FusedFrame& r) {
   json record = frame_summary_json(r);
-  if (r.status == "made") {
+  if (r.status == ExposureStatus::made) {
     record["segments"] = segments_json(r);
     record["planes"] = planes_json(r);
   }
   return record;
 }
 
-std::string frame_stem(int frame) {
-  return "frame_" + fs::path(dataset::frame_image_name(frame)).stem().string();
-}
+std::string frame_stem(int frame) { return "frame_" + fs::path(dataset::frame_image_name(frame)).stem().string(); }
 
-void write_frame_details(const FrameResult& r, const fs::path& dir, double max_range_m, std::ostream& out) {
+void write_frame_details(const FusedFrame& r, const fs::path& dir, double max_range_m, std::ostream& out) {
   const std::string stem = frame_stem(r.frame);
   write_json(dir / (stem + ".json"), frame_record_json(r));
-  out << "frame " << r.frame << " (t_c = " << r.t_c_s << " s): " << r.status;
-  if (r.status != "made") {
+  out << "frame " << r.frame << " (t_c = " << r.t_c_s << " s): " << exposure_status_name(r.status);
+  if (r.status != ExposureStatus::made) {
     out << ", no pictures\n";
     return;
   }
@@ -224,13 +166,13 @@ void write_frame_details(const FrameResult& r, const fs::path& dir, double max_r
   write_png(dir / (stem + "_buffer.png"), buffer_picture(r.grey, r.snapshot));
   write_png(dir / (stem + "_range.png"), range_picture(r.range_m, max_range_m));
   if (r.truth) write_png(dir / (stem + "_range_error.png"), range_error_picture(r.range_m, r.true_range_m, kPictureMaxErrorM));
-  out << ", " << r.snapshot.approximation.planes.size() << " planes from " << r.snapshot.approximation.segments.size()
-      << " segments; " << stem << "_*.png\n";
+  out << ", " << r.snapshot.approximation.planes.size() << " planes from " << r.snapshot.approximation.segments.size() << " segments; "
+      << stem << "_*.png\n";
 }
 
 // The range picture's scale: Z_max,F when it is finite, else the laser's reach (farther polygons are drawn
 // as at that range).
-double picture_range_m(const Fusion& f) {
+double picture_range_m(const FrameFusionInputs& f) {
   const double z_max_f_m = f.inputs.snapshot.polygon.max_range_m;
   return std::isfinite(z_max_f_m) ? z_max_f_m : f.data.manifest.laser.max_range_m;
 }
@@ -245,29 +187,17 @@ int chosen_frame(const FuseRequest& request, const dataset::Dataset& data) {
   }
   int best = 0;
   for (int k = 1; k < frames; ++k) {
-    if (std::abs(data.frames[k].t_exposure_s - *request.time_s) < std::abs(data.frames[best].t_exposure_s - *request.time_s)) best = k;
+    if (std::abs(data.frames[to_index(k)].t_exposure_s - *request.time_s) <
+        std::abs(data.frames[to_index(best)].t_exposure_s - *request.time_s)) {
+      best = k;
+    }
   }
   return best;
 }
 
-struct DatasetTotals {
-  std::map<std::string, int> status;
-  RangeComparison truth;
-};
-
-void add_to(DatasetTotals& totals, const FrameResult& r) {
-  ++totals.status[r.status];
-  if (!r.truth) return;
-  totals.truth.pixels += r.truth->pixels;
-  totals.truth.covered += r.truth->covered;
-  totals.truth.covered_beyond_laser += r.truth->covered_beyond_laser;
-  totals.truth.against_sky += r.truth->against_sky;
-  totals.truth.errors.add(r.truth->errors);
-}
-
 // One row of truth_comparison.csv; frames without a comparison leave its columns empty.
-void write_truth_row(std::ostream& csv, const FrameResult& r) {
-  csv << r.frame << "," << r.t_c_s << "," << r.status;
+void write_truth_row(std::ostream& csv, const FusedFrame& r) {
+  csv << r.frame << "," << r.t_c_s << "," << exposure_status_name(r.status);
   const json t = r.truth ? truth_json(*r.truth) : json::object();
   for (const char* key : {"coverage", "beyond_laser", "against_sky", "error_median_m", "error_p90_m", "within_0_25_m", "within_0_5_m"}) {
     csv << "," << (t.contains(key) && !t[key].is_null() ? t[key].dump() : std::string());
@@ -275,16 +205,16 @@ void write_truth_row(std::ostream& csv, const FrameResult& r) {
   csv << "\n";
 }
 
-int fuse_all(const Fusion& f, const FuseRequest& request, const fs::path& dir, std::optional<int> picture_frame,
+int fuse_all(const FrameFusionInputs& f, const FuseRequest& request, const fs::path& dir, std::optional<int> picture_frame,
              std::ostream& out, std::ostream& err) {
   std::ofstream jsonl(dir / "frames.jsonl");
   std::ofstream csv(dir / "truth_comparison.csv");
   csv << "frame,t_c_s,status,coverage,beyond_laser,against_sky,error_median_m,error_p90_m,within_0_25_m,within_0_5_m\n";
-  DatasetTotals totals;
+  FrameTotals totals;
   const int frames = static_cast<int>(f.data.frames.size());
   ProgressReport progress(err, "fovx fuse", request.quiet);
   for (int k = 0; k < frames; ++k) {
-    const FrameResult r = fused_frame(f, f.data.frames[static_cast<std::size_t>(k)]);
+    const FusedFrame r = fused_frame(f, f.data.frames[static_cast<std::size_t>(k)]);
     jsonl << frame_record_json(r).dump() << "\n";
     write_truth_row(csv, r);
     add_to(totals, r);
@@ -294,10 +224,16 @@ int fuse_all(const Fusion& f, const FuseRequest& request, const fs::path& dir, s
   close_checked(jsonl, dir / "frames.jsonl");
   close_checked(csv, dir / "truth_comparison.csv");
   const RayCounts& c = f.readings;
-  const json readings{{"used", c.used},       {"no_echo", c.no_echo}, {"too_close", c.too_close},
-                      {"invalid", c.invalid}, {"before_navigation", c.before_navigation}};
-  json summary{{"dataset", f.data.manifest.name}, {"frames", frames},           {"scans_buffered", f.inputs.buffer.scans},
-               {"laser_readings", readings},    {"status", totals.status}};
+  const json readings{{"used", c.used},
+                      {"no_echo", c.no_echo},
+                      {"too_close", c.too_close},
+                      {"invalid", c.invalid},
+                      {"before_navigation", c.before_navigation}};
+  json summary{{"dataset", f.data.manifest.name},
+               {"frames", frames},
+               {"scans_buffered", f.inputs.buffer.scans},
+               {"laser_readings", readings},
+               {"status", totals.status}};
   if (f.data.truth) summary["truth"] = truth_json(totals.truth);
   write_json(dir / "summary.json", summary);
   out << "frames: " << frames;
@@ -307,14 +243,15 @@ int fuse_all(const Fusion& f, const FuseRequest& request, const fs::path& dir, s
     const json& t = summary["truth"];
     const auto shown = [](const json& x, double scale, const char* unit) {
       std::ostringstream text;
-      if (x.is_null()) text << "n/a";
-      else text << std::setprecision(3) << scale * x.get<double>() << unit;
+      if (x.is_null())
+        text << "n/a";
+      else
+        text << std::setprecision(3) << scale * x.get<double>() << unit;
       return text.str();
     };
-    out << "over all frames: coverage " << shown(t["coverage"], 100, " %") << " of the image, "
-        << shown(t["beyond_laser"], 100, " %") << " beyond the laser's reach; range error median "
-        << shown(t["error_median_m"], 1, " m") << ", 90th percentile " << shown(t["error_p90_m"], 1, " m")
-        << ", within 0.25 m " << shown(t["within_0_25_m"], 100, " %") << ", within 0.5 m "
+    out << "over all frames: coverage " << shown(t["coverage"], 100, " %") << " of the image, " << shown(t["beyond_laser"], 100, " %")
+        << " beyond the laser's reach; range error median " << shown(t["error_median_m"], 1, " m") << ", 90th percentile "
+        << shown(t["error_p90_m"], 1, " m") << ", within 0.25 m " << shown(t["within_0_25_m"], 100, " %") << ", within 0.5 m "
         << shown(t["within_0_5_m"], 100, " %") << "\n";
   }
   out << "written: frames.jsonl, truth_comparison.csv, summary.json in " << request.output_dir << "\n";
@@ -341,13 +278,12 @@ int run_fuse(const FuseRequest& request, std::ostream& out, std::ostream& err) {
   const std::vector<ScanRays> scans = dataset_scan_rays(data, readings);
   SnapshotParameters snapshot = snapshot_parameters_for(inverse_model_presets::laser_hit_p08());
   snapshot.polygon.max_range_m = request.z_max_f_m;
-  const Fusion f{data, readings,
-                 DatasetFusionInputs{data, scans, *navigation,
-                                     Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
-                                     snapshot, LaserBufferParameters{request.scans}},
-                 pixel_grid(data.manifest.camera)};
-  const std::optional<int> picture_frame =
-      request.frame || request.time_s ? std::optional<int>(chosen_frame(request, data)) : std::nullopt;
+  const FrameFusionInputs f{
+      data, readings,
+      DatasetFusionInputs{data, scans, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+                          snapshot, LaserBufferParameters{request.scans}},
+      pixel_grid(data.manifest.camera)};
+  const std::optional<int> picture_frame = request.frame || request.time_s ? std::optional<int>(chosen_frame(request, data)) : std::nullopt;
   int status = 0;
   write_result_directory(request.output_dir, fuse_kind(), [&](const fs::path& dir) {
     if (request.all) {

@@ -41,8 +41,7 @@ void mark_boundary(cv::Mat& image, const std::vector<BoundaryPixel>& pixels, Sea
 }
 
 // A vertical bar from colour(0) at the bottom to colour(1) at the top, labelled in metres.
-cv::Mat with_colour_bar(const cv::Mat& picture, const std::function<cv::Vec3b(double)>& colour, double max_m,
-                        const std::string& label) {
+cv::Mat with_colour_bar(const cv::Mat& picture, const std::function<cv::Vec3b(double)>& colour, double max_m, const std::string& label) {
   const int bar = 90;
   cv::Mat out(picture.rows, picture.cols + bar, CV_8UC3, cv::Scalar(255, 255, 255));
   picture.copyTo(out(cv::Rect(0, 0, picture.cols, picture.rows)));

@@ -1,27 +1,26 @@
 #include "cli/fused_map_command.hpp"
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "cli/fusion_setup.hpp"
+#include "cli/fusion_request.hpp"
 #include "cli/map_outputs.hpp"
 #include "cli/output_files.hpp"
 #include "cli/progress_report.hpp"
 #include "core/file_error.hpp"
-#include "fusion/dataset_fusion.hpp"
 #include "map/leaf_comparison.hpp"
 #include "map/map_measures.hpp"
+#include "pipeline/fused_map_run.hpp"
 
 namespace fovx::cli {
 namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
-using Clock = std::chrono::steady_clock;
 
 MapFileRecord staged_with_view(StagedFiles& staged, const octomap::OcTree& map, const fs::path& bt, MapFrame frame) {
   const MapFileRecord record = stage_map(staged, map, bt, frame);
@@ -43,7 +42,8 @@ struct MapFiles {
         frame(map_frame) {}
 
   std::vector<fs::path> all() const {
-    return {fused_bt, fs::path(fused_bt).replace_extension(".png"), laser_bt, fs::path(laser_bt).replace_extension(".png"), added_png, json};
+    return {fused_bt, fs::path(fused_bt).replace_extension(".png"), laser_bt, fs::path(laser_bt).replace_extension(".png"), added_png,
+            json};
   }
 };
 
@@ -65,71 +65,59 @@ WrittenMaps staged_maps_and_views(StagedFiles& staged, const octomap::OcTree& fu
   return written;
 }
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
 }  // namespace
 
 int run_fused_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const FusionRequest& fusion = *request.fusion;
   const MapFiles files(request.output_bt, request.frame);
   check_output_paths(files.all());
-  const std::unique_ptr<FusionSetup> setup = fusion_setup(request, "fovx map", err);
+  const std::unique_ptr<FusionRunInputs> setup = fusion_run_inputs(request, "fovx map", err);
   const dataset::Dataset& data = setup->data;
-  const std::vector<ScanRays>& scans = setup->scans;
   const FusionModelParameters& model = setup->model;
   const int frames = static_cast<int>(data.frames.size());
   if (frames == 0) err << "fovx map: " << request.dataset_dir << " has no camera frame: the fused map is the laser-only map\n";
 
-  const auto laser_started = Clock::now();
-  FreeMarkingMapper laser_only(request.resolution_m, request.approach, setup->laser, request.clamping);
-  for (const ScanRays& scan : scans) laser_only.add_scan(scan);
-  const double laser_only_s = seconds_since(laser_started);
-
-  FreeMarkingMapper fused(request.resolution_m, request.approach, setup->laser, request.clamping);
-  int done = 0;
   ProgressReport report(err, "fovx map", request.quiet);
-  const auto progress = [&](const dataset::CameraFrame&, const ExposureSnapshot&, const SnapshotRays&, const OccupancyMap&) {
-    report("frames fused", ++done, frames);
-  };
-  const FusedMapStatistics s = fuse_dataset_into_map(setup->inputs(), setup->setting(), checked_frame_images(setup->data), fused, FusionObservers{progress, {}});
-
-  const auto map_f = fused.map_at_resolution();
-  const auto map_l = laser_only.map_at_resolution();
+  const FusedMapRun run = fused_map_run(*setup, request.clamping, std::ref(report));
+  const FusedMapStatistics& s = run.fusion;
+  const auto& map_f = run.fused;
+  const auto& map_l = run.laser_only;
   // The maps, views and summary appear together; the summary, renamed last, names the maps (docs/outputs.md).
   StagedFiles staged;
   const WrittenMaps written = staged_maps_and_views(staged, *map_f, *map_l, files);
   const double fused_s = s.times.laser_s + s.times.cooperative_s + s.times.competitive_s;
   const double duration_s = setup->data_duration_s();
-  json summary{{"dataset", request.dataset_dir},
-               {"map_files", {{"fused", map_file_json(written.fused)}, {"laser_only", map_file_json(written.laser_only)}}},
-               {"approach", approach_json(request.approach)},
-               {"resolution_m", request.resolution_m},
-               {"map_frame", map_frame_description(request.frame)},
-               {"clamping", request.clamping},
-               {"fusion", fusion_json(fusion, model, s)},
-               {"scans", fused.statistics().scans},
-               {"rays", fused.statistics().rays},
-               {"readings_skipped", readings_json(setup->rays)},
-               {"cell_updates", fused.statistics().cell_updates},
-               {"data_duration_s", duration_s},
-               {"mapping_time_s", {{"laser", s.times.laser_s}, {"cooperative", s.times.cooperative_s},
-                                   {"competitive", s.times.competitive_s}, {"total", fused_s}}},
-               {"real_time_factor", duration_s / fused_s},
-               {"fused", tree_json(*map_f, data)},
-               {"laser_only", tree_json(*map_l, data)},
-               {"laser_only_mapping_time_s", laser_only_s},
-               {"occupied_beyond_laser_only", written.occupied_only_in_fused},
-               {"peak_rss_mib", peak_rss_mib()}};
+  json summary{
+      {"dataset", request.dataset_dir},
+      {"map_files", {{"fused", map_file_json(written.fused)}, {"laser_only", map_file_json(written.laser_only)}}},
+      {"approach", approach_json(request.approach)},
+      {"resolution_m", request.resolution_m},
+      {"map_frame", map_frame_description(request.frame)},
+      {"clamping", request.clamping},
+      {"fusion", fusion_json(fusion, model, s)},
+      {"scans", run.fused_statistics.scans},
+      {"rays", run.fused_statistics.rays},
+      {"readings_skipped", readings_json(setup->rays)},
+      {"cell_updates", run.fused_statistics.cell_updates},
+      {"data_duration_s", duration_s},
+      {"mapping_time_s",
+       {{"laser", s.times.laser_s}, {"cooperative", s.times.cooperative_s}, {"competitive", s.times.competitive_s}, {"total", fused_s}}},
+      {"real_time_factor", duration_s / fused_s},
+      {"fused", tree_json(*map_f, data)},
+      {"laser_only", tree_json(*map_l, data)},
+      {"laser_only_mapping_time_s", run.laser_only_s},
+      {"occupied_beyond_laser_only", written.occupied_only_in_fused},
+      {"peak_rss_mib", peak_rss_mib()}};
   const fs::path& bt = files.fused_bt;
   const fs::path& json_file = files.json;
   staged.stage(json_file, json_text(summary));
   staged.commit();
   const auto made = s.exposures.count("made") ? s.exposures.at("made") : 0;
-  out << std::setprecision(3) << "fused " << fused.statistics().scans << " scans and " << frames << " frames (" << made
-      << " snapshots): " << s.point_rays << " approximated points; "
-      << summary["fused"]["occupied_leaves"].get<long long>() << " occupied leaves (laser only "
-      << summary["laser_only"]["occupied_leaves"].get<long long>() << "), " << summary["occupied_beyond_laser_only"].get<long long>()
-      << " beyond it; " << fused_s << " s for " << duration_s << " s of data (" << duration_s / fused_s << "× real time)\n"
+  out << std::setprecision(3) << "fused " << run.fused_statistics.scans << " scans and " << frames << " frames (" << made
+      << " snapshots): " << s.point_rays << " approximated points; " << summary["fused"]["occupied_leaves"].get<long long>()
+      << " occupied leaves (laser only " << summary["laser_only"]["occupied_leaves"].get<long long>() << "), "
+      << summary["occupied_beyond_laser_only"].get<long long>() << " beyond it; " << fused_s << " s for " << duration_s << " s of data ("
+      << duration_s / fused_s << "× real time)\n"
       << "  wrote " << bt.string() << ", " << json_file.string() << ", the views beside them, " << files.laser_bt.string() << " and "
       << files.added_png.string() << "\n";
   return 0;

@@ -22,8 +22,8 @@
 #include "cli/validate_command.hpp"
 #include "conformance/registry.hpp"
 #include "conformance/vector_runner.hpp"
-#include "core/heap_policy.hpp"
 #include "core/invalid_argument.hpp"
+#include "io/heap_policy.hpp"
 #include "rosbag/bag_time.hpp"
 
 namespace {
@@ -108,12 +108,14 @@ const std::string z_max_f_help = "Z_max,F in metres, the camera's reach (inf: no
 
 // The options of the fused map, shared by fovx map --fusion and fovx validate.
 void add_fusion_options(CLI::App& command, fovx::cli::FusionRequest& fusion, const std::string& prefix) {
-  command.add_option("--fusion-step", fusion.step_rad, prefix + "the sampling step Δ_s in rad (0: d_m over the laser's Z_max)")->capture_default_str();
+  command.add_option("--fusion-step", fusion.step_rad, prefix + "the sampling step Δ_s in rad (0: d_m over the laser's Z_max)")
+      ->capture_default_str();
   command.add_option("--z-min", fusion.z_min_m, prefix + "Z_min of eq. 4.14 in metres")->capture_default_str();
   command.add_option("--z-max-f", fusion.z_max_f_m, prefix + z_max_f_help)->capture_default_str();
   command.add_option("--combination", fusion.combination, prefix + "how η_d and η(Z) combine, product or minimum")->capture_default_str();
-  command.add_option("--point-rule", fusion.point_rule,
-                     prefix + "the approximated points' rule, C (the map's tolerances), keep (C, never lowering an occupied cell) or plain")
+  command
+      .add_option("--point-rule", fusion.point_rule,
+                  prefix + "the approximated points' rule, C (the map's tolerances), keep (C, never lowering an occupied cell) or plain")
       ->capture_default_str();
   command.add_option("--fusion-scans", fusion.buffered_scans, prefix + "scans in the laser buffer (n_buf)")->capture_default_str();
 }
@@ -128,7 +130,8 @@ void add_skip_bad_rows(CLI::App& command, fovx::cli::DamagedRows& rows) {
 // The topics of fovx import-bag and export-bag (rosbag/bag_topics.hpp), each with its default.
 void add_bag_topic_options(CLI::App& command, fovx::rosbag_io::BagTopics& topics) {
   command.add_option("--scan-topic", topics.scan, "sensor_msgs/LaserScan")->capture_default_str();
-  command.add_option("--image-topic", topics.image, "sensor_msgs/Image (mono8; rgb8, bgr8, rgba8, bgra8 converted to grey)")->capture_default_str();
+  command.add_option("--image-topic", topics.image, "sensor_msgs/Image (mono8; rgb8, bgr8, rgba8, bgra8 converted to grey)")
+      ->capture_default_str();
   command.add_option("--camera-info-topic", topics.camera_info, "sensor_msgs/CameraInfo (plumb_bob)")->capture_default_str();
   command.add_option("--fix-topic", topics.fix, "sensor_msgs/NavSatFix")->capture_default_str();
   command.add_option("--imu-topic", topics.imu, "sensor_msgs/Imu (orientation, body rates, specific force)")->capture_default_str();
@@ -159,8 +162,7 @@ int run_command(int argc, char** argv) {
   auto* eval = app.add_subcommand("eval", "Evaluate one spec entry: JSON inputs on stdin, JSON outputs on stdout");
   eval->add_option("id", eval_request.id, "Spec ID, e.g. EQ-2.4");
   eval->add_flag("--list", eval_request.list, "List the spec IDs that can be evaluated");
-  auto* eval_jsonl = eval->add_flag("--jsonl", eval_request.jsonl,
-                                    "Batch: one JSON object of inputs per stdin line, one output line each");
+  auto* eval_jsonl = eval->add_flag("--jsonl", eval_request.jsonl, "Batch: one JSON object of inputs per stdin line, one output line each");
   eval->add_flag("--keep-going", eval_request.keep_going,
                  "With --jsonl: a failing line is reported and the batch goes on (exit status 2 at the end)")
       ->needs(eval_jsonl);
@@ -199,18 +201,19 @@ int run_command(int argc, char** argv) {
   std::uint64_t simulate_seed = 0;
   int simulate_scans = 0, simulate_picture = 0;
   auto* simulate = app.add_subcommand("simulate", "Simulate a scenario into a dataset (docs/simulator.md, docs/dataset.md)");
-  simulate->add_option("scenario", simulate_request.scenario,
-                       "Scenario name (meadow, calib-target, extent, …: a file NAME.json in --scenario-dir) or a scenario file")
+  simulate
+      ->add_option("scenario", simulate_request.scenario,
+                   "Scenario name (meadow, calib-target, extent, …: a file NAME.json in --scenario-dir) or a scenario file")
       ->required();
   simulate->add_option("--scenario-dir", simulate_request.scenario_dir, "Where scenario names are looked up")
       ->default_str(fovx::cli::scenario_directory().string());
   simulate->add_option("-o,--output", simulate_request.output_dir, "Dataset directory to write")->required();
   auto* seed = simulate->add_option("--seed", simulate_seed, "Random seed (default: the scenario's)");
-  auto* scans = simulate->add_option("--scans", simulate_scans, "Keep only the first K scans (or target views)")
-                    ->check(CLI::PositiveNumber);
-  auto* picture = simulate->add_option("--picture-frame", simulate_picture,
-                                       "Also write pictures/: this frame with its scan, and a top view")
-                      ->check(CLI::NonNegativeNumber);
+  auto* scans =
+      simulate->add_option("--scans", simulate_scans, "Keep only the first K scans (or target views)")->check(CLI::PositiveNumber);
+  auto* picture =
+      simulate->add_option("--picture-frame", simulate_picture, "Also write pictures/: this frame with its scan, and a top view")
+          ->check(CLI::NonNegativeNumber);
   simulate->add_option("--threads", simulate_request.options.threads, "Worker threads (default: all cores)");
   add_quiet(*simulate, simulate_request.quiet);
 
@@ -225,7 +228,8 @@ int run_command(int argc, char** argv) {
   std::string map_view;
   auto* map = app.add_subcommand("map", "Laser-only mapping of a dataset into an OctoMap .bt with a remedy of §3.2");
   map->add_option("dataset", map_request.dataset_dir, "Dataset directory (docs/dataset.md)");
-  map->add_option("-o,--output", map_request.output_bt, "Map to write (.bt, or .ot with every log-odds value; the summary .json and the views .png beside it)")
+  map->add_option("-o,--output", map_request.output_bt,
+                  "Map to write (.bt, or .ot with every log-odds value; the summary .json and the views .png beside it)")
       ->required();
   map->add_option("--preset", map_choice.preset, "plain, A2, A3, B1…B4, andert, C1…C4 (Table 3.1); default C4");
   map->add_option("--integration", map_choice.integration, "plain, A, B, andert or C, with the parameters below");
@@ -233,8 +237,7 @@ int run_command(int argc, char** argv) {
   map->add_option("--buffered-scans", map_choice.buffered_scans, "B: scans in the FIFO (j)")->capture_default_str();
   map->add_option("--th-free", map_choice.th_free, "C: free cells tolerated between occupied ones")->capture_default_str();
   map->add_option("--th-occ", map_choice.th_occ, "C: occupied cells tolerated in a row")->capture_default_str();
-  map->add_option("--resolution", map_request.resolution_m, "Cell size d_m in metres")->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  map->add_option("--resolution", map_request.resolution_m, "Cell size d_m in metres")->capture_default_str()->check(CLI::PositiveNumber);
   bool map_no_clamping = false;
   map->add_flag("--no-clamping", map_no_clamping, "Switch OctoMap's clamping off (pure Bayes sums)");
   bool map_fusion = false;
@@ -242,7 +245,9 @@ int run_command(int argc, char** argv) {
   map->add_flag("--fusion", map_fusion, "The fused map OT_F of §4.5: laser and approximated points (MAP_laser.bt beside it)");
   add_fusion_options(*map, fusion_request, "--fusion: ");
   bool map_enu = false;
-  map->add_flag("--enu", map_enu, "Write the map files in ENU (x east, y north, z up) for z-up tools such as octovis; default o (NED). With --view: the file is in ENU");
+  map->add_flag("--enu", map_enu,
+                "Write the map files in ENU (x east, y north, z up) for z-up tools such as octovis; default o (NED). With --view: the file "
+                "is in ENU");
   map->add_option("--view", map_view, "Only render the views of this .bt or .ot into the -o file (.png); coloured by p from a .ot");
   add_skip_bad_rows(*map, map_request.damaged_rows);
   add_quiet(*map, map_request.quiet);
@@ -252,8 +257,9 @@ int run_command(int argc, char** argv) {
   calibrate->add_option("dataset", calibrate_request.dataset_dir, "Dataset directory (docs/dataset.md)")->required();
   calibrate->add_option("-o,--output", calibrate_request.output_json, "Result (JSON; default DATASET/calibration.json)");
   calibrate->add_option("--overlays", calibrate_request.overlays_dir, "Directory for one picture per used view");
-  calibrate->add_option("--ef", calibrate_request.ef_rule,
-                        "E, F from the laser's line: projection (eq. 3.3 as printed) or beam-on-line (ERR-3.5)")
+  calibrate
+      ->add_option("--ef", calibrate_request.ef_rule,
+                   "E, F from the laser's line: projection (eq. 3.3 as printed) or beam-on-line (ERR-3.5)")
       ->capture_default_str()
       ->check(CLI::IsMember({"projection", "beam-on-line"}));
   add_skip_bad_rows(*calibrate, calibrate_request.damaged_rows);
@@ -264,8 +270,8 @@ int run_command(int argc, char** argv) {
   auto* fuse = app.add_subcommand("fuse", "Cooperative fusion of §4.3-4.4: a snapshot per camera frame, pictures, truth comparison");
   fuse->add_option("dataset", fuse_request.dataset_dir, "Dataset directory (docs/dataset.md)")->required();
   fuse->add_option("-o,--output", fuse_request.output_dir, "Directory for the records and pictures")->required();
-  auto* fuse_at_frame = fuse->add_option("--frame", fuse_frame, "Pictures and the full record of this frame")
-                            ->check(CLI::NonNegativeNumber);
+  auto* fuse_at_frame =
+      fuse->add_option("--frame", fuse_frame, "Pictures and the full record of this frame")->check(CLI::NonNegativeNumber);
   auto* fuse_at_time = fuse->add_option("--time", fuse_time, "… of the frame nearest this exposure time (s)");
   fuse->add_flag("--all", fuse_request.all, "A record and the truth comparison for every frame, and the totals");
   fuse->add_option("--scans", fuse_request.scans, "Scans in the laser buffer (n_buf: the latest and n_buf - 1 older)")
@@ -277,7 +283,8 @@ int run_command(int argc, char** argv) {
 
   fovx::cli::ValidateRequest validate_request;
   std::string validate_out;
-  auto* validate = app.add_subcommand("validate", "Validation of §4.6.2 on a simulated dataset: Table 4.3 after every scan, Figs. 4.36-4.38");
+  auto* validate =
+      app.add_subcommand("validate", "Validation of §4.6.2 on a simulated dataset: Table 4.3 after every scan, Figs. 4.36-4.38");
   validate->add_option("dataset", validate_request.dataset_dir, "Simulated dataset directory (with truth/)")->required();
   validate->add_option("-o,--output", validate_out, "Directory for curves.csv, summary.json, the figures and the trees")->required();
   validate->add_option("--camera-step", validate_request.camera_step_px, "OT_G: sample every this many pixels of the true range images")
@@ -289,17 +296,24 @@ int run_command(int argc, char** argv) {
   add_quiet(*validate, validate_request.quiet);
 
   fovx::cli::ImportBagRequest import_request;
-  auto* import_bag = app.add_subcommand("import-bag", "A ROS1 bag as a dataset (docs/rosbag.md): LaserScan, Image, CameraInfo, NavSatFix + Imu + TwistStamped");
+  auto* import_bag = app.add_subcommand(
+      "import-bag", "A ROS1 bag as a dataset (docs/rosbag.md): LaserScan, Image, CameraInfo, NavSatFix + Imu + TwistStamped");
   import_bag->add_option("bag", import_request.bag, "The bag (.bag)")->required();
   auto* import_out = import_bag->add_option("-o,--output", import_request.output_dir, "Dataset directory to write");
   import_bag->add_flag("--list", import_request.list, "Only list the bag's topics, their types and message counts");
   add_bag_topic_options(*import_bag, import_request.options.topics);
   std::int64_t import_epoch = 0;
-  auto* import_epoch_option = import_bag->add_option("--epoch", import_epoch,
-      "ROS time (s) of the dataset's t = 0 (default: the one fovx export-bag recorded, else the earliest stamp's whole second)")
-      ->check(CLI::Range(std::int64_t{0}, fovx::rosbag_io::kLatestRosSecond));
-  import_bag->add_option("--pairing-window", import_request.options.pairing_window_s,
-                         "How much older (s) than a fix its Imu and TwistStamped may be")->capture_default_str()->check(CLI::NonNegativeNumber);
+  auto* import_epoch_option =
+      import_bag
+          ->add_option(
+              "--epoch", import_epoch,
+              "ROS time (s) of the dataset's t = 0 (default: the one fovx export-bag recorded, else the earliest stamp's whole second)")
+          ->check(CLI::Range(std::int64_t{0}, fovx::rosbag_io::kLatestRosSecond));
+  import_bag
+      ->add_option("--pairing-window", import_request.options.pairing_window_s,
+                   "How much older (s) than a fix its Imu and TwistStamped may be")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   add_quiet(*import_bag, import_request.quiet);
 
   fovx::cli::ExportBagRequest export_request;
@@ -308,7 +322,8 @@ int run_command(int argc, char** argv) {
   export_bag->add_option("-o,--output", export_request.output_bag, "The bag to write (.bag)")->required();
   add_bag_topic_options(*export_bag, export_request.options.topics);
   export_bag->add_option("--epoch", export_request.options.epoch_s, "ROS time (s) of the dataset's t = 0")
-      ->capture_default_str()->check(CLI::Range(std::int64_t{1}, std::int64_t{4000000000}));
+      ->capture_default_str()
+      ->check(CLI::Range(std::int64_t{1}, std::int64_t{4000000000}));
   add_quiet(*export_bag, export_request.quiet);
 
   if (const std::string unknown = unknown_command(app, argc, argv); !unknown.empty()) {

@@ -15,24 +15,24 @@
 #include "core/invalid_argument.hpp"
 #include "core/text_table.hpp"
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_mapping.hpp"
+#include "io/map_file_reader.hpp"
 #include "map/enu_tree.hpp"
 #include "map/free_marking_approaches.hpp"
-#include "map/map_file_reader.hpp"
 #include "map/map_measures.hpp"
 #include "map/map_view.hpp"
+#include "pipeline/dataset_mapping.hpp"
 
 namespace fovx::cli {
 
 namespace fs = std::filesystem;
 
-ApproachConfig chosen_approach(const ApproachChoice& c) {
+ApproachParameters chosen_approach(const ApproachChoice& c) {
   if (!c.preset.empty()) {
     if (!c.integration.empty()) throw InvalidArgument("preset", "give --preset or --integration, not both");
     return approach_preset(c.preset);
   }
   const std::string& kind = c.integration.empty() ? std::string("C") : c.integration;
-  ApproachConfig config;
+  ApproachParameters config;
   if (kind == "plain" || kind == "andert") return approach_preset(kind);
   if (kind == "A") {
     config = approach_preset("A2");
@@ -65,8 +65,8 @@ MappedDataset dataset_mapped_while_read(const MapRequest& request, std::ostream&
   dataset::DatasetReport report;
   MappedDataset mapped = map_dataset_while_reading(
       request.dataset_dir,
-      DatasetMappingSetup{request.resolution_m, request.approach, inverse_model_presets::laser_hit_p08(), request.clamping},
-      report, [&](long long scans_mapped) { progress("scans mapped", scans_mapped, scan_rows); });
+      DatasetMappingParameters{request.resolution_m, request.approach, inverse_model_presets::laser_hit_p08(), request.clamping}, report,
+      [&](long long scans_mapped) { progress("scans mapped", scans_mapped, scan_rows); });
   accept_dataset_report(request.dataset_dir, "fovx map", request.damaged_rows, report, err);
   return mapped;
 }
@@ -104,32 +104,31 @@ int run_map(const MapRequest& request, std::ostream& out, std::ostream& err) {
   const MapFileRecord written = stage_map(files, map, bt, request.frame);
   stage_view(files, map, png_file);
   const LeafCounts leaves = leaf_counts(map);
-  nlohmann::ordered_json summary{
-      {"dataset", request.dataset_dir},
-      {"map_file", map_file_json(written)},
-      {"approach", approach_json(request.approach)},
-      {"resolution_m", request.resolution_m},
-      {"map_frame", map_frame_description(request.frame)},
-      {"clamping", request.clamping},
-      {"scans", statistics.scans},
-      {"rays", statistics.rays},
-      {"readings_skipped", readings_json(rays)},
-      {"cell_updates", statistics.cell_updates},
-      {"occupied_leaves", leaves.occupied},
-      {"free_leaves", leaves.free},
-      {"mapping_time_s", mapped.mapping_time_s},
-      {"data_duration_s", mapped.data_duration_s},
-      {"tree_memory_bytes", mapped.tree_memory_bytes},
-      {"peak_rss_mib", peak_rss_mib()}};
+  nlohmann::ordered_json summary{{"dataset", request.dataset_dir},
+                                 {"map_file", map_file_json(written)},
+                                 {"approach", approach_json(request.approach)},
+                                 {"resolution_m", request.resolution_m},
+                                 {"map_frame", map_frame_description(request.frame)},
+                                 {"clamping", request.clamping},
+                                 {"scans", statistics.scans},
+                                 {"rays", statistics.rays},
+                                 {"readings_skipped", readings_json(rays)},
+                                 {"cell_updates", statistics.cell_updates},
+                                 {"occupied_leaves", leaves.occupied},
+                                 {"free_leaves", leaves.free},
+                                 {"mapping_time_s", mapped.mapping_time_s},
+                                 {"data_duration_s", mapped.data_duration_s},
+                                 {"tree_memory_bytes", mapped.tree_memory_bytes},
+                                 {"peak_rss_mib", peak_rss_mib()}};
   if (mapped.holes) {
     summary["true_surface_cells"] = mapped.holes->surface_cells;
     summary["holes"] = mapped.holes->holes;
   }
   files.stage(json_file, json_text(summary));
   files.commit();
-  out << "mapped " << statistics.scans << " scans (" << statistics.rays << " rays) with " << request.approach.name
-      << " at " << request.resolution_m << " m in " << mapped.mapping_time_s << " s: " << leaves.occupied
-      << " occupied, " << leaves.free << " free leaves";
+  out << "mapped " << statistics.scans << " scans (" << statistics.rays << " rays) with " << request.approach.name << " at "
+      << request.resolution_m << " m in " << mapped.mapping_time_s << " s: " << leaves.occupied << " occupied, " << leaves.free
+      << " free leaves";
   if (mapped.holes) out << ", " << mapped.holes->holes << " holes of " << mapped.holes->surface_cells << " surface cells";
   out << "\n  wrote " << bt.string() << ", " << json_file.string() << ", " << png_file.string() << "\n";
   return 0;
@@ -140,8 +139,7 @@ int run_map_view(const std::string& map_file, const std::string& png_file, MapFr
   if (const auto mismatch = summary_mismatch(map_file)) err << "fovx map --view: warning: " << *mismatch << "\n";
   // ENU and o differ by a swap of x and y and a mirrored z, which undoes itself.
   if (frame == MapFrame::enu) map.tree = tree_in_enu(*map.tree);
-  write_png(png_file, occupancy_views(*map.tree, map.has_probabilities() ? ViewColouring::by_probability
-                                                                        : ViewColouring::occupied_only));
+  write_png(png_file, occupancy_views(*map.tree, map.has_probabilities() ? ViewColouring::by_probability : ViewColouring::occupied_only));
   out << "wrote " << png_file
       << (map.has_probabilities() ? ": occupied cells coloured by p\n"
                                   : ": occupied cells in one colour (a .bt holds no probabilities; a .ot does)\n");

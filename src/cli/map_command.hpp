@@ -14,18 +14,18 @@ namespace fovx::cli {
 
 /// `--fusion`: the fused map OT_F of §4.5 (ALG-fused-integration) beside the laser-only one.
 struct FusionRequest {
-  double step_rad = 0.0;   ///< Δ_s; 0: the map's cell seen at the laser's Z_max, d_m/Z_max (spec/4.5, ERR-4.20)
-  double z_min_m = 10.0;   ///< Z_min of EQ-4.14
+  double step_rad = 0.0;  ///< Δ_s; 0: the map's cell seen at the laser's Z_max, d_m/Z_max (spec/4.5, ERR-4.20)
+  double z_min_m = 10.0;  ///< Z_min of EQ-4.14
   double z_max_f_m = std::numeric_limits<double>::infinity();  ///< Z_max,F: none, as Table 4.2 (ERR-4.22)
-  std::string combination = "product";  ///< or "minimum" (ERR-4.16)
-  int buffered_scans = 9;  ///< n_buf of the laser buffer
+  std::string combination = "product";                         ///< or "minimum" (ERR-4.16)
+  int buffered_scans = 9;                                      ///< n_buf of the laser buffer
   std::string point_rule = "C";  ///< the p̃ rays' free-marking rule: C with the map's tolerances (ERR-4.19), keep, or plain
 };
 
 struct MapRequest {
   std::string dataset_dir;
   std::string output_bt;
-  ApproachConfig approach = approach_preset("C4");
+  ApproachParameters approach = approach_preset("C4");
   double resolution_m = 0.5;  ///< §3.2.5: d_m = 0.5 m
   bool clamping = true;
   std::optional<FusionRequest> fusion;
@@ -43,7 +43,7 @@ struct ApproachChoice {
   int th_free = 2;
   int th_occ = 8;
 };
-ApproachConfig chosen_approach(const ApproachChoice& choice);
+ApproachParameters chosen_approach(const ApproachChoice& choice);
 
 /// Maps, writes MAP.bt, MAP.json (the summary) and MAP.png (the views), prints the summary. With fusion,
 /// MAP.bt is OT_F, and MAP_laser.bt/.png (the laser-only map of the same run) and MAP_added.png (the cells

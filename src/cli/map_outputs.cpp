@@ -11,12 +11,12 @@
 #include "cli/output_files.hpp"
 #include "core/atomic_file.hpp"
 #include "core/file_error.hpp"
-#include "core/stderr_silenced.hpp"
+#include "io/stderr_silenced.hpp"
 #include "map/enu_tree.hpp"
 #include "map/map_measures.hpp"
 #include "map/map_view.hpp"
+#include "pipeline/cylinder_cells.hpp"
 #include "sim/scenario.hpp"
-#include "validation/cylinder_cells.hpp"
 
 namespace fovx::cli {
 
@@ -26,7 +26,7 @@ double peak_rss_mib() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-nlohmann::ordered_json approach_json(const ApproachConfig& a) {
+nlohmann::ordered_json approach_json(const ApproachParameters& a) {
   nlohmann::ordered_json j{{"name", a.name}};
   if (a.approach == FreeMarkingApproach::A) j["extra_levels"] = a.a_extra_levels;
   if (a.approach == FreeMarkingApproach::B) j["buffered_scans"] = a.b_buffered_scans;
@@ -38,8 +38,7 @@ nlohmann::ordered_json approach_json(const ApproachConfig& a) {
 }
 
 std::string map_frame_description(MapFrame frame) {
-  return frame == MapFrame::enu ? "ENU: x east, y north, z up (metres from the origin of o)"
-                                : "o (NED): x north, y east, z down";
+  return frame == MapFrame::enu ? "ENU: x east, y north, z up (metres from the origin of o)" : "o (NED): x north, y east, z down";
 }
 
 MapFileRecord map_file_record(const std::filesystem::path& file, const std::string& bytes) {
@@ -140,8 +139,7 @@ nlohmann::ordered_json cylinders_json(const octomap::OcTree& map, const dataset:
 
 nlohmann::ordered_json tree_json(const octomap::OcTree& map, const dataset::Dataset& data) {
   const LeafCounts leaves = leaf_counts(map);
-  nlohmann::ordered_json j{{"occupied_leaves", leaves.occupied}, {"free_leaves", leaves.free},
-                           {"tree_memory_bytes", map.memoryUsage()}};
+  nlohmann::ordered_json j{{"occupied_leaves", leaves.occupied}, {"free_leaves", leaves.free}, {"tree_memory_bytes", map.memoryUsage()}};
   if (data.truth) {
     const std::vector<Vec3> truth_o = true_hit_points_o(data);
     const HoleCounts holes = hole_counts(map, truth_o);
@@ -153,8 +151,8 @@ nlohmann::ordered_json tree_json(const octomap::OcTree& map, const dataset::Data
 }
 
 nlohmann::ordered_json readings_json(const RayCounts& rays) {
-  return {{"no_echo", rays.no_echo}, {"too_close", rays.too_close}, {"invalid", rays.invalid},
-          {"before_navigation", rays.before_navigation}};
+  return {
+      {"no_echo", rays.no_echo}, {"too_close", rays.too_close}, {"invalid", rays.invalid}, {"before_navigation", rays.before_navigation}};
 }
 
 }  // namespace fovx::cli

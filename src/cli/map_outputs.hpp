@@ -2,24 +2,24 @@
 // What `fovx map` writes of a map, shared by the laser-only and the fused map: the tree, its views and
 // the parts of its JSON summary that describe one tree.
 
+#include <octomap/OcTree.h>
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-#include <nlohmann/json.hpp>
-#include <octomap/OcTree.h>
 
 #include "core/atomic_file.hpp"
 #include "dataset/dataset.hpp"
-#include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
+#include "pipeline/dataset_rays.hpp"
 
 namespace fovx::cli {
 
 /// The peak resident memory of this process so far.
 double peak_rss_mib();
 
-nlohmann::ordered_json approach_json(const ApproachConfig& approach);
+nlohmann::ordered_json approach_json(const ApproachParameters& approach);
 
 /// The frame a map file is written in: o itself (NED), or ENU for z-up tools such as octovis and RViz
 /// (map/enu_tree.hpp). Views and summaries stay in o.

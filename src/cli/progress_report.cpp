@@ -1,8 +1,8 @@
 #include "cli/progress_report.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <ostream>
-#include <unistd.h>
 
 namespace fovx::cli {
 

@@ -15,9 +15,8 @@ namespace fs = std::filesystem;
 
 void print_report(const dataset::Dataset& data, const dataset::DatasetReport& report, std::ostream& out) {
   const auto& n = report.readings;
-  out << "  scans " << data.scans.size() << " × " << data.manifest.laser.beam_count << " beams: " << n.valid
-      << " valid, " << n.no_echo_inf << " no echo (+inf), " << n.too_close_neg_inf << " too close (-inf), "
-      << n.invalid_nan << " invalid (nan)\n";
+  out << "  scans " << data.scans.size() << " × " << data.manifest.laser.beam_count << " beams: " << n.valid << " valid, " << n.no_echo_inf
+      << " no echo (+inf), " << n.too_close_neg_inf << " too close (-inf), " << n.invalid_nan << " invalid (nan)\n";
   out << "  camera frames " << data.frames.size() << " (" << report.images_checked << " images checked), "
       << "navigation solutions " << data.navigation.size();
   if (!data.navigation.empty()) {
@@ -26,8 +25,7 @@ void print_report(const dataset::Dataset& data, const dataset::DatasetReport& re
     out.unsetf(std::ios::floatfield);
   }
   out << "\n";
-  if (data.truth) out << "  truth: " << data.truth->beams.size() << " beam poses, " << data.truth->exposures.size()
-                      << " exposure poses\n";
+  if (data.truth) out << "  truth: " << data.truth->beams.size() << " beam poses, " << data.truth->exposures.size() << " exposure poses\n";
   if (report.skipped_rows > 0) out << "  " << report.skipped_rows << " rows skipped because of the problems above\n";
 }
 
@@ -50,9 +48,9 @@ int run_simulate(const SimulateRequest& request, std::ostream& out, std::ostream
   const auto summary = sim::simulate_dataset(scenario, request.options, request.output_dir,
                                              [&progress](const std::string& stage, int done, int total) { progress(stage, done, total); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  out << "simulated " << scenario.name << " (seed " << summary.seed << ") into " << request.output_dir << ": "
-      << summary.scans << " scans, " << summary.frames << " frames, " << summary.navigation_solutions
-      << " navigation solutions in " << std::fixed << std::setprecision(1) << seconds << " s\n";
+  out << "simulated " << scenario.name << " (seed " << summary.seed << ") into " << request.output_dir << ": " << summary.scans
+      << " scans, " << summary.frames << " frames, " << summary.navigation_solutions << " navigation solutions in " << std::fixed
+      << std::setprecision(1) << seconds << " s\n";
   out.unsetf(std::ios::floatfield);
   for (const auto& picture : summary.pictures) out << "  picture: " << picture.string() << "\n";
   return run_dataset_check(request.output_dir, out, err);

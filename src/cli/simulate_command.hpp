@@ -10,7 +10,7 @@
 namespace fovx::cli {
 
 struct SimulateRequest {
-  std::string scenario;   ///< a name under scenario_dir or a path to a scenario file
+  std::string scenario;                ///< a name under scenario_dir or a path to a scenario file
   std::filesystem::path scenario_dir;  ///< empty: the tool's own (cli/data_directory.hpp)
   std::string output_dir;
   sim::SimulationOptions options;

@@ -61,8 +61,8 @@ int run_trace(const TraceRequest& request, std::ostream& out, std::ostream& err)
     write_result_directory(request.html_dir, marked_result_kind("fovx trace --html"),
                            [&](const fs::path& dir) { site = write_trace_site(sources, dir); });
     out << "wrote " << (request.html_dir / "index.html").string() << ": " << site.id_pages << " ID pages, " << site.errata << " errata"
-        << (sources.seed_file.empty() ? " (no seed text: the printed equations are left out; --seed FILE)" : "") << "; traceability: "
-        << (site.problems == 0 ? "complete" : std::to_string(site.problems) + " problem(s)") << "\n";
+        << (sources.seed_file.empty() ? " (no seed text: the printed equations are left out; --seed FILE)" : "")
+        << "; traceability: " << (site.problems == 0 ? "complete" : std::to_string(site.problems) + " problem(s)") << "\n";
     return site.problems == 0 ? 0 : 1;
   }
   const auto dossier = id_dossier(sources, entry_id_of(sources, request.query));

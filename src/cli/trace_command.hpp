@@ -11,9 +11,9 @@ namespace fovx::cli {
 
 struct TraceRequest {
   std::filesystem::path root;
-  std::string query;              ///< empty: the coverage table
-  std::filesystem::path html_dir; ///< non-empty: write the site
-  std::filesystem::path seed;     ///< the dissertation's text; empty: root/../shared/seed/… when it exists
+  std::string query;               ///< empty: the coverage table
+  std::filesystem::path html_dir;  ///< non-empty: write the site
+  std::filesystem::path seed;      ///< the dissertation's text; empty: root/../shared/seed/… when it exists
 };
 
 /// The seed text beside a checkout, where the project's documents name it.

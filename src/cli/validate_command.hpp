@@ -3,10 +3,10 @@
 // and OT_G (ALG-validation-trees), Table 4.3 after every scan and the curves of Figs. 4.36–4.38
 // (ALG-detection-curves), as CSV, JSON and pictures (docs/validation.md).
 
-#include "cli/dataset_input.hpp"
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include "cli/dataset_input.hpp"
 
 #include "cli/map_command.hpp"
 

@@ -32,8 +32,7 @@ json eq_3_2(Inputs& in) {
   const Mat3 K = in.mat3("K");
   const Mat4 T = in.mat4("T_c_from_l");
   const auto views = views_from(in);
-  return json{{"cost_printed", calibration_cost_printed(views, K, T)},
-              {"residuals", to_json(calibration_residuals(views, K, T))}};
+  return json{{"cost_printed", calibration_cost_printed(views, K, T)}, {"residuals", to_json(calibration_residuals(views, K, T))}};
 }
 
 json eq_3_3(Inputs& in) {
@@ -62,18 +61,15 @@ json uncertainty_eval(Inputs& in) {
   const Mat3 K = in.mat3("K");
   const Mat4 T = in.mat4("T_c_from_l");
   const CalibrationUncertainty u = calibration_uncertainty(views_from(in), K, T);
-  return json{{"sigma_rotation_vector_rad", to_json(u.sigma_rotation_vector_rad)},
-              {"sigma_translation_m", to_json(u.sigma_translation_m)}};
+  return json{{"sigma_rotation_vector_rad", to_json(u.sigma_rotation_vector_rad)}, {"sigma_translation_m", to_json(u.sigma_translation_m)}};
 }
 
 json laser_target_eval(Inputs& in) {
-  TargetScan scan{in.numbers("ranges_m"), in.numbers("intensities"), in.number("first_beam_angle_rad"),
-                  in.number("angular_step_rad")};
+  TargetScan scan{in.numbers("ranges_m"), in.numbers("intensities"), in.number("first_beam_angle_rad"), in.number("angular_step_rad")};
   std::string why_not;
   const auto f = laser_target_features(scan, TargetSearch{}, why_not);
   if (!f) return json{{"found", false}, {"why_not", why_not}};
-  return json{{"found", true}, {"r0", f->r0}, {"r1", f->r1}, {"d0", f->d0}, {"d1", f->d1},
-              {"E", to_json(f->E)}, {"F", to_json(f->F)}};
+  return json{{"found", true}, {"r0", f->r0}, {"r1", f->r1}, {"d0", f->d0}, {"d1", f->d1}, {"E", to_json(f->E)}, {"F", to_json(f->F)}};
 }
 
 json image_corners_eval(Inputs& in) {

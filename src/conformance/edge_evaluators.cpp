@@ -45,8 +45,8 @@ json eq_2_39(Inputs& in) {
     segments.push_back(pixels);
   }
   const SegmentationCheck c = check_segmentation(segments, size);
-  return json{{"complete", c.unassigned.empty()}, {"disjoint", c.overlapping.empty()},
-              {"connected", c.disconnected.empty()}, {"holds", c.holds()}};
+  return json{
+      {"complete", c.unassigned.empty()}, {"disjoint", c.overlapping.empty()}, {"connected", c.disconnected.empty()}, {"holds", c.holds()}};
 }
 
 json eq_2_40(Inputs& in) {
@@ -125,9 +125,8 @@ json concavity_thresholds_eval(Inputs& in) {
 
 json preprocessing_eval(Inputs& in) {
   const PreprocessingResult r = preprocess_camera_image(in.grey_image("image"));
-  return json{{"width", r.canny.edges.cols}, {"height", r.canny.edges.rows},
-              {"edge_pixels", cv::countNonZero(r.canny.edges)}, {"low", r.thresholds.low},
-              {"high", r.thresholds.high}, {"usable", r.usability.usable}};
+  return json{{"width", r.canny.edges.cols}, {"height", r.canny.edges.rows}, {"edge_pixels", cv::countNonZero(r.canny.edges)},
+              {"low", r.thresholds.low},     {"high", r.thresholds.high},    {"usable", r.usability.usable}};
 }
 
 json usability_eval(Inputs& in) {
@@ -139,10 +138,21 @@ json usability_eval(Inputs& in) {
 
 std::vector<Evaluator> edge_evaluators() {
   return {
-      {"EQ-2.39", eq_2_39}, {"EQ-2.40", eq_2_40}, {"EQ-2.41", eq_2_41}, {"EQ-2.42", eq_2_42},
-      {"EQ-2.43", eq_2_43}, {"EQ-2.44", eq_2_44}, {"EQ-2.45", eq_2_45}, {"EQ-2.46", eq_2_46},
-      {"EQ-2.47", eq_2_47}, {"EQ-2.48", eq_2_48}, {"EQ-2.49", eq_2_49}, {"EQ-2.50", eq_2_50},
-      {"EQ-2.51", eq_2_51}, {"EQ-2.52", eq_2_52}, {"EQ-2.53", eq_2_53},
+      {"EQ-2.39", eq_2_39},
+      {"EQ-2.40", eq_2_40},
+      {"EQ-2.41", eq_2_41},
+      {"EQ-2.42", eq_2_42},
+      {"EQ-2.43", eq_2_43},
+      {"EQ-2.44", eq_2_44},
+      {"EQ-2.45", eq_2_45},
+      {"EQ-2.46", eq_2_46},
+      {"EQ-2.47", eq_2_47},
+      {"EQ-2.48", eq_2_48},
+      {"EQ-2.49", eq_2_49},
+      {"EQ-2.50", eq_2_50},
+      {"EQ-2.51", eq_2_51},
+      {"EQ-2.52", eq_2_52},
+      {"EQ-2.53", eq_2_53},
       {"ALG-non-maximum-suppression", non_maximum_suppression_eval},
       {"ALG-canny", canny_eval},
       {"ALG-concavity-thresholds", concavity_thresholds_eval},

@@ -7,13 +7,13 @@
 
 #include "conformance/registry.hpp"
 #include "conformance/shared_inputs.hpp"
-#include "fusion/approximated_points.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
+#include "fusion/approximated_points.hpp"
 #include "fusion/edge_pixels.hpp"
 #include "fusion/fused_integration.hpp"
-#include "fusion/laser_distance.hpp"
 #include "fusion/laser_buffer.hpp"
+#include "fusion/laser_distance.hpp"
 #include "fusion/laser_trapezoid.hpp"
 #include "fusion/line_subsets.hpp"
 #include "fusion/plane_merging.hpp"
@@ -54,9 +54,7 @@ json edge_pixel_eval(Inputs& in) {
 json search_axis_eval(Inputs& in) {
   const auto choice = search_axis(points_from(in, "tail_px"));
   if (!choice) return json{{"defined", false}};
-  return json{{"defined", true},
-              {"axis", choice->axis == SearchAxis::columns ? "columns" : "rows"},
-              {"beta_rad", choice->beta_rad}};
+  return json{{"defined", true}, {"axis", choice->axis == SearchAxis::columns ? "columns" : "rows"}, {"beta_rad", choice->beta_rad}};
 }
 
 json column_search_eval(Inputs& in) {
@@ -107,7 +105,7 @@ json eq_4_3(Inputs& in) {
   return json{{"subsets", subsets}, {"singletons", split.singletons}};
 }
 
-// EQ-4.3 names its list 'pixels'; here it is U or D (issue 38: both were rejected as 'pixels').
+// EQ-4.3 names its list 'pixels'; here it is U or D, and an error names which.
 LineSplit split_named(const std::vector<BoundaryPixel>& pixels, double max_distance_px, const std::string& name) {
   try {
     return split_into_lines(pixels, max_distance_px);
@@ -132,7 +130,7 @@ json trapezoids_eval(Inputs& in) {
 }
 
 // The library names a scan's end time scans[k].t_end_s and n_buf parameters.scans; the protocol's inputs
-// are t_end_s[k] and scans (issue 38: an unsorted t_end_s was rejected as 'scans').
+// are t_end_s[k] and scans (an unsorted t_end_s is t_end_s's error, not 'scans').
 InvalidArgument named_as_laser_buffer_input(const InvalidArgument& e) {
   const std::string& name = e.argument();
   if (name == "parameters.scans") return InvalidArgument("scans", e.reason());
@@ -189,7 +187,8 @@ Line2 leg_from(Inputs& in, const std::string& name) {
   // The difference of the halves cannot overflow, and Eigen's stable normalisation scales before it
   // squares; a u difference below 1e-308 of the v difference still vanishes in the direction.
   const Vec2 direction = (0.5 * b - 0.5 * a).stableNormalized();
-  if (!(direction.x() > 0.0)) throw InvalidArgument(name, "is vertical within double precision: its u difference vanishes against its v difference");
+  if (!(direction.x() > 0.0))
+    throw InvalidArgument(name, "is vertical within double precision: its u difference vanishes against its v difference");
   return Line2{a, direction};
 }
 
@@ -319,11 +318,12 @@ json eq_4_14(Inputs& in) {
 json laser_trapezoid_eval(Inputs& in) {
   const auto t = minimal_laser_trapezoid(points_from(in, "points_px"));
   if (!t) return json{{"defined", false}};
-  return json{{"defined", true},
-              {"u_min", t->u_min},
-              {"u_max", t->u_max},
-              {"upper_rows_px", json{leg_row_px(t->upper, t->u_min, "upper.direction"), leg_row_px(t->upper, t->u_max, "upper.direction")}},
-              {"lower_rows_px", json{leg_row_px(t->lower, t->u_min, "lower.direction"), leg_row_px(t->lower, t->u_max, "lower.direction")}}};
+  return json{
+      {"defined", true},
+      {"u_min", t->u_min},
+      {"u_max", t->u_max},
+      {"upper_rows_px", json{leg_row_px(t->upper, t->u_min, "upper.direction"), leg_row_px(t->upper, t->u_max, "upper.direction")}},
+      {"lower_rows_px", json{leg_row_px(t->lower, t->u_min, "lower.direction"), leg_row_px(t->lower, t->u_max, "lower.direction")}}};
 }
 
 // A tiny step asks for up to 40 001² directions, each tested against every polygon whose pixel box holds it
@@ -365,7 +365,7 @@ json approximated_points_eval(Inputs& in) {
     ranges.push_back(p.range_m);
     points_o.push_back(to_json(p.p_o));
   }
-  return json{{"polygon", indices}, {"range_m", ranges},       {"p_o_m", points_o}, {"directions", a.directions},
+  return json{{"polygon", indices},         {"range_m", ranges},    {"p_o_m", points_o}, {"directions", a.directions},
               {"no_polygon", a.no_polygon}, {"grazing", a.grazing}, {"far", a.far}};
 }
 
@@ -405,7 +405,8 @@ json fused_integration_eval(Inputs& in) {
 json fused_significance_eval(Inputs& in) {
   const double eta_l = in.number("eta_l"), eta_d = in.number("eta_d"), eta_z = in.number("eta_z");
   const std::string combination = in.text("combination");
-  if (combination != "product" && combination != "minimum") throw InvalidArgument("combination", "must be \"product\" or \"minimum\", not \"" + combination + "\"");
+  if (combination != "product" && combination != "minimum")
+    throw InvalidArgument("combination", "must be \"product\" or \"minimum\", not \"" + combination + "\"");
   return json{{"eta", fused_significance(eta_l, eta_d, eta_z,
                                          combination == "product" ? SignificanceCombination::product : SignificanceCombination::minimum)}};
 }

@@ -7,17 +7,15 @@
 #include "geometry/local_frame.hpp"
 #include "geometry/motion_compensation.hpp"
 #include "geometry/navigation_history.hpp"
-#include "geometry/principal_components.hpp"
 #include "geometry/pose_extrapolation.hpp"
+#include "geometry/principal_components.hpp"
 #include "geometry/printed_forms.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "geometry/rotation.hpp"
 
 namespace fovx::conformance {
 
-EulerAngles euler_from(Inputs& in) {
-  return EulerAngles{in.number("phi_rad"), in.number("theta_rad"), in.number("psi_rad")};
-}
+EulerAngles euler_from(Inputs& in) { return EulerAngles{in.number("phi_rad"), in.number("theta_rad"), in.number("psi_rad")}; }
 
 NavigationSolution navigation_from(Inputs& in) {
   NavigationSolution nav;
@@ -118,8 +116,7 @@ json eq_2_11(Inputs& in) {
 json eq_2_12(Inputs& in) {
   const Mat4 T_o_from_b = in.mat4("T_o_from_b"), T_b_from_l = in.mat4("T_b_from_l");
   const Vec3 p_l = in.vec3("p_l");
-  return json{{"p_o", to_json(point_o_from_l(T_o_from_b, T_b_from_l, p_l))},
-              {"T_o_from_l", to_json(compose(T_o_from_b, T_b_from_l))}};
+  return json{{"p_o", to_json(point_o_from_l(T_o_from_b, T_b_from_l, p_l))}, {"T_o_from_l", to_json(compose(T_o_from_b, T_b_from_l))}};
 }
 
 json eq_2_13(Inputs& in) {
@@ -217,10 +214,20 @@ json ned_flat_earth_eval(Inputs& in) {
 
 std::vector<Evaluator> geometry_evaluators() {
   return {
-      {"EQ-2.1", eq_2_1},   {"EQ-2.2", eq_2_2},   {"EQ-2.3", eq_2_3},   {"EQ-2.4", eq_2_4},
-      {"EQ-2.5", eq_2_5},   {"EQ-2.6", eq_2_6},   {"EQ-2.7", eq_2_7},   {"EQ-2.8", eq_2_8},
-      {"EQ-2.9", eq_2_9},   {"EQ-2.10", eq_2_10}, {"EQ-2.11", eq_2_11}, {"EQ-2.12", eq_2_12},
-      {"EQ-2.13", eq_2_13}, {"EQ-2.20", eq_2_20},
+      {"EQ-2.1", eq_2_1},
+      {"EQ-2.2", eq_2_2},
+      {"EQ-2.3", eq_2_3},
+      {"EQ-2.4", eq_2_4},
+      {"EQ-2.5", eq_2_5},
+      {"EQ-2.6", eq_2_6},
+      {"EQ-2.7", eq_2_7},
+      {"EQ-2.8", eq_2_8},
+      {"EQ-2.9", eq_2_9},
+      {"EQ-2.10", eq_2_10},
+      {"EQ-2.11", eq_2_11},
+      {"EQ-2.12", eq_2_12},
+      {"EQ-2.13", eq_2_13},
+      {"EQ-2.20", eq_2_20},
       {"ALG-euler-from-rotation", euler_from_rotation_eval},
       {"ALG-attitude-body-rates", attitude_body_rates},
       {"ALG-ned-from-geodetic", ned_from_geodetic_eval},

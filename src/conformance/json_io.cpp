@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/index.hpp"
 #include "core/invalid_argument.hpp"
 
 namespace fovx::conformance {
@@ -56,14 +57,13 @@ std::vector<double> Inputs::numbers(const std::string& name) {
 
 cv::Mat Inputs::image(const std::string& name) {
   const nlohmann::json& value = take(name);
-  const bool rectangular = value.is_array() && !value.empty() && value[0].is_array() && !value[0].empty() &&
-                           std::all_of(value.begin(), value.end(), [&](const nlohmann::json& row) {
-                             return row.is_array() && row.size() == value[0].size();
-                           });
+  const bool rectangular =
+      value.is_array() && !value.empty() && value[0].is_array() && !value[0].empty() &&
+      std::all_of(value.begin(), value.end(), [&](const nlohmann::json& row) { return row.is_array() && row.size() == value[0].size(); });
   if (!rectangular) throw ProtocolError(where(name) + " must be a non-empty rectangular array of rows");
   cv::Mat m(static_cast<int>(value.size()), static_cast<int>(value[0].size()), CV_64F);
   for (int r = 0; r < m.rows; ++r) {
-    for (int c = 0; c < m.cols; ++c) m.at<double>(r, c) = number_from(value[r][c], where(name));
+    for (int c = 0; c < m.cols; ++c) m.at<double>(r, c) = number_from(value[to_index(r)][to_index(c)], where(name));
   }
   return m;
 }

@@ -144,9 +144,19 @@ json octree_integration_eval(Inputs& in) {
 
 std::vector<Evaluator> map_evaluators() {
   return {
-      {"EQ-2.54", eq_2_54}, {"EQ-2.55", eq_2_55}, {"EQ-2.56", eq_2_56}, {"EQ-2.57", eq_2_57},
-      {"EQ-2.58", eq_2_58}, {"EQ-2.59", eq_2_59}, {"EQ-2.60", eq_2_60}, {"EQ-2.61", eq_2_61},
-      {"EQ-2.62", eq_2_62}, {"EQ-2.63", eq_2_63}, {"EQ-3.4", eq_3_4}, {"EQ-3.5", eq_3_5}, {"EQ-3.6", eq_3_6},
+      {"EQ-2.54", eq_2_54},
+      {"EQ-2.55", eq_2_55},
+      {"EQ-2.56", eq_2_56},
+      {"EQ-2.57", eq_2_57},
+      {"EQ-2.58", eq_2_58},
+      {"EQ-2.59", eq_2_59},
+      {"EQ-2.60", eq_2_60},
+      {"EQ-2.61", eq_2_61},
+      {"EQ-2.62", eq_2_62},
+      {"EQ-2.63", eq_2_63},
+      {"EQ-3.4", eq_3_4},
+      {"EQ-3.5", eq_3_5},
+      {"EQ-3.6", eq_3_6},
       {"ALG-octomap-key", octomap_key_eval},
       {"ALG-ray-traversal", ray_eval},
       {"ALG-ray-update", ray_update_eval},

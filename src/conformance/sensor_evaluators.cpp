@@ -107,8 +107,7 @@ json eq_2_25(Inputs& in) {
 json eq_2_26(Inputs& in) {
   const double sigma = in.number("sigma_m"), p_unknown = in.number("p_unknown");
   const double peak = in.number("peak_probability");
-  return json{{"eta_max", max_admissible_eta(sigma, p_unknown)},
-              {"eta_for_peak", eta_for_peak_probability(peak, sigma, p_unknown)}};
+  return json{{"eta_max", max_admissible_eta(sigma, p_unknown)}, {"eta_for_peak", eta_for_peak_probability(peak, sigma, p_unknown)}};
 }
 
 json eq_2_28(Inputs& in) {
@@ -220,8 +219,7 @@ json opencv_distortion(Inputs& in) {
   cv.p2 = in.number("p2");
   cv.k3 = in.number("k3");
   const DistortionCoefficients k = distortion_from_opencv(cv, in.number("focal_length_px"));
-  return json{{"A1", k.A1}, {"A2", k.A2}, {"A3", k.A3}, {"r0_px", k.r0_px}, {"B1", k.B1}, {"B2", k.B2},
-              {"C1", k.C1}, {"C2", k.C2}};
+  return json{{"A1", k.A1}, {"A2", k.A2}, {"A3", k.A3}, {"r0_px", k.r0_px}, {"B1", k.B1}, {"B2", k.B2}, {"C1", k.C1}, {"C2", k.C2}};
 }
 
 PyramidDownsampling downsampling_from(Inputs& in) {
@@ -292,12 +290,30 @@ InverseSensorModel inverse_model_from(Inputs& in) {
 
 std::vector<Evaluator> sensor_evaluators() {
   return {
-      {"EQ-2.14", eq_2_14}, {"EQ-2.15", eq_2_15}, {"EQ-2.16", eq_2_16}, {"EQ-2.17", eq_2_17},
-      {"EQ-2.18", eq_2_18}, {"EQ-2.19", eq_2_19}, {"EQ-2.21", eq_2_21}, {"EQ-2.22", eq_2_22},
-      {"EQ-2.23", eq_2_23}, {"EQ-2.24", eq_2_24}, {"EQ-2.25", eq_2_25}, {"EQ-2.26", eq_2_26},
-      {"EQ-2.27", eq_2_23}, {"EQ-2.28", eq_2_28}, {"EQ-2.29", eq_2_29}, {"EQ-2.30", eq_2_30},
-      {"EQ-2.31", eq_2_31}, {"EQ-2.32", eq_2_32}, {"EQ-2.33", eq_2_33}, {"EQ-2.34", eq_2_34},
-      {"EQ-2.35", eq_2_35}, {"EQ-2.36", eq_2_36}, {"EQ-2.37", eq_2_37}, {"EQ-2.38", eq_2_38},
+      {"EQ-2.14", eq_2_14},
+      {"EQ-2.15", eq_2_15},
+      {"EQ-2.16", eq_2_16},
+      {"EQ-2.17", eq_2_17},
+      {"EQ-2.18", eq_2_18},
+      {"EQ-2.19", eq_2_19},
+      {"EQ-2.21", eq_2_21},
+      {"EQ-2.22", eq_2_22},
+      {"EQ-2.23", eq_2_23},
+      {"EQ-2.24", eq_2_24},
+      {"EQ-2.25", eq_2_25},
+      {"EQ-2.26", eq_2_26},
+      {"EQ-2.27", eq_2_23},
+      {"EQ-2.28", eq_2_28},
+      {"EQ-2.29", eq_2_29},
+      {"EQ-2.30", eq_2_30},
+      {"EQ-2.31", eq_2_31},
+      {"EQ-2.32", eq_2_32},
+      {"EQ-2.33", eq_2_33},
+      {"EQ-2.34", eq_2_34},
+      {"EQ-2.35", eq_2_35},
+      {"EQ-2.36", eq_2_36},
+      {"EQ-2.37", eq_2_37},
+      {"EQ-2.38", eq_2_38},
       {"ALG-far-field-range", far_field_range},
       {"ALG-line-scanner-point", line_scanner_point},
       {"ALG-beam-model", beam_model},

@@ -1,9 +1,9 @@
 // The conformance evaluators of §4.6 (spec/4.6-validation.md).
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <tuple>
-#include <nlohmann/json.hpp>
 
 #include "conformance/registry.hpp"
 #include "core/error_context.hpp"
@@ -105,19 +105,23 @@ json sensitivity_index_eval(Inputs& in) {
 
 json ground_plane_eval(Inputs& in) {
   const GroundPlaneFit fit = ground_plane_fit(points_from(in, "ground_hits_o_m"), in.integer("total_hits"));
-  return json{{"centroid_m", to_json(fit.plane.centroid)}, {"count", fit.count}, {"share", fit.share},
-              {"max_m", fit.max_m}, {"median_m", fit.median_m}, {"upper_quartile_m", fit.upper_quartile_m}};
+  return json{{"centroid_m", to_json(fit.plane.centroid)},
+              {"count", fit.count},
+              {"share", fit.share},
+              {"max_m", fit.max_m},
+              {"median_m", fit.median_m},
+              {"upper_quartile_m", fit.upper_quartile_m}};
 }
 
 // A few numbers may ask for every column of the tree's 65536² (hours of work); a vector needs few.
 constexpr long long kMaxEvaluatedColumns = 1'000'000;
 
 void require_few_columns(const CellColumns& region, double resolution_m) {
-  const long long columns = static_cast<long long>(std::max(0, region.max_north - region.min_north + 1)) *
-                            std::max(0, region.max_east - region.min_east + 1);
+  const long long columns =
+      static_cast<long long>(std::max(0, region.max_north - region.min_north + 1)) * std::max(0, region.max_east - region.min_east + 1);
   if (columns > kMaxEvaluatedColumns) {
-    throw InvalidArgument("north_m, east_m", "hold " + std::to_string(columns) + " columns of resolution_m = " +
-                                                 number_text(resolution_m) + " m; the conformance evaluates at most 10^6");
+    throw InvalidArgument("north_m, east_m", "hold " + std::to_string(columns) + " columns of resolution_m = " + number_text(resolution_m) +
+                                                 " m; the conformance evaluates at most 10^6");
   }
 }
 
@@ -128,10 +132,9 @@ json validation_trees_eval(Inputs& in) {
   const std::vector<double> north = in.numbers("north_m"), east = in.numbers("east_m");
   if (north.size() != 2 || east.size() != 2) throw ProtocolError("'north_m' and 'east_m' must each hold a minimum and a maximum");
   const octomap::OcTree tree(resolution);
-  const CellColumns region{tree.coordToKey(tree_coordinate(north[0], resolution, "north_m")),
-                           tree.coordToKey(tree_coordinate(north[1], resolution, "north_m")),
-                           tree.coordToKey(tree_coordinate(east[0], resolution, "east_m")),
-                           tree.coordToKey(tree_coordinate(east[1], resolution, "east_m"))};
+  const CellColumns region{
+      tree.coordToKey(tree_coordinate(north[0], resolution, "north_m")), tree.coordToKey(tree_coordinate(north[1], resolution, "north_m")),
+      tree.coordToKey(tree_coordinate(east[0], resolution, "east_m")), tree.coordToKey(tree_coordinate(east[1], resolution, "east_m"))};
   require_few_columns(region, resolution);
   Plane plane;
   plane.centroid = in.vec3("plane_point");
@@ -164,9 +167,11 @@ json detection_curves_eval(Inputs& in) {
   // The library names its ValidationSignals member; the protocol gives OT_S and OT_T as these two lists.
   const DetectionRow r = with_inputs_named({"signals.ot_s"}, "ot_s_cells", "against the occupied cells of OT_T, ot_t_cells",
                                            [&] { return detection_curves({increment}, signals, tree_height).front(); });
-  return json{{"t_l_n_hi", r.t_l.n_hi}, {"t_l_n_fa", r.t_l.n_fa}, {"t_f_n_hi", r.t_f.n_hi}, {"t_f_n_fa", r.t_f.n_fa},
-              {"s_f_n_hi", r.s_f.n_hi}, {"s_f_n_fa", r.s_f.n_fa}, {"s_f_n_tr", r.s_f.n_tr}, {"g_f_n_hi", r.g_f->n_hi},
-              {"n_pl", r.n_pl()}, {"d_s_f_printed", printed_d_prime_s_f(r)}};
+  return json{{"t_l_n_hi", r.t_l.n_hi}, {"t_l_n_fa", r.t_l.n_fa},
+              {"t_f_n_hi", r.t_f.n_hi}, {"t_f_n_fa", r.t_f.n_fa},
+              {"s_f_n_hi", r.s_f.n_hi}, {"s_f_n_fa", r.s_f.n_fa},
+              {"s_f_n_tr", r.s_f.n_tr}, {"g_f_n_hi", r.g_f->n_hi},
+              {"n_pl", r.n_pl()},       {"d_s_f_printed", printed_d_prime_s_f(r)}};
 }
 
 json extension_ceiling_eval(Inputs& in) {
@@ -176,14 +181,16 @@ json extension_ceiling_eval(Inputs& in) {
                                cells("laser_true_cells")};
   const OccupiedCells fused = cells("fused_cells");
   const auto named = [](auto f) {
-    return with_inputs_named({"signals.ot_s"}, "ot_s_cells", "against the occupied cells of OT_T, ot_t_cells", [&] {
-      return with_inputs_named({"signals.ot_t"}, "ot_t_cells", "the occupied cells of OT_T", f);
-    });
+    return with_inputs_named({"signals.ot_s"}, "ot_s_cells", "against the occupied cells of OT_T, ot_t_cells",
+                             [&] { return with_inputs_named({"signals.ot_t"}, "ot_t_cells", "the occupied cells of OT_T", f); });
   };
   const ExtensionCeiling c = named([&] { return extension_ceiling(signals); });
   const double share = named([&] { return share_of_ceiling(signals, fused); });
-  json out{{"plane_beyond_ot_t", c.plane_beyond_ot_t}, {"seen_plane", c.seen_plane}, {"camera_only_obstacles", c.camera_only_obstacles},
-           {"attainable_d_s_f_printed", c.attainable_d_s_f_printed}, {"share_defined", !std::isnan(share)}};
+  json out{{"plane_beyond_ot_t", c.plane_beyond_ot_t},
+           {"seen_plane", c.seen_plane},
+           {"camera_only_obstacles", c.camera_only_obstacles},
+           {"attainable_d_s_f_printed", c.attainable_d_s_f_printed},
+           {"share_defined", !std::isnan(share)}};
   if (!std::isnan(share)) out["share_of_ceiling"] = share;
   return out;
 }

@@ -50,16 +50,15 @@ std::string text(const json& value) { return value.dump(); }
 
 // Compares expected against actual; returns a description of the first difference, if any.
 // Actual may carry outputs the vector does not mention: a vector checks the outputs it names.
-std::optional<std::string> difference(const json& expected, const json& actual, const Tolerance& tol,
-                                      const std::string& path) {
+std::optional<std::string> difference(const json& expected, const json& actual, const Tolerance& tol, const std::string& path) {
   if (expected.is_number()) {
     if (!actual.is_number()) return path + ": expected a number, got " + text(actual);
     const double e = expected.get<double>(), a = actual.get<double>();
     if (std::abs(a - e) <= tol.abs + tol.rel * std::abs(e)) return std::nullopt;
     std::ostringstream msg;
     msg.precision(17);
-    msg << path << ": expected " << e << ", got " << a << " (|diff| " << std::abs(a - e) << " > abs " << tol.abs
-        << " + rel " << tol.rel << "·|expected|)";
+    msg << path << ": expected " << e << ", got " << a << " (|diff| " << std::abs(a - e) << " > abs " << tol.abs << " + rel " << tol.rel
+        << "·|expected|)";
     return msg.str();
   }
   if (expected.is_array()) {

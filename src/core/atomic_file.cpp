@@ -1,13 +1,13 @@
 #include "core/atomic_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 #include "core/file_error.hpp"
 
@@ -18,9 +18,10 @@ void require_replaceable_file(const std::filesystem::path& file) {
   const fs::file_status status = fs::symlink_status(file);
   if (!fs::exists(status) || fs::is_regular_file(status)) return;
   if (fs::is_directory(status)) throw FileError(file, 0, "", "cannot be written: it is a directory");
-  throw FileError(file, 0, "", std::string("cannot be written: it is ") +
-                                   (fs::is_symlink(status) ? "a symbolic link" : "not a regular file (a device node, FIFO or socket)") +
-                                   ", which fovx does not replace; choose another output");
+  throw FileError(file, 0, "",
+                  std::string("cannot be written: it is ") +
+                      (fs::is_symlink(status) ? "a symbolic link" : "not a regular file (a device node, FIFO or socket)") +
+                      ", which fovx does not replace; choose another output");
 }
 
 std::filesystem::path created_partial_file(const std::filesystem::path& file) {

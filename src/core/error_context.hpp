@@ -15,8 +15,8 @@ namespace fovx {
 /// `from` is thrown again under `to`, with `inputs` (what the quantity is made of) after its reason;
 /// any other error passes unchanged.
 template <typename Body>
-auto with_inputs_named(std::initializer_list<std::string_view> from, std::string_view to, std::string_view inputs,
-                       Body&& body) -> decltype(body()) {
+auto with_inputs_named(std::initializer_list<std::string_view> from, std::string_view to, std::string_view inputs, Body&& body)
+    -> decltype(body()) {
   try {
     return body();
   } catch (const InvalidArgument& e) {

@@ -4,8 +4,7 @@
 
 namespace fovx {
 
-std::string file_error_message(const std::filesystem::path& file, int line, const std::string& field,
-                               const std::string& reason) {
+std::string file_error_message(const std::filesystem::path& file, int line, const std::string& field, const std::string& reason) {
   std::ostringstream message;
   message << file.string();
   if (line > 0) message << ":" << line;

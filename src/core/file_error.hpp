@@ -25,7 +25,6 @@ private:
 };
 
 /// "file:line: field 'x': reason", the one-line form every reader and the CLI print.
-std::string file_error_message(const std::filesystem::path& file, int line, const std::string& field,
-                               const std::string& reason);
+std::string file_error_message(const std::filesystem::path& file, int line, const std::string& field, const std::string& reason);
 
 }  // namespace fovx

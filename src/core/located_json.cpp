@@ -17,9 +17,12 @@ using nlohmann::json;
 std::string escaped_token(const std::string& name) {
   std::string out;
   for (const char c : name) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -34,13 +37,14 @@ public:
   using pointer = const char*;
   using reference = const char&;
 
-  LineCountingIterator(const char* position, int* line, int* token_line)
-      : position_(position), line_(line), token_line_(token_line) {}
+  LineCountingIterator(const char* position, int* line, int* token_line) : position_(position), line_(line), token_line_(token_line) {}
   reference operator*() const { return *position_; }
   LineCountingIterator& operator++() {
     const char c = *position_;
-    if (c == '\n') ++*line_;
-    else if (c != ' ' && c != '\t' && c != '\r') *token_line_ = *line_;
+    if (c == '\n')
+      ++*line_;
+    else if (c != ' ' && c != '\t' && c != '\r')
+      *token_line_ = *line_;
     ++position_;
     return *this;
   }
@@ -176,8 +180,7 @@ LocatedJson read_located_json(const std::filesystem::path& file) {
   return parse_located_json(text.str(), file);
 }
 
-JsonField::JsonField(const LocatedJson& document, std::string pointer)
-    : document_(&document), pointer_(std::move(pointer)) {}
+JsonField::JsonField(const LocatedJson& document, std::string pointer) : document_(&document), pointer_(std::move(pointer)) {}
 
 const json& JsonField::value() const { return document_->root.at(json::json_pointer(pointer_)); }
 

@@ -35,20 +35,20 @@ public:
   const std::string& pointer() const { return pointer_; }
   int line() const;
   bool has(const std::string& key) const;
-  JsonField operator[](const std::string& key) const;   ///< a required member
+  JsonField operator[](const std::string& key) const;  ///< a required member
   std::optional<JsonField> optional(const std::string& key) const;
-  std::vector<JsonField> elements() const;              ///< the elements of an array
-  std::vector<std::string> keys() const;                ///< the member names of an object, in order
+  std::vector<JsonField> elements() const;  ///< the elements of an array
+  std::vector<std::string> keys() const;    ///< the member names of an object, in order
 
-  double number() const;                                ///< finite
-  double number_in(double lo, double hi) const;         ///< finite and within [lo, hi]
+  double number() const;                         ///< finite
+  double number_in(double lo, double hi) const;  ///< finite and within [lo, hi]
   double positive() const;
-  double positive_at_most(double hi) const;             ///< finite, > 0 and ≤ hi
+  double positive_at_most(double hi) const;  ///< finite, > 0 and ≤ hi
   double non_negative() const;
   int integer_in(int lo, int hi) const;
   std::string text() const;
   bool flag() const;
-  Vec3 vec3() const;                                    ///< an array of three finite numbers
+  Vec3 vec3() const;  ///< an array of three finite numbers
 
   /// A FileError at this value's line naming this field.
   [[noreturn]] void fail(const std::string& reason) const;

@@ -1,12 +1,12 @@
 #include "core/output_lock.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <fcntl.h>
-#include <string>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
+#include <cstring>
+#include <string>
 
 #include "core/file_error.hpp"
 
@@ -18,8 +18,7 @@ namespace {
 bool still_named(int descriptor, const std::filesystem::path& file) {
   struct stat held {};
   struct stat named {};
-  return ::fstat(descriptor, &held) == 0 && ::stat(file.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
-         held.st_ino == named.st_ino;
+  return ::fstat(descriptor, &held) == 0 && ::stat(file.c_str(), &named) == 0 && held.st_dev == named.st_dev && held.st_ino == named.st_ino;
 }
 
 }  // namespace
@@ -32,8 +31,8 @@ OutputLock::OutputLock(const std::filesystem::path& lock_file, const std::filesy
     }
     if (::flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
       ::close(descriptor_);
-      throw FileError(output, 0, "", "is being written by another fovx run (it holds " + lock_file.string() +
-                                         "); wait for it to end, or write elsewhere");
+      throw FileError(output, 0, "",
+                      "is being written by another fovx run (it holds " + lock_file.string() + "); wait for it to end, or write elsewhere");
     }
     if (still_named(descriptor_, lock_file)) return;
     ::close(descriptor_);

@@ -1,6 +1,6 @@
 #pragma once
 // One run at a time into an output: a lock that a second run meets at once instead of sharing the first
-// run's temporary files (issue 38: two runs of simulate into one -o broke the result in 3 of 3 trials).
+// run's temporary files (two runs of simulate into one -o would break the result).
 
 #include <filesystem>
 

@@ -12,9 +12,7 @@
 namespace fovx {
 namespace {
 
-[[noreturn]] void fail(std::string_view argument, const std::string& reason) {
-  throw InvalidArgument(std::string(argument), reason);
-}
+[[noreturn]] void fail(std::string_view argument, const std::string& reason) { throw InvalidArgument(std::string(argument), reason); }
 
 struct NonFiniteElement {
   std::string position;  // "(r,c)"
@@ -34,9 +32,7 @@ std::optional<NonFiniteElement> first_non_finite(const Eigen::Ref<const Eigen::M
   return std::nullopt;
 }
 
-std::string member_name(std::string_view argument, std::string_view member) {
-  return std::string(argument).append(member);
-}
+std::string member_name(std::string_view argument, std::string_view member) { return std::string(argument).append(member); }
 
 }  // namespace
 
@@ -47,9 +43,7 @@ std::string number_text(double value) {
   return out.str();
 }
 
-std::string indexed_name(std::string_view argument, std::size_t index) {
-  return std::string(argument) + "[" + std::to_string(index) + "]";
-}
+std::string indexed_name(std::string_view argument, std::size_t index) { return std::string(argument) + "[" + std::to_string(index) + "]"; }
 
 void require_finite(double value, std::string_view argument) {
   if (!std::isfinite(value)) fail(argument, "must be finite (got " + number_text(value) + ")");
@@ -74,8 +68,8 @@ namespace {
 void require_in_named_range(double value, NamedBound lo, NamedBound hi, std::string_view argument) {
   require_finite(value, argument);
   if (value < lo.value || value > hi.value) {
-    fail(argument, "must lie in [" + std::string(lo.name) + ", " + std::string(hi.name) + "] = [" + number_text(lo.value) +
-                       ", " + number_text(hi.value) + "] (got " + number_text(value) + ")");
+    fail(argument, "must lie in [" + std::string(lo.name) + ", " + std::string(hi.name) + "] = [" + number_text(lo.value) + ", " +
+                       number_text(hi.value) + "] (got " + number_text(value) + ")");
   }
 }
 

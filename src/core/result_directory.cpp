@@ -41,7 +41,7 @@ namespace {
 
 // The entries of old that are the user's, as paths relative to old: an entry the run made (own, exact
 // relative paths of files and directories) is not, but a directory it made is searched for the user's
-// files inside it (a note in a dataset's camera/, issue 38).
+// files inside it (a note in a dataset's camera/).
 void collect_users_entries(const fs::path& old, const fs::path& relative, const std::vector<std::string>& own,
                            std::vector<fs::path>& users) {
   for (const auto& entry : fs::directory_iterator(old / relative)) {
@@ -76,14 +76,16 @@ void move_other_entries(const fs::path& old, const fs::path& directory, const Re
 void remove_replaced(const fs::path& old, const ResultDirectoryKind& kind) {
   const std::vector<fs::path> left = users_entries(old, kind);
   if (!left.empty()) {
-    throw FileError(old / left.front(), 0, "", "was moved aside while " + kind.what + " was replaced and its name is taken in the new "
-                                               "one; it is kept here: move it, then run again");
+    throw FileError(old / left.front(), 0, "",
+                    "was moved aside while " + kind.what +
+                        " was replaced and its name is taken in the new "
+                        "one; it is kept here: move it, then run again");
   }
   fs::remove_all(old);
 }
 
 // A run killed while it swapped the directories left the old directory aside (".NAME.fovx-replaced"),
-// with files of the user's in it: the swap is finished, never by deleting them (issue 38). Killed
+// with files of the user's in it: the swap is finished, never by deleting them. Killed
 // between its two renames, the complete staged result (its marker already gone) takes the place, as it
 // would have; without one, the old directory returns.
 void finish_interrupted_swap(const fs::path& directory, const ResultDirectoryKind& kind) {
@@ -108,7 +110,8 @@ fs::path staging_directory(const fs::path& directory, const ResultDirectoryKind&
   const fs::path staging = result_sibling(directory, ".fovx-partial");
   if (fs::exists(staging)) {
     if (!fs::is_directory(staging) || !fs::exists(staging / kPartialMarker)) {
-      throw FileError(staging, 0, "", "is in the way of " + kind.what + " being written and is not a staging directory of fovx's; remove it");
+      throw FileError(staging, 0, "",
+                      "is in the way of " + kind.what + " being written and is not a staging directory of fovx's; remove it");
     }
     fs::remove_all(staging);
   }
@@ -197,8 +200,9 @@ void check_result_directory(const fs::path& directory, const ResultDirectoryKind
   }
   if (!fs::is_directory(directory)) throw FileError(directory, 0, "", "exists and is not a directory; give another output");
   if (fs::is_empty(directory) || kind.made_by_fovx(directory)) return;
-  throw FileError(directory, 0, "", "is neither empty nor " + kind.what + " (" + kind.how_marked +
-                                        "); refusing to write into it: give another output, or an empty directory");
+  throw FileError(directory, 0, "",
+                  "is neither empty nor " + kind.what + " (" + kind.how_marked +
+                      "); refusing to write into it: give another output, or an empty directory");
 }
 
 namespace {

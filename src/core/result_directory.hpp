@@ -16,7 +16,7 @@ class OutputLock;
 
 /// What makes a directory one result of a kind.
 struct ResultDirectoryKind {
-  std::string what;  ///< "a fovx dataset", in messages
+  std::string what;        ///< "a fovx dataset", in messages
   std::string how_marked;  ///< "its manifest.json says …", in messages
   /// Whether an existing directory is a complete result of this kind (fovx may replace it).
   std::function<bool(const std::filesystem::path& directory)> made_by_fovx;

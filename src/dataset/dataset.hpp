@@ -21,7 +21,7 @@ inline constexpr int kMaxImageSide = 100000;
 struct LaserDescription {
   std::string model;
   int beam_count = 0;
-  double first_beam_angle_rad = 0.0;   ///< φ of beam 0, from the viewing axis z towards +x
+  double first_beam_angle_rad = 0.0;  ///< φ of beam 0, from the viewing axis z towards +x
   double angular_step_rad = 0.0;
   double beam_time_increment_s = 0.0;
   double scan_period_s = 0.0;
@@ -32,7 +32,7 @@ struct LaserDescription {
 struct Manifest {
   std::string name;
   std::string description;
-  Geodetic origin;                  ///< WGS84 origin of the local NED frame o
+  Geodetic origin;  ///< WGS84 origin of the local NED frame o
   LaserDescription laser;
   std::string camera_model;
   Camera camera;

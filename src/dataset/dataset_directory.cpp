@@ -42,7 +42,7 @@ std::vector<std::string> part_paths(const fs::path& directory) {
 }
 
 // A dataset is recognised by its manifest; the marker of the result directories lists the files its run
-// wrote, so that a file of the user's inside camera/ survives a rewrite (issue 38).
+// wrote, so that a file of the user's inside camera/ survives a rewrite.
 ResultDirectoryKind dataset_kind() {
   ResultDirectoryKind kind = marked_result_kind("fovx dataset");
   kind.what = "a fovx dataset";

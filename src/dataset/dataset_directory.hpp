@@ -17,7 +17,7 @@ void write_dataset_directory(const std::filesystem::path& directory,
 
 /// Whether file is, or lies inside, a part of the dataset at directory (camera/, laser/, truth/,
 /// pictures/, the manifest, the navigation table): what a rewrite of directory replaces. An input there
-/// would be lost with the old dataset; the bag import refuses one (issue 38).
+/// would be lost with the old dataset; the bag import refuses one.
 bool lies_in_dataset_part(const std::filesystem::path& file, const std::filesystem::path& directory);
 
 }  // namespace fovx::dataset

@@ -60,8 +60,8 @@ Camera camera_from(const JsonField& f) {
   c.cx_px = f["cx_px"].number();
   c.cy_px = f["cy_px"].number();
   if (const auto d = f.optional("distortion_opencv")) {
-    c.distortion = OpenCvDistortion{(*d)["k1"].number(), (*d)["k2"].number(), (*d)["p1"].number(),
-                                    (*d)["p2"].number(), (*d)["k3"].number()};
+    c.distortion =
+        OpenCvDistortion{(*d)["k1"].number(), (*d)["k2"].number(), (*d)["p1"].number(), (*d)["p2"].number(), (*d)["k3"].number()};
   }
   return c;
 }
@@ -71,8 +71,8 @@ Manifest manifest_from(const LocatedJson& doc) {
   if (root["format"].text() != "fovx-dataset") root["format"].fail("must be \"fovx-dataset\"");
   const int version = root["format_version"].integer_in(1, 1000);
   if (version != kFormatVersion) {
-    root["format_version"].fail("version " + std::to_string(version) + " is not supported (this reader: " +
-                                std::to_string(kFormatVersion) + ")");
+    root["format_version"].fail("version " + std::to_string(version) + " is not supported (this reader: " + std::to_string(kFormatVersion) +
+                                ")");
   }
   Manifest m;
   m.name = root["name"].text();
@@ -90,11 +90,9 @@ Manifest manifest_from(const LocatedJson& doc) {
 // The cells of one row, read with the column names for messages; any problem marks the row bad.
 class RowCells {
 public:
-  RowCells(const TextTableReader& table, const TextRow& row, DatasetReport& report)
-      : table_(table), row_(row), report_(report) {
+  RowCells(const TextTableReader& table, const TextRow& row, DatasetReport& report) : table_(table), row_(row), report_(report) {
     if (row.cells.size() != table.header().size()) {
-      problem("", "has " + std::to_string(row.cells.size()) + " cells, the header names " +
-                      std::to_string(table.header().size()));
+      problem("", "has " + std::to_string(row.cells.size()) + " cells, the header names " + std::to_string(table.header().size()));
     }
   }
   bool ok() const { return ok_; }
@@ -142,13 +140,16 @@ std::vector<std::string> scan_header(int beams) {
 }
 
 void count_reading(double r, const LaserDescription& laser, RowCells& cells, std::size_t column, ReadingCounts& n) {
-  if (std::isnan(r)) ++n.invalid_nan;
-  else if (r == INFINITY) ++n.no_echo_inf;
-  else if (r == -INFINITY) ++n.too_close_neg_inf;
-  else if (r < 0.0 || r > laser.max_range_m) cells.problem("", "range in column " + std::to_string(column + 1) +
-                                                                   " is outside [0, max_range_m]: " +
-                                                                   format_number(r, 9));
-  else ++n.valid;
+  if (std::isnan(r))
+    ++n.invalid_nan;
+  else if (r == INFINITY)
+    ++n.no_echo_inf;
+  else if (r == -INFINITY)
+    ++n.too_close_neg_inf;
+  else if (r < 0.0 || r > laser.max_range_m)
+    cells.problem("", "range in column " + std::to_string(column + 1) + " is outside [0, max_range_m]: " + format_number(r, 9));
+  else
+    ++n.valid;
 }
 
 std::vector<LaserScan> scans_from(const Dataset& so_far, const RowReceivers& receivers, DatasetReport& report) {
@@ -217,8 +218,7 @@ std::string image_file_problem(const fs::path& image) {
   return "";
 }
 
-std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, const ReadOptions& options,
-                                     DatasetReport& report) {
+std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, const ReadOptions& options, DatasetReport& report) {
   TextTableReader table(dir / files::frames);
   std::vector<CameraFrame> frames;
   if (!header_is(table, {"frame", "t_exposure_s", "image"}, report)) return frames;
@@ -236,7 +236,8 @@ std::vector<CameraFrame> frames_from(const fs::path& dir, const Camera& camera, 
     }
     if (cells.ok()) {
       f.image = dir / "camera" / name;
-      if (const std::string problem = image_file_problem(f.image); !problem.empty()) cells.problem("image", problem);
+      if (const std::string problem = image_file_problem(f.image); !problem.empty())
+        cells.problem("image", problem);
       else if (options.verify_images) {
         verify_image(f, camera, cells);
         ++report.images_checked;
@@ -255,8 +256,10 @@ std::vector<NavigationRecord> navigation_from(const Dataset& so_far, const RowRe
   NavigationRows rows(so_far.directory, so_far.manifest.origin, report);
   std::vector<NavigationRecord> records;
   for (NavigationRecord r; rows.next(r);) {
-    if (receivers.navigation) receivers.navigation(so_far, r);
-    else records.push_back(r);
+    if (receivers.navigation)
+      receivers.navigation(so_far, r);
+    else
+      records.push_back(r);
   }
   return records;
 }
@@ -274,8 +277,10 @@ void check_beam_order(const BeamTruth& b, std::size_t k, const Dataset& data, Ro
   const auto n = static_cast<std::size_t>(data.manifest.laser.beam_count);
   if (n == 0 || k / n >= data.scans.size()) return;  // the count check below reports the surplus
   const int scan = data.scans[k / n].index, beam = static_cast<int>(k % n);
-  if (b.scan != scan) cells.problem("scan", "must be " + std::to_string(scan) + " (one row per beam, scan by scan)");
-  else if (b.beam != beam) cells.problem("beam", "must be " + std::to_string(beam) + " (one row per beam, in beam order)");
+  if (b.scan != scan)
+    cells.problem("scan", "must be " + std::to_string(scan) + " (one row per beam, scan by scan)");
+  else if (b.beam != beam)
+    cells.problem("beam", "must be " + std::to_string(beam) + " (one row per beam, in beam order)");
 }
 
 Truth truth_from(const Dataset& data, const RowReceivers& receivers, DatasetReport& report) {
@@ -288,8 +293,7 @@ Truth truth_from(const Dataset& data, const RowReceivers& receivers, DatasetRepo
   const std::size_t expected_beams = data.scans.size() * static_cast<std::size_t>(data.manifest.laser.beam_count);
   std::size_t beam_rows = 0;
   TextTableReader beams(dir / files::truth_beams);
-  if (header_is(beams, {"scan", "beam", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad",
-                        "true_range_m"},
+  if (header_is(beams, {"scan", "beam", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad", "true_range_m"},
                 report)) {
     if (!receivers.beam_truth) truth.beams.reserve(expected_beams);
     for (TextRow row; beams.next_row(row);) {
@@ -301,13 +305,14 @@ Truth truth_from(const Dataset& data, const RowReceivers& receivers, DatasetRepo
         continue;
       }
       ++beam_rows;
-      if (receivers.beam_truth) receivers.beam_truth(data, truth, b);
-      else truth.beams.push_back(b);
+      if (receivers.beam_truth)
+        receivers.beam_truth(data, truth, b);
+      else
+        truth.beams.push_back(b);
     }
   }
   TextTableReader exposures(dir / files::truth_exposures);
-  if (header_is(exposures, {"frame", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad"},
-                report)) {
+  if (header_is(exposures, {"frame", "t_s", "north_m", "east_m", "down_m", "roll_rad", "pitch_rad", "yaw_rad"}, report)) {
     for (TextRow row; exposures.next_row(row);) {
       RowCells cells(exposures, row, report);
       ExposureTruth e{cells.integer(0), cells.finite(1), pose_from(cells, 2)};
@@ -316,22 +321,22 @@ Truth truth_from(const Dataset& data, const RowReceivers& receivers, DatasetRepo
         cells.problem("frame", "must be " + std::to_string(data.frames[k].index) + ", the frame of camera/frames.csv's row " +
                                    std::to_string(k + 1) + " (one row per frame, in their order)");
       }
-      if (cells.ok()) truth.exposures.push_back(e);
-      else ++report.skipped_rows;
+      if (cells.ok())
+        truth.exposures.push_back(e);
+      else
+        ++report.skipped_rows;
     }
   }
   // The counts must match the other files when all their rows could be read (else they cannot).
   const bool all_rows_read = report.skipped_rows == 0;  // the truth's own rows too
   if (all_rows_read && beam_rows != expected_beams) {
-    report.problems.push_back(file_error_message(beams.file(), 0, "", "holds " + std::to_string(beam_rows) +
-                                                                        " beams, the scans " +
-                                                                        std::to_string(expected_beams)));
+    report.problems.push_back(file_error_message(
+        beams.file(), 0, "", "holds " + std::to_string(beam_rows) + " beams, the scans " + std::to_string(expected_beams)));
   }
   if (all_rows_read && truth.exposures.size() != data.frames.size()) {
-    report.problems.push_back(file_error_message(exposures.file(), 0, "",
-                                                 "holds " + std::to_string(truth.exposures.size()) +
-                                                     " exposures, camera/frames.csv " +
-                                                     std::to_string(data.frames.size())));
+    report.problems.push_back(file_error_message(
+        exposures.file(), 0, "",
+        "holds " + std::to_string(truth.exposures.size()) + " exposures, camera/frames.csv " + std::to_string(data.frames.size())));
   }
   truth.scene_file = dir / files::truth_scene;
   read_located_json(truth.scene_file);
@@ -352,10 +357,9 @@ void guarded(DatasetReport& report, Part part) {
 
 NavigationRows::NavigationRows(const fs::path& directory, const Geodetic& origin, DatasetReport& report)
     : table_(directory / files::navigation), origin_(origin), report_(report) {
-  const std::vector<std::string> header{
-      "t_valid_s",   "t_publish_s", "lat_deg",     "lon_deg",     "h_m",         "v_north_m_s",
-      "v_east_m_s",  "v_down_m_s",  "a_north_m_s2", "a_east_m_s2", "a_down_m_s2", "roll_rad",
-      "pitch_rad",   "yaw_rad",     "roll_rate_rad_s", "pitch_rate_rad_s", "yaw_rate_rad_s"};
+  const std::vector<std::string> header{"t_valid_s",  "t_publish_s", "lat_deg",         "lon_deg",          "h_m",           "v_north_m_s",
+                                        "v_east_m_s", "v_down_m_s",  "a_north_m_s2",    "a_east_m_s2",      "a_down_m_s2",   "roll_rad",
+                                        "pitch_rad",  "yaw_rad",     "roll_rate_rad_s", "pitch_rate_rad_s", "yaw_rate_rad_s"};
   header_ok_ = header_is(table_, header, report_);
 }
 

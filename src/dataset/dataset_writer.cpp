@@ -25,10 +25,9 @@ std::string n9(double v) { return format_number(v, 9); }
 std::string n12(double v) { return format_number(v, 12); }
 
 std::string pose_cells(const PoseAtTime& p) {
-  return n9(p.t_o_b_m.x()) + "," + n9(p.t_o_b_m.y()) + "," + n9(p.t_o_b_m.z()) + "," + n12(p.euler.phi_rad) + "," +
-         n12(p.euler.theta_rad) + "," + n12(p.euler.psi_rad);
+  return n9(p.t_o_b_m.x()) + "," + n9(p.t_o_b_m.y()) + "," + n9(p.t_o_b_m.z()) + "," + n12(p.euler.phi_rad) + "," + n12(p.euler.theta_rad) +
+         "," + n12(p.euler.psi_rad);
 }
-
 
 void write_scans(const fs::path& directory, const std::vector<LaserScan>& scans, int beam_count) {
   auto out = open_for_writing(directory / files::scans);
@@ -63,8 +62,7 @@ void write_navigation(const fs::path& directory, const std::vector<NavigationRec
         << format_number(r.position.lon_deg, 14) << "," << n9(r.position.h_m);
     for (const Vec3* v : {&s.v_o_b_m_s, &s.a_o_b_m_s2}) out << "," << n9(v->x()) << "," << n9(v->y()) << "," << n9(v->z());
     out << "," << n12(s.euler.phi_rad) << "," << n12(s.euler.theta_rad) << "," << n12(s.euler.psi_rad) << ","
-        << n12(s.euler_rates.phi_rad_s) << "," << n12(s.euler_rates.theta_rad_s) << ","
-        << n12(s.euler_rates.psi_rad_s) << "\n";
+        << n12(s.euler_rates.phi_rad_s) << "," << n12(s.euler_rates.theta_rad_s) << "," << n12(s.euler_rates.psi_rad_s) << "\n";
   }
 }
 
@@ -123,20 +121,21 @@ nlohmann::ordered_json manifest_json(const Manifest& m) {
                 {"scan_period_s", l.scan_period_s},
                 {"min_range_m", l.min_range_m},
                 {"max_range_m", l.max_range_m},
-                {"invalid_readings", "REP-117: nan = invalid, inf = no echo within max_range_m, -inf = closer "
-                                     "than min_range_m"},
+                {"invalid_readings",
+                 "REP-117: nan = invalid, inf = no echo within max_range_m, -inf = closer "
+                 "than min_range_m"},
                 {"file", files::scans}};
-  j["camera"] = {{"model", m.camera_model},
-                 {"width_px", c.width_px},
-                 {"height_px", c.height_px},
-                 {"fx_px", c.fx_px},
-                 {"fy_px", c.fy_px},
-                 {"cx_px", c.cx_px},
-                 {"cy_px", c.cy_px},
-                 {"distortion_opencv",
-                  {{"k1", c.distortion.k1}, {"k2", c.distortion.k2}, {"p1", c.distortion.p1},
-                   {"p2", c.distortion.p2}, {"k3", c.distortion.k3}}},
-                 {"file", files::frames}};
+  j["camera"] = {
+      {"model", m.camera_model},
+      {"width_px", c.width_px},
+      {"height_px", c.height_px},
+      {"fx_px", c.fx_px},
+      {"fy_px", c.fy_px},
+      {"cx_px", c.cx_px},
+      {"cy_px", c.cy_px},
+      {"distortion_opencv",
+       {{"k1", c.distortion.k1}, {"k2", c.distortion.k2}, {"p1", c.distortion.p1}, {"p2", c.distortion.p2}, {"k3", c.distortion.k3}}},
+      {"file", files::frames}};
   j["extrinsics"] = {{"T_b_from_c", transform_json(m.T_b_from_c)}, {"T_c_from_l", transform_json(m.T_c_from_l)}};
   j["navigation"] = {{"file", files::navigation}};
   if (m.has_truth) {
@@ -170,15 +169,12 @@ void write_dataset_tables(const fs::path& directory, const Dataset& dataset) {
 
 void write_truth(const fs::path& directory, const Truth& truth, const nlohmann::json& scene) {
   auto extrinsics = open_for_writing(directory / files::truth_extrinsics);
-  extrinsics << readable(json{{"T_b_from_c", transform_json(truth.T_b_from_c)},
-                              {"T_c_from_l", transform_json(truth.T_c_from_l)}})
-             << "\n";
+  extrinsics << readable(json{{"T_b_from_c", transform_json(truth.T_b_from_c)}, {"T_c_from_l", transform_json(truth.T_c_from_l)}}) << "\n";
   auto beams = open_for_writing(directory / files::truth_beams);
   beams << "# true pose of b in o at each beam's measurement time; true_range_m of the beam's central ray\n";
   beams << "scan,beam,t_s,north_m,east_m,down_m,roll_rad,pitch_rad,yaw_rad,true_range_m\n";
   for (const BeamTruth& b : truth.beams) {
-    beams << b.scan << "," << b.beam << "," << n12(b.t_s) << "," << pose_cells(b.pose_b) << ","
-          << format_number(b.true_range_m, 9) << "\n";
+    beams << b.scan << "," << b.beam << "," << n12(b.t_s) << "," << pose_cells(b.pose_b) << "," << format_number(b.true_range_m, 9) << "\n";
   }
   auto exposures = open_for_writing(directory / files::truth_exposures);
   exposures << "# true pose of b in o at each exposure\n";

@@ -1,8 +1,8 @@
 #pragma once
 // A camera frame's image as the dataset format requires it (docs/dataset.md): 8-bit grey, of the size the
 // manifest gives. The dataset check and every command that reads frames judge it by the same rule, so a
-// command refuses the image the check would report instead of converting it silently (issue 38: a
-// 16-bit or colour image gave "0 snapshots" and exit 0).
+// command refuses the image the check would report instead of converting it silently (a 16-bit or
+// colour image would give "0 snapshots" and exit 0).
 
 #include <filesystem>
 #include <opencv2/core.hpp>

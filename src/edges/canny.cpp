@@ -181,8 +181,8 @@ CannyStages canny_gradient_stages(const cv::Mat& image, const CannyOptions& opti
   const cv::Mat grey = grey_as_double(image);
   // grey_as_double shares the pixels of a CV_64F input; the stages must not, so that one is copied.
   const bool shares_input = grey.data == image.data;
-  stages.smoothed = options.smooth_binomial ? correlate(grey, binomial_kernel_3x3(), Border::replicate)
-                                            : (shares_input ? grey.clone() : grey);
+  stages.smoothed =
+      options.smooth_binomial ? correlate(grey, binomial_kernel_3x3(), Border::replicate) : (shares_input ? grey.clone() : grey);
   stages.gradient = image_gradient(stages.smoothed, DerivativeOperator::sobel, Border::replicate);
   stages.magnitude = gradient_magnitude(stages.gradient);
   // Finite grey values near ±1.8e308 overflow in the smoothing and Sobel sums: named as the image's.

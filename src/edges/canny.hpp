@@ -32,11 +32,11 @@ struct CannyOptions {
 
 /// The stages of the detector, each kept for inspection.
 struct CannyStages {
-  cv::Mat smoothed;    ///< CV_64F
+  cv::Mat smoothed;        ///< CV_64F
   ImageGradient gradient;  ///< Sobel, replicated border (as cv::Canny)
-  cv::Mat magnitude;   ///< CV_64F, L2
-  cv::Mat thinned;     ///< CV_64F, after non-maximum suppression
-  cv::Mat edges;       ///< CV_8U, 0/255
+  cv::Mat magnitude;       ///< CV_64F, L2
+  cv::Mat thinned;         ///< CV_64F, after non-maximum suppression
+  cv::Mat edges;           ///< CV_8U, 0/255
 };
 
 /// The stages before the hysteresis: (smoothing), Sobel gradient, L2 magnitude, non-maximum suppression;

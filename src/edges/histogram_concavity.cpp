@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/index.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 
@@ -18,17 +19,15 @@ void require_histogram(const Histogram& h) {
 }
 
 // Cross product of (b − a) and (c − a): ≥ 0 when b lies on or below the chord a–c.
-double turn(int ax, double ay, int bx, double by, int cx, double cy) {
-  return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-}
+double turn(int ax, double ay, int bx, double by, int cx, double cy) { return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax); }
 
 }  // namespace
 
 OccupiedRange occupied_range(const Histogram& h) {
   require_histogram(h);
   int g_s = 0, g_e = static_cast<int>(h.size()) - 1;
-  while (h[g_s] == 0.0) ++g_s;
-  while (h[g_e] == 0.0) --g_e;
+  while (h[to_index(g_s)] == 0.0) ++g_s;
+  while (h[to_index(g_e)] == 0.0) --g_e;
   return {g_s, g_e};
 }
 
@@ -38,7 +37,7 @@ std::vector<double> upper_convex_hull(const Histogram& h) {
   for (int g = r.g_s; g <= r.g_e; ++g) {
     while (vertices.size() >= 2) {
       const int a = vertices[vertices.size() - 2], b = vertices.back();
-      if (turn(a, h[a], b, h[b], g, h[g]) < 0.0) break;
+      if (turn(a, h[to_index(a)], b, h[to_index(b)], g, h[to_index(g)]) < 0.0) break;
       vertices.pop_back();
     }
     vertices.push_back(g);
@@ -46,9 +45,10 @@ std::vector<double> upper_convex_hull(const Histogram& h) {
   std::vector<double> hull(h.size(), 0.0);
   for (std::size_t i = 0; i + 1 < vertices.size(); ++i) {
     const int a = vertices[i], b = vertices[i + 1];
-    for (int g = a; g <= b; ++g) hull[g] = h[a] + (h[b] - h[a]) * (g - a) / static_cast<double>(b - a);
+    for (int g = a; g <= b; ++g)
+      hull[to_index(g)] = h[to_index(a)] + (h[to_index(b)] - h[to_index(a)]) * (g - a) / static_cast<double>(b - a);
   }
-  hull[vertices.back()] = h[vertices.back()];
+  hull[to_index(vertices.back())] = h[to_index(vertices.back())];
   return hull;
 }
 
@@ -56,7 +56,7 @@ std::vector<double> concavity_depth(const Histogram& h) {
   const std::vector<double> hull = upper_convex_hull(h);
   const OccupiedRange r = occupied_range(h);
   std::vector<double> k(h.size(), 0.0);
-  for (int g = r.g_s; g <= r.g_e; ++g) k[g] = std::max(0.0, hull[g] - h[g]);
+  for (int g = r.g_s; g <= r.g_e; ++g) k[to_index(g)] = std::max(0.0, hull[to_index(g)] - h[to_index(g)]);
   return k;
 }
 
@@ -67,12 +67,12 @@ std::vector<double> balance(const Histogram& h) {
   std::vector<double> e(h.size(), 0.0);
   double below = 0.0;
   for (int g = r.g_s; g <= r.g_e; ++g) {
-    const double above = total - below - h[g];
-    e[g] = below * above;
-    below += h[g];
+    const double above = total - below - h[to_index(g)];
+    e[to_index(g)] = below * above;
+    below += h[to_index(g)];
   }
-  e[r.g_s] = 0.0;  // the sums are empty there; rounding must not say otherwise
-  e[r.g_e] = 0.0;
+  e[to_index(r.g_s)] = 0.0;  // the sums are empty there; rounding must not say otherwise
+  e[to_index(r.g_e)] = 0.0;
   return e;
 }
 
@@ -100,17 +100,18 @@ ConcavityThresholds concavity_thresholds(const Histogram& h, const ConcavityRule
     const double e_max = *std::max_element(e.begin(), e.end());
     int best = -1;
     for (int g = r.g_s + 1; g < r.g_e; ++g) {
-      if (k[g] > 0.0 && e[g] >= rule.min_relative_balance * e_max && (best < 0 || k[g] > k[best])) best = g;
+      if (k[to_index(g)] > 0.0 && e[to_index(g)] >= rule.min_relative_balance * e_max && (best < 0 || k[to_index(g)] > k[to_index(best)]))
+        best = g;
     }
     if (best < 0) {
       double total = 0.0, below = 0.0;
       for (double c : h) total += c;
       best = r.g_s;
-      while (below + h[best] < 0.5 * total) below += h[best++];
+      while (below + h[to_index(best)] < 0.5 * total) below += h[to_index(best++)];
       t.source = ConcavityThresholds::Source::median_fallback;
     }
     t.high = best;
-    t.balance_at_high = e[best];
+    t.balance_at_high = e[to_index(best)];
   }
   t.low = rule.low_ratio * t.high;
   return t;

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
+#include "core/index.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 
@@ -38,8 +39,7 @@ cv::Mat grey_as_double(const cv::Mat& image, const char* argument) {
   if (image.channels() == 3 && image.depth() == CV_8U) {
     cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
   } else if (image.channels() != 1) {
-    throw InvalidArgument(argument, "must have 1 channel (or 3 channels of 8 bit, BGR); it has " +
-                                        std::to_string(image.channels()));
+    throw InvalidArgument(argument, "must have 1 channel (or 3 channels of 8 bit, BGR); it has " + std::to_string(image.channels()));
   }
   const int depth = grey.depth();
   if (depth != CV_8U && depth != CV_16U && depth != CV_32F && depth != CV_64F) {
@@ -62,8 +62,7 @@ cv::Mat correlate(const cv::Mat& image, const cv::Mat& kernel, Border border) {
   const int ry = kernel.rows / 2, rx = kernel.cols / 2;
   // Padding once keeps the border rule out of the inner loop.
   cv::Mat padded;
-  cv::copyMakeBorder(image, padded, ry, ry, rx, rx,
-                     border == Border::replicate ? cv::BORDER_REPLICATE : cv::BORDER_REFLECT_101);
+  cv::copyMakeBorder(image, padded, ry, ry, rx, rx, border == Border::replicate ? cv::BORDER_REPLICATE : cv::BORDER_REFLECT_101);
   cv::Mat out = cv::Mat::zeros(image.size(), CV_64F);
   for (int j = 0; j < kernel.rows; ++j) {
     for (int i = 0; i < kernel.cols; ++i) {
@@ -83,9 +82,9 @@ double central_difference(const std::vector<double>& f, int u) {
   if (u <= 0 || u + 1 >= static_cast<int>(f.size())) {
     throw InvalidArgument("u", "needs both neighbours: 0 < u < " + std::to_string(f.size()) + " - 1");
   }
-  require_finite(f[u - 1], "f");
-  require_finite(f[u + 1], "f");
-  return 0.5 * (f[u + 1] - f[u - 1]);
+  require_finite(f[to_index(u - 1)], "f");
+  require_finite(f[to_index(u + 1)], "f");
+  return 0.5 * (f[to_index(u + 1)] - f[to_index(u - 1)]);
 }
 
 cv::Mat central_difference_kernel_x() { return kernel_from({{-0.5, 0.0, 0.5}}); }
@@ -116,10 +115,8 @@ ImageGradient image_gradient(const cv::Mat& image, DerivativeOperator op, Border
   switch (op) {
     case DerivativeOperator::central_difference:
       return {correlate(grey, central_difference_kernel_x(), border), correlate(grey, central_difference_kernel_y(), border)};
-    case DerivativeOperator::prewitt:
-      return {correlate(grey, prewitt_kernel_x(), border), correlate(grey, prewitt_kernel_y(), border)};
-    case DerivativeOperator::sobel:
-      break;
+    case DerivativeOperator::prewitt: return {correlate(grey, prewitt_kernel_x(), border), correlate(grey, prewitt_kernel_y(), border)};
+    case DerivativeOperator::sobel: break;
   }
   return {correlate(grey, sobel_kernel_x(), border), correlate(grey, sobel_kernel_y(), border)};
 }

@@ -1,8 +1,8 @@
 #include "edges/preprocessing.hpp"
 
 #include <cmath>
-#include <string>
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
@@ -28,7 +28,7 @@ ImageUsability image_usability(const cv::Mat& grey8, const PreprocessingParamete
   require_in_range(p.max_saturated_fraction, 0.0, 1.0, "max_saturated_fraction");
   const int saturated = cv::countNonZero(grey8 <= p.dark_level) + cv::countNonZero(grey8 >= p.bright_level);
   ImageUsability u;
-  u.saturated_fraction = static_cast<double>(saturated) / grey8.total();
+  u.saturated_fraction = static_cast<double>(saturated) / static_cast<double>(grey8.total());
   u.usable = u.saturated_fraction <= p.max_saturated_fraction;
   return u;
 }
@@ -42,7 +42,8 @@ Histogram threshold_histogram(const CannyStages& stages, const cv::Mat& filtered
     for (int u = 0; u < stages.thinned.cols; ++u) {
       const double m = row[u];
       if (m <= 0.0) continue;
-      if (!std::isfinite(m)) throw InvalidArgument("stages.thinned", "pixel (u " + std::to_string(u) + ", v " + std::to_string(v) + ") must be finite");
+      if (!std::isfinite(m))
+        throw InvalidArgument("stages.thinned", "pixel (u " + std::to_string(u) + ", v " + std::to_string(v) + ") must be finite");
       const auto bin = static_cast<std::size_t>(std::floor(m));
       if (bin >= h.size()) h.resize(bin + 1, 0.0);
       h[bin] += 1.0;

@@ -12,8 +12,8 @@
 namespace fovx {
 
 struct PreprocessingParameters {
-  int bilateral_diameter_px = 5;         ///< cv::bilateralFilter d
-  double bilateral_sigma_color = 50.0;   ///< grey levels
+  int bilateral_diameter_px = 5;        ///< cv::bilateralFilter d
+  double bilateral_sigma_color = 50.0;  ///< grey levels
   double bilateral_sigma_space_px = 5.0;
   ThresholdHistogram histogram = ThresholdHistogram::gradient_magnitude;
   /// Stage 2: the Gaussian pyramid the text names, or the mean of four pixels it describes (ERR-4.2);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/index.hpp"
 #include "core/invalid_argument.hpp"
 
 namespace fovx {
@@ -14,7 +15,7 @@ bool inside(const cv::Point& p, cv::Size size) { return p.x >= 0 && p.y >= 0 && 
 // start the fill nor count against it.
 bool is_connected(const std::vector<cv::Point>& segment, const cv::Mat& owner, int id) {
   std::size_t owned = 0;
-  for (const cv::Point& p : segment) owned += inside(p, owner.size()) ? 1 : 0;
+  for (const cv::Point& p : segment) owned += inside(p, owner.size()) ? 1U : 0U;
   if (owned == 0) return true;
   const cv::Point start = *std::find_if(segment.begin(), segment.end(), [&](const cv::Point& p) { return inside(p, owner.size()); });
   cv::Mat seen = cv::Mat::zeros(owner.size(), CV_8U);
@@ -48,7 +49,7 @@ SegmentationCheck check_segmentation(const Segments& segments, cv::Size image_si
   cv::Mat owner(image_size, CV_32S, cv::Scalar(-1));
   std::vector<bool> listed_twice(segments.size(), false);
   for (int id = 0; id < static_cast<int>(segments.size()); ++id) {
-    for (const cv::Point& p : segments[id]) {
+    for (const cv::Point& p : segments[to_index(id)]) {
       if (!inside(p, image_size)) {
         check.outside.push_back(p);
         continue;
@@ -56,7 +57,7 @@ SegmentationCheck check_segmentation(const Segments& segments, cv::Size image_si
       int& o = owner.at<int>(p);
       if (o >= 0) {
         check.overlapping.push_back(p);
-        listed_twice[id] = true;
+        listed_twice[to_index(id)] = true;
       } else {
         o = id;
       }
@@ -68,7 +69,7 @@ SegmentationCheck check_segmentation(const Segments& segments, cv::Size image_si
     }
   }
   for (int id = 0; id < static_cast<int>(segments.size()); ++id) {
-    if (!listed_twice[id] && !is_connected(segments[id], owner, id)) check.disconnected.push_back(id);
+    if (!listed_twice[to_index(id)] && !is_connected(segments[to_index(id)], owner, id)) check.disconnected.push_back(id);
   }
   return check;
 }

@@ -64,8 +64,9 @@ int grid_index_bound(const Camera& camera, double step_rad) {
   require_valid_camera(camera, "camera");
   const double step = grid_step_rad(camera, step_rad);
   // The borders of the pixel areas [−½, w − ½) × [−½, h − ½) that inside_image tests.
-  const double extent_px = std::max({camera.cx_px + 0.5, camera.width_px - 0.5 - camera.cx_px, camera.cy_px + 0.5,
-                                     camera.height_px - 0.5 - camera.cy_px}) + std::abs(camera.skew_px);
+  const double extent_px =
+      std::max({camera.cx_px + 0.5, camera.width_px - 0.5 - camera.cx_px, camera.cy_px + 0.5, camera.height_px - 0.5 - camera.cy_px}) +
+      std::abs(camera.skew_px);
   // Bounded, so that a tiny step neither overflows the int nor asks for billions of rays.
   const double bound = std::ceil(std::atan(extent_px / std::min(camera.fx_px, camera.fy_px)) / step) + 1.0;
   if (!(bound <= 20000.0)) throw InvalidArgument("parameters.step_rad", "is too fine: more than 40 001 rays along a side of the grid");

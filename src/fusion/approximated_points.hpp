@@ -9,14 +9,14 @@
 namespace fovx {
 
 struct SamplingParameters {
-  double step_rad = 0.0;  ///< Δ_s; 0: the camera's angular resolution 1/f_x at full size
+  double step_rad = 0.0;      ///< Δ_s; 0: the camera's angular resolution 1/f_x at full size
   PolygonParameters polygon;  ///< θ_graze and Z_max,F for the meetings
 };
 
 struct ApproximatedPoint {
   Vec3 p_c = Vec3::Zero();
   Vec3 p_o = Vec3::Zero();
-  int polygon = 0;  ///< index into the snapshot's polygons
+  int polygon = 0;       ///< index into the snapshot's polygons
   double range_m = 0.0;  ///< Z_p̃ = |p̃_c|
 };
 

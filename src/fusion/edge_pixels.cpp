@@ -15,8 +15,8 @@ namespace {
 
 // The tail's points as the principal components should see them: as given inside [2^-400, 2^400] (bit
 // for bit the former result), else scaled — and, for a tiny extent, moved to the first point — by a power
-// of two, so that no scatter entry overflows or vanishes (issue 38: two distinct points 2e200 apart, or
-// 1e-200 apart, had no axis). The direction does not change with either.
+// of two, so that no scatter entry overflows or vanishes (two distinct points 2e200 apart, or 1e-200
+// apart, would have no axis). The direction does not change with either.
 std::vector<Vec2> well_scaled(const std::vector<Vec2>& tail_px) {
   double largest = 0.0;
   for (const Vec2& p : tail_px) largest = std::max(largest, p.cwiseAbs().maxCoeff());

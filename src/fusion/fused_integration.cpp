@@ -35,8 +35,8 @@ std::vector<std::optional<LaserTrapezoid>> laser_trapezoids(const Snapshot& snap
   for (const int segment : polygons.segments) {
     std::vector<Vec2> q_search;
     for (const int beam : snapshot.approximation.segments[static_cast<std::size_t>(segment)].points) {
-      q_search.push_back(search_coordinates(snapshot.projected.buffer[static_cast<std::size_t>(beam)].q_px,
-                                            snapshot.segmentation.axis.axis));
+      q_search.push_back(
+          search_coordinates(snapshot.projected.buffer[static_cast<std::size_t>(beam)].q_px, snapshot.segmentation.axis.axis));
     }
     out.push_back(minimal_laser_trapezoid(q_search));
   }
@@ -45,13 +45,13 @@ std::vector<std::optional<LaserTrapezoid>> laser_trapezoids(const Snapshot& snap
 
 }  // namespace
 
-SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotSetting& setting,
-                                     const FusionModelParameters& parameters) {
+SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotInputs& setting, const FusionModelParameters& parameters) {
   SnapshotRays out;
   if (snapshot.status != SnapshotStatus::made) return out;
   const SnapshotPolygons polygons = snapshot_polygons(snapshot.approximation);
   const PolygonParameters& polygon = setting.snapshot.polygon;
-  out.sampling = approximated_points(polygons.polygons, setting.camera, setting.T_o_from_c, SamplingParameters{parameters.step_rad, polygon});
+  out.sampling =
+      approximated_points(polygons.polygons, setting.camera, setting.T_o_from_c, SamplingParameters{parameters.step_rad, polygon});
   const std::vector<std::optional<LaserTrapezoid>> trapezoids = laser_trapezoids(snapshot, polygons);
   const SnapshotView view{setting.camera, snapshot.segmentation.axis.axis, polygon};
   const double eta_l = setting.laser.eta;
@@ -69,8 +69,7 @@ SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotSet
     const double eta_z = parameters.reduce_by_range ? eta_by_range(eta_l, p.range_m, parameters.z_min_m) : eta_l;
     const double sigma_e = snapshot.approximation.planes[static_cast<std::size_t>(segment.plane)].sigma_e_m;
     const double eta = fused_significance(eta_l, eta_d, eta_z, parameters.combination);
-    out.rays.push_back(PointRay{origin_o, p.p_o, approximated_point_model(setting.laser, sigma_e, eta, polygon.max_range_m),
-                                eta_d, eta_z});
+    out.rays.push_back(PointRay{origin_o, p.p_o, approximated_point_model(setting.laser, sigma_e, eta, polygon.max_range_m), eta_d, eta_z});
   }
   out.sampling.points.clear();
   return out;

@@ -51,13 +51,13 @@ struct PointRay {
 
 struct SnapshotRays {
   std::vector<PointRay> rays;
-  ApproximatedPoints sampling;     ///< the grid's counts (its points are the rays' ends)
-  long long no_laser_distance = 0; ///< points skipped: no k and l on the plane (ALG-laser-distance), EQ-4.11 undefined
+  ApproximatedPoints sampling;      ///< the grid's counts (its points are the rays' ends)
+  long long no_laser_distance = 0;  ///< points skipped: no k and l on the plane (ALG-laser-distance), EQ-4.11 undefined
 };
 
 /// Where the snapshot was seen from and with which laser model: the full-resolution camera, its pose at
 /// t_c, L (whose η_l and σ_l the points' models reduce and widen) and the snapshot's parameters.
-struct SnapshotSetting {
+struct SnapshotInputs {
   Camera camera;
   Transform<frame::o, frame::c> T_o_from_c;
   InverseSensorModel laser;
@@ -69,8 +69,7 @@ struct SnapshotSetting {
 /// ALG-laser-distance, EQ-4.11), η(Z) of their range (EQ-4.14), one η (ALG-fused-significance) and the
 /// model of EQ-4.10 with Z_max,F. A snapshot that was not made gives no ray.
 /// spec: ALG-fused-integration
-SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotSetting& setting,
-                                     const FusionModelParameters& parameters);
+SnapshotRays approximated_point_rays(const Snapshot& snapshot, const SnapshotInputs& setting, const FusionModelParameters& parameters);
 
 /// Δ_s for a map of cells d_m: the angle one cell subtends at the laser's reach, d_m/Z_max, so that
 /// neighbouring rays are one cell apart out to where the planes have laser points and closer nearer by

@@ -7,8 +7,7 @@
 
 namespace fovx {
 
-std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scans, double t_c_s,
-                                               const LaserBufferParameters& parameters) {
+std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scans, double t_c_s, const LaserBufferParameters& parameters) {
   if (parameters.scans < 1) throw InvalidArgument("parameters.scans", "must be at least 1");
   require_finite(t_c_s, "t_c_s");
   std::size_t complete = 0;
@@ -16,7 +15,8 @@ std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scan
     const std::string name = "scans[" + std::to_string(k) + "].t_end_s";
     require_finite(scans[k].t_end_s, name);
     if (k > 0 && scans[k].t_end_s < scans[k - 1].t_end_s) {
-      throw InvalidArgument(name, "must not be earlier than scan " + std::to_string(k - 1) + "'s: the scans must be in the order of t_end_s");
+      throw InvalidArgument(name,
+                            "must not be earlier than scan " + std::to_string(k - 1) + "'s: the scans must be in the order of t_end_s");
     }
     if (scans[k].t_end_s <= t_c_s) complete = k + 1;
   }
@@ -26,8 +26,8 @@ std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scan
   return buffer;
 }
 
-Transform<frame::c, frame::o> transform_c_from_o_at(const NavigationHistory& navigation,
-                                                    const Transform<frame::b, frame::c>& T_b_from_c, double t_c_s) {
+Transform<frame::c, frame::o> transform_c_from_o_at(const NavigationHistory& navigation, const Transform<frame::b, frame::c>& T_b_from_c,
+                                                    double t_c_s) {
   return (navigation.transform_o_from_b_at(t_c_s, NavigationChoice::valid_at, "t_c_s") * T_b_from_c).inverse();
 }
 

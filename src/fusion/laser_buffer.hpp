@@ -1,6 +1,6 @@
 #pragma once
 // spec: ALG-laser-buffer, EQ-4.2 (spec/4.3-preprocessing.md) — §4.3.2: the last n_buf complete scans,
-// each beam in o at its own time (EQ-4.1, map/dataset_rays.hpp), and at an exposure the whole buffer in
+// each beam in o at its own time (EQ-4.1, pipeline/dataset_rays.hpp), and at an exposure the whole buffer in
 // c at the exposure time, projected into the edge image.
 
 #include <vector>
@@ -20,14 +20,13 @@ struct LaserBufferParameters {
 /// must be ordered by t_end_s (else an InvalidArgument naming the first scan out of order,
 /// scans[k].t_end_s); n_buf < 1 names parameters.scans.
 /// spec: ALG-laser-buffer
-std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scans, double t_c_s,
-                                               const LaserBufferParameters& parameters);
+std::vector<const ScanRays*> buffered_scans_at(const std::vector<ScanRays>& scans, double t_c_s, const LaserBufferParameters& parameters);
 
 /// T_c_from_o(t_c) = (T_o_from_b(t_c)·T_b_from_c)⁻¹ with the solution ALG-sensor-pose-at-time chooses for
 /// t_c (ERR-4.3 for the direction); an InvalidArgument naming t_c_s when there is none.
 /// spec: EQ-4.2
-Transform<frame::c, frame::o> transform_c_from_o_at(const NavigationHistory& navigation,
-                                                    const Transform<frame::b, frame::c>& T_b_from_c, double t_c_s);
+Transform<frame::c, frame::o> transform_c_from_o_at(const NavigationHistory& navigation, const Transform<frame::b, frame::c>& T_b_from_c,
+                                                    double t_c_s);
 
 /// A buffered beam as the camera saw it at t_c.
 struct ProjectedBeam {
@@ -40,9 +39,9 @@ struct ProjectedBeam {
 };
 
 struct ProjectedBuffer {
-  std::vector<ProjectedBeam> tail;     ///< the in_image beams of the tail scan, in beam order
-  std::vector<ProjectedBeam> buffer;   ///< the in_image beams of all buffered scans (tail included)
-  int behind_camera = 0;               ///< beams dropped, by status
+  std::vector<ProjectedBeam> tail;    ///< the in_image beams of the tail scan, in beam order
+  std::vector<ProjectedBeam> buffer;  ///< the in_image beams of all buffered scans (tail included)
+  int behind_camera = 0;              ///< beams dropped, by status
   int outside_image = 0;
 };
 

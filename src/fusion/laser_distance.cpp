@@ -23,8 +23,8 @@ std::optional<LaserDistance> laser_distance_on_plane(const LaserTrapezoid& trape
   }
   require_valid_plane(plane_c, "plane_c");
   const Camera edge_camera = camera_at_pyramid_level(view.camera, 1);
-  const ImageProjection q = with_inputs_named({"q_px"}, "p_c", "its pixel in the edge image",
-                                              [&] { return project_camera_frame_point(edge_camera, p_c); });
+  const ImageProjection q =
+      with_inputs_named({"q_px"}, "p_c", "its pixel in the edge image", [&] { return project_camera_frame_point(edge_camera, p_c); });
   if (q.status == ProjectionStatus::behind_camera) return std::nullopt;
   // The legs end at the bases: beside the trapezoid the nearest base stands in for q's line.
   const double u = std::clamp(search_coordinates(q.q_px, view.axis).x(), trapezoid.u_min, trapezoid.u_max);

@@ -8,9 +8,7 @@
 namespace fovx {
 namespace {
 
-double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) { return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x()); }
 
 // The hull chain that bounds the points (sorted by u, then v) from smaller v when sign = 1, from larger v
 // when sign = −1 (Andrew's monotone chain).

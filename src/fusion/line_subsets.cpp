@@ -29,8 +29,8 @@ LineSplit split_into_lines(const std::vector<BoundaryPixel>& pixels, double max_
   require_non_negative(max_distance_px, "max_distance_px");
   for (std::size_t i = 1; i < pixels.size(); ++i) {
     if (pixels[i].u <= pixels[i - 1].u) {
-      throw InvalidArgument("pixels[" + std::to_string(i) + "]", "must lie in a column right of pixels[" + std::to_string(i - 1) +
-                                                                  "]'s (the columns u strictly increase)");
+      throw InvalidArgument("pixels[" + std::to_string(i) + "]",
+                            "must lie in a column right of pixels[" + std::to_string(i - 1) + "]'s (the columns u strictly increase)");
     }
   }
   LineSplit split;

@@ -56,8 +56,7 @@ PolygonCorner corner_on_plane(const Vec2& q_ideal_px, const Vec3& ray_c, const P
   return corner;
 }
 
-PolygonCorner backprojected_corner(const Camera& camera, const Plane& plane, const Vec2& q_edge_px,
-                                   const PolygonParameters& parameters) {
+PolygonCorner backprojected_corner(const Camera& camera, const Plane& plane, const Vec2& q_edge_px, const PolygonParameters& parameters) {
   require_finite(q_edge_px, "q_edge_px");
   const Vec2 q_observed = full_resolution_pixel(q_edge_px, 1);
   require_finite_result(q_observed, "q_edge_px", "q_edge_px, doubled to full resolution");

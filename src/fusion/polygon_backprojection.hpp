@@ -45,8 +45,7 @@ PolygonCorner corner_on_plane(const Vec2& q_ideal_px, const Vec3& ray_c, const P
 /// (ALG-pyramid-camera), undistorted (ALG-undistort), as a ray (ALG-pixel-ray), met with the plane.
 /// camera is the full-resolution camera.
 /// spec: ALG-polygon-backprojection
-PolygonCorner backprojected_corner(const Camera& camera, const Plane& plane, const Vec2& q_edge_px,
-                                   const PolygonParameters& parameters);
+PolygonCorner backprojected_corner(const Camera& camera, const Plane& plane, const Vec2& q_edge_px, const PolygonParameters& parameters);
 
 /// Ê_O: the plane and its four corners, in the trapezoid's order.
 struct SurfacePolygon {

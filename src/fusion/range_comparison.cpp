@@ -31,8 +31,8 @@ void require_size(const cv::Mat& image, const cv::Mat& like, const char* argumen
 
 }  // namespace
 
-cv::Mat polygon_range_image(const std::vector<SurfacePolygon>& polygons, const PixelGrid& grid, int width_px,
-                            int height_px, double max_range_m) {
+cv::Mat polygon_range_image(const std::vector<SurfacePolygon>& polygons, const PixelGrid& grid, int width_px, int height_px,
+                            double max_range_m) {
   if (grid.ray_c.size() != static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px)) {
     throw InvalidArgument("grid", "must hold width_px × height_px pixels");
   }
@@ -95,8 +95,10 @@ RangeComparison compare_ranges(const cv::Mat& approximated_m, const cv::Mat& tru
       if (std::isnan(a[u])) continue;
       ++c.covered;
       if (reach[u] == 0) ++c.covered_beyond_laser;
-      if (std::isnan(t[u])) ++c.against_sky;
-      else c.errors.add(static_cast<double>(a[u]) - static_cast<double>(t[u]));
+      if (std::isnan(t[u]))
+        ++c.against_sky;
+      else
+        c.errors.add(static_cast<double>(a[u]) - static_cast<double>(t[u]));
     }
   }
   return c;

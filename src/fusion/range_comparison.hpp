@@ -11,8 +11,8 @@ namespace fovx {
 
 /// CV_32F of the full-resolution image: per pixel the range to the nearest polygon its ray belongs to
 /// (ALG-polygon-backprojection) within max_range_m, NaN where there is none.
-cv::Mat polygon_range_image(const std::vector<SurfacePolygon>& polygons, const PixelGrid& grid, int width_px,
-                            int height_px, double max_range_m);
+cv::Mat polygon_range_image(const std::vector<SurfacePolygon>& polygons, const PixelGrid& grid, int width_px, int height_px,
+                            double max_range_m);
 
 /// Absolute range errors in bins of 1 mm up to 100 m (and one bin beyond), for quantiles over many images.
 class RangeErrorHistogram {

@@ -1,7 +1,7 @@
 #include "fusion/segment_planes.hpp"
 
-#include <algorithm>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "core/invalid_argument.hpp"

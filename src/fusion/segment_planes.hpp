@@ -12,7 +12,7 @@
 namespace fovx {
 
 struct PlaneParameters {
-  int min_points = 4;         ///< n > 3 as printed (ERR-4.6); 3 is the option
+  int min_points = 4;          ///< n > 3 as printed (ERR-4.6); 3 is the option
   double spread_factor = 2.0;  ///< k_spread: √(λ2/n) ≥ k_spread·σ_l, linear independence beyond the noise
 };
 

@@ -23,8 +23,7 @@ void require_reduction(double eta, double eta_l, const char* argument) {
 
 }  // namespace
 
-InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta_point,
-                                            double z_max_f_m) {
+InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta_point, double z_max_f_m) {
   require_admissible(laser);
   require_finite(sigma_e_m, "sigma_e_m");
   if (!(sigma_e_m >= laser.sigma_m)) throw InvalidArgument("sigma_e_m", "must be at least the laser's σ_l, its sigma_m (EQ-4.9)");
@@ -33,8 +32,8 @@ InverseSensorModel approximated_point_model(const InverseSensorModel& laser, dou
   require_positive_or_infinite(z_max_f_m, "z_max_f_m");
   const double eta_max = max_admissible_eta(sigma_e_m, laser.p_unknown);
   if (eta_point > eta_max) {
-    throw InvalidArgument("eta_point", "is not admissible (eq. 2.26): it must not exceed (1 - p_unknown)·sigma_e·sqrt(2π) = " +
-                                           std::to_string(eta_max));
+    throw InvalidArgument("eta_point",
+                          "is not admissible (eq. 2.26): it must not exceed (1 - p_unknown)·sigma_e·sqrt(2π) = " + std::to_string(eta_max));
   }
   // Admissible by the checks above (the laser's p's, σ_E ≥ σ_l > 0, η and Z_max,F): no second check
   // per point.

@@ -14,8 +14,7 @@ namespace fovx {
 /// An InvalidArgument names sigma_e_m below the laser's σ_l, eta_point outside [0, η_max(σ_E)] of
 /// EQ-2.26, z_max_f_m NaN or not positive, or what the laser's model lacks.
 /// spec: EQ-4.10
-InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta_point,
-                                            double z_max_f_m);
+InverseSensorModel approximated_point_model(const InverseSensorModel& laser, double sigma_e_m, double eta_point, double z_max_f_m);
 
 /// η_d = η_l·min(1, |kl|/|kp̃|): η_l inside the laser trapezoid (|kp̃| ≤ |kl|), falling outside, never above
 /// η_l (ERR-4.10: k the leg point farther from p̃). Lengths ≥ 0 and finite, η_l ≥ 0.

@@ -11,9 +11,7 @@ SnapshotParameters snapshot_parameters_for(const InverseSensorModel& laser) {
   return p;
 }
 
-Vec2 search_coordinates(const Vec2& q_px, SearchAxis axis) {
-  return axis == SearchAxis::columns ? q_px : Vec2(q_px.y(), q_px.x());
-}
+Vec2 search_coordinates(const Vec2& q_px, SearchAxis axis) { return axis == SearchAxis::columns ? q_px : Vec2(q_px.y(), q_px.x()); }
 
 std::optional<Segmentation> segmentation_of(const cv::Mat& edges, const ProjectedBuffer& projected, const Camera& edge_camera,
                                             const SnapshotParameters& parameters) {
@@ -48,8 +46,8 @@ void count_corner(CornerStatus status, SurfaceApproximation& a) {
 
 }  // namespace
 
-SurfaceApproximation surface_approximation(const Segmentation& segmentation, const ProjectedBuffer& projected,
-                                           const Camera& camera, const SnapshotParameters& parameters) {
+SurfaceApproximation surface_approximation(const Segmentation& segmentation, const ProjectedBuffer& projected, const Camera& camera,
+                                           const SnapshotParameters& parameters) {
   const SearchAxis axis = segmentation.axis.axis;
   std::vector<Vec2> q_search;
   for (const ProjectedBeam& beam : projected.buffer) q_search.push_back(search_coordinates(beam.q_px, axis));
@@ -85,9 +83,8 @@ SurfaceApproximation surface_approximation(const Segmentation& segmentation, con
   return a;
 }
 
-Snapshot make_snapshot(const cv::Mat& edges, const std::vector<const ScanRays*>& buffer,
-                       const Transform<frame::c, frame::o>& T_c_from_o, const Camera& camera,
-                       const SnapshotParameters& parameters) {
+Snapshot make_snapshot(const cv::Mat& edges, const std::vector<const ScanRays*>& buffer, const Transform<frame::c, frame::o>& T_c_from_o,
+                       const Camera& camera, const SnapshotParameters& parameters) {
   Snapshot snapshot;
   if (buffer.empty()) return snapshot;
   const Camera edge_camera = camera_at_pyramid_level(camera, 1);

@@ -49,29 +49,29 @@ struct SnapshotSegment {
   std::array<Vec2, 4> corners_px;  ///< the trapezoid in edge-image coordinates
   std::vector<int> points;         ///< indices into ProjectedBuffer::buffer
   PlaneCondition condition = PlaneCondition::too_few_points;
-  int plane = -1;                  ///< index into Snapshot::planes; −1: removed
-  SurfacePolygon polygon;          ///< the corners on the plane, when plane ≥ 0
+  int plane = -1;          ///< index into Snapshot::planes; −1: removed
+  SurfacePolygon polygon;  ///< the corners on the plane, when plane ≥ 0
 };
 
 struct SnapshotPlane {
-  Plane plane;                       ///< in c at t_c
-  PrincipalComponents<3> components; ///< of all its segments' points
-  double variance_m2 = 0.0;          ///< EQ-4.8
-  double sigma_e_m = 0.0;            ///< EQ-4.9
+  Plane plane;                        ///< in c at t_c
+  PrincipalComponents<3> components;  ///< of all its segments' points
+  double variance_m2 = 0.0;           ///< EQ-4.8
+  double sigma_e_m = 0.0;             ///< EQ-4.9
   std::vector<int> segments;
 };
 
 struct SurfaceApproximation {
   std::vector<SnapshotSegment> segments;  ///< in trapezoid order
   std::vector<SnapshotPlane> planes;
-  MergeResult merge;                      ///< counts of the plane conditions and the merging
+  MergeResult merge;  ///< counts of the plane conditions and the merging
   int corners_behind = 0, corners_grazing = 0, corners_far = 0;
 };
 
 /// Points into segments, planes by ALG-plane-merging, the segments' corners on their planes; camera is
 /// the full-resolution camera.
-SurfaceApproximation surface_approximation(const Segmentation& segmentation, const ProjectedBuffer& projected,
-                                           const Camera& camera, const SnapshotParameters& parameters);
+SurfaceApproximation surface_approximation(const Segmentation& segmentation, const ProjectedBuffer& projected, const Camera& camera,
+                                           const SnapshotParameters& parameters);
 
 enum class SnapshotStatus { made, no_scan, tail_too_short };
 
@@ -91,8 +91,7 @@ SnapshotPolygons snapshot_polygons(const SurfaceApproximation& approximation);
 
 /// The whole snapshot of one exposure from its edge image and the buffer (ALG-laser-buffer) seen from c
 /// at t_c; camera is the full-resolution camera, the edge image its pyramid level 1 (gaussian).
-Snapshot make_snapshot(const cv::Mat& edges, const std::vector<const ScanRays*>& buffer,
-                       const Transform<frame::c, frame::o>& T_c_from_o, const Camera& camera,
-                       const SnapshotParameters& parameters);
+Snapshot make_snapshot(const cv::Mat& edges, const std::vector<const ScanRays*>& buffer, const Transform<frame::c, frame::o>& T_c_from_o,
+                       const Camera& camera, const SnapshotParameters& parameters);
 
 }  // namespace fovx

@@ -20,7 +20,10 @@ Trapezoid trapezoid_over(int first_u, int last_u, const Line2& upper, const Line
   require_finite(lower.point, "lower.point");
   require_finite(lower.direction, "lower.direction");
   const double left = first_u - 0.5, right = last_u + 0.5;
-  return Trapezoid{first_u, last_u, upper, lower,
+  return Trapezoid{first_u,
+                   last_u,
+                   upper,
+                   lower,
                    {Vec2(left, leg_row_px(upper, left, "upper.direction")), Vec2(right, leg_row_px(upper, right, "upper.direction")),
                     Vec2(right, leg_row_px(lower, right, "lower.direction")), Vec2(left, leg_row_px(lower, left, "lower.direction"))}};
 }
@@ -61,7 +64,7 @@ TrapezoidSplit trapezoids_from(const std::vector<LineSubset>& upper, const std::
     }
   }
   std::stable_sort(split.trapezoids.begin(), split.trapezoids.end(),
-            [](const Trapezoid& a, const Trapezoid& b) { return a.first_u < b.first_u; });
+                   [](const Trapezoid& a, const Trapezoid& b) { return a.first_u < b.first_u; });
   return split;
 }
 

@@ -14,10 +14,18 @@ namespace fovx {
 /// The frames of spec/conventions.md as types.
 // Each frame knows the name of a point in it, for the messages of functions generic in the frame.
 namespace frame {
-struct o { static constexpr const char* point_name = "p_o"; };  ///< local world (NED)
-struct b { static constexpr const char* point_name = "p_b"; };  ///< body (carrier)
-struct c { static constexpr const char* point_name = "p_c"; };  ///< camera
-struct l { static constexpr const char* point_name = "p_l"; };  ///< laser scanner
+struct o {
+  static constexpr const char* point_name = "p_o";
+};  ///< local world (NED)
+struct b {
+  static constexpr const char* point_name = "p_b";
+};  ///< body (carrier)
+struct c {
+  static constexpr const char* point_name = "p_c";
+};  ///< camera
+struct l {
+  static constexpr const char* point_name = "p_l";
+};  ///< laser scanner
 }  // namespace frame
 
 template <typename To, typename From>

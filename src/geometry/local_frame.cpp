@@ -24,9 +24,7 @@ GeographicLib::LocalCartesian local_cartesian_at(const Geodetic& origin) {
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 // Longitude difference folded into [−180°, 180°) so that points across the antimeridian stay close.
-double longitude_difference_deg(double lon_deg, double lon0_deg) {
-  return std::remainder(lon_deg - lon0_deg, 360.0);
-}
+double longitude_difference_deg(double lon_deg, double lon0_deg) { return std::remainder(lon_deg - lon0_deg, 360.0); }
 
 }  // namespace
 
@@ -57,8 +55,7 @@ Vec3 ned_from_geodetic_flat_earth(const Geodetic& origin, const Geodetic& point)
   const double meridian_radius_m = a * (1.0 - e2) / (w * w * w);
   const double prime_vertical_radius_m = a / w;
   return Vec3(radians(point.lat_deg - origin.lat_deg) * (meridian_radius_m + origin.h_m),
-              radians(longitude_difference_deg(point.lon_deg, origin.lon_deg)) * std::cos(lat0) *
-                  (prime_vertical_radius_m + origin.h_m),
+              radians(longitude_difference_deg(point.lon_deg, origin.lon_deg)) * std::cos(lat0) * (prime_vertical_radius_m + origin.h_m),
               -(point.h_m - origin.h_m));
 }
 
@@ -66,8 +63,7 @@ double flat_earth_error_bound_m(double origin_lat_deg, double horizontal_distanc
   using D = FlatEarthBoundDomain;
   require_in_range(origin_lat_deg, -D::max_abs_origin_lat_deg, D::max_abs_origin_lat_deg, "origin_lat_deg");
   require_in_range(horizontal_distance_m, 0.0, D::max_horizontal_distance_m, "horizontal_distance_m");
-  require_in_range(height_difference_m, -D::max_abs_height_difference_m, D::max_abs_height_difference_m,
-                   "height_difference_m");
+  require_in_range(height_difference_m, -D::max_abs_height_difference_m, D::max_abs_height_difference_m, "height_difference_m");
   const GeographicLib::Geocentric& wgs84 = GeographicLib::Geocentric::WGS84();
   const double f = wgs84.Flattening();
   const double smallest_radius_m = wgs84.EquatorialRadius() * (1.0 - f * (2.0 - f));

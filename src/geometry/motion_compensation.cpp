@@ -19,8 +19,7 @@ CheckedPlatform checked(const LaserPlatform& platform) {
 
 }  // namespace
 
-std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
-                                              const NavigationHistory& navigation,
+std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points, const NavigationHistory& navigation,
                                               const Transform<frame::b, frame::l>& T_b_from_l) {
   std::vector<Vec3> points_o;
   points_o.reserve(points.size());
@@ -33,8 +32,7 @@ std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>
   return points_o;
 }
 
-std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
-                                              const LaserPlatform& platform) {
+std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform) {
   const CheckedPlatform p = checked(platform);
   return points_o_motion_compensated(points, p.navigation, p.T_b_from_l);
 }
@@ -44,11 +42,9 @@ Mat4 transform_o_from_l_at(const LaserPlatform& platform, double t_s) {
   return transform_o_from_sensor_at(p.navigation, p.T_b_from_l, t_s).matrix();
 }
 
-std::vector<Vec3> points_o_single_pose(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform,
-                                       double t_reference_s) {
+std::vector<Vec3> points_o_single_pose(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform, double t_reference_s) {
   const CheckedPlatform p = checked(platform);
-  const auto T_o_from_l =
-      p.navigation.transform_o_from_b_at(t_reference_s, NavigationChoice::valid_at, "t_reference_s") * p.T_b_from_l;
+  const auto T_o_from_l = p.navigation.transform_o_from_b_at(t_reference_s, NavigationChoice::valid_at, "t_reference_s") * p.T_b_from_l;
   std::vector<Vec3> points_o;
   points_o.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {

@@ -23,14 +23,12 @@ struct LaserPlatform {
 /// p_o,i = T_o_from_b(t_i)·T_b_from_l·p_l,i, with T_o_from_b(t_i) extrapolated by EQ-2.13 from the
 /// latest solution valid at or before t_i (ERR-2.7 for the printed factor order).
 /// spec: EQ-2.20
-std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
-                                              const LaserPlatform& platform);
+std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform);
 
 /// The same with a history and a mounting that were checked once (for a whole recording): also the
 /// buffered laser points of the cooperative fusion, each beam into o at its own time.
 /// spec: EQ-2.20, EQ-4.1
-std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points,
-                                              const NavigationHistory& navigation,
+std::vector<Vec3> points_o_motion_compensated(const std::vector<TimedLaserPoint>& points, const NavigationHistory& navigation,
                                               const Transform<frame::b, frame::l>& T_b_from_l);
 
 /// T_o_from_l at time t_s: EQ-2.13 from the latest solution valid at or before t_s, then T_b_from_l. Its
@@ -40,7 +38,6 @@ Mat4 transform_o_from_l_at(const LaserPlatform& platform, double t_s);
 
 /// The uncompensated reference of Fig. 2.6: every point moved with the single pose at t_reference_s.
 /// spec: EQ-2.20
-std::vector<Vec3> points_o_single_pose(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform,
-                                       double t_reference_s);
+std::vector<Vec3> points_o_single_pose(const std::vector<TimedLaserPoint>& points, const LaserPlatform& platform, double t_reference_s);
 
 }  // namespace fovx

@@ -10,9 +10,7 @@
 namespace fovx {
 namespace {
 
-std::string solution_field(std::size_t i, const char* field) {
-  return "navigation[" + std::to_string(i) + "]." + field;
-}
+std::string solution_field(std::size_t i, const char* field) { return "navigation[" + std::to_string(i) + "]." + field; }
 
 }  // namespace
 
@@ -40,8 +38,8 @@ NavigationHistory::NavigationHistory(std::vector<NavigationSolution> solutions, 
 const NavigationSolution* NavigationHistory::solution_for(double t_s, NavigationChoice choice) const {
   // NaN compares false with every time and would be served the last solution, −∞ none: neither is a time.
   require_finite(t_s, "t_s");
-  const auto after = std::upper_bound(solutions_.begin(), solutions_.end(), t_s,
-                                      [](double t, const NavigationSolution& nav) { return t < nav.t_nav_s; });
+  const auto after =
+      std::upper_bound(solutions_.begin(), solutions_.end(), t_s, [](double t, const NavigationSolution& nav) { return t < nav.t_nav_s; });
   auto k = static_cast<std::ptrdiff_t>(after - solutions_.begin()) - 1;
   if (choice == NavigationChoice::published_by && !t_publish_s_.empty()) {
     // The newest valid solution that has already been published (publication need not be in order).
@@ -56,17 +54,16 @@ Transform<frame::o, frame::b> NavigationHistory::transform_o_from_b_at(double t_
   const NavigationSolution* nav = solution_for(t_s, choice);
   if (nav == nullptr) {
     // Named with the times it lies before: the bound is the navigation's, not t_s's.
-    throw InvalidArgument(std::string(argument), choice == NavigationChoice::valid_at
-                                                     ? "lies before the first navigation solution (its t_nav_s is " +
-                                                           number_text(solutions_.front().t_nav_s) + ")"
-                                                     : "lies before the first navigation solution is published (t_publish_s)");
+    throw InvalidArgument(std::string(argument),
+                          choice == NavigationChoice::valid_at
+                              ? "lies before the first navigation solution (its t_nav_s is " + number_text(solutions_.front().t_nav_s) + ")"
+                              : "lies before the first navigation solution is published (t_publish_s)");
   }
   return transform_o_from_b_checked(pose_extrapolated(*nav, t_s));
 }
 
 Transform<frame::o, frame::b> transform_o_from_b_checked(const PoseAtTime& pose) {
-  return Transform<frame::o, frame::b>::from_rotation_translation(rotation_b_from_s(pose.euler), pose.t_o_b_m,
-                                                                  "pose_b");
+  return Transform<frame::o, frame::b>::from_rotation_translation(rotation_b_from_s(pose.euler), pose.t_o_b_m, "pose_b");
 }
 
 }  // namespace fovx

@@ -46,9 +46,8 @@ private:
 /// T_o_from_s(t_s) = T_o_from_b(t_s)·T_b_from_s for a sensor s mounted rigidly on the carrier.
 /// spec: ALG-sensor-pose-at-time
 template <typename Sensor>
-Transform<frame::o, Sensor> transform_o_from_sensor_at(const NavigationHistory& navigation,
-                                                       const Transform<frame::b, Sensor>& T_b_from_s, double t_s,
-                                                       NavigationChoice choice = NavigationChoice::valid_at) {
+Transform<frame::o, Sensor> transform_o_from_sensor_at(const NavigationHistory& navigation, const Transform<frame::b, Sensor>& T_b_from_s,
+                                                       double t_s, NavigationChoice choice = NavigationChoice::valid_at) {
   return navigation.transform_o_from_b_at(t_s, choice) * T_b_from_s;
 }
 

@@ -33,18 +33,17 @@ PoseAtTime pose_extrapolated(const NavigationSolution& nav, double t_s) {
   pose.euler.theta_rad = nav.euler.theta_rad + dt * nav.euler_rates.theta_rad_s;
   pose.euler.psi_rad = nav.euler.psi_rad + dt * nav.euler_rates.psi_rad_s;
   // Finite inputs can still overflow: Δt² alone does beyond 1.3e154 s.
-  const bool finite = pose.t_o_b_m.allFinite() && std::isfinite(pose.euler.phi_rad) &&
-                      std::isfinite(pose.euler.theta_rad) && std::isfinite(pose.euler.psi_rad);
+  const bool finite = pose.t_o_b_m.allFinite() && std::isfinite(pose.euler.phi_rad) && std::isfinite(pose.euler.theta_rad) &&
+                      std::isfinite(pose.euler.psi_rad);
   if (!finite) {
-    throw InvalidArgument("t_s", "lies so far after t_nav_s that the pose extrapolated with the velocity, acceleration "
-                                 "and rates of the solution overflows");
+    throw InvalidArgument("t_s",
+                          "lies so far after t_nav_s that the pose extrapolated with the velocity, acceleration "
+                          "and rates of the solution overflows");
   }
   return pose;
 }
 
-Mat4 transform_o_from_b(const PoseAtTime& pose) {
-  return homogeneous_transform(rotation_b_from_s(pose.euler), pose.t_o_b_m);
-}
+Mat4 transform_o_from_b(const PoseAtTime& pose) { return homogeneous_transform(rotation_b_from_s(pose.euler), pose.t_o_b_m); }
 
 EulerRates euler_rates_from_body_rates(const EulerAngles& euler, const Vec3& omega_b_rad_s) {
   require_finite(euler.phi_rad, "phi_rad");

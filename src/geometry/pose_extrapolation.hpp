@@ -10,12 +10,12 @@ namespace fovx {
 
 /// One navigation solution: the pose of b in o and its derivatives, valid at t_nav_s.
 struct NavigationSolution {
-  double t_nav_s = 0.0;             ///< validity time on the synchronised system clock
-  Vec3 t_o_b_m = Vec3::Zero();      ///< position of b's origin in o
-  Vec3 v_o_b_m_s = Vec3::Zero();    ///< its first time derivative in o
-  Vec3 a_o_b_m_s2 = Vec3::Zero();   ///< its second time derivative in o
-  EulerAngles euler;                ///< attitude of b relative to o (R_o_from_b by EQ-2.4)
-  EulerRates euler_rates;           ///< d/dt of euler (not body rates; ERR-2.6)
+  double t_nav_s = 0.0;            ///< validity time on the synchronised system clock
+  Vec3 t_o_b_m = Vec3::Zero();     ///< position of b's origin in o
+  Vec3 v_o_b_m_s = Vec3::Zero();   ///< its first time derivative in o
+  Vec3 a_o_b_m_s2 = Vec3::Zero();  ///< its second time derivative in o
+  EulerAngles euler;               ///< attitude of b relative to o (R_o_from_b by EQ-2.4)
+  EulerRates euler_rates;          ///< d/dt of euler (not body rates; ERR-2.6)
 };
 
 /// The pose of b in o at one instant.

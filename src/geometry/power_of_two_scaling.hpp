@@ -1,6 +1,6 @@
 #pragma once
 // Scaling by powers of two, which is exact: how predicates and directions are kept free of overflow
-// and underflow for inputs of any magnitude (ALG-cell-plane-cut, ALG-search-axis; issue 38).
+// and underflow for inputs of any magnitude (ALG-cell-plane-cut, ALG-search-axis).
 
 #include <Eigen/Core>
 #include <cmath>

@@ -13,10 +13,10 @@ struct PrincipalComponents {
   using Vector = Eigen::Matrix<double, N, 1>;
   using Matrix = Eigen::Matrix<double, N, N>;
 
-  int count = 0;                          ///< n, the number of points
-  Vector centroid = Vector::Zero();       ///< m = (1/n)·Σ p (EQ-4.4)
-  Matrix scatter = Matrix::Zero();        ///< S = Σ (p − m)(p − m)ᵀ, no 1/n (EQ-4.5, EQ-4.6 as printed)
-  Vector eigenvalues = Vector::Zero();    ///< of S, λ1 ≥ λ2 ≥ … ≥ 0 (rounding below 0 is cut to 0)
+  int count = 0;                             ///< n, the number of points
+  Vector centroid = Vector::Zero();          ///< m = (1/n)·Σ p (EQ-4.4)
+  Matrix scatter = Matrix::Zero();           ///< S = Σ (p − m)(p − m)ᵀ, no 1/n (EQ-4.5, EQ-4.6 as printed)
+  Vector eigenvalues = Vector::Zero();       ///< of S, λ1 ≥ λ2 ≥ … ≥ 0 (rounding below 0 is cut to 0)
   Matrix eigenvectors = Matrix::Identity();  ///< unit columns, column i belongs to eigenvalues(i)
   /// λ_N/λ1 ∈ [0, 1]: 1 for an isotropic cloud, 0 when the points span fewer than N dimensions (0 for
   /// identical points, where every λ is 0).

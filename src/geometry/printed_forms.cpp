@@ -13,9 +13,7 @@ Mat3 rotation_x_eq_2_3(double phi_rad) {
   require_finite(phi_rad, "phi_rad");
   const double c = std::cos(phi_rad), s = std::sin(phi_rad);
   Mat3 R;
-  R << 1, 0, 0,
-       0, c, s,
-       0, -s, c;
+  R << 1, 0, 0, 0, c, s, 0, -s, c;
   return R;
 }
 
@@ -23,9 +21,7 @@ Mat3 rotation_y_eq_2_3(double theta_rad) {
   require_finite(theta_rad, "theta_rad");
   const double c = std::cos(theta_rad), s = std::sin(theta_rad);
   Mat3 R;
-  R << c, 0, -s,
-       0, 1, 0,
-       s, 0, c;
+  R << c, 0, -s, 0, 1, 0, s, 0, c;
   return R;
 }
 
@@ -33,9 +29,7 @@ Mat3 rotation_z_eq_2_3(double psi_rad) {
   require_finite(psi_rad, "psi_rad");
   const double c = std::cos(psi_rad), s = std::sin(psi_rad);
   Mat3 R;
-  R << c, s, 0,
-       -s, c, 0,
-       0, 0, 1;
+  R << c, s, 0, -s, c, 0, 0, 0, 1;
   return R;
 }
 

@@ -29,9 +29,9 @@ inline constexpr double kStandardGravity_m_s2 = 9.80665;
 /// One navigation solution as the ROS messages of a bag carry it (docs/rosbag.md), the position apart.
 struct RosNavigationState {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< base_link in ENU (sensor_msgs/Imu)
-  Vec3 angular_velocity_rad_s = Vec3::Zero();  ///< body rates about base_link's axes (Imu)
-  Vec3 linear_acceleration_m_s2 = Vec3::Zero();  ///< specific force in base_link, REP-145 (Imu)
-  Vec3 velocity_enu_m_s = Vec3::Zero();  ///< the velocity in ENU (geometry_msgs/TwistStamped)
+  Vec3 angular_velocity_rad_s = Vec3::Zero();                       ///< body rates about base_link's axes (Imu)
+  Vec3 linear_acceleration_m_s2 = Vec3::Zero();                     ///< specific force in base_link, REP-145 (Imu)
+  Vec3 velocity_enu_m_s = Vec3::Zero();                             ///< the velocity in ENU (geometry_msgs/TwistStamped)
 };
 
 /// The attitude, body rates, specific force f_b = R_b_from_o·(a_o − g₀·e_down) and velocity of a

@@ -10,8 +10,7 @@ unsigned int child_in_enu(unsigned int child) {
   return y | (x << 1) | ((1u - z) << 2);
 }
 
-void copy_children(const octomap::OcTree& from_tree, const octomap::OcTreeNode* from, octomap::OcTree& to_tree,
-                   octomap::OcTreeNode* to) {
+void copy_children(const octomap::OcTree& from_tree, const octomap::OcTreeNode* from, octomap::OcTree& to_tree, octomap::OcTreeNode* to) {
   for (unsigned int child = 0; child < 8; ++child) {
     if (!from_tree.nodeChildExists(from, child)) continue;
     const octomap::OcTreeNode* source = from_tree.getNodeChild(from, child);

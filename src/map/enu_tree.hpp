@@ -4,8 +4,8 @@
 // and mirrors z, which maps OctoMap's key cube onto itself (k_z → 65535 − k_z), so every node keeps
 // its size and value and only changes place.
 
-#include <memory>
 #include <octomap/OcTree.h>
+#include <memory>
 
 namespace fovx {
 

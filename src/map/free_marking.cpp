@@ -20,9 +20,7 @@ FreeMarkingStep step(State state, int i, int j, Action action) { return FreeMark
 FreeMarkingStep abandon() { return step(State::q4, 0, 0, Action::flush_then_apply); }
 
 struct KeyLess {
-  bool operator()(const CellIndex& a, const CellIndex& b) const {
-    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
-  }
+  bool operator()(const CellIndex& a, const CellIndex& b) const { return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z()); }
 };
 
 }  // namespace
@@ -50,8 +48,7 @@ std::vector<CellUpdate> andert_scan_updates(const std::vector<std::vector<CellUp
   return grid;
 }
 
-FreeMarkingStep free_marking_transition(const FreeMarkingStep& from, CellSymbol symbol,
-                                        const FreeMarkingTolerances& t) {
+FreeMarkingStep free_marking_transition(const FreeMarkingStep& from, CellSymbol symbol, const FreeMarkingTolerances& t) {
   if (t.th_free < 0) throw InvalidArgument("th_free", "must be ≥ 0, got " + std::to_string(t.th_free));
   if (t.th_occ < 0) throw InvalidArgument("th_occ", "must be ≥ 0, got " + std::to_string(t.th_occ));
   const bool end = symbol == CellSymbol::end, occupied = symbol == CellSymbol::occupied;
@@ -68,10 +65,8 @@ FreeMarkingStep free_marking_transition(const FreeMarkingStep& from, CellSymbol 
       if (end) return step(State::q3, 0, 0, Action::drop_then_apply);
       if (occupied) return step(State::q1, 0, 1, Action::hold);
       return from.i + 1 <= t.th_free ? step(State::q2, from.i + 1, from.j, Action::hold) : abandon();
-    case State::q3:
-      throw InvalidArgument("symbol", "the ray has already ended in its end cell (q3)");
-    case State::q4:
-      return step(State::q4, 0, 0, Action::apply);
+    case State::q3: throw InvalidArgument("symbol", "the ray has already ended in its end cell (q3)");
+    case State::q4: return step(State::q4, 0, 0, Action::apply);
   }
   return from;
 }
@@ -87,9 +82,7 @@ FreeMarkingOutcome conditional_free_marking(const std::vector<CellSymbol>& symbo
     }
     current = free_marking_transition(current, symbols[k], t);
     switch (current.action) {
-      case Action::hold:
-        held.push_back(k);
-        break;
+      case Action::hold: held.push_back(k); break;
       case Action::flush_then_apply:
         for (std::size_t h : held) out.applied[h] = true;
         held.clear();
@@ -99,9 +92,7 @@ FreeMarkingOutcome conditional_free_marking(const std::vector<CellSymbol>& symbo
         held.clear();
         out.applied[k] = true;
         break;
-      case Action::apply:
-        out.applied[k] = true;
-        break;
+      case Action::apply: out.applied[k] = true; break;
     }
   }
   for (std::size_t h : held) out.applied[h] = true;  // no end cell: nothing to protect

@@ -31,10 +31,10 @@ struct FreeMarkingTolerances {
 
 /// What the automaton does with the current cell's update.
 enum class FreeMarkingAction {
-  apply,              ///< apply it now
-  hold,               ///< buffer it
-  flush_then_apply,   ///< apply the buffer, then it (the conditional free-marking is abandoned: q4)
-  drop_then_apply,    ///< drop the buffer, apply it (the end cell: q3)
+  apply,             ///< apply it now
+  hold,              ///< buffer it
+  flush_then_apply,  ///< apply the buffer, then it (the conditional free-marking is abandoned: q4)
+  drop_then_apply,   ///< drop the buffer, apply it (the end cell: q3)
 };
 
 struct FreeMarkingStep {
@@ -47,8 +47,7 @@ struct FreeMarkingStep {
 /// One row of the transition table of spec EQ-3.5. Negative tolerances are rejected (InvalidArgument
 /// naming th_free or th_occ); an input after a final state q3 is rejected (naming symbol).
 /// spec: EQ-3.5
-FreeMarkingStep free_marking_transition(const FreeMarkingStep& from, CellSymbol symbol,
-                                        const FreeMarkingTolerances& tolerances);
+FreeMarkingStep free_marking_transition(const FreeMarkingStep& from, CellSymbol symbol, const FreeMarkingTolerances& tolerances);
 
 struct FreeMarkingOutcome {
   std::vector<bool> applied;  ///< per cell of the ray, in order: is its update applied?
@@ -58,8 +57,7 @@ struct FreeMarkingOutcome {
 /// The automaton over one ray's cells, sensor cell first; the end cell (if any) must be last. Whatever
 /// is still held when a ray ends without an end cell (a reading beyond Z_max) is applied.
 /// spec: EQ-3.5
-FreeMarkingOutcome conditional_free_marking(const std::vector<CellSymbol>& symbols,
-                                            const FreeMarkingTolerances& tolerances);
+FreeMarkingOutcome conditional_free_marking(const std::vector<CellSymbol>& symbols, const FreeMarkingTolerances& tolerances);
 
 /// "q0" … "q4".
 std::string_view state_name(FreeMarkingState state);

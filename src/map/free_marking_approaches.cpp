@@ -9,29 +9,27 @@
 
 namespace fovx {
 
-ApproachConfig approach_preset(const std::string& preset) {
+ApproachParameters approach_preset(const std::string& preset) {
   using A = FreeMarkingApproach;
-  if (preset == "plain") return ApproachConfig{A::plain, preset, 0, 0, {}};
-  if (preset == "andert") return ApproachConfig{A::andert, preset, 0, 0, {}};
-  if (preset == "A2" || preset == "A3") return ApproachConfig{A::A, preset, preset[1] - '1', 0, {}};
+  if (preset == "plain") return ApproachParameters{A::plain, preset, 0, 0, {}};
+  if (preset == "andert") return ApproachParameters{A::andert, preset, 0, 0, {}};
+  if (preset == "A2" || preset == "A3") return ApproachParameters{A::A, preset, preset[1] - '1', 0, {}};
   if (preset.size() == 2 && preset[0] == 'B' && preset[1] >= '1' && preset[1] <= '4') {
-    return ApproachConfig{A::B, preset, 0, 20 * (preset[1] - '0'), {}};
+    return ApproachParameters{A::B, preset, 0, 20 * (preset[1] - '0'), {}};
   }
   if (preset.size() == 2 && preset[0] == 'C' && preset[1] >= '1' && preset[1] <= '4') {
-    return ApproachConfig{A::C, preset, 0, 0, approach_c_preset(preset[1] - '0')};
+    return ApproachParameters{A::C, preset, 0, 0, approach_c_preset(preset[1] - '0')};
   }
   std::string known;
   for (const auto& name : approach_preset_names()) known += (known.empty() ? "" : ", ") + name;
   throw InvalidArgument("preset", "'" + preset + "' is none of " + known);
 }
 
-std::vector<std::string> approach_preset_names() {
-  return {"plain", "A2", "A3", "B1", "B2", "B3", "B4", "andert", "C1", "C2", "C3", "C4"};
-}
+std::vector<std::string> approach_preset_names() { return {"plain", "A2", "A3", "B1", "B2", "B3", "B4", "andert", "C1", "C2", "C3", "C4"}; }
 
 namespace {
 
-double insert_resolution(double resolution_m, const ApproachConfig& config) {
+double insert_resolution(double resolution_m, const ApproachParameters& config) {
   require_positive(resolution_m, "resolution_m");
   if (config.approach == FreeMarkingApproach::A && (config.a_extra_levels < 1 || config.a_extra_levels > 4)) {
     throw InvalidArgument("a_extra_levels", "must lie in [1, 4]");
@@ -44,7 +42,7 @@ double insert_resolution(double resolution_m, const ApproachConfig& config) {
 
 }  // namespace
 
-FreeMarkingMapper::FreeMarkingMapper(double resolution_m, ApproachConfig config, InverseSensorModel model, bool clamping)
+FreeMarkingMapper::FreeMarkingMapper(double resolution_m, ApproachParameters config, InverseSensorModel model, bool clamping)
     : resolution_m_(resolution_m),
       config_(std::move(config)),
       model_(model),
@@ -104,19 +102,20 @@ std::unique_ptr<octomap::OcTree> FreeMarkingMapper::map_at_resolution() const {
   auto map = std::make_unique<octomap::OcTree>(resolution_m_);
   map->setClampingThresMin(tree.getClampingThresMin());
   map->setClampingThresMax(tree.getClampingThresMax());
-  const unsigned depth = tree.getTreeDepth() - static_cast<unsigned>(config_.a_extra_levels);
+  const auto depth = static_cast<unsigned char>(tree.getTreeDepth() - static_cast<unsigned>(config_.a_extra_levels));
   for (auto it = tree.begin_leafs(depth), end = tree.end_leafs(); it != end; ++it) {
     // A leaf above the read-out depth stands for all its cells; OctoMap keeps inner nodes at the
     // maximum of their children (EQ-2.63), which is what approach A reads.
     const double size = it.getSize();
     const int cells = std::max(1, static_cast<int>(std::lround(size / resolution_m_)));
-    const octomap::point3d corner = it.getCoordinate() - octomap::point3d(0.5f * static_cast<float>(size), 0.5f * static_cast<float>(size), 0.5f * static_cast<float>(size));
+    const octomap::point3d corner = it.getCoordinate() - octomap::point3d(0.5f * static_cast<float>(size), 0.5f * static_cast<float>(size),
+                                                                          0.5f * static_cast<float>(size));
     for (int x = 0; x < cells; ++x) {
       for (int y = 0; y < cells; ++y) {
         for (int z = 0; z < cells; ++z) {
-          const octomap::point3d centre = corner + octomap::point3d(static_cast<float>((x + 0.5) * resolution_m_),
-                                                                    static_cast<float>((y + 0.5) * resolution_m_),
-                                                                    static_cast<float>((z + 0.5) * resolution_m_));
+          const octomap::point3d centre =
+              corner + octomap::point3d(static_cast<float>((x + 0.5) * resolution_m_), static_cast<float>((y + 0.5) * resolution_m_),
+                                        static_cast<float>((z + 0.5) * resolution_m_));
           map->setNodeValue(centre, it->getLogOdds(), /*lazy_eval=*/true);
         }
       }

@@ -2,9 +2,9 @@
 // spec: EQ-3.4, EQ-3.5 (spec/3.2-free-marking.md, "The approaches on the OcTree") — the remedies of §3.2
 // compared in §3.2.5, each folding a sequence of scans into an octomap::OcTree.
 
+#include <octomap/OcTree.h>
 #include <deque>
 #include <memory>
-#include <octomap/OcTree.h>
 #include <string>
 #include <vector>
 
@@ -17,16 +17,16 @@ namespace fovx {
 enum class FreeMarkingApproach { plain, A, B, andert, C };
 
 /// An approach with its parameters; the presets name Table 3.1's sets (ERR-3.2, ERR-3.3).
-struct ApproachConfig {
+struct ApproachParameters {
   FreeMarkingApproach approach = FreeMarkingApproach::plain;
   std::string name = "plain";
-  int a_extra_levels = 0;             ///< A: λ = d_in − d_out ≥ 1
-  int b_buffered_scans = 20;          ///< B: j ≥ 1
-  FreeMarkingTolerances c_tolerances; ///< C
+  int a_extra_levels = 0;              ///< A: λ = d_in − d_out ≥ 1
+  int b_buffered_scans = 20;           ///< B: j ≥ 1
+  FreeMarkingTolerances c_tolerances;  ///< C
 };
 
 /// "plain", "A2", "A3", "B1" … "B4", "andert", "C1" … "C4"; an InvalidArgument naming preset otherwise.
-ApproachConfig approach_preset(const std::string& preset);
+ApproachParameters approach_preset(const std::string& preset);
 
 /// The names approach_preset knows, in order.
 std::vector<std::string> approach_preset_names();
@@ -41,7 +41,7 @@ struct MapStatistics {
 class FreeMarkingMapper {
 public:
   /// resolution_m is the map's cell size d_m (A inserts at d_m / 2^λ). Clamping as configure_clamping.
-  FreeMarkingMapper(double resolution_m, ApproachConfig config, InverseSensorModel model, bool clamping = true);
+  FreeMarkingMapper(double resolution_m, ApproachParameters config, InverseSensorModel model, bool clamping = true);
 
   /// Throws an InvalidArgument naming resolution when the tree has grown past kMaxTreeNodes
   /// (map/mapping_work.hpp): a map too fine for the flight stops before it exhausts the memory.
@@ -60,7 +60,7 @@ private:
   void integrate(const ScanRays& scan);
 
   double resolution_m_;
-  ApproachConfig config_;
+  ApproachParameters config_;
   InverseSensorModel model_;
   OccupancyMap map_;
   std::deque<std::vector<Vec3>> buffered_points_;  ///< B: the last j scans' points

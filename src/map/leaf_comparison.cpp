@@ -19,9 +19,7 @@ struct Walk {
   const octomap::OcTree& b;
   const std::function<void(const CellRegion&)>& visit;
 
-  Side side(const octomap::OcTree& tree, const Node* node) const {
-    return Side{node, node == nullptr || !tree.nodeHasChildren(node)};
-  }
+  Side side(const octomap::OcTree& tree, const Node* node) const { return Side{node, node == nullptr || !tree.nodeHasChildren(node)}; }
 
   Side child(const octomap::OcTree& tree, const Side& s, unsigned i) const {
     if (s.uniform) return s;
@@ -51,8 +49,7 @@ struct Walk {
 
 }  // namespace
 
-void for_each_known_region(const octomap::OcTree& a, const octomap::OcTree& b,
-                           const std::function<void(const CellRegion&)>& visit) {
+void for_each_known_region(const octomap::OcTree& a, const octomap::OcTree& b, const std::function<void(const CellRegion&)>& visit) {
   if (a.getResolution() != b.getResolution()) {
     throw InvalidArgument("b", "has resolution " + std::to_string(b.getResolution()) + " m, the first tree " +
                                    std::to_string(a.getResolution()) + " m: cells cannot be compared");

@@ -3,9 +3,9 @@
 // the validation count cells, and a pruned leaf stands for every cell it covers, however differently
 // the two trees pruned.
 
+#include <octomap/OcTree.h>
 #include <functional>
 #include <memory>
-#include <octomap/OcTree.h>
 #include <optional>
 
 namespace fovx {
@@ -23,8 +23,7 @@ struct CellRegion {
 /// Calls visit for every region known to at least one tree, the regions together covering exactly the
 /// cells either tree knows, each once, in depth-first child order. The trees must have the same
 /// resolution (InvalidArgument naming b otherwise) — OctoMap trees of one resolution share their root.
-void for_each_known_region(const octomap::OcTree& a, const octomap::OcTree& b,
-                           const std::function<void(const CellRegion&)>& visit);
+void for_each_known_region(const octomap::OcTree& a, const octomap::OcTree& b, const std::function<void(const CellRegion&)>& visit);
 
 /// Calls visit with the key of every leaf-depth cell of the region.
 void for_each_cell_key(const CellRegion& region, const std::function<void(const octomap::OcTreeKey&)>& visit);

@@ -1,8 +1,8 @@
 #include "map/map_file_check.hpp"
 
 #include <array>
-#include <cmath>
 #include <bit>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -133,8 +133,9 @@ MapFileSummary checked_bt_file(const fs::path& file) {
   do {
     const int depth = static_cast<int>(pending.size());
     if (depth >= kTreeDepth) {
-      throw FileError(file, 0, "data", data_byte(in.tellg() - data_start) + ": an inner node at depth " +
-                                           std::to_string(depth) + " (a tree has " + std::to_string(kTreeDepth) + " levels)");
+      throw FileError(file, 0, "data",
+                      data_byte(in.tellg() - data_start) + ": an inner node at depth " + std::to_string(depth) + " (a tree has " +
+                          std::to_string(kTreeDepth) + " levels)");
     }
     if (!in.read(bytes.data(), 2)) {
       throw FileError(file, 0, "data", "ends after " + std::to_string(nodes) + " nodes, inside the tree (truncated)");
@@ -169,8 +170,9 @@ MapFileSummary checked_ot_file(const fs::path& file) {
     if (!std::isfinite(log_odds)) throw FileError(file, 0, "data", data_byte(at) + ": a node's log-odds is " + std::to_string(log_odds));
     const int child_count = std::popcount(children);
     if (child_count > 0 && depth >= kTreeDepth) {
-      throw FileError(file, 0, "data", data_byte(at) + ": a node at depth " + std::to_string(depth) + " has children (a tree has " +
-                                           std::to_string(kTreeDepth) + " levels)");
+      throw FileError(file, 0, "data",
+                      data_byte(at) + ": a node at depth " + std::to_string(depth) + " has children (a tree has " +
+                          std::to_string(kTreeDepth) + " levels)");
     }
     if (!pending.empty()) --pending.back();
     pending.push_back(child_count);

@@ -15,9 +15,9 @@ enum class MapFileFormat { bt, ot };
 
 struct MapFileSummary {
   MapFileFormat format = MapFileFormat::bt;
-  std::string id;                ///< "OcTree"
+  std::string id;  ///< "OcTree"
   double resolution_m = 0.0;
-  std::uint64_t nodes = 0;       ///< in the data, equal to the header's size
+  std::uint64_t nodes = 0;  ///< in the data, equal to the header's size
 };
 
 /// The .bt file's header (the first line OctoMap writes, then `id`, `size`, `res` and `data` lines,

@@ -7,8 +7,10 @@ namespace fovx {
 LeafCounts leaf_counts(const octomap::OcTree& map) {
   LeafCounts counts;
   for (auto it = map.begin_leafs(), end = map.end_leafs(); it != end; ++it) {
-    if (map.isNodeOccupied(*it)) ++counts.occupied;
-    else ++counts.free;
+    if (map.isNodeOccupied(*it))
+      ++counts.occupied;
+    else
+      ++counts.free;
   }
   return counts;
 }

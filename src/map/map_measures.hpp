@@ -1,5 +1,5 @@
 #pragma once
-// Measures of a finished map (§3.2.5, issue 6 item 5): its leaves, and its holes against ground truth.
+// Measures of a finished map (§3.2.5): its leaves, and its holes against ground truth.
 
 #include <octomap/OcTree.h>
 #include <unordered_set>

@@ -98,8 +98,7 @@ void draw_legend(cv::Mat& out, double scale, ViewColouring colouring) {
   const int bottom = out.rows - 12;
   if (colouring == ViewColouring::by_probability) {
     for (int k = 0; k <= 100; ++k) {
-      cv::line(out, cv::Point(150 + 2 * k, bottom - 10), cv::Point(150 + 2 * k, bottom),
-               colour_of(0.5 + k / 200.0, colouring), 2);
+      cv::line(out, cv::Point(150 + 2 * k, bottom - 10), cv::Point(150 + 2 * k, bottom), colour_of(0.5 + k / 200.0, colouring), 2);
     }
     put_text(out, "p = 0.5", cv::Point(90, bottom));
     put_text(out, "1.0", cv::Point(356, bottom));
@@ -132,11 +131,9 @@ cv::Vec3b jet_colour(double share) {
 }
 
 double axis_step_m(double scale_px_per_m, double min_px) {
-  if (!std::isfinite(scale_px_per_m) || scale_px_per_m <= 0.0)
-    throw InvalidArgument("scale_px_per_m", "must be finite and > 0");
+  if (!std::isfinite(scale_px_per_m) || scale_px_per_m <= 0.0) throw InvalidArgument("scale_px_per_m", "must be finite and > 0");
   if (!std::isfinite(min_px) || min_px <= 0.0) throw InvalidArgument("min_px", "must be finite and > 0");
-  if (!std::isfinite(min_px / scale_px_per_m))
-    throw InvalidArgument("scale_px_per_m", "is so small that the step overflows");
+  if (!std::isfinite(min_px / scale_px_per_m)) throw InvalidArgument("scale_px_per_m", "is so small that the step overflows");
   double decade = std::pow(10.0, std::floor(std::log10(min_px / scale_px_per_m)));
   for (;; decade *= 10.0) {
     for (const double mantissa : {1.0, 2.0, 5.0}) {
@@ -162,17 +159,14 @@ cv::Mat occupancy_views(const octomap::OcTree& map, ViewColouring colouring) {
   // At most 900 pixels along the largest extent, whatever the map's size.
   const double scale = std::min(900.0 / std::max({n1 - n0, e1 - e0, u1 - u0}), 200.0);
   // Top view: east to the right, north up, the highest cell in front.
-  const cv::Mat top = view_on_axes(voxels, ViewAxes{&Voxel::east, &Voxel::north, &Voxel::up, e0, n0, e1 - e0, n1 - n0},
-                                   scale, colouring);
+  const cv::Mat top = view_on_axes(voxels, ViewAxes{&Voxel::east, &Voxel::north, &Voxel::up, e0, n0, e1 - e0, n1 - n0}, scale, colouring);
   // Side view from the east: north to the right, up, the easternmost cell in front.
-  const cv::Mat side = view_on_axes(voxels, ViewAxes{&Voxel::north, &Voxel::up, &Voxel::east, n0, u0, n1 - n0, u1 - u0},
-                                    scale, colouring);
+  const cv::Mat side = view_on_axes(voxels, ViewAxes{&Voxel::north, &Voxel::up, &Voxel::east, n0, u0, n1 - n0, u1 - u0}, scale, colouring);
   const int total_width = std::max({top.cols, side.cols, 560});
   cv::Mat out(2 * kTitleHeight + top.rows + side.rows + kLegendHeight, total_width, CV_8UC3, kWhite);
   put_text(out, "top view: east (m) to the right, north (m) up", cv::Point(5, 15), 0.45);
   top.copyTo(out(cv::Rect(0, kTitleHeight, top.cols, top.rows)));
-  put_text(out, "side view from the east: north (m) to the right, up (m)", cv::Point(5, kTitleHeight + top.rows + 15),
-           0.45);
+  put_text(out, "side view from the east: north (m) to the right, up (m)", cv::Point(5, kTitleHeight + top.rows + 15), 0.45);
   side.copyTo(out(cv::Rect(0, 2 * kTitleHeight + top.rows, side.cols, side.rows)));
   draw_legend(out, scale, colouring);
   return out;

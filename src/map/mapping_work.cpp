@@ -40,13 +40,12 @@ void require_mapping_work_bounded(const MappingWork& work) {
   const double steps = ray_cell_steps_bound(work);
   if (steps <= kMaxRayCellSteps) return;
   const std::optional<double> needed_m = finest_passing_resolution_m(work);
-  throw InvalidArgument("resolution", "of " + format_number(work.resolution_m, 6) + " m makes " +
-                                          std::to_string(work.scans) + " scans of " + std::to_string(work.beams_per_scan) +
-                                          " beams up to " + format_number(work.max_range_m, 6) + " m long cross up to " +
-                                          format_number(steps, 3) + " cells, more than fovx maps in one run (" +
-                                          format_number(kMaxRayCellSteps, 3) + "); " +
-                                          (needed_m ? "take " + format_number(*needed_m, 3) + " m or coarser, or fewer scans"
-                                                    : std::string("map fewer scans")));
+  throw InvalidArgument(
+      "resolution",
+      "of " + format_number(work.resolution_m, 6) + " m makes " + std::to_string(work.scans) + " scans of " +
+          std::to_string(work.beams_per_scan) + " beams up to " + format_number(work.max_range_m, 6) + " m long cross up to " +
+          format_number(steps, 3) + " cells, more than fovx maps in one run (" + format_number(kMaxRayCellSteps, 3) + "); " +
+          (needed_m ? "take " + format_number(*needed_m, 3) + " m or coarser, or fewer scans" : std::string("map fewer scans")));
 }
 
 void require_tree_within_limit(std::size_t node_count, const TreeLimit& limit) {

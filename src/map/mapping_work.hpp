@@ -13,9 +13,9 @@ namespace fovx {
 struct MappingWork {
   long long scans = 0;
   int beams_per_scan = 0;
-  double max_range_m = 0.0;     ///< the laser's: no ray is longer
-  double resolution_m = 0.5;    ///< of the map
-  int extra_levels = 0;         ///< approach A inserts this many levels finer (d_in − d_out)
+  double max_range_m = 0.0;   ///< the laser's: no ray is longer
+  double resolution_m = 0.5;  ///< of the map
+  int extra_levels = 0;       ///< approach A inserts this many levels finer (d_in − d_out)
 };
 
 /// The most cell steps any run may take: the scenario limit's 5·10⁷ beams (sim/scenario.hpp, about 70

@@ -94,8 +94,8 @@ std::uint64_t complete_tree_node_count(int height, int children_per_node) {
   std::uint64_t power = 1;  // N^(h+1)
   for (int i = 0; i <= height; ++i) {
     if (power > (std::uint64_t{1} << 62) / static_cast<std::uint64_t>(children_per_node)) {
-      throw InvalidArgument("height", "is too large for children_per_node = " + std::to_string(children_per_node) +
-                                          ": N^(h+1) exceeds 2^62");
+      throw InvalidArgument("height",
+                            "is too large for children_per_node = " + std::to_string(children_per_node) + ": N^(h+1) exceeds 2^62");
     }
     power *= static_cast<std::uint64_t>(children_per_node);
   }

@@ -35,8 +35,8 @@ CellsBefore cells_before(const std::vector<CellUpdate>& updates, bool hit, octom
     before.occupied.push_back(occupied);
     before.leaves.push_back(path.end_depth() == OctreePath::kLeafDepth ? leaf : nullptr);
     before.symbols.push_back(hit && k + 1 == updates.size() ? CellSymbol::end
-                             : occupied                      ? CellSymbol::occupied
-                                                             : CellSymbol::free_or_unknown);
+                             : occupied                     ? CellSymbol::occupied
+                                                            : CellSymbol::free_or_unknown);
   }
   return before;
 }
@@ -74,8 +74,7 @@ void OccupancyMap::integrate_updates(const std::vector<CellUpdate>& updates, con
   fovx::integrate_updates(*tree_, updates, lazy, known_leaves);
 }
 
-void OccupancyMap::integrate_ray(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model,
-                                 const FreeMarkingRule& rule) {
+void OccupancyMap::integrate_ray(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model, const FreeMarkingRule& rule) {
   std::vector<CellUpdate> updates = ray_update(origin_o, end_o, tree_->getResolution(), model);
   if (!rule.conditional) {
     integrate_updates(updates);

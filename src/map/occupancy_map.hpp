@@ -4,8 +4,8 @@
 // raw laser with C(4), the approximated points of §4.5 with theirs), and approach C reads the cells'
 // states from the tree before each ray, whoever wrote them. Outside code sees the tree read-only.
 
-#include <memory>
 #include <octomap/OcTree.h>
+#include <memory>
 #include <vector>
 
 #include "map/free_marking.hpp"
@@ -15,9 +15,9 @@ namespace fovx {
 
 /// How the updates of one ray reach the tree.
 struct FreeMarkingRule {
-  bool conditional = false;           ///< false: every update (plain); true: the automaton of approach C
-  FreeMarkingTolerances tolerances;   ///< approach C's th_free, th_occ
-  bool keep_occupied = false;         ///< also drop every update below p_unknown on a cell occupied before the ray
+  bool conditional = false;          ///< false: every update (plain); true: the automaton of approach C
+  FreeMarkingTolerances tolerances;  ///< approach C's th_free, th_occ
+  bool keep_occupied = false;        ///< also drop every update below p_unknown on a cell occupied before the ray
 
   static FreeMarkingRule plain() { return {}; }
   static FreeMarkingRule approach_c(FreeMarkingTolerances tolerances) { return {true, tolerances, false}; }
@@ -36,8 +36,7 @@ public:
   /// rule (approach C reads every cell's state before this ray, walking the ray's cells down the tree
   /// once: OctreePath). A conditional rule needs a model with the map's p_unknown (InvalidArgument
   /// naming model.p_unknown otherwise).
-  void integrate_ray(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model,
-                     const FreeMarkingRule& rule);
+  void integrate_ray(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model, const FreeMarkingRule& rule);
 
   /// Integrates updates in order (Andert's one update per cell and scan, EQ-3.4).
   void integrate_updates(const std::vector<CellUpdate>& updates);
@@ -58,7 +57,7 @@ private:
 
   std::unique_ptr<octomap::OcTree> tree_;
   /// The updates leave the inner nodes to the next read of tree(): OctoMap's upkeep of every ancestor
-  /// on every update was most of the time of mapping (docs/mapping.md, issue 16).
+  /// on every update would be most of the time of mapping (docs/mapping.md).
   mutable bool inner_nodes_stale_ = false;
   double p_unknown_;
   long long cell_updates_ = 0;

@@ -45,14 +45,14 @@ bool inside_octree_cube(const Vec3& p_m, double resolution_m);
 /// This walks once, along an OctreePath. Nothing else may change the tree while one of these lives.
 /// spec: ALG-octree-integration
 class LazyLeafUpdates {
- public:
+public:
   explicit LazyLeafUpdates(octomap::OcTree& tree);
   /// The node as the update left it.
   octomap::OcTreeNode* updated_leaf(const octomap::OcTreeKey& key, float log_odds_update);
   /// The same for a key whose leaf at the leaves' depth is known to exist: no walk at all.
   octomap::OcTreeNode* updated_known_leaf(octomap::OcTreeNode& leaf, float log_odds_update);
 
- private:
+private:
   octomap::OcTree& tree_;
   OctreePath path_;
 };

@@ -13,7 +13,7 @@ namespace fovx {
 /// instead of sixteen. Valid while no node on the path is deleted: lazy updates only add nodes, but
 /// pruning (settle_inner_nodes) deletes them, so a path must not outlive one.
 class OctreePath {
- public:
+public:
   static constexpr int kLeafDepth = 16;  // OctoMap's tree_depth
 
   explicit OctreePath(octomap::OcTree& tree);
@@ -31,7 +31,7 @@ class OctreePath {
   /// Appends child, which the caller has just created (or expanded) below end_node() on the key's path.
   void extend(octomap::OcTreeNode* child);
 
- private:
+private:
   octomap::OcTree& tree_;
   std::array<octomap::OcTreeNode*, kLeafDepth + 1> nodes_{};  ///< nodes_[k]: the node at depth k
   int end_depth_ = -1;

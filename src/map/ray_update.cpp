@@ -10,8 +10,7 @@ namespace fovx {
 namespace {
 
 // The midpoint of the ray's chord through a cell, as a distance from the origin (slab method).
-double chord_midpoint_m(const CellIndex& key, const Vec3& origin, const Vec3& direction, double length,
-                        double resolution_m) {
+double chord_midpoint_m(const CellIndex& key, const Vec3& origin, const Vec3& direction, double length, double resolution_m) {
   const Vec3 lo = (key.cast<double>() - Vec3::Constant(1 << 15)) * resolution_m;
   double t0 = 0.0, t1 = length;
   for (int a = 0; a < 3; ++a) {
@@ -27,8 +26,7 @@ double chord_midpoint_m(const CellIndex& key, const Vec3& origin, const Vec3& di
 
 }  // namespace
 
-std::vector<CellUpdate> ray_update(const Vec3& origin, const Vec3& end, double resolution_m,
-                                   const InverseSensorModel& model) {
+std::vector<CellUpdate> ray_update(const Vec3& origin, const Vec3& end, double resolution_m, const InverseSensorModel& model) {
   if (peak_probability(model) >= 1.0) {
     throw InvalidArgument("eta", "gives p = 1 at the hit, whose log-odds are infinite: a map cannot take it");
   }

@@ -23,7 +23,6 @@ struct CellUpdate {
 ///   p_free (eq. 2.27); the cell at Z_max gets nothing.
 /// A model whose peak is 1 (infinite log-odds) is rejected, naming eta.
 /// spec: ALG-ray-update
-std::vector<CellUpdate> ray_update(const Vec3& origin, const Vec3& end, double resolution_m,
-                                   const InverseSensorModel& model);
+std::vector<CellUpdate> ray_update(const Vec3& origin, const Vec3& end, double resolution_m, const InverseSensorModel& model);
 
 }  // namespace fovx

@@ -22,7 +22,6 @@ struct ScanRays {
   int scan = 0;  ///< index within the dataset
   std::vector<LaserRay> rays;
   double t_end_s = 0.0;  ///< when its last beam was measured, finite reading or not: the scan is complete
-
 };
 
 }  // namespace fovx

@@ -15,9 +15,7 @@ constexpr const char* kStyle =
     "figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.9em;color:#555}"
     "pre{background:#f5f5f5;padding:.6em;overflow-x:auto}";
 
-bool looks_numeric(const std::string& cell) {
-  return !cell.empty() && cell.find_first_not_of("0123456789.,-+e%×/ ") == std::string::npos;
-}
+bool looks_numeric(const std::string& cell) { return !cell.empty() && cell.find_first_not_of("0123456789.,-+e%×/ ") == std::string::npos; }
 
 void table_html(std::ostream& out, const ReportTable& t) {
   out << "<table>\n<caption>" << html_escaped(t.caption) << "</caption>\n<tr>";

@@ -74,8 +74,8 @@ std::string validation_outcome_text(const json& summary) {
             " plane cells beyond them that the camera saw";
   }
   text += ". d'_S,F/d'_T,F reached " + fixed(achieved, 2) + " where a perfect fusion of this flight would reach " + fixed(attainable, 2) +
-          " (the dissertation: " + fixed(kPrintedRatio, 1) + "). It holds " + std::to_string(false_alarms) + " occupied cells that OT_S does not (false alarms), " +
-          std::to_string(off_truth) + " cells on no true surface.";
+          " (the dissertation: " + fixed(kPrintedRatio, 1) + "). It holds " + std::to_string(false_alarms) +
+          " occupied cells that OT_S does not (false alarms), " + std::to_string(off_truth) + " cells on no true surface.";
   if (attainable < kPrintedRatio) {
     text += " Even a perfect fusion stays below the dissertation's ratio on this flight: of the " + std::to_string(beyond) +
             " plane cells beyond the laser's map the camera saw " + std::to_string(seen) + ".";

@@ -1,11 +1,11 @@
 #include "rosbag/bag_export.hpp"
 
-#include <algorithm>
-#include <opencv2/imgcodecs.hpp>
+#include <ros/exception.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
-#include <ros/exception.h>
 #include <sensor_msgs/image_encodings.h>
+#include <algorithm>
+#include <opencv2/imgcodecs.hpp>
 
 #include "core/atomic_file.hpp"
 #include "core/file_error.hpp"
@@ -28,8 +28,7 @@ msg::Header header_at(const ros::Time& stamp, const char* frame_id) {
 }
 
 // A LaserScan's angle α is our φ = −α (spec/conventions.md, "ROS frames").
-msg::LaserScan scan_message(const dataset::LaserScan& s, const dataset::LaserDescription& laser,
-                                    const ros::Time& stamp) {
+msg::LaserScan scan_message(const dataset::LaserScan& s, const dataset::LaserDescription& laser, const ros::Time& stamp) {
   msg::LaserScan m;
   m.header = header_at(stamp, frame_ids::laser);
   m.angle_min = static_cast<float>(-laser.first_beam_angle_rad);
@@ -143,8 +142,7 @@ void report(const BagProgress& progress, const char* stage, int done, std::size_
 void write_messages(rosbag::Bag& bag, const dataset::Dataset& data, const ExportOptions& options, ExportSummary& summary,
                     const BagProgress& progress) {
   const BagTopics& topics = options.topics;
-  bag.write(topics.dataset, ros_time_of(earliest_time_s(data), options.epoch_s),
-            dataset_message(data.manifest, options.epoch_s));
+  bag.write(topics.dataset, ros_time_of(earliest_time_s(data), options.epoch_s), dataset_message(data.manifest, options.epoch_s));
   for (const dataset::LaserScan& s : data.scans) {
     const ros::Time stamp = ros_time_of(s.t_start_s, options.epoch_s);
     bag.write(topics.scan, stamp, scan_message(s, data.manifest.laser, stamp));
@@ -163,7 +161,7 @@ void write_messages(rosbag::Bag& bag, const dataset::Dataset& data, const Export
 }
 
 // A bag is replaced only if fovx export-bag wrote it (it records the dataset's manifest on the dataset
-// topic): a bag of the user's of the same name was overwritten (issue 38). The structure is checked
+// topic), never a bag of the user's of the same name. The structure is checked
 // first, since rosbag_storage trusts a file's lengths.
 void require_replaceable_bag(const fs::path& bag_file, const std::string& dataset_topic) {
   require_replaceable_file(bag_file);
@@ -177,8 +175,9 @@ void require_replaceable_bag(const fs::path& bag_file, const std::string& datase
   } catch (const FileError&) {
   }
   if (!exported) {
-    throw FileError(bag_file, 0, "", "exists and is not a bag fovx export-bag wrote (nothing on " + dataset_topic +
-                                         "); fovx does not replace it: remove it, or give another -o");
+    throw FileError(bag_file, 0, "",
+                    "exists and is not a bag fovx export-bag wrote (nothing on " + dataset_topic +
+                        "); fovx does not replace it: remove it, or give another -o");
   }
 }
 

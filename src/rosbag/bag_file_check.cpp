@@ -68,8 +68,7 @@ std::map<std::string, std::string> header_fields(const std::string& header, std:
   return fields;
 }
 
-std::uint32_t field_u32(const std::map<std::string, std::string>& fields, const char* name, std::uint64_t offset,
-                        BagBytes& bag) {
+std::uint32_t field_u32(const std::map<std::string, std::string>& fields, const char* name, std::uint64_t offset, BagBytes& bag) {
   const auto it = fields.find(name);
   if (it == fields.end() || it->second.size() != 4) bag.fail(offset, std::string("the field '") + name + "' is not 4 bytes");
   return le32(it->second, 0);
@@ -150,8 +149,8 @@ void check_index_offsets(const Record& index, std::uint64_t offset, const std::o
   const std::string entries = bag.read(index.data_offset, index.data_length);
   for (std::size_t at = 0; at + 12 <= entries.size(); at += 12) {
     const std::uint32_t in_chunk = le32(entries, at + 8);
-    const bool points_at_message = chunk->walked ? std::binary_search(chunk->starts.begin(), chunk->starts.end(), in_chunk)
-                                                 : in_chunk < chunk->size;
+    const bool points_at_message =
+        chunk->walked ? std::binary_search(chunk->starts.begin(), chunk->starts.end(), in_chunk) : in_chunk < chunk->size;
     if (!points_at_message) bag.fail(offset, "an index entry points at no message of its chunk");
   }
 }

@@ -1,17 +1,17 @@
 #include "rosbag/bag_import.hpp"
 
+#include <ros/exception.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/image_encodings.h>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <rosbag/bag.h>
-#include <ros/exception.h>
-#include <rosbag/view.h>
-#include <sensor_msgs/image_encodings.h>
 
 #include "core/file_error.hpp"
 #include "core/invalid_argument.hpp"
@@ -107,8 +107,7 @@ void require_topic(const std::map<std::string, std::string>& types, const std::s
                    const std::string& option, const BagError& error) {
   const auto it = types.find(topic);
   if (it == types.end()) {
-    error.fail("has no topic " + topic + " (" + type + "); choose one with " + option + ". The bag's topics: " +
-               topic_list(types));
+    error.fail("has no topic " + topic + " (" + type + "); choose one with " + option + ". The bag's topics: " + topic_list(types));
   }
   if (it->second != type) error.fail("topic " + topic + " holds " + it->second + ", not " + type + " (" + option + ")");
 }
@@ -146,8 +145,8 @@ public:
     const std::uint64_t bytes = m.size();
     read_bytes_ += bytes;
     if (read_bytes_ > options_.max_read_bytes) {
-      error_.fail("holds more than " + std::to_string(options_.max_read_bytes) +
-                  " bytes of messages on the topics it imports (" + m.getTopic() + " reaches it)");
+      error_.fail("holds more than " + std::to_string(options_.max_read_bytes) + " bytes of messages on the topics it imports (" +
+                  m.getTopic() + " reaches it)");
     }
     held_bytes_ += held ? bytes : 0;
     if (held_bytes_ > options_.max_held_bytes) {
@@ -202,7 +201,7 @@ struct DatasetMessage {
 
 DatasetMessage dataset_message_of(const std::string& text, const std::string& topic, const BagError& error) {
   // The nesting is bounded before anything recursive: dump() below recurses once a level, and a manifest
-  // nested 10^5 deep overflowed the stack (issue 38); parse_located_json stops at its depth limit.
+  // nested 10^5 deep would overflow the stack; parse_located_json stops at its depth limit.
   try {
     parse_located_json(text, topic);
   } catch (const FileError& e) {
@@ -247,8 +246,9 @@ dataset::LaserDescription laser_of(const Stream<msg::LaserScan>& scans, const st
   // Checked before anything is written: a message of 60 million ranges would otherwise become gigabytes
   // of scans.csv that the dataset check then refuses.
   if (m.ranges.size() > static_cast<std::size_t>(dataset::kMaxBeamCount)) {
-    error.fail(topic, 0, "has " + std::to_string(m.ranges.size()) + " ranges a scan; a dataset holds at most " +
-                             std::to_string(dataset::kMaxBeamCount));
+    error.fail(
+        topic, 0,
+        "has " + std::to_string(m.ranges.size()) + " ranges a scan; a dataset holds at most " + std::to_string(dataset::kMaxBeamCount));
   }
   laser.beam_count = static_cast<int>(m.ranges.size());
   laser.first_beam_angle_rad = -static_cast<double>(m.angle_min);
@@ -275,8 +275,7 @@ double unrounded(double from_manifest, float in_message) {
   return static_cast<float>(from_manifest) == in_message ? from_manifest : static_cast<double>(in_message);
 }
 
-dataset::LaserScan scan_of(const msg::LaserScan& m, const dataset::LaserDescription& laser, std::int64_t epoch_s,
-                           ImportSummary& summary) {
+dataset::LaserScan scan_of(const msg::LaserScan& m, const dataset::LaserDescription& laser, std::int64_t epoch_s, ImportSummary& summary) {
   dataset::LaserScan s;
   s.t_start_s = dataset_time_of(m.header.stamp, epoch_s);
   s.beam_dt_s = unrounded(laser.beam_time_increment_s, m.time_increment);
@@ -294,16 +293,14 @@ dataset::LaserScan scan_of(const msg::LaserScan& m, const dataset::LaserDescript
   return s;
 }
 
-void check_scan_geometry(const msg::LaserScan& m, const msg::LaserScan& first,
-                         const dataset::LaserDescription& laser, std::size_t k, const std::string& topic,
-                         const BagError& error) {
+void check_scan_geometry(const msg::LaserScan& m, const msg::LaserScan& first, const dataset::LaserDescription& laser, std::size_t k,
+                         const std::string& topic, const BagError& error) {
   if (static_cast<int>(m.ranges.size()) != laser.beam_count) {
-    error.fail(topic, k, "has " + std::to_string(m.ranges.size()) + " ranges; the laser has " +
-                             std::to_string(laser.beam_count) + " beams");
+    error.fail(topic, k,
+               "has " + std::to_string(m.ranges.size()) + " ranges; the laser has " + std::to_string(laser.beam_count) + " beams");
   }
   if (!m.intensities.empty() && m.intensities.size() != m.ranges.size()) {
-    error.fail(topic, k, "has " + std::to_string(m.intensities.size()) + " intensities for " +
-                             std::to_string(m.ranges.size()) + " ranges");
+    error.fail(topic, k, "has " + std::to_string(m.intensities.size()) + " intensities for " + std::to_string(m.ranges.size()) + " ranges");
   }
   if (m.angle_min != first.angle_min || m.angle_increment != first.angle_increment) {
     error.fail(topic, k, "changes angle_min or angle_increment; a dataset has one laser geometry");
@@ -313,16 +310,16 @@ void check_scan_geometry(const msg::LaserScan& m, const msg::LaserScan& first,
 Camera camera_of(const msg::CameraInfo& m, const std::string& topic, const BagError& error) {
   const bool no_distortion = m.D.empty() || std::all_of(m.D.begin(), m.D.end(), [](double d) { return d == 0.0; });
   if (!no_distortion && (m.distortion_model != "plumb_bob" || m.D.size() != 5)) {
-    error.fail(topic, 0, "has distortion model '" + msg::text_of(m.distortion_model) + "' with " + std::to_string(m.D.size()) +
-                             " coefficients; fovx's camera takes plumb_bob (k1, k2, p1, p2, k3)");
+    error.fail(topic, 0,
+               "has distortion model '" + msg::text_of(m.distortion_model) + "' with " + std::to_string(m.D.size()) +
+                   " coefficients; fovx's camera takes plumb_bob (k1, k2, p1, p2, k3)");
   }
   if (m.K[1] != 0.0) error.fail(topic, 0, "has a skewed K (K[1] = " + format_number(m.K[1], 6) + "); the dataset format has no skew");
   const auto finite = [](double v) { return std::isfinite(v); };
   if (m.width == 0 || m.height == 0 || m.width > dataset::kMaxImageSide || m.height > dataset::kMaxImageSide) {
     error.fail(topic, 0, "has an image size of " + std::to_string(m.width) + "×" + std::to_string(m.height) + " px");
   }
-  if (!(m.K[0] > 0.0) || !(m.K[4] > 0.0) || !std::all_of(m.K.begin(), m.K.end(), finite) ||
-      !std::all_of(m.D.begin(), m.D.end(), finite)) {
+  if (!(m.K[0] > 0.0) || !(m.K[4] > 0.0) || !std::all_of(m.K.begin(), m.K.end(), finite) || !std::all_of(m.D.begin(), m.D.end(), finite)) {
     error.fail(topic, 0, "needs finite K and D with fx, fy > 0");
   }
   Camera c;
@@ -338,19 +335,21 @@ Camera camera_of(const msg::CameraInfo& m, const std::string& topic, const BagEr
 }
 
 // The image as 8-bit grey: mono8 as it is, colour converted with OpenCV's luma weights.
-cv::Mat grey_image_of(const msg::Image& m, const Camera& camera, std::size_t k, const std::string& topic,
-                      const BagError& error) {
-  static const std::map<std::string, std::pair<int, int>> kColour{
-      {enc::MONO8, {1, -1}}, {enc::RGB8, {3, cv::COLOR_RGB2GRAY}}, {enc::BGR8, {3, cv::COLOR_BGR2GRAY}},
-      {enc::RGBA8, {4, cv::COLOR_RGBA2GRAY}}, {enc::BGRA8, {4, cv::COLOR_BGRA2GRAY}}};
+cv::Mat grey_image_of(const msg::Image& m, const Camera& camera, std::size_t k, const std::string& topic, const BagError& error) {
+  static const std::map<std::string, std::pair<int, int>> kColour{{enc::MONO8, {1, -1}},
+                                                                  {enc::RGB8, {3, cv::COLOR_RGB2GRAY}},
+                                                                  {enc::BGR8, {3, cv::COLOR_BGR2GRAY}},
+                                                                  {enc::RGBA8, {4, cv::COLOR_RGBA2GRAY}},
+                                                                  {enc::BGRA8, {4, cv::COLOR_BGRA2GRAY}}};
   const std::string encoding = msg::text_of(m.encoding);
   const auto it = kColour.find(encoding);
   if (it == kColour.end()) {
     error.fail(topic, k, "has encoding '" + encoding + "'; fovx takes mono8, rgb8, bgr8, rgba8 and bgra8");
   }
   if (static_cast<int>(m.width) != camera.width_px || static_cast<int>(m.height) != camera.height_px) {
-    error.fail(topic, k, "is " + std::to_string(m.width) + "×" + std::to_string(m.height) + " px; the camera is " +
-                             std::to_string(camera.width_px) + "×" + std::to_string(camera.height_px));
+    error.fail(topic, k,
+               "is " + std::to_string(m.width) + "×" + std::to_string(m.height) + " px; the camera is " + std::to_string(camera.width_px) +
+                   "×" + std::to_string(camera.height_px));
   }
   const auto channels = static_cast<std::size_t>(it->second.first);
   if (m.step < m.width * channels || m.data.size() < static_cast<std::size_t>(m.step) * m.height) {
@@ -370,8 +369,8 @@ cv::Mat grey_image_of(const msg::Image& m, const Camera& camera, std::size_t k, 
 // The latest message of stream stamped at or before t, no older than window_s.
 template <typename Message>
 const Message* latest_before(const Stream<Message>& stream, const ros::Time& t, double window_s) {
-  const auto after = std::upper_bound(stream.begin(), stream.end(), t,
-                                      [](const ros::Time& v, const auto& r) { return v < r.message->header.stamp; });
+  const auto after =
+      std::upper_bound(stream.begin(), stream.end(), t, [](const ros::Time& v, const auto& r) { return v < r.message->header.stamp; });
   if (after == stream.begin()) return nullptr;
   const Message& m = *std::prev(after)->message;
   return seconds_between(t, m.header.stamp) <= window_s ? &m : nullptr;
@@ -379,9 +378,8 @@ const Message* latest_before(const Stream<Message>& stream, const ros::Time& t, 
 
 Vec3 vec3_of(const msg::Vector3& v) { return Vec3(v.x, v.y, v.z); }
 
-std::vector<dataset::NavigationRecord> navigation_of(const BagContent& c, const ImportOptions& options,
-                                                     std::int64_t epoch_s, ImportSummary& summary,
-                                                     const BagError& error) {
+std::vector<dataset::NavigationRecord> navigation_of(const BagContent& c, const ImportOptions& options, std::int64_t epoch_s,
+                                                     ImportSummary& summary, const BagError& error) {
   std::vector<dataset::NavigationRecord> records;
   for (std::size_t k = 0; k < c.fixes.size(); ++k) {
     const msg::NavSatFix& fix = *c.fixes[k].message;
@@ -432,8 +430,8 @@ dataset::Manifest foreign_manifest(const BagContent& c, const fs::path& bag_file
   return m;
 }
 
-dataset::Dataset dataset_of(const BagContent& c, const dataset::Manifest& manifest, const ImportOptions& options,
-                            std::int64_t epoch_s, ImportSummary& summary, const BagError& error) {
+dataset::Dataset dataset_of(const BagContent& c, const dataset::Manifest& manifest, const ImportOptions& options, std::int64_t epoch_s,
+                            ImportSummary& summary, const BagError& error) {
   dataset::Dataset data;
   data.manifest = manifest;
   for (std::size_t k = 0; k < c.scans.size(); ++k) {
@@ -450,8 +448,8 @@ dataset::Dataset dataset_of(const BagContent& c, const dataset::Manifest& manife
 
 // The second pass: each image of the topic read again in the bag's order, converted and written under
 // its number in stamp order, so that one frame at a time is held.
-void write_frames(const rosbag::Bag& bag, const fs::path& staging, const BagContent& c, const Camera& camera,
-                  const ImportOptions& options, const BagError& error, const BagProgress& progress) {
+void write_frames(const rosbag::Bag& bag, const fs::path& staging, const BagContent& c, const Camera& camera, const ImportOptions& options,
+                  const BagError& error, const BagProgress& progress) {
   std::vector<std::size_t> number_of(c.frames.size());
   for (std::size_t k = 0; k < c.frames.size(); ++k) number_of[c.frames[k].bag_position] = k;
   rosbag::View view(bag, rosbag::TopicQuery(options.topics.image));
@@ -482,7 +480,7 @@ std::vector<TopicListing> bag_topics(const fs::path& bag_file) {
 }
 
 // The dataset is checked where it is staged, before it takes the old one's place: a bag whose data fail
-// the dataset check writes nothing, as docs/rosbag.md says (issue 38: it replaced a good dataset). The
+// the dataset check writes nothing, as docs/rosbag.md says, and leaves a good dataset in place. The
 // problems name the files as they would have been named in directory.
 void refuse_failing_check(const fs::path& staging, const fs::path& directory, const BagError& error) {
   dataset::DatasetReport report;
@@ -498,12 +496,12 @@ void refuse_failing_check(const fs::path& staging, const fs::path& directory, co
              " problem(s); the first: " + first + ")");
 }
 
-ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, const ImportOptions& options,
-                         const BagProgress& progress) {
+ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, const ImportOptions& options, const BagProgress& progress) {
   require_non_negative(options.pairing_window_s, "pairing_window_s");
   if (dataset::lies_in_dataset_part(bag_file, directory)) {
-    throw FileError(bag_file, 0, "", "lies inside a part of the dataset " + directory.string() +
-                                         " that the import would replace; move the bag out, or write elsewhere");
+    throw FileError(
+        bag_file, 0, "",
+        "lies inside a part of the dataset " + directory.string() + " that the import would replace; move the bag out, or write elsewhere");
   }
   if (options.epoch_s) require_ros_epoch(*options.epoch_s);
   rosbag::Bag bag;
@@ -525,8 +523,7 @@ ImportSummary import_bag(const fs::path& bag_file, const fs::path& directory, co
   summary.manifest_from_bag = carried.has_value();
   summary.epoch_s = options.epoch_s ? *options.epoch_s : carried ? carried->epoch_s : earliest_whole_second(content);
   const std::vector<dataset::NavigationRecord> navigation = navigation_of(content, options, summary.epoch_s, summary, error);
-  const dataset::Manifest manifest =
-      carried ? carried->manifest : foreign_manifest(content, bag_file, t, navigation, error);
+  const dataset::Manifest manifest = carried ? carried->manifest : foreign_manifest(content, bag_file, t, navigation, error);
   dataset::Dataset data = dataset_of(content, manifest, options, summary.epoch_s, summary, error);
   data.navigation = navigation;
   dataset::write_dataset_directory(directory, [&](const fs::path& staging) {

@@ -31,12 +31,12 @@ struct ImportOptions {
 struct ImportSummary {
   int scans = 0, frames = 0, navigation = 0;
   std::int64_t epoch_s = 0;
-  bool manifest_from_bag = false;          ///< the bag held fovx's dataset topic
-  long long readings_outside_limits = 0;   ///< finite ranges outside [range_min, range_max]: nan (REP-117)
-  long long intensities_replaced = 0;      ///< negative or non-finite intensities: 0
-  int fixes_without_solution = 0;          ///< NavSatFix with status NO_FIX: skipped
-  int fixes_unpaired = 0;                  ///< no Imu or TwistStamped within the pairing window: skipped
-  int publications_before_validity = 0;    ///< bag time before the stamp: published at the stamp
+  bool manifest_from_bag = false;         ///< the bag held fovx's dataset topic
+  long long readings_outside_limits = 0;  ///< finite ranges outside [range_min, range_max]: nan (REP-117)
+  long long intensities_replaced = 0;     ///< negative or non-finite intensities: 0
+  int fixes_without_solution = 0;         ///< NavSatFix with status NO_FIX: skipped
+  int fixes_unpaired = 0;                 ///< no Imu or TwistStamped within the pairing window: skipped
+  int publications_before_validity = 0;   ///< bag time before the stamp: published at the stamp
 };
 
 /// One topic of a bag: its message type and count.
@@ -51,7 +51,7 @@ std::vector<TopicListing> bag_topics(const std::filesystem::path& bag_file);
 /// Reads bag_file and writes the dataset into directory (as fovx simulate does: built beside it, then
 /// swapped in; only an empty directory or a fovx dataset is replaced). Throws FileError naming the bag,
 /// the topic and the message for what cannot be imported.
-ImportSummary import_bag(const std::filesystem::path& bag_file, const std::filesystem::path& directory,
-                         const ImportOptions& options, const BagProgress& progress = {});
+ImportSummary import_bag(const std::filesystem::path& bag_file, const std::filesystem::path& directory, const ImportOptions& options,
+                         const BagProgress& progress = {});
 
 }  // namespace fovx::rosbag_io

@@ -2,8 +2,8 @@
 // Dataset times (seconds on the carrier's clock, docs/dataset.md) against ROS times (seconds and
 // nanoseconds since an epoch): ROS time = epoch + dataset time, to the nanosecond (docs/rosbag.md).
 
-#include <cstdint>
 #include <ros/time.h>
+#include <cstdint>
 
 namespace fovx::rosbag_io {
 

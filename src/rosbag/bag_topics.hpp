@@ -10,13 +10,13 @@
 namespace fovx::rosbag_io {
 
 struct BagTopics {
-  std::string scan = "/scan";                        ///< sensor_msgs/LaserScan
-  std::string image = "/camera/image_raw";           ///< sensor_msgs/Image
-  std::string camera_info = "/camera/camera_info";   ///< sensor_msgs/CameraInfo
-  std::string fix = "/fix";                          ///< sensor_msgs/NavSatFix
-  std::string imu = "/imu/data";                     ///< sensor_msgs/Imu
-  std::string velocity = "/vel";                     ///< geometry_msgs/TwistStamped, ENU
-  std::string dataset = "/fovx/dataset";             ///< std_msgs/String: the manifest and the epoch
+  std::string scan = "/scan";                       ///< sensor_msgs/LaserScan
+  std::string image = "/camera/image_raw";          ///< sensor_msgs/Image
+  std::string camera_info = "/camera/camera_info";  ///< sensor_msgs/CameraInfo
+  std::string fix = "/fix";                         ///< sensor_msgs/NavSatFix
+  std::string imu = "/imu/data";                    ///< sensor_msgs/Imu
+  std::string velocity = "/vel";                    ///< geometry_msgs/TwistStamped, ENU
+  std::string dataset = "/fovx/dataset";            ///< std_msgs/String: the manifest and the epoch
 };
 
 /// Progress of a long import or export: done of total items of stage.

@@ -6,8 +6,8 @@
 // use RebindingAllocator. Strings in them are therefore not std::string: convert with text_of.
 
 #include <console_bridge/console.h>
-#include <memory>
 #include <ros/exception.h>
+#include <memory>
 #include <string>
 
 #include "rosbag/bag_file_check.hpp"

@@ -58,8 +58,8 @@ double beam_model_density(const BeamModel& model, double z_exp_m, double z_m) {
   require_in_range(z_m, 0.0, NamedBound{"z_max_m", model.z_max_m}, "z_m");
   const double x = (z_m - z_exp_m) / model.sigma_hit_m;
   // σ_hit multiplies η rather than √(2π): for σ_hit near DBL_MAX the density stays ≈ 1/z_max.
-  const double hit = std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi) /
-                     (model.sigma_hit_m * hit_mass_below(model, z_exp_m, model.z_max_m));
+  const double hit =
+      std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi) / (model.sigma_hit_m * hit_mass_below(model, z_exp_m, model.z_max_m));
   const double lambda = model.lambda_short_per_m;
   const double unexpected = z_m <= z_exp_m ? lambda * std::exp(-lambda * z_m) / short_normaliser(model, z_exp_m) : 0.0;
   return model.w_hit * hit + model.w_short * unexpected + model.w_rand / model.z_max_m;
@@ -76,8 +76,7 @@ double beam_model_cdf(const BeamModel& model, double z_exp_m, double z_m) {
   if (z_m == model.z_max_m) return 1.0;
   const double hit = hit_mass_below(model, z_exp_m, z_m) / hit_mass_below(model, z_exp_m, model.z_max_m);
   // Every short reading lies below z_exp; the quotient would be 0/0 where λ·z_exp underflows.
-  const double unexpected =
-      z_m >= z_exp_m ? 1.0 : -std::expm1(-model.lambda_short_per_m * z_m) / short_normaliser(model, z_exp_m);
+  const double unexpected = z_m >= z_exp_m ? 1.0 : -std::expm1(-model.lambda_short_per_m * z_m) / short_normaliser(model, z_exp_m);
   return model.w_hit * hit + model.w_short * unexpected + model.w_rand * z_m / model.z_max_m;
 }
 

@@ -8,9 +8,9 @@ namespace fovx {
 
 /// The four components and their parameters. The weights are ≥ 0 and sum to 1.
 struct BeamModel {
-  double z_max_m = 30.0;           ///< maximum range, > 0
-  double sigma_hit_m = 0.03;       ///< standard deviation of the noise around the expected range, > 0
-  double lambda_short_per_m = 0.5; ///< rate of the exponential for unexpected obstacles, > 0
+  double z_max_m = 30.0;            ///< maximum range, > 0
+  double sigma_hit_m = 0.03;        ///< standard deviation of the noise around the expected range, > 0
+  double lambda_short_per_m = 0.5;  ///< rate of the exponential for unexpected obstacles, > 0
   double w_hit = 0.85;
   double w_short = 0.05;
   double w_max = 0.05;

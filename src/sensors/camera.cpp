@@ -89,8 +89,8 @@ ImageProjection project_camera_frame_point(const Camera& camera, const Vec3& p_c
   if (!ideal) return result;
   result.q_ideal_px = *ideal;
   result.q_px = observed_pixel(camera, *ideal);
-  const bool inside = result.q_px.x() >= -0.5 && result.q_px.x() < camera.width_px - 0.5 &&
-                      result.q_px.y() >= -0.5 && result.q_px.y() < camera.height_px - 0.5;
+  const bool inside = result.q_px.x() >= -0.5 && result.q_px.x() < camera.width_px - 0.5 && result.q_px.y() >= -0.5 &&
+                      result.q_px.y() < camera.height_px - 0.5;
   result.status = inside ? ProjectionStatus::in_image : ProjectionStatus::outside_image;
   return result;
 }

@@ -50,13 +50,11 @@ enum class PyramidDownsampling {
 /// pixel grid (gaussian: c' = c/2, mean_of_four: c' = (c − ½)/2 per level); size ⌈w/2⌉ (gaussian) or
 /// ⌊w/2⌋ (mean_of_four) per level; the distortion, defined on normalised coordinates, is unchanged.
 /// spec: ALG-pyramid-camera
-Camera camera_at_pyramid_level(const Camera& camera, int level,
-                               PyramidDownsampling downsampling = PyramidDownsampling::gaussian);
+Camera camera_at_pyramid_level(const Camera& camera, int level, PyramidDownsampling downsampling = PyramidDownsampling::gaussian);
 
 /// The full-resolution pixel on which the centre of pixel q_level_px of pyramid level `level` sits.
 /// spec: ALG-pyramid-camera
-Vec2 full_resolution_pixel(const Vec2& q_level_px, int level,
-                           PyramidDownsampling downsampling = PyramidDownsampling::gaussian);
+Vec2 full_resolution_pixel(const Vec2& q_level_px, int level, PyramidDownsampling downsampling = PyramidDownsampling::gaussian);
 
 /// The ideal pixel of an observed one (ALG-undistort with the camera's coefficients). An undistortion
 /// that does not converge is rejected naming q_observed_px and the camera's parameters it comes from.
@@ -76,7 +74,7 @@ enum class ProjectionStatus { in_image, behind_camera, outside_image };
 
 struct ImageProjection {
   ProjectionStatus status = ProjectionStatus::behind_camera;
-  Vec3 p_c = Vec3::Zero();     ///< the point in c
+  Vec3 p_c = Vec3::Zero();         ///< the point in c
   Vec2 q_ideal_px = Vec2::Zero();  ///< the ideal (distortion-free) pixel K·p_c/z_c; set unless behind_camera
   Vec2 q_px = Vec2::Zero();        ///< the observed (distorted) pixel; set unless behind_camera
 };

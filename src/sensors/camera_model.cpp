@@ -39,9 +39,7 @@ Mat3 camera_matrix(const CameraIntrinsics& in) {
   const double fx = in.camera_constant_m / in.pixel_pitch_x_m;
   const double fy = in.camera_constant_m / in.pixel_pitch_y_m;
   Mat3 K;
-  K << fx, -fx / std::tan(in.axis_angle_rad), in.x0_px,
-       0, fy / std::sin(in.axis_angle_rad), in.y0_px,
-       0, 0, 1;
+  K << fx, -fx / std::tan(in.axis_angle_rad), in.x0_px, 0, fy / std::sin(in.axis_angle_rad), in.y0_px, 0, 0, 1;
   return K;
 }
 

@@ -14,11 +14,11 @@ using Mat34 = Eigen::Matrix<double, 3, 4>;
 
 /// The interior orientation of eq. 2.29.
 struct CameraIntrinsics {
-  double camera_constant_m = 3.248e-3;  ///< c, distance of the projection centre from the image plane, > 0
-  double pixel_pitch_x_m = 5.6e-6;      ///< s_x, > 0
-  double pixel_pitch_y_m = 5.6e-6;      ///< s_y, > 0
+  double camera_constant_m = 3.248e-3;           ///< c, distance of the projection centre from the image plane, > 0
+  double pixel_pitch_x_m = 5.6e-6;               ///< s_x, > 0
+  double pixel_pitch_y_m = 5.6e-6;               ///< s_y, > 0
   double axis_angle_rad = std::numbers::pi / 2;  ///< Θ between the image axes, (0, π); π/2 = no shear
-  double x0_px = 319.5;                 ///< principal point H
+  double x0_px = 319.5;                          ///< principal point H
   double y0_px = 239.5;
 };
 

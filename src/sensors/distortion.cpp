@@ -10,8 +10,7 @@ namespace fovx {
 namespace {
 
 void require_coefficients(const DistortionCoefficients& k) {
-  for (auto [value, name] : {std::pair{k.A1, "A1"}, {k.A2, "A2"}, {k.A3, "A3"}, {k.B1, "B1"}, {k.B2, "B2"},
-                             {k.C1, "C1"}, {k.C2, "C2"}}) {
+  for (auto [value, name] : {std::pair{k.A1, "A1"}, {k.A2, "A2"}, {k.A3, "A3"}, {k.B1, "B1"}, {k.B2, "B2"}, {k.C1, "C1"}, {k.C2, "C2"}}) {
     require_finite(value, name);
   }
   require_non_negative(k.r0_px, "r0_px");
@@ -30,9 +29,7 @@ Vec2 decentering(const DistortionCoefficients& k, const Vec2& q) {
 
 Vec2 affine(const DistortionCoefficients& k, const Vec2& q) { return Vec2(k.C1 * q.x() + k.C2 * q.y(), 0.0); }
 
-Vec2 total_distortion(const DistortionCoefficients& k, const Vec2& q) {
-  return radial(k, q) + decentering(k, q) + affine(k, q);
-}
+Vec2 total_distortion(const DistortionCoefficients& k, const Vec2& q) { return radial(k, q) + decentering(k, q) + affine(k, q); }
 
 }  // namespace
 
@@ -85,7 +82,9 @@ Vec2 distort(const DistortionCoefficients& k, const Vec2& principal_point_px, co
   const Vec2 q = centred_image_point(q_ideal_px, principal_point_px);
   require_finite_result(q, "q_ideal_px - principal_point_px", "q_ideal_px and principal_point_px");
   const Vec2 d = total_distortion(k, q);
-  require_finite_result(d, "distortion_px", "A1, A2, A3, B1, B2, C1, C2, r0_px, for a camera its k1, k2, k3, p1, p2 over powers of fx_px, and q_ideal_px - principal_point_px");
+  require_finite_result(
+      d, "distortion_px",
+      "A1, A2, A3, B1, B2, C1, C2, r0_px, for a camera its k1, k2, k3, p1, p2 over powers of fx_px, and q_ideal_px - principal_point_px");
   const Vec2 q_observed = principal_point_px + observed_centred_point(q, d);
   require_finite_result(q_observed, "q_observed_px", "principal_point_px, q_ideal_px and its distortion");
   return q_observed;
@@ -107,14 +106,13 @@ Vec2 undistort(const DistortionCoefficients& k, const Vec2& principal_point_px, 
     if (!std::isfinite(step)) break;
   }
   std::ostringstream reason;
-  reason << "undistortion did not converge to " << criterion.step_tolerance_px << " px within "
-         << criterion.max_iterations << " iterations (the distortion by A1, A2, A3, B1, B2, C1, C2 and r0_px is too strong this far from H, the"
+  reason << "undistortion did not converge to " << criterion.step_tolerance_px << " px within " << criterion.max_iterations
+         << " iterations (the distortion by A1, A2, A3, B1, B2, C1, C2 and r0_px is too strong this far from H, the"
          << " principal_point_px)";
   throw InvalidArgument("q_observed_px", reason.str());
 }
 
-DistortionCoefficients distortion_from_opencv(const OpenCvDistortion& cv, double focal_length_px,
-                                              std::string_view focal_length_name) {
+DistortionCoefficients distortion_from_opencv(const OpenCvDistortion& cv, double focal_length_px, std::string_view focal_length_name) {
   require_positive(focal_length_px, focal_length_name);
   for (auto [value, name] : {std::pair{cv.k1, "k1"}, {cv.k2, "k2"}, {cv.p1, "p1"}, {cv.p2, "p2"}, {cv.k3, "k3"}}) {
     require_finite(value, name);

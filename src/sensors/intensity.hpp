@@ -17,10 +17,10 @@ inline constexpr double reflector_at_least = 20.0;
 
 /// I = k·ρ·cos Θ / Z² with an explicit scale k (the print has only "∝").
 struct IntensityInputs {
-  double scale = 1.0;            ///< k > 0, in intensity units · m²
-  double remission = 0.0;        ///< ρ ≥ 0
-  double incidence_rad = 0.0;    ///< Θ between beam and surface normal, [0, π/2]
-  double range_m = 1.0;          ///< Z > 0
+  double scale = 1.0;          ///< k > 0, in intensity units · m²
+  double remission = 0.0;      ///< ρ ≥ 0
+  double incidence_rad = 0.0;  ///< Θ between beam and surface normal, [0, π/2]
+  double range_m = 1.0;        ///< Z > 0
 };
 
 /// spec: EQ-2.18

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <numbers>
+#include <string>
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
@@ -25,9 +25,7 @@ void require_hit(double z_p_m, double z_max_m) {
 
 // Eqs. 2.24 and 2.25 without input checks: each public function checks its inputs once, and
 // inverse_sensor_probability, which map integration calls per cell, should not check them three times.
-double base_of(const InverseSensorModel& model, double z_m, double z_p_m) {
-  return z_m < z_p_m ? model.p_free : model.p_unknown;
-}
+double base_of(const InverseSensorModel& model, double z_m, double z_p_m) { return z_m < z_p_m ? model.p_free : model.p_unknown; }
 
 // Beyond this exponent exp underflows to exactly 0 (below about −745.13); returning 0 there gives the
 // same value without libm's slow underflow path, which most cells of a long ray take.

@@ -15,9 +15,7 @@ double LineScannerPreset::beam_angle_rad(int beam_index) const {
   return -0.5 * field_of_view_rad + beam_index * angular_step_rad();
 }
 
-double LineScannerPreset::beam_time_increment_s() const {
-  return angular_step_rad() / (2.0 * std::numbers::pi * scan_rate_hz);
-}
+double LineScannerPreset::beam_time_increment_s() const { return angular_step_rad() / (2.0 * std::numbers::pi * scan_rate_hz); }
 
 CameraIntrinsics CameraPreset::intrinsics() const {
   CameraIntrinsics in;

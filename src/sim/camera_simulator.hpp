@@ -13,15 +13,15 @@
 namespace fovx::sim {
 
 /// What the simulator adds to the camera model: when it exposes, how noisy, how far it sees.
-struct CameraSimConfig {
+struct CameraSimParameters {
   double frame_rate_hz = 30.0;
-  double first_exposure_s = 0.0;    ///< exposures at first + k / rate, asynchronous to the scans
-  double pixel_noise_grey = 2.0;    ///< σ of the Gaussian pixel noise, in grey levels (0…255)
-  double max_range_m = 500.0;       ///< farther surfaces are drawn as sky
+  double first_exposure_s = 0.0;  ///< exposures at first + k / rate, asynchronous to the scans
+  double pixel_noise_grey = 2.0;  ///< σ of the Gaussian pixel noise, in grey levels (0…255)
+  double max_range_m = 500.0;     ///< farther surfaces are drawn as sky
   /// Each pixel sees its textures averaged over its footprint on the surface (range/f across, stretched
   /// by 1/|cos| of the incidence), not sampled at its centre; off: point samples (earlier versions).
   bool integrate_pixel_footprint = false;
-  double blur_sigma_px = 0.0;       ///< the lens's blur, a Gaussian of this σ before the noise; 0: none
+  double blur_sigma_px = 0.0;  ///< the lens's blur, a Gaussian of this σ before the noise; 0: none
   /// The lens's natural vignetting: the irradiance falls as cos⁴ of the angle between a pixel's ray and
   /// the optical axis (the cos⁴ law); off: every pixel as bright as the centre (earlier versions).
   bool natural_vignetting = false;
@@ -39,11 +39,11 @@ struct RenderedExposure {
   cv::Mat image;    ///< CV_8UC1, height × width
   cv::Mat range_m;  ///< CV_32FC1, NaN where the ray meets nothing within max_range_m (sky)
 };
-RenderedExposure render_exposure(const Scene& scene, const Camera& camera, const CameraSimConfig& config,
+RenderedExposure render_exposure(const Scene& scene, const Camera& camera, const CameraSimParameters& config,
                                  const std::vector<Vec3>& rays_c, const Mat4& T_o_from_c, Rng& rng);
 
 /// One exposure from the camera pose T_o_from_c: CV_8UC1, height × width.
-cv::Mat render_image(const Scene& scene, const Camera& camera, const CameraSimConfig& config,
-                     const std::vector<Vec3>& rays_c, const Mat4& T_o_from_c, Rng& rng);
+cv::Mat render_image(const Scene& scene, const Camera& camera, const CameraSimParameters& config, const std::vector<Vec3>& rays_c,
+                     const Mat4& T_o_from_c, Rng& rng);
 
 }  // namespace fovx::sim

@@ -13,11 +13,11 @@ namespace fovx::sim {
 
 /// One plate in one scan.
 struct ExtentMeasurement {
-  std::string material;        ///< the plate's material: its name in the scene
-  double distance_m = 0.0;     ///< of the plate's plane from the laser's origin
-  double true_width_m = 0.0;   ///< 2·|half_u|, the plate's horizontal extent
-  double by_range_m = 0.0;     ///< d(D0, D1)
-  double by_intensity_m = 0.0; ///< d(U0, U1)
+  std::string material;         ///< the plate's material: its name in the scene
+  double distance_m = 0.0;      ///< of the plate's plane from the laser's origin
+  double true_width_m = 0.0;    ///< 2·|half_u|, the plate's horizontal extent
+  double by_range_m = 0.0;      ///< d(D0, D1)
+  double by_intensity_m = 0.0;  ///< d(U0, U1)
 };
 
 /// Every patch of the scene in every scan (the stations are static: the first beam's pose holds for

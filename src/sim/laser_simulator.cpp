@@ -38,7 +38,7 @@ std::vector<FootprintSample> footprint_pattern(int rings, double extent) {
   return pattern;
 }
 
-Echo first_echo(const Scene& scene, const LaserSimulatorConfig& config, const std::vector<FootprintSample>& pattern,
+Echo first_echo(const Scene& scene, const LaserSimulatorParameters& config, const std::vector<FootprintSample>& pattern,
                 const Ray& beam_axis, const Vec3& perpendicular_o) {
   const Vec3 other = beam_axis.direction_o.cross(perpendicular_o);
   const double half_angle = 0.5 * config.divergence_full_angle_rad;
@@ -77,7 +77,7 @@ Echo first_echo(const Scene& scene, const LaserSimulatorConfig& config, const st
   return Echo{};
 }
 
-BeamReading noisy_reading(const LaserSimulatorConfig& config, const Echo& echo, Rng& rng) {
+BeamReading noisy_reading(const LaserSimulatorParameters& config, const Echo& echo, Rng& rng) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   // Every beam draws the same amount of randomness (two uniforms for the range, one normal for the
   // intensity), so whether one beam has an echo never shifts the noise of the next.
@@ -98,8 +98,8 @@ BeamReading noisy_reading(const LaserSimulatorConfig& config, const Echo& echo, 
   return BeamReading{range_draw, intensity};
 }
 
-SimulatedScan simulate_scan(const Scene& scene, const LaserSimulatorConfig& config, const PoseAt& pose_b_at,
-                            const Mat4& T_b_from_l, double t_start_s, Rng& rng) {
+SimulatedScan simulate_scan(const Scene& scene, const LaserSimulatorParameters& config, const PoseAt& pose_b_at, const Mat4& T_b_from_l,
+                            double t_start_s, Rng& rng) {
   const auto pattern = footprint_pattern(config.footprint_rings, config.footprint_extent);
   SimulatedScan scan;
   scan.t_start_s = t_start_s;

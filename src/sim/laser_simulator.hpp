@@ -15,7 +15,7 @@
 
 namespace fovx::sim {
 
-struct LaserSimulatorConfig {
+struct LaserSimulatorParameters {
   int beam_count = 1081;
   double first_beam_angle_rad = -2.356194490192345;  ///< φ of beam 0, from z towards +x
   double angular_step_rad = 0.004363323129985824;
@@ -56,7 +56,7 @@ struct Echo {
 
 /// The first echo above the threshold for a beam leaving origin in direction (unit, o); the footprint
 /// spreads about the axis perpendicular_o (unit, ⟂ direction) and its complement.
-Echo first_echo(const Scene& scene, const LaserSimulatorConfig& config, const std::vector<FootprintSample>& pattern,
+Echo first_echo(const Scene& scene, const LaserSimulatorParameters& config, const std::vector<FootprintSample>& pattern,
                 const Ray& beam_axis, const Vec3& perpendicular_o);
 
 /// A reading as the scanner reports it (REP-117): +inf no echo, −inf closer than min_range_m.
@@ -66,21 +66,21 @@ struct BeamReading {
 };
 
 /// Adds range noise and outliers (ALG-beam-model) and intensity noise to an echo.
-BeamReading noisy_reading(const LaserSimulatorConfig& config, const Echo& echo, Rng& rng);
+BeamReading noisy_reading(const LaserSimulatorParameters& config, const Echo& echo, Rng& rng);
 
 /// One scan with what only a simulator knows: the pose of b at every beam and the true range.
 struct SimulatedScan {
   double t_start_s = 0.0;
   std::vector<BeamReading> readings;
-  std::vector<PoseAtTime> beam_poses_b;   ///< true pose of b in o at each beam's time
-  std::vector<double> true_ranges_m;      ///< central ray's first surface, +inf within no max_range_m
+  std::vector<PoseAtTime> beam_poses_b;  ///< true pose of b in o at each beam's time
+  std::vector<double> true_ranges_m;     ///< central ray's first surface, +inf within no max_range_m
 };
 
 /// The true pose of b in o at a time.
 using PoseAt = std::function<PoseAtTime(double t_s)>;
 
 /// A scan starting at t_start_s; beam i is measured at t_start_s + i·beam_time_increment_s.
-SimulatedScan simulate_scan(const Scene& scene, const LaserSimulatorConfig& config, const PoseAt& pose_b_at,
-                            const Mat4& T_b_from_l, double t_start_s, Rng& rng);
+SimulatedScan simulate_scan(const Scene& scene, const LaserSimulatorParameters& config, const PoseAt& pose_b_at, const Mat4& T_b_from_l,
+                            double t_start_s, Rng& rng);
 
 }  // namespace fovx::sim

@@ -19,10 +19,10 @@ public:
       : steps_{GaussMarkovStep(error.sigma.x(), error.time_constant_s, step_s),
                GaussMarkovStep(error.sigma.y(), error.time_constant_s, step_s),
                GaussMarkovStep(error.sigma.z(), error.time_constant_s, step_s)} {
-    for (int i = 0; i < 3; ++i) states_[i] = steps_[i].stationary_draw(rng);
+    for (std::size_t i = 0; i < 3; ++i) states_[i] = steps_[i].stationary_draw(rng);
   }
   void advance(Rng& rng) {
-    for (int i = 0; i < 3; ++i) states_[i] = steps_[i].next(states_[i], rng);
+    for (std::size_t i = 0; i < 3; ++i) states_[i] = steps_[i].next(states_[i], rng);
   }
   Vec3 values() const { return Vec3(states_[0].value, states_[1].value, states_[2].value); }
   Vec3 rates() const { return Vec3(states_[0].rate, states_[1].rate, states_[2].rate); }
@@ -90,8 +90,7 @@ ErrorState GaussMarkovStep::next(const ErrorState& s, Rng& rng) const {
                     phi_[1][0] * s.value + phi_[1][1] * s.rate + noise_lower_[1][0] * a + noise_lower_[1][1] * b};
 }
 
-std::vector<PublishedSolution> simulate_navigation(const Trajectory& trajectory, const NavigationNoise& noise,
-                                                   Rng& rng) {
+std::vector<PublishedSolution> simulate_navigation(const Trajectory& trajectory, const NavigationNoise& noise, Rng& rng) {
   std::optional<CorrelatedAxes> position, attitude;
   const double step_s = 1.0 / noise.rate_hz;
   if (noise.correlated) {

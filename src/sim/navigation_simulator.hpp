@@ -23,8 +23,8 @@ struct CorrelatedError {
 
 /// The slowly varying errors of a filtered GNSS/INS solution.
 struct CorrelatedNavigationError {
-  CorrelatedError position_m;     ///< north, east, down
-  CorrelatedError attitude_rad;   ///< roll, pitch, yaw
+  CorrelatedError position_m;    ///< north, east, down
+  CorrelatedError attitude_rad;  ///< roll, pitch, yaw
 };
 
 struct NavigationNoise {
@@ -65,7 +65,6 @@ private:
 };
 
 /// Solutions valid at k / rate for k = 0 … while ≤ duration.
-std::vector<PublishedSolution> simulate_navigation(const Trajectory& trajectory, const NavigationNoise& noise,
-                                                   Rng& rng);
+std::vector<PublishedSolution> simulate_navigation(const Trajectory& trajectory, const NavigationNoise& noise, Rng& rng);
 
 }  // namespace fovx::sim

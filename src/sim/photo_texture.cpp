@@ -17,8 +17,9 @@ PhotoTexture::PhotoTexture(const std::filesystem::path& file, double side_m) {
   const int side = grey.cols;
   // At least 32 px: two levels of 16 blocks a side or more, the fewest a slope in log–log needs.
   if (grey.rows != side || side < 32 || (side & (side - 1)) != 0) {
-    throw FileError(file, 0, "", "must be square with a power of two of at least 32 px a side, not " + std::to_string(grey.cols) +
-                                     " x " + std::to_string(grey.rows));
+    throw FileError(file, 0, "",
+                    "must be square with a power of two of at least 32 px a side, not " + std::to_string(grey.cols) + " x " +
+                        std::to_string(grey.rows));
   }
   texel_m_ = side_m / side;
   cv::Mat level;

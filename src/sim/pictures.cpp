@@ -59,14 +59,13 @@ std::vector<Vec3> scan_points_o(const Scenario& s, const SimulatedScan& scan) {
     const double r = scan.readings[i].range_m;
     if (!std::isfinite(r)) continue;
     const Mat4 T_o_from_l = transform_o_from_b(scan.beam_poses_b[i]) * T_b_from_l;
-    const Vec3 p_l = point_l_line_scanner(r, s.laser.first_beam_angle_rad + i * s.laser.angular_step_rad);
+    const Vec3 p_l = point_l_line_scanner(r, s.laser.first_beam_angle_rad + static_cast<double>(i) * s.laser.angular_step_rad);
     points.push_back(T_o_from_l.topLeftCorner<3, 3>() * p_l + T_o_from_l.topRightCorner<3, 1>());
   }
   return points;
 }
 
-cv::Mat image_with_points(const cv::Mat& grey, const Scenario& s, const Mat4& T_o_from_c,
-                          const std::vector<Vec3>& points_o) {
+cv::Mat image_with_points(const cv::Mat& grey, const Scenario& s, const Mat4& T_o_from_c, const std::vector<Vec3>& points_o) {
   cv::Mat colour;
   cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
   const auto T_c_from_o = Transform<frame::o, frame::c>::from_matrix(T_o_from_c, "T_o_from_c").inverse();
@@ -74,8 +73,8 @@ cv::Mat image_with_points(const cv::Mat& grey, const Scenario& s, const Mat4& T_
     const ImageProjection seen = project_into_image(s.camera, T_c_from_o, p);
     if (seen.status == ProjectionStatus::behind_camera) continue;
     const Vec2& q = seen.q_px;
-    cv::circle(colour, cv::Point(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))), 1,
-               cv::Scalar(0, 0, 255), cv::FILLED);
+    cv::circle(colour, cv::Point(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))), 1, cv::Scalar(0, 0, 255),
+               cv::FILLED);
   }
   return colour;
 }
@@ -105,8 +104,8 @@ cv::Mat top_view(const Scenario& s, const std::vector<Vec3>& trajectory_o, const
   for (std::size_t i = 1; i < trajectory_o.size(); ++i) {
     cv::line(image, f.pixel(trajectory_o[i - 1]), f.pixel(trajectory_o[i]), cv::Scalar(200, 80, 0), 2);
   }
-  const std::string legend = "north up, east right; 1 m = " + std::to_string(static_cast<int>(f.scale)) +
-                             " px; blue: trajectory, red: scan points, grey: objects";
+  const std::string legend =
+      "north up, east right; 1 m = " + std::to_string(static_cast<int>(f.scale)) + " px; blue: trajectory, red: scan points, grey: objects";
   cv::putText(image, legend, cv::Point(8, f.height - 10), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1);
   return image;
 }
@@ -121,8 +120,7 @@ std::vector<fs::path> write_pictures(const Scenario& s, const std::vector<Simula
   for (std::size_t k = 0; k < scans.size(); ++k) {
     if (scans[k].t_start_s <= t) latest = k;
   }
-  const cv::Mat grey =
-      cv::imread((directory / "camera" / dataset::frame_image_name(frame)).string(), cv::IMREAD_GRAYSCALE);
+  const cv::Mat grey = cv::imread((directory / "camera" / dataset::frame_image_name(frame)).string(), cv::IMREAD_GRAYSCALE);
   const Mat4 T_o_from_c = transform_o_from_b(true_pose_at(s.trajectory, t)) * s.truth.T_b_from_c;
   fs::create_directories(directory / "pictures");
   std::vector<fs::path> written;

@@ -14,8 +14,7 @@ namespace fovx::sim {
 std::vector<Vec3> scan_points_o(const Scenario& scenario, const SimulatedScan& scan);
 
 /// A colour copy of the grey image with the points drawn where the camera at T_o_from_c sees them.
-cv::Mat image_with_points(const cv::Mat& grey, const Scenario& scenario, const Mat4& T_o_from_c,
-                          const std::vector<Vec3>& points_o);
+cv::Mat image_with_points(const cv::Mat& grey, const Scenario& scenario, const Mat4& T_o_from_c, const std::vector<Vec3>& points_o);
 
 /// North up, east right: the objects' footprints, the trajectory and the scan points.
 cv::Mat top_view(const Scenario& scenario, const std::vector<Vec3>& trajectory_o, const std::vector<Vec3>& points_o);

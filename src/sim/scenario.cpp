@@ -19,8 +19,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 EulerAngles euler_deg_from(const JsonField& f) {
   f.require_only_keys({"roll", "pitch", "yaw"});
-  return EulerAngles{f["roll"].number_in(-180, 180) * kDeg, f["pitch"].number_in(-90, 90) * kDeg,
-                     f["yaw"].number_in(-360, 360) * kDeg};
+  return EulerAngles{f["roll"].number_in(-180, 180) * kDeg, f["pitch"].number_in(-90, 90) * kDeg, f["yaw"].number_in(-360, 360) * kDeg};
 }
 
 Mat4 transform_from(const JsonField& f) {
@@ -116,8 +115,8 @@ public:
       scene_.boxes.push_back(Box{f["center_o_m"].vec3(), 0.5 * size, yaw, material(f["material"])});
     } else if (type == "cylinder") {
       f.require_only_keys({"type", "material", "base_o_m", "radius_m", "height_m"});
-      scene_.cylinders.push_back(VerticalCylinder{f["base_o_m"].vec3(), f["radius_m"].positive(),
-                                                  f["height_m"].positive(), material(f["material"])});
+      scene_.cylinders.push_back(
+          VerticalCylinder{f["base_o_m"].vec3(), f["radius_m"].positive(), f["height_m"].positive(), material(f["material"])});
     } else if (type == "patch") {
       f.require_only_keys({"type", "material", "center_o_m", "half_u_o_m", "half_v_o_m", "on_ground"});
       Patch p{f["center_o_m"].vec3(), f["half_u_o_m"].vec3(), f["half_v_o_m"].vec3(), material(f["material"]),
@@ -128,10 +127,10 @@ public:
       }
       scene_.patches.push_back(p);
     } else if (type == "fence") {
-      f.require_only_keys({"type", "material", "start_o_m", "end_o_m", "height_m", "post_spacing_m", "post_width_m",
-                           "bar_count", "bar_thickness_m"});
-      FenceLayout layout{f["start_o_m"].vec3(),        f["end_o_m"].vec3(),          f["height_m"].positive(),
-                         f["post_spacing_m"].positive(), f["post_width_m"].positive(), f["bar_count"].integer_in(0, 100),
+      f.require_only_keys(
+          {"type", "material", "start_o_m", "end_o_m", "height_m", "post_spacing_m", "post_width_m", "bar_count", "bar_thickness_m"});
+      FenceLayout layout{f["start_o_m"].vec3(),           f["end_o_m"].vec3(),          f["height_m"].positive(),
+                         f["post_spacing_m"].positive(),  f["post_width_m"].positive(), f["bar_count"].integer_in(0, 100),
                          f["bar_thickness_m"].positive(), material(f["material"])};
       if ((layout.end_o_m - layout.start_o_m).norm() <= 0.0) f["end_o_m"].fail("must differ from start_o_m");
       if (!(std::ceil((layout.end_o_m - layout.start_o_m).norm() / layout.post_spacing_m) <= kMaxFenceSpans)) {
@@ -194,8 +193,12 @@ Scene scene_from(const JsonField& f, const PhotoDirectory& photos) {
 
 BeamModel beam_model_from(const JsonField& f, double max_range_m) {
   f.require_only_keys({"sigma_hit_m", "lambda_short_per_m", "w_hit", "w_short", "w_max", "w_rand"});
-  BeamModel m{max_range_m,         f["sigma_hit_m"].positive(), f["lambda_short_per_m"].positive(),
-              f["w_hit"].number_in(0, 1), f["w_short"].number_in(0, 1), f["w_max"].number_in(0, 1),
+  BeamModel m{max_range_m,
+              f["sigma_hit_m"].positive(),
+              f["lambda_short_per_m"].positive(),
+              f["w_hit"].number_in(0, 1),
+              f["w_short"].number_in(0, 1),
+              f["w_max"].number_in(0, 1),
               f["w_rand"].number_in(0, 1)};
   if (std::abs(m.w_hit + m.w_short + m.w_max + m.w_rand - 1.0) > 1e-9) f.fail("the weights w_* must sum to 1");
   return m;
@@ -210,15 +213,15 @@ double optional_number(const JsonField& f, const std::string& key, double fallba
   return f.has(key) ? f[key].number_in(lo, hi) : fallback;
 }
 
-LaserSimulatorConfig laser_from(const JsonField& f, std::string& model) {
+LaserSimulatorParameters laser_from(const JsonField& f, std::string& model) {
   f.require_only_keys({"preset", "field_of_view_deg", "beam_count", "scan_rate_hz", "max_range_m", "min_range_m",
-                       "divergence_full_angle_rad", "footprint_rings", "footprint_extent", "intensity_scale",
-                       "detection_threshold", "echo_separation_m", "intensity_noise_relative", "beam_model", "far_range_noise"});
+                       "divergence_full_angle_rad", "footprint_rings", "footprint_extent", "intensity_scale", "detection_threshold",
+                       "echo_separation_m", "intensity_noise_relative", "beam_model", "far_range_noise"});
   if (f["preset"].text() != "hokuyo_utm_30lx") f["preset"].fail("the only laser preset is hokuyo_utm_30lx");
   const LineScannerPreset p = hokuyo_utm_30lx();
   model = std::string(p.name);
   const double fov = optional_number(f, "field_of_view_deg", p.field_of_view_rad / kDeg, 1e-3, 360) * kDeg;
-  LaserSimulatorConfig c;
+  LaserSimulatorParameters c;
   c.beam_count = f.has("beam_count") ? f["beam_count"].integer_in(1, 100000) : p.beam_count;
   c.scan_rate_hz = f.has("scan_rate_hz") ? f["scan_rate_hz"].positive_at_most(kMaxRateHz) : p.scan_rate_hz;
   c.max_range_m = f.has("max_range_m") ? f["max_range_m"].positive() : p.max_range_m;
@@ -244,19 +247,18 @@ LaserSimulatorConfig laser_from(const JsonField& f, std::string& model) {
 
 struct SimulatedCamera {
   Camera camera;
-  CameraSimConfig exposures;
+  CameraSimParameters exposures;
 };
 
 SimulatedCamera camera_from(const JsonField& f, std::string& model) {
-  f.require_only_keys({"preset", "width_px", "height_px", "focal_length_px", "frame_rate_hz", "first_exposure_s",
-                       "pixel_noise_grey", "distortion_opencv", "max_range_m", "integrate_pixel_footprint", "blur_sigma_px",
-                       "natural_vignetting"});
+  f.require_only_keys({"preset", "width_px", "height_px", "focal_length_px", "frame_rate_hz", "first_exposure_s", "pixel_noise_grey",
+                       "distortion_opencv", "max_range_m", "integrate_pixel_footprint", "blur_sigma_px", "natural_vignetting"});
   if (f["preset"].text() != "imagingsource_dmk_21f04") {
     f["preset"].fail("the only camera preset is imagingsource_dmk_21f04");
   }
   const CameraPreset p = imagingsource_dmk_21f04();
   model = std::string(p.name);
-  CameraSimConfig e;
+  CameraSimParameters e;
   const int width_px = f.has("width_px") ? f["width_px"].integer_in(1, 20000) : p.width_px;
   const int height_px = f.has("height_px") ? f["height_px"].integer_in(1, 20000) : p.height_px;
   const double focal_length_px = f.has("focal_length_px") ? f["focal_length_px"].positive() : p.focal_length_px;
@@ -270,9 +272,8 @@ SimulatedCamera camera_from(const JsonField& f, std::string& model) {
   e.natural_vignetting = f.has("natural_vignetting") && f["natural_vignetting"].flag();
   if (const auto d = f.optional("distortion_opencv")) {
     d->require_only_keys({"k1", "k2", "p1", "p2", "k3"});
-    distortion = OpenCvDistortion{(*d)["k1"].number_in(-2, 2), (*d)["k2"].number_in(-2, 2),
-                                  (*d)["p1"].number_in(-0.1, 0.1), (*d)["p2"].number_in(-0.1, 0.1),
-                                  (*d)["k3"].number_in(-2, 2)};
+    distortion = OpenCvDistortion{(*d)["k1"].number_in(-2, 2), (*d)["k2"].number_in(-2, 2), (*d)["p1"].number_in(-0.1, 0.1),
+                                  (*d)["p2"].number_in(-0.1, 0.1), (*d)["k3"].number_in(-2, 2)};
   }
   // The simulated camera is the dissertation's: square pixels of the preset's pitch, axes at 90° (EQ-2.29).
   CameraIntrinsics in;
@@ -297,8 +298,8 @@ CorrelatedNavigationError correlated_navigation_from(const JsonField& f) {
 }
 
 NavigationNoise navigation_from(const JsonField& f) {
-  f.require_only_keys({"rate_hz", "latency_s", "sigma_position_m", "sigma_velocity_m_s", "sigma_acceleration_m_s2",
-                       "sigma_attitude_deg", "sigma_attitude_rate_deg_s", "correlated"});
+  f.require_only_keys({"rate_hz", "latency_s", "sigma_position_m", "sigma_velocity_m_s", "sigma_acceleration_m_s2", "sigma_attitude_deg",
+                       "sigma_attitude_rate_deg_s", "correlated"});
   NavigationNoise noise{f["rate_hz"].positive_at_most(kMaxRateHz),
                         f["latency_s"].number_in(0, 10),
                         f["sigma_position_m"].non_negative(),
@@ -312,9 +313,9 @@ NavigationNoise navigation_from(const JsonField& f) {
 }
 
 Oscillation oscillation_from(const JsonField& f) {
-  static const std::map<std::string, Oscillation::Axis> axes{
-      {"north", Oscillation::Axis::north}, {"east", Oscillation::Axis::east}, {"down", Oscillation::Axis::down},
-      {"roll", Oscillation::Axis::roll},   {"pitch", Oscillation::Axis::pitch}, {"yaw", Oscillation::Axis::yaw}};
+  static const std::map<std::string, Oscillation::Axis> axes{{"north", Oscillation::Axis::north}, {"east", Oscillation::Axis::east},
+                                                             {"down", Oscillation::Axis::down},   {"roll", Oscillation::Axis::roll},
+                                                             {"pitch", Oscillation::Axis::pitch}, {"yaw", Oscillation::Axis::yaw}};
   const auto found = axes.find(f["axis"].text());
   if (found == axes.end()) f["axis"].fail("must be north, east, down, roll, pitch or yaw");
   const bool angular = found->second >= Oscillation::Axis::roll;
@@ -354,8 +355,7 @@ Trajectory stations_from(const JsonField& f) {
 }
 
 TargetViews target_views_from(const JsonField& f, const Scene& scene) {
-  f.require_only_keys({"kind", "count", "dwell_s", "distance_m", "max_offset_deg", "max_roll_deg",
-                       "height_fraction"});
+  f.require_only_keys({"kind", "count", "dwell_s", "distance_m", "max_offset_deg", "max_roll_deg", "height_fraction"});
   if (scene.targets.empty()) f.fail("target_views needs a triangle_target in the scene");
   TargetViews v;
   v.count = f["count"].integer_in(1, 10000);
@@ -396,8 +396,8 @@ Scene load_scene(const fs::path& file) {
   return scene_from(JsonField::root_of(doc), std::nullopt);
 }
 
-// The limits bound each value; their products (kMaxBeams, kMaxPixels) bound the run (issue 38: a
-// scenario of values each within its limit grew past 2 GB).
+// The limits bound each value; their products (kMaxBeams, kMaxPixels) bound the run (a scenario of
+// values each within its limit can otherwise grow past 2 GB).
 void require_bounded_work(const Scenario& s, const JsonField& trajectory) {
   const double duration_s = s.trajectory.duration_s;
   if (!(duration_s <= kMaxDurationS)) trajectory.fail("lasts " + std::to_string(duration_s) + " s in all; at most 3600 s");
@@ -415,15 +415,14 @@ Scenario load_scenario(const fs::path& file) {
   const LocatedJson doc = read_located_json(file);
   const JsonField root = JsonField::root_of(doc);
   if (root.has("variant_of")) return variant_from(file, root);
-  root.require_only_keys({"scenario", "description", "seed", "origin_wgs84", "laser", "camera", "mounting",
-                          "navigation", "trajectory", "scene", "notes"});
+  root.require_only_keys(
+      {"scenario", "description", "seed", "origin_wgs84", "laser", "camera", "mounting", "navigation", "trajectory", "scene", "notes"});
   Scenario s;
   s.name = root["scenario"].text();
   s.description = root["description"].text();
   s.seed = static_cast<std::uint64_t>(root["seed"].integer_in(0, 2147483647));
   const JsonField origin = root["origin_wgs84"];
-  s.origin = Geodetic{origin["lat_deg"].number_in(-85, 85), origin["lon_deg"].number_in(-180, 180),
-                      origin["h_m"].number_in(-1000, 10000)};
+  s.origin = Geodetic{origin["lat_deg"].number_in(-85, 85), origin["lon_deg"].number_in(-180, 180), origin["h_m"].number_in(-1000, 10000)};
   s.scene = scene_from(root["scene"], file.parent_path());
   s.scene_json = doc.root["scene"];
   s.laser = laser_from(root["laser"], s.laser_model);
@@ -456,8 +455,8 @@ Scenario load_scenario(const fs::path& file) {
 }
 
 fs::path scenario_path(const std::string& name_or_path, const fs::path& scenario_dir) {
-  const bool is_path = name_or_path.find('/') != std::string::npos ||
-                       (name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".json");
+  const bool is_path =
+      name_or_path.find('/') != std::string::npos || (name_or_path.size() > 5 && name_or_path.substr(name_or_path.size() - 5) == ".json");
   return is_path ? fs::path(name_or_path) : scenario_dir / (name_or_path + ".json");
 }
 
@@ -481,9 +480,7 @@ std::vector<double> sampling_times(const Trajectory& t, double station_fraction,
 }  // namespace
 
 // 16.15 s at 40 Hz from t = 0 gives 646 scans, as §4.6.2 has it.
-std::vector<double> scan_start_times(const Scenario& s) {
-  return sampling_times(s.trajectory, 0.25, 0.0, s.laser.scan_rate_hz);
-}
+std::vector<double> scan_start_times(const Scenario& s) { return sampling_times(s.trajectory, 0.25, 0.0, s.laser.scan_rate_hz); }
 
 std::vector<double> exposure_times(const Scenario& s) {
   return sampling_times(s.trajectory, 0.5, s.camera_sim.first_exposure_s, s.camera_sim.frame_rate_hz);

@@ -30,8 +30,8 @@ struct TargetViews {
   double dwell_s = 1.0;
   double min_distance_m = 1.5;
   double max_distance_m = 3.5;
-  double max_offset_rad = 0.4;   ///< of the viewing direction from the target normal
-  double max_roll_rad = 0.3;     ///< of the scan plane about the viewing axis
+  double max_offset_rad = 0.4;       ///< of the viewing direction from the target normal
+  double max_roll_rad = 0.3;         ///< of the scan plane about the viewing axis
   double min_height_fraction = 0.3;  ///< where the scan plane crosses the black triangle
   double max_height_fraction = 0.7;
 };
@@ -42,18 +42,18 @@ struct Scenario {
   std::uint64_t seed = 1;
   Geodetic origin;
   Scene scene;
-  nlohmann::json scene_json;            ///< the scene as written, for truth/scene.json
-  LaserSimulatorConfig laser;
+  nlohmann::json scene_json;  ///< the scene as written, for truth/scene.json
+  LaserSimulatorParameters laser;
   std::string laser_model;
   Camera camera;
-  CameraSimConfig camera_sim;
+  CameraSimParameters camera_sim;
   std::string camera_model;
   NavigationNoise navigation;
-  Mounting nominal;                     ///< what the dataset's manifest states
-  Mounting truth;                       ///< what the sensors are really mounted as
-  Trajectory trajectory;                ///< for target views: filled by resolve_target_views
+  Mounting nominal;       ///< what the dataset's manifest states
+  Mounting truth;         ///< what the sensors are really mounted as
+  Trajectory trajectory;  ///< for target views: filled by resolve_target_views
   std::optional<TargetViews> target_views;
-  std::optional<int> scan_limit;        ///< a shortened variant keeps this many scans (or views)
+  std::optional<int> scan_limit;  ///< a shortened variant keeps this many scans (or views)
 };
 
 /// The products of a scenario's values that load_scenario bounds (docs/simulator.md, "Limits"): about 70

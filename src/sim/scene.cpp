@@ -9,19 +9,18 @@
 #include "core/invalid_argument.hpp"
 #include "core/random.hpp"
 
-
 namespace fovx::sim {
 namespace {
 
-constexpr double kMinRange = 1e-9;  // a surface at the ray's own origin is not a hit
+constexpr double kMinRange = 1e-9;         // a surface at the ray's own origin is not a hit
 constexpr double kMaxReliefMarch_m = 1e4;  // a ray grazing a relief is followed this far at most
 
 struct Candidate {
   double range_m = std::numeric_limits<double>::infinity();
   SurfaceHit hit;
-  void offer(double range_m, const Vec3& normal, int material, const Vec2& uv, const Vec3& direction) {
-    if (!(range_m > kMinRange) || range_m >= this->range_m) return;
-    this->range_m = range_m;
+  void offer(double offered_range_m, const Vec3& normal, int material, const Vec2& uv, const Vec3& direction) {
+    if (!(offered_range_m > kMinRange) || offered_range_m >= range_m) return;
+    range_m = offered_range_m;
     hit.range_m = range_m;
     hit.normal_o = normal.dot(direction) > 0.0 ? Vec3(-normal) : normal;
     hit.material = material;
@@ -151,8 +150,7 @@ void intersect_ground(const GroundPlane& g, const Ray& ray, Candidate& best) {
 }
 
 // Slab test in the box frame; returns the entry (or, from inside, the exit) range and face axis.
-bool slab_range(const Vec3& origin, const Vec3& direction, const Vec3& lo, const Vec3& hi, double& range,
-                int& axis, double& sign) {
+bool slab_range(const Vec3& origin, const Vec3& direction, const Vec3& lo, const Vec3& hi, double& range, int& axis, double& sign) {
   double t_near = -std::numeric_limits<double>::infinity(), t_far = std::numeric_limits<double>::infinity();
   int near_axis = 0, far_axis = 0;
   for (int i = 0; i < 3; ++i) {
@@ -162,8 +160,14 @@ bool slab_range(const Vec3& origin, const Vec3& direction, const Vec3& lo, const
     }
     double t0 = (lo[i] - origin[i]) / direction[i], t1 = (hi[i] - origin[i]) / direction[i];
     if (t0 > t1) std::swap(t0, t1);
-    if (t0 > t_near) { t_near = t0; near_axis = i; }
-    if (t1 < t_far) { t_far = t1; far_axis = i; }
+    if (t0 > t_near) {
+      t_near = t0;
+      near_axis = i;
+    }
+    if (t1 < t_far) {
+      t_far = t1;
+      far_axis = i;
+    }
     if (t_near > t_far) return false;
   }
   if (t_far <= kMinRange) return false;
@@ -196,8 +200,7 @@ bool hits_bound(const BoxGroup& group, const Ray& ray, double max_range_m) {
   if ((o.array() >= group.bound_min_o_m.array()).all() && (o.array() <= group.bound_max_o_m.array()).all()) return true;
   double range = 0.0, sign = 1.0;
   int axis = 0;
-  return slab_range(ray.origin_o_m, ray.direction_o, group.bound_min_o_m, group.bound_max_o_m, range, axis, sign) &&
-         range <= max_range_m;
+  return slab_range(ray.origin_o_m, ray.direction_o, group.bound_min_o_m, group.bound_max_o_m, range, axis, sign) && range <= max_range_m;
 }
 
 void intersect_cylinder(const VerticalCylinder& cyl, const Ray& ray, Candidate& best) {
@@ -213,8 +216,8 @@ void intersect_cylinder(const VerticalCylinder& cyl, const Ray& ray, Candidate& 
         const double z = ray.origin_o_m.z() + range * ray.direction_o.z();
         if (z < z_top || z > z_bottom) continue;
         const Eigen::Vector2d q = o + range * d;
-        best.offer(range, Vec3(q.x(), q.y(), 0.0) / cyl.radius_m, cyl.material,
-                   Vec2(std::atan2(q.y(), q.x()) * cyl.radius_m, z), ray.direction_o);
+        best.offer(range, Vec3(q.x(), q.y(), 0.0) / cyl.radius_m, cyl.material, Vec2(std::atan2(q.y(), q.x()) * cyl.radius_m, z),
+                   ray.direction_o);
       }
     }
   }
@@ -230,8 +233,8 @@ void intersect_cylinder(const VerticalCylinder& cyl, const Ray& ray, Candidate& 
 
 // Intersection with the plane through centre spanned by half_u, half_v: (range, u, v) with u, v in
 // units of the half axes.
-bool plane_coordinates(const Vec3& center, const Vec3& half_u, const Vec3& half_v, const Ray& ray, double& range,
-                       double& u, double& v, Vec3& normal) {
+bool plane_coordinates(const Vec3& center, const Vec3& half_u, const Vec3& half_v, const Ray& ray, double& range, double& u, double& v,
+                       Vec3& normal) {
   normal = half_u.cross(half_v);
   const double denom = normal.dot(ray.direction_o);
   if (denom == 0.0) return false;
@@ -248,8 +251,7 @@ void intersect_patch(const Patch& patch, const Ray& ray, Candidate& best) {
   Vec3 normal;
   if (!plane_coordinates(patch.center_o_m, patch.half_u_o_m, patch.half_v_o_m, ray, range, u, v, normal)) return;
   if (std::abs(u) > 1.0 || std::abs(v) > 1.0) return;
-  best.offer(range, normal, patch.material, Vec2(u * patch.half_u_o_m.norm(), v * patch.half_v_o_m.norm()),
-             ray.direction_o);
+  best.offer(range, normal, patch.material, Vec2(u * patch.half_u_o_m.norm(), v * patch.half_v_o_m.norm()), ray.direction_o);
 }
 
 // A patch lying on the ground follows its relief: a ground hit inside the patch's outline seen from
@@ -296,8 +298,7 @@ void intersect_target(const TriangleTarget& t, const Ray& ray, Candidate& best) 
 }
 
 double lattice_value(long long i, long long j, unsigned seed) {
-  const std::uint64_t h =
-      mixed_bits(static_cast<std::uint64_t>(i) * 0x100000001b3ULL ^ mixed_bits(static_cast<std::uint64_t>(j) + seed));
+  const std::uint64_t h = mixed_bits(static_cast<std::uint64_t>(i) * 0x100000001b3ULL ^ mixed_bits(static_cast<std::uint64_t>(j) + seed));
   return static_cast<double>(h >> 11) * 0x1.0p-53;
 }
 
@@ -388,11 +389,10 @@ std::optional<SurfaceHit> first_hit(const Scene& scene, const Ray& ray, double m
 double texture_factor(const Texture& texture, unsigned seed, const Vec2& surface_m, const PixelFootprint& footprint) {
   const double x = surface_m.x() / texture.period_m, y = surface_m.y() / texture.period_m;
   switch (texture.pattern) {
-    case Texture::Pattern::uniform:
-      return 1.0;
+    case Texture::Pattern::uniform: return 1.0;
     case Texture::Pattern::noise: {
-      const double n = 0.5 * value_noise(x, y, seed) + 0.3 * value_noise(2.3 * x, 2.3 * y, seed + 1) +
-                       0.2 * value_noise(5.1 * x, 5.1 * y, seed + 2);
+      const double n =
+          0.5 * value_noise(x, y, seed) + 0.3 * value_noise(2.3 * x, 2.3 * y, seed + 1) + 0.2 * value_noise(5.1 * x, 5.1 * y, seed + 2);
       const double averaged = footprint.along_m > texture.period_m ? texture.period_m / footprint.along_m : 1.0;
       return 1.0 + texture.contrast * averaged * (2.0 * n - 1.0);
     }
@@ -402,8 +402,7 @@ double texture_factor(const Texture& texture, unsigned seed, const Vec2& surface
       const bool even = (static_cast<long long>(std::floor(x)) + static_cast<long long>(std::floor(y))) % 2 == 0;
       return even ? 1.0 + texture.contrast : 1.0 - texture.contrast;
     }
-    case Texture::Pattern::stripes:
-      return static_cast<long long>(std::floor(x)) % 2 == 0 ? 1.0 + texture.contrast : 1.0 - texture.contrast;
+    case Texture::Pattern::stripes: return static_cast<long long>(std::floor(x)) % 2 == 0 ? 1.0 + texture.contrast : 1.0 - texture.contrast;
   }
   return 1.0;
 }
@@ -431,14 +430,13 @@ BoxGroup fence_boxes(const FenceLayout& f) {
   const int posts = std::max(2, 1 + static_cast<int>(spans));
   for (int i = 0; i < posts; ++i) {
     const Vec3 foot = f.start_o_m + along * (static_cast<double>(i) / (posts - 1));
-    group.boxes.push_back(Box{foot - Vec3(0, 0, 0.5 * f.height_m),
-                              Vec3(0.5 * f.post_width_m, 0.5 * f.post_width_m, 0.5 * f.height_m), yaw, f.material});
+    group.boxes.push_back(
+        Box{foot - Vec3(0, 0, 0.5 * f.height_m), Vec3(0.5 * f.post_width_m, 0.5 * f.post_width_m, 0.5 * f.height_m), yaw, f.material});
   }
   for (int k = 1; k <= f.bar_count; ++k) {
     const double up = f.height_m * k / (f.bar_count + 0.5);
     const Vec3 middle = 0.5 * (f.start_o_m + f.end_o_m) - Vec3(0, 0, up);
-    group.boxes.push_back(
-        Box{middle, Vec3(0.5 * length, 0.5 * f.bar_thickness_m, 0.5 * f.bar_thickness_m), yaw, f.material});
+    group.boxes.push_back(Box{middle, Vec3(0.5 * length, 0.5 * f.bar_thickness_m, 0.5 * f.bar_thickness_m), yaw, f.material});
   }
   group.bound_min_o_m = Vec3::Constant(std::numeric_limits<double>::infinity());
   group.bound_max_o_m = -group.bound_min_o_m;
@@ -451,7 +449,9 @@ BoxGroup fence_boxes(const FenceLayout& f) {
 }
 
 std::vector<ObjectBounds> object_bounds(const Scene& scene) {
-  const auto named = [&](const char* kind, int material) { return std::string(kind) + " (" + scene.materials[static_cast<std::size_t>(material)].name + ")"; };
+  const auto named = [&](const char* kind, int material) {
+    return std::string(kind) + " (" + scene.materials[static_cast<std::size_t>(material)].name + ")";
+  };
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<ObjectBounds> bounds;
   for (const GroundPlane& g : scene.grounds) {

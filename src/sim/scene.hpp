@@ -19,8 +19,8 @@ namespace fovx::sim {
 struct Texture {
   enum class Pattern { uniform, noise, checker, stripes, photo };
   Pattern pattern = Pattern::uniform;
-  double period_m = 1.0;   ///< cell size of the noise lattice, the checker or the stripes; the photo's side
-  double contrast = 0.0;   ///< relative grey-level modulation, [0, 1]; for a photo, the share of its spread
+  double period_m = 1.0;  ///< cell size of the noise lattice, the checker or the stripes; the photo's side
+  double contrast = 0.0;  ///< relative grey-level modulation, [0, 1]; for a photo, the share of its spread
   /// The photograph of a photo pattern; none in a scene read back from a dataset's truth, which keeps the
   /// geometry and materials only (its photographs are the scenario's files).
   std::shared_ptr<const PhotoTexture> photo;
@@ -28,11 +28,11 @@ struct Texture {
 
 struct Material {
   std::string name;
-  double remission = 0.5;               ///< ρ for the laser (Table 2.1; > 1 for directed reflection)
-  double albedo = 0.5;                  ///< grey level of a fully lit surface for the camera, [0, 1]
-  std::optional<double> luminance;      ///< a fixed grey level, unshaded: light shining through (flags)
+  double remission = 0.5;           ///< ρ for the laser (Table 2.1; > 1 for directed reflection)
+  double albedo = 0.5;              ///< grey level of a fully lit surface for the camera, [0, 1]
+  std::optional<double> luminance;  ///< a fixed grey level, unshaded: light shining through (flags)
   Texture texture;
-  unsigned texture_seed = 0;            ///< decorrelates the noise of different materials
+  unsigned texture_seed = 0;  ///< decorrelates the noise of different materials
 };
 
 /// One undulation of a ground's relief: amplitude·sin(k·(n, e) + phase), m down, with the wave vector

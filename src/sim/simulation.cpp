@@ -57,7 +57,7 @@ dataset::LaserScan recorded(const SimulatedScan& scan, int index, double beam_dt
 
 void add_beam_truth(const SimulatedScan& scan, int index, double beam_dt_s, dataset::Truth& truth) {
   for (std::size_t i = 0; i < scan.readings.size(); ++i) {
-    truth.beams.push_back(dataset::BeamTruth{index, static_cast<int>(i), scan.t_start_s + i * beam_dt_s,
+    truth.beams.push_back(dataset::BeamTruth{index, static_cast<int>(i), scan.t_start_s + static_cast<double>(i) * beam_dt_s,
                                              scan.beam_poses_b[i], scan.true_ranges_m[i]});
   }
 }
@@ -103,7 +103,7 @@ std::vector<SimulatedScan> simulate_scans(const Scenario& s, unsigned threads, c
       total, threads,
       [&](int k) {
         Rng rng(derived_seed(s.seed, kScans, static_cast<std::uint64_t>(k)));
-        scans[static_cast<std::size_t>(k)] = simulate_scan(s.scene, s.laser, pose_at, T_b_from_l, starts[k], rng);
+        scans[static_cast<std::size_t>(k)] = simulate_scan(s.scene, s.laser, pose_at, T_b_from_l, starts[static_cast<std::size_t>(k)], rng);
       },
       [&](int done) { report(progress, "laser scans", done, total); });
   return scans;
@@ -112,8 +112,8 @@ std::vector<SimulatedScan> simulate_scans(const Scenario& s, unsigned threads, c
 namespace {
 
 // The whole dataset into staging; directory is where it will live (the pictures' paths name it).
-SimulationSummary write_simulation(const Scenario& s, const SimulationOptions& options, const fs::path& staging,
-                                   const fs::path& directory, const Progress& progress) {
+SimulationSummary write_simulation(const Scenario& s, const SimulationOptions& options, const fs::path& staging, const fs::path& directory,
+                                   const Progress& progress) {
   const std::vector<double> exposures = exposure_times(s);
   dataset::Dataset data;
   data.manifest = manifest_of(s);
@@ -134,7 +134,7 @@ SimulationSummary write_simulation(const Scenario& s, const SimulationOptions& o
       total, options.threads,
       [&](int k) {
         Rng rng(derived_seed(s.seed, kFrames, static_cast<std::uint64_t>(k)));
-        const Mat4 T_o_from_c = transform_o_from_b(true_pose_at(s.trajectory, exposures[k])) * s.truth.T_b_from_c;
+        const Mat4 T_o_from_c = transform_o_from_b(true_pose_at(s.trajectory, exposures[static_cast<std::size_t>(k)])) * s.truth.T_b_from_c;
         const RenderedExposure exposure = render_exposure(s.scene, s.camera, s.camera_sim, rays_c, T_o_from_c, rng);
         const fs::path file = staging / "camera" / dataset::frame_image_name(k);
         if (!cv::imwrite(file.string(), exposure.image)) throw FileError(file, 0, "", "cannot be written");
@@ -142,8 +142,9 @@ SimulationSummary write_simulation(const Scenario& s, const SimulationOptions& o
       },
       [&](int done) { report(progress, "camera frames", done, total); });
   for (int k = 0; k < total; ++k) {
-    data.frames.push_back(dataset::CameraFrame{k, exposures[k], {}});
-    truth.exposures.push_back(dataset::ExposureTruth{k, exposures[k], true_pose_at(s.trajectory, exposures[k])});
+    const double t_s = exposures[static_cast<std::size_t>(k)];
+    data.frames.push_back(dataset::CameraFrame{k, t_s, {}});
+    truth.exposures.push_back(dataset::ExposureTruth{k, t_s, true_pose_at(s.trajectory, t_s)});
   }
 
   data.navigation = navigation_records(s);
@@ -152,8 +153,7 @@ SimulationSummary write_simulation(const Scenario& s, const SimulationOptions& o
   dataset::write_truth(staging, truth, s.scene_json);
   report(progress, "writing tables", 1, 1);
 
-  SimulationSummary summary{static_cast<int>(data.scans.size()), total, static_cast<int>(data.navigation.size()),
-                            s.seed, {}};
+  SimulationSummary summary{static_cast<int>(data.scans.size()), total, static_cast<int>(data.navigation.size()), s.seed, {}};
   if (options.picture_frame) {
     for (const fs::path& p : write_pictures(s, scans, exposures, *options.picture_frame, staging)) {
       summary.pictures.push_back(directory / fs::relative(p, staging));
@@ -171,9 +171,8 @@ SimulationSummary simulate_dataset(const Scenario& s, const SimulationOptions& o
     throw InvalidArgument("picture_frame", "must lie in [0, " + std::to_string(frames) + ") for this scenario");
   }
   SimulationSummary summary;
-  dataset::write_dataset_directory(directory, [&](const fs::path& staging) {
-    summary = write_simulation(s, options, staging, directory, progress);
-  });
+  dataset::write_dataset_directory(directory,
+                                   [&](const fs::path& staging) { summary = write_simulation(s, options, staging, directory, progress); });
   return summary;
 }
 

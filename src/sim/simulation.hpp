@@ -39,7 +39,7 @@ Scenario prepared_scenario(const Scenario& scenario, const SimulationOptions& op
 std::vector<SimulatedScan> simulate_scans(const Scenario& prepared, unsigned threads, const Progress& progress = {});
 
 /// Simulates a prepared scenario into directory (created; existing dataset files are replaced).
-SimulationSummary simulate_dataset(const Scenario& prepared, const SimulationOptions& options,
-                                   const std::filesystem::path& directory, const Progress& progress = {});
+SimulationSummary simulate_dataset(const Scenario& prepared, const SimulationOptions& options, const std::filesystem::path& directory,
+                                   const Progress& progress = {});
 
 }  // namespace fovx::sim

@@ -46,8 +46,7 @@ Mat4 candidate_laser_pose(const TriangleTarget& target, const TargetViews& v, Rn
   const double roll = uniform_in(rng, -v.max_roll_rad, v.max_roll_rad);
   const Vec3 aim_t(0.0, fraction * target.height_m, 0.0);
   const Vec3 position_t =
-      aim_t + distance * Vec3(std::sin(azimuth) * std::cos(elevation), std::sin(elevation),
-                              std::cos(azimuth) * std::cos(elevation));
+      aim_t + distance * Vec3(std::sin(azimuth) * std::cos(elevation), std::sin(elevation), std::cos(azimuth) * std::cos(elevation));
   const Vec3 z_l = (aim_t - position_t).normalized();
   // The scan plane runs along the target's base, turned by the roll about the viewing axis.
   const Vec3 x_level = (Vec3::UnitX() - Vec3::UnitX().dot(z_l) * z_l).normalized();
@@ -123,12 +122,10 @@ void resolve_target_views(Scenario& s, Rng& rng) {
     for (int attempt = 0; attempt < kAttemptsPerView && !found; ++attempt) {
       const Mat4 T_o_from_l = candidate_laser_pose(target, v, rng);
       const Mat4 T_o_from_b = T_o_from_l * T_l_from_b;
-      if (!laser_sees_both_legs(s, target, T_o_from_l) ||
-          !camera_sees_target(s, target, T_o_from_b * s.truth.T_b_from_c)) {
+      if (!laser_sees_both_legs(s, target, T_o_from_l) || !camera_sees_target(s, target, T_o_from_b * s.truth.T_b_from_c)) {
         continue;
       }
-      const PoseAtTime pose{T_o_from_b.topRightCorner<3, 1>(),
-                            euler_from_rotation(T_o_from_b.topLeftCorner<3, 3>()).euler};
+      const PoseAtTime pose{T_o_from_b.topRightCorner<3, 1>(), euler_from_rotation(T_o_from_b.topLeftCorner<3, 3>()).euler};
       s.trajectory.stations.push_back(Station{k * v.dwell_s, pose});
       found = true;
     }

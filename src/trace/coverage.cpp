@@ -55,8 +55,7 @@ std::string missing_evidence(const Evidence& e) {
   add(e.function, "implementing function (/// spec:)");
   add(e.analytic, "[analytic] test");
   add(e.property, "[property] test");
-  add(e.vectors >= kMinVectorsPerId,
-      "conformance vectors (" + std::to_string(e.vectors) + " < " + std::to_string(kMinVectorsPerId) + ")");
+  add(e.vectors >= kMinVectorsPerId, "conformance vectors (" + std::to_string(e.vectors) + " < " + std::to_string(kMinVectorsPerId) + ")");
   return missing;
 }
 
@@ -126,29 +125,28 @@ CoverageReport coverage_of(const fs::path& root) {
 }
 
 void print_coverage(const CoverageReport& report, std::ostream& out) {
-  out << std::left << std::setw(26) << "section" << std::right << std::setw(5) << "ids" << std::setw(9) << "planned"
-      << std::setw(10) << "function" << std::setw(10) << "analytic" << std::setw(10) << "property" << std::setw(10)
-      << "vectors" << std::setw(11) << "coverage" << "\n";
+  out << std::left << std::setw(26) << "section" << std::right << std::setw(5) << "ids" << std::setw(9) << "planned" << std::setw(10)
+      << "function" << std::setw(10) << "analytic" << std::setw(10) << "property" << std::setw(10) << "vectors" << std::setw(11)
+      << "coverage"
+      << "\n";
   for (const SectionCoverage& s : report.sections) {
     const int active = s.ids - s.planned;
     const int evidence = s.with_function + s.with_analytic + s.with_property + s.with_vectors;
     const std::string coverage = active == 0 ? "planned" : std::to_string(100 * evidence / (4 * active)) + " %";
-    out << std::left << std::setw(26) << s.section << std::right << std::setw(5) << s.ids << std::setw(9) << s.planned
-        << std::setw(10) << fraction(s.with_function, active) << std::setw(10) << fraction(s.with_analytic, active)
-        << std::setw(10) << fraction(s.with_property, active) << std::setw(10) << fraction(s.with_vectors, active)
-        << std::setw(11) << coverage << "\n";
+    out << std::left << std::setw(26) << s.section << std::right << std::setw(5) << s.ids << std::setw(9) << s.planned << std::setw(10)
+        << fraction(s.with_function, active) << std::setw(10) << fraction(s.with_analytic, active) << std::setw(10)
+        << fraction(s.with_property, active) << std::setw(10) << fraction(s.with_vectors, active) << std::setw(11) << coverage << "\n";
   }
   if (!report.planned.empty()) {
     out << "planned (" << report.planned.size() << ", specified, not implemented yet):\n";
     for (const std::string& p : report.planned) out << "  " << p << "\n";
   }
-  out << "errata: " << report.errata << " defined, " << report.planned_errata.size()
-      << " planned (pinned once their code exists)";
+  out << "errata: " << report.errata << " defined, " << report.planned_errata.size() << " planned (pinned once their code exists)";
   for (std::size_t i = 0; i < report.planned_errata.size(); ++i) out << (i == 0 ? ": " : ", ") << report.planned_errata[i];
   out << "\n";
   if (report.problems.empty()) {
-    out << "traceability: complete (every implemented ID has a function, an analytic test, a property test and >= "
-        << kMinVectorsPerId << " vectors)\n";
+    out << "traceability: complete (every implemented ID has a function, an analytic test, a property test and >= " << kMinVectorsPerId
+        << " vectors)\n";
   } else {
     out << "traceability: " << report.problems.size() << " problem(s)\n";
     for (const std::string& p : report.problems) out << "  " << p << "\n";

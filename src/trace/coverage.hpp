@@ -23,8 +23,8 @@ struct SectionCoverage {
 
 struct CoverageReport {
   std::vector<SectionCoverage> sections;
-  std::vector<std::string> planned;          ///< "ID — title (file:line)" of every planned entry, in spec order
-  std::vector<std::string> planned_errata;   ///< errata whose code does not exist yet (their pins are not checked)
+  std::vector<std::string> planned;         ///< "ID — title (file:line)" of every planned entry, in spec order
+  std::vector<std::string> planned_errata;  ///< errata whose code does not exist yet (their pins are not checked)
   int errata = 0;
   std::vector<std::string> problems;  ///< each one fails the check; empty means traceable
 };

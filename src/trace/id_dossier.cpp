@@ -60,7 +60,8 @@ std::vector<ErratumText> read_errata(const fs::path& errata_file) {
 }
 
 // The errata the entry cites, and those whose own text names the ID.
-std::vector<std::string> touching_errata(const std::vector<ErratumText>& errata, const std::vector<std::string>& text, const std::string& id) {
+std::vector<std::string> touching_errata(const std::vector<ErratumText>& errata, const std::vector<std::string>& text,
+                                         const std::string& id) {
   static const std::regex erratum_id(R"(ERR-\d+\.\d+)");
   std::set<std::string> cited;
   for (const std::string& line : text) {
@@ -289,7 +290,8 @@ void print_dossier(const IdDossier& d, const fs::path& root, std::ostream& out) 
   out << "errata (" << d.errata.size() << "):\n";
   for (const std::string& err : d.errata) out << "  " << err << "\n";
   out << "implemented by (" << d.functions.size() << "):\n";
-  for (const FunctionSite& f : d.functions) out << "  " << relative(f.where.file, root) << ":" << f.where.line << "  " << f.signature << "\n";
+  for (const FunctionSite& f : d.functions)
+    out << "  " << relative(f.where.file, root) << ":" << f.where.line << "  " << f.signature << "\n";
   out << "tests (" << d.tests.size() << "):\n";
   for (const TestSite& t : d.tests) {
     out << "  " << relative(t.where.file, root) << ":" << t.where.line << "  [" << t.kind << "] " << t.title << "\n";

@@ -26,9 +26,9 @@ struct TestSite {
 
 struct VectorFileSummary {
   std::string file;
-  int vectors = 0;         ///< of this ID
-  int error_vectors = 0;   ///< of those, the ones that must be rejected
-  std::string source;      ///< the header's "source": how the expected values were made
+  int vectors = 0;        ///< of this ID
+  int error_vectors = 0;  ///< of those, the ones that must be rejected
+  std::string source;     ///< the header's "source": how the expected values were made
   double largest_tolerance = 0.0;
   std::string largest_tolerance_why;
 };
@@ -41,16 +41,16 @@ struct SeedLine {
 
 struct IdDossier {
   SpecEntry entry;
-  std::string section_reference;             ///< the section file's "Dissertation §…" line
-  std::vector<std::string> spec_text;        ///< the entry's lines up to the next heading
-  std::vector<SeedLine> printed;             ///< EQ- entries: the seed's lines that print the number
-  std::vector<std::string> errata;           ///< "ERR-x — title" of every erratum the entry cites or that names the ID
+  std::string section_reference;       ///< the section file's "Dissertation §…" line
+  std::vector<std::string> spec_text;  ///< the entry's lines up to the next heading
+  std::vector<SeedLine> printed;       ///< EQ- entries: the seed's lines that print the number
+  std::vector<std::string> errata;     ///< "ERR-x — title" of every erratum the entry cites or that names the ID
   std::vector<FunctionSite> functions;
   std::vector<TestSite> tests;
   std::vector<VectorFileSummary> vectors;
-  std::string eval_call;                     ///< a `fovx eval` call with the shortest value vector's inputs
-  Location eval_vector;                      ///< that vector's file and line
-  std::vector<std::string> missing;          ///< what traceability lacks: empty when complete
+  std::string eval_call;             ///< a `fovx eval` call with the shortest value vector's inputs
+  Location eval_vector;              ///< that vector's file and line
+  std::vector<std::string> missing;  ///< what traceability lacks: empty when complete
 };
 
 /// One erratum of spec/errata.md: its heading's ID and title and its lines up to the next heading.
@@ -64,8 +64,8 @@ struct ErratumText {
 struct VectorRecord {
   std::string id;
   int line = 0;
-  bool error = false;       ///< must be rejected
-  std::string in_json;      ///< its inputs, compact
+  bool error = false;   ///< must be rejected
+  std::string in_json;  ///< its inputs, compact
   double largest_tolerance = 0.0;
   std::string tolerance_why;
 };
@@ -85,7 +85,7 @@ struct TraceSources {
   std::vector<Citation> code;
   std::vector<Citation> tests;
   std::vector<VectorFileRecords> vectors;
-  std::filesystem::path seed_file;       ///< empty when there is none
+  std::filesystem::path seed_file;  ///< empty when there is none
   std::vector<std::string> seed_lines;
 };
 

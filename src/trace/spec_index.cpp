@@ -64,8 +64,10 @@ void read_section(const fs::path& file, SpecIndex& index) {
       return;
     }
     if (std::regex_search(line, kPlanned)) {
-      if (in_entry) index.entries.back().planned = true;
-      else section_planned = true;
+      if (in_entry)
+        index.entries.back().planned = true;
+      else
+        section_planned = true;
       return;
     }
     for (const std::string& id : ids_in(line, kErratumId)) {

@@ -21,14 +21,14 @@ struct SpecEntry {
   std::string section;  ///< the spec file's stem, e.g. "2.2-frames"
   bool planned = false;
   Location where;
-  std::string title;    ///< the heading after the ID, e.g. "pose extrapolation to the measurement time"
+  std::string title;  ///< the heading after the ID, e.g. "pose extrapolation to the measurement time"
 };
 
 struct SpecIndex {
   std::vector<std::string> sections;  ///< in file-name order
   std::vector<SpecEntry> entries;
-  std::set<std::string> errata;       ///< ERR IDs defined in spec/errata.md
-  std::set<std::string> planned_errata;  ///< of those, the ones marked "Status: planned" (code not yet written)
+  std::set<std::string> errata;                                ///< ERR IDs defined in spec/errata.md
+  std::set<std::string> planned_errata;                        ///< of those, the ones marked "Status: planned" (code not yet written)
   std::vector<std::pair<std::string, Location>> errata_cited;  ///< ERR IDs cited by spec entries
 };
 
@@ -36,8 +36,8 @@ struct SpecIndex {
 struct Citation {
   std::string id;
   Location where;
-  bool analytic = false;  ///< tests only: the test case carries [analytic]
-  bool property = false;  ///< tests only: the test case carries [property]
+  bool analytic = false;    ///< tests only: the test case carries [analytic]
+  bool property = false;    ///< tests only: the test case carries [property]
   bool implements = false;  ///< code only: a "/// spec:" doc comment (not a header's "// spec:" line)
 };
 

@@ -84,14 +84,14 @@ std::string listing(const std::vector<SourceLine>& lines) {
 }
 
 class ExcerptCache {
- public:
+public:
   std::vector<SourceLine> excerpt(const std::string& file, int line, int max_lines) {
     auto it = files_.find(file);
     if (it == files_.end()) it = files_.emplace(file, lines_of(file)).first;
     return source_excerpt(it->second, line, max_lines);
   }
 
- private:
+private:
   std::map<std::string, std::vector<std::string>> files_;
 };
 
@@ -134,7 +134,8 @@ std::string id_page(const IdDossier& d, const TraceSources& sources, ExcerptCach
   b << "<h2>Tests (" << d.tests.size() << ")</h2>\n";
   for (const TestSite& t : d.tests) {
     b << "<h3>[" << html_escaped(t.kind) << "] " << html_escaped(t.title) << " — <code>" << html_escaped(relative(t.where.file, root))
-      << ":" << t.where.line << "</code></h3>\n" << listing(cache.excerpt(t.where.file, t.where.line, 80));
+      << ":" << t.where.line << "</code></h3>\n"
+      << listing(cache.excerpt(t.where.file, t.where.line, 80));
   }
   b << "<h2>Conformance vectors</h2>\n<table><tr><th>file</th><th>vectors</th><th>to be rejected</th><th>largest tolerance</th>"
        "<th>oracle</th></tr>\n";
@@ -161,8 +162,9 @@ std::string coverage_table(const CoverageReport& report) {
     b << "<tr><td>" << html_escaped(s.section) << "</td><td>" << s.ids << "</td><td>" << s.planned << "</td><td>" << of(s.with_function)
       << "</td><td>" << of(s.with_analytic) << "</td><td>" << of(s.with_property) << "</td><td>" << of(s.with_vectors) << "</td></tr>\n";
   }
-  b << "</table>\n<p>" << report.errata << " errata, " << report.planned_errata.size() << " planned; traceability: "
-    << (report.problems.empty() ? "complete" : std::to_string(report.problems.size()) + " problem(s)") << ".</p>\n";
+  b << "</table>\n<p>" << report.errata << " errata, " << report.planned_errata.size()
+    << " planned; traceability: " << (report.problems.empty() ? "complete" : std::to_string(report.problems.size()) + " problem(s)")
+    << ".</p>\n";
   for (const std::string& p : report.problems) b << "<p class=\"missing\">" << html_escaped(p) << "</p>\n";
   return b.str();
 }
@@ -199,16 +201,17 @@ std::string index_page(const std::vector<IdDossier>& dossiers, const CoverageRep
     << "<p>Every spec entry with its functions, tests and conformance vectors, read from the files themselves. "
        "Built by <code>fovx trace --html DIR</code>"
     << (sources.seed_file.empty() ? "" : " with the seed " + html_escaped(sources.seed_file.filename().string())) << ".</p>\n"
-    << "<h2>Coverage</h2>\n" << coverage_table(report)
+    << "<h2>Coverage</h2>\n"
+    << coverage_table(report)
     << "<h2>Entries</h2>\n<p><label>Search by ID, title or equation number — (2.20), \\tag{4.13}, eq. 4.13: "
        "<input id=\"q\" size=\"30\"></label> <span id=\"matches\"></span></p>\n"
     << "<table id=\"ids\"><thead><tr><th>ID</th><th>title</th><th>section</th><th>errata</th><th>traceability</th></tr></thead><tbody>\n";
   for (const IdDossier& d : dossiers) {
     const SpecEntry& e = d.entry;
     const std::string eq = e.id.rfind("EQ-", 0) == 0 ? e.id.substr(3) : "";
-    b << "<tr data-id=\"" << html_escaped(e.id) << "\" data-title=\"" << html_escaped(e.title) << "\" data-eq=\"" << eq << "\"><td><a href=\"id/"
-      << id_page_name(e.id) << "\">" << html_escaped(e.id) << "</a></td><td>" << html_escaped(e.title) << "</td><td>"
-      << html_escaped(e.section) << "</td><td>";
+    b << "<tr data-id=\"" << html_escaped(e.id) << "\" data-title=\"" << html_escaped(e.title) << "\" data-eq=\"" << eq
+      << "\"><td><a href=\"id/" << id_page_name(e.id) << "\">" << html_escaped(e.id) << "</a></td><td>" << html_escaped(e.title)
+      << "</td><td>" << html_escaped(e.section) << "</td><td>";
     for (std::size_t k = 0; k < d.errata.size(); ++k) {
       const std::string id = erratum_id(d.errata[k]);
       b << (k ? ", " : "") << "<a href=\"errata.html#" << id << "\">" << id << "</a>";
@@ -230,7 +233,8 @@ std::string errata_page(const std::vector<IdDossier>& dossiers, const TraceSourc
   for (const ErratumText& e : sources.errata) {
     b << "<section id=\"" << e.id << "\"><h2>" << html_escaped(e.id + " — " + e.title) << "</h2>\n<p>Concerns: ";
     const std::vector<std::string>& ids = concerns[e.id];
-    for (std::size_t k = 0; k < ids.size(); ++k) b << (k ? ", " : "") << "<a href=\"id/" << id_page_name(ids[k]) << "\">" << ids[k] << "</a>";
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      b << (k ? ", " : "") << "<a href=\"id/" << id_page_name(ids[k]) << "\">" << ids[k] << "</a>";
     if (ids.empty()) b << "no spec entry by name";
     b << "</p>\n<pre>";
     for (const std::string& line : e.lines) b << html_escaped(line) << "\n";

@@ -12,24 +12,24 @@ namespace fovx {
 /// The occupied cells of both maps after one scan.
 struct IncrementCells {
   int scan = 0;
-  double t_s = 0.0;  ///< since the first scan began
+  double t_s = 0.0;     ///< since the first scan began
   OccupiedCells laser;  ///< OT_L,1:i
   OccupiedCells fused;  ///< OT_F,1:i
 };
 
 /// The signals, known after the flight.
 struct ValidationSignals {
-  OccupiedCells ot_t;                ///< the laser-only map of every scan
-  OccupiedCells ot_s;                ///< OT_T and the ground plane's cells (ALG-validation-trees)
+  OccupiedCells ot_t;                 ///< the laser-only map of every scan
+  OccupiedCells ot_s;                 ///< OT_T and the ground plane's cells (ALG-validation-trees)
   std::optional<OccupiedCells> ot_g;  ///< the true surfaces the sensors saw, where there is a truth
 };
 
 struct DetectionRow {
   int scan = 0;
   double t_s = 0.0;
-  ContingencyTable t_l;  ///< OT_L,1:i against OT_T (Fig. 4.36, d'_T,L)
-  ContingencyTable t_f;  ///< OT_F,1:i against OT_T (d'_T,F)
-  ContingencyTable s_f;  ///< OT_F,1:i against OT_S (Fig. 4.37, d'_S,F): its hits are n_Hi + n_Pl
+  ContingencyTable t_l;                      ///< OT_L,1:i against OT_T (Fig. 4.36, d'_T,L)
+  ContingencyTable t_f;                      ///< OT_F,1:i against OT_T (d'_T,F)
+  ContingencyTable s_f;                      ///< OT_F,1:i against OT_S (Fig. 4.37, d'_S,F): its hits are n_Hi + n_Pl
   std::optional<ContingencyTable> g_l, g_f;  ///< both maps against OT_G
   /// n_Pl: hits on the plane's cells, OT_S's cells that OT_T does not hold (OT_S ⊇ OT_T).
   long long n_pl() const { return s_f.n_hi - t_f.n_hi; }

@@ -27,9 +27,7 @@ void require_consistent(const CeilingSignals& s) {
 
 OccupiedCells intersection_of(const OccupiedCells& a, const OccupiedCells& b) { return difference_of(a, difference_of(a, b)); }
 
-OccupiedCells seen_plane_cells(const CeilingSignals& s) {
-  return intersection_of(difference_of(s.ot_s, s.ot_t), s.camera_seen);
-}
+OccupiedCells seen_plane_cells(const CeilingSignals& s) { return intersection_of(difference_of(s.ot_s, s.ot_t), s.camera_seen); }
 
 }  // namespace
 

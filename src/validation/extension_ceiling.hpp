@@ -17,11 +17,11 @@ struct CeilingSignals {
 };
 
 struct ExtensionCeiling {
-  long long n_t = 0;                     ///< OT_T's occupied cells
-  long long plane_beyond_ot_t = 0;       ///< OT_S's cells that OT_T does not hold
-  long long seen_plane = 0;              ///< those the camera saw: the most n_Pl can reach
-  long long camera_only_obstacles = 0;   ///< obstacle cells the camera saw and no laser beam met
-  double attainable_d_s_f_printed = 0.0; ///< d'_S,F as printed of OT_T ∪ seen plane cells: 1 + seen_plane/n_T
+  long long n_t = 0;                      ///< OT_T's occupied cells
+  long long plane_beyond_ot_t = 0;        ///< OT_S's cells that OT_T does not hold
+  long long seen_plane = 0;               ///< those the camera saw: the most n_Pl can reach
+  long long camera_only_obstacles = 0;    ///< obstacle cells the camera saw and no laser beam met
+  double attainable_d_s_f_printed = 0.0;  ///< d'_S,F as printed of OT_T ∪ seen plane cells: 1 + seen_plane/n_T
 };
 
 /// The ceiling of a scene. OT_S must hold OT_T (an InvalidArgument naming signals.ot_s) and OT_T must not

@@ -10,11 +10,11 @@ namespace fovx {
 
 /// E_G and Fig. 4.35's statistics of the hits' orthogonal distances from it.
 struct GroundPlaneFit {
-  Plane plane;              ///< the PCA plane (EQ-4.4–4.7) through the hits
-  int count = 0;            ///< hits used
-  double share = 0.0;       ///< count / total_hits
-  double max_m = 0.0;       ///< largest orthogonal distance
-  double median_m = 0.0;    ///< quantiles by linear interpolation between order statistics (numpy's default)
+  Plane plane;            ///< the PCA plane (EQ-4.4–4.7) through the hits
+  int count = 0;          ///< hits used
+  double share = 0.0;     ///< count / total_hits
+  double max_m = 0.0;     ///< largest orthogonal distance
+  double median_m = 0.0;  ///< quantiles by linear interpolation between order statistics (numpy's default)
   double upper_quartile_m = 0.0;
 };
 

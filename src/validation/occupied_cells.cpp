@@ -52,8 +52,8 @@ OccupiedCells cells_of_points(const std::vector<Vec3>& points_o, double resoluti
   for (std::size_t i = 0; i < points_o.size(); ++i) {
     const Vec3& p = points_o[i];
     octomap::OcTreeKey key;
-    if (!inside_octree_cube(p, resolution_m) || !tree.coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                                                   static_cast<float>(p.z())), key)) {
+    if (!inside_octree_cube(p, resolution_m) ||
+        !tree.coordToKeyChecked(octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), key)) {
       throw InvalidArgument(std::string(argument), "point " + std::to_string(i) + " is not finite or outside the tree");
     }
     cells.keys.push_back(packed_key(key));

@@ -3,9 +3,9 @@
 // tree at leaf depth as a sorted set of keys: the form in which the trees of every increment are kept,
 // so that Table 4.3 of each against a signal known only after the flight is a merge of two sets.
 
+#include <octomap/OcTree.h>
 #include <cstdint>
 #include <memory>
-#include <octomap/OcTree.h>
 #include <string_view>
 #include <vector>
 

@@ -2,44 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
-#include "geometry/unit_vector.hpp"
 #include "geometry/rigid_transform.hpp"
-#include "map/dataset_rays.hpp"
+#include "geometry/unit_vector.hpp"
 #include "map/leaf_comparison.hpp"
 #include "map/octree_integration.hpp"
 #include "validation/cell_plane_cut.hpp"
 
 namespace fovx {
-namespace {
-
-bool on_a_ground(const Vec3& p_o, const GroundSelection& ground) {
-  return std::any_of(ground.grounds.begin(), ground.grounds.end(), [&](const sim::GroundPlane& g) {
-    return std::abs(p_o.z() - sim::ground_down_at(g, p_o.x(), p_o.y())) <= ground.tolerance_m;
-  });
-}
-
-}  // namespace
-
-std::vector<Vec3> ground_hits_o(const dataset::Dataset& data, const std::vector<ScanRays>& scans, const GroundSelection& ground) {
-  std::map<std::pair<int, int>, const dataset::BeamTruth*> truth_of;
-  if (data.truth) {
-    for (const dataset::BeamTruth& b : data.truth->beams) truth_of[{b.scan, b.beam}] = &b;
-  }
-  std::vector<Vec3> hits;
-  for (const ScanRays& scan : scans) {
-    for (const LaserRay& ray : scan.rays) {
-      const auto found = truth_of.find({scan.scan, ray.beam});
-      if (found == truth_of.end()) continue;
-      const std::optional<Vec3> true_point = true_hit_point_o(data, *found->second);
-      if (true_point && on_a_ground(*true_point, ground)) hits.push_back(ray.end_o);
-    }
-  }
-  return hits;
-}
 
 CellColumns known_columns(const octomap::OcTree& tree) {
   CellColumns box;
@@ -106,19 +78,10 @@ std::vector<Vec3> camera_true_points_o(const PixelGrid& grid, const cv::Mat& tru
     for (int u = 0; u < true_range_m.cols; u += sampling.step_px) {
       const double r = true_range_m.at<float>(v, u);
       if (!(r > 0.0) || r > sampling.max_range_m) continue;
-      const Vec3& ray_c = grid.ray_c[static_cast<std::size_t>(v) * static_cast<std::size_t>(true_range_m.cols) + static_cast<std::size_t>(u)];
+      const Vec3& ray_c =
+          grid.ray_c[static_cast<std::size_t>(v) * static_cast<std::size_t>(true_range_m.cols) + static_cast<std::size_t>(u)];
       points.push_back(transform_point(T_o_from_c, r * ray_c));
     }
-  }
-  return points;
-}
-
-std::vector<Vec3> laser_true_points_o(const dataset::Dataset& data, double max_range_m) {
-  std::vector<Vec3> points;
-  if (!data.truth) return points;
-  for (const dataset::BeamTruth& b : data.truth->beams) {
-    if (!(b.true_range_m <= max_range_m)) continue;
-    if (const auto p = true_hit_point_o(data, b)) points.push_back(*p);
   }
   return points;
 }

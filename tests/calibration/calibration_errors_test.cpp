@@ -1,7 +1,7 @@
 // The error measures of §3.1.5 (ALG-calibration-errors).
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "calibration/calibration_errors.hpp"
 #include "geometry/rigid_transform.hpp"

@@ -1,8 +1,8 @@
 // The calibration cost (EQ-3.2) and the Levenberg–Marquardt solver on exact synthetic views.
-#include <catch2/catch.hpp>
-#include <functional>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
+#include <functional>
 
 #include "calibration/calibration_errors.hpp"
 #include "calibration/extrinsic_solver.hpp"
@@ -101,13 +101,11 @@ TEST_CASE("exact views give the true mounting from the thesis's zero start", "[A
   CHECK(rotation_error_deg(r.T_c_from_l, truth) < 1e-5);
   CHECK(r.rms_residual_px < 1e-6);
   CHECK_FALSE(r.likely_local_minimum);
-  CHECK(test::rejected_argument([&] {
-          solve_extrinsics(std::vector<CalibrationView>(views.begin(), views.begin() + 5), K, Mat4::Identity());
-        }) == "views");
+  CHECK(test::rejected_argument(
+            [&] { solve_extrinsics(std::vector<CalibrationView>(views.begin(), views.begin() + 5), K, Mat4::Identity()); }) == "views");
 }
 
-TEST_CASE("exact views give the true mounting from any start within 15° and 0.15 m, in any order",
-          "[ALG-calibration-solver][property]") {
+TEST_CASE("exact views give the true mounting from any start within 15° and 0.15 m, in any order", "[ALG-calibration-solver][property]") {
   rc::prop("random mountings, views and starts", [] {
     Rng rng(*rc::gen::inRange(0u, 100000u));
     const Mat3 K = test::vga_camera_matrix();
@@ -128,7 +126,7 @@ TEST_CASE("a laser point whose image overflows is named as one of the views", "[
   Mat3 K;
   K << 100, 0, 200, 0, 100, 150, 0, 0, 1;
   const CalibrationView huge{Vec2(100, 0), Vec2(100, 300), Vec2(300, 300), Vec3(1e308, 0, 2), Vec3(0, 0, 4)};
-  // Before, the projected point overflowed into the distance helper and was named by its parameter e.
+  // The view's point, not the distance helper's parameter e that its projection overflows into.
   const std::string message = test::rejection_message([&] { calibration_residuals({huge}, K, Mat4::Identity()); });
   CHECK_THAT(message, Catch::StartsWith("argument 'views'") && Catch::Contains("E_l_m"));
 }

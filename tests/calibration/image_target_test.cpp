@@ -1,9 +1,9 @@
 // The target's corners in the image: drawn triangles with known corners, and the simulated views.
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <rapidcheck.h>
-#include <rapidcheck/catch.h>
 
 #include "calibration/image_target.hpp"
 #include "sensors/camera_model.hpp"
@@ -41,8 +41,7 @@ const DistortionCoefficients kNoDistortion{};
 
 }  // namespace
 
-TEST_CASE("the corners of a drawn target to a fraction of a pixel, labelled apex, left, right",
-          "[ALG-target-image-corners][analytic]") {
+TEST_CASE("the corners of a drawn target to a fraction of a pixel, labelled apex, left, right", "[ALG-target-image-corners][analytic]") {
   const Vec2 a(80.3, 20.6), b(40.2, 90.1), c(120.7, 88.4);
   std::string why;
   const auto corners = image_target_corners(drawn_target(a, b, c), kNoDistortion, Vec2(79.5, 59.5), CornerSearch{}, why);
@@ -61,18 +60,14 @@ TEST_CASE("the corners of a drawn target to a fraction of a pixel, labelled apex
   CHECK_FALSE(image_target_corners(bare, kNoDistortion, Vec2(79.5, 59.5), CornerSearch{}, why));
 }
 
-TEST_CASE("drawn targets anywhere, turned and scaled, give their corners within half a pixel",
-          "[ALG-target-image-corners][property]") {
+TEST_CASE("drawn targets anywhere, turned and scaled, give their corners within half a pixel", "[ALG-target-image-corners][property]") {
   rc::prop("random triangles", [] {
     const Vec2 centre(*test::uniform(90, 110), *test::uniform(75, 85));
     const double size = *test::uniform(28, 40), turn = *test::uniform(-0.35, 0.35);
-    const auto corner = [&](double angle) {
-      return Vec2(centre + size * Vec2(std::cos(angle + turn), std::sin(angle + turn)));
-    };
+    const auto corner = [&](double angle) { return Vec2(centre + size * Vec2(std::cos(angle + turn), std::sin(angle + turn))); };
     const Vec2 a = corner(-M_PI / 2), b = corner(-M_PI / 2 - 2 * M_PI / 3), c = corner(-M_PI / 2 + 2 * M_PI / 3);
     std::string why;
-    const auto found =
-        image_target_corners(drawn_target(a, b, c, 200, 160), kNoDistortion, Vec2(99.5, 79.5), CornerSearch{}, why);
+    const auto found = image_target_corners(drawn_target(a, b, c, 200, 160), kNoDistortion, Vec2(99.5, 79.5), CornerSearch{}, why);
     RC_ASSERT(found.has_value());
     RC_ASSERT((found->a_px - a).norm() < 0.5);
     RC_ASSERT((found->b_px - (b.x() < c.x() ? b : c)).norm() < 0.5);

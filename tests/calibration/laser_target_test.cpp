@@ -1,15 +1,15 @@
 // The target in one laser scan: the reflector peaks, the flanks, the regression line and E, F.
-#include <catch2/catch.hpp>
-#include <cmath>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
+#include <cmath>
 
+#include <numbers>
 #include "calibration/laser_target.hpp"
 #include "sensors/scan_geometry.hpp"
 #include "sim/simulation.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
-#include <numbers>
 
 using namespace fovx;
 
@@ -83,7 +83,8 @@ TEST_CASE("clutter and missing strips are told apart", "[ALG-target-laser-featur
   CHECK(why.find("no two peaks") == 0);
 }
 
-TEST_CASE("a non-finite or negative intensity is rejected, a non-finite range is a reading to skip", "[ALG-target-laser-features][analytic]") {
+TEST_CASE("a non-finite or negative intensity is rejected, a non-finite range is a reading to skip",
+          "[ALG-target-laser-features][analytic]") {
   using fovx::test::rejected_argument;
   std::string why;
   for (const double bad : {static_cast<double>(NAN), static_cast<double>(INFINITY), -1.0}) {
@@ -120,8 +121,7 @@ TEST_CASE("on tilted targets E and F are the feet of U0 and U1 on a line through
   });
 }
 
-TEST_CASE("on the simulated calibration views E and F lie near the true crossings of the legs",
-          "[ALG-target-laser-features][analytic]") {
+TEST_CASE("on the simulated calibration views E and F lie near the true crossings of the legs", "[ALG-target-laser-features][analytic]") {
   const auto s = sim::prepared_scenario(sim::load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/calib-target.json"), {});
   const auto scans = sim::simulate_scans(s, 0);
   const auto& target = s.scene.targets.front();
@@ -140,8 +140,7 @@ TEST_CASE("on the simulated calibration views E and F lie near the true crossing
     }
     ++found;
     // The true crossing of the left leg (base left → apex) with the scan plane, in l.
-    const Mat4 T_l_from_t = inverse_transform(transform_o_from_b(s.trajectory.stations[k].pose) * s.truth.T_b_from_l()) *
-                            target.T_o_from_t;
+    const Mat4 T_l_from_t = inverse_transform(transform_o_from_b(s.trajectory.stations[k].pose) * s.truth.T_b_from_l()) * target.T_o_from_t;
     const auto crossing = [&](double x0) {
       const Vec3 p = transform_point(T_l_from_t, Vec3(x0, 0, 0)), q = transform_point(T_l_from_t, Vec3(0, target.height_m, 0));
       return Vec3(p + (p.y() / (p.y() - q.y())) * (q - p));
@@ -154,8 +153,7 @@ TEST_CASE("on the simulated calibration views E and F lie near the true crossing
   CHECK(found >= 27);  // of 30
 }
 
-TEST_CASE("a target hit at grazing incidence is a degenerate view, skipped with the reason",
-          "[ALG-target-laser-features][analytic]") {
+TEST_CASE("a target hit at grazing incidence is a degenerate view, skipped with the reason", "[ALG-target-laser-features][analytic]") {
   // z = 2 + tilt·x: the line's direction is (1, 0, tilt)/√(1 + tilt²) and the beam to its centre (x ≈ 0)
   // runs along z, so the incidence is atan(tilt): 71.57° for tilt 3 (found), 78.69° for tilt 5 (above
   // the default 75°).
@@ -175,7 +173,7 @@ TEST_CASE("a target hit at grazing incidence is a degenerate view, skipped with 
 
 TEST_CASE("beam angles beyond ±π are named by the first angle or the step that puts them there", "[ALG-target-laser-features][bad-input]") {
   using fovx::test::rejected_argument;
-  // Before, the beam's angle was rejected under point_l_line_scanner's parameter, beam_angle_rad.
+  // Named by the inputs, not by point_l_line_scanner's parameter, beam_angle_rad.
   std::string why;
   TargetScan first = synthetic_scan({});
   first.first_beam_angle_rad = 1e308;

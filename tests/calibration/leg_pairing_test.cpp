@@ -1,9 +1,9 @@
 // Which corner is the apex and which leg holds E (ALG-leg-pairing): by hand, on permuted exact views,
 // and in the calibration that re-pairs at every solution.
-#include <array>
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <array>
+#include <catch2/catch.hpp>
 
 #include "calibration/leg_pairing.hpp"
 #include "support/calibration_views.hpp"
@@ -71,7 +71,7 @@ TEST_CASE("a non-finite corner, point or mounting is rejected under its own name
   const auto rejected_for = [&](CalibrationView view, const Mat4& T_c_from_l) {
     return test::rejected_argument([&] { paired_legs(view, hand_camera(), T_c_from_l); });
   };
-  // Before, the corners came out as the distance's point e and the laser points as the transform's p_b.
+  // The view's own names, not the distance's point e for the corners or the transform's p_b for the laser points.
   CalibrationView spoiled = given;
   spoiled.a_px.x() = NAN;
   CHECK(rejected_for(spoiled, Mat4::Identity()) == "view.a_px");
@@ -170,7 +170,7 @@ TEST_CASE("fewer than six usable views: no result, and the reason", "[ALG-leg-pa
 }
 
 TEST_CASE("a laser point that overflows with the camera and the mounting is named as the view's point", "[ALG-leg-pairing][bad-input]") {
-  // Before, E = 1e308 came out as the distance helper's parameter a: K·p_c overflows to inf.
+  // E = 1e308 is the view's point, not the distance helper's parameter a: K·p_c overflows to inf.
   CalibrationView view{Vec2(100, 250), Vec2(300, 250), Vec2(200, 50), Vec3(1e308, 0, 2), Vec3(1, 0, 2)};
   CHECK(test::rejected_argument([&] { paired_legs(view, hand_camera(), Mat4::Identity()); }) == "view.E_l_m");
   view.E_l_m = Vec3(-1, 0, 2);

@@ -1,14 +1,14 @@
 // The point-to-line distance (EQ-3.1), the projection onto the regression line (EQ-3.3) and the
 // regression line itself (ALG-regression-line).
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
+#include <cmath>
 #include "calibration/line_features.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"
-#include <cmath>
 
 using namespace fovx;
 using fovx::test::uniform;
@@ -24,7 +24,7 @@ rc::Gen<Vec2> vec2_in(double lo, double hi) {
 
 TEST_CASE("a point's distance from an image line by hand", "[EQ-3.1][analytic]") {
   CHECK(point_line_distance_px(Vec2(0, 0), Vec2(10, 0), Vec2(3, 4)) == fovx::test::near_exact(4.0));
-  CHECK(signed_point_line_distance_px(Vec2(0, 0), Vec2(10, 0), Vec2(3, 4)) == fovx::test::near_exact(4.0));   // below: right of a→b
+  CHECK(signed_point_line_distance_px(Vec2(0, 0), Vec2(10, 0), Vec2(3, 4)) == fovx::test::near_exact(4.0));  // below: right of a→b
   CHECK(signed_point_line_distance_px(Vec2(10, 0), Vec2(0, 0), Vec2(3, 4)) == fovx::test::near_exact(-4.0));
   // The 3-4-5 line through (0, 0) and (4, 3): the point (3, -4) lies 5 px off it.
   CHECK(point_line_distance_px(Vec2(0, 0), Vec2(4, 3), Vec2(3, -4)) == fovx::test::near_exact(5.0));
@@ -106,8 +106,7 @@ TEST_CASE("the regression line moves with the points and no direction fits them 
   });
 }
 
-TEST_CASE("eq. 3.3 keeps a range error's sideways component, the beam's meeting with the line does not",
-          "[ERR-3.5][analytic]") {
+TEST_CASE("eq. 3.3 keeps a range error's sideways component, the beam's meeting with the line does not", "[ERR-3.5][analytic]") {
   // The target's line z = 2 m in the scan plane; the beam at φ = 0.3 rad meets it at x = 2·tan 0.3.
   // A range 5 cm too long puts U0 at (r + 0.05)(sin φ, 0, cos φ); its foot on the line keeps
   // x = (r + 0.05)·sin φ: 0.05·sin 0.3 = 1.48 cm beside the true crossing.

@@ -1,8 +1,8 @@
 // The calibration's own standard deviations (ALG-calibration-uncertainty): the covariance formula on a
 // straight-line fit worked by hand, its scaling laws, and the spread of repeated calibrations.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "calibration/parameter_uncertainty.hpp"
 #include "support/calibration_views.hpp"
@@ -78,9 +78,8 @@ TEST_CASE("exact views leave no spread, and fewer than six views are rejected", 
   // Residuals are rounding (1e-13 px); nothing larger may appear in s².
   CHECK(u.sigma_rotation_vector_rad.maxCoeff() < 1e-10);
   CHECK(u.sigma_translation_m.maxCoeff() < 1e-10);
-  CHECK(test::rejected_argument([&] {
-          calibration_uncertainty(std::vector<CalibrationView>(views.begin(), views.begin() + 5), K, truth);
-        }) == "views");
+  CHECK(test::rejected_argument(
+            [&] { calibration_uncertainty(std::vector<CalibrationView>(views.begin(), views.begin() + 5), K, truth); }) == "views");
 }
 
 TEST_CASE("the standard deviations of one calibration match the spread of 200 calibrations within a factor 1.5",
@@ -106,8 +105,7 @@ TEST_CASE("the standard deviations of one calibration match the spread of 200 ca
     predicted_variance += u.covariance.diagonal() / kRuns;
   }
   const Eigen::Matrix<double, 6, 1> mean = solutions.rowwise().mean();
-  const Eigen::Matrix<double, 6, 1> spread =
-      ((solutions.colwise() - mean).array().square().rowwise().sum() / (kRuns - 1)).sqrt();
+  const Eigen::Matrix<double, 6, 1> spread = ((solutions.colwise() - mean).array().square().rowwise().sum() / (kRuns - 1)).sqrt();
   for (int k = 0; k < 6; ++k) {
     const double ratio = std::sqrt(predicted_variance(k)) / spread(k);
     INFO("parameter " << k << ": predicted " << std::sqrt(predicted_variance(k)) << ", spread " << spread(k));

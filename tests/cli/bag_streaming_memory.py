@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""`fovx import-bag` streams its camera frames (issue 38): importing a bag of twice the frames must not
+"""`fovx import-bag` streams its camera frames: importing a bag of twice the frames must not
 raise the import's peak resident memory by more than 20 %.
 
 The bags are written here with ROS's own Python rosbag, lz4-compressed: 24 and 48 frames of 2000 × 2000 px

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Chapter 4 end to end, byte for byte (issue 39): the fused maps, the validation and a fusion frame of
+# Chapter 4 end to end, byte for byte: the fused maps, the validation and a fusion frame of
 # the first 40 scans of meadow, written afresh by tools/fixtures/make-chapter4-goldens, must be the
 # committed fixtures/goldens/chapter4/. A difference is a change of chapter 4's results: regenerate
 # with that command only when it is intended, and say so in the commit.

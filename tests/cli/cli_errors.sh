@@ -65,7 +65,7 @@ if [ $status -ne 2 ] || [[ "$reports" != *"--keep-going requires --jsonl"* ]]; t
   echo "FAIL: eval --keep-going without --jsonl (status $status): $reports"; failures=$((failures + 1))
 fi
 
-# A result on standard output that could not be written is a failed run (issue 38): /dev/full refuses
+# A result on standard output that could not be written is a failed run: /dev/full refuses
 # every write with ENOSPC.
 root="$data/../.."
 full_disk() {  # full_disk DESCRIPTION STDIN ARGS...
@@ -278,9 +278,9 @@ if [ ! -s "$tmp/validation/curves.csv" ] || ! cmp -s "$tmp/fused_map/sim.bt" "$t
 fi
 
 # An image too large for the memory a run may take is an error naming it, not OpenCV's allocation
-# message, and a map too fine for it says so (issue 38: bad_alloc). The sanitizers' runtime cannot start under a limit on virtual memory: there the
+# message, and a map too fine for it says so (not bad_alloc). The sanitizers' runtime cannot start under a limit on virtual memory: there the
 # case is skipped, and says so.
-# A larger image is refused by its size before any work (issue 38: 30000 x 30000 px peaked at 13.7 GB).
+# A larger image is refused by its size before any work (30000 x 30000 px would peak at 13.7 GB).
 python3 "$(dirname "$0")/black_png.py" "$tmp/too_many_pixels.png" 16385
 expect_failure "edges: more pixels than edges takes" "too_many_pixels.png: has 268468225 px (16385 x 16385); fovx edges takes at most 268435456 (16384 x 16384)" "" edges "$tmp/too_many_pixels.png" -o "$tmp/too_many_edges.png"
 if (ulimit -v 1200000; "$fovx" --help > /dev/null 2>&1); then

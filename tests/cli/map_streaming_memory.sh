@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `fovx map` streams (issue 16): mapping twice the flight must not raise its peak resident memory by more
+# `fovx map` streams: mapping twice the flight must not raise its peak resident memory by more
 # than 20 %. meadow's first 160 and 320 scans (4 and 8 s); a map that held the dataset's readings, rays
 # and truth grew by 28 % here (73 to 93 MiB), one that streams by 3 %. The peak is the one `fovx map`
 # writes into its summary (peak_rss_mib, getrusage's ru_maxrss when the summary is written).

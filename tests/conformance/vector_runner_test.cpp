@@ -99,8 +99,8 @@ TEST_CASE("ALG-pseudo-measurements evaluates at most 65536 columns and names wid
   // and took more than 4 GB; the answer holds one seed per column the spots cover.
   const auto inputs = [](int width_px) {
     const nlohmann::json far_spot = {{"q_px", {100.5, 7.0}}, {"range_m", 2.5e10}, {"z_c_m", 3.0}};
-    return nlohmann::json{{"tail", {far_spot}}, {"divergence_full_angle_rad", 1.0}, {"focal_length_px", 290.0},
-                          {"width_px", width_px}, {"height_px", 240}};
+    return nlohmann::json{
+        {"tail", {far_spot}}, {"divergence_full_angle_rad", 1.0}, {"focal_length_px", 290.0}, {"width_px", width_px}, {"height_px", 240}};
   };
   CHECK(evaluate("ALG-pseudo-measurements", inputs(65536))["seeds"].size() == 65536);
   try {
@@ -117,11 +117,19 @@ TEST_CASE("ALG-approximated-points evaluates a grid of at most 5e5 = side^2 x (1
   // A 64 × 48 camera at f = 100 px, c = (31.5, 23.5): the farthest border of the pixel areas is 32 px away,
   // so the grid's bound is ⌈atan(0.32)/Δ_s⌉ + 1 a side (ALG-approximated-points).
   const auto inputs = [](double grid_steps, int polygons) {
-    const nlohmann::json wall = {{"plane_centroid_m", {0.0, 0.0, 10.0}}, {"plane_normal", {0.0, 0.0, -1.0}},
+    const nlohmann::json wall = {{"plane_centroid_m", {0.0, 0.0, 10.0}},
+                                 {"plane_normal", {0.0, 0.0, -1.0}},
                                  {"corners_ideal_px", {10.0, 10.0, 20.0, 10.0, 20.0, 20.0, 10.0, 20.0}}};
-    return nlohmann::json{{"width_px", 64}, {"height_px", 48}, {"fx_px", 100.0}, {"fy_px", 100.0}, {"cx_px", 31.5},
-                          {"cy_px", 23.5}, {"polygons", std::vector<nlohmann::json>(static_cast<std::size_t>(polygons), wall)},
-                          {"step_rad", std::atan(0.32) / grid_steps}, {"grazing_angle_rad", 0.03}, {"max_range_m", 30.0},
+    return nlohmann::json{{"width_px", 64},
+                          {"height_px", 48},
+                          {"fx_px", 100.0},
+                          {"fy_px", 100.0},
+                          {"cx_px", 31.5},
+                          {"cy_px", 23.5},
+                          {"polygons", std::vector<nlohmann::json>(static_cast<std::size_t>(polygons), wall)},
+                          {"step_rad", std::atan(0.32) / grid_steps},
+                          {"grazing_angle_rad", 0.03},
+                          {"max_range_m", 30.0},
                           {"T_o_from_c", {{1.0, 0.0, 0.0, 0.0}, {0.0, 1.0, 0.0, 0.0}, {0.0, 0.0, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}}}};
   };
   const auto rejection = [](const nlohmann::json& in) -> std::string {

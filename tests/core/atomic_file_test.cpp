@@ -1,14 +1,14 @@
 // A result file is written whole or not at all: the failures the command line met (a missing
 // directory, a directory in the way) are errors naming the file, and the old file stays as it was; an
 // output that is no regular file (a link, a FIFO, a device) is refused, not replaced.
+#include <sys/stat.h>
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "core/atomic_file.hpp"
 #include "core/file_error.hpp"

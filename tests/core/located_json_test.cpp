@@ -44,20 +44,16 @@ TEST_CASE("every member and element remembers its line", "[core][analytic]") {
 TEST_CASE("a bad value names file, line and field", "[core][analytic]") {
   const LocatedJson doc = parse_located_json(kText, "s.json");
   const JsonField root = JsonField::root_of(doc);
-  CHECK(message_of([&] { root["laser"]["max_range_m"].positive(); }) ==
-        "s.json:3: field 'laser/max_range_m': must be > 0, got -3");
-  CHECK(message_of([&] { root["list"].elements()[2].number(); }) ==
-        "s.json:8: field 'list/2': must be a number, not string");
-  CHECK(message_of([&] { root["laser"]["beams"]; }) ==
-        "s.json:2: field 'laser': the required member 'beams' is missing");
+  CHECK(message_of([&] { root["laser"]["max_range_m"].positive(); }) == "s.json:3: field 'laser/max_range_m': must be > 0, got -3");
+  CHECK(message_of([&] { root["list"].elements()[2].number(); }) == "s.json:8: field 'list/2': must be a number, not string");
+  CHECK(message_of([&] { root["laser"]["beams"]; }) == "s.json:2: field 'laser': the required member 'beams' is missing");
   CHECK(message_of([&] { root["laser"].require_only_keys({"max_range_m"}); }) ==
         "s.json:4: field 'laser/name': unknown member (expected one of: max_range_m)");
   CHECK(message_of([&] { root["laser"]["name"].integer_in(0, 3); }).find("must be an integer") != std::string::npos);
 }
 
 TEST_CASE("a syntax error names its line", "[core][analytic]") {
-  CHECK(message_of([] { parse_located_json("{\n  \"a\": 1,\n  \"b\": }\n", "bad.json"); })
-            .rfind("bad.json:3: not valid JSON", 0) == 0);
+  CHECK(message_of([] { parse_located_json("{\n  \"a\": 1,\n  \"b\": }\n", "bad.json"); }).rfind("bad.json:3: not valid JSON", 0) == 0);
   CHECK(message_of([] { read_located_json("/nonexistent/x.json"); }) == "/nonexistent/x.json: cannot be read");
 }
 
@@ -69,7 +65,9 @@ TEST_CASE("a member named twice in one object is an error at its second line", "
 }
 
 TEST_CASE("values nest at most 64 levels deep", "[core][analytic]") {
-  const auto nested = [](int levels) { return std::string(static_cast<std::size_t>(levels), '[') + std::string(static_cast<std::size_t>(levels), ']'); };
+  const auto nested = [](int levels) {
+    return std::string(static_cast<std::size_t>(levels), '[') + std::string(static_cast<std::size_t>(levels), ']');
+  };
   CHECK_NOTHROW(parse_located_json(nested(64), "deep.json"));
   CHECK(message_of([&] { parse_located_json(nested(65), "deep.json"); }) == "deep.json:1: nested deeper than 64 levels");
   // 100 000 levels (a crash or gigabytes in the line-tracking reader before the limit) end as quickly.

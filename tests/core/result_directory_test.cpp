@@ -1,4 +1,4 @@
-// spec: the output contract of docs/outputs.md (issue 38): results that are a directory.
+// spec: the output contract of docs/outputs.md: results that are a directory.
 
 #include <catch2/catch.hpp>
 #include <filesystem>

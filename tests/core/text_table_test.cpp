@@ -1,12 +1,12 @@
 // Text tables and the numbers in them: REP-117's non-finite readings, comments, lines.
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <rapidcheck.h>
-#include <rapidcheck/catch.h>
 
 #include "core/file_error.hpp"
 #include "core/text_table.hpp"
@@ -51,8 +51,8 @@ bool reads_as_strtod(const std::string& cell) {
 }  // namespace
 
 TEST_CASE("a cell's number is strtod's, bit for bit, in every form strtod reads", "[core][property]") {
-  for (const char* cell : {"+1.5", " 2", "0x1p3", "1e400", "-1e400", "1e-310", "4.9e-324", "2e-324", "-0", "1.", ".5",
-                           "infinity", "-Infinity", "nan(12)", "1e", "--1", "1,5", "0.1e+2"}) {
+  for (const char* cell : {"+1.5", " 2", "0x1p3", "1e400", "-1e400", "1e-310", "4.9e-324", "2e-324", "-0", "1.", ".5", "infinity",
+                           "-Infinity", "nan(12)", "1e", "--1", "1,5", "0.1e+2"}) {
     CAPTURE(cell);
     CHECK(reads_as_strtod(cell));
   }

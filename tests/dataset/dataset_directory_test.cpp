@@ -1,5 +1,5 @@
 // A dataset directory is rewritten by one run at a time, and a run killed during its swap leaves
-// nothing of the user's behind that the next run deletes (issue 38, docs/simulator.md).
+// nothing of the user's behind that the next run deletes (docs/simulator.md).
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -27,8 +27,7 @@ std::string dataset_name(const fs::path& directory) { return bytes_of(directory 
 
 }  // namespace
 
-TEST_CASE("a second run into a dataset being written stops at once and leaves the first run's result whole",
-          "[dataset][analytic]") {
+TEST_CASE("a second run into a dataset being written stops at once and leaves the first run's result whole", "[dataset][analytic]") {
   const TempDir dir("fovx_dataset_directory_test_lock");
   const fs::path target = dir.path / "data";
   std::string second;
@@ -56,8 +55,7 @@ TEST_CASE("a lock file that a killed run left holds no lock", "[dataset][analyti
   CHECK_FALSE(fs::exists(dir.path / ".data.fovx-lock"));
 }
 
-TEST_CASE("a swap that a kill interrupted is finished by the next run, and the user's files come back",
-          "[dataset][analytic]") {
+TEST_CASE("a swap that a kill interrupted is finished by the next run, and the user's files come back", "[dataset][analytic]") {
   const TempDir dir("fovx_dataset_directory_test_interrupted");
   const fs::path target = dir.path / "data";
   const fs::path replaced = dir.path / ".data.fovx-replaced";
@@ -86,8 +84,7 @@ TEST_CASE("a swap that a kill interrupted is finished by the next run, and the u
   CHECK_FALSE(fs::exists(staging));
 }
 
-TEST_CASE("a file of the user's whose name the new dataset has taken stays where the killed run put it, named",
-          "[dataset][analytic]") {
+TEST_CASE("a file of the user's whose name the new dataset has taken stays where the killed run put it, named", "[dataset][analytic]") {
   const TempDir dir("fovx_dataset_directory_test_taken");
   const fs::path target = dir.path / "data";
   const fs::path replaced = dir.path / ".data.fovx-replaced";

@@ -24,8 +24,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 bool same_beam(const BeamTruth& a, const BeamTruth& b) {
   return a.scan == b.scan && a.beam == b.beam && a.t_s == b.t_s && a.pose_b.t_o_b_m == b.pose_b.t_o_b_m &&
          a.pose_b.euler.phi_rad == b.pose_b.euler.phi_rad && a.pose_b.euler.theta_rad == b.pose_b.euler.theta_rad &&
-         a.pose_b.euler.psi_rad == b.pose_b.euler.psi_rad &&
-         std::memcmp(&a.true_range_m, &b.true_range_m, sizeof(double)) == 0;
+         a.pose_b.euler.psi_rad == b.pose_b.euler.psi_rad && std::memcmp(&a.true_range_m, &b.true_range_m, sizeof(double)) == 0;
 }
 
 struct ReceivedRows {
@@ -36,10 +35,9 @@ struct ReceivedRows {
 };
 
 bool same_solution(const NavigationRecord& a, const NavigationRecord& b) {
-  return a.t_publish_s == b.t_publish_s && a.solution.t_nav_s == b.solution.t_nav_s &&
-         a.solution.t_o_b_m == b.solution.t_o_b_m && a.solution.v_o_b_m_s == b.solution.v_o_b_m_s &&
-         a.solution.a_o_b_m_s2 == b.solution.a_o_b_m_s2 && a.solution.euler.psi_rad == b.solution.euler.psi_rad &&
-         a.solution.euler_rates.psi_rad_s == b.solution.euler_rates.psi_rad_s;
+  return a.t_publish_s == b.t_publish_s && a.solution.t_nav_s == b.solution.t_nav_s && a.solution.t_o_b_m == b.solution.t_o_b_m &&
+         a.solution.v_o_b_m_s == b.solution.v_o_b_m_s && a.solution.a_o_b_m_s2 == b.solution.a_o_b_m_s2 &&
+         a.solution.euler.psi_rad == b.solution.euler.psi_rad && a.solution.euler_rates.psi_rad_s == b.solution.euler_rates.psi_rad_s;
 }
 
 // The read with receivers: what it kept in the Dataset, and what the receivers were handed.
@@ -85,7 +83,7 @@ void check_same_rows(const fs::path& dir) {
   CHECK(kept.truth->exposures.size() == whole.truth->exposures.size());
   REQUIRE(rows.beams.size() == whole.truth->beams.size());
   std::size_t different = 0;
-  for (std::size_t k = 0; k < rows.beams.size(); ++k) different += same_beam(rows.beams[k], whole.truth->beams[k]) ? 0 : 1;
+  for (std::size_t k = 0; k < rows.beams.size(); ++k) different += same_beam(rows.beams[k], whole.truth->beams[k]) ? 0U : 1U;
   CHECK(different == 0);
 }
 
@@ -115,13 +113,11 @@ void damage_cell(const fs::path& file, int row, std::size_t column, const std::s
 
 }  // namespace
 
-TEST_CASE("receivers get every row the whole read holds, in order, the navigation read before the first scan",
-          "[dataset][analytic]") {
+TEST_CASE("receivers get every row the whole read holds, in order, the navigation read before the first scan", "[dataset][analytic]") {
   check_same_rows(test::meadow_40_directory());
 }
 
-TEST_CASE("receivers of a damaged dataset get the rows the whole read keeps, and the check reports the same",
-          "[dataset][analytic]") {
+TEST_CASE("receivers of a damaged dataset get the rows the whole read keeps, and the check reports the same", "[dataset][analytic]") {
   const fs::path dir = fs::temp_directory_path() / ("fovx_receivers_damaged_" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::copy(test::meadow_40_directory(), dir, fs::copy_options::recursive);

@@ -42,8 +42,7 @@ Dataset small_dataset() {
 // A dataset written into a temporary directory that is removed again.
 struct WrittenDataset {
   fs::path dir;
-  WrittenDataset(const Dataset& d, const std::string& name)
-      : dir(fs::temp_directory_path() / ("fovx_dataset_test_" + name)) {
+  WrittenDataset(const Dataset& d, const std::string& name) : dir(fs::temp_directory_path() / ("fovx_dataset_test_" + name)) {
     fs::remove_all(dir);
     write_dataset_tables(dir, d);
     cv::imwrite((dir / "camera" / frame_image_name(0)).string(), cv::Mat(6, 8, CV_8UC1, cv::Scalar(100)));
@@ -147,7 +146,7 @@ TEST_CASE("damaged files are reported with file and line, the other rows are sti
   SECTION("a height beyond the atmosphere") {
     const WrittenDataset written(d, "height");
     const fs::path& dir = written.dir;
-    // The check used to accept it; mapping then failed far from any file and line.
+    // Accepted by the check, it would make mapping fail far from any file and line.
     replace_in(dir / "navigation.csv", ",86,", ",1e300,");
     CHECK(mentions(problems_of(dir), "navigation.csv:3: field 'h_m': must lie in [-11000, 100000] m"));
   }

@@ -1,8 +1,8 @@
 // spec: ALG-non-maximum-suppression, EQ-2.51, ALG-canny, ERR-2.19
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
-#include <rapidcheck/catch.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -79,33 +79,37 @@ TEST_CASE("non-maximum suppression keeps only local maxima along the gradient", 
   });
 }
 
-TEST_CASE("non-maximum suppression keeps exactly the pixels above both neighbours across the edge", "[ALG-non-maximum-suppression][property]") {
-  rc::prop("for every pixel, borders included: kept ⇔ m > 0, above the neighbour before it in raster order, not below the one after it (above it on a diagonal)", [] {
-    // Random pixels, or blocks of a few grey levels: straight steps give equal magnitudes side by side,
-    // the ties where the rule is subtle.
-    const int side = *rc::gen::inRange(3, 24), block = *rc::gen::element(1, 3, 4);
-    cv::Mat image;
-    cv::resize(*fovx::test::random_grey_image(side) / 64 * 64, image, cv::Size(), block, block, cv::INTER_NEAREST);
-    const CannyStages s = canny_gradient_stages(image, CannyOptions{*rc::gen::arbitrary<bool>()});
-    const auto magnitude_at = [&](int v, int u) {  // outside the image the magnitude counts as 0
-      return (v < 0 || u < 0 || v >= s.magnitude.rows || u >= s.magnitude.cols) ? 0.0 : s.magnitude.at<double>(v, u);
-    };
-    for (int v = 0; v < s.thinned.rows; ++v) {
-      for (int u = 0; u < s.thinned.cols; ++u) {
-        const double m = s.magnitude.at<double>(v, u);
-        // The gradient direction rounded to the nearest multiple of 45°, as a step (du, dv) that points
-        // forward in raster order: dv > 0, or dv = 0 and du > 0.
-        const double angle = std::atan2(s.gradient.dv.at<double>(v, u), s.gradient.du.at<double>(v, u));
-        const double sector = std::round(angle / (fovx::test::kPi / 4)) * (fovx::test::kPi / 4);
-        int du = static_cast<int>(std::lround(std::cos(sector))), dv = static_cast<int>(std::lround(std::sin(sector)));
-        if (dv < 0 || (dv == 0 && du < 0)) du = -du, dv = -dv;
-        const double before = magnitude_at(v - dv, u - du), after = magnitude_at(v + dv, u + du);
-        const bool diagonal = du != 0 && dv != 0;
-        const bool kept = m > 0.0 && m > before && (diagonal ? m > after : m >= after);
-        RC_ASSERT(s.thinned.at<double>(v, u) == (kept ? m : 0.0));
-      }
-    }
-  });
+TEST_CASE("non-maximum suppression keeps exactly the pixels above both neighbours across the edge",
+          "[ALG-non-maximum-suppression][property]") {
+  rc::prop(
+      "for every pixel, borders included: kept ⇔ m > 0, above the neighbour before it in raster order, not below the one after it (above "
+      "it on a diagonal)",
+      [] {
+        // Random pixels, or blocks of a few grey levels: straight steps give equal magnitudes side by side,
+        // the ties where the rule is subtle.
+        const int side = *rc::gen::inRange(3, 24), block = *rc::gen::element(1, 3, 4);
+        cv::Mat image;
+        cv::resize(*fovx::test::random_grey_image(side) / 64 * 64, image, cv::Size(), block, block, cv::INTER_NEAREST);
+        const CannyStages s = canny_gradient_stages(image, CannyOptions{*rc::gen::arbitrary<bool>()});
+        const auto magnitude_at = [&](int v, int u) {  // outside the image the magnitude counts as 0
+          return (v < 0 || u < 0 || v >= s.magnitude.rows || u >= s.magnitude.cols) ? 0.0 : s.magnitude.at<double>(v, u);
+        };
+        for (int v = 0; v < s.thinned.rows; ++v) {
+          for (int u = 0; u < s.thinned.cols; ++u) {
+            const double m = s.magnitude.at<double>(v, u);
+            // The gradient direction rounded to the nearest multiple of 45°, as a step (du, dv) that points
+            // forward in raster order: dv > 0, or dv = 0 and du > 0.
+            const double angle = std::atan2(s.gradient.dv.at<double>(v, u), s.gradient.du.at<double>(v, u));
+            const double sector = std::round(angle / (fovx::test::kPi / 4)) * (fovx::test::kPi / 4);
+            int du = static_cast<int>(std::lround(std::cos(sector))), dv = static_cast<int>(std::lround(std::sin(sector)));
+            if (dv < 0 || (dv == 0 && du < 0)) du = -du, dv = -dv;
+            const double before = magnitude_at(v - dv, u - du), after = magnitude_at(v + dv, u + du);
+            const bool diagonal = du != 0 && dv != 0;
+            const bool kept = m > 0.0 && m > before && (diagonal ? m > after : m >= after);
+            RC_ASSERT(s.thinned.at<double>(v, u) == (kept ? m : 0.0));
+          }
+        }
+      });
 }
 
 TEST_CASE("hysteresis by hand: weak pixels survive only when connected to a strong one", "[EQ-2.51][ERR-2.19][analytic]") {
@@ -144,8 +148,9 @@ TEST_CASE("hysteresis keeps every strong pixel, never a sub-threshold one, and g
   });
 }
 
-TEST_CASE("hysteresis keeps exactly the 8-connected components of weak pixels that hold a strong one, as cv::connectedComponents finds them",
-          "[EQ-2.51][property]") {
+TEST_CASE(
+    "hysteresis keeps exactly the 8-connected components of weak pixels that hold a strong one, as cv::connectedComponents finds them",
+    "[EQ-2.51][property]") {
   rc::prop("edges = ⋃ {components of h ≥ T_l, h > 0 with some h ≥ T_h}", [] {
     cv::Mat h;
     (*fovx::test::random_grey_image(*rc::gen::inRange(1, 30))).convertTo(h, CV_64F);
@@ -210,6 +215,6 @@ TEST_CASE("Canny agrees with cv::Canny on skimage's photographs (IoU >= 0.95)", 
 TEST_CASE("grey values so large that the gradient overflows are named as the image's", "[ALG-canny][bad-input]") {
   cv::Mat image(8, 8, CV_64F, cv::Scalar(0.0));
   image.colRange(4, 8).setTo(1e308);  // a step of 1e308: the Sobel sums reach 4e308
-  // Before, the overflow surfaced in hysteresis as its parameter thinned.
+  // The overflow is the image's, not hysteresis' parameter thinned.
   CHECK(fovx::test::rejected_argument([&] { canny(image, HysteresisThresholds{1.0, 2.0}, CannyOptions{false}); }) == "image");
 }

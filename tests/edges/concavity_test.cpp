@@ -1,12 +1,13 @@
 // spec: EQ-2.52, EQ-2.53, ALG-concavity-thresholds, EQ-2.39, ALG-preprocessing-chain, ALG-image-usability,
 // ERR-2.20, ERR-2.21, ERR-4.2
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <limits>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/index.hpp"
 #include "edges/histogram_concavity.hpp"
 #include "edges/preprocessing.hpp"
 #include "edges/segmentation_check.hpp"
@@ -19,11 +20,9 @@ using fovx::test::rejected_argument;
 namespace {
 
 rc::Gen<Histogram> any_histogram() {
-  return rc::gen::suchThat(rc::gen::container<Histogram>(
-                               rc::gen::map(rc::gen::inRange(0, 60), [](int c) { return static_cast<double>(c); })),
-                           [](const Histogram& h) {
-                             return std::any_of(h.begin(), h.end(), [](double c) { return c > 0; });
-                           });
+  return rc::gen::suchThat(
+      rc::gen::container<Histogram>(rc::gen::map(rc::gen::inRange(0, 60), [](int c) { return static_cast<double>(c); })),
+      [](const Histogram& h) { return std::any_of(h.begin(), h.end(), [](double c) { return c > 0; }); });
 }
 
 double total(const Histogram& h) { return std::accumulate(h.begin(), h.end(), 0.0); }
@@ -45,13 +44,13 @@ TEST_CASE("the hull lies on or above the histogram, is concave, and touches it a
     const std::vector<double> hull = upper_convex_hull(h), k = concavity_depth(h);
     const OccupiedRange r = occupied_range(h);
     for (int g = r.g_s; g <= r.g_e; ++g) {
-      RC_ASSERT(hull[g] >= h[g] - 1e-9);
-      RC_ASSERT(k[g] >= 0.0);
-      if (g > r.g_s && g < r.g_e) RC_ASSERT(hull[g - 1] - 2 * hull[g] + hull[g + 1] <= 1e-9);
+      RC_ASSERT(hull[to_index(g)] >= h[to_index(g)] - 1e-9);
+      RC_ASSERT(k[to_index(g)] >= 0.0);
+      if (g > r.g_s && g < r.g_e) RC_ASSERT(hull[to_index(g - 1)] - 2 * hull[to_index(g)] + hull[to_index(g + 1)] <= 1e-9);
     }
-    RC_ASSERT(k[r.g_s] == 0.0);
-    RC_ASSERT(k[r.g_e] == 0.0);
-    RC_ASSERT(k[std::max_element(h.begin(), h.end()) - h.begin()] < 1e-9);
+    RC_ASSERT(k[to_index(r.g_s)] == 0.0);
+    RC_ASSERT(k[to_index(r.g_e)] == 0.0);
+    RC_ASSERT(k[static_cast<std::size_t>(std::max_element(h.begin(), h.end()) - h.begin())] < 1e-9);
   });
 }
 
@@ -70,8 +69,8 @@ TEST_CASE("balance vanishes at the ends, is bounded, and is mirror symmetric for
     const std::vector<double> e = balance(h);
     const OccupiedRange r = occupied_range(h);
     const double n = total(h);
-    RC_ASSERT(e[r.g_s] == 0.0);
-    RC_ASSERT(e[r.g_e] == 0.0);
+    RC_ASSERT(e[to_index(r.g_s)] == 0.0);
+    RC_ASSERT(e[to_index(r.g_e)] == 0.0);
     for (std::size_t g = 0; g < h.size(); ++g) RC_ASSERT(e[g] <= 0.25 * (n - h[g]) * (n - h[g]) + 1e-9);
     Histogram mirrored = h;
     mirrored.insert(mirrored.end(), h.rbegin() + 1, h.rend());  // symmetric about the old last bin
@@ -123,7 +122,8 @@ TEST_CASE("segmentation requirements by hand", "[EQ-2.39][analytic]") {
   CHECK(check_segmentation({{{0, 0}, {1, 0}, {0, 1}, {1, 1}, {2, 0}}}, size).outside.size() == 1);
 }
 
-TEST_CASE("pixels outside the image are reported as outside and leave a segment's connectivity to the pixels it owns", "[EQ-2.39][analytic]") {
+TEST_CASE("pixels outside the image are reported as outside and leave a segment's connectivity to the pixels it owns",
+          "[EQ-2.39][analytic]") {
   // The eval fuzzer's input: a segment listed from a pixel below the image was flood-filled from there
   // (a write outside the image's mask, and every owned pixel counted unreached).
   const cv::Size size(2, 2);
@@ -209,7 +209,8 @@ TEST_CASE("the printed mean of four pixels is an option: 2×2 means by hand", "[
   CHECK(rejected_argument([&] { preprocess_camera_image(cv::Mat(1, 5, CV_8U, cv::Scalar(7)), p); }) == "image");
 }
 
-TEST_CASE("the chain is deterministic, binary, half-sized, and its usability is a fraction", "[ALG-preprocessing-chain][ALG-image-usability][property]") {
+TEST_CASE("the chain is deterministic, binary, half-sized, and its usability is a fraction",
+          "[ALG-preprocessing-chain][ALG-image-usability][property]") {
   rc::prop("two runs agree byte for byte; edges ∈ {0, 255}; size ⌈w/2⌉ × ⌈h/2⌉; 0 ≤ saturated ≤ 1", [] {
     const cv::Mat image = *fovx::test::random_grey_image(24);
     const PreprocessingResult a = preprocess_camera_image(image), b = preprocess_camera_image(image);

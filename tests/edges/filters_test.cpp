@@ -1,6 +1,6 @@
 // spec: EQ-2.40 … EQ-2.50, ERR-2.16, ERR-2.17, ERR-2.18
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <opencv2/imgproc.hpp>
 
@@ -65,7 +65,8 @@ TEST_CASE("the kernels factor into smoothing and differencing", "[EQ-2.44][EQ-2.
     RC_ASSERT(max_difference(sobel_kernel_y(), sobel_kernel_x().t()) == 0);
     RC_ASSERT(max_difference(central_difference_kernel_y(), central_difference_kernel_x().t()) == 0);
     const cv::Mat image = grey_as_double(*fovx::test::random_grey_image(12));
-    RC_ASSERT(max_difference(correlate(image, sobel_kernel_x()), correlate(correlate(image, 2 * central_difference_kernel_x()), smooth)) < 1e-12);
+    RC_ASSERT(max_difference(correlate(image, sobel_kernel_x()), correlate(correlate(image, 2 * central_difference_kernel_x()), smooth)) <
+              1e-12);
   });
 }
 
@@ -118,7 +119,8 @@ TEST_CASE("the binomial kernel is OpenCV's 3×3 Gaussian", "[EQ-2.47][property]"
   });
 }
 
-TEST_CASE("derivatives of a linear ramp by hand, and correlation rather than convolution", "[EQ-2.40][EQ-2.41][EQ-2.49][ERR-2.16][analytic]") {
+TEST_CASE("derivatives of a linear ramp by hand, and correlation rather than convolution",
+          "[EQ-2.40][EQ-2.41][EQ-2.49][ERR-2.16][analytic]") {
   const cv::Mat ramp = linear_ramp(6, 7, 3.0, 5.0);  // I = 3u + 5v
   const ImageGradient central = image_gradient(ramp, DerivativeOperator::central_difference);
   CHECK(central.du.at<double>(2, 3) == 3.0);
@@ -140,8 +142,8 @@ TEST_CASE("each operator measures the slope of any linear image in the interior"
   rc::prop("D_x = gain·a, D_y = gain·b for I = au + bv (gain 1, 6, 8)", [] {
     const double a = *uniform(-20, 20), b = *uniform(-20, 20);
     const cv::Mat ramp = linear_ramp(*rc::gen::inRange(3, 12), *rc::gen::inRange(3, 12), a, b);
-    for (auto [op, gain] : {std::pair{DerivativeOperator::central_difference, 1.0}, {DerivativeOperator::prewitt, 6.0},
-                            {DerivativeOperator::sobel, 8.0}}) {
+    for (auto [op, gain] :
+         {std::pair{DerivativeOperator::central_difference, 1.0}, {DerivativeOperator::prewitt, 6.0}, {DerivativeOperator::sobel, 8.0}}) {
       const ImageGradient g = image_gradient(ramp, op);
       RC_ASSERT(max_difference(interior(g.du), cv::Mat(interior(g.du).size(), CV_64F, cv::Scalar(gain * a))) < 1e-9);
       RC_ASSERT(max_difference(interior(g.dv), cv::Mat(interior(g.dv).size(), CV_64F, cv::Scalar(gain * b))) < 1e-9);

@@ -1,8 +1,8 @@
 // spec: ALG-approximated-points
 // A snapshot's polygons sampled from the camera on an equal-angle grid (§4.5.1).
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "core/invalid_argument.hpp"
 #include "fusion/approximated_points.hpp"
@@ -57,7 +57,8 @@ TEST_CASE("a wall filling a small camera's view, sampled every 0.1 rad, by hand"
   CHECK(max_abs_difference(first.p_o, first.p_c + Vec3(1, 2, 3)) < 1e-12);
   CHECK(a.points[1].p_c.x() > first.p_c.x());  // θ runs fastest
   // A nearer wall in front of it wins; no polygon leaves all out.
-  const ApproximatedPoints nearer = approximated_points({wall(10, -100, -100, 200, 200), wall(5, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
+  const ApproximatedPoints nearer =
+      approximated_points({wall(10, -100, -100, 200, 200), wall(5, -100, -100, 200, 200)}, camera, T_o_from_c, parameters);
   CHECK(nearer.points.front().polygon == 1);
   CHECK(nearer.points.front().p_c.z() == fovx::test::near_exact(5.0));
   CHECK(approximated_points({}, camera, T_o_from_c, parameters).no_polygon == 35);
@@ -112,8 +113,7 @@ TEST_CASE("the grid reaches one step past the farthest image border, and 40 001 
   CHECK(test::rejected_argument([&] { grid_index_bound(camera, NAN); }) == "parameters.step_rad");
 }
 
-TEST_CASE("no direction at the grid's bound projects into the image, so the grid misses none",
-          "[ALG-approximated-points][property]") {
+TEST_CASE("no direction at the grid's bound projects into the image, so the grid misses none", "[ALG-approximated-points][property]") {
   rc::prop("cameras without skew, principal points anywhere in the image, steps of 0.005 to 0.05 rad", [] {
     Camera camera = test::pinhole_camera(*rc::gen::inRange(1, 700), *rc::gen::inRange(1, 500), *test::uniform(20, 2000));
     camera.fy_px = camera.fx_px * *test::uniform(0.5, 2.0);
@@ -136,7 +136,8 @@ TEST_CASE("no direction at the grid's bound projects into the image, so the grid
   });
 }
 
-TEST_CASE("every approximated point lies on its polygon's plane, inside its quadrilateral, and no polygon is nearer", "[ALG-approximated-points][property]") {
+TEST_CASE("every approximated point lies on its polygon's plane, inside its quadrilateral, and no polygon is nearer",
+          "[ALG-approximated-points][property]") {
   rc::prop("random walls in front of a small camera", [] {
     const Camera camera = test::pinhole_camera(64, 48, 100.0);
     std::vector<SurfacePolygon> polygons;

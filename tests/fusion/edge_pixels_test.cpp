@@ -1,8 +1,8 @@
 // spec: ALG-edge-pixel, ALG-search-axis, ALG-column-search
 // The first steps of §4.4.1: projected points as pixels, the search axis, the column search.
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "fusion/edge_pixels.hpp"
 #include "support/geometry_generators.hpp"
@@ -31,7 +31,7 @@ std::vector<Vec2> points_along(const Vec2& start, const Vec2& direction, int cou
 
 TEST_CASE("projected points become the pixels whose centres are nearest, by hand", "[ALG-edge-pixel][analytic]") {
   CHECK(edge_pixel(Vec2(0.49, 0.5), 640, 480) == Pixel{0, 1});
-  CHECK(edge_pixel(Vec2(-0.5, 0.0), 640, 480) == Pixel{0, 0});   // the pixel's left edge belongs to it
+  CHECK(edge_pixel(Vec2(-0.5, 0.0), 640, 480) == Pixel{0, 0});  // the pixel's left edge belongs to it
   CHECK_FALSE(edge_pixel(Vec2(-0.51, 0.0), 640, 480));
   CHECK(edge_pixel(Vec2(639.49, 479.49), 640, 480) == Pixel{639, 479});
   CHECK_FALSE(edge_pixel(Vec2(639.5, 0.0), 640, 480));

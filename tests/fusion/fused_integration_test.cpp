@@ -2,15 +2,15 @@
 // The fused map OT_F: the order of events, the approximated points of a painted wall with the models
 // their geometry asks for (by hand), and the bypass: without usable camera frames the fused map is the
 // laser-only map, cell for cell.
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <limits>
-#include <rapidcheck/catch.h>
 
 #include <cmath>
 
-#include "fusion/dataset_fusion.hpp"
 #include "map/grid_index.hpp"
 #include "map/leaf_comparison.hpp"
+#include "pipeline/dataset_fusion.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/wall_scene.hpp"
@@ -34,7 +34,7 @@ Snapshot snapshot_of(const std::vector<ScanRays>& scans, const cv::Mat& edges) {
 SnapshotRays wall_rays(const FusionModelParameters& parameters) {
   const std::vector<ScanRays> scans{scan_on(0, 1.0, test::wall), scan_on(1, 0.5, test::wall)};
   return approximated_point_rays(snapshot_of(scans, band_edges()),
-                                 SnapshotSetting{scene_camera(), {}, kLaser, snapshot_parameters_for(kLaser)}, parameters);
+                                 SnapshotInputs{scene_camera(), {}, kLaser, snapshot_parameters_for(kLaser)}, parameters);
 }
 
 FusionModelParameters coarse(double step_rad) {
@@ -60,9 +60,9 @@ bool all_finite(const octomap::OcTree& tree) {
 
 TEST_CASE("events run in time order, a scan before an exposure at the same time", "[ALG-fused-integration][analytic]") {
   const auto events = fusion_events({0.1, 0.2, 0.3}, {0.05, 0.2, 0.35});
-  const std::vector<std::pair<FusionEventKind, int>> expected{
-      {FusionEventKind::exposure, 0}, {FusionEventKind::scan, 0}, {FusionEventKind::scan, 1},
-      {FusionEventKind::exposure, 1}, {FusionEventKind::scan, 2}, {FusionEventKind::exposure, 2}};
+  const std::vector<std::pair<FusionEventKind, int>> expected{{FusionEventKind::exposure, 0}, {FusionEventKind::scan, 0},
+                                                              {FusionEventKind::scan, 1},     {FusionEventKind::exposure, 1},
+                                                              {FusionEventKind::scan, 2},     {FusionEventKind::exposure, 2}};
   REQUIRE(events.size() == expected.size());
   for (std::size_t k = 0; k < events.size(); ++k) {
     CHECK(events[k].kind == expected[k].first);
@@ -72,7 +72,8 @@ TEST_CASE("events run in time order, a scan before an exposure at the same time"
   CHECK_THROWS_WITH(fusion_events({}, {INFINITY}), Catch::Contains("exposure_times_s"));
 }
 
-TEST_CASE("every event comes once, sorted by time, scans first among equals, each kind in input order", "[ALG-fused-integration][property]") {
+TEST_CASE("every event comes once, sorted by time, scans first among equals, each kind in input order",
+          "[ALG-fused-integration][property]") {
   rc::prop("random times on a coarse grid (many ties)", [] {
     const auto scans = *rc::gen::container<std::vector<int>>(rc::gen::inRange(0, 20));
     const auto frames = *rc::gen::container<std::vector<int>>(rc::gen::inRange(0, 20));
@@ -84,7 +85,8 @@ TEST_CASE("every event comes once, sorted by time, scans first among equals, eac
     std::vector<int> seen_scan(scans.size(), 0), seen_frame(frames.size(), 0);
     for (std::size_t k = 0; k < events.size(); ++k) {
       const FusionEvent& e = events[k];
-      const double t = e.kind == FusionEventKind::scan ? t_scan[static_cast<std::size_t>(e.index)] : t_frame[static_cast<std::size_t>(e.index)];
+      const double t =
+          e.kind == FusionEventKind::scan ? t_scan[static_cast<std::size_t>(e.index)] : t_frame[static_cast<std::size_t>(e.index)];
       RC_ASSERT(t == e.t_s);
       ++(e.kind == FusionEventKind::scan ? seen_scan : seen_frame)[static_cast<std::size_t>(e.index)];
       if (k == 0) continue;
@@ -122,7 +124,7 @@ TEST_CASE("the painted wall's points get η_d from the two scan lines and η(Z) 
     CHECK(ray.eta_d == Approx(eta_d).epsilon(1e-9));
     CHECK(ray.eta_z == Approx(eta_z).epsilon(1e-12));
     CHECK(ray.model.eta == Approx(eta_d * eta_z / eta_l).epsilon(1e-9));
-    CHECK(ray.model.sigma_m == kLaser.sigma_m);  // noise-free: σ_E at its floor σ_l
+    CHECK(ray.model.sigma_m == kLaser.sigma_m);                      // noise-free: σ_E at its floor σ_l
     CHECK(ray.model.z_max_m == std::numeric_limits<double>::max());  // Z_max,F = ∞ (ERR-4.22)
     CHECK(ray.model.p_free == kLaser.p_free);
   }
@@ -144,7 +146,7 @@ TEST_CASE("no approximated point outweighs a laser hit, and nothing non-finite e
     const auto surface = [&](double x) { return depth + slope * std::abs(x); };
     const std::vector<ScanRays> scans{scan_on(0, 1.0, surface), scan_on(1, *test::uniform(-1.0, 0.9), surface)};
     const Snapshot s = snapshot_of(scans, band_edges(*rc::gen::inRange(100, 220)));
-    const SnapshotRays r = approximated_point_rays(s, SnapshotSetting{scene_camera(), {}, kLaser, snapshot_parameters_for(kLaser)},
+    const SnapshotRays r = approximated_point_rays(s, SnapshotInputs{scene_camera(), {}, kLaser, snapshot_parameters_for(kLaser)},
                                                    coarse(*test::uniform(0.005, 0.03)));
     // Without clamping, so that an infinite update would stay infinite for the check below.
     OccupancyMap map(0.5, /*clamping=*/false);
@@ -161,7 +163,8 @@ TEST_CASE("no approximated point outweighs a laser hit, and nothing non-finite e
   });
 }
 
-TEST_CASE("with approach C a point ray that ends just behind a laser-occupied cell leaves it, plain lowers it", "[ALG-fused-integration][ERR-4.19][analytic]") {
+TEST_CASE("with approach C a point ray that ends just behind a laser-occupied cell leaves it, plain lowers it",
+          "[ALG-fused-integration][ERR-4.19][analytic]") {
   // Two laser hits make the cell [5, 5.5) × [0, 0.5)² occupied (log-odds 2·l(0.8)). A point ray ends in
   // [6, 6.5), one free cell behind it: approach C(4) (th_free = 2) keeps the occupied cell; plain
   // applies the model there, p_free = 0.4 (the hit is 0.95 m and 30 σ away).
@@ -170,7 +173,8 @@ TEST_CASE("with approach C a point ray that ends just behind a laser-occupied ce
   const double l08 = std::log(0.8 / 0.2), l04 = std::log(0.4 / 0.6);
   for (const bool plain : {false, true}) {
     OccupancyMap map(0.5, true);
-    for (int k = 0; k < 2; ++k) map.integrate_ray(Vec3(0, 0.25, 0.25), Vec3(5.25, 0.25, 0.25), kLaser, FreeMarkingRule::approach_c(approach_c_preset(4)));
+    for (int k = 0; k < 2; ++k)
+      map.integrate_ray(Vec3(0, 0.25, 0.25), Vec3(5.25, 0.25, 0.25), kLaser, FreeMarkingRule::approach_c(approach_c_preset(4)));
     REQUIRE(map.tree().search(key)->getLogOdds() == Approx(2 * l08).epsilon(1e-6));
     integrate_point_rays(map, {PointRay{Vec3(0, 0.25, 0.25), Vec3(6.2, 0.25, 0.25), point, 0, 0}},
                          plain ? FreeMarkingRule::plain() : FusionModelParameters{}.point_rule);
@@ -178,7 +182,8 @@ TEST_CASE("with approach C a point ray that ends just behind a laser-occupied ce
   }
 }
 
-TEST_CASE("a point ray running far beyond a laser-occupied cell lowers it with approach C, not with keep", "[ALG-fused-integration][ERR-4.19][analytic]") {
+TEST_CASE("a point ray running far beyond a laser-occupied cell lowers it with approach C, not with keep",
+          "[ALG-fused-integration][ERR-4.19][analytic]") {
   // As above, but the point ray ends in [8, 8.5): five free cells behind the occupied one, more than
   // th_free = 2, so approach C(4) applies p_free = 0.4 there; keep drops that update and still adds the
   // ray's own hit at its end.
@@ -188,8 +193,10 @@ TEST_CASE("a point ray running far beyond a laser-occupied cell lowers it with a
   const double l08 = std::log(0.8 / 0.2), l04 = std::log(0.4 / 0.6);
   for (const bool keep : {false, true}) {
     OccupancyMap map(0.5, true);
-    for (int k = 0; k < 2; ++k) map.integrate_ray(Vec3(0, 0.25, 0.25), Vec3(5.25, 0.25, 0.25), kLaser, FreeMarkingRule::approach_c(approach_c_preset(4)));
-    const FreeMarkingRule rule = keep ? FreeMarkingRule::approach_c_keeping_occupied(approach_c_preset(4)) : FreeMarkingRule::approach_c(approach_c_preset(4));
+    for (int k = 0; k < 2; ++k)
+      map.integrate_ray(Vec3(0, 0.25, 0.25), Vec3(5.25, 0.25, 0.25), kLaser, FreeMarkingRule::approach_c(approach_c_preset(4)));
+    const FreeMarkingRule rule =
+        keep ? FreeMarkingRule::approach_c_keeping_occupied(approach_c_preset(4)) : FreeMarkingRule::approach_c(approach_c_preset(4));
     integrate_point_rays(map, {PointRay{Vec3(0, 0.25, 0.25), Vec3(8.2, 0.25, 0.25), point, 0, 0}}, rule);
     CHECK(map.tree().search(key)->getLogOdds() == Approx(keep ? 2 * l08 : 2 * l08 + l04).epsilon(1e-6));
     REQUIRE(map.tree().search(end) != nullptr);
@@ -205,7 +212,8 @@ TEST_CASE("the map's sampling step is the cell seen at the laser's reach", "[ALG
   CHECK_THROWS_WITH(map_sampling_step_rad(0.5, INFINITY), Catch::Contains("laser_reach_m"));
 }
 
-TEST_CASE("at that step neighbouring grid rays are at most one cell apart out to the laser's reach", "[ALG-fused-integration][ERR-4.20][property]") {
+TEST_CASE("at that step neighbouring grid rays are at most one cell apart out to the laser's reach",
+          "[ALG-fused-integration][ERR-4.20][property]") {
   rc::prop("random cells, ranges and grid indices", [] {
     const double d_m = *test::uniform(0.05, 2.0), z_max = *test::uniform(5, 80);
     const double step = map_sampling_step_rad(d_m, z_max);
@@ -242,7 +250,7 @@ octomap::OcTree laser_only_map(const std::vector<ScanRays>& scans) {
 FusedMapStatistics fused_map(const StillDataset& d, const FrameImageSource& image_of, FreeMarkingMapper& mapper,
                              const ExposureObserver& observer = {}) {
   const DatasetFusionInputs inputs{d.data, d.scans, d.navigation, {}, snapshot_parameters_for(kLaser), LaserBufferParameters{}};
-  return fuse_dataset_into_map(inputs, FusedMapSetting{kLaser, coarse(0.02)}, image_of, mapper, FusionObservers{observer, {}});
+  return fuse_dataset_into_map(inputs, FusedMapParameters{kLaser, coarse(0.02)}, image_of, mapper, FusionObservers{observer, {}});
 }
 
 // The band of the wall painted on a grey background, as the camera sees it.
@@ -259,8 +267,8 @@ TEST_CASE("without a camera frame, or with only unusable ones, the fused map is 
     const StillDataset d = still_dataset(*rc::gen::inRange(1, 12), *rc::gen::inRange(0, 12), *test::uniform(3, 35));
     FreeMarkingMapper mapper(0.5, approach_preset("C4"), kLaser);
     int observed = 0;
-    const FusedMapStatistics s = fused_map(d, [](const dataset::CameraFrame&) { return cv::Mat(480, 640, CV_8UC1, cv::Scalar(0)); },
-                                           mapper, [&](auto&&...) { ++observed; });
+    const FusedMapStatistics s = fused_map(
+        d, [](const dataset::CameraFrame&) { return cv::Mat(480, 640, CV_8UC1, cv::Scalar(0)); }, mapper, [&](auto&&...) { ++observed; });
     RC_ASSERT(observed == static_cast<int>(d.data.frames.size()));
     RC_ASSERT(s.point_rays == 0);
     const long long unusable = s.exposures.count("unusable_image") > 0 ? s.exposures.at("unusable_image") : 0;
@@ -274,7 +282,8 @@ TEST_CASE("a painted wall seen between scans adds the band's cells to the laser'
   // so cells of the wall plane the laser never hit become occupied.
   const StillDataset d = still_dataset(5, 5, 10.0);
   FreeMarkingMapper mapper(0.5, approach_preset("C4"), kLaser);
-  const FusedMapStatistics s = fused_map(d, [](const dataset::CameraFrame&) { return painted_band(); }, mapper);
+  const FusedMapStatistics s = fused_map(
+      d, [](const dataset::CameraFrame&) { return painted_band(); }, mapper);
   CHECK(s.exposures.at("made") == 5);
   CHECK(s.point_rays > 0);
   const auto added = occupied_only_in(mapper.tree(), laser_only_map(d.scans));

@@ -1,9 +1,9 @@
 // spec: ALG-laser-buffer, EQ-4.1, EQ-4.2
 // The laser buffer of §4.3.2: beams in o at their own time, the last n_buf complete scans at an exposure,
 // projected into the edge image with the pose at the exposure time.
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "core/invalid_argument.hpp"
 #include "fusion/laser_buffer.hpp"
@@ -150,8 +150,8 @@ TEST_CASE("projecting the buffer keeps every beam in the image and counts the ot
     for (const ProjectedBeam& b : p.buffer) {
       RC_ASSERT(b.p_c.z() > 0.0);
       RC_ASSERT(max_abs_difference(b.p_c, T_c_from_o * b.p_o) < 1e-12);
-      const bool inside = b.q_px.x() >= -0.5 && b.q_px.x() < camera.width_px - 0.5 && b.q_px.y() >= -0.5 &&
-                          b.q_px.y() < camera.height_px - 0.5;
+      const bool inside =
+          b.q_px.x() >= -0.5 && b.q_px.x() < camera.width_px - 0.5 && b.q_px.y() >= -0.5 && b.q_px.y() < camera.height_px - 0.5;
       RC_ASSERT(inside);
     }
     for (const ProjectedBeam& b : p.tail) RC_ASSERT(b.scan == 3);

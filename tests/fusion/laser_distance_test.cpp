@@ -1,9 +1,9 @@
 // spec: ALG-laser-distance, EQ-4.11
 // How far an approximated point lies from its segment's laser points, on a wall facing the camera whose
 // lengths follow from the pinhole by hand, and under random walls and legs.
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "fusion/laser_distance.hpp"
 #include "fusion/significance.hpp"
@@ -32,9 +32,7 @@ Plane wall_at(double z_m) {
 SnapshotView view() { return SnapshotView{test::pinhole_camera(640, 480, kF), SearchAxis::columns, PolygonParameters{}}; }
 
 // The point of the wall z = 10 seen at the edge-image pixel (u, v): full resolution (2u, 2v), then the pinhole.
-Vec3 on_wall(double u_edge, double v_edge) {
-  return Vec3((2 * u_edge - 319.5) / kF * 10.0, (2 * v_edge - 239.5) / kF * 10.0, 10.0);
-}
+Vec3 on_wall(double u_edge, double v_edge) { return Vec3((2 * u_edge - 319.5) / kF * 10.0, (2 * v_edge - 239.5) / kF * 10.0, 10.0); }
 
 }  // namespace
 
@@ -79,8 +77,7 @@ TEST_CASE("a trapezoid, plane or point that would give non-finite lengths is rej
         "trapezoid.lower.direction");
   CHECK(rejected_argument([&] { laser_distance_on_plane(horizontal_legs(100, 140), tilted, on_wall(160, 180), view()); }) ==
         "plane_c.normal");
-  CHECK(rejected_argument([&] { laser_distance_on_plane(horizontal_legs(100, 140), wall_at(10), Vec3(0, NAN, 10), view()); }) ==
-        "p_c");
+  CHECK(rejected_argument([&] { laser_distance_on_plane(horizontal_legs(100, 140), wall_at(10), Vec3(0, NAN, 10), view()); }) == "p_c");
 }
 
 TEST_CASE("k and l lie on the plane, and η_d falls as the point leaves the trapezoid", "[ALG-laser-distance][EQ-4.11][property]") {

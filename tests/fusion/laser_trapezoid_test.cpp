@@ -1,7 +1,7 @@
 // spec: ALG-laser-trapezoid
 // The smallest trapezoid with bases along the search axis around a segment's projected laser points.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "core/invalid_argument.hpp"
 #include "fusion/laser_trapezoid.hpp"
@@ -47,8 +47,10 @@ TEST_CASE("the legs hold every point, and no pair of points gives a narrower tra
       for (const Vec2& b : points) {
         if (!(b.x() > a.x())) continue;
         const Line2 line{a, (b - a).normalized()};
-        const bool below_all = std::all_of(points.begin(), points.end(), [&](const Vec2& p) { return leg_row_px(line, p.x()) <= p.y() + 1e-9; });
-        const bool above_all = std::all_of(points.begin(), points.end(), [&](const Vec2& p) { return leg_row_px(line, p.x()) >= p.y() - 1e-9; });
+        const bool below_all =
+            std::all_of(points.begin(), points.end(), [&](const Vec2& p) { return leg_row_px(line, p.x()) <= p.y() + 1e-9; });
+        const bool above_all =
+            std::all_of(points.begin(), points.end(), [&](const Vec2& p) { return leg_row_px(line, p.x()) >= p.y() - 1e-9; });
         if (below_all) RC_ASSERT(leg_row_px(line, u_mid) <= leg_row_px(t->upper, u_mid) + 1e-9);
         if (above_all) RC_ASSERT(leg_row_px(line, u_mid) >= leg_row_px(t->lower, u_mid) - 1e-9);
       }

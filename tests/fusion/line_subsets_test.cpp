@@ -1,7 +1,7 @@
 // spec: EQ-4.3
 // U (or D) split into the straight legs of the segments (§4.4.1, Fig. 4.11a).
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "fusion/line_subsets.hpp"
 #include "geometry/principal_components.hpp"
@@ -60,8 +60,8 @@ TEST_CASE("the subsets partition U into straight runs of adjacent columns", "[EQ
     std::vector<std::pair<int, int>> uv;
     int v = *rc::gen::inRange(0, 100);
     for (int u = 0; u < 60; ++u) {
-      if (*rc::gen::inRange(0, 10) == 0) continue;                 // a column without a seed
-      v += *rc::gen::element(0, 0, 0, 1, -1, 5);                    // mostly straight, sometimes a jump
+      if (*rc::gen::inRange(0, 10) == 0) continue;  // a column without a seed
+      v += *rc::gen::element(0, 0, 0, 1, -1, 5);    // mostly straight, sometimes a jump
       uv.emplace_back(u, v);
     }
     const auto pixels = pixels_of(uv);

@@ -1,7 +1,7 @@
 // spec: ALG-plane-merging
 // Segments without a plane of their own join the significant segment whose plane they fit (§4.4.3).
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "fusion/plane_merging.hpp"
 #include "support/geometry_generators.hpp"
@@ -26,12 +26,13 @@ MergeParameters laser_like() { return MergeParameters{PlaneParameters{}, 0.03, 0
 
 }  // namespace
 
-TEST_CASE("a one-scan segment on the wall joins it, one off the wall is removed, by hand", "[ALG-plane-merging][ERR-4.8][ERR-4.17][analytic]") {
+TEST_CASE("a one-scan segment on the wall joins it, one off the wall is removed, by hand",
+          "[ALG-plane-merging][ERR-4.8][ERR-4.17][analytic]") {
   const std::vector<std::vector<Vec3>> segments{
       joined(scan_line(0, 0, 10), scan_line(0, 0.5, 10)),  // two scans: significant
-      scan_line(1.0, 0.2, 10),                               // one scan on the same wall
-      scan_line(1.0, 0.2, 11),                               // one scan a metre behind it
-      {},                                                    // no point
+      scan_line(1.0, 0.2, 10),                             // one scan on the same wall
+      scan_line(1.0, 0.2, 11),                             // one scan a metre behind it
+      {},                                                  // no point
   };
   const MergeResult r = merged_planes(segments, laser_like());
   REQUIRE(r.planes.size() == 1);

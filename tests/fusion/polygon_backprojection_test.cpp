@@ -1,8 +1,8 @@
 // spec: ALG-polygon-backprojection
 // A trapezoid's corners from the edge image onto the segment's plane, the polygon Ê_O (§4.4.3).
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "fusion/polygon_backprojection.hpp"
 #include "sensors/camera_model.hpp"
@@ -56,7 +56,8 @@ TEST_CASE("corners of a wall 10 m ahead, behind it, grazing and far, by hand", "
   // Membership: inside the corners' ideal quadrilateral and in front of the plane.
   SurfacePolygon square{wall_at(10), {}};
   const Vec2 corners[4] = {{220, 140}, {420, 140}, {420, 340}, {220, 340}};
-  for (int k = 0; k < 4; ++k) square.corners[static_cast<std::size_t>(k)] = PolygonCorner{corners[k], Vec3::UnitZ(), Vec3::Zero(), CornerStatus::valid};
+  for (int k = 0; k < 4; ++k)
+    square.corners[static_cast<std::size_t>(k)] = PolygonCorner{corners[k], Vec3::UnitZ(), Vec3::Zero(), CornerStatus::valid};
   const auto ray = [&](const Vec2& q) { return ray_c_from_pixel(camera.camera_matrix(), q); };
   CHECK(polygon_range_m(square, Vec2(320, 240), ray(Vec2(320, 240))).value() == fovx::test::near_exact(10.0));
   CHECK(polygon_range_m(square, Vec2(420, 240), ray(Vec2(420, 240))).value() == fovx::test::near_exact(std::hypot(10.0, 2.0)));

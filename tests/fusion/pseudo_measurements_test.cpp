@@ -1,9 +1,9 @@
 // spec: ALG-pseudo-measurements, ERR-4.13
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <optional>
 #include <tuple>
-#include <rapidcheck/catch.h>
 
 #include "fusion/pseudo_measurements.hpp"
 #include "sensors/laser_beam.hpp"
@@ -73,8 +73,7 @@ TEST_CASE("one seed per column, the nearest, and neighbouring beams leave no col
     // Each seed is the nearest of the points whose spots cover its column.
     for (const Seed& s : seeds) {
       for (const TailPoint& p : tail) {
-        const double rho = spot.focal_length_px * beam_diameter_far_field_m(spot.divergence_full_angle_rad, p.range_m) /
-                           (2.0 * p.z_c_m);
+        const double rho = spot.focal_length_px * beam_diameter_far_field_m(spot.divergence_full_angle_rad, p.range_m) / (2.0 * p.z_c_m);
         const bool covers = std::abs(s.pixel.u - p.q_px.x()) <= rho || std::floor(p.q_px.x() + 0.5) == s.pixel.u;
         if (covers) RC_ASSERT(s.range_m <= p.range_m);
       }

@@ -1,6 +1,6 @@
 // The snapshot against the truth: the polygons' range image, the error histogram and the coverage counts.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "core/invalid_argument.hpp"
 #include "fusion/range_comparison.hpp"
@@ -15,10 +15,10 @@ TEST_CASE("quantiles and shares of range errors in millimetre bins, by hand", "[
   CHECK(std::isnan(h.quantile_m(0.5)));
   for (const double e : {0.0, -0.0104, 0.02, 0.3, -0.6, 250.0}) h.add(e);
   CHECK(h.count() == 6);
-  CHECK(h.quantile_m(0.5) == fovx::test::near_exact(0.02));    // the third of six
+  CHECK(h.quantile_m(0.5) == fovx::test::near_exact(0.02));  // the third of six
   CHECK(h.quantile_m(0.0) == 0.0);
-  CHECK(h.quantile_m(0.8) == fovx::test::near_exact(0.6));     // the fifth
-  CHECK(std::isinf(h.quantile_m(1.0)));        // beyond 100 m
+  CHECK(h.quantile_m(0.8) == fovx::test::near_exact(0.6));  // the fifth
+  CHECK(std::isinf(h.quantile_m(1.0)));                     // beyond 100 m
   CHECK(h.share_within(0.25) == fovx::test::near_exact(3.0 / 6));
   CHECK(h.share_within(0.5) == fovx::test::near_exact(4.0 / 6));
   RangeErrorHistogram g;
@@ -52,7 +52,8 @@ TEST_CASE("a wall's polygon seen straight on has range z/cos of each pixel's ray
     const Camera camera = test::pinhole_camera(64, 48, 50.0);
     const double z = *test::uniform(1, 40), half = *test::uniform(1, 20);
     SurfacePolygon polygon{Plane{Vec3(0, 0, z), Vec3::UnitX(), -Vec3::UnitY(), Vec3(0, 0, -1)}, {}};
-    const Vec2 corners[4] = {{31.5 - half, 23.5 - half}, {31.5 + half, 23.5 - half}, {31.5 + half, 23.5 + half}, {31.5 - half, 23.5 + half}};
+    const Vec2 corners[4] = {
+        {31.5 - half, 23.5 - half}, {31.5 + half, 23.5 - half}, {31.5 + half, 23.5 + half}, {31.5 - half, 23.5 + half}};
     for (int k = 0; k < 4; ++k) polygon.corners[static_cast<std::size_t>(k)].q_ideal_px = corners[k];
     const PixelGrid grid = pixel_grid(camera);
     const cv::Mat range = polygon_range_image({polygon}, grid, camera.width_px, camera.height_px, 1e9);

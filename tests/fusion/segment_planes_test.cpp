@@ -1,8 +1,8 @@
 // spec: EQ-4.4, EQ-4.5, EQ-4.6, ALG-plane-conditions, EQ-4.7, EQ-4.8, EQ-4.9
 // A segment's point set as a plane (§4.4.3): centroid, centred points, scatter matrix, when the set defines
 // a plane, the plane in normalised form and how well the points fit it.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
 
@@ -39,7 +39,8 @@ TEST_CASE("centroid, centred points and scatter matrix of four points, by hand",
   CHECK(max_abs_difference(pca.eigenvalues, Vec3(8, 2, 0)) < 1e-14);
 }
 
-TEST_CASE("the scatter matrix is V·Vᵀ of the centred points: symmetric, semidefinite, trace the squared spread", "[EQ-4.4][EQ-4.5][EQ-4.6][property]") {
+TEST_CASE("the scatter matrix is V·Vᵀ of the centred points: symmetric, semidefinite, trace the squared spread",
+          "[EQ-4.4][EQ-4.5][EQ-4.6][property]") {
   rc::prop("random clouds", [] {
     const int n = *rc::gen::inRange(1, 30);
     std::vector<Vec3> points;
@@ -129,7 +130,8 @@ TEST_CASE("the plane's axes are orthonormal and right-handed, face the camera, a
   });
 }
 
-TEST_CASE("points 2 cm either side of a plane have variance 4 cm², the printed form n times that", "[EQ-4.8][EQ-4.9][ERR-4.4][ERR-4.9][analytic]") {
+TEST_CASE("points 2 cm either side of a plane have variance 4 cm², the printed form n times that",
+          "[EQ-4.8][EQ-4.9][ERR-4.4][ERR-4.9][analytic]") {
   std::vector<Vec3> points;
   for (int i = 0; i < 10; ++i) {
     for (int j = 0; j < 2; ++j) points.push_back(Vec3(i - 4.5, 3.0 * j - 1.5, 8.0 + ((i + j) % 2 == 0 ? 0.02 : -0.02)));
@@ -143,7 +145,8 @@ TEST_CASE("points 2 cm either side of a plane have variance 4 cm², the printed 
   CHECK_THROWS_WITH(approximation_sigma_m(NAN, 0.03), Catch::Contains("variance_m2"));
 }
 
-TEST_CASE("the fitted plane's variance is at most the true plane's, σ_E never below σ_l, and more noise gives more σ_E", "[EQ-4.8][EQ-4.9][property]") {
+TEST_CASE("the fitted plane's variance is at most the true plane's, σ_E never below σ_l, and more noise gives more σ_E",
+          "[EQ-4.8][EQ-4.9][property]") {
   rc::prop("noisy random planes", [] {
     Rng rng(*rc::gen::inRange<std::uint64_t>(1, 1000000));
     const Mat3 R = *test::any_rotation();
@@ -158,8 +161,10 @@ TEST_CASE("the fitted plane's variance is at most the true plane's, σ_E never b
     // On average over many draws, twice the noise gives a larger σ_E.
     double low = 0.0, high = 0.0;
     for (int k = 0; k < 50; ++k) {
-      low += approximation_sigma_m(plane_variance_m2(principal_components(noisy_plane(centre, R.col(0), R.col(1), 1.0, noise, 40, rng))), 1e-6);
-      high += approximation_sigma_m(plane_variance_m2(principal_components(noisy_plane(centre, R.col(0), R.col(1), 1.0, 2 * noise, 40, rng))), 1e-6);
+      low += approximation_sigma_m(plane_variance_m2(principal_components(noisy_plane(centre, R.col(0), R.col(1), 1.0, noise, 40, rng))),
+                                   1e-6);
+      high += approximation_sigma_m(
+          plane_variance_m2(principal_components(noisy_plane(centre, R.col(0), R.col(1), 1.0, 2 * noise, 40, rng))), 1e-6);
     }
     RC_ASSERT(high > low);
   });

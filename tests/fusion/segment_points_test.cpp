@@ -1,8 +1,8 @@
 // spec: ALG-segment-points
 // The buffered points inside a segment's trapezoid make its point set (§4.4.3).
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "fusion/segment_points.hpp"
 #include "support/geometry_generators.hpp"
@@ -38,7 +38,8 @@ TEST_CASE("points inside, on the boundary and outside a trapezoid, and a shared 
   CHECK(rejected_argument([] { trapezoid_over(0, 4, kLevel2, Line2{Vec2(0, 10), Vec2(INFINITY, 0)}); }) == "lower.direction");
 }
 
-TEST_CASE("every assigned point lies inside its trapezoid, in one set only, and no point inside is left out", "[ALG-segment-points][property]") {
+TEST_CASE("every assigned point lies inside its trapezoid, in one set only, and no point inside is left out",
+          "[ALG-segment-points][property]") {
   rc::prop("random trapezoids and points", [] {
     std::vector<Trapezoid> trapezoids;
     int u = 0;
@@ -60,7 +61,8 @@ TEST_CASE("every assigned point lies inside its trapezoid, in one set only, and 
       }
     }
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const bool inside_any = std::any_of(trapezoids.begin(), trapezoids.end(), [&](const Trapezoid& z) { return trapezoid_contains(z, points[i]); });
+      const bool inside_any =
+          std::any_of(trapezoids.begin(), trapezoids.end(), [&](const Trapezoid& z) { return trapezoid_contains(z, points[i]); });
       RC_ASSERT(times[i] == (inside_any ? 1 : 0));
     }
   });

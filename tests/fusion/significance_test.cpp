@@ -1,8 +1,8 @@
 // spec: EQ-4.10, EQ-4.11, EQ-4.12, EQ-4.13, EQ-4.14, ALG-fused-significance
 // The significance of approximated points (§4.5.1): their model, and how distance from the laser data and
 // range from the camera reduce η_l.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>
@@ -52,7 +52,8 @@ TEST_CASE("the point's η and Z_max,F are rejected by their own names, apart fro
   CHECK(rejected(laser.eta, 30.0, broken) == "eta");
 }
 
-TEST_CASE("an approximated point never gets more significance than a raw hit at the same range", "[EQ-4.10][ALG-fused-significance][property]") {
+TEST_CASE("an approximated point never gets more significance than a raw hit at the same range",
+          "[EQ-4.10][ALG-fused-significance][property]") {
   rc::prop("random σ_E ≥ σ_l and reductions", [] {
     const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
     const double sigma_e = laser.sigma_m * *test::uniform(1.0, 20.0);
@@ -93,7 +94,7 @@ TEST_CASE("η_d is continuous at the leg, never above η_l, and falls with the d
 
 TEST_CASE("the intercept theorem and the camera's pixels per metre, by hand", "[EQ-4.12][EQ-4.13][analytic]") {
   CHECK(intercept_size_m(0.5, 0.008, 20.0) == fovx::test::near_exact(0.0002));  // 0.5 m at 20 m on an 8 mm image distance
-  CHECK(pixels_per_metre(290.0, 10.0) == fovx::test::near_exact(29.0));          // the edge image's camera at 10 m
+  CHECK(pixels_per_metre(290.0, 10.0) == fovx::test::near_exact(29.0));         // the edge image's camera at 10 m
   CHECK(pixels_per_metre(580.0, 29.0) == fovx::test::near_exact(20.0));
   CHECK_THROWS_WITH(pixels_per_metre(580.0, 0.0), Catch::Contains("z_m"));
   CHECK(test::rejected_argument([] { pixels_per_metre(NAN, 10.0); }) == "f_px");
@@ -102,7 +103,8 @@ TEST_CASE("the intercept theorem and the camera's pixels per metre, by hand", "[
 
 TEST_CASE("an object's image shrinks as it recedes: a·Z_b is constant, and n(Z)·Z is f", "[EQ-4.12][EQ-4.13][property]") {
   rc::prop("random sizes and ranges", [] {
-    const double b = *test::uniform(0.01, 10), z_a = *test::uniform(0.001, 0.1), z1 = *test::uniform(0.5, 100), z2 = *test::uniform(0.5, 100);
+    const double b = *test::uniform(0.01, 10), z_a = *test::uniform(0.001, 0.1), z1 = *test::uniform(0.5, 100),
+                 z2 = *test::uniform(0.5, 100);
     RC_ASSERT(std::abs(intercept_size_m(b, z_a, z1) * z1 - intercept_size_m(b, z_a, z2) * z2) < 1e-12 * b);
     const double f = *test::uniform(10, 2000);
     RC_ASSERT(std::abs(pixels_per_metre(f, z1) * z1 - f) < 1e-9 * f);

@@ -1,14 +1,14 @@
 // spec: ALG-laser-buffer, ALG-segment-points, ALG-plane-merging, ALG-polygon-backprojection
 // The whole snapshot of §4.4 on scenes whose answer is known: a wall and the edge of a box, seen by the
 // camera and by two scans of the laser, noise-free.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "fusion/snapshot.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
-#include "support/wall_scene.hpp"
 #include "support/tolerances.hpp"
+#include "support/wall_scene.hpp"
 
 using namespace fovx;
 using fovx::test::band_edges;
@@ -23,8 +23,7 @@ constexpr double kF = 500.0;
 
 Camera scene_camera() { return test::pinhole_camera(640, 480, kF); }
 
-Snapshot snapshot_of(const std::vector<ScanRays>& scans, const cv::Mat& edges,
-                     const Transform<frame::c, frame::o>& T_c_from_o = {}) {
+Snapshot snapshot_of(const std::vector<ScanRays>& scans, const cv::Mat& edges, const Transform<frame::c, frame::o>& T_c_from_o = {}) {
   std::vector<const ScanRays*> buffer;
   for (const ScanRays& s : scans) buffer.push_back(&s);
   SnapshotParameters parameters;
@@ -38,7 +37,8 @@ Vec3 on_wall(const Vec2& q_full_px) { return Vec3((q_full_px.x() - 319.5) / kF *
 
 }  // namespace
 
-TEST_CASE("a painted wall seen by two scans gives the wall's plane and the band's polygon exactly", "[ALG-segment-points][ALG-polygon-backprojection][analytic]") {
+TEST_CASE("a painted wall seen by two scans gives the wall's plane and the band's polygon exactly",
+          "[ALG-segment-points][ALG-polygon-backprojection][analytic]") {
   const std::vector<ScanRays> scans{scan_on(0, 1.0, wall), scan_on(1, 0.5, wall)};  // the tail is the upper one
   const Snapshot s = snapshot_of(scans, band_edges());
   REQUIRE(s.status == SnapshotStatus::made);

@@ -1,7 +1,7 @@
 // spec: ALG-trapezoids
 // Upper and lower legs over the same columns become trapezoidal segments (§4.4.1, Fig. 4.11b).
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "fusion/line_subsets.hpp"
 #include "fusion/trapezoids.hpp"
@@ -72,8 +72,7 @@ TEST_CASE("segments lie within their legs' columns, do not overlap, and keep the
     int overlapping_pairs = 0;
     for (const auto& up : U.subsets) {
       for (const auto& down : D.subsets) {
-        overlapping_pairs += std::max(up.pixels.front().u, down.pixels.front().u) <=
-                             std::min(up.pixels.back().u, down.pixels.back().u);
+        overlapping_pairs += std::max(up.pixels.front().u, down.pixels.front().u) <= std::min(up.pixels.back().u, down.pixels.back().u);
       }
     }
     RC_ASSERT(static_cast<int>(t.trapezoids.size()) + t.single_column + t.crossed_legs == overlapping_pairs);
@@ -91,7 +90,7 @@ TEST_CASE("segments lie within their legs' columns, do not overlap, and keep the
 
 TEST_CASE("a vertical leg is named as the upper or lower leg's direction", "[ALG-trapezoids][bad-input]") {
   const Line2 vertical{Vec2(5, 0), Vec2(0, 1)}, level{Vec2(0, 10), Vec2(1, 0)};
-  // Before, both were named 'leg', the row helper's own parameter.
+  // Each leg by its own name, not 'leg', the row helper's own parameter.
   CHECK(fovx::test::rejected_argument([&] { trapezoid_over(2, 6, vertical, level); }) == "upper.direction");
   CHECK(fovx::test::rejected_argument([&] { trapezoid_over(2, 6, level, vertical); }) == "lower.direction");
 }

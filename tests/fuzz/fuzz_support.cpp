@@ -1,11 +1,11 @@
 #include "fuzz_support.hpp"
 
-#include <fstream>
 #include <unistd.h>
+#include <fstream>
 
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
+#include "pipeline/dataset_rays.hpp"
 
 namespace fovx::fuzz {
 

@@ -1,7 +1,7 @@
 // spec/conventions.md (Transforms): Transform<To, From> is checked once, composes and inverts as the
 // 4×4 equation functions do, and applies to points as EQ-2.7 does.
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "geometry/frame_transform.hpp"
 #include "support/geometry_generators.hpp"
@@ -13,12 +13,10 @@ using fovx::test::max_abs_difference;
 TEST_CASE("a transform is checked when it is made from a matrix, naming the argument", "[geometry][analytic]") {
   Mat4 shear = Mat4::Identity();
   shear(0, 1) = 0.1;
-  CHECK(fovx::test::rejected_argument([&] { Transform<frame::o, frame::b>::from_matrix(shear, "T_o_from_b"); }) ==
-        "T_o_from_b");
+  CHECK(fovx::test::rejected_argument([&] { Transform<frame::o, frame::b>::from_matrix(shear, "T_o_from_b"); }) == "T_o_from_b");
   Mat4 last_row = Mat4::Identity();
   last_row(3, 0) = 1e-9;
-  CHECK(fovx::test::rejected_argument([&] { Transform<frame::c, frame::o>::from_matrix(last_row, "T_c_from_o"); }) ==
-        "T_c_from_o");
+  CHECK(fovx::test::rejected_argument([&] { Transform<frame::c, frame::o>::from_matrix(last_row, "T_c_from_o"); }) == "T_c_from_o");
   CHECK(fovx::test::rejected_argument([] {
           Transform<frame::b, frame::l>::from_rotation_translation(Mat3::Identity(), Vec3(NAN, 0, 0), "T_b_from_l");
         }) == "T_b_from_l");

@@ -1,6 +1,6 @@
 // spec: ALG-ned-from-geodetic, ALG-geodetic-from-ned, ALG-ned-flat-earth, ERR-2.8
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "core/invalid_argument.hpp"
 #include "geometry/local_frame.hpp"
@@ -33,8 +33,11 @@ rc::Gen<Geodetic> geodetic_near(const Geodetic& origin, double max_offset_deg) {
 }
 
 rc::Gen<Geodetic> any_origin() {
-  return rc::gen::apply([](double lat, double lon, double h) { return Geodetic{lat, lon, h}; },
-                        fovx::test::uniform(-89, 89), fovx::test::uniform(-180, 180), fovx::test::uniform(-100, 3000));
+  return rc::gen::apply(
+      [](double lat, double lon, double h) {
+        return Geodetic{lat, lon, h};
+      },
+      fovx::test::uniform(-89, 89), fovx::test::uniform(-180, 180), fovx::test::uniform(-100, 3000));
 }
 
 }  // namespace

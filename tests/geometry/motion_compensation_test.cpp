@@ -1,7 +1,7 @@
 // spec: EQ-2.20
-#include <catch2/catch.hpp>
-#include <Eigen/Geometry>
 #include <rapidcheck/catch.h>
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
 
 #include "core/invalid_argument.hpp"
 #include "geometry/motion_compensation.hpp"
@@ -59,7 +59,9 @@ TEST_CASE("bad navigation histories and points are rejected by name", "[EQ-2.20]
 TEST_CASE("motion compensation of a moving scanner's scan of a static wall reproduces the wall", "[EQ-2.20][property]") {
   rc::prop("every compensated point lies on the wall plane", [] {
     const fovx::test::ConstantRateMotion motion{
-        *fovx::test::vec3_in(-5, 5), *fovx::test::vec3_in(-15, 15), *fovx::test::vec3_in(-3, 3),
+        *fovx::test::vec3_in(-5, 5),
+        *fovx::test::vec3_in(-15, 15),
+        *fovx::test::vec3_in(-3, 3),
         {*fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-3, 3)},
         {*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)}};
     LaserPlatform platform;
@@ -75,10 +77,10 @@ TEST_CASE("motion compensation of a moving scanner's scan of a static wall repro
       // The truth is built with Eigen's AngleAxis (z-y'-x'': R_o_from_b = Rz(ψ)·Ry(θ)·Rx(φ)) and a plain
       // product, not with the frame functions that motion compensation itself calls.
       Mat4 T_o_from_b = Mat4::Identity();
-      T_o_from_b.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(pose.euler.psi_rad, Vec3::UnitZ()) *
-                                          Eigen::AngleAxisd(pose.euler.theta_rad, Vec3::UnitY()) *
-                                          Eigen::AngleAxisd(pose.euler.phi_rad, Vec3::UnitX()))
-                                             .toRotationMatrix();
+      T_o_from_b.topLeftCorner<3, 3>() =
+          (Eigen::AngleAxisd(pose.euler.psi_rad, Vec3::UnitZ()) * Eigen::AngleAxisd(pose.euler.theta_rad, Vec3::UnitY()) *
+           Eigen::AngleAxisd(pose.euler.phi_rad, Vec3::UnitX()))
+              .toRotationMatrix();
       T_o_from_b.topRightCorner<3, 1>() = pose.t_o_b_m;
       const Mat4 T_o_from_l = T_o_from_b * platform.T_b_from_l;
       const double phi = -2.3 + 4.6 * i / 200.0;

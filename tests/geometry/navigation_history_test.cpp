@@ -1,8 +1,8 @@
 // spec: ALG-sensor-pose-at-time
 // The pose of a mounted sensor at any time: the solution chosen for it (valid, or published) and EQ-2.13.
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "geometry/navigation_history.hpp"
 #include "support/geometry_generators.hpp"
@@ -44,8 +44,7 @@ TEST_CASE("the sensor's pose from the solution valid last, or published last, by
 TEST_CASE("bad navigation histories and times are rejected by name", "[ALG-sensor-pose-at-time][analytic]") {
   using fovx::test::rejected_argument;
   CHECK(rejected_argument([] { NavigationHistory({}); }) == "navigation");
-  CHECK(rejected_argument([] { NavigationHistory({moving_north_at(1, 0, 0), moving_north_at(1, 0, 0)}); }) ==
-        "navigation[1].t_nav_s");
+  CHECK(rejected_argument([] { NavigationHistory({moving_north_at(1, 0, 0), moving_north_at(1, 0, 0)}); }) == "navigation[1].t_nav_s");
   CHECK(rejected_argument([] { NavigationHistory({moving_north_at(1, 0, 0)}, {0.5}); }) == "navigation[0].t_publish_s");
   CHECK(rejected_argument([] { NavigationHistory({moving_north_at(1, 0, 0)}, {1.0, 2.0}); }) == "navigation");
   // Every field EQ-2.13 extrapolates from must be finite, in every solution, used or not.
@@ -68,7 +67,9 @@ TEST_CASE("bad navigation histories and times are rejected by name", "[ALG-senso
 TEST_CASE("the pose at a time is EQ-2.13 of the chosen solution composed with the mounting", "[ALG-sensor-pose-at-time][property]") {
   rc::prop("random histories with latencies", [] {
     const fovx::test::ConstantRateMotion motion{
-        *fovx::test::vec3_in(-50, 50), *fovx::test::vec3_in(-15, 15), *fovx::test::vec3_in(-3, 3),
+        *fovx::test::vec3_in(-50, 50),
+        *fovx::test::vec3_in(-15, 15),
+        *fovx::test::vec3_in(-3, 3),
         {*fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-0.2, 0.2), *fovx::test::uniform(-3, 3)},
         {*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)}};
     std::vector<NavigationSolution> solutions;

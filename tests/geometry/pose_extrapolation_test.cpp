@@ -1,6 +1,6 @@
 // spec: EQ-2.13, ALG-attitude-body-rates, ERR-2.6
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "core/invalid_argument.hpp"
 #include "geometry/pose_extrapolation.hpp"
@@ -14,9 +14,7 @@ using fovx::test::max_abs_difference;
 namespace {
 
 // The angle of the rotation that takes A to B.
-double rotation_angle_between(const Mat3& A, const Mat3& B) {
-  return Eigen::AngleAxisd(A.transpose() * B).angle();
-}
+double rotation_angle_between(const Mat3& A, const Mat3& B) { return Eigen::AngleAxisd(A.transpose() * B).angle(); }
 
 }  // namespace
 
@@ -67,17 +65,17 @@ TEST_CASE("finite inputs whose extrapolation overflows are rejected as a t_s too
 
 TEST_CASE("extrapolation is exact for constant acceleration and constant Euler rates", "[EQ-2.13][property]") {
   rc::prop("pose_extrapolated(truth(t_nav), t_s) = truth(t_s)", [] {
-    const fovx::test::ConstantRateMotion motion{
-        *fovx::test::vec3_in(-1000, 1000), *fovx::test::vec3_in(-30, 30), *fovx::test::vec3_in(-5, 5),
-        *fovx::test::any_euler(),
-        {*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)}};
+    const fovx::test::ConstantRateMotion motion{*fovx::test::vec3_in(-1000, 1000),
+                                                *fovx::test::vec3_in(-30, 30),
+                                                *fovx::test::vec3_in(-5, 5),
+                                                *fovx::test::any_euler(),
+                                                {*fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1), *fovx::test::uniform(-1, 1)}};
     const double t_nav = *fovx::test::uniform(0, 100), dt = *fovx::test::uniform(0, 0.5);
     const PoseAtTime pose = pose_extrapolated(motion.at(t_nav), t_nav + dt);
     const NavigationSolution expected = motion.at(t_nav + dt);
     RC_ASSERT(max_abs_difference(pose.t_o_b_m, expected.t_o_b_m) < 1e-7);
     RC_ASSERT(std::abs(pose.euler.psi_rad - expected.euler.psi_rad) < 1e-11);
-    RC_ASSERT(max_abs_difference(transform_o_from_b(pose).topLeftCorner<3, 3>(),
-                                 rotation_b_from_s(expected.euler)) < 1e-11);
+    RC_ASSERT(max_abs_difference(transform_o_from_b(pose).topLeftCorner<3, 3>(), rotation_b_from_s(expected.euler)) < 1e-11);
   });
 }
 
@@ -112,8 +110,7 @@ TEST_CASE("body-rate extrapolation is a flow and agrees with Euler-rate integrat
 
     const double dt = 1e-4;
     const EulerRates rates = euler_rates_from_body_rates(e, omega);
-    const EulerAngles stepped{e.phi_rad + dt * rates.phi_rad_s, e.theta_rad + dt * rates.theta_rad_s,
-                              e.psi_rad + dt * rates.psi_rad_s};
+    const EulerAngles stepped{e.phi_rad + dt * rates.phi_rad_s, e.theta_rad + dt * rates.theta_rad_s, e.psi_rad + dt * rates.psi_rad_s};
     const double c = std::cos(e.theta_rad);
     RC_ASSERT(rotation_angle_between(rotation_b_from_s(stepped), attitude_extrapolated_body_rates(R0, omega, dt)) <
               10.0 * dt * dt * (1.0 + omega.squaredNorm()) / (c * c));

@@ -1,6 +1,6 @@
 // spec: ALG-principal-components, ERR-4.5
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "geometry/principal_components.hpp"
 #include "support/geometry_generators.hpp"
@@ -13,8 +13,7 @@ using fovx::test::max_abs_difference;
 TEST_CASE("principal components of a cross in the x-y plane, by hand", "[ALG-principal-components][analytic]") {
   // (±1, 0, 0) and (0, ±2, 0) about (10, 20, 30): S = diag(2, 8, 0).
   const Vec3 c(10, 20, 30);
-  const auto pca = principal_components(std::vector<Vec3>{c + Vec3(1, 0, 0), c + Vec3(-1, 0, 0), c + Vec3(0, 2, 0),
-                                                           c + Vec3(0, -2, 0)});
+  const auto pca = principal_components(std::vector<Vec3>{c + Vec3(1, 0, 0), c + Vec3(-1, 0, 0), c + Vec3(0, 2, 0), c + Vec3(0, -2, 0)});
   CHECK(pca.count == 4);
   CHECK(max_abs_difference(pca.centroid, c) == 0.0);
   CHECK(max_abs_difference(pca.scatter, Vec3(2, 8, 0).asDiagonal().toDenseMatrix()) == 0.0);
@@ -99,7 +98,8 @@ TEST_CASE("the components of a union of two lists are bit for bit those of the j
   CHECK(fovx::test::rejected_argument([] { principal_components_of_union({Vec3::Zero()}, {Vec3(0, std::nan(""), 0)}); }) == "points");
 }
 
-TEST_CASE("the scatter matrix is to the bit the sum of the outer products (p - m)(p - m)^T, in the points' order", "[ALG-principal-components][EQ-4.6][property]") {
+TEST_CASE("the scatter matrix is to the bit the sum of the outer products (p - m)(p - m)^T, in the points' order",
+          "[ALG-principal-components][EQ-4.6][property]") {
   rc::prop("random clouds, in 2 and 3 dimensions", [] {
     const auto points = *rc::gen::nonEmpty(rc::gen::container<std::vector<Vec3>>(fovx::test::vec3_in(-100, 100)));
     const PrincipalComponents<3> pca = principal_components(points);

@@ -1,7 +1,7 @@
 // Pins of the §2.2 errata: the printed forms next to what fovx implements.
 // spec: ERR-2.1, ERR-2.2, ERR-2.5, ERR-2.7
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "geometry/motion_compensation.hpp"
 #include "geometry/printed_forms.hpp"
@@ -31,8 +31,8 @@ TEST_CASE("printed eq. 2.3 matrices are the transposes (passive forms) of ours",
 TEST_CASE("with passive matrices the z-y'-x'' DCM is R_x·R_y·R_z, not the printed R_z·R_y·R_x", "[ERR-2.2][EQ-2.4][property]") {
   rc::prop("R_b_from_s = (Rx_p Ry_p Rz_p)^T, while printed 2.4 = (Rx Ry Rz)^T", [] {
     const EulerAngles e = *fovx::test::any_euler();
-    const Mat3 dcm_s_from_b = printed::rotation_x_eq_2_3(e.phi_rad) * printed::rotation_y_eq_2_3(e.theta_rad) *
-                              printed::rotation_z_eq_2_3(e.psi_rad);
+    const Mat3 dcm_s_from_b =
+        printed::rotation_x_eq_2_3(e.phi_rad) * printed::rotation_y_eq_2_3(e.theta_rad) * printed::rotation_z_eq_2_3(e.psi_rad);
     RC_ASSERT(max_abs_difference(rotation_b_from_s(e), dcm_s_from_b.transpose()) < 1e-14);
     const Mat3 x_y_z = rotation_x(e.phi_rad) * rotation_y(e.theta_rad) * rotation_z(e.psi_rad);
     RC_ASSERT(max_abs_difference(printed::rotation_eq_2_4(e), x_y_z.transpose()) < 1e-14);

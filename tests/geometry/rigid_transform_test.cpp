@@ -1,6 +1,6 @@
 // spec: EQ-2.1, EQ-2.2, EQ-2.5 … EQ-2.12, ERR-2.3, ERR-2.4
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "core/invalid_argument.hpp"
 #include "support/geometry_generators.hpp"
@@ -45,10 +45,7 @@ TEST_CASE("EQ-2.1 and EQ-2.2 are inverse to each other", "[EQ-2.1][EQ-2.2][prope
 TEST_CASE("the homogeneous matrix puts R top-left and t in the last column", "[EQ-2.5][ERR-2.3][analytic]") {
   const Mat4 T = homogeneous_transform(rotation_x(kPi / 2), Vec3(4, 5, 6));
   Mat4 expected;
-  expected << 1, 0, 0, 4,
-              0, 0, -1, 5,
-              0, 1, 0, 6,
-              0, 0, 0, 1;
+  expected << 1, 0, 0, 4, 0, 0, -1, 5, 0, 1, 0, 6, 0, 0, 0, 1;
   CHECK(max_abs_difference(T, expected) < 1e-15);
   CHECK(rejected_argument([] { homogeneous_transform(2 * Mat3::Identity(), Vec3::Zero()); }) == "R_b_from_s");
   CHECK(rejected_argument([] { homogeneous_transform(Mat3::Identity(), Vec3(0, NAN, 0)); }) == "t_b_s");
@@ -67,10 +64,7 @@ TEST_CASE("the homogeneous matrix acts on points like EQ-2.2", "[EQ-2.5][EQ-2.7]
 TEST_CASE("inverse of a hand-written transform", "[EQ-2.6][analytic]") {
   const Mat4 T_a_from_b = homogeneous_transform(rotation_z(kPi / 2), Vec3(1, 0, 0));
   Mat4 expected;  // Rᵀ = R_z(−90°), −Rᵀt = −(0, −1, 0)
-  expected << 0, 1, 0, 0,
-              -1, 0, 0, 1,
-              0, 0, 1, 0,
-              0, 0, 0, 1;
+  expected << 0, 1, 0, 0, -1, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1;
   CHECK(max_abs_difference(inverse_transform(T_a_from_b), expected) < 1e-15);
   Mat4 sheared = Mat4::Identity();
   sheared(0, 1) = 0.1;

@@ -1,14 +1,14 @@
 // Our l against a ROS laser frame (spec/conventions.md, "ROS frames (REP-103)").
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>
 
 #include "core/require.hpp"
-#include "geometry/rotation.hpp"
 #include "geometry/ros_frames.hpp"
+#include "geometry/rotation.hpp"
 #include "sensors/scan_geometry.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"

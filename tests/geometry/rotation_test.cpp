@@ -1,6 +1,6 @@
 // spec: EQ-2.3, EQ-2.4, ALG-euler-from-rotation
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "core/invalid_argument.hpp"
 #include "support/geometry_generators.hpp"

@@ -1,12 +1,12 @@
 // The map rewritten in ENU (spec/conventions.md, "Maps in ENU"): every node moves from (x, y, z) to
 // (y, x, −z) with its value and size, and the rewrite undoes itself.
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <sstream>
 
-#include "core/stderr_silenced.hpp"
+#include "io/stderr_silenced.hpp"
 #include "map/enu_tree.hpp"
 
 using namespace fovx;
@@ -40,15 +40,13 @@ TEST_CASE("a cell north, east and below the origin lies east, north and above it
   CHECK(enu->getResolution() == ned.getResolution());
 }
 
-TEST_CASE("every leaf of a random map keeps its value and depth at (y, x, −z), and twice is the identity",
-          "[conventions][property]") {
+TEST_CASE("every leaf of a random map keeps its value and depth at (y, x, −z), and twice is the identity", "[conventions][property]") {
   rc::prop("random hits and misses, pruned", [] {
     octomap::OcTree ned(*rc::gen::element(0.1, 0.25, 0.5));
     const int updates = *rc::gen::inRange(1, 300);
     for (int k = 0; k < updates; ++k) {
       const auto c = *rc::gen::container<std::vector<int>>(3, rc::gen::inRange(-40, 40));
-      ned.updateNode(c[0] * ned.getResolution(), c[1] * ned.getResolution(), c[2] * ned.getResolution(),
-                     *rc::gen::arbitrary<bool>());
+      ned.updateNode(c[0] * ned.getResolution(), c[1] * ned.getResolution(), c[2] * ned.getResolution(), *rc::gen::arbitrary<bool>());
     }
     ned.prune();
     const auto enu = tree_in_enu(ned);

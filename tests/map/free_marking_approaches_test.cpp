@@ -1,9 +1,9 @@
 // The approaches of §3.2.5 on small scenes: a grazed ground plane loses cells to unintended
 // free-marking with plain insertion and keeps them with C; A reads out the maximum; B reinserts.
-#include <catch2/catch.hpp>
-#include <cmath>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -101,7 +101,7 @@ TEST_CASE("a grazed ground keeps its cells with approach C and loses them with p
 TEST_CASE("approach C with zero tolerances builds the plain map", "[map][analytic]") {
   std::vector<Vec3> hits;
   const auto scans = grazing_scans(10, hits);
-  ApproachConfig zero = approach_preset("C1");
+  ApproachParameters zero = approach_preset("C1");
   zero.c_tolerances = FreeMarkingTolerances{0, 0};
   FreeMarkingMapper c(0.5, zero, inverse_model_presets::laser_hit_p08());
   for (const auto& s : scans) c.add_scan(s);
@@ -116,8 +116,7 @@ TEST_CASE("approach C with zero tolerances builds the plain map", "[map][analyti
   CHECK(compared == c.tree().getNumLeafNodes());
 }
 
-TEST_CASE("approach A's presets insert one and two levels finer and read out at the map's resolution",
-          "[ERR-3.3][analytic]") {
+TEST_CASE("approach A's presets insert one and two levels finer and read out at the map's resolution", "[ERR-3.3][analytic]") {
   CHECK(approach_preset("A2").a_extra_levels == 1);
   CHECK(approach_preset("A3").a_extra_levels == 2);
   std::vector<Vec3> hits;
@@ -132,9 +131,9 @@ TEST_CASE("approach A's presets insert one and two levels finer and read out at 
     float maximum = -1e9f;
     bool any = false;
     const auto c = it.getCoordinate();
-    for (int x = 0; x < 4; ++x) {
-      for (int y = 0; y < 4; ++y) {
-        for (int z = 0; z < 4; ++z) {
+    for (float x = 0; x < 4; ++x) {
+      for (float y = 0; y < 4; ++y) {
+        for (float z = 0; z < 4; ++z) {
           const octomap::point3d fine = c + octomap::point3d(-0.1875f + 0.125f * x, -0.1875f + 0.125f * y, -0.1875f + 0.125f * z);
           if (const auto* node = a3.tree().search(fine)) {
             maximum = std::max(maximum, node->getLogOdds());
@@ -177,7 +176,7 @@ TEST_CASE("approach B reinserts the last j scans' points from the newest scan's 
       b.add_scan(scans[k]);
       const Vec3 newest_origin = scans[k].rays[scans[k].rays.size() / 2].origin_o;
       ScanRays buffer;
-      for (std::size_t m = k + 1 > static_cast<std::size_t>(j) ? k + 1 - j : 0; m <= k; ++m) {
+      for (std::size_t m = k + 1 > static_cast<std::size_t>(j) ? k + 1 - static_cast<std::size_t>(j) : 0; m <= k; ++m) {
         for (const LaserRay& ray : scans[m].rays) buffer.rays.push_back(LaserRay{newest_origin, ray.end_o});
       }
       written_out.add_scan(buffer);

@@ -1,7 +1,7 @@
 // Andert's rule (EQ-3.4) and the conditional free-marking automaton of approach C (EQ-3.5).
-#include <catch2/catch.hpp>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "map/free_marking.hpp"
 #include "support/geometry_generators.hpp"
@@ -120,8 +120,7 @@ TEST_CASE("the printed Σ and δ are the guards and the alphabet: the table's ro
   CHECK(again.state == FreeMarkingState::q1);
   CHECK(again.j == 1);
   CHECK(free_marking_transition(gap, S::end, t).action == FreeMarkingAction::drop_then_apply);
-  CHECK(test::rejected_argument([&] { free_marking_transition(start, S::end, FreeMarkingTolerances{-1, 0}); }) ==
-        "th_free");
+  CHECK(test::rejected_argument([&] { free_marking_transition(start, S::end, FreeMarkingTolerances{-1, 0}); }) == "th_free");
   const auto ended = free_marking_transition(start, S::end, t);
   CHECK(test::rejected_argument([&] { free_marking_transition(ended, S::free_or_unknown, t); }) == "symbol");
   CHECK(test::rejected_argument([] { conditional_free_marking(symbols_of("FEF"), {1, 1}); }) == "symbols");

@@ -1,10 +1,10 @@
 // Our plain insertion against OctoMap's own per-ray insertion (octomap::OcTree::insertRay) on a subset
 // of the real 3D scan Debian ships with liboctomap-dev: with an inverse model that is OctoMap's (a
 // constant miss probability before the hit, the hit probability at it) the two trees are identical.
+#include <octomap/OcTree.h>
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
-#include <octomap/OcTree.h>
 
 #include "map/free_marking_approaches.hpp"
 
@@ -47,10 +47,9 @@ TEST_CASE("plain insertion equals octomap::OcTree::insertRay ray by ray", "[map]
     FreeMarkingMapper ours(resolution, approach_preset("plain"), model);
     ScanRays scan;
     for (const Vec3& p : points) {
-      reference.insertRay(octomap::point3d(0, 0, 0), octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                                                      static_cast<float>(p.z())));
-      scan.rays.push_back(
-          LaserRay{Vec3::Zero(), Vec3(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()))});
+      reference.insertRay(octomap::point3d(0, 0, 0),
+                          octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+      scan.rays.push_back(LaserRay{Vec3::Zero(), Vec3(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()))});
     }
     ours.add_scan(scan);
     const octomap::OcTree& tree = ours.tree();

@@ -1,13 +1,13 @@
 // spec: ALG-ray-update, ALG-octree-integration
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
+#include <octomap/OcTree.h>
 #include <map>
 #include <memory>
 #include <sstream>
-#include <octomap/OcTree.h>
 
-#include "core/stderr_silenced.hpp"
+#include "io/stderr_silenced.hpp"
 #include "map/occupancy.hpp"
 #include "map/octree_integration.hpp"
 #include "map/octree_path.hpp"
@@ -26,6 +26,11 @@ const InverseSensorModel kHit = inverse_model_presets::laser_hit_p08();
 rc::Gen<Vec3> point_in_box(double half_size_m) { return fovx::test::vec3_in(-half_size_m, half_size_m); }
 
 std::array<int, 3> as_array(const CellIndex& k) { return {k.x(), k.y(), k.z()}; }
+
+// The OctoMap key of three cell keys drawn as int inside [0, 65535].
+octomap::OcTreeKey key_at(int x, int y, int z) {
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y), static_cast<octomap::key_type>(z));
+}
 
 }  // namespace
 
@@ -49,8 +54,7 @@ TEST_CASE("a reading beyond the range frees the ray up to Z_max and marks nothin
   const auto updates = ray_update(Vec3(0.05, 0.05, 0.05), Vec3(3.05, 0.05, 0.05), 0.1, model);
   REQUIRE(updates.size() == 10);  // cells 0 … 9 up to 1.05 m; the cell at Z_max itself gets nothing
   for (const CellUpdate& u : updates) CHECK(u.p == model.p_free);
-  CHECK(rejected_argument([] { ray_update(Vec3::Zero(), Vec3(1, 0, 0), 0.1, inverse_model_presets::laser_admissible_limit()); }) ==
-        "eta");
+  CHECK(rejected_argument([] { ray_update(Vec3::Zero(), Vec3(1, 0, 0), 0.1, inverse_model_presets::laser_admissible_limit()); }) == "eta");
   CHECK(rejected_argument([] { ray_update(Vec3(NAN, 0, 0), Vec3(1, 0, 0), 0.1, kHit); }) == "origin");
 }
 
@@ -111,9 +115,8 @@ TEST_CASE("without clamping the OcTree holds exactly the Bayes sums of the pure 
     }
     // Looked up by key: OctoMap may prune eight equal siblings into their parent.
     for (const auto& [k, l] : expected) {
-      const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(static_cast<octomap::key_type>(k[0]),
-                                                                       static_cast<octomap::key_type>(k[1]),
-                                                                       static_cast<octomap::key_type>(k[2])));
+      const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(
+          static_cast<octomap::key_type>(k[0]), static_cast<octomap::key_type>(k[1]), static_cast<octomap::key_type>(k[2])));
       RC_ASSERT(node != nullptr);
       RC_ASSERT(std::abs(node->getLogOdds() - l) < 1e-4);
     }
@@ -151,10 +154,10 @@ TEST_CASE("one descent updates a leaf as OctoMap's lazy updateNode does, node fo
         const int x = base(), y = base(), z = base();
         const float u = *update;
         for (int twice = 0; twice < 2; ++twice) {
-          for (int child = 0; child < 8; ++child) update_both(octomap::OcTreeKey(x + (child & 1), y + (child >> 1 & 1), z + (child >> 2)), u);
+          for (int child = 0; child < 8; ++child) update_both(key_at(x + (child & 1), y + (child >> 1 & 1), z + (child >> 2)), u);
         }
       } else {
-        update_both(octomap::OcTreeKey(*coordinate, *coordinate, *coordinate), *update);
+        update_both(key_at(*coordinate, *coordinate, *coordinate), *update);
       }
     }
     std::ostringstream ours_ot, octomaps_ot;

@@ -1,8 +1,8 @@
 // Two trees compared cell by cell at leaf depth, however they pruned (spec/3.2-free-marking.md,
 // "Comparing two trees cell by cell").
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <map>
-#include <rapidcheck/catch.h>
 
 #include "map/leaf_comparison.hpp"
 #include "support/geometry_generators.hpp"
@@ -25,8 +25,7 @@ std::vector<octomap::OcTreeKey> block(unsigned x0, unsigned y0, unsigned z0) {
 }
 
 // Every leaf-depth cell of the regions, with the two trees' values.
-std::map<KeyTuple, std::pair<std::optional<float>, std::optional<float>>> expanded(const octomap::OcTree& a,
-                                                                                  const octomap::OcTree& b) {
+std::map<KeyTuple, std::pair<std::optional<float>, std::optional<float>>> expanded(const octomap::OcTree& a, const octomap::OcTree& b) {
   std::map<KeyTuple, std::pair<std::optional<float>, std::optional<float>>> cells;
   for_each_known_region(a, b, [&](const CellRegion& r) {
     const int half = static_cast<int>(1u << (16 - r.depth)) / 2;
@@ -54,8 +53,8 @@ TEST_CASE("a pruned block against the same block unpruned, cell by cell", "[map]
     a.updateNode(k, 1.0f);
     b.updateNode(k, 1.0f);
   }
-  b.updateNode(keys[5], 0.5f);                                         // b cannot prune: one cell differs
-  b.updateNode(octomap::OcTreeKey(32800, 32768, 32768), -2.0f);       // and b knows a cell a does not
+  b.updateNode(keys[5], 0.5f);                                   // b cannot prune: one cell differs
+  b.updateNode(octomap::OcTreeKey(32800, 32768, 32768), -2.0f);  // and b knows a cell a does not
   a.prune();
   REQUIRE(a.getNumLeafNodes() == 1);  // the block is one leaf of depth 15 in a
   REQUIRE(b.getNumLeafNodes() == 9);
@@ -79,7 +78,8 @@ TEST_CASE("the regions cover each known cell once with the value a search finds"
     std::vector<octomap::OcTreeKey> written;
     const int count = *rc::gen::inRange(1, 40);
     for (int k = 0; k < count; ++k) {
-      const auto base = block(32760 + 2 * static_cast<unsigned>(*rc::gen::inRange(0, 8)), 32768 + 2 * static_cast<unsigned>(*rc::gen::inRange(0, 4)), 32768);
+      const auto base = block(32760 + 2 * static_cast<unsigned>(*rc::gen::inRange(0, 8)),
+                              32768 + 2 * static_cast<unsigned>(*rc::gen::inRange(0, 4)), 32768);
       const float value = *rc::gen::element(-1.0f, 2.0f);
       octomap::OcTree& tree = *rc::gen::arbitrary<bool>() ? a : b;
       // Sometimes a whole block with one value (which may prune), sometimes one cell.

@@ -1,15 +1,15 @@
 // The .bt and .ot checks that stand before OctoMap's recursive readers: files OctoMap writes pass with their
 // node count, and each way a file can lie about its tree is refused by name.
+#include <octomap/OcTree.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <octomap/OcTree.h>
 #include <sstream>
 
 #include "core/file_error.hpp"
+#include "io/map_file_reader.hpp"
 #include "map/map_file_check.hpp"
-#include "map/map_file_reader.hpp"
 
 namespace {
 
@@ -48,9 +48,7 @@ std::string written_full_tree(octomap::OcTree& tree) {
   return out.str();
 }
 
-std::string ot_header(const std::string& size) {
-  return "# Octomap OcTree file\nid OcTree\nsize " + size + "\nres 0.5\ndata\n";
-}
+std::string ot_header(const std::string& size) { return "# Octomap OcTree file\nid OcTree\nsize " + size + "\nres 0.5\ndata\n"; }
 
 // One .ot node: its log-odds and the bits of the children that follow it.
 std::string ot_node(float log_odds, unsigned char children) {
@@ -82,9 +80,11 @@ TEST_CASE("a .bt file is refused when its tree is deeper than 16 levels, truncat
   const std::string data = good.substr(good.find("data\n") + 5);
   CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("count", header("7") + data)), Contains("says 7 nodes, the data hold"));
   CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("res", header("1", "nan") + data)), Contains("res"));
-  CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("zero_res", header("1", "0") + data)), Contains("must be a resolution in [1e-6, 1e6] m"));
+  CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("zero_res", header("1", "0") + data)),
+                    Contains("must be a resolution in [1e-6, 1e6] m"));
   // 2^16 cells of 1e50 m overflow OctoMap's float cell centres (map --view met an OpenCV assertion).
-  CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("huge_res", header("1", "1e50") + data)), Contains("must be a resolution in [1e-6, 1e6] m"));
+  CHECK_THROWS_WITH(fovx::checked_bt_file(temp_file("huge_res", header("1", "1e50") + data)),
+                    Contains("must be a resolution in [1e-6, 1e6] m"));
   std::string micro = good;
   const std::size_t res = micro.find("res ");
   micro.replace(res, micro.find('\n', res) - res, "res 1e-6");
@@ -117,8 +117,7 @@ TEST_CASE("a .ot file written by OctoMap passes with its node count and reads ba
   CHECK_FALSE(fovx::read_map_file(temp_file("good_bt", written_tree(tree))).has_probabilities());
 }
 
-TEST_CASE("a .ot file is refused when a value is not finite, its tree is deeper than 16 levels, truncated or miscounted",
-          "[map]") {
+TEST_CASE("a .ot file is refused when a value is not finite, its tree is deeper than 16 levels, truncated or miscounted", "[map]") {
   using Catch::Contains;
   CHECK_THROWS_WITH(fovx::checked_ot_file(temp_file("nan", ot_header("2") + ot_node(0.0f, 1) + ot_node(NAN, 0))),
                     Contains("byte 5: a node's log-odds is nan"));
@@ -134,12 +133,9 @@ TEST_CASE("a .ot file is refused when a value is not finite, its tree is deeper 
   CHECK(fovx::checked_ot_file(temp_file("whole", ot_header("17") + whole + ot_node(1.0f, 0))).nodes == 17);
   octomap::OcTree tree(0.5);
   const std::string good = written_full_tree(tree);
-  CHECK_THROWS_WITH(fovx::checked_ot_file(temp_file("truncated_ot", good.substr(0, good.size() - 2))),
-                    Contains("(truncated)"));
+  CHECK_THROWS_WITH(fovx::checked_ot_file(temp_file("truncated_ot", good.substr(0, good.size() - 2))), Contains("(truncated)"));
   const std::string data = good.substr(good.find("data\n") + 5);
-  CHECK_THROWS_WITH(fovx::checked_ot_file(temp_file("count_ot", ot_header("7") + data)),
-                    Contains("says 7 nodes, the data hold"));
-  CHECK_THROWS_WITH(fovx::checked_ot_file(temp_file("bt_as_ot", written_tree(tree))),
-                    Contains("is not an OctoMap .ot file"));
+  CHECK_THROWS_WITH(fovx::checked_ot_file(temp_file("count_ot", ot_header("7") + data)), Contains("says 7 nodes, the data hold"));
+  CHECK_THROWS_WITH(fovx::checked_ot_file(temp_file("bt_as_ot", written_tree(tree))), Contains("is not an OctoMap .ot file"));
   CHECK_THROWS_WITH(fovx::checked_map_file(temp_file("neither", "hello\n")), Contains("is not an OctoMap map file"));
 }

@@ -10,10 +10,10 @@
 #include <sstream>
 
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_mapping.hpp"
-#include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
+#include "pipeline/dataset_mapping.hpp"
+#include "pipeline/dataset_rays.hpp"
 #include "support/meadow40.hpp"
 
 namespace {
@@ -64,8 +64,7 @@ TEST_CASE("laser-only maps of every preset are the committed fixtures, byte for 
 }
 
 // fovx map's path: each scan mapped as its row is read, the truth's cells gathered row by row.
-TEST_CASE("a dataset mapped while it is read gives every preset's fixture and the holes of its whole truth",
-          "[map][analytic]") {
+TEST_CASE("a dataset mapped while it is read gives every preset's fixture and the holes of its whole truth", "[map][analytic]") {
   dataset::DatasetReport whole_report;
   const dataset::Dataset whole = dataset::read_dataset(test::meadow_40_directory(), whole_report);
   REQUIRE(whole_report.ok());
@@ -77,7 +76,7 @@ TEST_CASE("a dataset mapped while it is read gives every preset's fixture and th
     dataset::DatasetReport report;
     long long scans_told = 0;
     const MappedDataset mapped = map_dataset_while_reading(
-        test::meadow_40_directory(), DatasetMappingSetup{0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08(), true},
+        test::meadow_40_directory(), DatasetMappingParameters{0.5, approach_preset(preset), inverse_model_presets::laser_hit_p08(), true},
         report, [&](long long n) { CHECK(n == ++scans_told); });
     INFO("preset " << preset);
     CHECK(report.ok());

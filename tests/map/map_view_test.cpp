@@ -1,10 +1,10 @@
 // The map views: the step of their metre axes, the colouring of cells by p or in one colour, and a bounded
 // picture however far apart the cells lie.
-#include <catch2/catch.hpp>
-#include <cmath>
 #include <octomap/OcTree.h>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
+#include <cmath>
 
 #include "core/invalid_argument.hpp"
 #include "map/map_view.hpp"
@@ -38,8 +38,7 @@ TEST_CASE("a metre axis ticks at the smallest 1, 2 or 5 times a power of ten tha
   CHECK_THROWS_AS(fovx::axis_step_m(1e-320, 70.0), fovx::InvalidArgument);
 }
 
-TEST_CASE("the axis step is long enough, the next smaller 1-2-5 step is not, and it is 1, 2 or 5 times 10^k",
-          "[map][property]") {
+TEST_CASE("the axis step is long enough, the next smaller 1-2-5 step is not, and it is 1, 2 or 5 times 10^k", "[map][property]") {
   rc::prop("random scales and spacings", [] {
     const double scale = std::pow(10.0, *rc::gen::inRange(-4000, 4000) / 1000.0);
     const double min_px = *rc::gen::inRange(1, 500);

@@ -1,10 +1,10 @@
-// The limits on a mapping run's work and tree (issue 38: `map --resolution 0.001` ran for hours and
-// ended in bad_alloc or the kernel's OOM killer): the bound before a run, counted by hand, and the
+// The limits on a mapping run's work and tree (without them `map --resolution 0.001` runs for hours and
+// ends in bad_alloc or the kernel's OOM killer): the bound before a run, counted by hand, and the
 // resolution its refusal proposes, which must pass; the tree's size while the run goes on.
-#include <catch2/catch.hpp>
 #include <octomap/OcTree.h>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 #include <regex>
 #include <string>
 
@@ -48,9 +48,8 @@ TEST_CASE("a run's cell steps are bounded by scans, beams and the longest ray in
 
 TEST_CASE("the resolution a refusal proposes is one the bound passes", "[map][limits][property]") {
   rc::prop("the proposed resolution passes, unless the beams alone exceed the limit", [] {
-    const MappingWork work{*rc::gen::inRange<long long>(1, 100000), *rc::gen::inRange(1, 100001),
-                           *rc::gen::inRange(1, 2000) / 10.0, std::ldexp(1.0, -*rc::gen::inRange(0, 30)),
-                           *rc::gen::inRange(0, 4)};
+    const MappingWork work{*rc::gen::inRange<long long>(1, 100000), *rc::gen::inRange(1, 100001), *rc::gen::inRange(1, 2000) / 10.0,
+                           std::ldexp(1.0, -*rc::gen::inRange(0, 30)), *rc::gen::inRange(0, 4)};
     const std::string refusal = refusal_of(work);
     RC_PRE(!refusal.empty());
     // With more beams than steps, no resolution passes: only fewer scans do.

@@ -1,10 +1,10 @@
 // The map owner: one tree, rays with their own model and rule, and approach C's automaton reading each
 // cell's state from the tree whoever wrote it (spec/3.2-free-marking.md, "The map owner").
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 #include <sstream>
 
-#include "core/stderr_silenced.hpp"
+#include "io/stderr_silenced.hpp"
 #include "map/occupancy.hpp"
 #include "map/occupancy_map.hpp"
 #include "map/octree_integration.hpp"
@@ -37,8 +37,7 @@ TEST_CASE("a conditional rule needs a model with the map's p_unknown", "[map][an
   OccupancyMap map(0.5, true);
   InverseSensorModel other = laser;
   other.p_unknown = 0.45;
-  CHECK(fovx::test::rejected_argument([&] { map.integrate_ray(Vec3::Zero(), Vec3(5, 0, 0), other, kC4); }) ==
-        "model.p_unknown");
+  CHECK(fovx::test::rejected_argument([&] { map.integrate_ray(Vec3::Zero(), Vec3(5, 0, 0), other, kC4); }) == "model.p_unknown");
   CHECK(fovx::test::rejected_argument([] { OccupancyMap(0.0, true); }) == "resolution_m");
 }
 
@@ -51,14 +50,14 @@ TEST_CASE("a plain writer's ray through a cell clears it for the conditional wri
   const octomap::OcTreeKey cell = map.tree().coordToKey(octomap::point3d(5.2f, 0.25f, 0.25f));
   CHECK(map.is_occupied(cell));
   // p = 0.8 once: l = 1.386; p_free = 0.4 four times: 4·(−0.405) = −1.62 < −1.386.
-  for (int k = 0; k < 4; ++k) map.integrate_ray(Vec3(0.25, 0.25, 0.25), Vec3(9.2, 0.25, 0.25), approximation_model(), FreeMarkingRule::plain());
+  for (int k = 0; k < 4; ++k)
+    map.integrate_ray(Vec3(0.25, 0.25, 0.25), Vec3(9.2, 0.25, 0.25), approximation_model(), FreeMarkingRule::plain());
   CHECK_FALSE(map.is_occupied(cell));
   CHECK_FALSE(occupied_in_tree(map, cell));
   CHECK(map.cell_updates() == 11 + 4 * 19);  // cells 0 … 10 and 0 … 18 along x
 }
 
-TEST_CASE("under any mix of writers the owner's tree is a replay that reads each cell's state from OctoMap",
-          "[map][property]") {
+TEST_CASE("under any mix of writers the owner's tree is a replay that reads each cell's state from OctoMap", "[map][property]") {
   // The oracle: OctoMap's own tree, each ray's symbols read by OctoMap's search before the ray (EQ-3.5's
   // "the tree's states, whoever wrote them"), the automaton's applied updates integrated eagerly. The owner
   // walks one path and reuses the leaves it found; a stale or misread state would part the two trees.
@@ -80,9 +79,10 @@ TEST_CASE("under any mix of writers the owner's tree is a replay that reads each
       if (!fused) {
         std::vector<CellSymbol> symbols;
         for (std::size_t c = 0; c < updates.size(); ++c) {
-          const CellIndex& k = updates[c].key;
-          const octomap::OcTreeNode* node = replay.search(octomap::OcTreeKey(
-              static_cast<octomap::key_type>(k.x()), static_cast<octomap::key_type>(k.y()), static_cast<octomap::key_type>(k.z())));
+          const CellIndex& cell = updates[c].key;
+          const octomap::OcTreeNode* node =
+              replay.search(octomap::OcTreeKey(static_cast<octomap::key_type>(cell.x()), static_cast<octomap::key_type>(cell.y()),
+                                               static_cast<octomap::key_type>(cell.z())));
           const bool occupied = node != nullptr && node->getLogOdds() > log_odds(0.5);
           symbols.push_back(c + 1 == updates.size() ? CellSymbol::end : occupied ? CellSymbol::occupied : CellSymbol::free_or_unknown);
         }

@@ -1,7 +1,7 @@
 // spec: EQ-2.54 … EQ-2.63, EQ-3.6, ALG-octomap-key, ALG-ray-traversal, ERR-2.22
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include <octomap/OcTree.h>
 
@@ -22,9 +22,7 @@ namespace {
 // floats, and a point on a border (or a ray through an edge) has two equally right answers.
 rc::Gen<Vec3> point_inside_a_cell(double resolution_m, int max_cells) {
   const auto coordinate = rc::gen::apply(
-      [resolution_m](int cell, double fraction) {
-        return static_cast<double>(static_cast<float>((cell + fraction) * resolution_m));
-      },
+      [resolution_m](int cell, double fraction) { return static_cast<double>(static_cast<float>((cell + fraction) * resolution_m)); },
       rc::gen::inRange(-max_cells, max_cells), fovx::test::uniform(0.01, 0.99));
   return rc::gen::apply([](double x, double y, double z) { return Vec3(x, y, z); }, coordinate, coordinate, coordinate);
 }
@@ -71,7 +69,7 @@ TEST_CASE("our OctoMap keys equal OcTree::coordToKey and eq. 2.54 with t = res/2
     RC_ASSERT(ours == CellIndex(tree.coordToKey(p.x()), tree.coordToKey(p.y()), tree.coordToKey(p.z())));
     const CellIndex shifted = cell_index(p, Vec3::Constant(0.5 * res), res) + CellIndex::Constant(1 << 15);
     // Equal per axis; only within rounding of a cell border may 1/res and ÷res put p on either side
-    // (issue 39: a ±1 allowance everywhere let a cell index off by one pass).
+    // (a ±1 allowance everywhere would let a cell index off by one pass).
     int axes_at_border = 0;
     for (int a = 0; a < 3; ++a) {
       const double cells = p(a) / res;
@@ -150,7 +148,8 @@ TEST_CASE("cell states, log-odds and the decision by hand", "[EQ-2.56][EQ-2.57][
   CHECK(occupancy_decision(0.6, 0.7) == 0);
 }
 
-TEST_CASE("log-odds invert, decide like the probability, and the states keep their domains", "[EQ-2.56][EQ-2.57][EQ-2.58][EQ-2.59][property]") {
+TEST_CASE("log-odds invert, decide like the probability, and the states keep their domains",
+          "[EQ-2.56][EQ-2.57][EQ-2.58][EQ-2.59][property]") {
   rc::prop("p(l(p)) = p; l > l_unknown ⇔ p > p_unknown; states outside their domains are rejected", [] {
     const double p = *uniform(1e-6, 1 - 1e-6), p_unknown = *uniform(0.05, 0.95);
     RC_ASSERT(std::abs(probability_from_log_odds(log_odds(p)) - p) < 1e-12);
@@ -193,7 +192,8 @@ TEST_CASE("the odds and log-odds forms of the Bayes update agree, and the update
   });
 }
 
-TEST_CASE("parent aggregation by hand, and the mean of log-odds versus OctoMap's mean of probabilities", "[EQ-2.62][EQ-2.63][ERR-2.22][analytic]") {
+TEST_CASE("parent aggregation by hand, and the mean of log-odds versus OctoMap's mean of probabilities",
+          "[EQ-2.62][EQ-2.63][ERR-2.22][analytic]") {
   const ChildLogOdds children{3.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -2.0};  // inside OctoMap's clamping range
   CHECK(parent_log_odds_mean(children) == 0.25);
   CHECK(parent_log_odds_max(children) == 3.0);
@@ -202,7 +202,8 @@ TEST_CASE("parent aggregation by hand, and the mean of log-odds versus OctoMap's
   int i = 0;
   for (float z : {0.05f, 0.15f}) {
     for (float y : {0.05f, 0.15f}) {
-      for (float x : {0.05f, 0.15f}) tree.setNodeValue(octomap::point3d(x, y, z), static_cast<float>(children[i++]));
+      for (float x : {0.05f, 0.15f})
+        tree.setNodeValue(octomap::point3d(x, y, z), static_cast<float>(children[static_cast<std::size_t>(i++)]));
     }
   }
   const octomap::OcTreeNode* parent = tree.search(octomap::point3d(0.1f, 0.1f, 0.1f), 15);
@@ -240,8 +241,7 @@ TEST_CASE("the node count's 2^62 limit holds at its end for another N, and the m
   // makes the height too large for it, so the message gives N's value beside the height it names.
   CHECK(complete_tree_node_count(10, 49) == 81454605178812251ull);
   CHECK(rejected_argument([] { complete_tree_node_count(10, 50); }) == "height");
-  CHECK_THAT(rejection_message([] { complete_tree_node_count(10, 50); }),
-             Catch::Matchers::Contains("children_per_node = 50"));
+  CHECK_THAT(rejection_message([] { complete_tree_node_count(10, 50); }), Catch::Matchers::Contains("children_per_node = 50"));
 }
 
 TEST_CASE("a complete tree has one root plus N times the nodes of a tree one level lower", "[EQ-3.6][property]") {

@@ -3,14 +3,14 @@
 // conventions, and what cannot be imported is named with bag, topic and message.
 #include <catch2/catch.hpp>
 
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <rosbag/bag.h>
-#include <rosbag/view.h>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/file_error.hpp"
@@ -50,9 +50,7 @@ dataset::Dataset short_meadow(const fs::path& dir) {
 
 // The dataset's file holds the float's value printed with 7 significant digits, and those give the
 // original decimal back (docs/rosbag.md): the value read is the original's.
-bool same_reading(double imported, double original) {
-  return std::isnan(original) ? std::isnan(imported) : imported == original;
-}
+bool same_reading(double imported, double original) { return std::isnan(original) ? std::isnan(imported) : imported == original; }
 
 std::string failure_of(const std::function<void()>& f) {
   try {
@@ -96,7 +94,8 @@ TEST_CASE("a dataset exported to a bag and imported again equals it to the preci
     CHECK(a.beam_dt_s == b.beam_dt_s);
     REQUIRE(a.ranges_m.size() == b.ranges_m.size());
     for (std::size_t i = 0; i < b.ranges_m.size(); ++i) {
-      if (!same_reading(a.ranges_m[i], b.ranges_m[i])) FAIL("scan " << k << " beam " << i << ": " << a.ranges_m[i] << " against " << b.ranges_m[i]);
+      if (!same_reading(a.ranges_m[i], b.ranges_m[i]))
+        FAIL("scan " << k << " beam " << i << ": " << a.ranges_m[i] << " against " << b.ranges_m[i]);
       if (!same_reading(a.intensities[i], b.intensities[i])) FAIL("scan " << k << " intensity " << i);
     }
   }
@@ -105,8 +104,7 @@ TEST_CASE("a dataset exported to a bag and imported again equals it to the preci
   // simulated scans' are (40 Hz). The camera's 30 Hz exposures are not: they come back to 0.5 ns.
   CHECK(bytes_of(dir.path / "imported" / dataset::files::scans) == bytes_of(dir.path / "original" / dataset::files::scans));
   // The navigation's round-trip errors (about 1e-15) lie far below half of its last printed digit.
-  CHECK(bytes_of(dir.path / "imported" / dataset::files::navigation) ==
-        bytes_of(dir.path / "original" / dataset::files::navigation));
+  CHECK(bytes_of(dir.path / "imported" / dataset::files::navigation) == bytes_of(dir.path / "original" / dataset::files::navigation));
 
   REQUIRE(imported.frames.size() == original.frames.size());
   for (std::size_t k = 0; k < original.frames.size(); ++k) {
@@ -214,7 +212,7 @@ struct ForeignBag {
     for (const double t : {99.995, 100.0, 100.05, 100.095}) {
       msg::Imu imu;
       imu.header = header_at(t, "imu");
-      imu.orientation.w = 1.0;  // base_link along ENU: heading east, level
+      imu.orientation.w = 1.0;              // base_link along ENU: heading east, level
       imu.linear_acceleration.z = 9.80665;  // at rest: the accelerometer feels the ground's push, up
       bag.write("/imu/data", imu.header.stamp, imu);
     }
@@ -313,8 +311,7 @@ TEST_CASE("what a bag cannot give is named with the bag, the topic and the messa
   ForeignBag short_image;
   short_image.image.data = {255, 0, 0, 0, 0};
   short_image.write(dir.path / "short.bag");
-  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "short.bag", dir.path / "d4", {}); }),
-             Catch::Contains("holds 5 bytes"));
+  CHECK_THAT(failure_of([&] { rosbag_io::import_bag(dir.path / "short.bag", dir.path / "d4", {}); }), Catch::Contains("holds 5 bytes"));
 
   // One range more than a dataset holds: refused from the message, before scans.csv is written.
   ForeignBag wide_scan;
@@ -410,7 +407,8 @@ TEST_CASE("a message whose array claims more bytes than a chunk may hold is refu
   // The image's step (6) and then its data: 6 bytes, red then blue.
   const std::string image_data("\x06\0\0\0\x06\0\0\0\xff\0\0\0\0\xff", 14);
   CHECK_THAT(import_with_count(image_data.substr(4), limit + 1),
-             Catch::Contains("spoiled.bag") && Catch::Contains("/camera/image_raw message 0: claims an array of 268435457 × 1 bytes, more than a chunk may "
+             Catch::Contains("spoiled.bag") &&
+                 Catch::Contains("/camera/image_raw message 0: claims an array of 268435457 × 1 bytes, more than a chunk may "
                                  "hold (268435456 bytes)"));
   // At the limit the array is allocated, and the message is too short for it.
   const std::string at_limit = import_with_count(image_data.substr(4), limit);
@@ -492,8 +490,7 @@ TEST_CASE("an epoch outside ROS's time range is refused, where a stamp's nanosec
   ForeignBag().write(dir.path / "foreign.bag");
   rosbag_io::ImportOptions far_epoch;
   far_epoch.epoch_s = std::int64_t{1} << 40;
-  CHECK_THROWS_WITH(rosbag_io::import_bag(dir.path / "foreign.bag", dir.path / "d1", far_epoch),
-                    Catch::Contains("argument 'epoch_s'"));
+  CHECK_THROWS_WITH(rosbag_io::import_bag(dir.path / "foreign.bag", dir.path / "d1", far_epoch), Catch::Contains("argument 'epoch_s'"));
   rosbag_io::ImportOptions nan_window;
   nan_window.pairing_window_s = std::nan("");
   CHECK_THROWS_WITH(rosbag_io::import_bag(dir.path / "foreign.bag", dir.path / "d2", nan_window),
@@ -520,8 +517,7 @@ TEST_CASE("a manifest nested 10^5 deep on the dataset topic is refused before an
   CHECK_FALSE(fs::exists(dir.path / "d"));
 }
 
-TEST_CASE("a bag inside a part of the dataset it would replace, or whose data fail the check, writes nothing",
-          "[rosbag][analytic]") {
+TEST_CASE("a bag inside a part of the dataset it would replace, or whose data fail the check, writes nothing", "[rosbag][analytic]") {
   const TempDir dir("fovx_bag_test_replaced");
   const fs::path target = dir.path / "data";
   ForeignBag().write(dir.path / "foreign.bag");

@@ -1,6 +1,6 @@
 // spec: ALG-beam-model
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <vector>
 
@@ -16,8 +16,8 @@ namespace fovx {
 
 // How rapidcheck prints a counterexample.
 inline void showValue(const BeamModel& m, std::ostream& os) {
-  os << "z_max " << m.z_max_m << " sigma " << m.sigma_hit_m << " lambda " << m.lambda_short_per_m << " weights "
-     << m.w_hit << " " << m.w_short << " " << m.w_max << " " << m.w_rand;
+  os << "z_max " << m.z_max_m << " sigma " << m.sigma_hit_m << " lambda " << m.lambda_short_per_m << " weights " << m.w_hit << " "
+     << m.w_short << " " << m.w_max << " " << m.w_rand;
 }
 
 }  // namespace fovx
@@ -30,8 +30,7 @@ rc::Gen<BeamModel> any_beam_model() {
         const double sum = a + b + c + d;
         return BeamModel{z_max, sigma, lambda, a / sum, b / sum, c / sum, d / sum};
       },
-      uniform(5, 60), uniform(0.01, 1.0), uniform(0.05, 2.0), uniform(0.05, 1), uniform(0, 1), uniform(0, 1),
-      uniform(0, 1));
+      uniform(5, 60), uniform(0.01, 1.0), uniform(0.05, 2.0), uniform(0.05, 1), uniform(0, 1), uniform(0, 1), uniform(0, 1));
 }
 
 // ∫ density over [a, b] by composite Simpson with 20000 panels.
@@ -79,10 +78,8 @@ TEST_CASE("beam model with a Gaussian flatter than the range, or an expected ran
   // (1 − e^(−λz))/(1 − e^(−λ·z_exp)) below z_exp. Both the cdf and the density were 0/0 (η cancelled to 0).
   const BeamModel flat{30.0, 1e308, 0.1, 0.7, 0.1, 0.1, 0.1};
   const double short_mass = 1 - std::exp(-1.2);
-  CHECK(beam_model_cdf(flat, 12.0, 10.0) ==
-        Approx(0.7 * 10 / 30 + 0.1 * (1 - std::exp(-1.0)) / short_mass + 0.1 * 10 / 30).epsilon(1e-13));
-  CHECK(beam_model_density(flat, 12.0, 10.0) ==
-        Approx(0.7 / 30 + 0.1 * 0.1 * std::exp(-1.0) / short_mass + 0.1 / 30).epsilon(1e-13));
+  CHECK(beam_model_cdf(flat, 12.0, 10.0) == Approx(0.7 * 10 / 30 + 0.1 * (1 - std::exp(-1.0)) / short_mass + 0.1 * 10 / 30).epsilon(1e-13));
+  CHECK(beam_model_density(flat, 12.0, 10.0) == Approx(0.7 / 30 + 0.1 * 0.1 * std::exp(-1.0) / short_mass + 0.1 / 30).epsilon(1e-13));
   // z_exp = 5e-324 with λ = 0.1: λ·z_exp underflows, but every short reading lies below z_exp, so at
   // z = 3 the short part of the cdf is 1 (it was 0/0); the Gaussian (σ 0.2) holds all but 1e-50 of its
   // mass inside [0, 3]: cdf = 0.7 + 0.1 + 0.1·3/30.
@@ -111,12 +108,12 @@ TEST_CASE("beam model samples follow the distribution (chi-square, 30 bins)", "[
     const double z_exp = *uniform(0.05, 1.0) * m.z_max_m;
     Rng rng(*rc::gen::inRange<std::uint64_t>(1, 1u << 30));
     const int n = 20000, bins = 29;
-    std::vector<int> counts(bins + 1, 0);
+    std::vector<int> counts(static_cast<std::size_t>(bins + 1), 0);
     for (int i = 0; i < n; ++i) {
       const double z = beam_model_sample(m, z_exp, rng);
       RC_ASSERT(z >= 0.0);
       RC_ASSERT(z <= m.z_max_m);
-      counts[z == m.z_max_m ? bins : std::min(bins - 1, static_cast<int>(z / m.z_max_m * bins))]++;
+      counts[static_cast<std::size_t>(z == m.z_max_m ? bins : std::min(bins - 1, static_cast<int>(z / m.z_max_m * bins)))]++;
     }
     double chi2 = 0.0;
     int used = 0;
@@ -124,7 +121,8 @@ TEST_CASE("beam model samples follow the distribution (chi-square, 30 bins)", "[
       const double lo = m.z_max_m * b / bins, hi = b + 1 == bins ? m.z_max_m : m.z_max_m * (b + 1) / bins;
       const double p = b == bins ? m.w_max : beam_model_cdf(m, z_exp, std::nextafter(hi, 0.0)) - beam_model_cdf(m, z_exp, lo);
       if (n * p < 5) continue;  // sparse bins are left out, which only lowers the degrees of freedom
-      chi2 += (counts[b] - n * p) * (counts[b] - n * p) / (n * p);
+      const int count = counts[static_cast<std::size_t>(b)];
+      chi2 += (count - n * p) * (count - n * p) / (n * p);
       ++used;
     }
     RC_ASSERT(used >= 1);

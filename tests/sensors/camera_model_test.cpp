@@ -1,6 +1,6 @@
 // spec: EQ-2.28 … EQ-2.31, ALG-pixel-ray, ERR-2.14
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "sensors/camera_model.hpp"
 #include "sensors/presets.hpp"
@@ -147,7 +147,7 @@ TEST_CASE("the UTM-30LX preset: 1081 beams 0.25° apart over 270°, 40 scans per
 TEST_CASE("a pixel ray that overflows is named with the camera matrix it comes from", "[EQ-2.31][bad-input]") {
   Mat3 K;
   K << 1e308, 0, 320, 0, 500, 240, 0, 0, 1;  // fx·fy overflows: K's inverse is not finite
-  // Before, the non-finite ray was returned and rejected further on as the caller's ray_c.
+  // Refused here, under K, not returned to be rejected further on as the caller's ray_c.
   const std::string message = fovx::test::rejection_message([&] { ray_c_from_pixel(K, Vec2(100, 100)); });
   CHECK_THAT(message, Catch::StartsWith("argument 'ray_c'") && Catch::Contains("K"));
 }

@@ -1,12 +1,12 @@
 // spec: ALG-pyramid-camera, ALG-image-projection
 // The one camera model: its pyramid levels (checked against OpenCV's own downsampling) and the
 // projection of world points into its image (checked against cv::projectPoints).
+#include <rapidcheck/catch.h>
 #include <Eigen/Core>
 #include <catch2/catch.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
-#include <rapidcheck/catch.h>
 
 #include "sensors/camera.hpp"
 #include "support/geometry_generators.hpp"
@@ -23,7 +23,8 @@ Camera vga() { return Camera{640, 480, 580.0, 580.0, 0.0, 319.5, 239.5, {}}; }
 cv::Mat blob(int width, int height, double x, double y) {
   cv::Mat image(height, width, CV_32F);
   for (int v = 0; v < height; ++v) {
-    for (int u = 0; u < width; ++u) image.at<float>(v, u) = static_cast<float>(200.0 * std::exp(-((u - x) * (u - x) + (v - y) * (v - y)) / 18.0));
+    for (int u = 0; u < width; ++u)
+      image.at<float>(v, u) = static_cast<float>(200.0 * std::exp(-((u - x) * (u - x) + (v - y) * (v - y)) / 18.0));
   }
   return image;
 }
@@ -106,8 +107,7 @@ TEST_CASE("projections into a VGA image, by hand", "[ALG-image-projection][analy
   // A camera 2 m north of o looking north (c's z = north): a point 12 m north is 10 m ahead.
   Mat3 R_o_from_c;
   R_o_from_c << 0, 0, 1, 1, 0, 0, 0, 1, 0;
-  const auto T_c_from_o =
-      Transform<frame::o, frame::c>::from_rotation_translation(R_o_from_c, Vec3(2, 0, 0), "T_o_from_c").inverse();
+  const auto T_c_from_o = Transform<frame::o, frame::c>::from_rotation_translation(R_o_from_c, Vec3(2, 0, 0), "T_o_from_c").inverse();
   const ImageProjection north = project_into_image(vga(), T_c_from_o, Vec3(12, 1, 0.5));
   CHECK(max_abs_difference(north.p_c, Vec3(1, 0.5, 10)) < 1e-12);
   // The point is named after its frame, as the caller knows it.
@@ -119,8 +119,8 @@ TEST_CASE("projections into a VGA image, by hand", "[ALG-image-projection][analy
 TEST_CASE("the projection agrees with cv::projectPoints", "[ALG-image-projection][property]") {
   rc::prop("random poses, points and lenses", [] {
     Camera c = vga();
-    c.distortion = OpenCvDistortion{*fovx::test::uniform(-0.3, 0.1), *fovx::test::uniform(-0.05, 0.05),
-                                    *fovx::test::uniform(-0.002, 0.002), *fovx::test::uniform(-0.002, 0.002), 0.0};
+    c.distortion = OpenCvDistortion{*fovx::test::uniform(-0.3, 0.1), *fovx::test::uniform(-0.05, 0.05), *fovx::test::uniform(-0.002, 0.002),
+                                    *fovx::test::uniform(-0.002, 0.002), 0.0};
     const Mat4 T = *fovx::test::any_rigid_transform();
     const auto T_c_from_o = Transform<frame::c, frame::o>::from_matrix(T, "T_c_from_o");
     const Vec3 p_c(*fovx::test::uniform(-0.6, 0.6), *fovx::test::uniform(-0.45, 0.45), 1.0);
@@ -142,7 +142,8 @@ TEST_CASE("the projection agrees with cv::projectPoints", "[ALG-image-projection
   });
 }
 
-TEST_CASE("a camera whose halved focal length underflows has no pyramid level, and its far pixels are named by the camera", "[ALG-pyramid-camera][ALG-image-projection][ALG-undistort][bad-input]") {
+TEST_CASE("a camera whose halved focal length underflows has no pyramid level, and its far pixels are named by the camera",
+          "[ALG-pyramid-camera][ALG-image-projection][ALG-undistort][bad-input]") {
   Camera tiny = vga();
   tiny.fx_px = 5e-324;
   CHECK(fovx::test::rejected_argument([&] { camera_at_pyramid_level(tiny, 1); }) == "fx_px, fy_px");

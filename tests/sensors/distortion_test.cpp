@@ -1,14 +1,14 @@
 // spec: EQ-2.32 … EQ-2.38, ALG-distort, ALG-undistort, ALG-opencv-distortion, ERR-2.12, ERR-2.13
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <Eigen/Geometry>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
 #include "sensors/distortion.hpp"
-#include "sensors/printed_forms.hpp"
 #include "sensors/presets.hpp"
+#include "sensors/printed_forms.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 
@@ -24,21 +24,23 @@ const Vec2 kPrincipal(319.5, 239.5);
 
 // Realistic coefficients for a 580 px lens: up to about 30 px of barrel distortion in the corners.
 rc::Gen<OpenCvDistortion> realistic_opencv_distortion() {
-  return rc::gen::apply([](double k1, double k2, double p1, double p2,
-                           double k3) { return OpenCvDistortion{k1, k2, p1, p2, k3}; },
-                        uniform(-0.3, 0.1), uniform(-0.1, 0.1), uniform(-2e-3, 2e-3), uniform(-2e-3, 2e-3),
-                        uniform(-0.05, 0.05));
+  return rc::gen::apply(
+      [](double k1, double k2, double p1, double p2, double k3) {
+        return OpenCvDistortion{k1, k2, p1, p2, k3};
+      },
+      uniform(-0.3, 0.1), uniform(-0.1, 0.1), uniform(-2e-3, 2e-3), uniform(-2e-3, 2e-3), uniform(-0.05, 0.05));
 }
 
-rc::Gen<Vec2> pixel_in_dmk_image() { return rc::gen::apply([](double u, double v) { return Vec2(u, v); }, uniform(0, 639), uniform(0, 479)); }
+rc::Gen<Vec2> pixel_in_dmk_image() {
+  return rc::gen::apply([](double u, double v) { return Vec2(u, v); }, uniform(0, 639), uniform(0, 479));
+}
 
 // cv::projectPoints of a camera-frame point, as the independent oracle of distort.
 Vec2 opencv_projection(const OpenCvDistortion& d, const Vec3& p_c) {
   const cv::Matx33d K(kFocal, 0, kPrincipal.x(), 0, kFocal, kPrincipal.y(), 0, 0, 1);
   const std::vector<cv::Point3d> object{{p_c.x(), p_c.y(), p_c.z()}};
   std::vector<cv::Point2d> image;
-  cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, std::vector<double>{d.k1, d.k2, d.p1, d.p2, d.k3},
-                    image);
+  cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, std::vector<double>{d.k1, d.k2, d.p1, d.p2, d.k3}, image);
   return Vec2(image[0].x, image[0].y);
 }
 
@@ -86,13 +88,14 @@ TEST_CASE("distortion components by hand", "[EQ-2.34][EQ-2.35][EQ-2.36][EQ-2.37]
   CHECK(observed_centred_point(q, Vec2(1, -2)) == Vec2(301, 398));
 }
 
-TEST_CASE("each group of coefficients acts alone and linearly, and radial distortion turns with the image", "[EQ-2.34][EQ-2.35][EQ-2.36][EQ-2.37][EQ-2.38][property]") {
+TEST_CASE("each group of coefficients acts alone and linearly, and radial distortion turns with the image",
+          "[EQ-2.34][EQ-2.35][EQ-2.36][EQ-2.37][EQ-2.38][property]") {
   // Through distortion_px only: a component reading another group's coefficients, a coefficient
   // entering squared, or a radial term that is not symmetric about H fails here (adding the three
   // component functions, as before, only restated eq. 2.38's definition).
   rc::prop("Δq(k) = Δq(k_A) + Δq(k_B) + Δq(k_C); Δq(λ·k_B) = λ·Δq(k_B); Δq_sym(R·q) = R·Δq_sym(q)", [] {
     const DistortionCoefficients k{*uniform(-1e-6, 1e-6), *uniform(-1e-12, 1e-12), *uniform(-1e-18, 1e-18), *uniform(0, 300),
-                                   *uniform(-1e-5, 1e-5), *uniform(-1e-5, 1e-5), *uniform(-1e-3, 1e-3), *uniform(-1e-3, 1e-3)};
+                                   *uniform(-1e-5, 1e-5), *uniform(-1e-5, 1e-5),   *uniform(-1e-3, 1e-3),   *uniform(-1e-3, 1e-3)};
     const Vec2 q = centred_image_point(*pixel_in_dmk_image(), kPrincipal);
     DistortionCoefficients radial_only, decentering_only, affine_only;
     radial_only.A1 = k.A1, radial_only.A2 = k.A2, radial_only.A3 = k.A3, radial_only.r0_px = k.r0_px;
@@ -165,7 +168,8 @@ TEST_CASE("OpenCV conversion by hand and where it does not exist", "[ALG-opencv-
   CHECK_FALSE(opencv_from_distortion(balanced, 500.0).has_value());
 }
 
-TEST_CASE("distort agrees with cv::projectPoints and undistort with cv::undistortPoints", "[ALG-opencv-distortion][ALG-distort][ALG-undistort][property]") {
+TEST_CASE("distort agrees with cv::projectPoints and undistort with cv::undistortPoints",
+          "[ALG-opencv-distortion][ALG-distort][ALG-undistort][property]") {
   rc::prop("OpenCV is the independent oracle within 1e-6 px", [] {
     const OpenCvDistortion cv_coefficients = *realistic_opencv_distortion();
     const DistortionCoefficients k = distortion_from_opencv(cv_coefficients, kFocal);
@@ -180,10 +184,10 @@ TEST_CASE("distort agrees with cv::projectPoints and undistort with cv::undistor
 
     const cv::Matx33d K(kFocal, 0, kPrincipal.x(), 0, kFocal, kPrincipal.y(), 0, 0, 1);
     std::vector<cv::Point2d> undistorted;
-    cv::undistortPoints(std::vector<cv::Point2d>{{observed.x(), observed.y()}}, undistorted, K,
-                        std::vector<double>{cv_coefficients.k1, cv_coefficients.k2, cv_coefficients.p1,
-                                            cv_coefficients.p2, cv_coefficients.k3},
-                        cv::noArray(), K, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-14));
+    cv::undistortPoints(
+        std::vector<cv::Point2d>{{observed.x(), observed.y()}}, undistorted, K,
+        std::vector<double>{cv_coefficients.k1, cv_coefficients.k2, cv_coefficients.p1, cv_coefficients.p2, cv_coefficients.k3},
+        cv::noArray(), K, cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 200, 1e-14));
     RC_ASSERT(max_abs_difference(undistort(k, kPrincipal, observed), Vec2(undistorted[0].x, undistorted[0].y)) < 1e-6);
   });
 }

@@ -1,6 +1,6 @@
 // spec: EQ-2.22 … EQ-2.27, ERR-2.15
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "sensors/inverse_sensor_model.hpp"
 #include "support/geometry_generators.hpp"

@@ -1,7 +1,7 @@
 // spec: EQ-2.14 … EQ-2.19, EQ-2.21, ALG-far-field-range, ALG-line-scanner-point, ERR-2.9, ERR-2.10, ERR-2.11
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "sensors/intensity.hpp"
 #include "sensors/laser_beam.hpp"
@@ -47,8 +47,7 @@ TEST_CASE("far-field diameter by hand", "[EQ-2.15][analytic]") {
 TEST_CASE("the far-field diameter grows linearly with range", "[EQ-2.15][property]") {
   rc::prop("d(aZ) = a·d(Z)", [] {
     const double gamma = *uniform(1e-4, 0.5), z = *uniform(0, 50), a = *uniform(0, 10);
-    RC_ASSERT(std::abs(beam_diameter_far_field_m(gamma, a * z) - a * beam_diameter_far_field_m(gamma, z)) <
-              1e-12 * (1 + a * z));
+    RC_ASSERT(std::abs(beam_diameter_far_field_m(gamma, a * z) - a * beam_diameter_far_field_m(gamma, z)) < 1e-12 * (1 + a * z));
   });
 }
 
@@ -86,8 +85,7 @@ TEST_CASE("range and time of flight are inverse, and ranges add like times", "[E
   rc::prop("Z(Δt(Z)) = Z; Z(Δt1 + Δt2) = Z(Δt1) + Z(Δt2)", [] {
     const double z = *uniform(0, 100), t1 = *uniform(0, 1e-6), t2 = *uniform(0, 1e-6);
     RC_ASSERT(std::abs(range_from_time_of_flight_m(time_of_flight_from_range_s(z)) - z) < 1e-12 * (1 + z));
-    RC_ASSERT(std::abs(range_from_time_of_flight_m(t1 + t2) - range_from_time_of_flight_m(t1) -
-                       range_from_time_of_flight_m(t2)) < 1e-12);
+    RC_ASSERT(std::abs(range_from_time_of_flight_m(t1 + t2) - range_from_time_of_flight_m(t1) - range_from_time_of_flight_m(t2)) < 1e-12);
     const double t0 = *uniform(-10, 10);
     RC_ASSERT(std::abs(time_of_flight_s(t0, t0 + t1) - t1) < 1e-14);
   });

@@ -1,10 +1,10 @@
 // The camera simulator: pixel rays through the lens model, and a rendered ground and sky by hand.
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
-#include <rapidcheck.h>
-#include <rapidcheck/catch.h>
 
 #include "dataset/true_range_image.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -20,8 +20,8 @@ using namespace fovx::sim;
 
 Camera small_camera() { return test::pinhole_camera(64, 48, 58.0); }
 
-CameraSimConfig noiseless() {
-  CameraSimConfig e;
+CameraSimParameters noiseless() {
+  CameraSimParameters e;
   e.pixel_noise_grey = 0.0;
   return e;
 }
@@ -89,7 +89,7 @@ TEST_CASE("pixel noise has the configured spread and no bias", "[sim][property]"
   c.height_px = 100;
   c.cx_px = 99.5;
   c.cy_px = 49.5;
-  CameraSimConfig e;
+  CameraSimParameters e;
   e.pixel_noise_grey = 3.0;
   Scene scene;
   scene.sky = Sky{0.5, 0.5};  // a uniform grey of 127.5
@@ -97,7 +97,7 @@ TEST_CASE("pixel noise has the configured spread and no bias", "[sim][property]"
   const cv::Mat image = render_image(scene, c, e, pixel_rays_c(c), level_camera_looking_north(), rng);
   cv::Scalar mean, stddev;
   cv::meanStdDev(image, mean, stddev);
-  CHECK(mean[0] == Approx(127.5).margin(0.1));   // 20 000 pixels: σ/√n = 0.02
+  CHECK(mean[0] == Approx(127.5).margin(0.1));                          // 20 000 pixels: σ/√n = 0.02
   CHECK(stddev[0] == Approx(std::sqrt(9.0 + 1.0 / 12)).epsilon(0.03));  // noise and rounding
 }
 
@@ -129,7 +129,7 @@ TEST_CASE("a photograph's spread over blocks of 1 to 32 texels is the one numpy 
   const PhotoTexture photo(FOVX_SOURCE_DIR "/fixtures/textures/grass.png", 0.4);
   const double texel = 0.4 / 512.0;
   CHECK(photo.texel_m() == texel);
-  const std::vector<double> numpy{0.32637714781003335, 0.2841631055928257, 0.2299374265339428,
+  const std::vector<double> numpy{0.32637714781003335, 0.2841631055928257,  0.2299374265339428,
                                   0.17014120792722667, 0.11063208382476883, 0.06542448494521089};
   for (std::size_t k = 0; k < numpy.size(); ++k) {
     CHECK(photo.relative_sd(std::ldexp(texel, static_cast<int>(k))) == Approx(numpy[k]).epsilon(1e-9));
@@ -147,8 +147,7 @@ TEST_CASE("a photograph's spread over blocks of 1 to 32 texels is the one numpy 
   std::filesystem::remove(small);
 }
 
-TEST_CASE("a pixel's footprint averages the texture: the noise's contrast falls, the photo's spread follows its area",
-          "[sim][analytic]") {
+TEST_CASE("a pixel's footprint averages the texture: the noise's contrast falls, the photo's spread follows its area", "[sim][analytic]") {
   Texture noise{Texture::Pattern::noise, 0.05, 0.2, nullptr};
   const Vec2 at(1.234, 5.678);
   const double point = texture_factor(noise, 3, at) - 1.0;
@@ -174,7 +173,7 @@ TEST_CASE("a pixel's footprint averages the texture: the noise's contrast falls,
 TEST_CASE("the lens blur spreads an edge and keeps the mean grey", "[sim][analytic]") {
   const Camera c = small_camera();
   const Scene scene = lit_ground_under(Sky{0.9, 0.9});
-  CameraSimConfig sharp = noiseless(), blurred = noiseless();
+  CameraSimParameters sharp = noiseless(), blurred = noiseless();
   blurred.blur_sigma_px = 1.0;
   Rng a(1), b(1);
   const cv::Mat s = render_image(scene, c, sharp, pixel_rays_c(c), level_camera_looking_north(), a);
@@ -191,7 +190,7 @@ TEST_CASE("natural vignetting: a uniform sky falls off as cos⁴ of the angle to
   const Camera c = small_camera();  // 64 × 48 px, f = 58 px, centre (31.5, 23.5)
   Scene scene;
   scene.sky = Sky{0.8, 0.8};  // a uniform grey of 204
-  CameraSimConfig vignetted = noiseless();
+  CameraSimParameters vignetted = noiseless();
   vignetted.natural_vignetting = true;
   Rng rng(1);
   const cv::Mat image = render_image(scene, c, vignetted, pixel_rays_c(c), level_camera_looking_north(), rng);
@@ -203,7 +202,7 @@ TEST_CASE("natural vignetting: a uniform sky falls off as cos⁴ of the angle to
   CHECK(image.at<unsigned char>(23, 31) == expected(-0.5, -0.5));  // 203.99 → 204
   CHECK(image.at<unsigned char>(0, 0) == expected(-31.5, -23.5));  // cos⁴ = 0.4697 → 95.82
   CHECK(image.at<unsigned char>(0, 0) == 96);
-  CameraSimConfig plain = noiseless();
+  CameraSimParameters plain = noiseless();
   Rng rng_plain(1);
   CHECK(render_image(scene, c, plain, pixel_rays_c(c), level_camera_looking_north(), rng_plain).at<unsigned char>(0, 0) == 204);
 }

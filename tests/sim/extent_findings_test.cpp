@@ -23,9 +23,7 @@ struct Series {
     return d;
   }
   double range_error_at(double distance_m) const { return mean_error(distance_m, &ExtentMeasurement::by_range_m); }
-  double intensity_error_at(double distance_m) const {
-    return mean_error(distance_m, &ExtentMeasurement::by_intensity_m);
-  }
+  double intensity_error_at(double distance_m) const { return mean_error(distance_m, &ExtentMeasurement::by_intensity_m); }
   double mean_over_distances(double (Series::*error_at)(double) const, bool absolute) const {
     double sum = 0.0;
     for (double d : distances_m()) sum += absolute ? std::abs((this->*error_at)(d)) : (this->*error_at)(d);
@@ -102,6 +100,5 @@ TEST_CASE("first echo makes an object look wider, the more so the higher its rem
 
 TEST_CASE("for the reflective object the intensity-based width is closer to the truth (Fig. 3.6)", "[sim][finding]") {
   const Series& reflector = extent_series().at("reflector_foil");
-  CHECK(reflector.mean_over_distances(&Series::intensity_error_at, true) <
-        reflector.mean_over_distances(&Series::range_error_at, true));
+  CHECK(reflector.mean_over_distances(&Series::intensity_error_at, true) < reflector.mean_over_distances(&Series::range_error_at, true));
 }

@@ -1,9 +1,9 @@
 // The laser simulator: footprint, first-echo evaluation by hand (EQ-2.18), edge hits (§3.1.3), and a
 // moving scanner's scan of a wall with and without the per-beam poses of EQ-2.20.
-#include <catch2/catch.hpp>
-#include <cmath>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
+#include <cmath>
 
 #include "geometry/motion_compensation.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -27,8 +27,8 @@ Scene wall_scene(double x_m, double rho) {
   return scene;
 }
 
-LaserSimulatorConfig single_ray_config() {
-  LaserSimulatorConfig c;
+LaserSimulatorParameters single_ray_config() {
+  LaserSimulatorParameters c;
   c.footprint_rings = 0;
   c.intensity_scale = 1000.0;
   c.detection_threshold = 1.0;
@@ -56,15 +56,15 @@ TEST_CASE("the footprint's weights sum to one and are symmetric about the axis",
 }
 
 TEST_CASE("one ray on a wall: its range and k·ρ·cos Θ / Z² (EQ-2.18)", "[sim][analytic]") {
-  const LaserSimulatorConfig c = single_ray_config();
+  const LaserSimulatorParameters c = single_ray_config();
   const auto pattern = footprint_pattern(0, 1.5);
   const Echo straight = first_echo(wall_scene(4.0, 0.8), c, pattern, kAlongX, Vec3::UnitY());
   REQUIRE(straight.detected);
   CHECK(straight.range_m == fovx::test::near_exact(4.0));
   CHECK(straight.intensity == fovx::test::near_exact(1000.0 * 0.8 / 16.0));
   const double angle = 60.0 * test::kPi / 180.0;  // the wall seen at 60° incidence, 4/cos 60° = 8 m away
-  const Echo oblique = first_echo(wall_scene(4.0, 0.8), c, pattern, Ray{Vec3::Zero(), Vec3(std::cos(angle), std::sin(angle), 0)},
-                                  Vec3::UnitZ());
+  const Echo oblique =
+      first_echo(wall_scene(4.0, 0.8), c, pattern, Ray{Vec3::Zero(), Vec3(std::cos(angle), std::sin(angle), 0)}, Vec3::UnitZ());
   REQUIRE(oblique.detected);
   CHECK(oblique.range_m == fovx::test::near_exact(8.0));
   CHECK(oblique.intensity == fovx::test::near_exact(1000.0 * 0.8 * 0.5 / 64.0));
@@ -72,10 +72,9 @@ TEST_CASE("one ray on a wall: its range and k·ρ·cos Θ / Z² (EQ-2.18)", "[si
   CHECK_FALSE(first_echo(wall_scene(4.0, 0.01), c, pattern, kAlongX, Vec3::UnitY()).detected);  // 0.625 < 1
 }
 
-TEST_CASE("an edge hit reports the foreground, weaker than a full hit, until it falls below the threshold",
-          "[sim][analytic]") {
+TEST_CASE("an edge hit reports the foreground, weaker than a full hit, until it falls below the threshold", "[sim][analytic]") {
   // A foreground half-plane y ≥ y_edge at 4 m before a wall at 7 m; the beam axis at y = 0.
-  LaserSimulatorConfig c;
+  LaserSimulatorParameters c;
   c.divergence_full_angle_rad = 0.01;
   c.footprint_rings = 4;
   c.intensity_scale = 1000.0;
@@ -103,7 +102,7 @@ TEST_CASE("an edge hit reports the foreground, weaker than a full hit, until it 
 }
 
 TEST_CASE("no echo, out of range and too close readings follow REP-117", "[sim][analytic]") {
-  LaserSimulatorConfig c;
+  LaserSimulatorParameters c;
   c.beam_model.w_hit = 1.0;
   c.beam_model.w_short = c.beam_model.w_max = c.beam_model.w_rand = 0.0;
   Rng rng(1);
@@ -114,11 +113,10 @@ TEST_CASE("no echo, out of range and too close readings follow REP-117", "[sim][
   CHECK(noisy_reading(c, Echo{true, 5.0, 10.0}, rng).range_m == INFINITY);
 }
 
-TEST_CASE("a turning, moving scanner's raw scan of a wall is bent, the per-beam poses straighten it (EQ-2.20)",
-          "[sim][finding]") {
+TEST_CASE("a turning, moving scanner's raw scan of a wall is bent, the per-beam poses straighten it (EQ-2.20)", "[sim][finding]") {
   const double wall_x = 10.0;
   const Scene scene = wall_scene(wall_x, 0.8);
-  LaserSimulatorConfig c;
+  LaserSimulatorParameters c;
   c.footprint_rings = 2;
   c.divergence_full_angle_rad = 0.01;
   c.beam_model.sigma_hit_m = 0.01;
@@ -164,7 +162,7 @@ TEST_CASE("a turning, moving scanner's raw scan of a wall is bent, the per-beam 
 }
 
 TEST_CASE("the range noise follows the data sheet: σ near, a larger σ beyond the far limit", "[sim][statistical]") {
-  LaserSimulatorConfig c = single_ray_config();
+  LaserSimulatorParameters c = single_ray_config();
   c.beam_model = BeamModel{30.0, 0.01, 0.5, 1.0, 0.0, 0.0, 0.0};
   c.far_sigma_hit_m = 0.0167;
   c.far_noise_beyond_m = 10.0;

@@ -1,4 +1,4 @@
-// The meadow as it was flown (issue 37, docs/simulator.md): a ground that is neither a plane nor on a cell
+// The meadow as it was flown (docs/simulator.md): a ground that is neither a plane nor on a cell
 // boundary, a laser whose outliers are the physical ones, and a camera whose frames after §4.3.1's chain
 // show what the print's Figs. 4.28-4.29 show. Each check fails for meadow-v1.
 #include <algorithm>
@@ -54,9 +54,10 @@ EdgeFrame edge_frame(const sim::Scenario& s, std::size_t k) {
   const double t = sim::exposure_times(s).at(k);
   const Mat4 T_o_from_b = transform_o_from_b(sim::true_pose_at(s.trajectory, t));
   Rng rng(k + 1);
-  EdgeFrame f{sim::render_exposure(s.scene, s.camera, s.camera_sim, sim::pixel_rays_c(s.camera),
-                                   T_o_from_b * s.truth.T_b_from_c, rng),
-              {}, T_o_from_b * s.truth.T_b_from_c, T_o_from_b * s.truth.T_b_from_l()};
+  EdgeFrame f{sim::render_exposure(s.scene, s.camera, s.camera_sim, sim::pixel_rays_c(s.camera), T_o_from_b * s.truth.T_b_from_c, rng),
+              {},
+              T_o_from_b * s.truth.T_b_from_c,
+              T_o_from_b * s.truth.T_b_from_l()};
   f.edges = preprocess_camera_image(f.exposure.image).canny.edges;
   return f;
 }
@@ -83,8 +84,7 @@ double edge_share_along(const EdgeFrame& f, const sim::Scenario& s, const Vec3& 
     const Vec3 p_c = T_c_from_o.topLeftCorner<3, 3>() * p_o + T_c_from_o.topRightCorner<3, 1>();
     const ImageProjection q = project_camera_frame_point(s.camera, p_c);
     if (q.status != ProjectionStatus::in_image) continue;
-    const float range = f.exposure.range_m.at<float>(static_cast<int>(std::lround(q.q_px.y())),
-                                                     static_cast<int>(std::lround(q.q_px.x())));
+    const float range = f.exposure.range_m.at<float>(static_cast<int>(std::lround(q.q_px.y())), static_cast<int>(std::lround(q.q_px.x())));
     if (!(range > p_c.norm() - 0.2)) continue;  // hidden behind something nearer (or the sky, NaN)
     ++visible;
     with_edge += edge_near(f.edges, q.q_px, 2);
@@ -146,12 +146,11 @@ TEST_CASE("the meadow's ground has a relief and lies off the tree's cell boundar
   const sim::Scenario s = sim::load_scenario(kScenarios / "meadow.json");
   REQUIRE(s.scene.grounds.size() == 1);
   const GroundHeights h = ground_heights(s.scene.grounds.front());
-  CHECK(h.range_m > 0.1);               // a mown meadow's centimetres to decimetres, not a plane
+  CHECK(h.range_m > 0.1);              // a mown meadow's centimetres to decimetres, not a plane
   CHECK(h.near_boundary_share < 0.1);  // meadow-v1: all of it on z = 0
 }
 
-TEST_CASE("the meadow's laser readings are the physical ones: no uniform random or short readings on open ground",
-          "[sim][finding]") {
+TEST_CASE("the meadow's laser readings are the physical ones: no uniform random or short readings on open ground", "[sim][finding]") {
   // The first second of the flight sees only grass (the posts stand 20 m ahead, the laser's line 11.5 m).
   sim::SimulationOptions options;
   options.max_scans = 40;
@@ -171,9 +170,10 @@ TEST_CASE("the meadow's laser readings are the physical ones: no uniform random 
   CHECK(outliers <= readings / 1000);
 }
 
-TEST_CASE("the meadow's camera after §4.3.1's chain shows what Figs. 4.28-4.29 show: edges on the posts, the "
-          "tape and the horizon, and below the laser line most columns reach the image border",
-          "[sim][finding]") {
+TEST_CASE(
+    "the meadow's camera after §4.3.1's chain shows what Figs. 4.28-4.29 show: edges on the posts, the "
+    "tape and the horizon, and below the laser line most columns reach the image border",
+    "[sim][finding]") {
   // §4.6.2: the Canny image "hebt sowohl die Kanten zu den beiden aufgestellten Hindernissen als auch den
   // Übergang zwischen Boden und Himmel sehr gut hervor", the tape is highlighted too, and below the laser
   // projections the edges found lie "zum größten Teil auf dem Bildrand". The print shows one frame; here
@@ -181,9 +181,7 @@ TEST_CASE("the meadow's camera after §4.3.1's chain shows what Figs. 4.28-4.29 
   // in most views of them, and "most columns" in the median frame.
   const sim::Scenario s = sim::load_scenario(kScenarios / "meadow.json");
   const sim::GroundPlane& ground = s.scene.grounds.front();
-  const auto on_ground = [&](double north_m, double east_m) {
-    return Vec3(north_m, east_m, sim::ground_down_at(ground, north_m, east_m));
-  };
+  const auto on_ground = [&](double north_m, double east_m) { return Vec3(north_m, east_m, sim::ground_down_at(ground, north_m, east_m)); };
   std::vector<double> free_shares;
   int flag_views = 0, flag_views_with_edges = 0;
   for (std::size_t k = 15; k < sim::exposure_times(s).size(); k += 30) {

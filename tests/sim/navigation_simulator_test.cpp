@@ -64,8 +64,7 @@ NavigationNoise correlated_only(double sigma_m, double time_constant_s) {
 
 }  // namespace
 
-TEST_CASE("the correlated navigation error has the autocorrelation of a second-order Gauss-Markov process",
-          "[sim][statistical]") {
+TEST_CASE("the correlated navigation error has the autocorrelation of a second-order Gauss-Markov process", "[sim][statistical]") {
   // 4000 s at 50 Hz with τ = 2 s: about 500 correlation times, so a variance is estimated to about 6 %.
   const double sigma = 0.1, tau = 2.0;
   const Trajectory t = still_flight(4000.0);
@@ -96,8 +95,7 @@ TEST_CASE("the correlated navigation error has the autocorrelation of a second-o
   }
 }
 
-TEST_CASE("the meadow's navigation is as smooth as a filtered GNSS/INS's: millimetres between close solutions",
-          "[sim][finding]") {
+TEST_CASE("the meadow's navigation is as smooth as a filtered GNSS/INS's: millimetres between close solutions", "[sim][finding]") {
   const Scenario s = load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/meadow.json");
   Rng rng(s.seed);
   const AxisErrors e = north_errors(simulate_navigation(s.trajectory, s.navigation, rng), s.trajectory);

@@ -96,13 +96,11 @@ TEST_CASE("the shortened variants keep their base and cut it", "[sim][analytic]"
 TEST_CASE("a variant naming a base the file system cannot look up is rejected under variant_of", "[sim][analytic]") {
   // A name longer than NAME_MAX escaped load_scenario as std::filesystem::filesystem_error, not a FileError.
   const fs::path file = fs::temp_directory_path() / "fovx_scenario_variant_test.json";
-  std::ofstream(file) << "{\"scenario\": \"v\", \"description\": \"d\", \"variant_of\": \"" << std::string(300, 'x')
-                      << "\", \"scans\": 1}";
+  std::ofstream(file) << "{\"scenario\": \"v\", \"description\": \"d\", \"variant_of\": \"" << std::string(300, 'x') << "\", \"scans\": 1}";
   const std::string message = load_error(file);
   INFO(message);
   CHECK(message.rfind(file.string() + ":1:", 0) == 0);
-  CHECK(message.find("field 'variant_of': names a file that cannot be looked up (File name too long)") !=
-        std::string::npos);
+  CHECK(message.find("field 'variant_of': names a file that cannot be looked up (File name too long)") != std::string::npos);
   fs::remove(file);
 }
 
@@ -125,17 +123,16 @@ TEST_CASE("impossible parameters are rejected with file, line and field", "[sim]
   const std::vector<Case> cases{
       {"\"preset\": \"hokuyo_utm_30lx\",", "\"preset\": \"hokuyo_utm_30lx\", \"beam_count\": 0,", "laser/beam_count",
        "must lie in [1, 100000]"},
-      {"\"preset\": \"hokuyo_utm_30lx\",", "\"preset\": \"hokuyo_utm_30lx\", \"max_range_m\": -30,", "laser/max_range_m",
-       "must be > 0"},
+      {"\"preset\": \"hokuyo_utm_30lx\",", "\"preset\": \"hokuyo_utm_30lx\", \"max_range_m\": -30,", "laser/max_range_m", "must be > 0"},
       {"\"preset\": \"imagingsource_dmk_21f04\",", "\"preset\": \"imagingsource_dmk_21f04\", \"focal_length_px\": 0,",
        "camera/focal_length_px", "must be > 0"},
-      {"\"preset\": \"imagingsource_dmk_21f04\",", "\"preset\": \"imagingsource_dmk_21f04\", \"frame_rate_hz\": 0,",
-       "camera/frame_rate_hz", "must be > 0"},
+      {"\"preset\": \"imagingsource_dmk_21f04\",", "\"preset\": \"imagingsource_dmk_21f04\", \"frame_rate_hz\": 0,", "camera/frame_rate_hz",
+       "must be > 0"},
       {"\"material\": \"post\"", "\"material\": \"steel\"", "scene/objects/1/material", "names no material"},
       {"\"w_hit\": 1.0", "\"w_hit\": 0.9", "laser/beam_model", "must sum to 1"},
       // A relief the ray cast cannot march, a correlation without time, a draped patch that is not flat.
-      {"\"amplitude_m\": 0.03, \"wavelength_m\": 7.0", "\"amplitude_m\": 0.3, \"wavelength_m\": 7.0",
-       "scene/objects/0/undulations", "steeper than a meadow"},
+      {"\"amplitude_m\": 0.03, \"wavelength_m\": 7.0", "\"amplitude_m\": 0.3, \"wavelength_m\": 7.0", "scene/objects/0/undulations",
+       "steeper than a meadow"},
       {"\"wavelength_m\": 7.0", "\"wavelength_m\": 0.5", "scene/objects/0/undulations/2/wavelength_m", "must lie in [1, 100000]"},
       {"\"attitude_time_constant_s\": 5.0", "\"attitude_time_constant_s\": 0", "navigation/correlated/attitude_time_constant_s",
        "must lie in [0.001, "},
@@ -145,15 +142,16 @@ TEST_CASE("impossible parameters are rejected with file, line and field", "[sim]
       // The limits of docs/simulator.md: before them a few bytes asked for a run without end.
       {"\"duration_s\": 16.15", "\"duration_s\": 3600.5", "trajectory/duration_s", "must be ≤ 3600"},
       {"\"post_spacing_m\": 2.5", "\"post_spacing_m\": 1e-300", "scene/objects/6/post_spacing_m", "more than 100 000 spans"},
-      {"\"preset\": \"hokuyo_utm_30lx\",", "\"preset\": \"hokuyo_utm_30lx\", \"scan_rate_hz\": 1e9,",
-       "laser/scan_rate_hz", "must be ≤ 1000"},
+      {"\"preset\": \"hokuyo_utm_30lx\",", "\"preset\": \"hokuyo_utm_30lx\", \"scan_rate_hz\": 1e9,", "laser/scan_rate_hz",
+       "must be ≤ 1000"},
       {"\"preset\": \"imagingsource_dmk_21f04\",", "\"preset\": \"imagingsource_dmk_21f04\", \"frame_rate_hz\": 1000.5,",
        "camera/frame_rate_hz", "must be ≤ 1000"},
       // Values within their limits whose products are not: an hour of the meadow's laser (1.6e8 beams),
       // 16 s of a 4000 x 4000 px camera at 100 Hz (2.6e10 px).
       {"\"duration_s\": 16.15", "\"duration_s\": 3600", "trajectory", "laser beams (duration x scan_rate_hz x beam_count); at most 5e7"},
-      {"\"preset\": \"imagingsource_dmk_21f04\",", "\"preset\": \"imagingsource_dmk_21f04\", \"frame_rate_hz\": 100, \"width_px\": 4000, \"height_px\": 4000,",
-       "trajectory", "pixels (duration x frame_rate_hz x width x height); at most 1e10"},
+      {"\"preset\": \"imagingsource_dmk_21f04\",",
+       "\"preset\": \"imagingsource_dmk_21f04\", \"frame_rate_hz\": 100, \"width_px\": 4000, \"height_px\": 4000,", "trajectory",
+       "pixels (duration x frame_rate_hz x width x height); at most 1e10"},
   };
   for (const Case& c : cases) {
     const EditedScenario edited = meadow_with(c.from, c.to);

@@ -1,9 +1,9 @@
 // The scene's ray casts against hand-derived intersections, and the first hit as the nearest of all.
+#include <rapidcheck.h>
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
-#include <rapidcheck.h>
-#include <rapidcheck/catch.h>
 
 #include "sim/scene.hpp"
 #include "support/geometry_generators.hpp"
@@ -187,8 +187,7 @@ TEST_CASE("a texture modulates the grey level within its contrast", "[sim][prope
   });
 }
 
-TEST_CASE("object bounds by hand: a box turned by 90°, a cylinder standing on the ground, a slab for the ground",
-          "[sim][analytic]") {
+TEST_CASE("object bounds by hand: a box turned by 90°, a cylinder standing on the ground, a slab for the ground", "[sim][analytic]") {
   Scene scene;
   scene.materials = {Material{"grass", 0.3, 0.45, {}, {}, 0}, Material{"plaster", 0.7, 0.75, {}, {}, 1}};
   scene.grounds.push_back(GroundPlane{0.5, 0, {}});
@@ -233,8 +232,7 @@ TEST_CASE("a ground with relief is met where the relief is, by hand", "[sim][ana
   CHECK(bounds[0].max_o_m.z() == Approx(0.6));
 }
 
-TEST_CASE("a ray meets a relief at its first crossing: on the surface, above it all the way before",
-          "[sim][property]") {
+TEST_CASE("a ray meets a relief at its first crossing: on the surface, above it all the way before", "[sim][property]") {
   rc::prop("first crossing", [] {
     Scene scene = scene_with_materials();
     scene.grounds.push_back(meadow_like_relief());

@@ -37,8 +37,7 @@ SimulationSummary simulate(const std::string& scenario, const fs::path& dir, Sim
 }  // namespace
 
 TEST_CASE("the same scenario and seed give byte-identical datasets, with one thread or two", "[sim][determinism]") {
-  const TempDir one("fovx_simulation_test_one", false), two("fovx_simulation_test_two", false),
-      other("fovx_simulation_test_other", false);
+  const TempDir one("fovx_simulation_test_one", false), two("fovx_simulation_test_two", false), other("fovx_simulation_test_other", false);
   SimulationOptions options;
   options.max_scans = 4;
   options.threads = 1;
@@ -99,7 +98,7 @@ TEST_CASE("simulate never deletes what is not a fovx dataset, and keeps the old 
   fs::remove(staging);
 
   // Re-simulated: the dataset is new, what else the directory held stays — also a file of the user's
-  // inside a part of the dataset (it was deleted with the old camera/, issue 38) — and no staging is left.
+  // inside a part of the dataset (not deleted with the old camera/) — and no staging is left.
   std::ofstream(dir.path / "camera" / "holiday.png") << "mine";
   fs::create_directories(dir.path / "truth" / "mine");
   std::ofstream(dir.path / "truth" / "mine" / "notes.txt") << "mine too";

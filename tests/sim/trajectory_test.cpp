@@ -1,8 +1,8 @@
 // The true trajectory's derivatives and the navigation solutions made from it.
-#include <catch2/catch.hpp>
-#include <cmath>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
+#include <cmath>
 
 #include "sim/navigation_simulator.hpp"
 #include "support/geometry_generators.hpp"
@@ -22,8 +22,8 @@ rc::Gen<Trajectory> any_flight() {
     t.flight.velocity_o_m_s = *test::vec3_in(-5, 5);
     const int n = *rc::gen::inRange(0, 6);
     for (int i = 0; i < n; ++i) {
-      t.flight.oscillations.push_back(Oscillation{static_cast<Oscillation::Axis>(*rc::gen::inRange(0, 6)),
-                                                  *uniform(-0.3, 0.3), *uniform(0.5, 8), *uniform(-3, 3)});
+      t.flight.oscillations.push_back(
+          Oscillation{static_cast<Oscillation::Axis>(*rc::gen::inRange(0, 6)), *uniform(-0.3, 0.3), *uniform(0.5, 8), *uniform(-3, 3)});
     }
     return t;
   });
@@ -58,8 +58,7 @@ TEST_CASE("stations hold their pose, at rest", "[sim][analytic]") {
   CHECK(true_state_at(t, 3.0).euler_rates.psi_rad_s == 0.0);
 }
 
-TEST_CASE("navigation solutions come at their rate, a latency after their validity, noisy around the truth",
-          "[sim][analytic]") {
+TEST_CASE("navigation solutions come at their rate, a latency after their validity, noisy around the truth", "[sim][analytic]") {
   Trajectory t;
   t.duration_s = 2.0;
   t.flight.velocity_o_m_s = Vec3(2, 0, 0);

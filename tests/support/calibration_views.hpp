@@ -26,8 +26,7 @@ inline std::vector<CalibrationView> random_views(const Mat3& K, const Mat4& T_c_
 /// A mounting a few centimetres and degrees off the laser 7 cm below the camera.
 inline Mat4 bracket_mounting(double roll_deg = 1.5, double pitch_deg = -2.0, double yaw_deg = 1.0) {
   constexpr double deg = 3.14159265358979323846 / 180.0;
-  return homogeneous_transform(rotation_b_from_s(EulerAngles{roll_deg * deg, pitch_deg * deg, yaw_deg * deg}),
-                               Vec3(0.012, 0.083, -0.015));
+  return homogeneous_transform(rotation_b_from_s(EulerAngles{roll_deg * deg, pitch_deg * deg, yaw_deg * deg}), Vec3(0.012, 0.083, -0.015));
 }
 
 }  // namespace fovx::test

@@ -1,10 +1,10 @@
 #pragma once
 // Shared test helpers: closeness of Eigen objects and rapidcheck generators for geometric inputs.
 
+#include <rapidcheck.h>
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
-#include <rapidcheck.h>
 #include <vector>
 
 #include "geometry/rigid_transform.hpp"
@@ -34,20 +34,22 @@ inline std::vector<int> random_indices(int count, int percent) {
 }
 
 inline rc::Gen<Vec3> vec3_in(double lo, double hi) {
-  return rc::gen::apply([](double x, double y, double z) { return Vec3(x, y, z); }, uniform(lo, hi), uniform(lo, hi),
-                        uniform(lo, hi));
+  return rc::gen::apply([](double x, double y, double z) { return Vec3(x, y, z); }, uniform(lo, hi), uniform(lo, hi), uniform(lo, hi));
 }
 
 /// Euler angles over the whole domain: Φ, Ψ in [−π, π], Θ in [−π/2, π/2].
 inline rc::Gen<EulerAngles> any_euler() {
-  return rc::gen::apply([](double phi, double theta, double psi) { return EulerAngles{phi, theta, psi}; },
-                        uniform(-kPi, kPi), uniform(-kPi / 2, kPi / 2), uniform(-kPi, kPi));
+  return rc::gen::apply(
+      [](double phi, double theta, double psi) {
+        return EulerAngles{phi, theta, psi};
+      },
+      uniform(-kPi, kPi), uniform(-kPi / 2, kPi / 2), uniform(-kPi, kPi));
 }
 
 /// A rotation drawn from a random unit quaternion (independent of the Euler code under test).
 inline rc::Gen<Mat3> any_rotation() {
-  return rc::gen::map(rc::gen::apply([](double w, double x, double y, double z) { return Eigen::Vector4d(w, x, y, z); },
-                                     uniform(-1, 1), uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)),
+  return rc::gen::map(rc::gen::apply([](double w, double x, double y, double z) { return Eigen::Vector4d(w, x, y, z); }, uniform(-1, 1),
+                                     uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)),
                       [](Eigen::Vector4d q) {
                         if (q.norm() < 1e-3) q = Eigen::Vector4d(1, 0, 0, 0);
                         q.normalize();
@@ -56,8 +58,7 @@ inline rc::Gen<Mat3> any_rotation() {
 }
 
 inline rc::Gen<Mat4> any_rigid_transform() {
-  return rc::gen::apply([](const Mat3& R, const Vec3& t) { return homogeneous_transform(R, t); }, any_rotation(),
-                        vec3_in(-100, 100));
+  return rc::gen::apply([](const Mat3& R, const Vec3& t) { return homogeneous_transform(R, t); }, any_rotation(), vec3_in(-100, 100));
 }
 
 }  // namespace fovx::test
@@ -79,8 +80,7 @@ struct ConstantRateMotion {
     nav.t_o_b_m = p0 + v * t + 0.5 * a * t * t;
     nav.v_o_b_m_s = v + a * t;
     nav.a_o_b_m_s2 = a;
-    nav.euler = {e0.phi_rad + rates.phi_rad_s * t, e0.theta_rad + rates.theta_rad_s * t,
-                 e0.psi_rad + rates.psi_rad_s * t};
+    nav.euler = {e0.phi_rad + rates.phi_rad_s * t, e0.theta_rad + rates.theta_rad_s * t, e0.psi_rad + rates.psi_rad_s * t};
     nav.euler_rates = rates;
     return nav;
   }

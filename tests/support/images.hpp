@@ -2,31 +2,27 @@
 // Test images: random integer images from rapidcheck, synthetic shapes, and the photographs that
 // Debian's python3-skimage ships (found at run time; absent means the caller skips with a message).
 
+#include <rapidcheck.h>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
-#include <rapidcheck.h>
 #include <vector>
 
 namespace fovx::test {
 
 /// A random CV_8U image of 1…max_side pixels per side.
 inline rc::Gen<cv::Mat> random_grey_image(int max_side) {
-  return rc::gen::mapcat(rc::gen::pair(rc::gen::inRange(1, max_side + 1), rc::gen::inRange(1, max_side + 1)),
-                         [](std::pair<int, int> size) {
-                           return rc::gen::map(rc::gen::container<std::vector<int>>(
-                                                   static_cast<std::size_t>(size.first * size.second),
-                                                   rc::gen::inRange(0, 256)),
-                                               [size](const std::vector<int>& values) {
-                                                 cv::Mat image(size.first, size.second, CV_8U);
-                                                 for (int i = 0; i < size.first * size.second; ++i) {
-                                                   image.at<uchar>(i / size.second, i % size.second) =
-                                                       static_cast<uchar>(values[i]);
-                                                 }
-                                                 return image;
-                                               });
-                         });
+  return rc::gen::mapcat(rc::gen::pair(rc::gen::inRange(1, max_side + 1), rc::gen::inRange(1, max_side + 1)), [](std::pair<int, int> size) {
+    return rc::gen::map(rc::gen::container<std::vector<int>>(static_cast<std::size_t>(size.first * size.second), rc::gen::inRange(0, 256)),
+                        [size](const std::vector<int>& values) {
+                          cv::Mat image(size.first, size.second, CV_8U);
+                          for (int i = 0; i < size.first * size.second; ++i) {
+                            image.at<uchar>(i / size.second, i % size.second) = static_cast<uchar>(values[static_cast<std::size_t>(i)]);
+                          }
+                          return image;
+                        });
+  });
 }
 
 /// Filled rectangles and discs on a background, with Gaussian noise, from a seed.

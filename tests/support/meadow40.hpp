@@ -1,11 +1,11 @@
 #pragma once
-// The first 40 scans of meadow-v1 (fixtures/scenarios/meadow-v1.json, the meadow as simulated before the
-// world of issue 37: its maps are the fixtures) simulated once per test process into a
+// The first 40 scans of meadow-v1 (fixtures/scenarios/meadow-v1.json, the first simulated meadow, whose
+// maps are the fixtures) simulated once per test process into a
 // temporary directory, which is removed when the process ends: the dataset of the map fixtures.
 
+#include <unistd.h>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 #include "sim/simulation.hpp"
 

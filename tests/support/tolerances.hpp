@@ -8,8 +8,6 @@
 
 namespace fovx::test {
 
-inline Catch::Detail::Approx near_exact(double expected) {
-  return Catch::Detail::Approx(expected).epsilon(1e-12).margin(1e-14);
-}
+inline Catch::Detail::Approx near_exact(double expected) { return Catch::Detail::Approx(expected).epsilon(1e-12).margin(1e-14); }
 
 }  // namespace fovx::test

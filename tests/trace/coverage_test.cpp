@@ -1,7 +1,7 @@
 // The traceability check on a small synthetic project: it must see complete IDs as complete and
 // report every kind of gap.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
 
@@ -96,8 +96,9 @@ TEST_CASE("the project's spec numbers chapter 4 as printed, without EQ-4.15", "[
 
 TEST_CASE("traceability: planned errata are listed, not checked, and an empty root is a problem", "[trace]") {
   const fs::path root = synthetic_project("planned_errata");
-  write(root / "spec/errata.md", "## ERR-9.1 something\n## ERR-9.10 later\nStatus: planned\n## ERR-9.3 also later\n"
-                                 "Status: planned\n## ERR-9.4 unpinned\n");
+  write(root / "spec/errata.md",
+        "## ERR-9.1 something\n## ERR-9.10 later\nStatus: planned\n## ERR-9.3 also later\n"
+        "Status: planned\n## ERR-9.4 unpinned\n");
   const auto report = fovx::trace::coverage_of(root);
   CHECK(report.errata == 4);
   CHECK(report.planned_errata == std::vector<std::string>{"ERR-9.3", "ERR-9.10"});  // numeric order

@@ -34,9 +34,12 @@ fs::path project_with_seed(const std::string& name) {
   fs::remove_all(root);
   write(root / "spec/9.1-demo.md", "# 9.1\nDissertation §9.1, p. 9.\n### EQ-9.1 — complete\nPrinted: x.\n### ALG-demo — an algorithm\n");
   write(root / "spec/errata.md", "# Errata\n## ERR-9.1 — eq. 9.1 is off\nEQ-9.1 prints y; there is no equation 9.15.\n");
-  write(root / "src/m/f.hpp", "// spec: EQ-9.1\n/// Why f.\n/// spec: EQ-9.1\nint f(int a,\n      int b);\n/// spec: ALG-demo\ninline int g() {\n  return 1;\n}\n");
-  write(root / "tests/t.cpp", "TEST_CASE(\"a\", \"[EQ-9.1][analytic][ERR-9.1]\") {\n  CHECK(f(1, 2) == 3);\n}\n"
-                              "TEST_CASE(\"b\", \"[EQ-9.1][property]\") {\n  CHECK(true);\n}\n");
+  write(
+      root / "src/m/f.hpp",
+      "// spec: EQ-9.1\n/// Why f.\n/// spec: EQ-9.1\nint f(int a,\n      int b);\n/// spec: ALG-demo\ninline int g() {\n  return 1;\n}\n");
+  write(root / "tests/t.cpp",
+        "TEST_CASE(\"a\", \"[EQ-9.1][analytic][ERR-9.1]\") {\n  CHECK(f(1, 2) == 3);\n}\n"
+        "TEST_CASE(\"b\", \"[EQ-9.1][property]\") {\n  CHECK(true);\n}\n");
   const std::string long_vector = "{\"id\": \"ALG-demo\", \"in\": {\"x\": \"" + std::string(300, 'x') + "\"}, \"out\": {}}\n";
   write(root / "fixtures/vectors/a.jsonl", "{\"header\": {\"source\": \"by hand\"}}\n" + kVector + kVector + kVector + long_vector);
   write(root / "seed.txt", "Text that cites (9.1) in prose.\n$$x = y \\quad (9.1)$$\n$$z \\tag{9.1}$$\n$$w \\quad (9.10)$$\n");
@@ -57,7 +60,8 @@ TEST_CASE("equation numbers are read in every form the dissertation and its read
 }
 
 TEST_CASE("the seed's lines that print an equation: display equations first, no longer numbers", "[trace]") {
-  const std::vector<std::string> seed{"cites (9.1) in prose", "$$x \\quad (9.1)$$", "$$z \\tag{9.1}$$", "$$w \\quad (9.10)$$", "$$v \\tag{19.1}$$"};
+  const std::vector<std::string> seed{"cites (9.1) in prose", "$$x \\quad (9.1)$$", "$$z \\tag{9.1}$$", "$$w \\quad (9.10)$$",
+                                      "$$v \\tag{19.1}$$"};
   const std::vector<SeedLine> lines = seed_lines_printing(seed, "9.1");
   REQUIRE(lines.size() == 3);
   CHECK(lines[0].line == 2);
@@ -67,8 +71,8 @@ TEST_CASE("the seed's lines that print an equation: display equations first, no 
 }
 
 TEST_CASE("errata that name an equation number without an entry of its own", "[trace]") {
-  const std::vector<ErratumText> errata{{"ERR-4.1", "there is no equation 4.15", {}}, {"ERR-4.2", "eq. 4.150", {"see 14.15"}},
-                                        {"ERR-4.3", "other", {"eqs. 4.14 and 4.15."}}};
+  const std::vector<ErratumText> errata{
+      {"ERR-4.1", "there is no equation 4.15", {}}, {"ERR-4.2", "eq. 4.150", {"see 14.15"}}, {"ERR-4.3", "other", {"eqs. 4.14 and 4.15."}}};
   CHECK(errata_naming_equation(errata, "4.15") == std::vector<std::string>{"ERR-4.1 — there is no equation 4.15", "ERR-4.3 — other"});
 }
 
@@ -112,7 +116,8 @@ TEST_CASE("fovx trace ID with a seed shows the printed equation", "[trace]") {
   // A call too long for the screen is named by its vector instead.
   std::ostringstream long_call;
   print_dossier(*id_dossier(sources, "ALG-demo"), root, long_call);
-  CHECK(long_call.str().find("try: fovx eval ALG-demo with the inputs (\"in\") of fixtures/vectors/a.jsonl:5 on stdin (") != std::string::npos);
+  CHECK(long_call.str().find("try: fovx eval ALG-demo with the inputs (\"in\") of fixtures/vectors/a.jsonl:5 on stdin (") !=
+        std::string::npos);
 }
 
 TEST_CASE("fovx trace --html: one page per ID with its sources, the errata, and links that resolve", "[trace]") {

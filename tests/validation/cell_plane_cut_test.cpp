@@ -1,6 +1,6 @@
 // spec: ALG-cell-plane-cut
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@ using namespace fovx;
 
 TEST_CASE("a plane cuts or touches a cube exactly within its half-extent along the normal, by hand", "[ALG-cell-plane-cut][analytic]") {
   const Vec3 centre(0, 0, 0);
-  CHECK(plane_cuts_cell(centre, 1.0, Vec3(0, 0, 0.5), Vec3(0, 0, 1)));   // touches the top face
+  CHECK(plane_cuts_cell(centre, 1.0, Vec3(0, 0, 0.5), Vec3(0, 0, 1)));  // touches the top face
   CHECK_FALSE(plane_cuts_cell(centre, 1.0, Vec3(0, 0, 0.5000001), Vec3(0, 0, 2)));
   // x + y + z = 1.5 touches the corner (½, ½, ½); the normal's length does not matter.
   CHECK(plane_cuts_cell(centre, 1.0, Vec3(0.5, 0.5, 0.5), Vec3(3, 3, 3)));

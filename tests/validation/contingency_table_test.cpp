@@ -1,6 +1,6 @@
 // spec: ALG-contingency-table, ERR-4.14
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include "validation/contingency_table.hpp"
 
@@ -13,7 +13,10 @@ constexpr double kOccupied = 1.386, kFree = -0.405;  // l(0.8), l(0.4)
 // A tree of 0.5 m cells with the given cells' log-odds, at integer cell coordinates.
 octomap::OcTree tree_of(const std::vector<std::pair<std::array<int, 3>, double>>& cells) {
   octomap::OcTree t(0.5);
-  for (const auto& [c, l] : cells) t.setNodeValue(octomap::point3d(0.5f * c[0] + 0.25f, 0.5f * c[1] + 0.25f, 0.5f * c[2] + 0.25f), static_cast<float>(l));
+  for (const auto& [c, l] : cells)
+    t.setNodeValue(octomap::point3d(0.5f * static_cast<float>(c[0]) + 0.25f, 0.5f * static_cast<float>(c[1]) + 0.25f,
+                                    0.5f * static_cast<float>(c[2]) + 0.25f),
+                   static_cast<float>(l));
   t.updateInnerOccupancy();
   return t;
 }
@@ -37,7 +40,8 @@ TEST_CASE("two small trees give the table by hand", "[ALG-contingency-table][ERR
   CHECK_THROWS_WITH(contingency_table(test, signal, TableOptions{TableVolume::tree_leaves, 17}), Catch::Contains("tree_height"));
 }
 
-TEST_CASE("a tree height whose 8^h leaves are fewer than the known cells is rejected, at that limit", "[ALG-contingency-table][bad-input]") {
+TEST_CASE("a tree height whose 8^h leaves are fewer than the known cells is rejected, at that limit",
+          "[ALG-contingency-table][bad-input]") {
   // h = 1 is a volume of 8 cells. Eight known cells fit; a ninth would leave a negative number of correct
   // rejections, n − n_Occ − misses.
   std::vector<std::pair<std::array<int, 3>, double>> eight;
@@ -80,7 +84,8 @@ TEST_CASE("the table counts what a cell-by-cell look-up counts", "[ALG-contingen
     for (int x = 0; x < 4; ++x)
       for (int y = 0; y < 4; ++y)
         for (int z = 0; z < 4; ++z) {
-          const octomap::point3d p(0.5f * x + 0.25f, 0.5f * y + 0.25f, 0.5f * z + 0.25f);
+          const octomap::point3d p(0.5f * static_cast<float>(x) + 0.25f, 0.5f * static_cast<float>(y) + 0.25f,
+                                   0.5f * static_cast<float>(z) + 0.25f);
           const auto* a = test.search(p);
           const auto* b = signal.search(p);
           const bool in_a = a && test.isNodeOccupied(a), in_b = b && signal.isNodeOccupied(b);

@@ -1,6 +1,6 @@
 // spec: EQ-4.16, ALG-sensitivity-index, ERR-4.12
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <cmath>
 

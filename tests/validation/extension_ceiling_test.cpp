@@ -1,8 +1,8 @@
 // spec: ALG-extension-ceiling
-#include <catch2/catch.hpp>
-#include <cmath>
 #include <rapidcheck.h>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
+#include <cmath>
 
 #include "support/geometry_generators.hpp"
 #include "validation/extension_ceiling.hpp"

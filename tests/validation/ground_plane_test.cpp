@@ -1,6 +1,6 @@
 // spec: ALG-ground-plane
-#include <catch2/catch.hpp>
 #include <rapidcheck/catch.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 
@@ -26,7 +26,7 @@ TEST_CASE("a square of hits with one above and one below the ground: E_G and Fig
   CHECK(fit.count == 6);
   CHECK(fit.share == 0.5);
   CHECK(fit.max_m == Approx(0.1).epsilon(1e-15));
-  CHECK(fit.median_m == Approx(0.0).margin(1e-16));          // sorted 0, 0, 0, 0, 0.1, 0.1: position 2.5
+  CHECK(fit.median_m == Approx(0.0).margin(1e-16));             // sorted 0, 0, 0, 0, 0.1, 0.1: position 2.5
   CHECK(fit.upper_quartile_m == Approx(0.075).epsilon(1e-14));  // position 3.75
   CHECK_THROWS_WITH(ground_plane_fit({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, 3), Catch::Contains("one line"));
   CHECK_THROWS_WITH(ground_plane_fit({{0, 0, 0}, {1, 0, 0}}, 2), Catch::Contains("ground_hits_o"));

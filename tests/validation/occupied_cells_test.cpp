@@ -1,14 +1,14 @@
 // spec: ALG-contingency-table, ALG-detection-curves, ERR-4.21
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <rapidcheck/catch.h>
 
-#include "validation/detection_curves.hpp"
-#include "validation/detection_measures.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
+#include "validation/detection_curves.hpp"
+#include "validation/detection_measures.hpp"
 #include "validation/occupied_cells.hpp"
 
 using namespace fovx;
@@ -17,7 +17,9 @@ namespace {
 
 constexpr float kOccupied = 1.386f, kFree = -0.405f;  // l(0.8), l(0.4)
 
-octomap::point3d centre(int x, int y, int z) { return octomap::point3d(0.5f * x + 0.25f, 0.5f * y + 0.25f, 0.5f * z + 0.25f); }
+octomap::point3d centre(int x, int y, int z) {
+  return octomap::point3d(0.5f * static_cast<float>(x) + 0.25f, 0.5f * static_cast<float>(y) + 0.25f, 0.5f * static_cast<float>(z) + 0.25f);
+}
 
 // Cells along x at 0.5 m, by their x index.
 OccupiedCells cells_at(const std::vector<int>& xs) {
@@ -123,11 +125,13 @@ TEST_CASE("a tree height whose 8^h leaves cannot hold the occupied cells is name
   };
   const IncrementCells inc{1, 0.1, cells(1), cells(1)};
   CHECK(detection_curves({inc}, ValidationSignals{cells(1), cells(8), std::nullopt}, 1).front().s_f.n == 8);
-  CHECK(fovx::test::rejected_argument([&] { detection_curves({inc}, ValidationSignals{cells(1), cells(9), std::nullopt}, 1); }) ==
-        "tree_height");
+  CHECK(fovx::test::rejected_argument([&] {
+          detection_curves({inc}, ValidationSignals{cells(1), cells(9), std::nullopt}, 1);
+        }) == "tree_height");
   const IncrementCells crowded{1, 0.1, cells(1), cells(9)};
-  CHECK(fovx::test::rejected_argument([&] { detection_curves({crowded}, ValidationSignals{cells(1), cells(8), std::nullopt}, 1); }) ==
-        "tree_height");
+  CHECK(fovx::test::rejected_argument([&] {
+          detection_curves({crowded}, ValidationSignals{cells(1), cells(8), std::nullopt}, 1);
+        }) == "tree_height");
 }
 
 TEST_CASE("n_Pl is the number of fused cells on the plane's cells, every row its own increment", "[ALG-detection-curves][property]") {

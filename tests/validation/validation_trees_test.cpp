@@ -1,7 +1,7 @@
 // spec: ALG-validation-trees, ERR-4.17
+#include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <rapidcheck/catch.h>
 
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"
@@ -114,7 +114,7 @@ TEST_CASE("a true range image gives its points along the pixels' rays, sampled a
   range.at<float>(0, 0) = 10.0f;
   range.at<float>(0, 2) = 40.0f;  // beyond the maximum range
   range.at<float>(1, 2) = 5.0f;
-  range.at<float>(0, 1) = 7.0f;   // off the grid of step 2
+  range.at<float>(0, 1) = 7.0f;  // off the grid of step 2
   Mat4 T = Mat4::Identity();
   T(0, 3) = 1.0;
   const std::vector<Vec3> points = camera_true_points_o(grid, range, T, TrueViewSampling{2, 30.0});
@@ -126,7 +126,8 @@ TEST_CASE("a true range image gives its points along the pixels' rays, sampled a
   CHECK_THROWS_WITH(camera_true_points_o(grid, range, T, TrueViewSampling{0, 30.0}), Catch::Contains("step_px"));
 }
 
-TEST_CASE("a ground's normal of huge components is the direction it has, and a wall's is named as the normal", "[ALG-validation-trees][bad-input]") {
+TEST_CASE("a ground's normal of huge components is the direction it has, and a wall's is named as the normal",
+          "[ALG-validation-trees][bad-input]") {
   // ‖n‖² overflows for components of 10³⁰⁰: normalised as Eigen's normalized() does, the normal was the
   // zero vector and every such plane "no ground".
   Plane huge = horizontal_plane(0.1);

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_cli.hpp"
 #include "calibration/calibration_errors.hpp"
 #include "calibration/synthetic_views.hpp"
 #include "geometry/rigid_transform.hpp"
@@ -32,7 +33,6 @@
 #include "sensors/camera.hpp"
 #include "sensors/scan_geometry.hpp"
 #include "sim/parallel_for.hpp"
-#include "bench_cli.hpp"
 
 namespace {
 
@@ -43,10 +43,10 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 struct Configuration {
   const char* name;
   Camera camera;
-  double corner_quantum_px;   ///< corners are rounded to multiples of this
+  double corner_quantum_px;  ///< corners are rounded to multiples of this
   enum class LaserFeature { single_point, projection_onto_line, beam_on_line };
-  LaserFeature laser;         ///< E/F: the outermost points, their feet on the regression line (EQ-3.3), or
-                              ///< where their beams meet the line (ERR-3.5)
+  LaserFeature laser;  ///< E/F: the outermost points, their feet on the regression line (EQ-3.3), or
+                       ///< where their beams meet the line (ERR-3.5)
 };
 
 struct StudyOptions {
@@ -79,8 +79,7 @@ double range_noise(Rng& rng, bool gaussian) {
 // The laser's noisy points on the black triangle, left to right (beams every 0.25° in l's x-z plane);
 // with strips, the first and last are the beams nearest the legs' crossings (the reflector peaks, ±½
 // step), otherwise the outermost beams inside the triangle (a range edge, up to a step inside).
-std::vector<Vec3> laser_points_on_target(const Mat4& T_l_from_t, const TargetTriangle& tri, Rng& rng, bool gaussian,
-                                         bool strips) {
+std::vector<Vec3> laser_points_on_target(const Mat4& T_l_from_t, const TargetTriangle& tri, Rng& rng, bool gaussian, bool strips) {
   const Mat4 T_t_from_l = inverse_transform(T_l_from_t);
   const Vec3 normal_l = T_l_from_t.topLeftCorner<3, 3>().col(2), origin_l = T_l_from_t.topRightCorner<3, 1>();
   std::vector<Vec3> points;
@@ -165,11 +164,10 @@ int main(int argc, char** argv) {
   }
   o.out = out_arg;
   using F = Configuration::LaserFeature;
-  const std::vector<Configuration> configurations{
-      {"sim. VGA", pinhole(640, 480, 580.0), 1.0, F::single_point},
-      {"sim. XGA", pinhole(1024, 768, 928.0), 1.0, F::single_point},
-      {"sim. VGA mean+subpixel", pinhole(640, 480, 580.0), 0.1, F::projection_onto_line},
-      {"sim. VGA beam-on-line+subpixel", pinhole(640, 480, 580.0), 0.1, F::beam_on_line}};
+  const std::vector<Configuration> configurations{{"sim. VGA", pinhole(640, 480, 580.0), 1.0, F::single_point},
+                                                  {"sim. XGA", pinhole(1024, 768, 928.0), 1.0, F::single_point},
+                                                  {"sim. VGA mean+subpixel", pinhole(640, 480, 580.0), 0.1, F::projection_onto_line},
+                                                  {"sim. VGA beam-on-line+subpixel", pinhole(640, 480, 580.0), 0.1, F::beam_on_line}};
   std::filesystem::create_directories(o.out);
   std::ofstream csv(o.out / "calibration_study.csv");
   csv << "configuration,views,eps_t_m,eps_phi_deg,diverged_runs\n";
@@ -195,7 +193,7 @@ int main(int argc, char** argv) {
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  std::printf("%zu configurations × %d sample sizes × %d runs in %.1f s; wrote %s\n", configurations.size(),
-              o.max_views - o.min_views + 1, o.runs, seconds, (o.out / "calibration_study.csv").c_str());
+  std::printf("%zu configurations × %d sample sizes × %d runs in %.1f s; wrote %s\n", configurations.size(), o.max_views - o.min_views + 1,
+              o.runs, seconds, (o.out / "calibration_study.csv").c_str());
   return 0;
 }

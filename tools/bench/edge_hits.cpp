@@ -19,9 +19,9 @@
 #include <string>
 #include <utility>
 
+#include "bench_cli.hpp"
 #include "sim/extent_study.hpp"
 #include "sim/simulation.hpp"
-#include "bench_cli.hpp"
 
 namespace {
 
@@ -49,9 +49,8 @@ int main(int argc, char** argv) {
   const Scenario s = prepared_scenario(load_scenario(FOVX_SOURCE_DIR "/fixtures/scenarios/extent.json"), {});
   std::vector<SimulatedScan> scans;
   const double simulation_s = seconds_of([&] {
-    scans = simulate_scans(s, 0, [](const std::string& stage, int done, int total) {
-      std::fprintf(stderr, "\r%s %d/%d", stage.c_str(), done, total);
-    });
+    scans = simulate_scans(
+        s, 0, [](const std::string& stage, int done, int total) { std::fprintf(stderr, "\r%s %d/%d", stage.c_str(), done, total); });
   });
   std::fprintf(stderr, "\n");
   std::vector<ExtentMeasurement> measurements;
@@ -66,15 +65,13 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(out);
   std::ofstream csv(out / "edge_hits.csv");
   csv << "material,distance_m,views,range_width_error_m,intensity_width_error_m\n";
-  std::printf("%-16s %10s %6s %22s %26s\n", "material", "distance", "views", "d(D0,D1) - truth [cm]",
-              "d(U0,U1) - truth [cm]");
+  std::printf("%-16s %10s %6s %22s %26s\n", "material", "distance", "views", "d(D0,D1) - truth [cm]", "d(U0,U1) - truth [cm]");
   for (const auto& [key, sum] : by_plate) {
     const double range_error = sum.by_range_m / sum.views, intensity_error = sum.by_intensity_m / sum.views;
     csv << key.first << "," << key.second << "," << sum.views << "," << range_error << "," << intensity_error << "\n";
-    std::printf("%-16s %8.0f m %6d %22.1f %26.1f\n", key.first.c_str(), key.second, sum.views, 100 * range_error,
-                100 * intensity_error);
+    std::printf("%-16s %8.0f m %6d %22.1f %26.1f\n", key.first.c_str(), key.second, sum.views, 100 * range_error, 100 * intensity_error);
   }
-  std::printf("%zu scans simulated in %.2f s, measured in %.4f s (%.5f of the simulation); wrote %s\n", scans.size(),
-              simulation_s, measuring_s, measuring_s / simulation_s, (out / "edge_hits.csv").c_str());
+  std::printf("%zu scans simulated in %.2f s, measured in %.4f s (%.5f of the simulation); wrote %s\n", scans.size(), simulation_s,
+              measuring_s, measuring_s / simulation_s, (out / "edge_hits.csv").c_str());
   return 0;
 }

@@ -4,7 +4,7 @@
 //
 // Usage: fovx_bench_edges [runs]   (default 30). Uses skimage's camera.png scaled to 640×480 when
 // python3-skimage is installed, otherwise a synthetic 640×480 scene; also prints the edge-set IoU
-// against cv::Canny for skimage's five photographs. Single thread; freed memory is kept (core/heap_policy.hpp).
+// against cv::Canny for skimage's five photographs. Single thread; freed memory is kept (io/heap_policy.hpp).
 
 #include <algorithm>
 #include <chrono>
@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "core/heap_policy.hpp"
+#include "bench_cli.hpp"
 #include "edges/canny.hpp"
 #include "edges/preprocessing.hpp"
-#include "bench_cli.hpp"
+#include "io/heap_policy.hpp"
 
 namespace {
 
@@ -37,7 +37,7 @@ double median_ms(int runs, const std::function<void()>& work) {
     times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   std::nth_element(times.begin(), times.begin() + runs / 2, times.end());
-  return times[runs / 2];
+  return times[static_cast<std::size_t>(runs / 2)];
 }
 
 cv::Mat input_image() {
@@ -56,8 +56,8 @@ cv::Mat input_image() {
 
 fovx::HysteresisThresholds automatic_thresholds(const cv::Mat& grey) {
   const fovx::CannyStages stages = fovx::canny_gradient_stages(grey, fovx::CannyOptions{false});
-  const fovx::ConcavityThresholds t = fovx::concavity_thresholds(
-      fovx::threshold_histogram(stages, grey, fovx::ThresholdHistogram::gradient_magnitude));
+  const fovx::ConcavityThresholds t =
+      fovx::concavity_thresholds(fovx::threshold_histogram(stages, grey, fovx::ThresholdHistogram::gradient_magnitude));
   return {t.low, t.high};
 }
 
@@ -74,8 +74,8 @@ void print_photograph_iou() {
       return either == 0 ? 1.0 : static_cast<double>(cv::countNonZero(ours & oracle)) / either;
     };
     const fovx::HysteresisThresholds strict{std::nextafter(t.low, INFINITY), std::nextafter(t.high, INFINITY)};
-    std::printf("IoU vs cv::Canny  %-20s %4dx%-4d T_l %6.1f T_h %6.1f  strict-threshold rule %.4f  eq. 2.51 rule %.4f\n",
-                name, grey.cols, grey.rows, t.low, t.high, iou(strict), iou(t));
+    std::printf("IoU vs cv::Canny  %-20s %4dx%-4d T_l %6.1f T_h %6.1f  strict-threshold rule %.4f  eq. 2.51 rule %.4f\n", name, grey.cols,
+                grey.rows, t.low, t.high, iou(strict), iou(t));
   }
 }
 
@@ -96,10 +96,9 @@ int main(int argc, char** argv) {
   const double chain = median_ms(runs, [&] { sink = fovx::preprocess_camera_image(grey).canny.edges; });
   const double ours = median_ms(runs, [&] { sink = fovx::canny(grey, t, fovx::CannyOptions{false}).edges; });
   const double opencv = median_ms(runs, [&] { cv::Canny(grey, sink, t.low, t.high, 3, true); });
-  std::printf("runs %d, one thread (cv::setNumThreads(1)), freed memory kept in the process (core/heap_policy.hpp)\n", runs);
+  std::printf("runs %d, one thread (cv::setNumThreads(1)), freed memory kept in the process (io/heap_policy.hpp)\n", runs);
   std::printf("preprocessing chain, 640x480: median %.2f ms per image\n", chain);
-  std::printf("Canny 640x480, ours: median %.2f ms; cv::Canny: median %.2f ms; ratio ours/OpenCV %.1f\n", ours, opencv,
-              ours / opencv);
+  std::printf("Canny 640x480, ours: median %.2f ms; cv::Canny: median %.2f ms; ratio ours/OpenCV %.1f\n", ours, opencv, ours / opencv);
   print_photograph_iou();
   return 0;
 }

@@ -18,14 +18,14 @@
 #include <string>
 #include <vector>
 
+#include "bench_cli.hpp"
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
+#include "pipeline/cylinder_cells.hpp"
+#include "pipeline/dataset_rays.hpp"
 #include "sim/scenario.hpp"
 #include "simulated_dataset.hpp"
-#include "validation/cylinder_cells.hpp"
-#include "bench_cli.hpp"
 
 namespace {
 
@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
       mapper.add_scan(scans[k]);
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       r.seconds += ms / 1000.0;
-      per_scan << preset << "," << k << "," << mapper.statistics().cell_updates - before << "," << ms << ","
-               << mapper.tree().memoryUsage() << "\n";
+      per_scan << preset << "," << k << "," << mapper.statistics().cell_updates - before << "," << ms << "," << mapper.tree().memoryUsage()
+               << "\n";
     }
     const auto map = mapper.map_at_resolution();
     r.updates = mapper.statistics().cell_updates;
@@ -89,9 +89,9 @@ int main(int argc, char** argv) {
     r.memory_bytes = mapper.tree().memoryUsage();
     const OccupiedCells occupied = occupied_cells(*map);
     for (const CylinderCells& c : cylinders) r.cylinder_cells_occupied.push_back(occupied_count(c.seen, occupied));
-    std::printf("%-7s %7.2f s  %10lld updates  %6lld occupied  %6lld free  %5lld holes of %lld  %8.1f KiB", preset.c_str(),
-                r.seconds, r.updates, r.leaves.occupied, r.leaves.free, r.holes.holes, r.holes.surface_cells,
-                r.memory_bytes / 1024.0);
+    std::printf("%-7s %7.2f s  %10lld updates  %6lld occupied  %6lld free  %5lld holes of %lld  %8.1f KiB", preset.c_str(), r.seconds,
+                r.updates, r.leaves.occupied, r.leaves.free, r.holes.holes, r.holes.surface_cells,
+                static_cast<double>(r.memory_bytes) / 1024.0);
     for (std::size_t k = 0; k < cylinders.size(); ++k) {
       std::printf("  cylinder %zu: %lld of %lld", k + 1, r.cylinder_cells_occupied[k], cylinders[k].seen.count());
     }
@@ -102,8 +102,8 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < cylinders.size(); ++k) summary << ",cylinder" << k + 1 << "_occupied,cylinder" << k + 1 << "_seen";
   summary << "\n";
   for (const auto& [preset, r] : results) {
-    summary << preset << "," << r.seconds << "," << r.updates << "," << r.leaves.occupied << "," << r.leaves.free << ","
-            << r.holes.holes << "," << r.holes.surface_cells << "," << r.memory_bytes;
+    summary << preset << "," << r.seconds << "," << r.updates << "," << r.leaves.occupied << "," << r.leaves.free << "," << r.holes.holes
+            << "," << r.holes.surface_cells << "," << r.memory_bytes;
     for (std::size_t k = 0; k < cylinders.size(); ++k) summary << "," << r.cylinder_cells_occupied[k] << "," << cylinders[k].seen.count();
     summary << "\n";
   }
@@ -112,9 +112,9 @@ int main(int argc, char** argv) {
   const auto& c4 = results.at("C4");
   const auto& b4 = results.at("B4");
   std::printf("ratios: time C4/plain %.2f, B4/C4 %.2f; updates B4/C4 %.1f; free leaves B4/C4 %.2f, occupied B4/C4 %.2f\n",
-              c4.seconds / plain.seconds, b4.seconds / c4.seconds, static_cast<double>(b4.updates) / c4.updates,
-              static_cast<double>(b4.leaves.free) / c4.leaves.free,
-              static_cast<double>(b4.leaves.occupied) / c4.leaves.occupied);
+              c4.seconds / plain.seconds, b4.seconds / c4.seconds, static_cast<double>(b4.updates) / static_cast<double>(c4.updates),
+              static_cast<double>(b4.leaves.free) / static_cast<double>(c4.leaves.free),
+              static_cast<double>(b4.leaves.occupied) / static_cast<double>(c4.leaves.occupied));
   std::printf("real-time factor of C4 on one core: %.1f (%.2f s for %.2f s of data; %lld rays, %lld no-echo readings skipped)\n",
               duration / c4.seconds, c4.seconds, duration, counts.used, counts.no_echo);
   std::printf("wrote %s and %s\n", (out_dir / "free_marking_study.csv").c_str(), (out_dir / "free_marking_summary.csv").c_str());

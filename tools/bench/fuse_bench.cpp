@@ -13,13 +13,13 @@
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
-#include "core/heap_policy.hpp"
+#include "bench_cli.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "edges/preprocessing.hpp"
 #include "fusion/snapshot.hpp"
-#include "map/dataset_rays.hpp"
+#include "io/heap_policy.hpp"
+#include "pipeline/dataset_rays.hpp"
 #include "sensors/inverse_sensor_model.hpp"
-#include "bench_cli.hpp"
 
 namespace {
 
@@ -93,9 +93,10 @@ int main(int argc, char** argv) {
   }
   std::printf("dataset %s: %d snapshots (every %d. frame), %.1f planes per snapshot, single thread\n", dataset_dir.c_str(), snapshots,
               every, snapshots > 0 ? static_cast<double>(planes) / snapshots : 0.0);
-  std::printf("median ms per frame: preprocessing (§4.3.1) %.2f, buffer+projection %.2f, segmentation %.2f, "
-              "points+planes+polygons %.2f; whole snapshot %.2f (target 10 ms at 640x480)\n",
-              median(t.preprocessing), median(t.projection), median(t.segmentation), median(t.surfaces), median(t.total));
+  std::printf(
+      "median ms per frame: preprocessing (§4.3.1) %.2f, buffer+projection %.2f, segmentation %.2f, "
+      "points+planes+polygons %.2f; whole snapshot %.2f (target 10 ms at 640x480)\n",
+      median(t.preprocessing), median(t.projection), median(t.segmentation), median(t.surfaces), median(t.total));
   const double fusion = median(t.projection) + median(t.segmentation) + median(t.surfaces);
   std::printf("fusion stages / camera preprocessing (baseline, same frames, same run): %.2f\n",
               median(t.preprocessing) > 0 ? fusion / median(t.preprocessing) : 0.0);

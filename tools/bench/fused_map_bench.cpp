@@ -12,11 +12,11 @@
 #include <cstdio>
 #include <opencv2/core.hpp>
 
-#include "core/heap_policy.hpp"
-#include "fusion/dataset_fusion.hpp"
-#include "fusion_dataset.hpp"
-#include "simulated_dataset.hpp"
 #include "bench_cli.hpp"
+#include "fusion_dataset.hpp"
+#include "io/heap_policy.hpp"
+#include "pipeline/dataset_fusion.hpp"
+#include "simulated_dataset.hpp"
 
 namespace {
 
@@ -54,21 +54,26 @@ int main(int argc, char** argv) {
   for (const ScanRays& scan : scans) laser_only.add_scan(scan);
   const double laser_only_s = seconds_since(laser_started);
 
-  const DatasetFusionInputs inputs{data, scans, *loaded->navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
-                                   snapshot_parameters_for(laser), LaserBufferParameters{}};
+  const DatasetFusionInputs inputs{data,
+                                   scans,
+                                   *loaded->navigation,
+                                   Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+                                   snapshot_parameters_for(laser),
+                                   LaserBufferParameters{}};
   FusionModelParameters model;
   model.step_rad = map_sampling_step_rad(0.5, inputs.snapshot.polygon.max_range_m);
   FreeMarkingMapper fused(0.5, approach_preset("C4"), laser);
-  const FusedMapStatistics s = fuse_dataset_into_map(inputs, FusedMapSetting{laser, model},
-                                                     [&](const dataset::CameraFrame& f) { return images[static_cast<std::size_t>(f.index)]; }, fused);
+  const FusedMapStatistics s = fuse_dataset_into_map(
+      inputs, FusedMapParameters{laser, model}, [&](const dataset::CameraFrame& f) { return images[static_cast<std::size_t>(f.index)]; },
+      fused);
   const FusionTimes& t = s.times;
   const double fused_s = t.laser_s + t.cooperative_s + t.competitive_s;
   const auto frames = static_cast<double>(data.frames.size());
   std::printf("dataset %s: %.2f s of data, %zu scans, %zu frames, %lld point rays\n", dir.c_str(), duration_s, scans.size(),
               data.frames.size(), s.point_rays);
   std::printf("laser-only map (C(4)):      %7.3f s  real-time factor %6.2f\n", laser_only_s, duration_s / laser_only_s);
-  std::printf("fused map OT_F:             %7.3f s  real-time factor %6.2f  (%.2f × the laser-only time)\n", fused_s,
-              duration_s / fused_s, fused_s / laser_only_s);
+  std::printf("fused map OT_F:             %7.3f s  real-time factor %6.2f  (%.2f × the laser-only time)\n", fused_s, duration_s / fused_s,
+              fused_s / laser_only_s);
   std::printf("  laser (bypass)            %7.3f s\n", t.laser_s);
   std::printf("  cooperative               %7.3f s  %6.2f ms per frame\n", t.cooperative_s, 1e3 * t.cooperative_s / frames);
   std::printf("  competitive               %7.3f s  %6.2f ms per frame\n", t.competitive_s, 1e3 * t.competitive_s / frames);

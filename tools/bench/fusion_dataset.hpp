@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_rays.hpp"
+#include "pipeline/dataset_rays.hpp"
 
 namespace fovx::bench {
 

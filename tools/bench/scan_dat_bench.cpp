@@ -7,15 +7,15 @@
 //
 // Usage: fovx_bench_scan_dat [path/to/scan.dat.bz2]
 
+#include <octomap/OcTree.h>
 #include <chrono>
 #include <cstdio>
 #include <functional>
-#include <octomap/OcTree.h>
 #include <string>
 #include <vector>
 
-#include "map/free_marking_approaches.hpp"
 #include "bench_cli.hpp"
+#include "map/free_marking_approaches.hpp"
 
 namespace {
 
@@ -71,8 +71,7 @@ int main(int argc, char** argv) {
   ScanRays scan;
   octomap::Pointcloud cloud;
   for (const Vec3& p : points) {
-    scan.rays.push_back(
-          LaserRay{Vec3::Zero(), Vec3(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()))});
+    scan.rays.push_back(LaserRay{Vec3::Zero(), Vec3(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()))});
     cloud.push_back(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
   }
   std::printf("scan.dat: %zu points, sensor at the origin\n", points.size());
@@ -84,8 +83,8 @@ int main(int argc, char** argv) {
     const double t_ray = seconds_of([&] {
       for (const LaserRay& ray : scan.rays) {
         const Vec3& p = ray.end_o;
-        per_ray.insertRay(octomap::point3d(0, 0, 0), octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                                                      static_cast<float>(p.z())));
+        per_ray.insertRay(octomap::point3d(0, 0, 0),
+                          octomap::point3d(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
       }
     });
     const double t_cloud = seconds_of([&] { point_cloud.insertPointCloud(cloud, octomap::point3d(0, 0, 0)); });
@@ -97,10 +96,10 @@ int main(int argc, char** argv) {
     std::printf("  insertPointCloud  1.00  occupied %7lld  free %7lld\n", lpc.occupied, lpc.free);
     std::printf("  cells occupied by ours plain but not by insertPointCloud: %lld; the other way round: %lld\n",
                 occupied_only_in(plain.tree(), point_cloud), occupied_only_in(point_cloud, plain.tree()));
-    std::printf("  cells occupied by C(4) but not by plain: %lld (kept from free-marking)\n",
-                occupied_only_in(c4.tree(), plain.tree()));
+    std::printf("  cells occupied by C(4) but not by plain: %lld (kept from free-marking)\n", occupied_only_in(c4.tree(), plain.tree()));
   }
-  std::printf("insertPointCloud updates every cell once per cloud and lets a hit win over the misses in the same "
-              "cloud; per-ray insertion lets later rays free cells that earlier rays hit.\n");
+  std::printf(
+      "insertPointCloud updates every cell once per cloud and lets a hit win over the misses in the same "
+      "cloud; per-ray insertion lets later rays free cells that earlier rays hit.\n");
   return 0;
 }

@@ -20,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "fusion/dataset_fusion.hpp"
-#include "fusion_dataset.hpp"
-#include "simulated_dataset.hpp"
 #include "bench_cli.hpp"
+#include "fusion_dataset.hpp"
+#include "pipeline/dataset_fusion.hpp"
+#include "simulated_dataset.hpp"
 
 namespace {
 
@@ -66,8 +66,8 @@ std::vector<Cell> region_cells(const std::vector<Vec3>& cameras_o) {
 
 struct Scores {
   long long occupied = 0, on_surface = 0, visible = 0, visible_occupied = 0;
-  double precision() const { return occupied > 0 ? static_cast<double>(on_surface) / occupied : 0.0; }
-  double recall() const { return visible > 0 ? static_cast<double>(visible_occupied) / visible : 0.0; }
+  double precision() const { return occupied > 0 ? static_cast<double>(on_surface) / static_cast<double>(occupied) : 0.0; }
+  double recall() const { return visible > 0 ? static_cast<double>(visible_occupied) / static_cast<double>(visible) : 0.0; }
 };
 
 Scores scores_of(const octomap::OcTree& tree, const std::vector<Cell>& cells) {
@@ -104,9 +104,14 @@ std::vector<Variant> variants() {
   plain.point_rule = FreeMarkingRule::plain();
   FusionModelParameters plain_none = none;
   plain_none.point_rule = FreeMarkingRule::plain();
-  return {{"laser_only", false, full},      {"fused", true, full},        {"without_eta_d", true, no_d},
-          {"without_eta_z", true, no_z},    {"without_both", true, none}, {"plain_points", true, plain},
-          {"plain_points_without_both", true, plain_none}, {"keep_occupied", true, keep}};
+  return {{"laser_only", false, full},
+          {"fused", true, full},
+          {"without_eta_d", true, no_d},
+          {"without_eta_z", true, no_z},
+          {"without_both", true, none},
+          {"plain_points", true, plain},
+          {"plain_points_without_both", true, plain_none},
+          {"keep_occupied", true, keep}};
 }
 
 }  // namespace
@@ -127,8 +132,12 @@ int main(int argc, char** argv) {
   const NavigationHistory& navigation = *loaded->navigation;
   const std::vector<ScanRays>& scans = loaded->scans;
   const InverseSensorModel laser = inverse_model_presets::laser_hit_p08();
-  const DatasetFusionInputs inputs{data, scans, navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
-                                   snapshot_parameters_for(laser), LaserBufferParameters{}};
+  const DatasetFusionInputs inputs{data,
+                                   scans,
+                                   navigation,
+                                   Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
+                                   snapshot_parameters_for(laser),
+                                   LaserBufferParameters{}};
   std::vector<Vec3> cameras;
   for (const dataset::CameraFrame& f : data.frames) {
     if (navigation.solution_for(f.t_exposure_s) != nullptr) {
@@ -151,7 +160,7 @@ int main(int argc, char** argv) {
           << s.visible << "," << s.visible_occupied << "," << s.precision() << "," << s.recall() << "\n";
     };
     if (v.fused) {
-      fuse_dataset_into_map(inputs, FusedMapSetting{laser, v.model}, image_of, mapper, FusionObservers{observe, {}});
+      fuse_dataset_into_map(inputs, FusedMapParameters{laser, v.model}, image_of, mapper, FusionObservers{observe, {}});
     } else {
       // The laser alone, scored at the same exposure times: scans complete by t_c are in the map.
       std::size_t next = 0;

@@ -1,6 +1,6 @@
 // Benchmark of the simulator on the meadow scenario (646 scans, 485 frames): the whole dataset written
 // with all cores, against the same run on one core measured in the same process (the baseline), and the
-// laser part alone. Not a test: it measures and prints. The budget of issue 5 is 60 s on two cores.
+// laser part alone. Not a test: it measures and prints. The simulator's budget is 60 s on two cores.
 //
 // Usage: fovx_bench_simulate [scans]   (default: the whole scenario). Writes into a temporary directory.
 
@@ -14,8 +14,8 @@
 #include <string>
 #include <thread>
 
-#include "sim/simulation.hpp"
 #include "bench_cli.hpp"
+#include "sim/simulation.hpp"
 
 namespace {
 
@@ -49,11 +49,10 @@ int main(int argc, char** argv) {
   fs::remove_all(dir);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("meadow: %d scans, %d frames, %d navigation solutions\n", summary.scans, summary.frames,
-              summary.navigation_solutions);
+  std::printf("meadow: %d scans, %d frames, %d navigation solutions\n", summary.scans, summary.frames, summary.navigation_solutions);
   std::printf("  whole dataset, %u threads: %.1f s (budget 60 s: %.2f of it)\n", cores, all_cores, all_cores / 60.0);
   std::printf("  whole dataset, 1 thread (baseline): %.1f s; speed-up %.2f\n", one_core, one_core / all_cores);
   std::printf("  laser scans alone, 1 thread: %.1f s (%.2f of the baseline)\n", laser_one_core, laser_one_core / one_core);
-  std::printf("  peak resident memory: %.0f MiB\n", usage.ru_maxrss / 1024.0);
+  std::printf("  peak resident memory: %.0f MiB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
   return 0;
 }

@@ -1,14 +1,13 @@
 #!/usr/bin/env python3
-"""The layering of src/ (docs/architecture.md), checked on every #include "module/…" (issue 39).
+"""The layering of src/ (docs/architecture.md), checked on every #include "module/…".
 
 Each module has a layer; a file may include a module of a lower layer only. The numerical modules
-(core … validation) sit below every I/O module (dataset, sim, rosbag, report, trace, conformance, cli),
-so that a reviewer can read the equations without the file formats, and a module can be tested
-without the simulator.
+(core … validation) sit below every I/O module (dataset, io, sim, rosbag, report, trace), those below the
+pipeline that composes them over a dataset, and that below conformance and the cli: a reviewer can read
+the equations without the file formats, and a module can be tested without the simulator.
 
-What still breaks the rule is listed in KNOWN, file by file: the dataset adapters that issue 39 is
-moving out of the numerical modules. The list may only shrink: an include that breaks the rule and is
-not listed fails, and so does a listed one that no longer occurs (then take it off the list).
+There are no exceptions: the dataset adapters that once sat in map/, fusion/, calibration/ and
+validation/ are pipeline/'s.
 
 Prints each failure and the counts; exits 1 on a failure (the ctest include_layers).
 Usage: tools/checks/include_layers.py [ROOT]
@@ -28,23 +27,15 @@ LAYERS = {
     "validation": 6,
     # I/O and tools above every numerical module.
     "dataset": 10,
+    "io": 10,
     "report": 10,
     "sim": 11,
     "rosbag": 11,
     "trace": 11,
-    "conformance": 12,
-    "cli": 13,
-}
-
-KNOWN = {
-    ("calibration/dataset_calibration.hpp", "dataset"),
-    ("fusion/dataset_fusion.hpp", "dataset"),
-    ("map/dataset_mapping.hpp", "dataset"),
-    ("map/dataset_rays.hpp", "dataset"),
-    ("map/navigation_window.hpp", "dataset"),
-    ("validation/cylinder_cells.hpp", "sim"),
-    ("validation/validation_trees.hpp", "dataset"),
-    ("validation/validation_trees.hpp", "sim"),
+    # What composes the modules over a dataset: the pipeline of the commands.
+    "pipeline": 12,
+    "conformance": 13,
+    "cli": 14,
 }
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"')
@@ -69,7 +60,7 @@ def include_edges(src):
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..")
     src = os.path.join(root, "src")
-    failures, edges, seen_known = [], 0, set()
+    failures, edges = [], 0
     for file, included, line in include_edges(src):
         edges += 1
         module = file.split("/")[0]
@@ -78,17 +69,11 @@ def main():
             continue
         if LAYERS[included] < LAYERS[module]:
             continue
-        if (file, included) in KNOWN:
-            seen_known.add((file, included))
-            continue
         failures.append(f"src/{file}:{line}: {module} (layer {LAYERS[module]}) includes {included}/ "
                         f"(layer {LAYERS[included]}): a module includes lower layers only")
-    for file, included in sorted(KNOWN - seen_known):
-        failures.append(f"src/{file}: no longer includes {included}/: take it off KNOWN in tools/checks/include_layers.py")
     for line in failures:
         print(line)
-    print(f"include layers: {edges} includes of another module, {len(seen_known)} known exceptions, "
-          f"{len(failures)} failures")
+    print(f"include layers: {edges} includes of another module, {len(failures)} failures")
     return 1 if failures else 0
 
 

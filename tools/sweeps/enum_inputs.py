@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The enum sweep of issue 38: every string input of every `fovx eval` ID (a choice such as `combination`,
+"""The enum sweep: every string input of every `fovx eval` ID (a choice such as `combination`,
 `downsampling`, `axis`, a symbol string such as EQ-3.5's `symbols`) set to a value the spec does not name,
 one at a time.
 
@@ -7,7 +7,7 @@ For each ID and each string input found in any of its value vectors in fixtures/
 vector that has it gives the other inputs; the spellings "Infinity", "-Infinity" and "NaN" of numbers are
 not strings here), the input is replaced by "no-such-value" and the evaluation must be rejected with a
 message naming that input, by its JSON name or by the library's name of it (as in nonfinite_inputs.py).
-Before issue 38 an unknown choice was a protocol error that named no input. Prints each case that is
+Prints each case that is
 accepted or names another input, then the counts; exits 1 if there is one (the ctest enum_sweep).
 Usage: tools/sweeps/enum_inputs.py build/release/src/fovx [ROOT]
 """

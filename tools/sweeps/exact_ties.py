@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The exact-tie sweep of issue 38: every ID whose spec states how a tie is decided, evaluated on inputs
+"""The exact-tie sweep: every ID whose spec states how a tie is decided, evaluated on inputs
 where the tie happens exactly, and compared with what the spec's words give.
 
 The inputs are drawn (seeded, so every run draws the same) from dyadic numbers, whose sums and

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The extreme-value sweep of issue 18: every numeric input of every `fovx eval` ID set, one at a time, to
+"""The extreme-value sweep: every numeric input of every `fovx eval` ID set, one at a time, to
 a huge value (±1e308), the smallest subnormal (5e-324) and negative zero (-0.0), from the first value
 vector of each ID as tools/sweeps/nonfinite_inputs.py takes it.
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The interval-end sweep of issue 18: both ends of every interval the spec states for a scalar input of a
+"""The interval-end sweep: both ends of every interval the spec states for a scalar input of a
 `fovx eval` ID, open or closed as the spec states it.
 
 DOMAINS below is written from the spec's text (each row names the spec file whose table or sentence

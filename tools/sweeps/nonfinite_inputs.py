@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The non-finite sweep of issue 18: every numeric input of every `fovx eval` ID set to NaN, +Infinity and
+"""The non-finite sweep: every numeric input of every `fovx eval` ID set to NaN, +Infinity and
 -Infinity, one at a time.
 
 For each ID, the first value vector of fixtures/vectors/ gives the inputs; each number in it (the first

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The scale sweep of issue 18: the scalings the mathematics of an entry guarantees, on every value vector
+"""The scale sweep: the scalings the mathematics of an entry guarantees, on every value vector
 of its `fovx eval` ID in fixtures/vectors/.
 
 A row scales some inputs by λ^k (each number inside them) and expects each named output to be λ^m times

@@ -63,8 +63,8 @@ def two_point_axis(p, q):
     return {"defined": True, "axis": "columns" if v <= u else "rows", "beta_rad": math.atan2(v, u)}
 
 
-# Two distinct points of any magnitude have an axis (issue 38: 2e200 apart the scatter overflowed, 1e-200
-# apart it vanished).
+# Two distinct points of any magnitude have an axis (2e200 apart the plain scatter overflows, 1e-200
+# apart it vanishes).
 for p, q, what in (([1e200, 1e200], [-1e200, -3e199], "2e200 apart"), ([1.5e308, -1.7e308], [-1.7e308, 1.6e308], "near the largest double"),
                    ([0.0, 1e-200], [3e-200, 0.0], "1e-200 apart"), ([1e6, 0.0], [1e6, 1e-200], "1e-200 apart at 1e6"),
                    ([-1e200, -1e200], [1e200, 1e200], "an exact diagonal of 2e200")):

@@ -11,8 +11,8 @@
 
 #include "calibration/extrinsic_solver.hpp"
 #include "calibration/image_target.hpp"
-#include "calibration/leg_pairing.hpp"
 #include "calibration/laser_target.hpp"
+#include "calibration/leg_pairing.hpp"
 #include "dataset/dataset.hpp"
 
 namespace fovx {
@@ -20,17 +20,17 @@ namespace fovx {
 /// What became of one scan–frame pair.
 struct CalibrationPair {
   int scan = 0;
-  int frame = -1;                   ///< −1: no frame within max_pair_gap_s
+  int frame = -1;                       ///< −1: no frame within max_pair_gap_s
   std::optional<CalibrationView> view;  ///< labelled as the solver used it: a the apex, E on ab, F on ac
-  std::string why_not;              ///< empty when the view is used
-  std::string legs_relabelled;      ///< how the data's pairing differs from the upright guess; empty if not
+  std::string why_not;                  ///< empty when the view is used
+  std::string legs_relabelled;          ///< how the data's pairing differs from the upright guess; empty if not
 };
 
 struct DatasetCalibration {
   std::vector<CalibrationPair> pairs;
   std::optional<CalibrationResult> result;  ///< empty when fewer than 6 views were found
   std::string why_not;
-  int rounds = 0;                   ///< of leg pairing and solving (ALG-leg-pairing)
+  int rounds = 0;  ///< of leg pairing and solving (ALG-leg-pairing)
   bool pairing_stable = false;
 };
 

@@ -1,16 +1,16 @@
 // The whole calibration on the simulated calib-target dataset: the corners the camera sees, and the
 // mounting solved from 30 views against the truth the simulator knows.
+#include <unistd.h>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <unistd.h>
 
 #include "calibration/calibration_errors.hpp"
-#include "calibration/dataset_calibration.hpp"
 #include "dataset/dataset_reader.hpp"
 #include "geometry/rigid_transform.hpp"
 #include "geometry/rotation.hpp"
+#include "pipeline/dataset_calibration.hpp"
 #include "sensors/camera_model.hpp"
 #include "sim/simulation.hpp"
 
@@ -74,8 +74,7 @@ TEST_CASE("the simulated frames give the target's corners within 1.5 px of their
   CHECK(found >= 28);
 }
 
-TEST_CASE("calibrating the simulated dataset recovers the true mounting better than the nominal one",
-          "[calibration][analytic]") {
+TEST_CASE("calibrating the simulated dataset recovers the true mounting better than the nominal one", "[calibration][analytic]") {
   const auto& s = simulated();
   const DatasetCalibration c = calibrate_dataset(s.data, s.images);
   REQUIRE(c.result);
@@ -83,8 +82,7 @@ TEST_CASE("calibrating the simulated dataset recovers the true mounting better t
   for (const auto& p : c.pairs) used += p.view ? 1 : 0;
   CHECK(used >= 26);
   const CalibrationErrors e = calibration_errors(c.result->T_c_from_l, s.data.truth->T_c_from_l);
-  INFO("off by " << e.translation_norm_m << " m and " << e.rotation_angle_deg << " deg; rms "
-                 << c.result->rms_residual_px << " px");
+  INFO("off by " << e.translation_norm_m << " m and " << e.rotation_angle_deg << " deg; rms " << c.result->rms_residual_px << " px");
   CHECK(e.translation_norm_m < 0.02);
   CHECK(e.rotation_angle_deg < 1.0);
   CHECK_FALSE(c.result->likely_local_minimum);
@@ -118,7 +116,7 @@ TEST_CASE("a camera mounted upside down: the data pair the legs against the upri
     INFO("scan " << p.scan);
     CHECK_FALSE(p.legs_relabelled.empty());
     CHECK(p.view->a_px.y() > std::max(p.view->b_px.y(), p.view->c_px.y()));  // the apex is the lowest corner
-    CHECK(p.view->b_px.x() > p.view->c_px.x());  // E, left of the laser, is right in the turned image
+    CHECK(p.view->b_px.x() > p.view->c_px.x());                              // E, left of the laser, is right in the turned image
   }
   CHECK(used >= 26);
   CHECK(c.pairing_stable);

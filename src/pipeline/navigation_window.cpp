@@ -1,4 +1,4 @@
-#include "map/navigation_window.hpp"
+#include "pipeline/navigation_window.hpp"
 
 #include <cmath>
 
@@ -18,8 +18,10 @@ NavigationWindow::NavigationWindow(const std::filesystem::path& directory, const
 
 void NavigationWindow::read_one() {
   dataset::NavigationRecord record;
-  if (rows_ && rows_->next(record)) records_.push_back(record);
-  else rows_.reset();
+  if (rows_ && rows_->next(record))
+    records_.push_back(record);
+  else
+    rows_.reset();
 }
 
 std::optional<NavigationHistory> NavigationWindow::history_for(double t_first_s, double t_last_s) {

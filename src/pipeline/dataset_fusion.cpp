@@ -1,4 +1,4 @@
-#include "fusion/dataset_fusion.hpp"
+#include "pipeline/dataset_fusion.hpp"
 
 #include <chrono>
 
@@ -31,9 +31,9 @@ ExposureSnapshot exposure_snapshot(const DatasetFusionInputs& inputs, const data
   const cv::Mat edges = preprocess_camera_image(grey).canny.edges;
   const auto T_c_from_o = transform_c_from_o_at(inputs.navigation, inputs.T_b_from_c, t_c);
   r.T_o_from_c = T_c_from_o.inverse();
-  r.snapshot = make_snapshot(edges, buffered_scans_at(inputs.scans, t_c, inputs.buffer), T_c_from_o,
-                             inputs.data.manifest.camera, inputs.snapshot);
-  r.status = r.snapshot.status == SnapshotStatus::made       ? ExposureStatus::made
+  r.snapshot =
+      make_snapshot(edges, buffered_scans_at(inputs.scans, t_c, inputs.buffer), T_c_from_o, inputs.data.manifest.camera, inputs.snapshot);
+  r.status = r.snapshot.status == SnapshotStatus::made      ? ExposureStatus::made
              : r.snapshot.status == SnapshotStatus::no_scan ? ExposureStatus::no_scan
                                                             : ExposureStatus::tail_too_short;
   return r;
@@ -56,9 +56,8 @@ void add_sampling(FusedMapStatistics& s, const SnapshotRays& rays) {
 
 }  // namespace
 
-FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, const FusedMapSetting& setting,
-                                         const FrameImageSource& image_of, FreeMarkingMapper& mapper,
-                                         const FusionObservers& observers) {
+FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, const FusedMapParameters& setting,
+                                         const FrameImageSource& image_of, FreeMarkingMapper& mapper, const FusionObservers& observers) {
   std::vector<double> scan_ends, exposures;
   for (const ScanRays& scan : inputs.scans) scan_ends.push_back(scan.t_end_s);
   for (const dataset::CameraFrame& frame : inputs.data.frames) exposures.push_back(frame.t_exposure_s);
@@ -79,7 +78,7 @@ FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, cons
     s.times.cooperative_s += std::chrono::duration<double>(competitive - started).count();
     SnapshotRays rays;
     if (e.status == ExposureStatus::made) {
-      rays = approximated_point_rays(e.snapshot, SnapshotSetting{inputs.data.manifest.camera, e.T_o_from_c, setting.laser, inputs.snapshot},
+      rays = approximated_point_rays(e.snapshot, SnapshotInputs{inputs.data.manifest.camera, e.T_o_from_c, setting.laser, inputs.snapshot},
                                      setting.model);
       s.outside_tree += integrate_point_rays(mapper.map(), rays.rays, setting.model.point_rule);
       add_sampling(s, rays);

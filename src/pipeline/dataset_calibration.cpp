@@ -1,4 +1,4 @@
-#include "calibration/dataset_calibration.hpp"
+#include "pipeline/dataset_calibration.hpp"
 
 #include <cmath>
 
@@ -55,8 +55,8 @@ CalibrationPair pair_of(const dataset::Dataset& data, const std::vector<cv::Mat>
 std::string relabelling_of(const LegPairing& pairing) {
   if (!pairing.relabelled()) return {};
   static const char* const kCorner[] = {"top", "left", "right"};
-  return std::string("the apex is the ") + kCorner[pairing.apex] + " corner and E lies on its leg to the " +
-         kCorner[pairing.e_leg_end] + " corner";
+  return std::string("the apex is the ") + kCorner[pairing.apex] + " corner and E lies on its leg to the " + kCorner[pairing.e_leg_end] +
+         " corner";
 }
 
 }  // namespace

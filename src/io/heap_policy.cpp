@@ -1,4 +1,4 @@
-#include "core/heap_policy.hpp"
+#include "io/heap_policy.hpp"
 
 #include <cstdlib>  // defines __GLIBC__ on glibc
 

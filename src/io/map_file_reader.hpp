@@ -2,9 +2,9 @@
 // A map file read as `fovx map --view` reads it: checked first (map/map_file_check.hpp), then read by OctoMap's
 // own reader with its progress lines kept off stderr.
 
+#include <octomap/OcTree.h>
 #include <filesystem>
 #include <memory>
-#include <octomap/OcTree.h>
 
 #include "map/map_file_check.hpp"
 

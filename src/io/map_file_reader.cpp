@@ -1,9 +1,9 @@
-#include "map/map_file_reader.hpp"
+#include "io/map_file_reader.hpp"
 
 #include <fstream>
 
 #include "core/file_error.hpp"
-#include "core/stderr_silenced.hpp"
+#include "io/stderr_silenced.hpp"
 
 namespace fovx {
 
@@ -34,8 +34,7 @@ std::unique_ptr<octomap::OcTree> read_ot(const fs::path& file) {
 
 MapFile read_map_file(const fs::path& file) {
   const MapFileSummary checked = checked_map_file(file);
-  MapFile map{checked.format == MapFileFormat::ot ? read_ot(file) : read_bt(file, checked.resolution_m),
-              checked.format};
+  MapFile map{checked.format == MapFileFormat::ot ? read_ot(file) : read_bt(file, checked.resolution_m), checked.format};
   if (!map.tree) throw FileError(file, 0, "", "cannot be read by OctoMap as a map file");
   return map;
 }

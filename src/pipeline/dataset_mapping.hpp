@@ -11,15 +11,15 @@
 #include <optional>
 
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_rays.hpp"
 #include "map/free_marking_approaches.hpp"
 #include "map/map_measures.hpp"
+#include "pipeline/dataset_rays.hpp"
 
 namespace fovx {
 
-struct DatasetMappingSetup {
+struct DatasetMappingParameters {
   double resolution_m = 0.5;
-  ApproachConfig approach;
+  ApproachParameters approach;
   InverseSensorModel model;
   bool clamping = true;
 };
@@ -28,16 +28,16 @@ struct MappedDataset {
   std::unique_ptr<octomap::OcTree> map;  ///< at resolution_m; null when no scan could be read
   MapStatistics statistics;
   RayCounts rays;
-  std::size_t tree_memory_bytes = 0;     ///< of the tree the mapper built (A: the finer one)
-  double mapping_time_s = 0.0;           ///< inside the mapper only: reading and ray making excluded
-  double data_duration_s = 0.0;          ///< first scan's start to last scan's end of period
-  std::optional<HoleCounts> holes;       ///< with truth
+  std::size_t tree_memory_bytes = 0;  ///< of the tree the mapper built (A: the finer one)
+  double mapping_time_s = 0.0;        ///< inside the mapper only: reading and ray making excluded
+  double data_duration_s = 0.0;       ///< first scan's start to last scan's end of period
+  std::optional<HoleCounts> holes;    ///< with truth
 };
 
 /// Maps the dataset in directory while reading it; report receives what read_dataset's check finds
 /// (the caller decides whether a map of a damaged dataset may be used). scan_mapped is told the number
 /// of scans mapped after each one.
-MappedDataset map_dataset_while_reading(const std::filesystem::path& directory, const DatasetMappingSetup& setup,
+MappedDataset map_dataset_while_reading(const std::filesystem::path& directory, const DatasetMappingParameters& setup,
                                         dataset::DatasetReport& report,
                                         const std::function<void(long long scans_mapped)>& scan_mapped = {});
 

@@ -3,14 +3,13 @@
 #include <catch2/catch.hpp>
 
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_rays.hpp"
-#include "map/navigation_window.hpp"
+#include "pipeline/dataset_rays.hpp"
+#include "pipeline/navigation_window.hpp"
 #include "support/meadow40.hpp"
 
 using namespace fovx;
 
-TEST_CASE("a navigation window serves every beam the solution of the whole history, holding a few",
-          "[map][analytic]") {
+TEST_CASE("a navigation window serves every beam the solution of the whole history, holding a few", "[map][analytic]") {
   dataset::DatasetReport report;
   const dataset::Dataset data = dataset::read_dataset(test::meadow_40_directory(), report);
   REQUIRE(report.ok());

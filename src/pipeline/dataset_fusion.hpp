@@ -58,8 +58,8 @@ struct FusedMapStatistics {
 /// The CV_8UC1 image of a frame.
 using FrameImageSource = std::function<cv::Mat(const dataset::CameraFrame&)>;
 /// Called after each exposure with what it gave and the map after it.
-using ExposureObserver = std::function<void(const dataset::CameraFrame&, const ExposureSnapshot&, const SnapshotRays&,
-                                            const OccupancyMap&)>;
+using ExposureObserver =
+    std::function<void(const dataset::CameraFrame&, const ExposureSnapshot&, const SnapshotRays&, const OccupancyMap&)>;
 
 /// Called after each scan with the scan and the map after it.
 using ScanObserver = std::function<void(const ScanRays&, const OccupancyMap&)>;
@@ -71,7 +71,7 @@ struct FusionObservers {
 };
 
 /// The laser's model and the points' parameters of one fused map.
-struct FusedMapSetting {
+struct FusedMapParameters {
   InverseSensorModel laser;
   FusionModelParameters model;
 };
@@ -79,7 +79,7 @@ struct FusedMapSetting {
 /// Every scan into mapper (its approach, the laser-only map's rule) and every exposure's point rays into
 /// mapper's map, in the order of fusion_events (ALG-fused-integration), calling the observers after each.
 /// spec: ALG-fused-integration
-FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, const FusedMapSetting& setting,
+FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, const FusedMapParameters& setting,
                                          const FrameImageSource& image_of, FreeMarkingMapper& mapper,
                                          const FusionObservers& observers = {});
 

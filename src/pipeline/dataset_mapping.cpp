@@ -1,11 +1,11 @@
-#include "map/dataset_mapping.hpp"
+#include "pipeline/dataset_mapping.hpp"
 
 #include <chrono>
 #include <cmath>
 
 #include "core/text_table.hpp"
 #include "map/mapping_work.hpp"
-#include "map/navigation_window.hpp"
+#include "pipeline/navigation_window.hpp"
 
 namespace fovx {
 namespace {
@@ -15,8 +15,7 @@ using Clock = std::chrono::steady_clock;
 // What the receivers of read_dataset build up while the rows arrive.
 class MappingWhileReading {
 public:
-  MappingWhileReading(const DatasetMappingSetup& setup, long long scan_rows,
-                      const std::function<void(long long)>& scan_mapped)
+  MappingWhileReading(const DatasetMappingParameters& setup, long long scan_rows, const std::function<void(long long)>& scan_mapped)
       : mapper_(setup.resolution_m, setup.approach, setup.model, setup.clamping),
         resolution_m_(setup.resolution_m),
         extra_levels_(setup.approach.a_extra_levels),
@@ -72,8 +71,8 @@ private:
   FreeMarkingMapper mapper_;
   double resolution_m_;
   int extra_levels_;
-  long long scan_rows_;  ///< the rows of scans.csv: the most scans the run can map
-  std::optional<ScanRayMaker> rays_;  ///< made at the first scan, when the manifest has been read
+  long long scan_rows_;                         ///< the rows of scans.csv: the most scans the run can map
+  std::optional<ScanRayMaker> rays_;            ///< made at the first scan, when the manifest has been read
   std::optional<NavigationWindow> navigation_;  ///< navigation.csv read alongside the scans
   RayCounts counts_;
   Clock::duration mapping_time_{};
@@ -84,18 +83,16 @@ private:
 
 }  // namespace
 
-MappedDataset map_dataset_while_reading(const std::filesystem::path& directory, const DatasetMappingSetup& setup,
-                                        dataset::DatasetReport& report,
-                                        const std::function<void(long long)>& scan_mapped) {
+MappedDataset map_dataset_while_reading(const std::filesystem::path& directory, const DatasetMappingParameters& setup,
+                                        dataset::DatasetReport& report, const std::function<void(long long)>& scan_mapped) {
   MappingWhileReading mapping(setup, data_rows_in(directory / dataset::files::scans), scan_mapped);
   dataset::ReadOptions options;
   // The check's read need not keep the solutions: the scans read them again alongside (NavigationWindow).
   options.receivers.navigation = [](const dataset::Dataset&, const dataset::NavigationRecord&) {};
-  options.receivers.scan = [&](const dataset::Dataset& so_far, dataset::LaserScan&& scan) {
-    mapping.map_scan(so_far, std::move(scan));
+  options.receivers.scan = [&](const dataset::Dataset& so_far, dataset::LaserScan&& scan) { mapping.map_scan(so_far, std::move(scan)); };
+  options.receivers.beam_truth = [&](const dataset::Dataset& so_far, const dataset::Truth& truth, const dataset::BeamTruth& beam) {
+    mapping.add_true_hit(so_far, truth, beam);
   };
-  options.receivers.beam_truth = [&](const dataset::Dataset& so_far, const dataset::Truth& truth,
-                                     const dataset::BeamTruth& beam) { mapping.add_true_hit(so_far, truth, beam); };
   const dataset::Dataset data = dataset::read_dataset(directory, report, options);
   return mapping.finished(data);
 }

@@ -1,4 +1,4 @@
-#include "core/stderr_silenced.hpp"
+#include "io/stderr_silenced.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "cli/fusion_setup.hpp"
+#include "cli/fusion_request.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -8,7 +8,6 @@
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "dataset/dataset_reader.hpp"
-#include "dataset/frame_image.hpp"
 #include "map/mapping_work.hpp"
 
 namespace fovx::cli {
@@ -22,11 +21,13 @@ SignificanceCombination combination_of(const std::string& name) {
   throw InvalidArgument("combination", "must be product or minimum, not '" + name + "'");
 }
 
-FreeMarkingRule point_rule_of(const std::string& name, const ApproachConfig& approach) {
+FreeMarkingRule point_rule_of(const std::string& name, const ApproachParameters& approach) {
   if (name == "plain") return FreeMarkingRule::plain();
   if (name != "C" && name != "keep") throw InvalidArgument("point_rule", "must be plain, C or keep, not '" + name + "'");
-  if (approach.approach != FreeMarkingApproach::C) throw InvalidArgument("point_rule", name + " needs the map's approach C (its tolerances)");
-  return name == "C" ? FreeMarkingRule::approach_c(approach.c_tolerances) : FreeMarkingRule::approach_c_keeping_occupied(approach.c_tolerances);
+  if (approach.approach != FreeMarkingApproach::C)
+    throw InvalidArgument("point_rule", name + " needs the map's approach C (its tolerances)");
+  return name == "C" ? FreeMarkingRule::approach_c(approach.c_tolerances)
+                     : FreeMarkingRule::approach_c_keeping_occupied(approach.c_tolerances);
 }
 
 // The points' parameters of the request; a step of 0 becomes the cell at the laser's reach (ERR-4.20).
@@ -46,23 +47,16 @@ FusionModelParameters model_parameters(const FusionRequest& r, const MapRequest&
 
 }  // namespace
 
-DatasetFusionInputs FusionSetup::inputs() const {
-  return DatasetFusionInputs{data, scans, *navigation, Transform<frame::b, frame::c>::from_matrix(data.manifest.T_b_from_c, "T_b_from_c"),
-                             snapshot, LaserBufferParameters{buffered_scans}};
-}
-
-double FusionSetup::data_duration_s() const {
-  return data.scans.back().t_start_s - data.scans.front().t_start_s + data.manifest.laser.scan_period_s;
-}
-
-std::unique_ptr<FusionSetup> fusion_setup(const MapRequest& request, const std::string& command, std::ostream& err) {
+std::unique_ptr<FusionRunInputs> fusion_run_inputs(const MapRequest& request, const std::string& command, std::ostream& err) {
   const FusionRequest& fusion = *request.fusion;
-  auto s = std::make_unique<FusionSetup>();
+  auto s = std::make_unique<FusionRunInputs>();
   s->data = consumed_dataset(request.dataset_dir, command, request.damaged_rows, err);
   if (s->data.scans.empty()) throw FileError(request.dataset_dir, 0, "", "has no scan that could be read: nothing to map");
   const dataset::LaserDescription& laser = s->data.manifest.laser;
-  require_mapping_work_bounded(MappingWork{static_cast<long long>(s->data.scans.size()), laser.beam_count,
-                                           laser.max_range_m, request.resolution_m, request.approach.a_extra_levels});
+  require_mapping_work_bounded(MappingWork{static_cast<long long>(s->data.scans.size()), laser.beam_count, laser.max_range_m,
+                                           request.resolution_m, request.approach.a_extra_levels});
+  s->resolution_m = request.resolution_m;
+  s->approach = request.approach;
   s->navigation = navigation_history(s->data);
   if (!s->navigation) throw FileError(request.dataset_dir, 0, "", "has no navigation solution: nothing can be placed in o");
   s->laser = inverse_model_presets::laser_hit_p08();
@@ -88,12 +82,13 @@ nlohmann::ordered_json fusion_json(const FusionRequest& r, const FusionModelPara
       {"point_rule", r.point_rule},
       {"exposures", s.exposures},
       {"point_rays", s.point_rays},
-      {"sampling", {{"directions", s.directions}, {"no_polygon", s.no_polygon}, {"grazing", s.grazing}, {"far", s.far},
-                    {"no_laser_distance", s.no_laser_distance}, {"outside_tree", s.outside_tree}}}};
-}
-
-FrameImageSource checked_frame_images(const dataset::Dataset& data) {
-  return [&data](const dataset::CameraFrame& frame) { return dataset::read_frame_image(frame.image, data.manifest.camera); };
+      {"sampling",
+       {{"directions", s.directions},
+        {"no_polygon", s.no_polygon},
+        {"grazing", s.grazing},
+        {"far", s.far},
+        {"no_laser_distance", s.no_laser_distance},
+        {"outside_tree", s.outside_tree}}}};
 }
 
 }  // namespace fovx::cli

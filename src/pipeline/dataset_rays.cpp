@@ -1,4 +1,4 @@
-#include "map/dataset_rays.hpp"
+#include "pipeline/dataset_rays.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,6 +6,7 @@
 
 #include "core/data_error.hpp"
 #include "core/file_error.hpp"
+#include "core/index.hpp"
 #include "core/invalid_argument.hpp"
 #include "core/require.hpp"
 #include "geometry/motion_compensation.hpp"
@@ -21,9 +22,12 @@ double beam_angle(const dataset::LaserDescription& laser, std::size_t i) {
 }
 
 void count_skipped(double r, RayCounts& counts) {
-  if (std::isnan(r)) ++counts.invalid;
-  else if (r > 0) ++counts.no_echo;
-  else ++counts.too_close;
+  if (std::isnan(r))
+    ++counts.invalid;
+  else if (r > 0)
+    ++counts.no_echo;
+  else
+    ++counts.too_close;
 }
 
 }  // namespace
@@ -42,8 +46,7 @@ std::optional<NavigationHistory> navigation_history(const dataset::Dataset& data
 ScanRayMaker::ScanRayMaker(const dataset::Dataset& data)
     : laser_(data.manifest.laser),
       navigation_(navigation_history(data)),
-      T_b_from_l_(Transform<frame::b, frame::l>::from_matrix(data.manifest.T_b_from_c * data.manifest.T_c_from_l,
-                                                              "T_b_from_l")) {}
+      T_b_from_l_(Transform<frame::b, frame::l>::from_matrix(data.manifest.T_b_from_c * data.manifest.T_c_from_l, "T_b_from_l")) {}
 
 ScanRays ScanRayMaker::rays_of(const dataset::LaserScan& scan, RayCounts& counts) const {
   const double first_solution_s = navigation_ ? navigation_->solutions().front().t_nav_s : INFINITY;
@@ -55,8 +58,8 @@ std::pair<double, double> ScanRayMaker::beam_time_span_s(const dataset::LaserSca
   return {scan.t_start_s, scan.t_start_s + beams * scan.beam_dt_s};
 }
 
-ScanRays ScanRayMaker::rays_with(const dataset::LaserScan& scan, const NavigationHistory* navigation,
-                                 double first_solution_s, RayCounts& counts) const {
+ScanRays ScanRayMaker::rays_with(const dataset::LaserScan& scan, const NavigationHistory* navigation, double first_solution_s,
+                                 RayCounts& counts) const {
   std::vector<TimedLaserPoint> points, origins;
   ScanRays rays{scan.index, {}, beam_time_span_s(scan).second};
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
@@ -95,13 +98,12 @@ std::vector<ScanRays> dataset_scan_rays(const dataset::Dataset& data, RayCounts&
   return scans;
 }
 
-std::optional<Vec3> true_hit_point_o(const dataset::LaserDescription& laser, const dataset::Truth& truth,
-                                     const dataset::BeamTruth& beam) {
+std::optional<Vec3> true_hit_point_o(const dataset::LaserDescription& laser, const dataset::Truth& truth, const dataset::BeamTruth& beam) {
   if (!std::isfinite(beam.true_range_m)) return std::nullopt;
   if (beam.beam < 0 || beam.beam >= laser.beam_count) return std::nullopt;
   const Mat4 T_b_from_l = truth.T_b_from_c * truth.T_c_from_l;
   const Mat4 T_o_from_l = transform_o_from_b(beam.pose_b) * T_b_from_l;
-  return transform_point(T_o_from_l, point_l_line_scanner(beam.true_range_m, beam_angle(laser, beam.beam)));
+  return transform_point(T_o_from_l, point_l_line_scanner(beam.true_range_m, beam_angle(laser, to_index(beam.beam))));
 }
 
 std::optional<Vec3> true_hit_point_o(const dataset::Dataset& data, const dataset::BeamTruth& beam) {
@@ -142,10 +144,10 @@ void require_scan_inside_tree(const ScanRays& rays, const dataset::LaserScan& sc
   // Not a FileError: the dataset's reading takes those for a malformed row and reads on, and the map
   // cannot go on without the scan.
   throw DataError(file_error_message(directory / dataset::files::scans, scan.line, "",
-                  "scan " + std::to_string(scan.index) + " (t_start_s " + number_text(scan.t_start_s) + ") has rays " +
-                      number_text(farthest * resolution_m) + " m from o, outside the map's OcTree (±" +
-                      number_text(kTreeHalfWidthCells * resolution_m) +
-                      " m): is its time far from the navigation solutions'?"));
+                                     "scan " + std::to_string(scan.index) + " (t_start_s " + number_text(scan.t_start_s) + ") has rays " +
+                                         number_text(farthest * resolution_m) + " m from o, outside the map's OcTree (±" +
+                                         number_text(kTreeHalfWidthCells * resolution_m) +
+                                         " m): is its time far from the navigation solutions'?"));
 }
 
 }  // namespace fovx

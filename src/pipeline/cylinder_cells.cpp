@@ -1,4 +1,4 @@
-#include "validation/cylinder_cells.hpp"
+#include "pipeline/cylinder_cells.hpp"
 
 namespace fovx {
 

@@ -17,10 +17,10 @@ namespace fovx {
 /// What happened to the readings: used as rays, or skipped by kind (REP-117 codes, no navigation yet).
 struct RayCounts {
   long long used = 0;
-  long long no_echo = 0;              ///< +inf: nothing within range (not inserted; see docs/mapping.md)
-  long long too_close = 0;            ///< −inf
-  long long invalid = 0;              ///< nan
-  long long before_navigation = 0;    ///< measured before the first navigation solution's validity
+  long long no_echo = 0;            ///< +inf: nothing within range (not inserted; see docs/mapping.md)
+  long long too_close = 0;          ///< −inf
+  long long invalid = 0;            ///< nan
+  long long before_navigation = 0;  ///< measured before the first navigation solution's validity
 };
 
 /// The dataset's navigation solutions with their publication times, checked once; nullopt without any.
@@ -37,8 +37,7 @@ public:
 
   /// The same with navigation serving every beam of scan as the whole history would (a
   /// NavigationWindow's), and the time of the recording's first solution.
-  ScanRays rays_with(const dataset::LaserScan& scan, const NavigationHistory* navigation, double first_solution_s,
-                     RayCounts& counts) const;
+  ScanRays rays_with(const dataset::LaserScan& scan, const NavigationHistory* navigation, double first_solution_s, RayCounts& counts) const;
 
   /// The times of scan's first and last beam.
   static std::pair<double, double> beam_time_span_s(const dataset::LaserScan& scan);
@@ -61,8 +60,7 @@ void require_scan_inside_tree(const ScanRays& rays, const dataset::LaserScan& sc
 
 /// The true surface point of one beam's central ray (true pose, true mounting of truth, true range), in
 /// o; nullopt with an infinite true range or a beam the laser does not have.
-std::optional<Vec3> true_hit_point_o(const dataset::LaserDescription& laser, const dataset::Truth& truth,
-                                     const dataset::BeamTruth& beam);
+std::optional<Vec3> true_hit_point_o(const dataset::LaserDescription& laser, const dataset::Truth& truth, const dataset::BeamTruth& beam);
 
 /// The same with the dataset's laser and truth; nullopt without truth.
 std::optional<Vec3> true_hit_point_o(const dataset::Dataset& data, const dataset::BeamTruth& beam);

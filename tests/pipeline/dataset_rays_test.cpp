@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "dataset/dataset_reader.hpp"
-#include "map/dataset_rays.hpp"
+#include "pipeline/dataset_rays.hpp"
 #include "sim/simulation.hpp"
 
 namespace {
