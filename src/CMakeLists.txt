@@ -130,11 +130,12 @@ add_library(fovx
   trace/id_dossier.cpp
   trace/trace_site.cpp
 )
-# Installed, the headers keep their module folders under include/fovx/: a consumer writes
-# #include <fovx/sensors/camera_model.hpp>, and the headers' own "core/…" includes resolve in include/fovx.
-target_include_directories(fovx PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/fovx>
-                                       $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Every project header is included as "fovx/<module>/<name>.hpp", in the tree as installed, so that a
+# consumer's own core/ or map/ can never shadow ours. In the build tree include/fovx is a link to src/;
+# installed, the headers are in include/fovx/ (cmake/install.cmake).
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/include)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/include/fovx SYMBOLIC)
+target_include_directories(fovx PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(fovx SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(fovx
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ${GeographicLib_LIBRARIES} opencv_core opencv_imgproc
@@ -180,7 +181,9 @@ add_library(fovx_commands STATIC
 )
 target_link_libraries(fovx_commands PUBLIC fovx fovx_rosbag PRIVATE fovx_options opencv_core opencv_imgproc opencv_imgcodecs ZLIB::ZLIB)
 
-add_executable(fovx_cli cli/main.cpp)
+# The command line (cli/command_line.hpp): each family of commands adds its options and what runs it.
+add_executable(fovx_cli cli/main.cpp cli/command_line.cpp cli/protocol_command_lines.cpp cli/data_command_lines.cpp
+                        cli/pipeline_command_lines.cpp)
 set_target_properties(fovx_cli PROPERTIES OUTPUT_NAME fovx)
 target_compile_definitions(fovx_cli PRIVATE FOVX_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fovx_cli PRIVATE fovx_commands fovx_options CLI11::CLI11)

@@ -1,11 +1,11 @@
-#include "calibration/calibration_errors.hpp"
+#include "fovx/calibration/calibration_errors.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
-#include "core/require.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx {
 namespace {

@@ -4,7 +4,7 @@
 // triple reduced to its mean; and, for a reader, the size of the translation error and the angle of
 // the rotation error.
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

@@ -1,13 +1,13 @@
-#include "calibration/extrinsic_solver.hpp"
+#include "fovx/calibration/extrinsic_solver.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/rigid_transform.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
 
 namespace fovx {
 namespace {

@@ -1,4 +1,4 @@
-#include "calibration/image_target.hpp"
+#include "fovx/calibration/image_target.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 namespace {

@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "calibration/line_features.hpp"
-#include "sensors/distortion.hpp"
+#include "fovx/calibration/line_features.hpp"
+#include "fovx/sensors/distortion.hpp"
 
 namespace fovx {
 

@@ -1,12 +1,12 @@
-#include "calibration/laser_target.hpp"
+#include "fovx/calibration/laser_target.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "sensors/scan_geometry.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
 
 namespace fovx {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/line_features.hpp"
+#include "fovx/calibration/line_features.hpp"
 
 namespace fovx {
 

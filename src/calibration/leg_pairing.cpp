@@ -1,4 +1,4 @@
-#include "calibration/leg_pairing.hpp"
+#include "fovx/calibration/leg_pairing.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,9 +7,9 @@
 #include <sstream>
 #include <string>
 
-#include "core/require.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "sensors/camera_model.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/sensors/camera_model.hpp"
 
 namespace fovx {
 namespace {

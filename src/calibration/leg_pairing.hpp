@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "calibration/extrinsic_solver.hpp"
+#include "fovx/calibration/extrinsic_solver.hpp"
 
 namespace fovx {
 

@@ -1,11 +1,11 @@
-#include "calibration/line_features.hpp"
+#include "fovx/calibration/line_features.hpp"
 
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/principal_components.hpp"
-#include "geometry/unit_vector.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/principal_components.hpp"
+#include "fovx/geometry/unit_vector.hpp"
 
 namespace fovx {
 namespace {

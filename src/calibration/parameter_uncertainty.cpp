@@ -1,12 +1,12 @@
-#include "calibration/parameter_uncertainty.hpp"
+#include "fovx/calibration/parameter_uncertainty.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <string>
 
-#include "core/error_context.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/error_context.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "calibration/extrinsic_solver.hpp"
+#include "fovx/calibration/extrinsic_solver.hpp"
 
 namespace fovx {
 

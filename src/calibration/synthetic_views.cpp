@@ -1,7 +1,7 @@
-#include "calibration/synthetic_views.hpp"
+#include "fovx/calibration/synthetic_views.hpp"
 
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx {
 

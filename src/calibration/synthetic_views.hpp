@@ -4,8 +4,8 @@
 
 #include <optional>
 
-#include "calibration/extrinsic_solver.hpp"
-#include "core/random.hpp"
+#include "fovx/calibration/extrinsic_solver.hpp"
+#include "fovx/core/random.hpp"
 
 namespace fovx {
 

@@ -1,10 +1,10 @@
-#include "cli/bag_commands.hpp"
+#include "fovx/cli/bag_commands.hpp"
 
 #include <ostream>
 
-#include "cli/dataset_input.hpp"
-#include "cli/progress_report.hpp"
-#include "cli/simulate_command.hpp"
+#include "fovx/cli/dataset_input.hpp"
+#include "fovx/cli/progress_report.hpp"
+#include "fovx/cli/simulate_command.hpp"
 
 namespace fovx::cli {
 namespace {

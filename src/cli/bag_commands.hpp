@@ -4,8 +4,8 @@
 #include <iosfwd>
 #include <string>
 
-#include "rosbag/bag_export.hpp"
-#include "rosbag/bag_import.hpp"
+#include "fovx/rosbag/bag_export.hpp"
+#include "fovx/rosbag/bag_import.hpp"
 
 namespace fovx::cli {
 

@@ -1,4 +1,4 @@
-#include "cli/calibrate_command.hpp"
+#include "fovx/cli/calibrate_command.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -7,19 +7,19 @@
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 
-#include "calibration/calibration_errors.hpp"
-#include "cli/calibration_formats.hpp"
-#include "cli/output_files.hpp"
-#include "core/atomic_file.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/result_directory.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "dataset/dataset_writer.hpp"
-#include "dataset/frame_image.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "pipeline/dataset_calibration.hpp"
-#include "sensors/camera_model.hpp"
-#include "sensors/distortion.hpp"
+#include "fovx/calibration/calibration_errors.hpp"
+#include "fovx/cli/calibration_formats.hpp"
+#include "fovx/cli/output_files.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/result_directory.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
+#include "fovx/dataset/frame_image.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/pipeline/dataset_calibration.hpp"
+#include "fovx/sensors/camera_model.hpp"
+#include "fovx/sensors/distortion.hpp"
 
 namespace fovx::cli {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <iosfwd>
 #include <string>
-#include "cli/dataset_input.hpp"
+#include "fovx/cli/dataset_input.hpp"
 
 namespace fovx::cli {
 

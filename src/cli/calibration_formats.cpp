@@ -1,4 +1,4 @@
-#include "cli/calibration_formats.hpp"
+#include "fovx/cli/calibration_formats.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <opencv2/core/persistence.hpp>
 #include <sstream>
 
-#include "geometry/rigid_transform.hpp"
-#include "geometry/ros_frames.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/ros_frames.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx::cli {
 namespace {

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "calibration/parameter_uncertainty.hpp"
+#include "fovx/calibration/parameter_uncertainty.hpp"
 
 namespace fovx::cli {
 

@@ -1,4 +1,4 @@
-#include "cli/data_directory.hpp"
+#include "fovx/cli/data_directory.hpp"
 
 #include <system_error>
 

@@ -1,9 +1,9 @@
-#include "cli/dataset_input.hpp"
+#include "fovx/cli/dataset_input.hpp"
 
 #include <filesystem>
 #include <ostream>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "dataset/dataset_reader.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
 
 namespace fovx::cli {
 

@@ -1,13 +1,13 @@
-#include "cli/demo_command.hpp"
+#include "fovx/cli/demo_command.hpp"
 
 #include <ostream>
 
-#include "cli/demo_report.hpp"
-#include "cli/fuse_command.hpp"
-#include "cli/map_command.hpp"
-#include "cli/simulate_command.hpp"
-#include "cli/validate_command.hpp"
-#include "core/result_directory.hpp"
+#include "fovx/cli/demo_report.hpp"
+#include "fovx/cli/fuse_command.hpp"
+#include "fovx/cli/map_command.hpp"
+#include "fovx/cli/simulate_command.hpp"
+#include "fovx/cli/validate_command.hpp"
+#include "fovx/core/result_directory.hpp"
 
 namespace fovx::cli {
 namespace {

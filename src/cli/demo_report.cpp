@@ -1,15 +1,15 @@
-#include "cli/demo_report.hpp"
+#include "fovx/cli/demo_report.hpp"
 
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 
-#include "cli/output_files.hpp"
-#include "core/atomic_file.hpp"
-#include "core/file_error.hpp"
-#include "report/html_report.hpp"
-#include "report/validation_outcome.hpp"
+#include "fovx/cli/output_files.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/report/html_report.hpp"
+#include "fovx/report/validation_outcome.hpp"
 
 namespace fovx::cli {
 namespace {

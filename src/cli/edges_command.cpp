@@ -1,4 +1,4 @@
-#include "cli/edges_command.hpp"
+#include "fovx/cli/edges_command.hpp"
 
 #include <filesystem>
 #include <iomanip>
@@ -7,10 +7,10 @@
 #include <opencv2/imgproc.hpp>
 #include <ostream>
 
-#include "cli/output_files.hpp"
-#include "core/file_error.hpp"
-#include "core/index.hpp"
-#include "edges/preprocessing.hpp"
+#include "fovx/cli/output_files.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/index.hpp"
+#include "fovx/edges/preprocessing.hpp"
 
 namespace fovx::cli {
 namespace {

@@ -1,12 +1,12 @@
-#include "cli/exit_status.hpp"
+#include "fovx/cli/exit_status.hpp"
 
 #include <filesystem>
 #include <ostream>
 
-#include "conformance/json_io.hpp"
-#include "core/data_error.hpp"
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
+#include "fovx/conformance/json_io.hpp"
+#include "fovx/core/data_error.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::cli {
 

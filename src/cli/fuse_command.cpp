@@ -1,26 +1,25 @@
-#include "cli/fuse_command.hpp"
+#include "fovx/cli/fuse_command.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
-#include "cli/fuse_pictures.hpp"
-#include "cli/output_files.hpp"
-#include "cli/progress_report.hpp"
-#include "core/file_error.hpp"
-#include "core/index.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "core/result_directory.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "dataset/dataset_writer.hpp"
-#include "pipeline/frame_fusion.hpp"
-#include "sensors/inverse_sensor_model.hpp"
+#include "fovx/cli/fuse_pictures.hpp"
+#include "fovx/cli/output_files.hpp"
+#include "fovx/cli/progress_report.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/index.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/core/result_directory.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
+#include "fovx/pipeline/frame_fusion.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
 
 namespace fovx::cli {
 namespace {

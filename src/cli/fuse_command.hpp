@@ -6,7 +6,7 @@
 #include <limits>
 #include <optional>
 #include <string>
-#include "cli/dataset_input.hpp"
+#include "fovx/cli/dataset_input.hpp"
 
 namespace fovx::cli {
 

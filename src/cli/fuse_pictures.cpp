@@ -1,4 +1,4 @@
-#include "cli/fuse_pictures.hpp"
+#include "fovx/cli/fuse_pictures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <functional>
 #include <opencv2/imgproc.hpp>
 
-#include "map/map_view.hpp"
+#include "fovx/map/map_view.hpp"
 
 namespace fovx::cli {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "fusion/snapshot.hpp"
+#include "fovx/fusion/snapshot.hpp"
 
 namespace fovx::cli {
 

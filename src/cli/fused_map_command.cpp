@@ -1,20 +1,19 @@
-#include "cli/fused_map_command.hpp"
+#include "fovx/cli/fused_map_command.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "cli/fusion_request.hpp"
-#include "cli/map_outputs.hpp"
-#include "cli/output_files.hpp"
-#include "cli/progress_report.hpp"
-#include "core/file_error.hpp"
-#include "map/leaf_comparison.hpp"
-#include "map/map_measures.hpp"
-#include "pipeline/fused_map_run.hpp"
+#include "fovx/cli/fusion_request.hpp"
+#include "fovx/cli/map_outputs.hpp"
+#include "fovx/cli/output_files.hpp"
+#include "fovx/cli/progress_report.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/map/leaf_comparison.hpp"
+#include "fovx/map/map_measures.hpp"
+#include "fovx/pipeline/fused_map_run.hpp"
 
 namespace fovx::cli {
 namespace {

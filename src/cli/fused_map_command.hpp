@@ -4,7 +4,7 @@
 
 #include <iosfwd>
 
-#include "cli/map_command.hpp"
+#include "fovx/cli/map_command.hpp"
 
 namespace fovx::cli {
 

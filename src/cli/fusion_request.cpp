@@ -1,14 +1,14 @@
-#include "cli/fusion_request.hpp"
+#include "fovx/cli/fusion_request.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <ostream>
 
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "map/mapping_work.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/map/mapping_work.hpp"
 
 namespace fovx::cli {
 namespace {

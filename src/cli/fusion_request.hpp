@@ -6,8 +6,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "cli/map_command.hpp"
-#include "pipeline/fusion_run_inputs.hpp"
+#include "fovx/cli/map_command.hpp"
+#include "fovx/pipeline/fusion_run_inputs.hpp"
 
 namespace fovx::cli {
 

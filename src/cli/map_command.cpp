@@ -1,4 +1,4 @@
-#include "cli/map_command.hpp"
+#include "fovx/cli/map_command.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -6,21 +6,21 @@
 #include <opencv2/imgcodecs.hpp>
 #include <ostream>
 
-#include "cli/dataset_input.hpp"
-#include "cli/fused_map_command.hpp"
-#include "cli/map_outputs.hpp"
-#include "cli/output_files.hpp"
-#include "cli/progress_report.hpp"
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/text_table.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "io/map_file_reader.hpp"
-#include "map/enu_tree.hpp"
-#include "map/free_marking_approaches.hpp"
-#include "map/map_measures.hpp"
-#include "map/map_view.hpp"
-#include "pipeline/dataset_mapping.hpp"
+#include "fovx/cli/dataset_input.hpp"
+#include "fovx/cli/fused_map_command.hpp"
+#include "fovx/cli/map_outputs.hpp"
+#include "fovx/cli/output_files.hpp"
+#include "fovx/cli/progress_report.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/text_table.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/io/map_file_reader.hpp"
+#include "fovx/map/enu_tree.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
+#include "fovx/map/map_measures.hpp"
+#include "fovx/map/map_view.hpp"
+#include "fovx/pipeline/dataset_mapping.hpp"
 
 namespace fovx::cli {
 

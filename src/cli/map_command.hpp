@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "cli/dataset_input.hpp"
-#include "cli/map_outputs.hpp"
-#include "map/free_marking_approaches.hpp"
+#include "fovx/cli/dataset_input.hpp"
+#include "fovx/cli/map_outputs.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
 
 namespace fovx::cli {
 

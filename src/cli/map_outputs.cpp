@@ -1,4 +1,4 @@
-#include "cli/map_outputs.hpp"
+#include "fovx/cli/map_outputs.hpp"
 
 #include <sys/resource.h>
 #include <zlib.h>
@@ -8,15 +8,15 @@
 #include <iterator>
 #include <sstream>
 
-#include "cli/output_files.hpp"
-#include "core/atomic_file.hpp"
-#include "core/file_error.hpp"
-#include "io/stderr_silenced.hpp"
-#include "map/enu_tree.hpp"
-#include "map/map_measures.hpp"
-#include "map/map_view.hpp"
-#include "pipeline/cylinder_cells.hpp"
-#include "sim/scenario.hpp"
+#include "fovx/cli/output_files.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/io/stderr_silenced.hpp"
+#include "fovx/map/enu_tree.hpp"
+#include "fovx/map/map_measures.hpp"
+#include "fovx/map/map_view.hpp"
+#include "fovx/pipeline/cylinder_cells.hpp"
+#include "fovx/sim/scenario.hpp"
 
 namespace fovx::cli {
 

@@ -9,10 +9,10 @@
 #include <optional>
 #include <string>
 
-#include "core/atomic_file.hpp"
-#include "dataset/dataset.hpp"
-#include "map/free_marking_approaches.hpp"
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/dataset/dataset.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 
 namespace fovx::cli {
 

@@ -1,9 +1,9 @@
-#include "cli/output_files.hpp"
+#include "fovx/cli/output_files.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/atomic_file.hpp"
-#include "core/file_error.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx::cli {
 

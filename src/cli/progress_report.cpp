@@ -1,4 +1,4 @@
-#include "cli/progress_report.hpp"
+#include "fovx/cli/progress_report.hpp"
 
 #include <unistd.h>
 #include <cstdio>

@@ -1,12 +1,12 @@
-#include "cli/simulate_command.hpp"
+#include "fovx/cli/simulate_command.hpp"
 
 #include <chrono>
 #include <iomanip>
 #include <ostream>
 
-#include "cli/data_directory.hpp"
-#include "cli/progress_report.hpp"
-#include "dataset/dataset_reader.hpp"
+#include "fovx/cli/data_directory.hpp"
+#include "fovx/cli/progress_report.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
 
 namespace fovx::cli {
 namespace {

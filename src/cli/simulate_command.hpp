@@ -5,7 +5,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "sim/simulation.hpp"
+#include "fovx/sim/simulation.hpp"
 
 namespace fovx::cli {
 

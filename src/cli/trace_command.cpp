@@ -1,12 +1,12 @@
-#include "cli/trace_command.hpp"
+#include "fovx/cli/trace_command.hpp"
 
 #include <algorithm>
 #include <ostream>
 
-#include "core/result_directory.hpp"
-#include "trace/coverage.hpp"
-#include "trace/id_dossier.hpp"
-#include "trace/trace_site.hpp"
+#include "fovx/core/result_directory.hpp"
+#include "fovx/trace/coverage.hpp"
+#include "fovx/trace/id_dossier.hpp"
+#include "fovx/trace/trace_site.hpp"
 
 namespace fovx::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "cli/validate_command.hpp"
+#include "fovx/cli/validate_command.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -9,15 +9,15 @@
 #include <ostream>
 #include <sstream>
 
-#include "cli/fusion_request.hpp"
-#include "cli/map_outputs.hpp"
-#include "cli/output_files.hpp"
-#include "cli/progress_report.hpp"
-#include "core/result_directory.hpp"
-#include "map/occupancy.hpp"
-#include "pipeline/validation_run.hpp"
-#include "report/line_chart.hpp"
-#include "sim/scenario.hpp"
+#include "fovx/cli/fusion_request.hpp"
+#include "fovx/cli/map_outputs.hpp"
+#include "fovx/cli/output_files.hpp"
+#include "fovx/cli/progress_report.hpp"
+#include "fovx/core/result_directory.hpp"
+#include "fovx/map/occupancy.hpp"
+#include "fovx/pipeline/validation_run.hpp"
+#include "fovx/report/line_chart.hpp"
+#include "fovx/sim/scenario.hpp"
 
 namespace fovx::cli {
 namespace {
@@ -203,7 +203,7 @@ ResultDirectoryKind validation_kind() { return marked_result_kind("fovx validate
 int run_validate(const ValidateRequest& request, std::ostream& out, std::ostream& err) {
   const auto started = Clock::now();
   const ValidationParameters settings{request.camera_step_px, request.tree_height};
-  require_validation_settings(settings);
+  require_validation_parameters(settings);
   MapRequest map_request;
   map_request.dataset_dir = request.dataset_dir;
   map_request.fusion = request.fusion;

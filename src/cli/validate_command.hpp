@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
-#include "cli/dataset_input.hpp"
+#include "fovx/cli/dataset_input.hpp"
 
-#include "cli/map_command.hpp"
+#include "fovx/cli/map_command.hpp"
 
 namespace fovx::cli {
 

@@ -1,13 +1,13 @@
 // Conformance evaluators for spec/3.1-calibration.md.
 
-#include "calibration/calibration_errors.hpp"
-#include "calibration/extrinsic_solver.hpp"
-#include "calibration/image_target.hpp"
-#include "calibration/laser_target.hpp"
-#include "calibration/leg_pairing.hpp"
-#include "calibration/line_features.hpp"
-#include "calibration/parameter_uncertainty.hpp"
-#include "conformance/registry.hpp"
+#include "fovx/calibration/calibration_errors.hpp"
+#include "fovx/calibration/extrinsic_solver.hpp"
+#include "fovx/calibration/image_target.hpp"
+#include "fovx/calibration/laser_target.hpp"
+#include "fovx/calibration/leg_pairing.hpp"
+#include "fovx/calibration/line_features.hpp"
+#include "fovx/calibration/parameter_uncertainty.hpp"
+#include "fovx/conformance/registry.hpp"
 
 namespace fovx::conformance {
 namespace {

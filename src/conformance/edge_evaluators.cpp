@@ -1,13 +1,13 @@
 // Conformance evaluators for spec/2.4-segmentation.md and the preprocessing chain of
 // spec/4.3-preprocessing.md. Images are arrays of rows of numbers; edge images come back as 0/1.
 
-#include "conformance/registry.hpp"
-#include "core/invalid_argument.hpp"
-#include "edges/canny.hpp"
-#include "edges/histogram_concavity.hpp"
-#include "edges/image_filters.hpp"
-#include "edges/preprocessing.hpp"
-#include "edges/segmentation_check.hpp"
+#include "fovx/conformance/registry.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/edges/canny.hpp"
+#include "fovx/edges/histogram_concavity.hpp"
+#include "fovx/edges/image_filters.hpp"
+#include "fovx/edges/preprocessing.hpp"
+#include "fovx/edges/segmentation_check.hpp"
 
 namespace fovx::conformance {
 namespace {

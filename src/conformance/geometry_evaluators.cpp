@@ -1,17 +1,17 @@
 // Conformance evaluators for spec/2.2-frames.md and EQ-2.20. Input and output names are the spec's
 // symbol names; each evaluator is a thin adapter over the pure geometry functions.
 
-#include "conformance/registry.hpp"
-#include "conformance/shared_inputs.hpp"
-#include "core/invalid_argument.hpp"
-#include "geometry/local_frame.hpp"
-#include "geometry/motion_compensation.hpp"
-#include "geometry/navigation_history.hpp"
-#include "geometry/pose_extrapolation.hpp"
-#include "geometry/principal_components.hpp"
-#include "geometry/printed_forms.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/conformance/registry.hpp"
+#include "fovx/conformance/shared_inputs.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/geometry/local_frame.hpp"
+#include "fovx/geometry/motion_compensation.hpp"
+#include "fovx/geometry/navigation_history.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
+#include "fovx/geometry/principal_components.hpp"
+#include "fovx/geometry/printed_forms.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx::conformance {
 

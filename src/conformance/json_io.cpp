@@ -1,11 +1,11 @@
-#include "conformance/json_io.hpp"
+#include "fovx/conformance/json_io.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/index.hpp"
-#include "core/invalid_argument.hpp"
+#include "fovx/core/index.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::conformance {
 

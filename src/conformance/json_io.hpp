@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx::conformance {
 

@@ -3,15 +3,15 @@
 
 #include <cmath>
 
-#include "conformance/registry.hpp"
-#include "conformance/shared_inputs.hpp"
-#include "core/invalid_argument.hpp"
-#include "map/free_marking.hpp"
-#include "map/grid_index.hpp"
-#include "map/occupancy.hpp"
-#include "map/octree_integration.hpp"
-#include "map/ray_traversal.hpp"
-#include "map/ray_update.hpp"
+#include "fovx/conformance/registry.hpp"
+#include "fovx/conformance/shared_inputs.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/map/free_marking.hpp"
+#include "fovx/map/grid_index.hpp"
+#include "fovx/map/occupancy.hpp"
+#include "fovx/map/octree_integration.hpp"
+#include "fovx/map/ray_traversal.hpp"
+#include "fovx/map/ray_update.hpp"
 
 namespace fovx::conformance {
 namespace {

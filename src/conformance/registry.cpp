@@ -1,11 +1,11 @@
-#include "conformance/registry.hpp"
+#include "fovx/conformance/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::conformance {
 namespace {

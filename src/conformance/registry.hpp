@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "conformance/json_io.hpp"
+#include "fovx/conformance/json_io.hpp"
 
 namespace fovx::conformance {
 

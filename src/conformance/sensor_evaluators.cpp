@@ -1,19 +1,19 @@
 // Conformance evaluators for spec/2.3-sensors.md (EQ-2.20 is with the geometry). Input and output
 // names are the spec's symbol names; each evaluator is a thin adapter over the sensor functions.
 
-#include "conformance/registry.hpp"
-#include "conformance/shared_inputs.hpp"
-#include "core/invalid_argument.hpp"
-#include "sensors/beam_model.hpp"
-#include "sensors/camera.hpp"
-#include "sensors/camera_model.hpp"
-#include "sensors/distortion.hpp"
-#include "sensors/intensity.hpp"
-#include "sensors/inverse_sensor_model.hpp"
-#include "sensors/laser_beam.hpp"
-#include "sensors/printed_forms.hpp"
-#include "sensors/scan_geometry.hpp"
-#include "sensors/time_of_flight.hpp"
+#include "fovx/conformance/registry.hpp"
+#include "fovx/conformance/shared_inputs.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/sensors/beam_model.hpp"
+#include "fovx/sensors/camera.hpp"
+#include "fovx/sensors/camera_model.hpp"
+#include "fovx/sensors/distortion.hpp"
+#include "fovx/sensors/intensity.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
+#include "fovx/sensors/laser_beam.hpp"
+#include "fovx/sensors/printed_forms.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
+#include "fovx/sensors/time_of_flight.hpp"
 
 namespace fovx::conformance {
 namespace {

@@ -1,11 +1,11 @@
 #pragma once
 // Inputs that several modules' evaluators read the same way.
 
-#include "conformance/json_io.hpp"
-#include "geometry/navigation_history.hpp"
-#include "geometry/rotation.hpp"
-#include "sensors/camera.hpp"
-#include "sensors/inverse_sensor_model.hpp"
+#include "fovx/conformance/json_io.hpp"
+#include "fovx/geometry/navigation_history.hpp"
+#include "fovx/geometry/rotation.hpp"
+#include "fovx/sensors/camera.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
 
 namespace fovx::conformance {
 

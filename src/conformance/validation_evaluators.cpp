@@ -5,18 +5,18 @@
 #include <string>
 #include <tuple>
 
-#include "conformance/registry.hpp"
-#include "core/error_context.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "map/octree_integration.hpp"
-#include "validation/cell_plane_cut.hpp"
-#include "validation/contingency_table.hpp"
-#include "validation/detection_curves.hpp"
-#include "validation/detection_measures.hpp"
-#include "validation/extension_ceiling.hpp"
-#include "validation/ground_plane.hpp"
-#include "validation/validation_trees.hpp"
+#include "fovx/conformance/registry.hpp"
+#include "fovx/core/error_context.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/map/octree_integration.hpp"
+#include "fovx/validation/cell_plane_cut.hpp"
+#include "fovx/validation/contingency_table.hpp"
+#include "fovx/validation/detection_curves.hpp"
+#include "fovx/validation/detection_measures.hpp"
+#include "fovx/validation/extension_ceiling.hpp"
+#include "fovx/validation/ground_plane.hpp"
+#include "fovx/validation/validation_trees.hpp"
 
 namespace fovx::conformance {
 namespace {

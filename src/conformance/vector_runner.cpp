@@ -1,4 +1,4 @@
-#include "conformance/vector_runner.hpp"
+#include "fovx/conformance/vector_runner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "conformance/registry.hpp"
-#include "core/invalid_argument.hpp"
+#include "fovx/conformance/registry.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::conformance {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/atomic_file.hpp"
+#include "fovx/core/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <string>
 #include <system_error>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx {
 

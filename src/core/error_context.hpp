@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 

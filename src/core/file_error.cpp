@@ -1,4 +1,4 @@
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 #include <sstream>
 

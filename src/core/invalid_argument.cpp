@@ -1,4 +1,4 @@
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 

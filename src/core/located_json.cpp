@@ -1,4 +1,4 @@
-#include "core/located_json.hpp"
+#include "fovx/core/located_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/vector_types.hpp"
+#include "fovx/core/vector_types.hpp"
 
 namespace fovx {
 

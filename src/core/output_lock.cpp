@@ -1,4 +1,4 @@
-#include "core/output_lock.hpp"
+#include "fovx/core/output_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <string>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx {
 namespace {

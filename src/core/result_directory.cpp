@@ -1,12 +1,12 @@
-#include "core/result_directory.hpp"
+#include "fovx/core/result_directory.hpp"
 
 #include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.hpp"
-#include "core/file_error.hpp"
-#include "core/output_lock.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/output_lock.hpp"
 
 namespace fovx {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/text_table.hpp"
+#include "fovx/core/text_table.hpp"
 
 #include <algorithm>
 
@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx {
 namespace {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry/local_frame.hpp"
-#include "geometry/pose_extrapolation.hpp"
-#include "sensors/camera.hpp"
+#include "fovx/geometry/local_frame.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
+#include "fovx/sensors/camera.hpp"
 
 namespace fovx::dataset {
 

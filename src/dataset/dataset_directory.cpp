@@ -1,4 +1,4 @@
-#include "dataset/dataset_directory.hpp"
+#include "fovx/dataset/dataset_directory.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/result_directory.hpp"
-#include "dataset/dataset.hpp"
+#include "fovx/core/result_directory.hpp"
+#include "fovx/dataset/dataset.hpp"
 
 namespace fovx::dataset {
 namespace {

@@ -1,16 +1,16 @@
-#include "dataset/dataset_reader.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgcodecs.hpp>
 #include <system_error>
 
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/located_json.hpp"
-#include "core/require.hpp"
-#include "core/text_table.hpp"
-#include "dataset/frame_image.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/located_json.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/core/text_table.hpp"
+#include "fovx/dataset/frame_image.hpp"
 
 namespace fovx::dataset {
 namespace {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "core/text_table.hpp"
-#include "dataset/dataset.hpp"
+#include "fovx/core/text_table.hpp"
+#include "fovx/dataset/dataset.hpp"
 
 namespace fovx::dataset {
 

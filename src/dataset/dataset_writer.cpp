@@ -1,12 +1,12 @@
-#include "dataset/dataset_writer.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/text_table.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/text_table.hpp"
 
 namespace fovx::dataset {
 namespace {

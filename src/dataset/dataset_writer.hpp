@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "dataset/dataset.hpp"
+#include "fovx/dataset/dataset.hpp"
 
 namespace fovx::dataset {
 

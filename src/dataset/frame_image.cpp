@@ -1,8 +1,8 @@
-#include "dataset/frame_image.hpp"
+#include "fovx/dataset/frame_image.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx::dataset {
 

@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "sensors/camera.hpp"
+#include "fovx/sensors/camera.hpp"
 
 namespace fovx::dataset {
 

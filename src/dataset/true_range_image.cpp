@@ -1,11 +1,11 @@
-#include "dataset/true_range_image.hpp"
+#include "fovx/dataset/true_range_image.hpp"
 
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "dataset/dataset_writer.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
 
 namespace fovx::dataset {
 

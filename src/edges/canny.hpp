@@ -3,7 +3,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "edges/image_filters.hpp"
+#include "fovx/edges/image_filters.hpp"
 
 namespace fovx {
 

@@ -1,11 +1,11 @@
-#include "edges/histogram_concavity.hpp"
+#include "fovx/edges/histogram_concavity.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/index.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/index.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

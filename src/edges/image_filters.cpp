@@ -1,4 +1,4 @@
-#include "edges/image_filters.hpp"
+#include "fovx/edges/image_filters.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "core/index.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/index.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

@@ -1,11 +1,11 @@
-#include "edges/preprocessing.hpp"
+#include "fovx/edges/preprocessing.hpp"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "edges/canny.hpp"
-#include "edges/histogram_concavity.hpp"
-#include "sensors/camera.hpp"
+#include "fovx/edges/canny.hpp"
+#include "fovx/edges/histogram_concavity.hpp"
+#include "fovx/sensors/camera.hpp"
 
 namespace fovx {
 

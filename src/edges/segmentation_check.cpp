@@ -1,9 +1,9 @@
-#include "edges/segmentation_check.hpp"
+#include "fovx/edges/segmentation_check.hpp"
 
 #include <algorithm>
 
-#include "core/index.hpp"
-#include "core/invalid_argument.hpp"
+#include "fovx/core/index.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 namespace {

@@ -1,11 +1,11 @@
-#include "fusion/approximated_points.hpp"
+#include "fovx/fusion/approximated_points.hpp"
 
 #include <cmath>
 #include <optional>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

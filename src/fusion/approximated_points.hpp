@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "fusion/polygon_backprojection.hpp"
+#include "fovx/fusion/polygon_backprojection.hpp"
 
 namespace fovx {
 

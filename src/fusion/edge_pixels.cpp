@@ -1,14 +1,14 @@
-#include "fusion/edge_pixels.hpp"
+#include "fovx/fusion/edge_pixels.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/power_of_two_scaling.hpp"
-#include "geometry/principal_components.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/power_of_two_scaling.hpp"
+#include "fovx/geometry/principal_components.hpp"
 
 namespace fovx {
 namespace {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/vector_types.hpp"
+#include "fovx/core/vector_types.hpp"
 
 namespace fovx {
 

@@ -1,10 +1,10 @@
-#include "fusion/fused_integration.hpp"
+#include "fovx/fusion/fused_integration.hpp"
 
 #include <algorithm>
 #include <optional>
 
-#include "core/require.hpp"
-#include "map/grid_index.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/map/grid_index.hpp"
 
 namespace fovx {
 

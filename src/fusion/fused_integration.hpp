@@ -6,11 +6,11 @@
 
 #include <vector>
 
-#include "fusion/approximated_points.hpp"
-#include "fusion/laser_distance.hpp"
-#include "fusion/significance.hpp"
-#include "fusion/snapshot.hpp"
-#include "map/occupancy_map.hpp"
+#include "fovx/fusion/approximated_points.hpp"
+#include "fovx/fusion/laser_distance.hpp"
+#include "fovx/fusion/significance.hpp"
+#include "fovx/fusion/snapshot.hpp"
+#include "fovx/map/occupancy_map.hpp"
 
 namespace fovx {
 

@@ -1,9 +1,9 @@
-#include "fusion/laser_buffer.hpp"
+#include "fovx/fusion/laser_buffer.hpp"
 
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 

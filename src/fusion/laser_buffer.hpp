@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "geometry/navigation_history.hpp"
-#include "map/scan_rays.hpp"
-#include "sensors/camera.hpp"
+#include "fovx/geometry/navigation_history.hpp"
+#include "fovx/map/scan_rays.hpp"
+#include "fovx/sensors/camera.hpp"
 
 namespace fovx {
 

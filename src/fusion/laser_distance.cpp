@@ -1,11 +1,11 @@
-#include "fusion/laser_distance.hpp"
+#include "fovx/fusion/laser_distance.hpp"
 
 #include <algorithm>
 
-#include "core/error_context.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "fusion/snapshot.hpp"
+#include "fovx/core/error_context.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/fusion/snapshot.hpp"
 
 namespace fovx {
 

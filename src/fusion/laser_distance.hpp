@@ -5,9 +5,9 @@
 
 #include <optional>
 
-#include "fusion/laser_trapezoid.hpp"
-#include "fusion/polygon_backprojection.hpp"
-#include "fusion/trapezoids.hpp"
+#include "fovx/fusion/laser_trapezoid.hpp"
+#include "fovx/fusion/polygon_backprojection.hpp"
+#include "fovx/fusion/trapezoids.hpp"
 
 namespace fovx {
 

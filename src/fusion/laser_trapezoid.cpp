@@ -1,9 +1,9 @@
-#include "fusion/laser_trapezoid.hpp"
+#include "fovx/fusion/laser_trapezoid.hpp"
 
 #include <algorithm>
 
-#include "core/require.hpp"
-#include "geometry/unit_vector.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/unit_vector.hpp"
 
 namespace fovx {
 namespace {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "fusion/line_subsets.hpp"
+#include "fovx/fusion/line_subsets.hpp"
 
 namespace fovx {
 

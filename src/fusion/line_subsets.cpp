@@ -1,11 +1,11 @@
-#include "fusion/line_subsets.hpp"
+#include "fovx/fusion/line_subsets.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/principal_components.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/principal_components.hpp"
 
 namespace fovx {
 namespace {

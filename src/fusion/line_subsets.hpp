@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "fusion/edge_pixels.hpp"
+#include "fovx/fusion/edge_pixels.hpp"
 
 namespace fovx {
 

@@ -1,6 +1,6 @@
-#include "fusion/plane_merging.hpp"
+#include "fovx/fusion/plane_merging.hpp"
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "fusion/segment_planes.hpp"
+#include "fovx/fusion/segment_planes.hpp"
 
 namespace fovx {
 

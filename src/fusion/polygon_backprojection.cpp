@@ -1,12 +1,12 @@
-#include "fusion/polygon_backprojection.hpp"
+#include "fovx/fusion/polygon_backprojection.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
-#include "sensors/camera_model.hpp"
+#include "fovx/sensors/camera_model.hpp"
 
 namespace fovx {
 namespace {

@@ -6,8 +6,8 @@
 #include <limits>
 #include <optional>
 
-#include "fusion/segment_planes.hpp"
-#include "sensors/camera.hpp"
+#include "fovx/fusion/segment_planes.hpp"
+#include "fovx/sensors/camera.hpp"
 
 namespace fovx {
 

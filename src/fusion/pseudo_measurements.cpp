@@ -1,4 +1,4 @@
-#include "fusion/pseudo_measurements.hpp"
+#include "fovx/fusion/pseudo_measurements.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <map>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "sensors/laser_beam.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/sensors/laser_beam.hpp"
 
 namespace fovx {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "core/vector_types.hpp"
-#include "fusion/edge_pixels.hpp"
+#include "fovx/core/vector_types.hpp"
+#include "fovx/fusion/edge_pixels.hpp"
 
 namespace fovx {
 

@@ -1,9 +1,9 @@
-#include "fusion/range_comparison.hpp"
+#include "fovx/fusion/range_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 namespace {

@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "fusion/polygon_backprojection.hpp"
+#include "fovx/fusion/polygon_backprojection.hpp"
 
 namespace fovx {
 

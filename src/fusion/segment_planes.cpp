@@ -1,11 +1,11 @@
-#include "fusion/segment_planes.hpp"
+#include "fovx/fusion/segment_planes.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
-#include "geometry/principal_components.hpp"
-#include "geometry/types.hpp"
+#include "fovx/geometry/principal_components.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

@@ -1,8 +1,8 @@
-#include "fusion/segment_points.hpp"
+#include "fovx/fusion/segment_points.hpp"
 
 #include <string>
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 

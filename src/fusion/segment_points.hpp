@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "fusion/trapezoids.hpp"
+#include "fovx/fusion/trapezoids.hpp"
 
 namespace fovx {
 

@@ -3,7 +3,7 @@
 // — §4.5.1: how much an approximated point may tell the map. Its model is the laser's with σ_E for σ_l
 // and one significance η that the distance from the laser data and the range from the camera reduce.
 
-#include "sensors/inverse_sensor_model.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
 
 namespace fovx {
 

@@ -1,6 +1,6 @@
-#include "fusion/snapshot.hpp"
+#include "fovx/fusion/snapshot.hpp"
 
-#include "fusion/segment_points.hpp"
+#include "fovx/fusion/segment_points.hpp"
 
 namespace fovx {
 

@@ -8,12 +8,12 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "fusion/laser_buffer.hpp"
-#include "fusion/plane_merging.hpp"
-#include "fusion/polygon_backprojection.hpp"
-#include "fusion/pseudo_measurements.hpp"
-#include "fusion/trapezoids.hpp"
-#include "sensors/inverse_sensor_model.hpp"
+#include "fovx/fusion/laser_buffer.hpp"
+#include "fovx/fusion/plane_merging.hpp"
+#include "fovx/fusion/polygon_backprojection.hpp"
+#include "fovx/fusion/pseudo_measurements.hpp"
+#include "fovx/fusion/trapezoids.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
 
 namespace fovx {
 

@@ -1,10 +1,10 @@
-#include "fusion/trapezoids.hpp"
+#include "fovx/fusion/trapezoids.hpp"
 
 #include <algorithm>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 

@@ -1,4 +1,4 @@
-#include "geometry/exact_dot_sign.hpp"
+#include "fovx/geometry/exact_dot_sign.hpp"
 
 #include <cmath>
 

@@ -6,8 +6,8 @@
 
 #include <string_view>
 
-#include "core/require.hpp"
-#include "geometry/types.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

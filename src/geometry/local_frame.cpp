@@ -1,11 +1,11 @@
-#include "geometry/local_frame.hpp"
+#include "fovx/geometry/local_frame.hpp"
 
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 #include <cmath>
 #include <numbers>
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

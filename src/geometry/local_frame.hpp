@@ -2,7 +2,7 @@
 // spec: ALG-ned-from-geodetic, ALG-geodetic-from-ned, ALG-ned-flat-earth (spec/2.2-frames.md)
 // The local world frame o: North-East-Down, tangent to the WGS84 ellipsoid at a chosen origin.
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

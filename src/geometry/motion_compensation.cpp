@@ -1,8 +1,8 @@
-#include "geometry/motion_compensation.hpp"
+#include "fovx/geometry/motion_compensation.hpp"
 
 #include <string>
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "geometry/navigation_history.hpp"
+#include "fovx/geometry/navigation_history.hpp"
 
 namespace fovx {
 

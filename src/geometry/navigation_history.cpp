@@ -1,11 +1,11 @@
-#include "geometry/navigation_history.hpp"
+#include "fovx/geometry/navigation_history.hpp"
 
 #include <algorithm>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx {
 namespace {

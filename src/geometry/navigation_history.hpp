@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "geometry/frame_transform.hpp"
-#include "geometry/pose_extrapolation.hpp"
+#include "fovx/geometry/frame_transform.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
 
 namespace fovx {
 

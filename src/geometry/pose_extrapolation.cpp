@@ -1,12 +1,12 @@
-#include "geometry/pose_extrapolation.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx {
 void require_finite_navigation(const NavigationSolution& nav, std::string_view prefix) {

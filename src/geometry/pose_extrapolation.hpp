@@ -4,7 +4,7 @@
 
 #include <string_view>
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

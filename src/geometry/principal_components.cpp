@@ -1,4 +1,4 @@
-#include "geometry/principal_components.hpp"
+#include "fovx/geometry/principal_components.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -6,8 +6,8 @@
 #include <initializer_list>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

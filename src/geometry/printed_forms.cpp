@@ -1,9 +1,9 @@
-#include "geometry/printed_forms.hpp"
+#include "fovx/geometry/printed_forms.hpp"
 
 #include <cmath>
 
-#include "core/require.hpp"
-#include "geometry/rigid_transform.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
 
 namespace fovx::printed {
 

@@ -2,7 +2,7 @@
 // The formulas of §2.2 exactly as the dissertation prints them, kept so that a reviewer can compare
 // them with what fovx implements. Nothing in the pipeline calls these; see spec/errata.md.
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx::printed {
 

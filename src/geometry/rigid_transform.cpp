@@ -1,6 +1,6 @@
-#include "geometry/rigid_transform.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

@@ -3,7 +3,7 @@
 // Every 4×4 matrix here is named T_a_from_b: it maps homogeneous b-coordinates to a-coordinates and
 // is at the same time the pose of frame b expressed in frame a (the printed ^aT_b; ERR-2.4).
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

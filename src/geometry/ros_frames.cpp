@@ -1,11 +1,11 @@
-#include "geometry/ros_frames.hpp"
+#include "fovx/geometry/ros_frames.hpp"
 
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "core/text_table.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/core/text_table.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx {
 

@@ -7,8 +7,8 @@
 
 #include <Eigen/Geometry>
 
-#include "geometry/pose_extrapolation.hpp"
-#include "geometry/types.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

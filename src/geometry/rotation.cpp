@@ -1,9 +1,9 @@
-#include "geometry/rotation.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

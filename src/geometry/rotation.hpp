@@ -3,7 +3,7 @@
 // Rotations in the project convention (spec/conventions.md): active matrices, R_b_from_s maps
 // s-coordinates to b-coordinates. The passive matrices printed in eq. 2.3 are in printed_forms.hpp.
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

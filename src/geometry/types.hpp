@@ -2,7 +2,7 @@
 // spec: spec/2.2-frames.md — the vocabulary shared by the geometry functions.
 // Frame names follow spec/conventions.md: T_a_from_b maps coordinates in frame b to frame a.
 
-#include "core/vector_types.hpp"
+#include "fovx/core/vector_types.hpp"
 
 namespace fovx {
 

@@ -1,4 +1,4 @@
-#include "io/heap_policy.hpp"
+#include "fovx/io/heap_policy.hpp"
 
 #include <cstdlib>  // defines __GLIBC__ on glibc
 

@@ -1,9 +1,9 @@
-#include "io/map_file_reader.hpp"
+#include "fovx/io/map_file_reader.hpp"
 
 #include <fstream>
 
-#include "core/file_error.hpp"
-#include "io/stderr_silenced.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/io/stderr_silenced.hpp"
 
 namespace fovx {
 

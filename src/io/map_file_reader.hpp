@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "map/map_file_check.hpp"
+#include "fovx/map/map_file_check.hpp"
 
 namespace fovx {
 

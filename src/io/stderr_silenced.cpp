@@ -1,4 +1,4 @@
-#include "io/stderr_silenced.hpp"
+#include "fovx/io/stderr_silenced.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-#include "map/enu_tree.hpp"
+#include "fovx/map/enu_tree.hpp"
 
 namespace fovx {
 namespace {

@@ -1,12 +1,12 @@
-#include "map/free_marking.hpp"
+#include "fovx/map/free_marking.hpp"
 
 #include <algorithm>
 #include <map>
 #include <string>
 #include <tuple>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

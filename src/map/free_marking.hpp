@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "map/ray_update.hpp"
+#include "fovx/map/ray_update.hpp"
 
 namespace fovx {
 

@@ -1,11 +1,11 @@
-#include "map/free_marking_approaches.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
 
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "map/mapping_work.hpp"
-#include "map/occupancy.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/map/mapping_work.hpp"
+#include "fovx/map/occupancy.hpp"
 
 namespace fovx {
 

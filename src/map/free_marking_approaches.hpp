@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "map/free_marking.hpp"
-#include "map/occupancy_map.hpp"
-#include "map/scan_rays.hpp"
+#include "fovx/map/free_marking.hpp"
+#include "fovx/map/occupancy_map.hpp"
+#include "fovx/map/scan_rays.hpp"
 
 namespace fovx {
 

@@ -1,9 +1,9 @@
-#include "map/grid_index.hpp"
+#include "fovx/map/grid_index.hpp"
 
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

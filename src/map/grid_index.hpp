@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

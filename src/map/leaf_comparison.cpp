@@ -1,6 +1,6 @@
-#include "map/leaf_comparison.hpp"
+#include "fovx/map/leaf_comparison.hpp"
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 namespace {

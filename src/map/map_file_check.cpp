@@ -1,4 +1,4 @@
-#include "map/map_file_check.hpp"
+#include "fovx/map/map_file_check.hpp"
 
 #include <array>
 #include <bit>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <vector>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx {
 namespace {

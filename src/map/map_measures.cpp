@@ -1,6 +1,6 @@
-#include "map/map_measures.hpp"
+#include "fovx/map/map_measures.hpp"
 
-#include "map/octree_integration.hpp"
+#include "fovx/map/octree_integration.hpp"
 
 namespace fovx {
 

@@ -5,7 +5,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

@@ -1,11 +1,11 @@
-#include "map/mapping_work.hpp"
+#include "fovx/map/mapping_work.hpp"
 
 #include <cmath>
 #include <optional>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/text_table.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/text_table.hpp"
 
 namespace fovx {
 

@@ -1,4 +1,4 @@
-#include "map/occupancy.hpp"
+#include "fovx/map/occupancy.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -6,8 +6,8 @@
 #include <numeric>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

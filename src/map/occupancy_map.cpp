@@ -1,10 +1,10 @@
-#include "map/occupancy_map.hpp"
+#include "fovx/map/occupancy_map.hpp"
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "map/occupancy.hpp"
-#include "map/octree_integration.hpp"
-#include "map/octree_path.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/map/occupancy.hpp"
+#include "fovx/map/octree_integration.hpp"
+#include "fovx/map/octree_path.hpp"
 
 namespace fovx {
 namespace {

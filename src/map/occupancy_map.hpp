@@ -8,8 +8,8 @@
 #include <memory>
 #include <vector>
 
-#include "map/free_marking.hpp"
-#include "map/ray_update.hpp"
+#include "fovx/map/free_marking.hpp"
+#include "fovx/map/ray_update.hpp"
 
 namespace fovx {
 

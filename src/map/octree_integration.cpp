@@ -1,9 +1,9 @@
-#include "map/octree_integration.hpp"
+#include "fovx/map/octree_integration.hpp"
 
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "map/occupancy.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/map/occupancy.hpp"
 
 namespace fovx {
 

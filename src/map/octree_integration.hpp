@@ -6,9 +6,9 @@
 
 #include <vector>
 
-#include "map/occupancy.hpp"
-#include "map/octree_path.hpp"
-#include "map/ray_update.hpp"
+#include "fovx/map/occupancy.hpp"
+#include "fovx/map/octree_path.hpp"
+#include "fovx/map/ray_update.hpp"
 
 namespace fovx {
 

@@ -1,9 +1,9 @@
-#include "map/octree_path.hpp"
+#include "fovx/map/octree_path.hpp"
 
 #include <algorithm>
 #include <bit>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 

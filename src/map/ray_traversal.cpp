@@ -1,4 +1,4 @@
-#include "map/ray_traversal.hpp"
+#include "fovx/map/ray_traversal.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "map/grid_index.hpp"
+#include "fovx/map/grid_index.hpp"
 
 namespace fovx {
 

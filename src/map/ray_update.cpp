@@ -1,10 +1,10 @@
-#include "map/ray_update.hpp"
+#include "fovx/map/ray_update.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

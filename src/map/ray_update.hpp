@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "map/ray_traversal.hpp"
-#include "sensors/inverse_sensor_model.hpp"
+#include "fovx/map/ray_traversal.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
 
 namespace fovx {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

@@ -1,4 +1,4 @@
-#include "pipeline/cylinder_cells.hpp"
+#include "fovx/pipeline/cylinder_cells.hpp"
 
 namespace fovx {
 

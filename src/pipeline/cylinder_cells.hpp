@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "geometry/types.hpp"
-#include "sim/scene.hpp"
-#include "validation/occupied_cells.hpp"
+#include "fovx/geometry/types.hpp"
+#include "fovx/sim/scene.hpp"
+#include "fovx/validation/occupied_cells.hpp"
 
 namespace fovx {
 

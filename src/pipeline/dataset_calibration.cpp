@@ -1,9 +1,9 @@
-#include "pipeline/dataset_calibration.hpp"
+#include "fovx/pipeline/dataset_calibration.hpp"
 
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "sensors/camera_model.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/sensors/camera_model.hpp"
 
 namespace fovx {
 namespace {

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "calibration/extrinsic_solver.hpp"
-#include "calibration/image_target.hpp"
-#include "calibration/laser_target.hpp"
-#include "calibration/leg_pairing.hpp"
-#include "dataset/dataset.hpp"
+#include "fovx/calibration/extrinsic_solver.hpp"
+#include "fovx/calibration/image_target.hpp"
+#include "fovx/calibration/laser_target.hpp"
+#include "fovx/calibration/leg_pairing.hpp"
+#include "fovx/dataset/dataset.hpp"
 
 namespace fovx {
 

@@ -1,8 +1,8 @@
-#include "pipeline/dataset_fusion.hpp"
+#include "fovx/pipeline/dataset_fusion.hpp"
 
 #include <chrono>
 
-#include "edges/preprocessing.hpp"
+#include "fovx/edges/preprocessing.hpp"
 
 namespace fovx {
 

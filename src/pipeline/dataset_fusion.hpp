@@ -7,10 +7,10 @@
 #include <map>
 #include <string>
 
-#include "dataset/dataset.hpp"
-#include "fusion/fused_integration.hpp"
-#include "geometry/navigation_history.hpp"
-#include "map/free_marking_approaches.hpp"
+#include "fovx/dataset/dataset.hpp"
+#include "fovx/fusion/fused_integration.hpp"
+#include "fovx/geometry/navigation_history.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
 
 namespace fovx {
 

@@ -1,11 +1,11 @@
-#include "pipeline/dataset_mapping.hpp"
+#include "fovx/pipeline/dataset_mapping.hpp"
 
 #include <chrono>
 #include <cmath>
 
-#include "core/text_table.hpp"
-#include "map/mapping_work.hpp"
-#include "pipeline/navigation_window.hpp"
+#include "fovx/core/text_table.hpp"
+#include "fovx/map/mapping_work.hpp"
+#include "fovx/pipeline/navigation_window.hpp"
 
 namespace fovx {
 namespace {

@@ -10,10 +10,10 @@
 #include <memory>
 #include <optional>
 
-#include "dataset/dataset_reader.hpp"
-#include "map/free_marking_approaches.hpp"
-#include "map/map_measures.hpp"
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
+#include "fovx/map/map_measures.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 
 namespace fovx {
 

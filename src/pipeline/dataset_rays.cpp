@@ -1,18 +1,18 @@
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "core/data_error.hpp"
-#include "core/file_error.hpp"
-#include "core/index.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/motion_compensation.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "map/grid_index.hpp"
-#include "sensors/scan_geometry.hpp"
+#include "fovx/core/data_error.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/index.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/motion_compensation.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/map/grid_index.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
 
 namespace fovx {
 namespace {

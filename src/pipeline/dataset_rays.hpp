@@ -7,10 +7,10 @@
 #include <optional>
 #include <utility>
 
-#include "dataset/dataset.hpp"
-#include "geometry/frame_transform.hpp"
-#include "geometry/navigation_history.hpp"
-#include "map/scan_rays.hpp"
+#include "fovx/dataset/dataset.hpp"
+#include "fovx/geometry/frame_transform.hpp"
+#include "fovx/geometry/navigation_history.hpp"
+#include "fovx/map/scan_rays.hpp"
 
 namespace fovx {
 

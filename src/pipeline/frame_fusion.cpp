@@ -1,11 +1,11 @@
-#include "pipeline/frame_fusion.hpp"
+#include "fovx/pipeline/frame_fusion.hpp"
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "dataset/dataset_writer.hpp"
-#include "dataset/frame_image.hpp"
-#include "dataset/true_range_image.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
+#include "fovx/dataset/frame_image.hpp"
+#include "fovx/dataset/true_range_image.hpp"
 
 namespace fovx {
 

@@ -9,9 +9,9 @@
 #include <optional>
 #include <string>
 
-#include "fusion/range_comparison.hpp"
-#include "pipeline/dataset_fusion.hpp"
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/fusion/range_comparison.hpp"
+#include "fovx/pipeline/dataset_fusion.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 
 namespace fovx {
 

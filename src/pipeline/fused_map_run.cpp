@@ -1,4 +1,4 @@
-#include "pipeline/fused_map_run.hpp"
+#include "fovx/pipeline/fused_map_run.hpp"
 
 #include <chrono>
 

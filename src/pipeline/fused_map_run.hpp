@@ -7,8 +7,8 @@
 #include <octomap/OcTree.h>
 #include <memory>
 
-#include "pipeline/fusion_run_inputs.hpp"
-#include "pipeline/stage_progress.hpp"
+#include "fovx/pipeline/fusion_run_inputs.hpp"
+#include "fovx/pipeline/stage_progress.hpp"
 
 namespace fovx {
 

@@ -1,6 +1,6 @@
-#include "pipeline/fusion_run_inputs.hpp"
+#include "fovx/pipeline/fusion_run_inputs.hpp"
 
-#include "dataset/frame_image.hpp"
+#include "fovx/dataset/frame_image.hpp"
 
 namespace fovx {
 

@@ -7,10 +7,10 @@
 #include <optional>
 #include <vector>
 
-#include "dataset/dataset.hpp"
-#include "map/free_marking_approaches.hpp"
-#include "pipeline/dataset_fusion.hpp"
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/dataset/dataset.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
+#include "fovx/pipeline/dataset_fusion.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 
 namespace fovx {
 

@@ -1,8 +1,8 @@
-#include "pipeline/navigation_window.hpp"
+#include "fovx/pipeline/navigation_window.hpp"
 
 #include <cmath>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx {
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "dataset/dataset_reader.hpp"
-#include "geometry/navigation_history.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/geometry/navigation_history.hpp"
 
 namespace fovx {
 

@@ -1,11 +1,11 @@
-#include "pipeline/truth_points.hpp"
+#include "fovx/pipeline/truth_points.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
 
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 
 namespace fovx {
 namespace {

@@ -5,10 +5,10 @@
 
 #include <vector>
 
-#include "dataset/dataset.hpp"
-#include "geometry/types.hpp"
-#include "map/scan_rays.hpp"
-#include "sim/scene.hpp"
+#include "fovx/dataset/dataset.hpp"
+#include "fovx/geometry/types.hpp"
+#include "fovx/map/scan_rays.hpp"
+#include "fovx/sim/scene.hpp"
 
 namespace fovx {
 

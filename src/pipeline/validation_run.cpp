@@ -1,15 +1,15 @@
-#include "pipeline/validation_run.hpp"
+#include "fovx/pipeline/validation_run.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "dataset/true_range_image.hpp"
-#include "geometry/pose_extrapolation.hpp"
-#include "pipeline/truth_points.hpp"
-#include "validation/detection_measures.hpp"
-#include "validation/validation_trees.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/dataset/true_range_image.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
+#include "fovx/pipeline/truth_points.hpp"
+#include "fovx/validation/detection_measures.hpp"
+#include "fovx/validation/validation_trees.hpp"
 
 namespace fovx {
 namespace {
@@ -146,9 +146,9 @@ TableMeasures table_measures(const ContingencyTable& t) {
   return TableMeasures{t.n_tr > 0 ? hit_rate_minus_false_alarm_rate(t) : std::nan(""), sensitivity_index(t)};
 }
 
-void require_validation_settings(const ValidationParameters& settings) {
-  if (settings.camera_step_px < 1) throw InvalidArgument("camera_step", "must be at least 1");
-  if (settings.tree_height < 1 || settings.tree_height > 16) throw InvalidArgument("tree_height", "must lie in [1, 16]");
+void require_validation_parameters(const ValidationParameters& parameters) {
+  if (parameters.camera_step_px < 1) throw InvalidArgument("camera_step", "must be at least 1");
+  if (parameters.tree_height < 1 || parameters.tree_height > 16) throw InvalidArgument("tree_height", "must lie in [1, 16]");
 }
 
 const dataset::Truth& required_truth(const dataset::Dataset& data) {
@@ -158,7 +158,7 @@ const dataset::Truth& required_truth(const dataset::Dataset& data) {
 
 ValidationRun validation_run(const FusionRunInputs& setup, const sim::Scene& scene, const ValidationParameters& settings,
                              const StageProgress& progress) {
-  require_validation_settings(settings);
+  require_validation_parameters(settings);
   required_truth(setup.data);
   ValidationRun run;
   map_and_fuse(setup, progress, run);

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/fusion_run_inputs.hpp"
-#include "pipeline/stage_progress.hpp"
-#include "sim/scene.hpp"
-#include "validation/detection_curves.hpp"
-#include "validation/extension_ceiling.hpp"
-#include "validation/ground_plane.hpp"
+#include "fovx/pipeline/fusion_run_inputs.hpp"
+#include "fovx/pipeline/stage_progress.hpp"
+#include "fovx/sim/scene.hpp"
+#include "fovx/validation/detection_curves.hpp"
+#include "fovx/validation/extension_ceiling.hpp"
+#include "fovx/validation/ground_plane.hpp"
 
 namespace fovx {
 
@@ -95,14 +95,14 @@ struct ValidationRun {
 
 /// camera_step_px ≥ 1 and tree_height in [1, 16]: an InvalidArgument naming camera_step or tree_height
 /// otherwise. A caller may check before it reads a dataset; validation_run checks again.
-void require_validation_settings(const ValidationParameters& settings);
+void require_validation_parameters(const ValidationParameters& parameters);
 
 /// The dataset's truth: a FileError naming the dataset without one (validation needs the simulator's).
 const dataset::Truth& required_truth(const dataset::Dataset& data);
 
 /// The validation of §4.6.2 of the setup's dataset, whose truth shows scene (its scene file, loaded). The
 /// dataset must have a truth (required_truth) and the scene a ground (a FileError naming the scene file's
-/// objects); the settings as require_validation_settings says.
+/// objects); the parameters as require_validation_parameters says.
 /// spec: ALG-validation-trees
 ValidationRun validation_run(const FusionRunInputs& setup, const sim::Scene& scene, const ValidationParameters& settings,
                              const StageProgress& progress = {});

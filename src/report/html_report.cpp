@@ -1,8 +1,8 @@
-#include "report/html_report.hpp"
+#include "fovx/report/html_report.hpp"
 
 #include <sstream>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::report {
 namespace {

@@ -1,11 +1,11 @@
-#include "report/line_chart.hpp"
+#include "fovx/report/line_chart.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::report {
 namespace {

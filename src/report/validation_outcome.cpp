@@ -1,10 +1,10 @@
-#include "report/validation_outcome.hpp"
+#include "fovx/report/validation_outcome.hpp"
 
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::report {
 namespace {

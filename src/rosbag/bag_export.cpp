@@ -1,4 +1,4 @@
-#include "rosbag/bag_export.hpp"
+#include "fovx/rosbag/bag_export.hpp"
 
 #include <ros/exception.h>
 #include <rosbag/bag.h>
@@ -7,13 +7,13 @@
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/atomic_file.hpp"
-#include "core/file_error.hpp"
-#include "dataset/dataset_writer.hpp"
-#include "geometry/ros_frames.hpp"
-#include "rosbag/bag_file_check.hpp"
-#include "rosbag/bag_time.hpp"
-#include "rosbag/ros_messages.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
+#include "fovx/geometry/ros_frames.hpp"
+#include "fovx/rosbag/bag_file_check.hpp"
+#include "fovx/rosbag/bag_time.hpp"
+#include "fovx/rosbag/ros_messages.hpp"
 
 namespace fovx::rosbag_io {
 namespace {

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "dataset/dataset.hpp"
-#include "rosbag/bag_topics.hpp"
+#include "fovx/dataset/dataset.hpp"
+#include "fovx/rosbag/bag_topics.hpp"
 
 namespace fovx::rosbag_io {
 

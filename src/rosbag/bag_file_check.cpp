@@ -1,4 +1,4 @@
-#include "rosbag/bag_file_check.hpp"
+#include "fovx/rosbag/bag_file_check.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx::rosbag_io {
 namespace {

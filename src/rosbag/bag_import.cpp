@@ -1,4 +1,4 @@
-#include "rosbag/bag_import.hpp"
+#include "fovx/rosbag/bag_import.hpp"
 
 #include <ros/exception.h>
 #include <rosbag/bag.h>
@@ -13,19 +13,19 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/located_json.hpp"
-#include "core/require.hpp"
-#include "core/text_table.hpp"
-#include "dataset/dataset_directory.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "dataset/dataset_writer.hpp"
-#include "geometry/local_frame.hpp"
-#include "geometry/ros_frames.hpp"
-#include "rosbag/bag_file_check.hpp"
-#include "rosbag/bag_time.hpp"
-#include "rosbag/ros_messages.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/located_json.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/core/text_table.hpp"
+#include "fovx/dataset/dataset_directory.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
+#include "fovx/geometry/local_frame.hpp"
+#include "fovx/geometry/ros_frames.hpp"
+#include "fovx/rosbag/bag_file_check.hpp"
+#include "fovx/rosbag/bag_time.hpp"
+#include "fovx/rosbag/ros_messages.hpp"
 
 namespace fovx::rosbag_io {
 namespace {

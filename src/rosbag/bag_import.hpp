@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "rosbag/bag_topics.hpp"
+#include "fovx/rosbag/bag_topics.hpp"
 
 namespace fovx::rosbag_io {
 

@@ -1,10 +1,10 @@
-#include "rosbag/bag_time.hpp"
+#include "fovx/rosbag/bag_time.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx::rosbag_io {
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "rosbag/bag_file_check.hpp"
+#include "fovx/rosbag/bag_file_check.hpp"
 
 namespace fovx::rosbag_io {
 

@@ -1,10 +1,10 @@
-#include "sensors/beam_model.hpp"
+#include "fovx/sensors/beam_model.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

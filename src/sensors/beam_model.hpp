@@ -2,7 +2,7 @@
 // spec: ALG-beam-model (spec/2.3-sensors.md) — the forward (physical) beam model after Fox et al.:
 // measurement noise, unexpected obstacles, random readings and readings at maximum range.
 
-#include "core/random.hpp"
+#include "fovx/core/random.hpp"
 
 namespace fovx {
 

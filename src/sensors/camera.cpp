@@ -1,11 +1,11 @@
-#include "sensors/camera.hpp"
+#include "fovx/sensors/camera.hpp"
 
 #include <string>
 
-#include "core/error_context.hpp"
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "sensors/camera_model.hpp"
+#include "fovx/core/error_context.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/sensors/camera_model.hpp"
 
 namespace fovx {
 namespace {

@@ -7,9 +7,9 @@
 #include <string_view>
 #include <vector>
 
-#include "geometry/frame_transform.hpp"
-#include "sensors/camera_model.hpp"
-#include "sensors/distortion.hpp"
+#include "fovx/geometry/frame_transform.hpp"
+#include "fovx/sensors/camera_model.hpp"
+#include "fovx/sensors/distortion.hpp"
 
 namespace fovx {
 

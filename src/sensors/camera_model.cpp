@@ -1,12 +1,12 @@
-#include "sensors/camera_model.hpp"
+#include "fovx/sensors/camera_model.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
 #include <numbers>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

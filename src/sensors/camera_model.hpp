@@ -6,7 +6,7 @@
 #include <numbers>
 #include <optional>
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

@@ -1,10 +1,10 @@
-#include "sensors/distortion.hpp"
+#include "fovx/sensors/distortion.hpp"
 
 #include <cmath>
 #include <sstream>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-#include "sensors/camera_model.hpp"
+#include "fovx/sensors/camera_model.hpp"
 
 namespace fovx {
 

@@ -1,9 +1,9 @@
-#include "sensors/intensity.hpp"
+#include "fovx/sensors/intensity.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 

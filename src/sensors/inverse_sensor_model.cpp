@@ -1,12 +1,12 @@
-#include "sensors/inverse_sensor_model.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

@@ -1,9 +1,9 @@
-#include "sensors/laser_beam.hpp"
+#include "fovx/sensors/laser_beam.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

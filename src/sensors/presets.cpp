@@ -1,10 +1,10 @@
-#include "sensors/presets.hpp"
+#include "fovx/sensors/presets.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 

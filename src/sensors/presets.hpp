@@ -3,7 +3,7 @@
 
 #include <string_view>
 
-#include "sensors/camera_model.hpp"
+#include "fovx/sensors/camera_model.hpp"
 
 namespace fovx {
 

@@ -1,4 +1,4 @@
-#include "sensors/printed_forms.hpp"
+#include "fovx/sensors/printed_forms.hpp"
 
 namespace fovx::printed {
 

@@ -2,7 +2,7 @@
 // The formulas of §2.3 exactly as the dissertation prints them, kept so that a reviewer can compare
 // them with what fovx implements. Nothing in the pipeline calls these; see spec/errata.md.
 
-#include "sensors/distortion.hpp"
+#include "fovx/sensors/distortion.hpp"
 
 namespace fovx::printed {
 

@@ -1,9 +1,9 @@
-#include "sensors/scan_geometry.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/require.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 

@@ -1,7 +1,7 @@
 #pragma once
 // spec: EQ-2.19, ALG-line-scanner-point (spec/2.3-sensors.md) — beam directions and points of a scanning LiDAR.
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

@@ -1,7 +1,7 @@
-#include "sensors/time_of_flight.hpp"
+#include "fovx/sensors/time_of_flight.hpp"
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 

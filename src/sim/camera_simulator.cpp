@@ -1,4 +1,4 @@
-#include "sim/camera_simulator.hpp"
+#include "fovx/sim/camera_simulator.hpp"
 
 #include <algorithm>
 #include <cmath>

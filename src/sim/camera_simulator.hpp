@@ -6,9 +6,9 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "core/random.hpp"
-#include "sensors/camera.hpp"
-#include "sim/scene.hpp"
+#include "fovx/core/random.hpp"
+#include "fovx/sensors/camera.hpp"
+#include "fovx/sim/scene.hpp"
 
 namespace fovx::sim {
 

@@ -1,11 +1,11 @@
-#include "sim/extent_study.hpp"
+#include "fovx/sim/extent_study.hpp"
 
 #include <cmath>
 #include <optional>
 
-#include "geometry/pose_extrapolation.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "sensors/scan_geometry.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
 
 namespace fovx::sim {
 namespace {

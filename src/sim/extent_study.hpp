@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.hpp"
+#include "fovx/sim/scenario.hpp"
 
 namespace fovx::sim {
 

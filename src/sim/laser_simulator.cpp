@@ -1,12 +1,12 @@
-#include "sim/laser_simulator.hpp"
+#include "fovx/sim/laser_simulator.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "sensors/intensity.hpp"
-#include "sensors/scan_geometry.hpp"
+#include "fovx/sensors/intensity.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
 
 namespace fovx::sim {
 namespace {

@@ -8,10 +8,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/random.hpp"
-#include "geometry/pose_extrapolation.hpp"
-#include "sensors/beam_model.hpp"
-#include "sim/scene.hpp"
+#include "fovx/core/random.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
+#include "fovx/sensors/beam_model.hpp"
+#include "fovx/sim/scene.hpp"
 
 namespace fovx::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/navigation_simulator.hpp"
+#include "fovx/sim/navigation_simulator.hpp"
 
 #include <algorithm>
 #include <array>

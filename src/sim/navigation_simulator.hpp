@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/random.hpp"
-#include "sim/trajectory.hpp"
+#include "fovx/core/random.hpp"
+#include "fovx/sim/trajectory.hpp"
 
 namespace fovx::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/photo_texture.hpp"
+#include "fovx/sim/photo_texture.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "core/file_error.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace fovx::sim {
 

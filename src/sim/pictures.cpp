@@ -1,15 +1,15 @@
-#include "sim/pictures.hpp"
+#include "fovx/sim/pictures.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "core/invalid_argument.hpp"
-#include "dataset/dataset_writer.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "sensors/camera.hpp"
-#include "sensors/scan_geometry.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/sensors/camera.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
 
 namespace fovx::sim {
 namespace {

@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "sim/scenario.hpp"
+#include "fovx/sim/scenario.hpp"
 
 namespace fovx::sim {
 

@@ -1,15 +1,15 @@
-#include "sim/scenario.hpp"
+#include "fovx/sim/scenario.hpp"
 
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <system_error>
 
-#include "core/file_error.hpp"
-#include "core/located_json.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
-#include "sensors/presets.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/located_json.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
+#include "fovx/sensors/presets.hpp"
 
 namespace fovx::sim {
 namespace {

@@ -9,12 +9,12 @@
 #include <optional>
 #include <string>
 
-#include "geometry/local_frame.hpp"
-#include "sim/camera_simulator.hpp"
-#include "sim/laser_simulator.hpp"
-#include "sim/navigation_simulator.hpp"
-#include "sim/scene.hpp"
-#include "sim/trajectory.hpp"
+#include "fovx/geometry/local_frame.hpp"
+#include "fovx/sim/camera_simulator.hpp"
+#include "fovx/sim/laser_simulator.hpp"
+#include "fovx/sim/navigation_simulator.hpp"
+#include "fovx/sim/scene.hpp"
+#include "fovx/sim/trajectory.hpp"
 
 namespace fovx::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/scene.hpp"
+#include "fovx/sim/scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <numbers>
 
-#include "core/invalid_argument.hpp"
-#include "core/random.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/random.hpp"
 
 namespace fovx::sim {
 namespace {

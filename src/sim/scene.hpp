@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "geometry/types.hpp"
-#include "sim/photo_texture.hpp"
+#include "fovx/geometry/types.hpp"
+#include "fovx/sim/photo_texture.hpp"
 
 namespace fovx::sim {
 

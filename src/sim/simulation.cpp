@@ -1,17 +1,17 @@
-#include "sim/simulation.hpp"
+#include "fovx/sim/simulation.hpp"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "dataset/dataset_directory.hpp"
-#include "dataset/dataset_writer.hpp"
-#include "dataset/true_range_image.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "sim/parallel_for.hpp"
-#include "sim/pictures.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/dataset/dataset_directory.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
+#include "fovx/dataset/true_range_image.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/sim/parallel_for.hpp"
+#include "fovx/sim/pictures.hpp"
 
 namespace fovx::sim {
 namespace {

@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
-#include "dataset/dataset.hpp"
-#include "sim/scenario.hpp"
+#include "fovx/dataset/dataset.hpp"
+#include "fovx/sim/scenario.hpp"
 
 namespace fovx::sim {
 

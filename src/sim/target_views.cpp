@@ -5,11 +5,11 @@
 #include <numbers>
 #include <optional>
 
-#include "core/invalid_argument.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
-#include "sensors/camera.hpp"
-#include "sim/scenario.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
+#include "fovx/sensors/camera.hpp"
+#include "fovx/sim/scenario.hpp"
 
 namespace fovx::sim {
 namespace {

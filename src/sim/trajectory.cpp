@@ -1,4 +1,4 @@
-#include "sim/trajectory.hpp"
+#include "fovx/sim/trajectory.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "geometry/pose_extrapolation.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
 
 namespace fovx::sim {
 

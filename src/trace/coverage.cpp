@@ -1,4 +1,4 @@
-#include "trace/coverage.hpp"
+#include "fovx/trace/coverage.hpp"
 
 #include <algorithm>
 #include <iomanip>
@@ -6,7 +6,7 @@
 #include <ostream>
 #include <set>
 
-#include "trace/spec_index.hpp"
+#include "fovx/trace/spec_index.hpp"
 
 namespace fovx::trace {
 namespace {

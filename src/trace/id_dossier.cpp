@@ -1,4 +1,4 @@
-#include "trace/id_dossier.hpp"
+#include "fovx/trace/id_dossier.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -7,7 +7,7 @@
 #include <regex>
 #include <set>
 
-#include "trace/coverage.hpp"
+#include "fovx/trace/coverage.hpp"
 
 namespace fovx::trace {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "trace/spec_index.hpp"
+#include "fovx/trace/spec_index.hpp"
 
 namespace fovx::trace {
 

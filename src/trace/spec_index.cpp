@@ -1,4 +1,4 @@
-#include "trace/spec_index.hpp"
+#include "fovx/trace/spec_index.hpp"
 
 #include <algorithm>
 #include <fstream>

@@ -1,12 +1,12 @@
-#include "trace/trace_site.hpp"
+#include "fovx/trace/trace_site.hpp"
 
 #include <algorithm>
 #include <map>
 #include <sstream>
 
-#include "core/atomic_file.hpp"
-#include "report/html_report.hpp"
-#include "trace/coverage.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/report/html_report.hpp"
+#include "fovx/trace/coverage.hpp"
 
 namespace fovx::trace {
 namespace {

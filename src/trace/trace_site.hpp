@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "trace/id_dossier.hpp"
+#include "fovx/trace/id_dossier.hpp"
 
 namespace fovx::trace {
 

@@ -1,4 +1,4 @@
-#include "validation/cell_plane_cut.hpp"
+#include "fovx/validation/cell_plane_cut.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/exact_dot_sign.hpp"
-#include "geometry/power_of_two_scaling.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/exact_dot_sign.hpp"
+#include "fovx/geometry/power_of_two_scaling.hpp"
 
 namespace fovx {
 

@@ -2,7 +2,7 @@
 // spec: ALG-cell-plane-cut (spec/4.6-validation.md) — §4.6.2: which cells the ground plane E_G cuts, the
 // cells by which OT_S extends OT_T.
 
-#include "geometry/types.hpp"
+#include "fovx/geometry/types.hpp"
 
 namespace fovx {
 

@@ -1,9 +1,9 @@
-#include "validation/contingency_table.hpp"
+#include "fovx/validation/contingency_table.hpp"
 
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "map/leaf_comparison.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/map/leaf_comparison.hpp"
 
 namespace fovx {
 

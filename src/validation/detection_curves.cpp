@@ -1,10 +1,10 @@
-#include "validation/detection_curves.hpp"
+#include "fovx/validation/detection_curves.hpp"
 
 #include <algorithm>
 #include <string>
 #include <string_view>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 

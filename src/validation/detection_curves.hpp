@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "validation/occupied_cells.hpp"
+#include "fovx/validation/occupied_cells.hpp"
 
 namespace fovx {
 

@@ -1,12 +1,12 @@
-#include "validation/detection_measures.hpp"
+#include "fovx/validation/detection_measures.hpp"
 
 #include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
 
 namespace fovx {
 namespace {

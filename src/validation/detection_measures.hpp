@@ -2,7 +2,7 @@
 // spec: EQ-4.16, ALG-sensitivity-index (spec/4.6-validation.md) — §4.6.2: the two measures of detection
 // made from a contingency table: the print's eq. 4.16 and signal detection's sensitivity index.
 
-#include "validation/contingency_table.hpp"
+#include "fovx/validation/contingency_table.hpp"
 
 namespace fovx {
 

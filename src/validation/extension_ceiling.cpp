@@ -1,10 +1,10 @@
-#include "validation/extension_ceiling.hpp"
+#include "fovx/validation/extension_ceiling.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx {
 namespace {

@@ -3,7 +3,7 @@
 // extension could reach on a scene. The plane cells OT_S adds to OT_T that the camera ever sees are all
 // a fused map can gain on the plane; a perfect one holds OT_T and them and no false alarm.
 
-#include "validation/occupied_cells.hpp"
+#include "fovx/validation/occupied_cells.hpp"
 
 namespace fovx {
 

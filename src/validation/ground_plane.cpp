@@ -1,11 +1,11 @@
-#include "validation/ground_plane.hpp"
+#include "fovx/validation/ground_plane.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/principal_components.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/principal_components.hpp"
 
 namespace fovx {
 

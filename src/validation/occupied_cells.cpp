@@ -1,12 +1,12 @@
-#include "validation/occupied_cells.hpp"
+#include "fovx/validation/occupied_cells.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "map/leaf_comparison.hpp"
-#include "map/octree_integration.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/map/leaf_comparison.hpp"
+#include "fovx/map/octree_integration.hpp"
 
 namespace fovx {
 namespace {

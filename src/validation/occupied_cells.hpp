@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "geometry/types.hpp"
-#include "validation/contingency_table.hpp"
+#include "fovx/geometry/types.hpp"
+#include "fovx/validation/contingency_table.hpp"
 
 namespace fovx {
 

@@ -1,15 +1,15 @@
-#include "validation/validation_trees.hpp"
+#include "fovx/validation/validation_trees.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "core/require.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/unit_vector.hpp"
-#include "map/leaf_comparison.hpp"
-#include "map/octree_integration.hpp"
-#include "validation/cell_plane_cut.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/unit_vector.hpp"
+#include "fovx/map/leaf_comparison.hpp"
+#include "fovx/map/octree_integration.hpp"
+#include "fovx/validation/cell_plane_cut.hpp"
 
 namespace fovx {
 

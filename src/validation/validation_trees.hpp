@@ -7,9 +7,9 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "fusion/segment_planes.hpp"
-#include "sensors/camera.hpp"
-#include "validation/occupied_cells.hpp"
+#include "fovx/fusion/segment_planes.hpp"
+#include "fovx/sensors/camera.hpp"
+#include "fovx/validation/occupied_cells.hpp"
 
 namespace fovx {
 

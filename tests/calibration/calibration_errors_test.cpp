@@ -3,9 +3,9 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "calibration/calibration_errors.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/calibration/calibration_errors.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"

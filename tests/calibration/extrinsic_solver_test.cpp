@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 #include <functional>
 
-#include "calibration/calibration_errors.hpp"
-#include "calibration/extrinsic_solver.hpp"
+#include "fovx/calibration/calibration_errors.hpp"
+#include "fovx/calibration/extrinsic_solver.hpp"
 #include "support/calibration_views.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "calibration/image_target.hpp"
-#include "sensors/camera_model.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/calibration/image_target.hpp"
+#include "fovx/sensors/camera_model.hpp"
+#include "fovx/sim/simulation.hpp"
 #include "support/geometry_generators.hpp"
 
 using namespace fovx;

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include <numbers>
-#include "calibration/laser_target.hpp"
-#include "sensors/scan_geometry.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/calibration/laser_target.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
+#include "fovx/sim/simulation.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

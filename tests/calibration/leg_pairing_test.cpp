@@ -5,7 +5,7 @@
 #include <array>
 #include <catch2/catch.hpp>
 
-#include "calibration/leg_pairing.hpp"
+#include "fovx/calibration/leg_pairing.hpp"
 #include "support/calibration_views.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"

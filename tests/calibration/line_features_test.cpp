@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include "calibration/line_features.hpp"
+#include "fovx/calibration/line_features.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"

@@ -4,7 +4,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "calibration/parameter_uncertainty.hpp"
+#include "fovx/calibration/parameter_uncertainty.hpp"
 #include "support/calibration_views.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"

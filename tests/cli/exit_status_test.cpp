@@ -1,16 +1,16 @@
-// Issue 39: every exception exited 2 ("bad input"), so that a defect of fovx's looked like the user's
-// mistake. Bad input exits 2 with its message; anything else exits 3 and says it is fovx's.
+// A defect of fovx's must not look like the user's mistake: bad input exits 2 with its message;
+// anything else exits 3 and says it is fovx's.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 
-#include "cli/exit_status.hpp"
-#include "conformance/json_io.hpp"
-#include "core/data_error.hpp"
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
+#include "fovx/cli/exit_status.hpp"
+#include "fovx/conformance/json_io.hpp"
+#include "fovx/core/data_error.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 using namespace fovx;
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "conformance/registry.hpp"
-#include "conformance/vector_runner.hpp"
-#include "core/invalid_argument.hpp"
+#include "fovx/conformance/registry.hpp"
+#include "fovx/conformance/vector_runner.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 using namespace fovx::conformance;
 

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "core/atomic_file.hpp"
-#include "core/file_error.hpp"
+#include "fovx/core/atomic_file.hpp"
+#include "fovx/core/file_error.hpp"
 
 namespace {
 
@@ -47,8 +47,8 @@ TEST_CASE("an atomic write replaces the file whole, and a failed one changes not
   fs::remove_all(dir);
 }
 
-// Issue 38: a map's .bt was replaced before its view failed on a full disk, and stood beside the old
-// summary. Files staged together appear together: a failure while staging changes none of them.
+// Files staged together appear together: a failure while staging changes none of them, so that a map's
+// .bt never stands beside the summary of another.
 TEST_CASE("files staged together are all replaced at commit, or none when one fails to stage", "[core]") {
   const fs::path dir = fs::temp_directory_path() / "fovx_staged_files_test";
   fs::remove_all(dir);

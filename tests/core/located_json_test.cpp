@@ -1,8 +1,8 @@
 // JSON read for people: values keep their lines, bad values are reported as file:line and field.
 #include <catch2/catch.hpp>
 
-#include "core/file_error.hpp"
-#include "core/located_json.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/located_json.hpp"
 
 namespace {
 

@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "core/file_error.hpp"
-#include "core/output_lock.hpp"
-#include "core/result_directory.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/output_lock.hpp"
+#include "fovx/core/result_directory.hpp"
 #include "support/temp_files.hpp"
 
 namespace {

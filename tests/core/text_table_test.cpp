@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/file_error.hpp"
-#include "core/text_table.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/text_table.hpp"
 
 using namespace fovx;
 

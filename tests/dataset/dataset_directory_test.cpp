@@ -5,8 +5,8 @@
 #include <fstream>
 #include <string>
 
-#include "core/file_error.hpp"
-#include "dataset/dataset_directory.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/dataset/dataset_directory.hpp"
 #include "support/temp_files.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "dataset/dataset_reader.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
 #include "support/meadow40.hpp"
 
 namespace {

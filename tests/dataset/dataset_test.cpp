@@ -7,10 +7,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "dataset/dataset_reader.hpp"
-#include "dataset/dataset_writer.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/dataset/dataset_writer.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "edges/canny.hpp"
-#include "edges/histogram_concavity.hpp"
-#include "edges/preprocessing.hpp"
+#include "fovx/edges/canny.hpp"
+#include "fovx/edges/histogram_concavity.hpp"
+#include "fovx/edges/preprocessing.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/images.hpp"
 #include "support/rejection.hpp"

@@ -7,10 +7,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "core/index.hpp"
-#include "edges/histogram_concavity.hpp"
-#include "edges/preprocessing.hpp"
-#include "edges/segmentation_check.hpp"
+#include "fovx/core/index.hpp"
+#include "fovx/edges/histogram_concavity.hpp"
+#include "fovx/edges/preprocessing.hpp"
+#include "fovx/edges/segmentation_check.hpp"
 #include "support/images.hpp"
 #include "support/rejection.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "edges/image_filters.hpp"
+#include "fovx/edges/image_filters.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/images.hpp"
 #include "support/rejection.hpp"

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "edges/preprocessing.hpp"
+#include "fovx/edges/preprocessing.hpp"
 
 namespace {
 

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "fusion/approximated_points.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/fusion/approximated_points.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"

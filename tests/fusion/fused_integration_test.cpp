@@ -8,9 +8,9 @@
 
 #include <cmath>
 
-#include "map/grid_index.hpp"
-#include "map/leaf_comparison.hpp"
-#include "pipeline/dataset_fusion.hpp"
+#include "fovx/map/grid_index.hpp"
+#include "fovx/map/leaf_comparison.hpp"
+#include "fovx/pipeline/dataset_fusion.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/wall_scene.hpp"
@@ -296,8 +296,8 @@ TEST_CASE("a painted wall seen between scans adds the band's cells to the laser'
   CHECK(all_finite(mapper.tree()));
 }
 
-// Issue 38: a point ray beyond the OcTree's edge threw out of the fused map's run ("lies
-// outside the OcTree's range"), with no dataset, frame or count. At 1 mm the tree reaches ±32.767 m.
+// A point ray beyond the OcTree's edge is no reason to stop the fused map's run, which would then end
+// with no dataset, frame or count. At 1 mm the tree reaches ±32.767 m.
 TEST_CASE("a point ray with an end outside the OcTree is left out and counted", "[ALG-fused-integration][analytic]") {
   OccupancyMap map(0.001, true, kLaser.p_unknown);
   InverseSensorModel model = kLaser;

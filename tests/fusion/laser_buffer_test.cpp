@@ -5,9 +5,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "fusion/laser_buffer.hpp"
-#include "geometry/motion_compensation.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/fusion/laser_buffer.hpp"
+#include "fovx/geometry/motion_compensation.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"

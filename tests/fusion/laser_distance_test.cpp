@@ -5,8 +5,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "fusion/laser_distance.hpp"
-#include "fusion/significance.hpp"
+#include "fovx/fusion/laser_distance.hpp"
+#include "fovx/fusion/significance.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"

@@ -3,9 +3,9 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "core/invalid_argument.hpp"
-#include "fusion/laser_trapezoid.hpp"
-#include "fusion/trapezoids.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/fusion/laser_trapezoid.hpp"
+#include "fovx/fusion/trapezoids.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/tolerances.hpp"
 

@@ -3,8 +3,8 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "fusion/line_subsets.hpp"
-#include "geometry/principal_components.hpp"
+#include "fovx/fusion/line_subsets.hpp"
+#include "fovx/geometry/principal_components.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"
 

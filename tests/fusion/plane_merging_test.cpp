@@ -3,7 +3,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "fusion/plane_merging.hpp"
+#include "fovx/fusion/plane_merging.hpp"
 #include "support/geometry_generators.hpp"
 
 using namespace fovx;

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "fusion/polygon_backprojection.hpp"
-#include "sensors/camera_model.hpp"
+#include "fovx/fusion/polygon_backprojection.hpp"
+#include "fovx/sensors/camera_model.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"

@@ -5,8 +5,8 @@
 #include <optional>
 #include <tuple>
 
-#include "fusion/pseudo_measurements.hpp"
-#include "sensors/laser_beam.hpp"
+#include "fovx/fusion/pseudo_measurements.hpp"
+#include "fovx/sensors/laser_beam.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

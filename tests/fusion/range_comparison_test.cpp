@@ -2,8 +2,8 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "core/invalid_argument.hpp"
-#include "fusion/range_comparison.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/fusion/range_comparison.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/tolerances.hpp"

@@ -6,9 +6,9 @@
 
 #include <Eigen/Geometry>
 
-#include "core/invalid_argument.hpp"
-#include "core/random.hpp"
-#include "fusion/segment_planes.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/core/random.hpp"
+#include "fovx/fusion/segment_planes.hpp"
 #include "support/geometry_generators.hpp"
 
 using namespace fovx;

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "fusion/segment_points.hpp"
+#include "fovx/fusion/segment_points.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

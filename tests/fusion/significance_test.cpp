@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/invalid_argument.hpp"
-#include "fusion/significance.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/fusion/significance.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"

@@ -4,7 +4,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "fusion/snapshot.hpp"
+#include "fovx/fusion/snapshot.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/tolerances.hpp"

@@ -3,8 +3,8 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "fusion/line_subsets.hpp"
-#include "fusion/trapezoids.hpp"
+#include "fovx/fusion/line_subsets.hpp"
+#include "fovx/fusion/trapezoids.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"

@@ -2,9 +2,9 @@
 // its messages, the dataset written and then checked as `fovx dataset check` does. The messages read and
 // those held are bounded at 256 MiB here (64 and 4 GiB in the tool): a bag that asks for more must be
 // refused, not reach the fuzzer's memory limit.
-#include "dataset/dataset_reader.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/rosbag/bag_import.hpp"
 #include "fuzz_support.hpp"
-#include "rosbag/bag_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::filesystem::path directory = fovx::fuzz::scratch_directory();

@@ -1,8 +1,8 @@
 // Fuzz target bt: a map file (.bt or .ot, told apart by its first line) as `fovx map --view` reads it: checked,
 // then read by OctoMap, then drawn.
+#include "fovx/io/map_file_reader.hpp"
+#include "fovx/map/map_view.hpp"
 #include "fuzz_support.hpp"
-#include "io/map_file_reader.hpp"
-#include "map/map_view.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::filesystem::path file = fovx::fuzz::scratch_directory() / "map.bt";

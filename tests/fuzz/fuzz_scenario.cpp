@@ -1,8 +1,8 @@
 // Fuzz target scenario: a scenario file as `fovx simulate` reads it, with the sampling times and the
 // target views it implies (what decides how long a simulation runs), within the limits on products.
-#include "core/random.hpp"
+#include "fovx/core/random.hpp"
+#include "fovx/sim/scenario.hpp"
 #include "fuzz_support.hpp"
-#include "sim/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::filesystem::path file = fovx::fuzz::scratch_directory() / "scenario.json";

@@ -3,9 +3,9 @@
 #include <unistd.h>
 #include <fstream>
 
-#include "dataset/dataset_reader.hpp"
-#include "map/free_marking_approaches.hpp"
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 
 namespace fovx::fuzz {
 

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "conformance/json_io.hpp"
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
+#include "fovx/conformance/json_io.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::fuzz {
 

@@ -1,7 +1,7 @@
 // Fuzz target vectors: a conformance vector file as `fovx conform` runs it.
 #include <sstream>
 
-#include "conformance/vector_runner.hpp"
+#include "fovx/conformance/vector_runner.hpp"
 #include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -3,7 +3,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "geometry/frame_transform.hpp"
+#include "fovx/geometry/frame_transform.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

@@ -2,8 +2,8 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "core/invalid_argument.hpp"
-#include "geometry/local_frame.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/geometry/local_frame.hpp"
 #include "support/geometry_generators.hpp"
 
 using namespace fovx;

@@ -3,8 +3,8 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
-#include "core/invalid_argument.hpp"
-#include "geometry/motion_compensation.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/geometry/motion_compensation.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geometry/navigation_history.hpp"
+#include "fovx/geometry/navigation_history.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

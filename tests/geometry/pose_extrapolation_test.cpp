@@ -2,8 +2,8 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "core/invalid_argument.hpp"
-#include "geometry/pose_extrapolation.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

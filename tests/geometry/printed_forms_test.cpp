@@ -3,8 +3,8 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "geometry/motion_compensation.hpp"
-#include "geometry/printed_forms.hpp"
+#include "fovx/geometry/motion_compensation.hpp"
+#include "fovx/geometry/printed_forms.hpp"
 #include "support/geometry_generators.hpp"
 
 using namespace fovx;

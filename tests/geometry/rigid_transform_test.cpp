@@ -2,7 +2,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

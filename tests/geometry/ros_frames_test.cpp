@@ -6,10 +6,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/require.hpp"
-#include "geometry/ros_frames.hpp"
-#include "geometry/rotation.hpp"
-#include "sensors/scan_geometry.hpp"
+#include "fovx/core/require.hpp"
+#include "fovx/geometry/ros_frames.hpp"
+#include "fovx/geometry/rotation.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

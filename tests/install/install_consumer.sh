@@ -33,7 +33,14 @@ status=$?
 set -e
 [[ $status -eq 2 ]] && grep -q "give --root DIR" "$work/trace.log" || { cat "$work/trace.log"; fail "trace without a checkout: status $status"; }
 
+# The consumer's own folders named like ours: a header of every installed name that stops the build.
+# An fovx header that included another without its fovx/ prefix would find one of these first.
+(cd "$prefix/include/fovx" && find . -name '*.hpp') | while read -r header; do
+  mkdir -p "$work/shadow/$(dirname "$header")"
+  echo "#error \"an fovx header included the consumer's ${header#./}\"" > "$work/shadow/$header"
+done
 cmake -S "$source/tests/install/consumer" -B "$work/consumer" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DSHADOW_DIR="$work/shadow" \
   > "$work/consumer.log" 2>&1 || { cat "$work/consumer.log"; fail "configuring the consumer"; }
 cmake --build "$work/consumer" >> "$work/consumer.log" 2>&1 || { cat "$work/consumer.log"; fail "building the consumer"; }
 "$work/consumer/consumer"

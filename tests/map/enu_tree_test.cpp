@@ -6,8 +6,8 @@
 
 #include <sstream>
 
-#include "io/stderr_silenced.hpp"
-#include "map/enu_tree.hpp"
+#include "fovx/io/stderr_silenced.hpp"
+#include "fovx/map/enu_tree.hpp"
 
 using namespace fovx;
 

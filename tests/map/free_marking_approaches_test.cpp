@@ -8,10 +8,10 @@
 #include <sstream>
 #include <tuple>
 
-#include "map/free_marking_approaches.hpp"
-#include "map/map_measures.hpp"
-#include "map/occupancy.hpp"
-#include "map/ray_update.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
+#include "fovx/map/map_measures.hpp"
+#include "fovx/map/occupancy.hpp"
+#include "fovx/map/ray_update.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"
@@ -208,9 +208,8 @@ ScanCells cells_of(const ScanRays& scan) {
   return cells;
 }
 
-// Issue 39: this test asserted only that Andert's rule writes fewer updates than plain insertion, which a
-// rule that drops any one update would pass. Its name promises one update per cell and scan: the count
-// is that of the scan's distinct cells, scan by scan, and plain insertion writes every ray's updates.
+// One update per cell and scan: the count is that of the scan's distinct cells, scan by scan, and plain
+// insertion writes every ray's updates (fewer updates than plain alone would pass a rule that drops any one).
 TEST_CASE("Andert's per-scan grid updates every cell once per scan", "[map][analytic]") {
   std::vector<Vec3> hits;
   const auto scans = grazing_scans(3, hits);

@@ -3,7 +3,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "map/free_marking.hpp"
+#include "fovx/map/free_marking.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

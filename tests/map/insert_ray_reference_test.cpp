@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "map/free_marking_approaches.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
 
 namespace {
 

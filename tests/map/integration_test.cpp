@@ -7,11 +7,11 @@
 #include <memory>
 #include <sstream>
 
-#include "io/stderr_silenced.hpp"
-#include "map/occupancy.hpp"
-#include "map/octree_integration.hpp"
-#include "map/octree_path.hpp"
-#include "map/ray_update.hpp"
+#include "fovx/io/stderr_silenced.hpp"
+#include "fovx/map/occupancy.hpp"
+#include "fovx/map/octree_integration.hpp"
+#include "fovx/map/octree_path.hpp"
+#include "fovx/map/ray_update.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <map>
 
-#include "map/leaf_comparison.hpp"
+#include "fovx/map/leaf_comparison.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/file_error.hpp"
-#include "io/map_file_reader.hpp"
-#include "map/map_file_check.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/io/map_file_reader.hpp"
+#include "fovx/map/map_file_check.hpp"
 
 namespace {
 

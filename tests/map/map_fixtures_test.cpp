@@ -9,11 +9,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "dataset/dataset_reader.hpp"
-#include "map/free_marking_approaches.hpp"
-#include "map/map_measures.hpp"
-#include "pipeline/dataset_mapping.hpp"
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
+#include "fovx/map/map_measures.hpp"
+#include "fovx/pipeline/dataset_mapping.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 #include "support/meadow40.hpp"
 
 namespace {

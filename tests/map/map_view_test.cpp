@@ -6,8 +6,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "core/invalid_argument.hpp"
-#include "map/map_view.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/map/map_view.hpp"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <regex>
 #include <string>
 
-#include "core/invalid_argument.hpp"
-#include "map/mapping_work.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/map/mapping_work.hpp"
 
 namespace {
 

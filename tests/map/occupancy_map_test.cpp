@@ -4,10 +4,10 @@
 #include <catch2/catch.hpp>
 #include <sstream>
 
-#include "io/stderr_silenced.hpp"
-#include "map/occupancy.hpp"
-#include "map/occupancy_map.hpp"
-#include "map/octree_integration.hpp"
+#include "fovx/io/stderr_silenced.hpp"
+#include "fovx/map/occupancy.hpp"
+#include "fovx/map/occupancy_map.hpp"
+#include "fovx/map/octree_integration.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

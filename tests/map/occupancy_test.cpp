@@ -5,9 +5,9 @@
 
 #include <octomap/OcTree.h>
 
-#include "map/grid_index.hpp"
-#include "map/occupancy.hpp"
-#include "map/ray_traversal.hpp"
+#include "fovx/map/grid_index.hpp"
+#include "fovx/map/occupancy.hpp"
+#include "fovx/map/ray_traversal.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

@@ -2,7 +2,7 @@
 // ground's cells, and how many a map holds occupied.
 #include <catch2/catch.hpp>
 
-#include "pipeline/cylinder_cells.hpp"
+#include "fovx/pipeline/cylinder_cells.hpp"
 
 using namespace fovx;
 

@@ -6,13 +6,13 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "calibration/calibration_errors.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
-#include "pipeline/dataset_calibration.hpp"
-#include "sensors/camera_model.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/calibration/calibration_errors.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
+#include "fovx/pipeline/dataset_calibration.hpp"
+#include "fovx/sensors/camera_model.hpp"
+#include "fovx/sim/simulation.hpp"
 
 using namespace fovx;
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "dataset/dataset_reader.hpp"
-#include "pipeline/dataset_rays.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
+#include "fovx/sim/simulation.hpp"
 
 namespace {
 

@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "dataset/dataset_reader.hpp"
-#include "fusion/snapshot.hpp"
-#include "pipeline/frame_fusion.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/fusion/snapshot.hpp"
+#include "fovx/pipeline/frame_fusion.hpp"
 #include "support/meadow12.hpp"
 
 using namespace fovx;

@@ -2,9 +2,9 @@
 // scan it serves the solution that the whole recording's history serves, and it holds only a few.
 #include <catch2/catch.hpp>
 
-#include "dataset/dataset_reader.hpp"
-#include "pipeline/dataset_rays.hpp"
-#include "pipeline/navigation_window.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
+#include "fovx/pipeline/navigation_window.hpp"
 #include "support/meadow40.hpp"
 
 using namespace fovx;

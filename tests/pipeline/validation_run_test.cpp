@@ -6,13 +6,13 @@
 #include <cmath>
 #include <iterator>
 
-#include "core/file_error.hpp"
-#include "core/invalid_argument.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "fusion/snapshot.hpp"
-#include "map/octree_integration.hpp"
-#include "pipeline/validation_run.hpp"
-#include "sim/scenario.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/core/invalid_argument.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/fusion/snapshot.hpp"
+#include "fovx/map/octree_integration.hpp"
+#include "fovx/pipeline/validation_run.hpp"
+#include "fovx/sim/scenario.hpp"
 #include "support/meadow12.hpp"
 
 using namespace fovx;
@@ -130,9 +130,9 @@ TEST_CASE("a validation without truth, without a ground or with bad settings is 
           "[ALG-validation-trees][pipeline][bad-input]") {
   const FusionRunInputs& setup = setup_at_half_metre();
   const sim::Scene scene = meadow_scene(setup);
-  CHECK_THROWS_MATCHES(require_validation_settings(ValidationParameters{0, 12}), InvalidArgument,
+  CHECK_THROWS_MATCHES(require_validation_parameters(ValidationParameters{0, 12}), InvalidArgument,
                        Catch::Message("argument 'camera_step': must be at least 1"));
-  CHECK_THROWS_MATCHES(require_validation_settings(ValidationParameters{2, 17}), InvalidArgument,
+  CHECK_THROWS_MATCHES(require_validation_parameters(ValidationParameters{2, 17}), InvalidArgument,
                        Catch::Message("argument 'tree_height': must lie in [1, 16]"));
   CHECK_THROWS_AS(validation_run(setup, scene, ValidationParameters{2, 0}), InvalidArgument);
   FusionRunInputs no_truth = setup;

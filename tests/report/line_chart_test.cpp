@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "report/line_chart.hpp"
+#include "fovx/report/line_chart.hpp"
 #include "support/tolerances.hpp"
 
 using namespace fovx::report;

@@ -1,7 +1,7 @@
 // The validation's paragraph, written from a hand-made summary: its numbers and only the reasons they show.
 #include <catch2/catch.hpp>
 
-#include "report/validation_outcome.hpp"
+#include "fovx/report/validation_outcome.hpp"
 
 using json = nlohmann::ordered_json;
 

@@ -13,14 +13,14 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "core/file_error.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "rosbag/bag_export.hpp"
-#include "rosbag/bag_file_check.hpp"
-#include "rosbag/bag_import.hpp"
-#include "rosbag/bag_time.hpp"
-#include "rosbag/ros_messages.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/rosbag/bag_export.hpp"
+#include "fovx/rosbag/bag_file_check.hpp"
+#include "fovx/rosbag/bag_import.hpp"
+#include "fovx/rosbag/bag_time.hpp"
+#include "fovx/rosbag/ros_messages.hpp"
+#include "fovx/sim/simulation.hpp"
 #include "support/temp_files.hpp"
 
 namespace {
@@ -538,8 +538,8 @@ TEST_CASE("a bag inside a part of the dataset it would replace, or whose data fa
   CHECK(bytes_of(target / "laser" / "scans.csv") == good);
 }
 
-// Issue 38: the import held every image of a bag; a 52 KB bag of compressed chunks reached 3.5 GB. The
-// frames are streamed now: read once for their stamps, again one at a time to be written.
+// An import that held every image would take gigabytes for a small bag of compressed chunks: the frames
+// are streamed, read once for their stamps and again one at a time to be written.
 TEST_CASE("camera frames are streamed, not held, and numbered in stamp order whatever the bag's order", "[rosbag][analytic]") {
   const TempDir dir("fovx_bag_test_streamed");
   ForeignBag bag;

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "sensors/beam_model.hpp"
+#include "fovx/sensors/beam_model.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

@@ -2,8 +2,8 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "sensors/camera_model.hpp"
-#include "sensors/presets.hpp"
+#include "fovx/sensors/camera_model.hpp"
+#include "fovx/sensors/presets.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"

@@ -8,7 +8,7 @@
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "sensors/camera.hpp"
+#include "fovx/sensors/camera.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

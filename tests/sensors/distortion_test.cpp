@@ -6,9 +6,9 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
-#include "sensors/distortion.hpp"
-#include "sensors/presets.hpp"
-#include "sensors/printed_forms.hpp"
+#include "fovx/sensors/distortion.hpp"
+#include "fovx/sensors/presets.hpp"
+#include "fovx/sensors/printed_forms.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

@@ -2,7 +2,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "sensors/inverse_sensor_model.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

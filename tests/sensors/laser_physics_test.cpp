@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "sensors/intensity.hpp"
-#include "sensors/laser_beam.hpp"
-#include "sensors/scan_geometry.hpp"
-#include "sensors/time_of_flight.hpp"
+#include "fovx/sensors/intensity.hpp"
+#include "fovx/sensors/laser_beam.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
+#include "fovx/sensors/time_of_flight.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
 

@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "dataset/true_range_image.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "sensors/camera_model.hpp"
-#include "sim/camera_simulator.hpp"
+#include "fovx/dataset/true_range_image.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/sensors/camera_model.hpp"
+#include "fovx/sim/camera_simulator.hpp"
 #include "support/cameras.hpp"
 #include "support/geometry_generators.hpp"
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <map>
 
-#include "sim/extent_study.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/sim/extent_study.hpp"
+#include "fovx/sim/simulation.hpp"
 #include "support/tolerances.hpp"
 
 namespace {

@@ -5,12 +5,12 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "geometry/motion_compensation.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
-#include "sensors/scan_geometry.hpp"
-#include "sim/laser_simulator.hpp"
-#include "sim/trajectory.hpp"
+#include "fovx/geometry/motion_compensation.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
+#include "fovx/sim/laser_simulator.hpp"
+#include "fovx/sim/trajectory.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/tolerances.hpp"
 

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "edges/preprocessing.hpp"
-#include "geometry/pose_extrapolation.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "sensors/camera_model.hpp"
-#include "sim/camera_simulator.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/edges/preprocessing.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/sensors/camera_model.hpp"
+#include "fovx/sim/camera_simulator.hpp"
+#include "fovx/sim/simulation.hpp"
 
 namespace {
 

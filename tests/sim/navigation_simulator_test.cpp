@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/navigation_simulator.hpp"
-#include "sim/scenario.hpp"
+#include "fovx/sim/navigation_simulator.hpp"
+#include "fovx/sim/scenario.hpp"
 
 namespace {
 

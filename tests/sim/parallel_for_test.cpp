@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 #include <vector>
 
-#include "sim/parallel_for.hpp"
+#include "fovx/sim/parallel_for.hpp"
 
 TEST_CASE("parallel_for runs every index once, also when asked for a million threads", "[sim]") {
   for (const unsigned threads : {0u, 1u, 3u, 1000000u}) {

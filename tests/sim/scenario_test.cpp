@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/file_error.hpp"
-#include "geometry/rotation.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/core/file_error.hpp"
+#include "fovx/geometry/rotation.hpp"
+#include "fovx/sim/simulation.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/scene.hpp"
+#include "fovx/sim/scene.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/tolerances.hpp"
 

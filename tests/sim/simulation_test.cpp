@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "dataset/dataset_reader.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/sim/simulation.hpp"
 #include "support/temp_files.hpp"
 
 namespace {

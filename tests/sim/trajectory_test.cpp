@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "sim/navigation_simulator.hpp"
+#include "fovx/sim/navigation_simulator.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/tolerances.hpp"
 

@@ -1,10 +1,10 @@
 #pragma once
 // Helpers for the solver's tests: a camera, a bracket-like mounting, and sets of exact views.
 
-#include "calibration/synthetic_views.hpp"
-#include "core/random.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/calibration/synthetic_views.hpp"
+#include "fovx/core/random.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx::test {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Ideal pinhole cameras for tests: square pixels, the principal point at the image centre.
 
-#include "sensors/camera.hpp"
+#include "fovx/sensors/camera.hpp"
 
 namespace fovx::test {
 

@@ -7,8 +7,8 @@
 #include <numbers>
 #include <vector>
 
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
 
 namespace fovx::test {
 
@@ -63,7 +63,7 @@ inline rc::Gen<Mat4> any_rigid_transform() {
 
 }  // namespace fovx::test
 
-#include "geometry/pose_extrapolation.hpp"
+#include "fovx/geometry/pose_extrapolation.hpp"
 
 namespace fovx::test {
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/simulation.hpp"
+#include "fovx/sim/simulation.hpp"
 #include "support/temp_files.hpp"
 
 namespace fovx::test {

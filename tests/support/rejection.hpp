@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/invalid_argument.hpp"
+#include "fovx/core/invalid_argument.hpp"
 
 namespace fovx::test {
 

@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 #include <optional>
 
-#include "map/scan_rays.hpp"
+#include "fovx/map/scan_rays.hpp"
 
 namespace fovx::test {
 

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "trace/coverage.hpp"
-#include "trace/id_dossier.hpp"
-#include "trace/spec_index.hpp"
+#include "fovx/trace/coverage.hpp"
+#include "fovx/trace/id_dossier.hpp"
+#include "fovx/trace/spec_index.hpp"
 
 namespace fs = std::filesystem;
 

@@ -5,8 +5,8 @@
 #include <regex>
 #include <sstream>
 
-#include "trace/id_dossier.hpp"
-#include "trace/trace_site.hpp"
+#include "fovx/trace/id_dossier.hpp"
+#include "fovx/trace/trace_site.hpp"
 
 namespace fs = std::filesystem;
 using namespace fovx::trace;

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fovx/validation/cell_plane_cut.hpp"
 #include "support/geometry_generators.hpp"
-#include "validation/cell_plane_cut.hpp"
 
 using namespace fovx;
 

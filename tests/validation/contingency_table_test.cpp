@@ -2,7 +2,7 @@
 #include <rapidcheck/catch.h>
 #include <catch2/catch.hpp>
 
-#include "validation/contingency_table.hpp"
+#include "fovx/validation/contingency_table.hpp"
 
 using namespace fovx;
 

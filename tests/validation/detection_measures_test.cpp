@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "validation/detection_measures.hpp"
+#include "fovx/validation/detection_measures.hpp"
 
 using namespace fovx;
 

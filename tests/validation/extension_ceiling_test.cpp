@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "fovx/validation/extension_ceiling.hpp"
+#include "fovx/validation/validation_trees.hpp"
 #include "support/geometry_generators.hpp"
-#include "validation/extension_ceiling.hpp"
-#include "validation/validation_trees.hpp"
 
 using namespace fovx;
 

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
+#include "fovx/validation/ground_plane.hpp"
 #include "support/geometry_generators.hpp"
-#include "validation/ground_plane.hpp"
 
 using namespace fovx;
 

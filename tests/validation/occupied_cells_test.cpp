@@ -5,11 +5,11 @@
 #include <limits>
 #include <numeric>
 
+#include "fovx/validation/detection_curves.hpp"
+#include "fovx/validation/detection_measures.hpp"
+#include "fovx/validation/occupied_cells.hpp"
 #include "support/geometry_generators.hpp"
 #include "support/rejection.hpp"
-#include "validation/detection_curves.hpp"
-#include "validation/detection_measures.hpp"
-#include "validation/occupied_cells.hpp"
 
 using namespace fovx;
 

@@ -3,10 +3,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "fovx/validation/cell_plane_cut.hpp"
+#include "fovx/validation/validation_trees.hpp"
 #include "support/rejection.hpp"
 #include "support/tolerances.hpp"
-#include "validation/cell_plane_cut.hpp"
-#include "validation/validation_trees.hpp"
 
 using namespace fovx;
 
@@ -51,8 +51,8 @@ TEST_CASE("a steep plane is no ground", "[ALG-validation-trees][analytic]") {
   CHECK(fovx::test::rejected_argument([&] { ground_plane_cells(undefined, CellColumns{0, 0, 0, 0}, 0.5); }) == "plane.normal");
 }
 
-// Issue 39: the 60° the spec names were never pinned: 45° passed and 63.4° failed, so a limit anywhere
-// between would have passed. The spec's bound, one tenth of a degree either side.
+// The spec's bound of 60°, one tenth of a degree either side: angles such as 45° and 63.4° alone would
+// let a limit anywhere between them pass.
 TEST_CASE("a plane up to 60° from the vertical is a ground, beyond it none", "[ALG-validation-trees][analytic]") {
   const double degree = std::acos(-1.0) / 180.0;
   for (const double tilt_deg : {0.0, 30.0, 59.9, 60.1, 75.0, 90.0}) {

@@ -26,13 +26,13 @@
 #include <vector>
 
 #include "bench_cli.hpp"
-#include "calibration/calibration_errors.hpp"
-#include "calibration/synthetic_views.hpp"
-#include "geometry/rigid_transform.hpp"
-#include "geometry/rotation.hpp"
-#include "sensors/camera.hpp"
-#include "sensors/scan_geometry.hpp"
-#include "sim/parallel_for.hpp"
+#include "fovx/calibration/calibration_errors.hpp"
+#include "fovx/calibration/synthetic_views.hpp"
+#include "fovx/geometry/rigid_transform.hpp"
+#include "fovx/geometry/rotation.hpp"
+#include "fovx/sensors/camera.hpp"
+#include "fovx/sensors/scan_geometry.hpp"
+#include "fovx/sim/parallel_for.hpp"
 
 namespace {
 

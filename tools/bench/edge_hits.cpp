@@ -20,8 +20,8 @@
 #include <utility>
 
 #include "bench_cli.hpp"
-#include "sim/extent_study.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/sim/extent_study.hpp"
+#include "fovx/sim/simulation.hpp"
 
 namespace {
 

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "bench_cli.hpp"
-#include "edges/canny.hpp"
-#include "edges/preprocessing.hpp"
-#include "io/heap_policy.hpp"
+#include "fovx/edges/canny.hpp"
+#include "fovx/edges/preprocessing.hpp"
+#include "fovx/io/heap_policy.hpp"
 
 namespace {
 

@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "bench_cli.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "map/free_marking_approaches.hpp"
-#include "map/map_measures.hpp"
-#include "pipeline/cylinder_cells.hpp"
-#include "pipeline/dataset_rays.hpp"
-#include "sim/scenario.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
+#include "fovx/map/map_measures.hpp"
+#include "fovx/pipeline/cylinder_cells.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
+#include "fovx/sim/scenario.hpp"
 #include "simulated_dataset.hpp"
 
 namespace {

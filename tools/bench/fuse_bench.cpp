@@ -14,12 +14,12 @@
 #include <vector>
 
 #include "bench_cli.hpp"
-#include "dataset/dataset_reader.hpp"
-#include "edges/preprocessing.hpp"
-#include "fusion/snapshot.hpp"
-#include "io/heap_policy.hpp"
-#include "pipeline/dataset_rays.hpp"
-#include "sensors/inverse_sensor_model.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/edges/preprocessing.hpp"
+#include "fovx/fusion/snapshot.hpp"
+#include "fovx/io/heap_policy.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
+#include "fovx/sensors/inverse_sensor_model.hpp"
 
 namespace {
 

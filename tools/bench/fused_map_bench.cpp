@@ -13,9 +13,9 @@
 #include <opencv2/core.hpp>
 
 #include "bench_cli.hpp"
+#include "fovx/io/heap_policy.hpp"
+#include "fovx/pipeline/dataset_fusion.hpp"
 #include "fusion_dataset.hpp"
-#include "io/heap_policy.hpp"
-#include "pipeline/dataset_fusion.hpp"
 #include "simulated_dataset.hpp"
 
 namespace {

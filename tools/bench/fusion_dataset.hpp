@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "dataset/dataset_reader.hpp"
-#include "pipeline/dataset_rays.hpp"
+#include "fovx/dataset/dataset_reader.hpp"
+#include "fovx/pipeline/dataset_rays.hpp"
 
 namespace fovx::bench {
 

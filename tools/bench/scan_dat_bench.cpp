@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "bench_cli.hpp"
-#include "map/free_marking_approaches.hpp"
+#include "fovx/map/free_marking_approaches.hpp"
 
 namespace {
 

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "bench_cli.hpp"
+#include "fovx/pipeline/dataset_fusion.hpp"
 #include "fusion_dataset.hpp"
-#include "pipeline/dataset_fusion.hpp"
 #include "simulated_dataset.hpp"
 
 namespace {

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "bench_cli.hpp"
-#include "sim/simulation.hpp"
+#include "fovx/sim/simulation.hpp"
 
 namespace {
 

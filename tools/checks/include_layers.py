@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The layering of src/ (docs/architecture.md), checked on every #include "module/…".
+"""The layering of src/ (docs/architecture.md), checked on every #include "fovx/module/…".
 
 Each module has a layer; a file may include a module of a lower layer only. The numerical modules
 (core … validation) sit below every I/O module (dataset, io, sim, rosbag, report, trace), those below the
@@ -8,6 +8,10 @@ the equations without the file formats, and a module can be tested without the s
 
 There are no exceptions: the dataset adapters that once sat in map/, fusion/, calibration/ and
 validation/ are pipeline/'s.
+
+Every project header is included with its fovx/ prefix (docs/install.md), in src/, tests/ and tools/:
+an include of "module/…" for one of our modules fails, since an installed header written so would find
+a consumer's folder of that name first.
 
 Prints each failure and the counts; exits 1 on a failure (the ctest include_layers).
 Usage: tools/checks/include_layers.py [ROOT]
@@ -38,7 +42,8 @@ LAYERS = {
     "cli": 14,
 }
 
-INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"')
+INCLUDE = re.compile(r'^\s*#\s*include\s+"fovx/([a-z_]+)/[^"]+"')
+UNPREFIXED = re.compile(r'^\s*#\s*include\s+"([a-z_]+)/[^"]+"')
 
 
 def include_edges(src):
@@ -57,6 +62,21 @@ def include_edges(src):
                         yield f"{module}/{name}", match.group(1), number
 
 
+def unprefixed_includes(root):
+    """(file relative to root, line number, module) of every include of our module without fovx/."""
+    for top in ("src", "tests", "tools"):
+        for directory, _, names in sorted(os.walk(os.path.join(root, top))):
+            for name in sorted(names):
+                if not name.endswith((".hpp", ".cpp", ".h")):
+                    continue
+                path = os.path.join(directory, name)
+                with open(path, encoding="utf-8") as f:
+                    for number, line in enumerate(f, 1):
+                        match = UNPREFIXED.match(line)
+                        if match and match.group(1) in LAYERS:
+                            yield os.path.relpath(path, root), number, match.group(1)
+
+
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..")
     src = os.path.join(root, "src")
@@ -71,6 +91,8 @@ def main():
             continue
         failures.append(f"src/{file}:{line}: {module} (layer {LAYERS[module]}) includes {included}/ "
                         f"(layer {LAYERS[included]}): a module includes lower layers only")
+    for file, line, module in unprefixed_includes(root):
+        failures.append(f"{file}:{line}: includes {module}/ without its prefix: write \"fovx/{module}/…\"")
     for line in failures:
         print(line)
     print(f"include layers: {edges} includes of another module, {len(failures)} failures")
