@@ -24,15 +24,15 @@ void add_bag_topic_options(CLI::App& command, rosbag_io::BagTopics& topics) {
   command.add_option("--dataset-topic", topics.dataset, "std_msgs/String: the manifest fovx export-bag records")->capture_default_str();
 }
 
-// The simulate options whose absence means "the scenario's own".
-struct SimulateOptions {
+// The simulate arguments whose absence means "the scenario's own".
+struct SimulateArguments {
   SimulateRequest request;
   std::uint64_t seed = 0;
   int scans = 0;
   int picture_frame = 0;
 };
 
-struct ImportBagOptions {
+struct ImportBagArguments {
   ImportBagRequest request;
   std::int64_t epoch_s = 0;
 };
@@ -40,8 +40,8 @@ struct ImportBagOptions {
 }  // namespace
 
 CommandLine simulate_command_line(CLI::App& app) {
-  auto options = std::make_shared<SimulateOptions>();
-  SimulateRequest& request = options->request;
+  auto arguments = std::make_shared<SimulateArguments>();
+  SimulateRequest& request = arguments->request;
   auto* simulate = app.add_subcommand("simulate", "Simulate a scenario into a dataset (docs/simulator.md, docs/dataset.md)");
   simulate
       ->add_option("scenario", request.scenario,
@@ -50,19 +50,19 @@ CommandLine simulate_command_line(CLI::App& app) {
   simulate->add_option("--scenario-dir", request.scenario_dir, "Where scenario names are looked up")
       ->default_str(scenario_directory().string());
   simulate->add_option("-o,--output", request.output_dir, "Dataset directory to write")->required();
-  auto* seed = simulate->add_option("--seed", options->seed, "Random seed (default: the scenario's)");
+  auto* seed = simulate->add_option("--seed", arguments->seed, "Random seed (default: the scenario's)");
   auto* scans =
-      simulate->add_option("--scans", options->scans, "Keep only the first K scans (or target views)")->check(CLI::PositiveNumber);
+      simulate->add_option("--scans", arguments->scans, "Keep only the first K scans (or target views)")->check(CLI::PositiveNumber);
   auto* picture =
-      simulate->add_option("--picture-frame", options->picture_frame, "Also write pictures/: this frame with its scan, and a top view")
+      simulate->add_option("--picture-frame", arguments->picture_frame, "Also write pictures/: this frame with its scan, and a top view")
           ->check(CLI::NonNegativeNumber);
   simulate->add_option("--threads", request.options.threads, "Worker threads (default: all cores)");
   add_quiet(*simulate, request.quiet);
-  return {simulate, [options, seed, scans, picture](std::ostream& out, std::ostream& err) {
-            SimulateRequest given = options->request;
-            if (*seed) given.options.seed = options->seed;
-            if (*scans) given.options.max_scans = options->scans;
-            if (*picture) given.options.picture_frame = options->picture_frame;
+  return {simulate, [arguments, seed, scans, picture](std::ostream& out, std::ostream& err) {
+            SimulateRequest given = arguments->request;
+            if (*seed) given.options.seed = arguments->seed;
+            if (*scans) given.options.max_scans = arguments->scans;
+            if (*picture) given.options.picture_frame = arguments->picture_frame;
             return run_simulate(given, out, err);
           }};
 }
@@ -77,8 +77,8 @@ CommandLine dataset_check_command_line(CLI::App& app) {
 }
 
 CommandLine import_bag_command_line(CLI::App& app) {
-  auto options = std::make_shared<ImportBagOptions>();
-  ImportBagRequest& request = options->request;
+  auto arguments = std::make_shared<ImportBagArguments>();
+  ImportBagRequest& request = arguments->request;
   auto* import_bag = app.add_subcommand(
       "import-bag", "A ROS1 bag as a dataset (docs/rosbag.md): LaserScan, Image, CameraInfo, NavSatFix + Imu + TwistStamped");
   import_bag->add_option("bag", request.bag, "The bag (.bag)")->required();
@@ -88,7 +88,7 @@ CommandLine import_bag_command_line(CLI::App& app) {
   auto* epoch =
       import_bag
           ->add_option(
-              "--epoch", options->epoch_s,
+              "--epoch", arguments->epoch_s,
               "ROS time (s) of the dataset's t = 0 (default: the one fovx export-bag recorded, else the earliest stamp's whole second)")
           ->check(CLI::Range(std::int64_t{0}, rosbag_io::kLatestRosSecond));
   import_bag
@@ -96,9 +96,9 @@ CommandLine import_bag_command_line(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   add_quiet(*import_bag, request.quiet);
-  return {import_bag, [options, output, epoch](std::ostream& out, std::ostream& err) {
-            ImportBagRequest given = options->request;
-            if (*epoch) given.options.epoch_s = options->epoch_s;
+  return {import_bag, [arguments, output, epoch](std::ostream& out, std::ostream& err) {
+            ImportBagRequest given = arguments->request;
+            if (*epoch) given.options.epoch_s = arguments->epoch_s;
             if (!given.list && !*output) {
               err << "fovx import-bag: give the dataset directory with -o (or --list)\n";
               return 2;

@@ -86,7 +86,7 @@ struct ConformRequest {
   std::string only_id;
 };
 
-struct TraceOptions {
+struct TraceArguments {
   TraceRequest request;
   std::string root = default_trace_root().string();
   std::string html;
@@ -119,25 +119,26 @@ CommandLine conform_command_line(CLI::App& app) {
 }
 
 CommandLine trace_command_line(CLI::App& app) {
-  auto options = std::make_shared<TraceOptions>();
+  auto arguments = std::make_shared<TraceArguments>();
   auto* trace = app.add_subcommand("trace", "Print the spec coverage table; fails when traceability is broken");
-  trace->add_option("--root", options->root, "Project root holding spec/, src/, tests/, fixtures/ (default: the checkout of a build tree)")
+  trace
+      ->add_option("--root", arguments->root, "Project root holding spec/, src/, tests/, fixtures/ (default: the checkout of a build tree)")
       ->capture_default_str();
-  trace->add_option("query", options->request.query,
+  trace->add_option("query", arguments->request.query,
                     "An EQ- or ALG- ID, or an equation number as printed ((2.20), \\tag{4.13}, eq. 4.13): its dissertation "
                     "lines, spec entry, errata, functions, tests and vectors on one screen");
-  trace->add_option("--html", options->html, "Write the whole trace as a static site into this directory (index.html)");
-  trace->add_option("--seed", options->seed,
+  trace->add_option("--html", arguments->html, "Write the whole trace as a static site into this directory (index.html)");
+  trace->add_option("--seed", arguments->seed,
                     "The dissertation's text (default: ROOT/../shared/seed/000_512325ba376726f9.txt when it exists)");
-  return {trace, [options](std::ostream& out, std::ostream& err) {
-            if (options->root.empty()) {
+  return {trace, [arguments](std::ostream& out, std::ostream& err) {
+            if (arguments->root.empty()) {
               err << "fovx trace: give --root DIR, a checkout holding spec/, src/ and tests/ (an installed fovx has no sources to trace)\n";
               return 2;
             }
-            TraceRequest request = options->request;
-            request.root = options->root;
-            request.html_dir = options->html;
-            request.seed = options->seed;
+            TraceRequest request = arguments->request;
+            request.root = arguments->root;
+            request.html_dir = arguments->html;
+            request.seed = arguments->seed;
             return run_trace(request, out, err);
           }};
 }
