@@ -58,6 +58,7 @@ add_executable(fovx_tests
   fusion/snapshot_test.cpp
   fusion/laser_distance_test.cpp
   fusion/fused_integration_test.cpp
+  fusion/snapshot_cell_update_test.cpp
   fusion/range_comparison_test.cpp
   fusion/significance_test.cpp
   fusion/laser_trapezoid_test.cpp

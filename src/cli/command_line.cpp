@@ -20,6 +20,12 @@ void add_fusion_options(CLI::App& command, FusionRequest& fusion, const std::str
                   prefix + "the approximated points' rule, C (the map's tolerances), keep (C, never lowering an occupied cell) or plain")
       ->capture_default_str();
   command.add_option("--fusion-scans", fusion.buffered_scans, prefix + "scans in the laser buffer (n_buf)")->capture_default_str();
+  command
+      .add_option("--snapshot-weight", fusion.snapshot_weight,
+                  prefix +
+                      "point (as printed: every approximated point one update) or cell (beyond the print: one update per cell and "
+                      "snapshot, ALG-snapshot-cell-update)")
+      ->capture_default_str();
 }
 
 void add_skip_bad_rows(CLI::App& command, DamagedRows& rows) {

@@ -30,6 +30,12 @@ FreeMarkingRule point_rule_of(const std::string& name, const ApproachParameters&
                      : FreeMarkingRule::approach_c_keeping_occupied(approach.c_tolerances);
 }
 
+SnapshotWeight snapshot_weight_of(const std::string& name) {
+  if (name == "point") return SnapshotWeight::per_point;
+  if (name == "cell") return SnapshotWeight::per_cell;
+  throw InvalidArgument("snapshot_weight", "must be point or cell, not '" + name + "'");
+}
+
 // The points' parameters of the request; a step of 0 becomes the cell at the laser's reach (ERR-4.20).
 FusionModelParameters model_parameters(const FusionRequest& r, const MapRequest& map, double laser_reach_m) {
   require_finite(r.step_rad, "fusion_step");
@@ -42,6 +48,7 @@ FusionModelParameters model_parameters(const FusionRequest& r, const MapRequest&
   p.z_min_m = r.z_min_m;
   p.combination = combination_of(r.combination);
   p.point_rule = point_rule_of(r.point_rule, map.approach);
+  p.weight = snapshot_weight_of(r.snapshot_weight);
   return p;
 }
 
@@ -72,7 +79,7 @@ std::unique_ptr<FusionRunInputs> fusion_run_inputs(const MapRequest& request, co
 }
 
 nlohmann::ordered_json fusion_json(const FusionRequest& r, const FusionModelParameters& p, const FusedMapStatistics& s) {
-  return nlohmann::ordered_json{
+  nlohmann::ordered_json j{
       {"step_rad", p.step_rad},
       {"z_min_m", p.z_min_m},
       // JSON has no infinity: the conformance protocol's spelling (spec/conformance.md).
@@ -89,6 +96,9 @@ nlohmann::ordered_json fusion_json(const FusionRequest& r, const FusionModelPara
         {"far", s.far},
         {"no_laser_distance", s.no_laser_distance},
         {"outside_tree", s.outside_tree}}}};
+  // Only the variant names itself, so that the printed method's summary stays as it was.
+  if (p.weight != SnapshotWeight::per_point) j["snapshot_weight"] = r.snapshot_weight;
+  return j;
 }
 
 }  // namespace fovx::cli

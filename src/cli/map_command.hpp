@@ -19,7 +19,8 @@ struct FusionRequest {
   double z_max_f_m = std::numeric_limits<double>::infinity();  ///< Z_max,F: none, as Table 4.2 (ERR-4.22)
   std::string combination = "product";                         ///< or "minimum" (ERR-4.16)
   int buffered_scans = 9;                                      ///< n_buf of the laser buffer
-  std::string point_rule = "C";  ///< the p̃ rays' free-marking rule: C with the map's tolerances (ERR-4.19), keep, or plain
+  std::string point_rule = "C";           ///< the p̃ rays' free-marking rule: C with the map's tolerances (ERR-4.19), keep, or plain
+  std::string snapshot_weight = "point";  ///< point as printed, or cell: one update per cell and snapshot (ERR-4.20)
 };
 
 struct MapRequest {

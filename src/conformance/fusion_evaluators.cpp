@@ -23,6 +23,7 @@
 #include "fovx/fusion/significance.hpp"
 #include "fovx/fusion/trapezoids.hpp"
 #include "fovx/geometry/motion_compensation.hpp"
+#include "fovx/map/occupancy_map.hpp"
 
 namespace fovx::conformance {
 namespace {
@@ -402,6 +403,34 @@ json fused_integration_eval(Inputs& in) {
   return json{{"kinds", kinds}, {"indices", indices}};
 }
 
+// Rays of one model: `origin` and `end` of each object of the array.
+std::vector<PointRay> point_rays_from(Inputs& in, const std::string& name, const InverseSensorModel& model) {
+  std::vector<PointRay> rays;
+  for (Inputs& ray : in.objects(name)) {
+    const Vec3 origin = ray.vec3("origin"), end = ray.vec3("end");
+    require_finite(origin, "origin");
+    require_finite(end, "end");
+    rays.push_back(PointRay{origin, end, model, model.eta, model.eta});
+    ray.finish();
+  }
+  return rays;
+}
+
+// The map after the rays of `before`, one Bayes update each, and then one snapshot of `rays` weighed as
+// `weight` says; plain rule, no clamping.
+json snapshot_cell_update_eval(Inputs& in) {
+  const InverseSensorModel model = inverse_model_from(in);
+  const std::string weight = in.text("weight");
+  if (weight != "point" && weight != "cell") throw InvalidArgument("weight", "must be \"point\" or \"cell\", not \"" + weight + "\"");
+  OccupancyMap map(in.number("resolution_m"), /*clamping=*/false, model.p_unknown);
+  FusionModelParameters parameters;
+  parameters.point_rule = FreeMarkingRule::plain();
+  integrate_point_rays(map, point_rays_from(in, "before", model), parameters.point_rule);
+  parameters.weight = weight == "cell" ? SnapshotWeight::per_cell : SnapshotWeight::per_point;
+  const long long outside = integrate_snapshot_rays(map, point_rays_from(in, "rays", model), parameters);
+  return json{{"outside_tree", outside}, {"cells", queried_cells(in, map.tree())}};
+}
+
 json fused_significance_eval(Inputs& in) {
   const double eta_l = in.number("eta_l"), eta_d = in.number("eta_d"), eta_z = in.number("eta_z");
   const std::string combination = in.text("combination");
@@ -444,6 +473,7 @@ std::vector<Evaluator> fusion_evaluators() {
       {"ALG-approximated-points", approximated_points_eval},
       {"ALG-laser-distance", laser_distance_eval},
       {"ALG-fused-integration", fused_integration_eval},
+      {"ALG-snapshot-cell-update", snapshot_cell_update_eval},
   };
 }
 

@@ -124,7 +124,13 @@ json octree_integration_eval(Inputs& in) {
     integrate_updates(tree, ray_update(ray.vec3("origin"), ray.vec3("end"), resolution, model));
     ray.finish();
   }
-  // Queried by key for each requested cell: OctoMap may prune equal siblings into their parent.
+  return json{{"cells", queried_cells(in, tree)}};
+}
+
+}  // namespace
+
+// Queried by key for each requested cell: OctoMap may prune equal siblings into their parent.
+json queried_cells(Inputs& in, const octomap::OcTree& tree) {
   json cells = json::array();
   for (Inputs& query : in.objects("query")) {
     const Vec3 k = query.vec3("key");
@@ -137,10 +143,8 @@ json octree_integration_eval(Inputs& in) {
     const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(key_part(k.x()), key_part(k.y()), key_part(k.z())));
     cells.push_back(node ? json{{"known", true}, {"log_odds", node->getLogOdds()}} : json{{"known", false}});
   }
-  return json{{"cells", cells}};
+  return cells;
 }
-
-}  // namespace
 
 std::vector<Evaluator> map_evaluators() {
   return {

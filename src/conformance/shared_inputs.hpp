@@ -7,10 +7,17 @@
 #include "fovx/sensors/camera.hpp"
 #include "fovx/sensors/inverse_sensor_model.hpp"
 
+namespace octomap {
+class OcTree;
+}
+
 namespace fovx::conformance {
 
 /// The inverse sensor model from `p_free`, `p_unknown`, `sigma_m`, `eta`, `z_max_m`.
 InverseSensorModel inverse_model_from(Inputs& in);
+
+/// The cells of `query` (objects with an OctoMap `key`) in tree: `known` and, if so, `log_odds`.
+nlohmann::json queried_cells(Inputs& in, const octomap::OcTree& tree);
 
 /// Euler angles from `phi_rad`, `theta_rad`, `psi_rad`.
 EulerAngles euler_from(Inputs& in);

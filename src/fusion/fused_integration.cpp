@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "fovx/core/require.hpp"
+#include "fovx/map/free_marking.hpp"
 #include "fovx/map/grid_index.hpp"
 
 namespace fovx {
@@ -41,6 +42,11 @@ std::vector<std::optional<LaserTrapezoid>> laser_trapezoids(const Snapshot& snap
     out.push_back(minimal_laser_trapezoid(q_search));
   }
   return out;
+}
+
+// Both ends inside the OcTree (lies_inside_tree): a point ray the map can hold.
+bool ray_inside_tree(const PointRay& ray, double resolution_m) {
+  return lies_inside_tree(ray.origin_o, resolution_m) && lies_inside_tree(ray.end_o, resolution_m);
 }
 
 }  // namespace
@@ -84,13 +90,32 @@ double map_sampling_step_rad(double resolution_m, double laser_reach_m) {
 long long integrate_point_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule) {
   long long outside = 0;
   for (const PointRay& ray : rays) {
-    if (!lies_inside_tree(ray.origin_o, map.resolution_m()) || !lies_inside_tree(ray.end_o, map.resolution_m())) {
+    if (!ray_inside_tree(ray, map.resolution_m())) {
       ++outside;
       continue;
     }
     map.integrate_ray(ray.origin_o, ray.end_o, ray.model, rule);
   }
   return outside;
+}
+
+long long integrate_snapshot_per_cell(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule) {
+  long long outside = 0;
+  AndertGrid grid;
+  for (const PointRay& ray : rays) {
+    if (!ray_inside_tree(ray, map.resolution_m())) {
+      ++outside;
+      continue;
+    }
+    grid.add(map.ray_updates(ray.origin_o, ray.end_o, ray.model, rule));
+  }
+  map.integrate_updates(grid.updates());
+  return outside;
+}
+
+long long integrate_snapshot_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FusionModelParameters& parameters) {
+  return parameters.weight == SnapshotWeight::per_cell ? integrate_snapshot_per_cell(map, rays, parameters.point_rule)
+                                                       : integrate_point_rays(map, rays, parameters.point_rule);
 }
 
 }  // namespace fovx

@@ -1,5 +1,5 @@
 #pragma once
-// spec: ALG-fused-integration (spec/4.5-competitive-fusion.md) — §4.2 and §4.5.2: the raw laser and the
+// spec: ALG-fused-integration, ALG-snapshot-cell-update (spec/4.5-competitive-fusion.md) — §4.2 and §4.5.2: the raw laser and the
 // approximated points of every snapshot in one OcTree, OT_F. The scans keep flowing into the map as in
 // the laser-only one (the bypass); each approximated point is one more ray, from the camera, with its
 // own inverse sensor model (EQ-4.10, ALG-fused-significance).
@@ -14,6 +14,12 @@
 
 namespace fovx {
 
+/// How much one snapshot weighs in the map (ERR-4.20).
+enum class SnapshotWeight {
+  per_point,  ///< as printed: each approximated point one Bayes update of every cell its ray reaches
+  per_cell,   ///< beyond the print: one update per cell and snapshot (ALG-snapshot-cell-update)
+};
+
 /// The parameters of the approximated points' models (FusionModelParameters of the spec).
 struct FusionModelParameters {
   double step_rad = 0.0;  ///< Δ_s of ALG-approximated-points; 0: 1/f_x
@@ -25,6 +31,7 @@ struct FusionModelParameters {
   /// The p̃ rays' rule: approach C(4) as for the laser (ERR-4.19); plain is the option that frees every
   /// cell a ray crosses.
   FreeMarkingRule point_rule = FreeMarkingRule::approach_c(approach_c_preset(4));
+  SnapshotWeight weight = SnapshotWeight::per_point;
 };
 
 enum class FusionEventKind { scan, exposure };
@@ -83,5 +90,17 @@ double map_sampling_step_rad(double resolution_m, double laser_reach_m);
 /// scan outside the tree has a wrong time (require_scan_inside_tree).
 /// spec: ALG-fused-integration
 long long integrate_point_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule);
+
+/// One snapshot's point rays as one update per cell (beyond the print): every ray's updates under rule on
+/// the map as it was before the snapshot (OccupancyMap::ray_updates), folded by EQ-3.4 so that a cell
+/// takes the largest p any of them gives it, then integrated once. The map no longer depends on how
+/// many rays reach a cell: repeating a ray, or sampling more finely within a cell, changes nothing.
+/// Returns how many rays it left out, as integrate_point_rays.
+/// spec: ALG-snapshot-cell-update
+long long integrate_snapshot_per_cell(OccupancyMap& map, const std::vector<PointRay>& rays, const FreeMarkingRule& rule);
+
+/// The snapshot's point rays into the map as parameters.weight says, with parameters.point_rule.
+/// spec: ALG-fused-integration, ALG-snapshot-cell-update
+long long integrate_snapshot_rays(OccupancyMap& map, const std::vector<PointRay>& rays, const FusionModelParameters& parameters);
 
 }  // namespace fovx

@@ -1,7 +1,6 @@
 #include "fovx/map/free_marking.hpp"
 
 #include <algorithm>
-#include <map>
 #include <string>
 #include <tuple>
 
@@ -19,10 +18,6 @@ FreeMarkingStep step(State state, int i, int j, Action action) { return FreeMark
 // Leaving q1 or q2 towards q4: the held updates are applied first.
 FreeMarkingStep abandon() { return step(State::q4, 0, 0, Action::flush_then_apply); }
 
-struct KeyLess {
-  bool operator()(const CellIndex& a, const CellIndex& b) const { return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z()); }
-};
-
 }  // namespace
 
 double andert_cell_probability(std::optional<double> current, double measured) {
@@ -32,20 +27,25 @@ double andert_cell_probability(std::optional<double> current, double measured) {
   return std::max(*current, measured);
 }
 
-std::vector<CellUpdate> andert_scan_updates(const std::vector<std::vector<CellUpdate>>& rays) {
-  std::vector<CellUpdate> grid;
-  std::map<CellIndex, std::size_t, KeyLess> slot;
-  for (const auto& ray : rays) {
-    for (const CellUpdate& u : ray) {
-      const auto [at, inserted] = slot.emplace(u.key, grid.size());
-      if (inserted) {
-        grid.push_back(CellUpdate{u.key, u.z_m, andert_cell_probability(std::nullopt, u.p)});
-      } else if (andert_cell_probability(grid[at->second].p, u.p) > grid[at->second].p) {
-        grid[at->second] = CellUpdate{u.key, u.z_m, u.p};
-      }
+bool AndertGrid::KeyLess::operator()(const CellIndex& a, const CellIndex& b) const {
+  return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+}
+
+void AndertGrid::add(const std::vector<CellUpdate>& ray) {
+  for (const CellUpdate& u : ray) {
+    const auto [at, inserted] = slot_.emplace(u.key, grid_.size());
+    if (inserted) {
+      grid_.push_back(CellUpdate{u.key, u.z_m, andert_cell_probability(std::nullopt, u.p)});
+    } else if (andert_cell_probability(grid_[at->second].p, u.p) > grid_[at->second].p) {
+      grid_[at->second] = CellUpdate{u.key, u.z_m, u.p};
     }
   }
-  return grid;
+}
+
+std::vector<CellUpdate> andert_scan_updates(const std::vector<std::vector<CellUpdate>>& rays) {
+  AndertGrid grid;
+  for (const auto& ray : rays) grid.add(ray);
+  return grid.updates();
 }
 
 FreeMarkingStep free_marking_transition(const FreeMarkingStep& from, CellSymbol symbol, const FreeMarkingTolerances& t) {

@@ -2,6 +2,7 @@
 // spec: EQ-3.4, EQ-3.5 (spec/3.2-free-marking.md) — the per-cell rules of §3.2 against unintended
 // free-marking: Andert's rising-only grid and the conditional free-marking automaton of approach C.
 
+#include <map>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -13,6 +14,22 @@ namespace fovx {
 /// Andert's rule: an unknown cell takes the measured probability, a known one only when it rises.
 /// spec: EQ-3.4
 double andert_cell_probability(std::optional<double> current, double measured);
+
+/// EQ-3.4's grid M_t of one data set, filled ray by ray: one update per cell, the largest p any ray gave
+/// it, in the order the cells first appear. A data set's rays need not be held together.
+/// spec: EQ-3.4
+class AndertGrid {
+public:
+  void add(const std::vector<CellUpdate>& ray);
+  const std::vector<CellUpdate>& updates() const { return grid_; }
+
+private:
+  struct KeyLess {
+    bool operator()(const CellIndex& a, const CellIndex& b) const;
+  };
+  std::vector<CellUpdate> grid_;
+  std::map<CellIndex, std::size_t, KeyLess> slot_;
+};
 
 /// One scan's per-ray updates folded into one update per cell by EQ-3.4 (first-appearance order).
 /// spec: EQ-3.4

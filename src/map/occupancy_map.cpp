@@ -80,22 +80,33 @@ void OccupancyMap::integrate_ray(const Vec3& origin_o, const Vec3& end_o, const 
     integrate_updates(updates);
     return;
   }
+  const RuledUpdates applied = conditional_updates(updates, (end_o - origin_o).norm() <= model.z_max_m, model, rule);
+  integrate_updates(applied.updates, applied.leaves);
+}
+
+std::vector<CellUpdate> OccupancyMap::ray_updates(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model,
+                                                  const FreeMarkingRule& rule) const {
+  std::vector<CellUpdate> updates = ray_update(origin_o, end_o, tree_->getResolution(), model);
+  if (!rule.conditional) return updates;
+  return conditional_updates(updates, (end_o - origin_o).norm() <= model.z_max_m, model, rule).updates;
+}
+
+OccupancyMap::RuledUpdates OccupancyMap::conditional_updates(const std::vector<CellUpdate>& updates, bool hit,
+                                                             const InverseSensorModel& model, const FreeMarkingRule& rule) const {
   if (model.p_unknown != p_unknown_) throw InvalidArgument("model.p_unknown", "must be the map's p_unknown for approach C");
-  const bool hit = (end_o - origin_o).norm() <= model.z_max_m;
   const double occupied_above = log_odds(p_unknown_);
   const CellsBefore before = cells_before(updates, hit, *tree_, occupied_above);
   const FreeMarkingOutcome outcome = conditional_free_marking(before.symbols, rule.tolerances);
-  std::vector<CellUpdate> applied;
-  std::vector<octomap::OcTreeNode*> applied_leaves;
-  applied.reserve(updates.size());
-  applied_leaves.reserve(updates.size());
+  RuledUpdates applied;
+  applied.updates.reserve(updates.size());
+  applied.leaves.reserve(updates.size());
   for (std::size_t k = 0; k < updates.size(); ++k) {
     if (!outcome.applied[k]) continue;
     if (rule.keep_occupied && updates[k].p < p_unknown_ && before.occupied[k]) continue;
-    applied.push_back(updates[k]);
-    applied_leaves.push_back(before.leaves[k]);
+    applied.updates.push_back(updates[k]);
+    applied.leaves.push_back(before.leaves[k]);
   }
-  integrate_updates(applied, applied_leaves);
+  return applied;
 }
 
 }  // namespace fovx

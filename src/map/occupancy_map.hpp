@@ -38,6 +38,12 @@ public:
   /// naming model.p_unknown otherwise).
   void integrate_ray(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model, const FreeMarkingRule& rule);
 
+  /// The updates integrate_ray would write for this ray now, without writing them: for a conditional
+  /// rule those its automaton applies on the cells' states before the ray (the rays of one snapshot all
+  /// read the map as it was before it, ALG-snapshot-cell-update). The same InvalidArgument.
+  std::vector<CellUpdate> ray_updates(const Vec3& origin_o, const Vec3& end_o, const InverseSensorModel& model,
+                                      const FreeMarkingRule& rule) const;
+
   /// Integrates updates in order (Andert's one update per cell and scan, EQ-3.4).
   void integrate_updates(const std::vector<CellUpdate>& updates);
 
@@ -52,6 +58,15 @@ public:
   long long cell_updates() const { return cell_updates_; }
 
 private:
+  /// The updates a conditional rule applies, with each one's leaf where the search before the ray found
+  /// one at the leaves' depth (nullptr otherwise); hit: the ray ends in a measured point.
+  struct RuledUpdates {
+    std::vector<CellUpdate> updates;
+    std::vector<octomap::OcTreeNode*> leaves;
+  };
+  RuledUpdates conditional_updates(const std::vector<CellUpdate>& updates, bool hit, const InverseSensorModel& model,
+                                   const FreeMarkingRule& rule) const;
+
   /// With each update's leaf where a search before the ray found one at the leaves' depth.
   void integrate_updates(const std::vector<CellUpdate>& updates, const std::vector<octomap::OcTreeNode*>& known_leaves);
 

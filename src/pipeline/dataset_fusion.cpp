@@ -80,7 +80,7 @@ FusedMapStatistics fuse_dataset_into_map(const DatasetFusionInputs& inputs, cons
     if (e.status == ExposureStatus::made) {
       rays = approximated_point_rays(e.snapshot, SnapshotInputs{inputs.data.manifest.camera, e.T_o_from_c, setting.laser, inputs.snapshot},
                                      setting.model);
-      s.outside_tree += integrate_point_rays(mapper.map(), rays.rays, setting.model.point_rule);
+      s.outside_tree += integrate_snapshot_rays(mapper.map(), rays.rays, setting.model);
       add_sampling(s, rays);
     }
     s.times.competitive_s += seconds_since(competitive);

@@ -240,6 +240,14 @@ expect_failure "map --fusion: a negative step" "argument 'fusion_step'" "" map "
 expect_failure "map --fusion: Z_min of 0" "argument 'z_min'" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --z-min 0
 expect_failure "map --fusion: an unknown combination" "argument 'combination': must be product or minimum" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --combination sum
 expect_failure "map --fusion: an unknown point rule" "argument 'point_rule': must be plain, C or keep" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --point-rule A
+expect_failure "map --fusion: an unknown snapshot weight" "argument 'snapshot_weight': must be point or cell" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --snapshot-weight mean
+# The variant names itself in the summary; the printed weight's summary is as it always was.
+cases=$((cases + 1))
+if ! "$fovx" map "$tmp/sim" -o "$tmp/weight_cell.bt" --fusion --snapshot-weight cell -q > /dev/null ||
+   ! "$fovx" map "$tmp/sim" -o "$tmp/weight_point.bt" --fusion -q > /dev/null ||
+   ! grep -q '"snapshot_weight": *"cell"' "$tmp/weight_cell.json" || grep -q snapshot_weight "$tmp/weight_point.json"; then
+  echo "FAIL: map --fusion --snapshot-weight: the summaries do not name the weight as docs/fusion.md says"; failures=$((failures + 1))
+fi
 expect_failure "map --fusion: rule C on a plain map" "C needs the map's approach C" "" map "$tmp/sim" -o "$tmp/f.bt" --fusion --preset plain
 expect_failure "map --fusion: not a dataset" "none: is not a directory" "" map "$tmp/none" -o "$tmp/f.bt" --fusion
 # A scan whose time lies far from the navigation's: extrapolated, its rays leave the OcTree. The row is

@@ -150,14 +150,21 @@ TEST_CASE("no approximated point outweighs a laser hit, and nothing non-finite e
                                                    coarse(*test::uniform(0.005, 0.03)));
     // Without clamping, so that an infinite update would stay infinite for the check below.
     OccupancyMap map(0.5, /*clamping=*/false);
+    // The laser's model without its reach: a point lies beyond the laser's 30 m where Z_max,F is ∞
+    // (Table 4.2, ERR-4.22), and a laser hit there would be as likely occupied as one nearer by.
+    InverseSensorModel laser_beyond_reach = kLaser;
+    laser_beyond_reach.z_max_m = std::numeric_limits<double>::max();
+    bool beyond_laser = false;
     for (const PointRay& ray : r.rays) {
       RC_ASSERT(ray.end_o.allFinite());
       RC_ASSERT(ray.model.eta <= kLaser.eta);
       RC_ASSERT(ray.model.sigma_m >= kLaser.sigma_m);
       // The same range, the laser's model: its hit is at least as likely occupied.
       const double z = (ray.end_o - ray.origin_o).norm();
-      RC_ASSERT(*inverse_sensor_probability(ray.model, z, z) <= *inverse_sensor_probability(kLaser, z, z) + 1e-15);
+      beyond_laser = beyond_laser || z > kLaser.z_max_m;
+      RC_ASSERT(*inverse_sensor_probability(ray.model, z, z) <= *inverse_sensor_probability(laser_beyond_reach, z, z) + 1e-15);
     }
+    RC_CLASSIFY(beyond_laser, "points beyond the laser's reach");
     integrate_point_rays(map, r.rays, FreeMarkingRule::plain());
     RC_ASSERT(all_finite(map.tree()));
   });

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Conformance vectors for spec/2.5-occupancy.md and EQ-3.6.
+"""Conformance vectors for spec/2.5-occupancy.md and EQ-3.6, and for ALG-snapshot-cell-update of
+spec/4.5-competitive-fusion.md, which folds ALG-ray-update's updates of one snapshot.
 
 Computed independently of fovx: numpy for the grid index and centre, OctoMap's key formula written
 out, a Python voxel traversal (Amanatides & Woo) in numpy float32 — the arithmetic OctoMap uses —
@@ -196,9 +197,58 @@ emit("EQ-3.6", {"height": 40, "children_per_node": 8}, error="height", limit=Tru
 assert 49 ** 11 <= 2 ** 62 < 50 ** 11
 emit("EQ-3.6", {"height": 10, "children_per_node": 50}, error="height", limit=True, note="50^11 exceeds 2^62 (49^11 does not)")
 
+
+# ALG-snapshot-cell-update (spec/4.5-competitive-fusion.md, beyond the print): after the rays of `before`
+# (one Bayes update each), one snapshot. Weighed per point, each of its rays adds its log-odds as before;
+# per cell, every cell the snapshot reaches takes one update, the largest p any of its rays gives it
+# (EQ-3.4's rising-only grid), whatever the number of rays.
+def logit(p):
+    return math.log(p / (1 - p))
+
+
+def snapshot_totals(before, rays, res, weight):
+    totals = {}
+    for r in before:
+        for u in updates_of(r["origin"], r["end"], res, MODEL):
+            totals[tuple(u["key"])] = totals.get(tuple(u["key"]), 0.0) + logit(u["p"])
+    largest = {}
+    for r in rays:
+        for u in updates_of(r["origin"], r["end"], res, MODEL):
+            k = tuple(u["key"])
+            if weight == "point":
+                totals[k] = totals.get(k, 0.0) + logit(u["p"])
+            else:
+                largest[k] = max(largest.get(k, 0.0), u["p"])
+    for k, p in largest.items():
+        totals[k] = totals.get(k, 0.0) + logit(p)
+    return totals
+
+
+O = [0.05, 0.05, 0.05]
+FAN = [{"origin": O, "end": [1.05, 0.05 + dy, 0.05]} for dy in (-0.04, 0.0, 0.03, 0.07, 0.12)] + [{"origin": O, "end": [0.55, 0.05, 0.05]}]
+for before, rays, weight in [([], [{"origin": O, "end": [0.35, 0.05, 0.05]}] * 3, "cell"),
+                             ([], [{"origin": O, "end": [0.35, 0.05, 0.05]}] * 3, "point"),
+                             ([], FAN, "cell"), ([], FAN, "point"),
+                             ([{"origin": O, "end": [0.75, 0.05, 0.05]}] * 2, FAN, "cell")]:
+    res = 0.1
+    totals = snapshot_totals(before, rays, res, weight)
+    keys = sorted(totals)[:14] + [(40000, 40000, 40000)]
+    emit("ALG-snapshot-cell-update",
+         dict(MODEL, before=before, rays=rays, resolution_m=res, weight=weight, query=[{"key": list(k)} for k in keys]),
+         {"outside_tree": 0, "cells": [{"known": True, "log_odds": totals[k]} if k in totals else {"known": False} for k in keys]},
+         {"abs": 1e-5, "why": "OctoMap stores and sums log-odds in float"})
+far = [{"origin": O, "end": [4000.0, 0.05, 0.05]}, {"origin": O, "end": [0.35, 0.05, 0.05]}]
+totals = snapshot_totals([], far[1:], 0.1, "cell")
+keys = sorted(totals)
+emit("ALG-snapshot-cell-update", dict(MODEL, before=[], rays=far, resolution_m=0.1, weight="cell", query=[{"key": list(k)} for k in keys]),
+     {"outside_tree": 1, "cells": [{"known": True, "log_odds": totals[k]} for k in keys]},
+     {"abs": 1e-5, "why": "OctoMap stores and sums log-odds in float"},
+     note="an end 4000 m out lies outside the tree of 0.1 m cells (±3276.7 m): left out and counted")
+emit("ALG-snapshot-cell-update", dict(MODEL, before=[], rays=FAN, resolution_m=0.1, weight="mean", query=[]), error="weight")
+
 vectors.write({
     "source": "computed independently of fovx by tools/vectors/map_2_5.py: numpy, OctoMap's key formula written "
               "out, a float32 voxel traversal in Python, math.log/exp, Python integers; EQ-3.6 checked against the "
               "counts printed in §3.2.5",
     "generator": "tools/vectors/map_2_5.py", "seed": SEED, "oracles": {"numpy": np.__version__},
-    "spec": "spec/2.5-occupancy.md, spec/3.2-free-marking.md"})
+    "spec": "spec/2.5-occupancy.md, spec/3.2-free-marking.md, spec/4.5-competitive-fusion.md (ALG-snapshot-cell-update)"})
